@@ -1,0 +1,3 @@
+add_executable(ccsim main.cpp)
+target_link_libraries(ccsim PRIVATE ccsim_sim)
+ccsim_warnings(ccsim)

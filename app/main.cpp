@@ -1,0 +1,205 @@
+// ccsim: command-line entry point. Thin: parses arguments, dispatches to subcommands, maps
+// failures to documented exit codes (README.md, docs/cli.md).
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ccsim/plant/plant.hpp"
+#include "ccsim/render/image_io.hpp"
+#include "ccsim/render/renderer.hpp"
+#include "ccsim/scenario/load.hpp"
+#include "ccsim/scenario/schema.hpp"
+#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/sim/runner.hpp"
+#include "ccsim/version.hpp"
+
+namespace {
+
+enum Exit : int { kOk = 0, kRuntime = 1, kUsage = 2, kInvalidScenario = 3, kOutputDir = 4 };
+
+constexpr const char* kMainHelp = R"(ccsim — simulate a space manipulator capturing a target, and film it, headlessly.
+
+usage: ccsim <command> [options]
+
+commands:
+  run SCENARIO       simulate a scenario and write its outputs
+  validate SCENARIO  check a scenario file (and its extends and overrides) without running it
+  schema             print the reference of every scenario key (Markdown)
+
+options:
+  --help, -h         show help (also: ccsim <command> --help)
+  --version          print the version
+
+exit codes: 0 success, 1 runtime failure (diverged, render or I/O error), 2 bad command line,
+            3 invalid scenario, 4 output directory exists or cannot be written
+)";
+
+constexpr const char* kRunHelp = R"(usage: ccsim run SCENARIO [--out DIR] [--set key.path=value]... [--no-render] [--force] [--quiet]
+
+Simulates SCENARIO and writes, into DIR (default: out/<scenario name>):
+  scenario.yaml   the effective scenario (extends, overrides and defaults applied)
+  telemetry.csv   one row per logged control tick, units in the column names
+  summary.json    run metrics (docs/outputs.md)
+  snapshots/      PNG frames, every outputs.snapshot_every_frames frames
+  video.mp4       H.264 video of the run (outputs.video)
+The directory is written under a temporary name and renamed when complete.
+
+options:
+  --out DIR          output directory
+  --set K=V          override a scenario key (V is YAML: 2, true, [0, 1.5]); repeatable
+  --no-render        simulate only: no frames, snapshots or video
+  --force            replace DIR if it exists
+  --quiet            no progress on stderr
+)";
+
+constexpr const char* kValidateHelp = R"(usage: ccsim validate SCENARIO [--set key.path=value]...
+
+Composes SCENARIO (extends, overrides), checks every key and prints every problem as
+file:line:col: key.path: what is wrong. Exit code 0 if valid, 3 if not. Creates nothing.
+)";
+
+constexpr const char* kSchemaHelp = R"(usage: ccsim schema
+
+Prints the reference of every scenario key, type, default and allowed range (Markdown);
+docs/scenarios.md embeds it.
+)";
+
+struct Args {
+  std::string scenario;
+  std::string out;
+  std::vector<ccsim::scenario::Override> overrides;
+  bool no_render = false, force = false, quiet = false, help = false;
+};
+
+int usage(const std::string& message, const char* help) {
+  std::fprintf(stderr, "ccsim: %s\n\n%s", message.c_str(), help);
+  return kUsage;
+}
+
+// Parses the options after the subcommand. Returns a non-negative exit code to stop with, or -1.
+int parse(int argc, char** argv, int first, bool allow_run_options, const char* help, Args& a) {
+  for (int i = first; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* name) -> const char* {
+      if (i + 1 >= argc) return nullptr;
+      (void)name;
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      a.help = true;
+    } else if (arg == "--set" || arg.rfind("--set=", 0) == 0) {
+      const char* v = arg == "--set" ? value("--set") : argv[i] + 6;
+      if (v == nullptr) return usage("--set needs key.path=value", help);
+      a.overrides.push_back({v});
+    } else if (allow_run_options && (arg == "--out" || arg.rfind("--out=", 0) == 0)) {
+      const char* v = arg == "--out" ? value("--out") : argv[i] + 6;
+      if (v == nullptr || *v == '\0') return usage("--out needs a directory", help);
+      a.out = v;
+    } else if (allow_run_options && arg == "--no-render") {
+      a.no_render = true;
+    } else if (allow_run_options && arg == "--force") {
+      a.force = true;
+    } else if (allow_run_options && arg == "--quiet") {
+      a.quiet = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      return usage("unknown option '" + arg + "'", help);
+    } else if (a.scenario.empty()) {
+      a.scenario = arg;
+    } else {
+      return usage("unexpected argument '" + arg + "'", help);
+    }
+  }
+  if (a.help) {
+    std::fputs(help, stdout);
+    return kOk;
+  }
+  if (a.scenario.empty()) return usage("missing SCENARIO", help);
+  return -1;
+}
+
+int printScenarioErrors(const ccsim::scenario::ScenarioError& e) {
+  for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
+  std::fprintf(stderr, "ccsim: invalid scenario (%zu problem%s)\n", e.messages().size(),
+               e.messages().size() == 1 ? "" : "s");
+  return kInvalidScenario;
+}
+
+int cmdValidate(int argc, char** argv) {
+  Args a;
+  if (int rc = parse(argc, argv, 2, false, kValidateHelp, a); rc >= 0) return rc;
+  try {
+    ccsim::scenario::loadScenario(a.scenario, a.overrides);
+  } catch (const ccsim::scenario::ScenarioError& e) {
+    return printScenarioErrors(e);
+  }
+  std::printf("%s: valid\n", a.scenario.c_str());
+  return kOk;
+}
+
+int cmdRun(int argc, char** argv) {
+  Args a;
+  if (int rc = parse(argc, argv, 2, true, kRunHelp, a); rc >= 0) return rc;
+  ccsim::scenario::LoadedScenario loaded;
+  try {
+    loaded = ccsim::scenario::loadScenario(a.scenario, a.overrides);
+  } catch (const ccsim::scenario::ScenarioError& e) {
+    return printScenarioErrors(e);
+  }
+  ccsim::sim::RunOptions opt;
+  opt.out_dir = a.out.empty() ? std::filesystem::path("out") / loaded.scenario.name : std::filesystem::path(a.out);
+  opt.force = a.force;
+  opt.render = !a.no_render;
+  opt.quiet = a.quiet;
+  try {
+    const auto result = ccsim::sim::runScenario(loaded, opt);
+    if (!a.quiet)
+      std::fprintf(stderr, "ccsim: wrote %s (%ld steps, %ld frames, %.1f s)\n", result.out_dir.c_str(), result.steps,
+                   result.frames, result.wall_s);
+  } catch (const ccsim::sim::OutputDirError& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kOutputDir;
+  } catch (const ccsim::render::RenderError& e) {
+    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
+    return kRuntime;
+  } catch (const ccsim::render::OutputError& e) {
+    std::fprintf(stderr, "ccsim: output: %s\n", e.what());
+    return kRuntime;
+  } catch (const ccsim::plant::DivergenceError& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kRuntime;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kRuntime;
+  }
+  return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage("missing command", kMainHelp);
+  const std::string cmd = argv[1];
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    std::fputs(kMainHelp, stdout);
+    return kOk;
+  }
+  if (cmd == "--version") {
+    std::printf("ccsim %s\n", ccsim::kVersion);
+    return kOk;
+  }
+  if (cmd == "run") return cmdRun(argc, argv);
+  if (cmd == "validate") return cmdValidate(argc, argv);
+  if (cmd == "schema") {
+    if (argc > 2 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0)) {
+      std::fputs(kSchemaHelp, stdout);
+      return kOk;
+    }
+    if (argc > 2) return usage(std::string("unexpected argument '") + argv[2] + "'", kSchemaHelp);
+    std::fputs(ccsim::scenario::schemaMarkdown().c_str(), stdout);
+    return kOk;
+  }
+  return usage("unknown command '" + cmd + "'", kMainHelp);
+}

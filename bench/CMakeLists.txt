@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(ccsim_bench plant_bench.cpp)
+target_link_libraries(ccsim_bench PRIVATE ccsim_plant ccsim_scenario benchmark::benchmark)
+target_compile_definitions(ccsim_bench PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}")
+ccsim_warnings(ccsim_bench)

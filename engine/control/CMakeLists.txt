@@ -1,0 +1,5 @@
+# The controller library: never includes Bullet or GL.
+add_library(ccsim_control STATIC src/trajectory.cpp src/joint_pd.cpp)
+target_include_directories(ccsim_control PUBLIC include)
+target_link_libraries(ccsim_control PUBLIC ccsim_ports ccsim_scenario Eigen3::Eigen)
+ccsim_warnings(ccsim_control)

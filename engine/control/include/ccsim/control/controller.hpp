@@ -1,0 +1,32 @@
+#pragma once
+// Control laws behind one interface. A controller sees only SensorReadings and writes an
+// ActuatorCommand; it keeps its own model, built from the scenario's description.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ccsim/ports/ports.hpp"
+#include "ccsim/scenario/scenario.hpp"
+
+namespace ccsim::control {
+
+// What a law was aiming at on its last tick, for telemetry (radians, metres).
+struct ControlTargets {
+  std::vector<double> joint_angle_rad;  // desired joint angles (empty if the law has none)
+  double base_angle_rad = 0;            // desired attitude
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // One manipulator-loop tick. `spacecraft_tick` is true on the ticks where the slower spacecraft
+  // loop also runs; between those the wheel torque is held (zero-order hold).
+  virtual void update(const ports::SensorReadings& readings, bool spacecraft_tick, ports::ActuatorCommand& out) = 0;
+  virtual const ControlTargets& targets() const = 0;
+  virtual std::string name() const = 0;
+};
+
+// Builds the law named by scenario.controller.law. Throws std::invalid_argument for an unknown law.
+std::unique_ptr<Controller> makeController(const scenario::Scenario& scenario);
+
+}  // namespace ccsim::control

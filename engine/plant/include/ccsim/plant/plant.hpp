@@ -1,0 +1,68 @@
+#pragma once
+// The plant: a Bullet Featherstone multibody world (double precision) of the chaser (floating
+// base, reaction wheels, arm) and the free-floating target. Bullet stays behind this header.
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ccsim/ports/ports.hpp"
+#include "ccsim/scenario/scenario.hpp"
+
+namespace ccsim::plant {
+
+// A planar rigid-body pose: world position of the body frame origin (m) and angle (rad).
+struct Pose2 {
+  std::array<double, 2> position_m{};
+  double angle_rad = 0;
+};
+
+// The true state, as the plant integrates it. Only sensors and logging read this; never the controller.
+struct PlantState {
+  double t_s = 0;
+  Pose2 base;                                  // base CoM
+  std::array<double, 2> base_velocity_mps{};
+  double base_rate_radps = 0;
+  std::vector<double> wheel_angle_rad, wheel_rate_radps;   // relative to the base
+  std::vector<double> joint_angle_rad, joint_rate_radps;   // relative joint angles
+  std::vector<Pose2> link_com;                 // each arm link's CoM frame (y along the link)
+  Pose2 ee;                                    // end-effector frame: angle of the last link's axis from world x
+  Pose2 target;                                // target CoM
+  std::array<double, 2> target_velocity_mps{};
+  double target_rate_radps = 0;
+  double contact_force_N = 0;                  // true normal force, EE on target (>0 pressing)
+  std::array<double, 2> momentum_Ns{};         // total linear momentum of every body
+  double angular_momentum_z_Nms = 0;           // total angular momentum about the world origin
+  double momentum_scale_Ns = 0;                // sum of the bodies' |m v|: the scale for relative drift
+  double angular_momentum_scale_Nms = 0;       // sum of the bodies' |m r x v| + |I w|
+};
+
+// Thrown when the integration produced a non-finite or absurd value; names time, body and coordinate.
+class DivergenceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Plant {
+ public:
+  explicit Plant(const scenario::Scenario& scenario);
+  ~Plant();
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+
+  // Holds the command until the next call; applied before every step (Bullet clears applied
+  // torques at each step). Sizes must match the wheels and joints.
+  void setCommand(const ports::ActuatorCommand& command);
+  // Advances one fixed step of the scenario's simulation.step_s. Throws DivergenceError.
+  void step();
+  const PlantState& state() const { return state_; }
+  double time_s() const { return state_.t_s; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  PlantState state_;
+};
+
+}  // namespace ccsim::plant

@@ -1,0 +1,258 @@
+#include "ccsim/plant/plant.hpp"
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <cmath>
+#include <sstream>
+
+static_assert(sizeof(btScalar) == 8, "ccsim needs Bullet in double precision (pkg-config bullet-float64)");
+
+namespace ccsim::plant {
+namespace {
+
+const btVector3 kZ(0, 0, 1);
+
+// Bullet stores the base's world-to-base rotation; a planar angle is about +z.
+btQuaternion worldToBody(double angle_rad) { return btQuaternion(kZ, btScalar(-angle_rad)); }
+double planarAngle(const btQuaternion& world_to_body) {
+  const btQuaternion q = world_to_body.inverse();  // body-to-world
+  return 2.0 * std::atan2(q.z(), q.w());
+}
+double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// Bullet's defaults that break a space simulation (shared/bullet-facts.md): damping, clamped
+// coordinate velocities, sleeping.
+void configureForSpace(btMultiBody& mb) {
+  mb.setLinearDamping(0);
+  mb.setAngularDamping(0);
+  mb.setMaxCoordinateVelocity(btScalar(1e6));
+  mb.setCanSleep(false);
+  mb.setHasSelfCollision(false);
+  mb.setUseGyroTerm(true);
+}
+
+}  // namespace
+
+struct Plant::Impl {
+  const scenario::Scenario& sc;
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  std::unique_ptr<btMultiBody> chaser;
+  std::unique_ptr<btMultiBody> target;
+  int n_wheels = 0;
+  int n_joints = 0;
+  long steps = 0;
+  ports::ActuatorCommand command;
+  // Scratch buffers reused every step (no allocation in the loop).
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  std::vector<btVector3> omega_local, vel_local;
+
+  explicit Impl(const scenario::Scenario& s) : sc(s) {
+    world.setGravity(btVector3(0, 0, 0));
+    buildChaser();
+    buildTarget();
+    command.wheel_torque_Nm.assign(n_wheels, 0.0);
+    command.joint_torque_Nm.assign(n_joints, 0.0);
+  }
+
+  ~Impl() {
+    if (target) world.removeMultiBody(target.get());
+    if (chaser) world.removeMultiBody(chaser.get());
+  }
+
+  void buildChaser() {
+    const auto& sys = sc.system;
+    n_wheels = static_cast<int>(sys.wheels.size());
+    n_joints = static_cast<int>(sys.arm.links.size());
+    const auto& b = sys.base;
+    chaser = std::make_unique<btMultiBody>(n_wheels + n_joints, btScalar(b.mass_kg),
+                                           btVector3(btScalar(b.inertia_kgm2), btScalar(b.inertia_kgm2),
+                                                     btScalar(b.inertia_kgm2)),
+                                           false, false);
+    // Wheels: links 0..n_wheels-1, spinning about z at the base CoM. A massless wheel gets a
+    // negligible mass (Bullet needs a positive link mass); its spin inertia is what matters.
+    for (int w = 0; w < n_wheels; ++w) {
+      const auto& wh = sys.wheels[w];
+      const double mass = wh.mass_kg > 0 ? wh.mass_kg : 1e-9;
+      const btScalar i_spin = btScalar(wh.inertia_kgm2);
+      chaser->setupRevolute(w, btScalar(mass), btVector3(i_spin / 2, i_spin / 2, i_spin), -1, btQuaternion::getIdentity(),
+                            kZ, btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+    }
+    // Arm: each link's frame sits at its CoM with +y along the link (q = 0: along the base's +y).
+    for (int j = 0; j < n_joints; ++j) {
+      const auto& l = sys.arm.links[j];
+      const int link = n_wheels + j;
+      const int parent = j == 0 ? -1 : link - 1;
+      const btVector3 pivot_from_parent_com =
+          j == 0 ? btVector3(btScalar(sys.arm.mount_m[0]), btScalar(sys.arm.mount_m[1]), 0)
+                 : btVector3(0, btScalar(sys.arm.links[j - 1].com_to_next_m), 0);
+      const btScalar inertia = btScalar(l.inertia_kgm2);
+      chaser->setupRevolute(link, btScalar(l.mass_kg), btVector3(inertia, inertia, inertia), parent,
+                            btQuaternion::getIdentity(), kZ, pivot_from_parent_com,
+                            btVector3(0, btScalar(l.joint_to_com_m), 0), true);
+    }
+    chaser->finalizeMultiDof();
+    configureForSpace(*chaser);
+    chaser->setBasePos(btVector3(btScalar(b.position_m[0]), btScalar(b.position_m[1]), 0));
+    chaser->setWorldToBaseRot(worldToBody(b.angle_rad));
+    chaser->setBaseVel(btVector3(btScalar(b.velocity_mps[0]), btScalar(b.velocity_mps[1]), 0));
+    chaser->setBaseOmega(btVector3(0, 0, btScalar(b.angular_velocity_radps)));
+    for (int w = 0; w < n_wheels; ++w) chaser->setJointVel(w, btScalar(sys.wheels[w].initial_rate_radps));
+    for (int j = 0; j < n_joints; ++j) chaser->setJointPos(n_wheels + j, btScalar(sys.arm.initial_angles_rad[j]));
+    world.addMultiBody(chaser.get());
+  }
+
+  void buildTarget() {
+    const auto& t = sc.system.target;
+    const btScalar i = btScalar(t.inertia_kgm2);
+    target = std::make_unique<btMultiBody>(0, btScalar(t.mass_kg), btVector3(i, i, i), false, false);
+    target->finalizeMultiDof();
+    configureForSpace(*target);
+    target->setBasePos(btVector3(btScalar(t.position_m[0]), btScalar(t.position_m[1]), 0));
+    target->setWorldToBaseRot(worldToBody(t.angle_rad));
+    target->setBaseVel(btVector3(btScalar(t.velocity_mps[0]), btScalar(t.velocity_mps[1]), 0));
+    target->setBaseOmega(btVector3(0, 0, btScalar(t.angular_velocity_radps)));
+    world.addMultiBody(target.get());
+  }
+
+  void applyCommand() {
+    for (int w = 0; w < n_wheels; ++w) chaser->addJointTorque(w, btScalar(command.wheel_torque_Nm[w]));
+    for (int j = 0; j < n_joints; ++j) chaser->addJointTorque(n_wheels + j, btScalar(command.joint_torque_Nm[j]));
+  }
+
+  // Adds one body's momentum (CoM velocity v, rate w, position r) to the totals.
+  static void addMomentum(PlantState& s, double m, double inertia, const btVector3& r, const btVector3& v, double w) {
+    s.momentum_Ns[0] += m * v.x();
+    s.momentum_Ns[1] += m * v.y();
+    const double orbital = m * (r.x() * v.y() - r.y() * v.x());
+    s.angular_momentum_z_Nms += orbital + inertia * w;
+    s.momentum_scale_Ns += m * std::hypot(v.x(), v.y());
+    s.angular_momentum_scale_Nms += std::fabs(orbital) + std::fabs(inertia * w);
+  }
+
+  void readState(PlantState& s) {
+    s.t_s = static_cast<double>(steps) * sc.simulation.step_s;
+    const btVector3 pb = chaser->getBasePos();
+    s.base.position_m = {pb.x(), pb.y()};
+    s.base.angle_rad = planarAngle(chaser->getWorldToBaseRot());
+    const btVector3 vb = chaser->getBaseVel();
+    s.base_velocity_mps = {vb.x(), vb.y()};
+    s.base_rate_radps = chaser->getBaseOmega().z();
+    s.wheel_angle_rad.resize(n_wheels);
+    s.wheel_rate_radps.resize(n_wheels);
+    for (int w = 0; w < n_wheels; ++w) {
+      s.wheel_angle_rad[w] = chaser->getJointPos(w);
+      s.wheel_rate_radps[w] = chaser->getJointVel(w);
+    }
+    s.joint_angle_rad.resize(n_joints);
+    s.joint_rate_radps.resize(n_joints);
+    s.link_com.resize(n_joints);
+
+    const int n_links = chaser->getNumLinks();
+    world_to_local.resize(n_links + 1);
+    local_origin.resize(n_links + 1);
+    omega_local.resize(n_links + 1);
+    vel_local.resize(n_links + 1);
+    chaser->forwardKinematics(world_to_local, local_origin);
+    chaser->compTreeLinkVelocities(omega_local.data(), vel_local.data());
+
+    s.momentum_Ns = {0, 0};
+    s.angular_momentum_z_Nms = 0;
+    s.momentum_scale_Ns = 0;
+    s.angular_momentum_scale_Nms = 0;
+    addMomentum(s, chaser->getBaseMass(), chaser->getBaseInertia().z(), pb, vb, s.base_rate_radps);
+    for (int i = 0; i < n_links; ++i) {
+      const btQuaternion local_to_world = world_to_local[i + 1].inverse();
+      const btVector3 v = quatRotate(local_to_world, vel_local[i + 1]);
+      const btVector3 w = quatRotate(local_to_world, omega_local[i + 1]);
+      addMomentum(s, chaser->getLinkMass(i), chaser->getLinkInertia(i).z(), local_origin[i + 1], v, w.z());
+    }
+    for (int j = 0; j < n_joints; ++j) {
+      const int link = n_wheels + j;
+      s.joint_angle_rad[j] = chaser->getJointPos(link);
+      s.joint_rate_radps[j] = chaser->getJointVel(link);
+      const btVector3& o = local_origin[link + 1];
+      s.link_com[j] = Pose2{{o.x(), o.y()}, planarAngle(world_to_local[link + 1])};
+    }
+    // EE: l_n beyond the last link's CoM along its axis; its angle is the link axis from world x.
+    const Pose2& last = s.link_com.back();
+    const double l_n = sc.system.arm.links.back().com_to_next_m;
+    const double axis = last.angle_rad + M_PI / 2;
+    s.ee.position_m = {last.position_m[0] + l_n * std::cos(axis), last.position_m[1] + l_n * std::sin(axis)};
+    s.ee.angle_rad = wrap(axis);
+
+    const btVector3 pt = target->getBasePos();
+    const btVector3 vt = target->getBaseVel();
+    s.target.position_m = {pt.x(), pt.y()};
+    s.target.angle_rad = planarAngle(target->getWorldToBaseRot());
+    s.target_velocity_mps = {vt.x(), vt.y()};
+    s.target_rate_radps = target->getBaseOmega().z();
+    addMomentum(s, target->getBaseMass(), target->getBaseInertia().z(), pt, vt, s.target_rate_radps);
+    s.contact_force_N = 0;
+  }
+
+  void checkFinite(const PlantState& s) const {
+    auto bad = [&](const std::string& body, const std::string& coordinate, double value) {
+      std::ostringstream msg;
+      msg << "simulation diverged at t = " << s.t_s << " s: " << body << " " << coordinate << " = " << value;
+      throw DivergenceError(msg.str());
+    };
+    // Absurd: far outside any emulator table, or spinning faster than any real hardware.
+    constexpr double kMaxPos_m = 1e3, kMaxVel_mps = 1e3, kMaxRate_radps = 1e5;
+    auto check = [&](const std::string& body, const std::string& coord, double v, double limit) {
+      if (!std::isfinite(v) || std::fabs(v) > limit) bad(body, coord, v);
+    };
+    check("base", "x_m", s.base.position_m[0], kMaxPos_m);
+    check("base", "y_m", s.base.position_m[1], kMaxPos_m);
+    check("base", "vx_mps", s.base_velocity_mps[0], kMaxVel_mps);
+    check("base", "vy_mps", s.base_velocity_mps[1], kMaxVel_mps);
+    check("base", "rate_radps", s.base_rate_radps, kMaxRate_radps);
+    for (int w = 0; w < n_wheels; ++w)
+      check("wheel " + std::to_string(w), "rate_radps", s.wheel_rate_radps[w], kMaxRate_radps);
+    for (int j = 0; j < n_joints; ++j) {
+      check("joint " + std::to_string(j + 1), "angle_rad", s.joint_angle_rad[j], kMaxRate_radps);
+      check("joint " + std::to_string(j + 1), "rate_radps", s.joint_rate_radps[j], kMaxRate_radps);
+    }
+    check("target", "x_m", s.target.position_m[0], kMaxPos_m);
+    check("target", "y_m", s.target.position_m[1], kMaxPos_m);
+  }
+};
+
+Plant::Plant(const scenario::Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {
+  impl_->readState(state_);
+}
+
+Plant::~Plant() = default;
+
+void Plant::setCommand(const ports::ActuatorCommand& command) {
+  if (command.wheel_torque_Nm.size() != static_cast<std::size_t>(impl_->n_wheels) ||
+      command.joint_torque_Nm.size() != static_cast<std::size_t>(impl_->n_joints))
+    throw std::invalid_argument("plant: actuator command has the wrong number of wheel or joint torques");
+  for (std::size_t i = 0; i < command.wheel_torque_Nm.size(); ++i)
+    if (!std::isfinite(command.wheel_torque_Nm[i]))
+      throw DivergenceError("controller output is not finite at t = " + std::to_string(state_.t_s) +
+                            " s: wheel " + std::to_string(i) + " torque");
+  for (std::size_t i = 0; i < command.joint_torque_Nm.size(); ++i)
+    if (!std::isfinite(command.joint_torque_Nm[i]))
+      throw DivergenceError("controller output is not finite at t = " + std::to_string(state_.t_s) +
+                            " s: joint " + std::to_string(i + 1) + " torque");
+  impl_->command = command;
+}
+
+void Plant::step() {
+  impl_->applyCommand();
+  const btScalar dt = btScalar(impl_->sc.simulation.step_s);
+  impl_->world.stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
+  ++impl_->steps;
+  impl_->readState(state_);
+  impl_->checkFinite(state_);
+}
+
+}  // namespace ccsim::plant

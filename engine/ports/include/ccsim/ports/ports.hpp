@@ -1,0 +1,33 @@
+#pragma once
+// The only data that crosses between plant and controller (design.md: ports, not reach-through).
+// Planar systems: positions in the world x–y plane (m), angles counter-clockwise about +z (rad).
+#include <array>
+#include <vector>
+
+namespace ccsim::ports {
+
+// What the controller may know: sensor outputs, sampled at the controller's tick.
+struct SensorReadings {
+  double t_s = 0;
+  std::array<double, 2> base_position_m{};     // camera
+  double base_angle_rad = 0;                   // attitude sensor
+  std::array<double, 2> base_velocity_mps{};
+  double base_rate_radps = 0;                  // gyro
+  std::vector<double> wheel_rate_radps;        // relative to the base, one per wheel
+  std::vector<double> joint_angle_rad;         // encoders
+  std::vector<double> joint_rate_radps;
+  std::array<double, 2> ee_position_m{};       // camera
+  double ee_angle_rad = 0;
+  std::array<double, 2> target_position_m{};   // camera
+  double target_angle_rad = 0;
+  double contact_force_N = 0;                  // wrist F/T: force the EE exerts on the target, >0 pressing
+};
+
+// What the controller commands: reaction-wheel torques (on the wheel, reacting on the base)
+// and joint torques (on the outboard link, reacting on the inboard one), N m.
+struct ActuatorCommand {
+  std::vector<double> wheel_torque_Nm;
+  std::vector<double> joint_torque_Nm;
+};
+
+}  // namespace ccsim::ports

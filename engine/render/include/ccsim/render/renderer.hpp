@@ -1,0 +1,55 @@
+#pragma once
+// Offscreen renderer (OSMesa, GL 3.3+ core profile, GLSL shaders, Dear ImGui overlay).
+// Only this library includes GL headers; its public headers do not.
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "ccsim/render/scene.hpp"
+
+namespace ccsim::render {
+
+// Any failure to set up or draw: bad context, wrong GL renderer, missing shader/font/mesh.
+// The message names the resolved path or the GL condition that failed.
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RendererConfig {
+  int width = 640;                 // pixels, > 0
+  int height = 360;
+  int msaa_samples = 4;            // 0 or 1: off; at most 4 on llvmpipe
+  double fps = 30.0;               // used for ImGui's DeltaTime (1 / fps)
+  std::string shader_dir;          // folder with the GLSL files
+  std::string mesh_dir;            // folder with unit_box.obj, unit_cylinder.obj; empty: <shader_dir>/../assets/meshes
+  std::string font_path;           // TTF used by the overlay
+  float font_size_px = 16.0f;
+  std::array<float, 3> background_rgb{0.06f, 0.07f, 0.10f};
+};
+
+// Facts about the GL context, checked at start-up.
+struct ContextInfo {
+  std::string renderer;   // GL_RENDERER
+  std::string version;    // GL_VERSION
+  int samples = 0;        // effective MSAA samples of the offscreen target
+};
+
+class Renderer {
+ public:
+  explicit Renderer(const RendererConfig& config);  // throws RenderError
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  const ContextInfo& info() const;
+  // Draws the snapshot and reads it back. The returned image stays valid until the next call.
+  const Image& render(const SceneSnapshot& scene);  // throws RenderError
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ccsim::render

@@ -1,0 +1,102 @@
+#include "overlay.hpp"
+
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "ccsim/render/renderer.hpp"
+#include "shader.hpp"
+
+namespace ccsim::render::detail {
+namespace {
+
+// Makes one ImGui context current for a scope and restores the previous one (several Renderers may coexist).
+class ContextScope {
+ public:
+  explicit ContextScope(ImGuiContext* context) : previous_(ImGui::GetCurrentContext()) {
+    ImGui::SetCurrentContext(context);
+  }
+  ~ContextScope() { ImGui::SetCurrentContext(previous_); }
+  ContextScope(const ContextScope&) = delete;
+  ContextScope& operator=(const ContextScope&) = delete;
+
+ private:
+  ImGuiContext* previous_;
+};
+
+constexpr float kMarginPx = 8.0f;
+
+}  // namespace
+
+Overlay::Overlay(int width_px, int height_px, double fps, const std::string& font_path, float font_size_px) {
+  // ImGui aborts (rather than returning null) on a missing font: check first.
+  const std::string resolved = resolvePath("", font_path);
+  std::error_code ec;
+  if (font_path.empty() || !std::filesystem::is_regular_file(resolved, ec)) {
+    throw RenderError("overlay font not found: " + resolved);
+  }
+  if (!std::ifstream(resolved, std::ios::binary)) throw RenderError("cannot read overlay font: " + resolved);
+  if (!(font_size_px > 0.0f)) throw RenderError("font_size_px must be > 0");
+  if (!(fps > 0.0)) throw RenderError("fps must be > 0 (ImGui's DeltaTime is 1 / fps)");
+
+  IMGUI_CHECKVERSION();
+  context_ = ImGui::CreateContext();
+  ContextScope scope(context_);
+  ImGuiIO& io = ImGui::GetIO();
+  io.DisplaySize = ImVec2(static_cast<float>(width_px), static_cast<float>(height_px));
+  io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+  io.IniFilename = nullptr;  // else imgui.ini lands in the working directory
+  io.LogFilename = nullptr;
+  io.DeltaTime = static_cast<float>(1.0 / fps);
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 4.0f;
+  if (io.Fonts->AddFontFromFileTTF(resolved.c_str(), font_size_px) == nullptr) {
+    ImGui::DestroyContext(context_);
+    throw RenderError("ImGui cannot load overlay font: " + resolved);
+  }
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    ImGui::DestroyContext(context_);
+    throw RenderError("ImGui OpenGL3 backend failed to initialise");
+  }
+  backend_ready_ = true;
+}
+
+Overlay::~Overlay() {
+  if (context_ == nullptr) return;
+  ContextScope scope(context_);
+  if (backend_ready_) ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext(context_);
+}
+
+void Overlay::draw(const std::vector<std::string>& caption_lines) {
+  ContextScope scope(context_);
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui::NewFrame();
+  if (!caption_lines.empty()) {
+    // Fixed size and position: an auto-resizing window is invisible on its first frame.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    float text_width_px = 0.0f;
+    for (const auto& line : caption_lines) {
+      text_width_px = std::max(text_width_px, ImGui::CalcTextSize(line.c_str()).x);
+    }
+    const float line_px = ImGui::GetTextLineHeightWithSpacing();
+    const float height_px =
+        2.0f * style.WindowPadding.y + line_px * static_cast<float>(caption_lines.size()) - style.ItemSpacing.y;
+    ImGui::SetNextWindowPos(ImVec2(kMarginPx, kMarginPx));
+    ImGui::SetNextWindowSize(ImVec2(text_width_px + 2.0f * style.WindowPadding.x, height_px));
+    ImGui::SetNextWindowBgAlpha(0.55f);
+    constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                       ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+    ImGui::Begin("##caption", nullptr, flags);
+    for (const auto& line : caption_lines) ImGui::TextUnformatted(line.c_str(), line.c_str() + line.size());
+    ImGui::End();
+  }
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace ccsim::render::detail

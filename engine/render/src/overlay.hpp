@@ -1,0 +1,26 @@
+#pragma once
+// Dear ImGui overlay with its own ImGui context and the OpenGL3 backend (no platform backend).
+#include <string>
+#include <vector>
+
+struct ImGuiContext;
+
+namespace ccsim::render::detail {
+
+class Overlay {
+ public:
+  // Requires the renderer's GL context to be current. Throws RenderError (font missing or unreadable).
+  Overlay(int width_px, int height_px, double fps, const std::string& font_path, float font_size_px);
+  ~Overlay();  // requires the same GL context to be current
+  Overlay(const Overlay&) = delete;
+  Overlay& operator=(const Overlay&) = delete;
+
+  // Draws the caption into the currently bound framebuffer.
+  void draw(const std::vector<std::string>& caption_lines);
+
+ private:
+  ImGuiContext* context_ = nullptr;
+  bool backend_ready_ = false;
+};
+
+}  // namespace ccsim::render::detail

@@ -1,0 +1,552 @@
+#include "ccsim/render/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+
+#include "gl_context.hpp"
+#include "gl_headers.hpp"
+#include "math3d.hpp"
+#include "mesh_cache.hpp"
+#include "overlay.hpp"
+#include "shader.hpp"
+
+namespace ccsim::render {
+namespace {
+
+using detail::Mat3;
+using detail::Mat4;
+using detail::Vec3;
+
+constexpr int kMaxMsaaSamples = 4;
+constexpr int kShadowMapSize = 1024;
+constexpr double kTableGap_m = 0.002;  // table sits this far below the lowest body
+const Vec3 kToLight = detail::normalized({-0.45, 0.55, 1.0});  // key light from upper left, in front
+constexpr std::array<float, 3> kLightRgb{0.85f, 0.84f, 0.80f};
+constexpr std::array<float, 3> kAmbientRgb{0.30f, 0.31f, 0.34f};
+constexpr std::array<float, 4> kTableRgba{0.50f, 0.52f, 0.55f, 1.0f};
+constexpr float kTableGrid_m = 0.25f;
+
+std::string glString(GLenum name) {
+  const auto* s = reinterpret_cast<const char*>(glGetString(name));
+  return s != nullptr ? std::string(s) : std::string();
+}
+
+void checkFramebuffer(const char* what) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw RenderError(std::string(what) + " framebuffer incomplete (status 0x" + [status] {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "%04x", status);
+      return std::string(buf);
+    }() + ")");
+  }
+}
+
+struct DrawItem {
+  const detail::GpuMesh* mesh = nullptr;
+  std::array<float, 16> model{};
+  std::array<float, 9> normal_matrix{};
+  std::array<float, 4> color{};
+  double view_depth_m = 0.0;  // for back-to-front sorting of transparent bodies
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  RendererConfig config;
+  ContextInfo info;
+  std::unique_ptr<detail::GlContext> gl;  // first member: destroyed last, after every GL object
+
+  // GL objects (owned; released in ~Impl with the context current).
+  GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;
+  GLuint resolve_fbo = 0, resolve_color = 0, resolve_depth = 0;
+  GLuint shadow_fbo = 0, shadow_tex = 0;
+  GLuint line_vao = 0, line_vbo = 0;
+  GLsizeiptr line_vbo_bytes = 0;
+
+  std::optional<detail::ShaderProgram> scene_prog, shadow_prog, line_prog;
+  struct {
+    GLint model, normal_matrix, view_proj, light_view_proj, color, to_light, eye, light_rgb, ambient_rgb, specular,
+        shininess, shadow_map, shadow_texel, grid;
+  } su{};
+  GLint shadow_mvp = -1;
+  GLint line_view_proj = -1, line_viewport = -1, line_width = -1, line_color = -1;
+
+  std::optional<detail::MeshCache> meshes;
+  const detail::GpuMesh* box = nullptr;
+  const detail::GpuMesh* cylinder = nullptr;
+  std::optional<detail::GpuMesh> sphere, quad;
+  std::optional<detail::Overlay> overlay;
+
+  // Per-frame buffers, reused across frames.
+  std::vector<DrawItem> opaque, transparent;
+  std::vector<float> line_points;
+  std::vector<std::uint8_t> readback;
+  Image image;
+
+  explicit Impl(const RendererConfig& c);
+  ~Impl();
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  void checkContext();
+  void createTargets();
+  void loadShaders();
+  void loadMeshes();
+  const detail::GpuMesh& meshFor(const SceneBody& body);
+  void render(const SceneSnapshot& scene);
+};
+
+Renderer::Impl::Impl(const RendererConfig& c) : config(c) {
+  if (config.width <= 0 || config.height <= 0) {
+    throw RenderError("renderer size must be positive, got " + std::to_string(config.width) + "x" +
+                      std::to_string(config.height));
+  }
+  if (config.msaa_samples < 0 || config.msaa_samples > kMaxMsaaSamples) {
+    throw RenderError("msaa_samples must be 0..4, got " + std::to_string(config.msaa_samples));
+  }
+  if (!(config.fps > 0.0)) throw RenderError("renderer fps must be > 0");
+  gl = detail::createOsMesaContext();
+  gl->makeCurrent();
+  checkContext();
+  createTargets();
+  loadShaders();
+  loadMeshes();
+  overlay.emplace(config.width, config.height, config.fps, config.font_path, config.font_size_px);
+  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "0x%04x", err);
+    throw RenderError(std::string("GL error ") + buf + " while setting up the renderer on " + info.renderer);
+  }
+  image.width = config.width;
+  image.height = config.height;
+  image.rgba.assign(static_cast<std::size_t>(config.width) * static_cast<std::size_t>(config.height) * 4, 0);
+  readback.assign(image.rgba.size(), 0);
+}
+
+Renderer::Impl::~Impl() {
+  try {
+    gl->makeCurrent();
+  } catch (...) {
+    return;  // nothing sensible to release into
+  }
+  overlay.reset();
+  sphere.reset();
+  quad.reset();
+  meshes.reset();
+  scene_prog.reset();
+  shadow_prog.reset();
+  line_prog.reset();
+  glDeleteBuffers(1, &line_vbo);
+  glDeleteVertexArrays(1, &line_vao);
+  glDeleteTextures(1, &shadow_tex);
+  glDeleteFramebuffers(1, &shadow_fbo);
+  const std::array<GLuint, 4> rbs{msaa_color, msaa_depth, resolve_color, resolve_depth};
+  glDeleteRenderbuffers(static_cast<GLsizei>(rbs.size()), rbs.data());
+  glDeleteFramebuffers(1, &msaa_fbo);
+  glDeleteFramebuffers(1, &resolve_fbo);
+  glFinish();
+}
+
+void Renderer::Impl::checkContext() {
+  info.renderer = glString(GL_RENDERER);
+  info.version = glString(GL_VERSION);
+  if (info.renderer.find("llvmpipe") == std::string::npos && info.renderer.find("softpipe") == std::string::npos) {
+    throw RenderError("GL_RENDERER is '" + info.renderer +
+                      "', expected Mesa llvmpipe or softpipe (is -lGL linked before -lOSMesa?)");
+  }
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major * 10 + minor < 33) {
+    throw RenderError("GL version " + info.version + " is below the required 3.3 core profile");
+  }
+}
+
+void Renderer::Impl::createTargets() {
+  const GLsizei w = config.width, h = config.height;
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  if (w > max_size || h > max_size) {
+    throw RenderError("renderer size " + std::to_string(w) + "x" + std::to_string(h) + " exceeds GL's maximum " +
+                      std::to_string(max_size));
+  }
+  // Single-sample target: the readback source (and the draw target when MSAA is off).
+  glGenFramebuffers(1, &resolve_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+  glGenRenderbuffers(1, &resolve_color);
+  glBindRenderbuffer(GL_RENDERBUFFER, resolve_color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color);
+  const bool msaa = config.msaa_samples > 1;
+  if (!msaa) {
+    glGenRenderbuffers(1, &resolve_depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, resolve_depth);
+  }
+  checkFramebuffer("single-sample");
+
+  if (msaa) {
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    if (config.msaa_samples > max_samples) {
+      throw RenderError("msaa_samples " + std::to_string(config.msaa_samples) + " exceeds GL_MAX_SAMPLES " +
+                        std::to_string(max_samples) + " of " + info.renderer);
+    }
+    glGenFramebuffers(1, &msaa_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    glGenRenderbuffers(1, &msaa_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, config.msaa_samples, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
+    glGenRenderbuffers(1, &msaa_depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, config.msaa_samples, GL_DEPTH24_STENCIL8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+    checkFramebuffer("multisampled");
+  }
+  // Effective sample count of the draw target: a silent fallback would change every golden image.
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  info.samples = samples;
+  const int expected = msaa ? config.msaa_samples : 0;
+  if (samples != expected) {
+    throw RenderError("requested " + std::to_string(expected) + " MSAA samples but the framebuffer has " +
+                      std::to_string(samples) + " on " + info.renderer);
+  }
+
+  // Shadow map: depth texture compared in the shader (sampler2DShadow, hardware 2x2 PCF).
+  glGenTextures(1, &shadow_tex);
+  glBindTexture(GL_TEXTURE_2D, shadow_tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, kShadowMapSize, kShadowMapSize, 0, GL_DEPTH_COMPONENT,
+               GL_UNSIGNED_INT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGenFramebuffers(1, &shadow_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  checkFramebuffer("shadow map");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+  glGenVertexArrays(1, &line_vao);
+  glGenBuffers(1, &line_vbo);
+  glBindVertexArray(line_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, line_vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glBindVertexArray(0);
+}
+
+void Renderer::Impl::loadShaders() {
+  auto path = [&](const char* name) { return detail::resolvePath(config.shader_dir, name); };
+  scene_prog.emplace(path("scene.vert"), "", path("scene.frag"));
+  shadow_prog.emplace(path("shadow.vert"), "", path("shadow.frag"));
+  line_prog.emplace(path("line.vert"), path("line.geom"), path("line.frag"));
+  const auto& s = *scene_prog;
+  su = {s.uniform("u_model"),      s.uniform("u_normal_matrix"), s.uniform("u_view_proj"),
+        s.uniform("u_light_view_proj"), s.uniform("u_color"),  s.uniform("u_to_light_w"),
+        s.uniform("u_eye_w"),      s.uniform("u_light_rgb"),     s.uniform("u_ambient_rgb"),
+        s.uniform("u_specular"),   s.uniform("u_shininess"),     s.uniform("u_shadow_map"),
+        s.uniform("u_shadow_texel"), s.uniform("u_grid_m")};
+  shadow_mvp = shadow_prog->uniform("u_light_mvp");
+  line_view_proj = line_prog->uniform("u_view_proj");
+  line_viewport = line_prog->uniform("u_viewport_px");
+  line_width = line_prog->uniform("u_width_px");
+  line_color = line_prog->uniform("u_color");
+}
+
+void Renderer::Impl::loadMeshes() {
+  const std::string dir = config.mesh_dir.empty()
+                              ? (std::filesystem::path(config.shader_dir) / ".." / "assets" / "meshes").string()
+                              : config.mesh_dir;
+  meshes.emplace();
+  box = &meshes->get(detail::resolvePath(dir, "unit_box.obj"));
+  cylinder = &meshes->get(detail::resolvePath(dir, "unit_cylinder.obj"));
+  std::vector<detail::MeshVertex> vertices;
+  std::vector<GLuint> indices;
+  detail::makeSphere(48, 24, vertices, indices);
+  sphere.emplace(vertices, indices);
+  detail::makeQuad(vertices, indices);
+  quad.emplace(vertices, indices);
+}
+
+const detail::GpuMesh& Renderer::Impl::meshFor(const SceneBody& body) {
+  switch (body.shape) {
+    case Shape::Box: return *box;
+    case Shape::Cylinder: return *cylinder;
+    case Shape::Sphere: return *sphere;
+    case Shape::Mesh:
+      if (body.mesh.empty()) throw RenderError("body '" + body.name + "' has Shape::Mesh but no mesh path");
+      return meshes->get(body.mesh);
+  }
+  throw RenderError("body '" + body.name + "' has an unknown shape");
+}
+
+void Renderer::Impl::render(const SceneSnapshot& scene) {
+  gl->makeCurrent();
+  while (glGetError() != GL_NO_ERROR) {
+  }  // report only this frame's errors
+  const Camera& cam = scene.camera;
+  const Vec3 eye = cam.eye_m;
+  const Vec3 target = cam.target_m;
+  const double distance_m = detail::norm(detail::sub(target, eye));
+  if (!(distance_m > 1e-9) || !std::isfinite(distance_m)) {
+    throw RenderError("camera eye and target must be distinct and finite");
+  }
+  if (!(cam.fov_y_deg > 0.0 && cam.fov_y_deg < 179.0)) throw RenderError("camera fov_y_deg must be in (0, 179)");
+  const double aspect = static_cast<double>(config.width) / static_cast<double>(config.height);
+  const Mat4 view = detail::lookAt(eye, target, cam.up);
+  const Mat4 proj =
+      detail::perspective(cam.fov_y_deg * std::numbers::pi / 180.0, aspect, distance_m * 0.02, distance_m * 60.0);
+  const Mat4 view_proj = detail::mul(proj, view);
+
+  // Draw list: model = T * R * S; world bounds from each mesh's local box.
+  opaque.clear();
+  transparent.clear();
+  Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  for (const SceneBody& body : scene.bodies) {
+    const detail::GpuMesh& mesh = meshFor(body);
+    const Mat3 r = detail::rotationFromQuaternion(body.quaternion_wxyz);
+    const Vec3 s = body.shape == Shape::Sphere ? Vec3{body.size_m[0], body.size_m[0], body.size_m[0]} : body.size_m;
+    Mat4 model = detail::identity4();
+    Mat3 normal{};
+    for (int c = 0; c < 3; ++c) {
+      const double inv = std::abs(s[c]) > 1e-12 ? 1.0 / s[c] : 0.0;
+      for (int row = 0; row < 3; ++row) {
+        model[c * 4 + row] = r[c * 3 + row] * s[c];
+        normal[c * 3 + row] = r[c * 3 + row] * inv;
+      }
+    }
+    model[12] = body.position_m[0];
+    model[13] = body.position_m[1];
+    model[14] = body.position_m[2];
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 local{(corner & 1) ? mesh.boundsMax()[0] : mesh.boundsMin()[0],
+                       (corner & 2) ? mesh.boundsMax()[1] : mesh.boundsMin()[1],
+                       (corner & 4) ? mesh.boundsMax()[2] : mesh.boundsMin()[2]};
+      const Vec3 w = detail::transformPoint(model, local);
+      for (int i = 0; i < 3; ++i) {
+        lo[i] = std::min(lo[i], w[i]);
+        hi[i] = std::max(hi[i], w[i]);
+      }
+    }
+    DrawItem item;
+    item.mesh = &mesh;
+    item.model = detail::toFloat(model);
+    item.normal_matrix = detail::toFloat(normal);
+    item.color = body.color_rgba;
+    item.view_depth_m = detail::norm(detail::sub(body.position_m, eye));
+    (body.color_rgba[3] < 1.0f ? transparent : opaque).push_back(item);
+  }
+  const bool has_bodies = !scene.bodies.empty();
+  const double table_z_m = has_bodies ? lo[2] - kTableGap_m : 0.0;
+
+  // Light: orthographic, fitted to the bodies' bounds extended down to the table.
+  Mat4 light_view_proj = detail::identity4();
+  if (has_bodies) {
+    const Vec3 centre = detail::scale(detail::add(lo, Vec3{hi[0], hi[1], table_z_m}), 0.5);
+    const Vec3 light_eye = detail::add(centre, kToLight);
+    const Mat4 light_view = detail::lookAt(light_eye, centre, {0, 1, 0});
+    Vec3 llo{INFINITY, INFINITY, INFINITY}, lhi{-INFINITY, -INFINITY, -INFINITY};
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 w{(corner & 1) ? hi[0] : lo[0], (corner & 2) ? hi[1] : lo[1], (corner & 4) ? hi[2] : table_z_m};
+      const Vec3 l = detail::transformPoint(light_view, w);
+      for (int i = 0; i < 3; ++i) {
+        llo[i] = std::min(llo[i], l[i]);
+        lhi[i] = std::max(lhi[i], l[i]);
+      }
+    }
+    const double margin_m = 0.02 + 0.02 * detail::norm(detail::sub(hi, lo));
+    // Light looks down -z in its view space: near/far are negated z.
+    const double far_m = -llo[2] + margin_m + detail::norm(detail::sub(hi, lo));
+    light_view_proj = detail::mul(detail::ortho(llo[0] - margin_m, lhi[0] + margin_m, llo[1] - margin_m,
+                                                lhi[1] + margin_m, -lhi[2] - margin_m, far_m),
+                                  light_view);
+  }
+  const auto light_vp_f = detail::toFloat(light_view_proj);
+
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_STENCIL_TEST);
+
+  // Shadow pass (bodies only; the table receives but never casts).
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+  glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  if (has_bodies) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);
+    glUseProgram(shadow_prog->id());
+    auto cast = [&](const DrawItem& item) {
+      Mat4 model{};
+      for (std::size_t i = 0; i < 16; ++i) model[i] = item.model[i];
+      const auto mvp = detail::toFloat(detail::mul(light_view_proj, model));
+      glUniformMatrix4fv(shadow_mvp, 1, GL_FALSE, mvp.data());
+      item.mesh->draw();
+    };
+    for (const auto& item : opaque) cast(item);
+    for (const auto& item : transparent) cast(item);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+
+  // Main pass.
+  const bool msaa = config.msaa_samples > 1;
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa_fbo : resolve_fbo);
+  glViewport(0, 0, config.width, config.height);
+  glClearColor(config.background_rgb[0], config.background_rgb[1], config.background_rgb[2], 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glDepthFunc(GL_LEQUAL);
+
+  glUseProgram(scene_prog->id());
+  const auto view_proj_f = detail::toFloat(view_proj);
+  const auto to_light_f = detail::toFloat(kToLight);
+  const auto eye_f = detail::toFloat(eye);
+  glUniformMatrix4fv(su.view_proj, 1, GL_FALSE, view_proj_f.data());
+  glUniformMatrix4fv(su.light_view_proj, 1, GL_FALSE, light_vp_f.data());
+  glUniform3fv(su.to_light, 1, to_light_f.data());
+  glUniform3fv(su.eye, 1, eye_f.data());
+  glUniform3fv(su.light_rgb, 1, kLightRgb.data());
+  glUniform3fv(su.ambient_rgb, 1, kAmbientRgb.data());
+  glUniform1f(su.shadow_texel, 1.0f / static_cast<float>(kShadowMapSize));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, shadow_tex);
+  glUniform1i(su.shadow_map, 0);
+
+  auto drawItem = [&](const DrawItem& item) {
+    glUniformMatrix4fv(su.model, 1, GL_FALSE, item.model.data());
+    glUniformMatrix3fv(su.normal_matrix, 1, GL_FALSE, item.normal_matrix.data());
+    glUniform4fv(su.color, 1, item.color.data());
+    item.mesh->draw();
+  };
+
+  // Table: a large quad centred under the camera target, with a faint grid for scale and motion.
+  {
+    const double side_m = distance_m * 40.0;
+    DrawItem table;
+    table.mesh = &*quad;
+    Mat4 model = detail::identity4();
+    model[0] = side_m;
+    model[5] = side_m;
+    model[12] = target[0];
+    model[13] = target[1];
+    model[14] = table_z_m;
+    table.model = detail::toFloat(model);
+    table.normal_matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    table.color = kTableRgba;
+    glUniform1f(su.specular, 0.08f);
+    glUniform1f(su.shininess, 16.0f);
+    glUniform1f(su.grid, kTableGrid_m);
+    drawItem(table);
+  }
+  glUniform1f(su.specular, 0.30f);
+  glUniform1f(su.shininess, 40.0f);
+  glUniform1f(su.grid, 0.0f);
+  for (const auto& item : opaque) drawItem(item);
+  if (!transparent.empty()) {
+    std::stable_sort(transparent.begin(), transparent.end(),
+                     [](const DrawItem& a, const DrawItem& b) { return a.view_depth_m > b.view_depth_m; });
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    for (const auto& item : transparent) drawItem(item);
+  }
+
+  // Polylines as screen-space quads (geometry shader).
+  if (!scene.polylines.empty()) {
+    line_points.clear();
+    for (const auto& line : scene.polylines) {
+      for (const auto& p : line.points_m) {
+        line_points.insert(line_points.end(),
+                           {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+      }
+    }
+    glBindVertexArray(line_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, line_vbo);
+    const auto bytes = static_cast<GLsizeiptr>(line_points.size() * sizeof(float));
+    if (bytes > line_vbo_bytes) {
+      line_vbo_bytes = std::max<GLsizeiptr>(bytes, 2 * line_vbo_bytes);
+      glBufferData(GL_ARRAY_BUFFER, line_vbo_bytes, nullptr, GL_DYNAMIC_DRAW);
+    }
+    if (bytes > 0) glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, line_points.data());
+    glUseProgram(line_prog->id());
+    glUniformMatrix4fv(line_view_proj, 1, GL_FALSE, view_proj_f.data());
+    glUniform2f(line_viewport, static_cast<float>(config.width), static_cast<float>(config.height));
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    GLint first = 0;
+    for (const auto& line : scene.polylines) {
+      const auto count = static_cast<GLint>(line.points_m.size());
+      if (count >= 2) {
+        glUniform1f(line_width, std::max(line.width_px, 0.5f));
+        glUniform4fv(line_color, 1, line.color_rgba.data());
+        glDrawArrays(GL_LINE_STRIP, first, count);
+      }
+      first += count;
+    }
+  }
+  glBindVertexArray(0);
+  glDisable(GL_BLEND);
+
+  // Overlay, drawn into the same (multisampled) target.
+  glDisable(GL_DEPTH_TEST);
+  overlay->draw(scene.caption_lines);
+
+  if (msaa) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+    glBlitFramebuffer(0, 0, config.width, config.height, 0, 0, config.width, config.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
+  // Opaque output whatever blending did to alpha.
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+  glDisable(GL_SCISSOR_TEST);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, config.width, config.height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+  const GLenum err = glGetError();
+  if (err != GL_NO_ERROR) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "0x%04x", err);
+    throw RenderError(std::string("GL error ") + buf + " while rendering frame at t=" + std::to_string(scene.t_s));
+  }
+  // glReadPixels is bottom-up; Image is top-down.
+  const std::size_t row_bytes = static_cast<std::size_t>(config.width) * 4;
+  for (int y = 0; y < config.height; ++y) {
+    std::memcpy(image.rgba.data() + static_cast<std::size_t>(y) * row_bytes,
+                readback.data() + static_cast<std::size_t>(config.height - 1 - y) * row_bytes, row_bytes);
+  }
+}
+
+Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+Renderer::~Renderer() = default;
+
+const ContextInfo& Renderer::info() const { return impl_->info; }
+
+const Image& Renderer::render(const SceneSnapshot& scene) {
+  impl_->render(scene);
+  return impl_->image;
+}
+
+}  // namespace ccsim::render

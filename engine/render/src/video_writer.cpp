@@ -1,0 +1,315 @@
+// H.264/MP4 encoding (libx264 through libavcodec), probing and first-frame decoding.
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/error.h>
+#include <libavutil/log.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libavutil/pixdesc.h>
+#include <libswscale/swscale.h>
+}
+
+#include <cstring>
+#include <filesystem>
+
+#include "ccsim/render/image_io.hpp"
+
+namespace ccsim::render {
+namespace {
+
+std::string avError(int code) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, buf, sizeof buf);
+  return buf;
+}
+
+// RAII holders for the FFmpeg objects used by probing and decoding.
+struct InputFile {
+  AVFormatContext* format = nullptr;
+  ~InputFile() { avformat_close_input(&format); }
+};
+struct CodecContext {
+  AVCodecContext* ctx = nullptr;
+  ~CodecContext() { avcodec_free_context(&ctx); }
+};
+struct Frame {
+  AVFrame* frame = av_frame_alloc();
+  ~Frame() { av_frame_free(&frame); }
+};
+struct Packet {
+  AVPacket* packet = av_packet_alloc();
+  ~Packet() { av_packet_free(&packet); }
+};
+struct Scaler {
+  SwsContext* sws = nullptr;
+  ~Scaler() { sws_freeContext(sws); }
+};
+
+// swscale's colorspace tables: BT.709 matrix, full-range RGB on one side, MPEG-range YUV on the other.
+void setBt709(SwsContext* sws, bool rgb_to_yuv) {
+  const int* coefficients = sws_getCoefficients(SWS_CS_ITU709);
+  // sws_setColorspaceDetails(ctx, inv_table, src_range, table, dst_range, brightness, contrast, saturation)
+  sws_setColorspaceDetails(sws, coefficients, rgb_to_yuv ? 1 : 0, coefficients, rgb_to_yuv ? 0 : 1, 0, 1 << 16,
+                           1 << 16);
+}
+
+void openInput(InputFile& in, const std::string& path, int& stream_index) {
+  int rc = avformat_open_input(&in.format, path.c_str(), nullptr, nullptr);
+  if (rc < 0) throw OutputError("cannot open video " + path + ": " + avError(rc));
+  rc = avformat_find_stream_info(in.format, nullptr);
+  if (rc < 0) throw OutputError("cannot read stream info of " + path + ": " + avError(rc));
+  stream_index = av_find_best_stream(in.format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  if (stream_index < 0) throw OutputError("no video stream in " + path);
+}
+
+}  // namespace
+
+struct VideoWriter::Impl {
+  std::string path;
+  std::string partial;
+  VideoConfig config;
+  AVFormatContext* format = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+  SwsContext* sws = nullptr;
+  long frames = 0;
+  bool header_written = false;
+  bool finished = false;
+
+  ~Impl() {
+    sws_freeContext(sws);
+    av_packet_free(&packet);
+    av_frame_free(&frame);
+    avcodec_free_context(&codec);
+    if (format != nullptr) {
+      if (format->pb != nullptr) avio_closep(&format->pb);
+      avformat_free_context(format);
+    }
+    if (!finished) {
+      std::error_code ec;
+      std::filesystem::remove(partial, ec);  // an unfinished MP4 has no moov atom: unreadable
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& what, int rc) const {
+    throw OutputError("video " + path + ": " + what + (rc < 0 ? ": " + avError(rc) : std::string()));
+  }
+
+  void drain(bool flushing) {
+    for (;;) {
+      const int rc = avcodec_receive_packet(codec, packet);
+      if (rc == AVERROR(EAGAIN) || (flushing && rc == AVERROR_EOF)) return;
+      if (rc < 0) fail("encoding failed", rc);
+      // One frame per packet in the codec's 1/fps time base; without it the file is one frame short.
+      if (packet->duration <= 0) packet->duration = 1;
+      av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      const int wrc = av_interleaved_write_frame(format, packet);  // takes ownership of the payload
+      if (wrc < 0) fail("cannot write packet", wrc);
+    }
+  }
+};
+
+VideoWriter::VideoWriter(const std::string& path, const VideoConfig& config) : impl_(std::make_unique<Impl>()) {
+  Impl& v = *impl_;
+  v.path = path;
+  v.partial = path + ".partial";
+  v.config = config;
+  if (config.width <= 0 || config.height <= 0 || config.width % 2 != 0 || config.height % 2 != 0) {
+    throw OutputError("video " + path + ": width and height must be even and > 0 (yuv420p), got " +
+                      std::to_string(config.width) + "x" + std::to_string(config.height));
+  }
+  if (config.fps <= 0) throw OutputError("video " + path + ": fps must be > 0, got " + std::to_string(config.fps));
+  if (config.crf < 0 || config.crf > 51) throw OutputError("video " + path + ": crf must be 0..51");
+  if (config.threads < 0) throw OutputError("video " + path + ": threads must be >= 0");
+
+  // libx264 prints its settings at INFO level on every open; keep stderr for warnings unless the
+  // application chose a level itself.
+  if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_WARNING);
+  const AVCodec* encoder = avcodec_find_encoder_by_name("libx264");
+  if (encoder == nullptr) throw OutputError("video " + path + ": libavcodec has no libx264 encoder");
+  // The temporary name has no .mp4 extension: name the muxer.
+  int rc = avformat_alloc_output_context2(&v.format, nullptr, "mp4", v.partial.c_str());
+  if (rc < 0 || v.format == nullptr) v.fail("cannot create the mp4 muxer", rc);
+  v.stream = avformat_new_stream(v.format, nullptr);
+  if (v.stream == nullptr) v.fail("cannot create a stream", 0);
+  v.codec = avcodec_alloc_context3(encoder);
+  if (v.codec == nullptr) v.fail("cannot allocate the encoder", 0);
+  AVCodecContext* c = v.codec;
+  c->width = config.width;
+  c->height = config.height;
+  c->pix_fmt = AV_PIX_FMT_YUV420P;
+  c->time_base = AVRational{1, config.fps};
+  c->framerate = AVRational{config.fps, 1};
+  c->sample_aspect_ratio = AVRational{1, 1};
+  c->color_primaries = AVCOL_PRI_BT709;
+  c->color_trc = AVCOL_TRC_BT709;
+  c->colorspace = AVCOL_SPC_BT709;
+  c->color_range = AVCOL_RANGE_MPEG;
+  c->thread_count = config.threads;
+  if ((v.format->oformat->flags & AVFMT_GLOBALHEADER) != 0) c->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  if ((rc = av_opt_set(c->priv_data, "crf", std::to_string(config.crf).c_str(), 0)) < 0) v.fail("crf", rc);
+  if ((rc = av_opt_set(c->priv_data, "preset", config.preset.c_str(), 0)) < 0) {
+    v.fail("unknown x264 preset '" + config.preset + "'", rc);
+  }
+  if ((rc = avcodec_open2(c, encoder, nullptr)) < 0) v.fail("cannot open libx264", rc);
+  if ((rc = avcodec_parameters_from_context(v.stream->codecpar, c)) < 0) v.fail("codec parameters", rc);
+  v.stream->time_base = c->time_base;
+  v.stream->avg_frame_rate = c->framerate;
+
+  v.frame = av_frame_alloc();
+  v.packet = av_packet_alloc();
+  if (v.frame == nullptr || v.packet == nullptr) v.fail("out of memory", 0);
+  v.frame->format = c->pix_fmt;
+  v.frame->width = c->width;
+  v.frame->height = c->height;
+  v.frame->color_primaries = c->color_primaries;
+  v.frame->color_trc = c->color_trc;
+  v.frame->colorspace = c->colorspace;
+  v.frame->color_range = c->color_range;
+  if ((rc = av_frame_get_buffer(v.frame, 0)) < 0) v.fail("cannot allocate a frame", rc);
+  v.sws = sws_getContext(c->width, c->height, AV_PIX_FMT_RGBA, c->width, c->height, AV_PIX_FMT_YUV420P,
+                         SWS_BILINEAR, nullptr, nullptr, nullptr);
+  if (v.sws == nullptr) v.fail("cannot create the RGBA to YUV converter", 0);
+  setBt709(v.sws, true);
+
+  if ((rc = avio_open(&v.format->pb, v.partial.c_str(), AVIO_FLAG_WRITE)) < 0) v.fail("cannot open " + v.partial, rc);
+  if ((rc = avformat_write_header(v.format, nullptr)) < 0) v.fail("cannot write the mp4 header", rc);
+  v.header_written = true;
+}
+
+VideoWriter::~VideoWriter() = default;
+
+void VideoWriter::addFrame(const Image& image) {
+  Impl& v = *impl_;
+  if (v.finished) v.fail("addFrame after finish", 0);
+  if (image.width != v.config.width || image.height != v.config.height ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4) {
+    v.fail("frame is " + std::to_string(image.width) + "x" + std::to_string(image.height) + ", expected " +
+               std::to_string(v.config.width) + "x" + std::to_string(v.config.height),
+           0);
+  }
+  int rc = av_frame_make_writable(v.frame);  // the encoder may still hold the previous buffer
+  if (rc < 0) v.fail("frame not writable", rc);
+  const std::uint8_t* src[1] = {image.rgba.data()};
+  const int src_stride[1] = {4 * image.width};
+  sws_scale(v.sws, src, src_stride, 0, image.height, v.frame->data, v.frame->linesize);
+  v.frame->pts = v.frames;  // frame k at t = k / fps
+  if ((rc = avcodec_send_frame(v.codec, v.frame)) < 0) v.fail("cannot send a frame", rc);
+  ++v.frames;
+  v.drain(false);
+}
+
+void VideoWriter::finish() {
+  Impl& v = *impl_;
+  if (v.finished) return;
+  int rc = avcodec_send_frame(v.codec, nullptr);
+  if (rc < 0) v.fail("cannot flush the encoder", rc);
+  v.drain(true);
+  if ((rc = av_write_trailer(v.format)) < 0) v.fail("cannot write the mp4 trailer", rc);
+  if ((rc = avio_closep(&v.format->pb)) < 0) v.fail("cannot close " + v.partial, rc);
+  std::error_code ec;
+  std::filesystem::rename(v.partial, v.path, ec);
+  if (ec) v.fail("cannot rename " + v.partial + " into place: " + ec.message(), 0);
+  v.finished = true;
+}
+
+long VideoWriter::framesWritten() const { return impl_->frames; }
+
+VideoProbe probeVideo(const std::string& path) {
+  InputFile in;
+  int index = -1;
+  openInput(in, path, index);
+  const AVStream* stream = in.format->streams[index];
+  VideoProbe probe;
+  probe.codec = avcodec_get_name(stream->codecpar->codec_id);
+  probe.width = stream->codecpar->width;
+  probe.height = stream->codecpar->height;
+  const char* primaries = av_color_primaries_name(stream->codecpar->color_primaries);
+  probe.color_primaries = primaries != nullptr ? primaries : "unknown";
+  if (in.format->duration != AV_NOPTS_VALUE) {
+    probe.duration_s = static_cast<double>(in.format->duration) / AV_TIME_BASE;
+  }
+  const AVRational rate = stream->avg_frame_rate.num > 0 ? stream->avg_frame_rate : stream->r_frame_rate;
+  probe.fps = rate.den != 0 ? av_q2d(rate) : 0.0;
+  Packet packet;
+  if (packet.packet == nullptr) throw OutputError("out of memory probing " + path);
+  for (;;) {
+    const int rc = av_read_frame(in.format, packet.packet);
+    if (rc == AVERROR_EOF) break;
+    if (rc < 0) throw OutputError("cannot read packets of " + path + ": " + avError(rc));
+    if (packet.packet->stream_index == index) ++probe.frames;
+    av_packet_unref(packet.packet);
+  }
+  return probe;
+}
+
+Image decodeFirstFrame(const std::string& path) {
+  InputFile in;
+  int index = -1;
+  openInput(in, path, index);
+  const AVStream* stream = in.format->streams[index];
+  const AVCodec* decoder = avcodec_find_decoder(stream->codecpar->codec_id);
+  if (decoder == nullptr) throw OutputError("no decoder for the video stream of " + path);
+  CodecContext dec;
+  dec.ctx = avcodec_alloc_context3(decoder);
+  if (dec.ctx == nullptr) throw OutputError("out of memory decoding " + path);
+  int rc = avcodec_parameters_to_context(dec.ctx, stream->codecpar);
+  if (rc < 0) throw OutputError("bad codec parameters in " + path + ": " + avError(rc));
+  dec.ctx->thread_count = 1;
+  if ((rc = avcodec_open2(dec.ctx, decoder, nullptr)) < 0) {
+    throw OutputError("cannot open the decoder for " + path + ": " + avError(rc));
+  }
+  Packet packet;
+  Frame frame;
+  if (packet.packet == nullptr || frame.frame == nullptr) throw OutputError("out of memory decoding " + path);
+  bool got = false;
+  bool flushed = false;
+  while (!got) {
+    if (!flushed) {
+      rc = av_read_frame(in.format, packet.packet);
+      if (rc == AVERROR_EOF) {
+        avcodec_send_packet(dec.ctx, nullptr);
+        flushed = true;
+      } else if (rc < 0) {
+        throw OutputError("cannot read " + path + ": " + avError(rc));
+      } else {
+        if (packet.packet->stream_index == index) rc = avcodec_send_packet(dec.ctx, packet.packet);
+        av_packet_unref(packet.packet);
+        if (rc < 0) throw OutputError("cannot decode " + path + ": " + avError(rc));
+      }
+    }
+    rc = avcodec_receive_frame(dec.ctx, frame.frame);
+    if (rc == 0) {
+      got = true;
+    } else if (rc == AVERROR_EOF || (flushed && rc == AVERROR(EAGAIN))) {
+      throw OutputError("no decodable frame in " + path);
+    } else if (rc != AVERROR(EAGAIN)) {
+      throw OutputError("cannot decode " + path + ": " + avError(rc));
+    }
+  }
+  const AVFrame* f = frame.frame;
+  Scaler scaler;
+  scaler.sws = sws_getContext(f->width, f->height, static_cast<AVPixelFormat>(f->format), f->width, f->height,
+                              AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr, nullptr);
+  if (scaler.sws == nullptr) throw OutputError("cannot convert the first frame of " + path + " to RGBA");
+  const bool bt709 = f->colorspace == AVCOL_SPC_BT709 || f->colorspace == AVCOL_SPC_UNSPECIFIED;
+  if (bt709) {
+    const int* coefficients = sws_getCoefficients(SWS_CS_ITU709);
+    sws_setColorspaceDetails(scaler.sws, coefficients, f->color_range == AVCOL_RANGE_JPEG ? 1 : 0, coefficients, 1, 0,
+                             1 << 16, 1 << 16);
+  }
+  Image image;
+  image.width = f->width;
+  image.height = f->height;
+  image.rgba.resize(static_cast<std::size_t>(f->width) * static_cast<std::size_t>(f->height) * 4);
+  std::uint8_t* dst[1] = {image.rgba.data()};
+  const int dst_stride[1] = {4 * f->width};
+  sws_scale(scaler.sws, f->data, f->linesize, 0, f->height, dst, dst_stride);
+  return image;
+}
+
+}  // namespace ccsim::render

@@ -1,0 +1,9 @@
+add_library(ccsim_scenario STATIC
+  src/tree.cpp
+  src/compose.cpp
+  src/schema_table.cpp
+  src/validate.cpp
+  src/build.cpp)
+target_include_directories(ccsim_scenario PUBLIC include PRIVATE src)
+target_link_libraries(ccsim_scenario PRIVATE PkgConfig::YAMLCPP)
+ccsim_warnings(ccsim_scenario)

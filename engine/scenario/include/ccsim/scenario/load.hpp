@@ -1,0 +1,18 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "ccsim/scenario/compose.hpp"
+#include "ccsim/scenario/scenario.hpp"
+
+namespace ccsim::scenario {
+
+// Composes (extends, overrides), validates against the schema, checks cross-key consistency,
+// and builds the structs. Throws ScenarioError listing every problem found; never partially succeeds.
+LoadedScenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+// Builds the structs from an already validated tree (defaults filled in); also runs the cross-key
+// checks (list lengths that must agree, ...). Throws ScenarioError.
+Scenario buildScenario(const Node& effective, const std::string& source_path);
+
+}  // namespace ccsim::scenario

@@ -1,0 +1,141 @@
+#pragma once
+// Immutable scenario structs, built once from a validated tree. Units are in the names;
+// angles are stored in radians (the files use degrees where the key says _deg).
+// Planar systems move in the world x–y plane; angles are counter-clockwise about +z.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ccsim/scenario/tree.hpp"
+
+namespace ccsim::scenario {
+
+using Vec2 = std::array<double, 2>;
+using Vec3 = std::array<double, 3>;
+
+struct Simulation {
+  double step_s = 1e-4;
+  double duration_s = 0;
+  std::uint64_t seed = 1;
+};
+
+struct Base {
+  double mass_kg = 0;
+  double inertia_kgm2 = 0;       // about the base CoM, z axis
+  Vec2 size_m{};                 // box extents (collision and drawing)
+  Vec2 position_m{};             // CoM, world
+  double angle_rad = 0;
+  Vec2 velocity_mps{};
+  double angular_velocity_radps = 0;
+};
+
+struct Wheel {
+  double inertia_kgm2 = 0;       // about its spin axis (z)
+  double mass_kg = 0;            // carried by the base; its CoM is the base CoM
+  double initial_rate_radps = 0; // relative to the base
+};
+
+struct Link {
+  double mass_kg = 0;
+  double inertia_kgm2 = 0;       // about the link CoM, z axis
+  double joint_to_com_m = 0;     // r_i in Table I
+  double com_to_next_m = 0;      // l_i in Table I (to the next joint, or to the EE for the last)
+  double width_m = 0.04;         // drawing and collision thickness
+};
+
+struct Arm {
+  Vec2 mount_m{};                       // joint 1 in the base frame (r0)
+  std::vector<Link> links;
+  std::vector<double> initial_angles_rad;  // relative joint angles, q = 0: straight along base +y
+};
+
+struct Target {
+  double mass_kg = 0;
+  double inertia_kgm2 = 0;
+  Vec2 size_m{};
+  Vec2 position_m{};
+  double angle_rad = 0;
+  Vec2 velocity_mps{};
+  double angular_velocity_radps = 0;
+};
+
+struct Contact {
+  double stiffness_Npm = 1e6;
+  double damping_Nspm = 100;
+};
+
+struct System {
+  std::string dimension = "planar";
+  Base base;
+  std::vector<Wheel> wheels;
+  Arm arm;
+  Target target;
+  Contact contact;
+};
+
+struct JointPdGains {
+  double natural_frequency_radps = 2.0;
+  double damping_ratio = 1.0;
+};
+
+struct Controller {
+  std::string law = "joint_pd";
+  double manipulator_rate_hz = 1000;
+  double spacecraft_rate_hz = 1000;
+  JointPdGains joint_pd;
+  JointPdGains attitude;
+};
+
+struct Trajectory {
+  double start_s = 0;
+  double duration_s = 0;
+  std::vector<double> joint_goal_rad;  // joint_pd: final joint angles
+};
+
+struct CameraSpec {
+  std::string preset = "top_down";
+  Vec3 eye_m{};       // used when preset == custom
+  Vec3 target_m{};
+  double fov_y_deg = 40;
+};
+
+struct Render {
+  bool enabled = true;
+  int width = 1280;
+  int height = 720;
+  int fps = 30;
+  int msaa = 4;
+  std::string font_path;       // resolved absolute path
+  double font_size_px = 18;
+  CameraSpec camera;
+};
+
+struct Outputs {
+  int telemetry_every_ticks = 1;   // one telemetry row every N control ticks
+  int snapshot_every_frames = 0;   // 0: no PNG sequence
+  bool video = true;
+  int video_crf = 20;
+  std::string video_preset = "veryfast";
+  int video_threads = 1;
+};
+
+struct Scenario {
+  std::string name;            // file stem of the top-level scenario
+  std::string source_path;     // as given on the command line
+  Simulation simulation;
+  System system;
+  Controller controller;
+  Trajectory trajectory;
+  Render render;
+  Outputs outputs;
+};
+
+// A composed, validated scenario: the structs and the effective tree (defaults filled in),
+// which is what gets written next to the outputs as scenario.yaml.
+struct LoadedScenario {
+  Scenario scenario;
+  Node effective;
+};
+
+}  // namespace ccsim::scenario

@@ -1,0 +1,52 @@
+#pragma once
+// The declarative schema of a scenario file: every key, its type, range, default and meaning.
+// One table drives validation, defaults, the effective scenario and docs/scenarios.md.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ccsim/scenario/tree.hpp"
+
+namespace ccsim::scenario {
+
+enum class Type { Map, List, Number, Integer, Bool, String, Enum, Vector, NumberList, Path };
+
+struct Range {
+  std::optional<double> min;
+  std::optional<double> max;
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+};
+
+struct Field {
+  std::string key;
+  Type type = Type::Number;
+  std::string doc;                    // one line: what it is, with its unit
+  bool required = false;
+  std::string default_yaml;           // YAML text of the default ("" = none)
+  Range range;                        // Number, Integer, Vector and NumberList elements
+  std::vector<std::string> choices;   // Enum
+  int length = 0;                     // Vector: exact number of components
+  int min_items = 0;                  // List, NumberList
+  int max_items = 1 << 20;
+  bool even = false;                  // Integer: must be even (yuv420p sizes)
+  std::vector<Field> children;        // Map: its keys; List: the keys of each item
+};
+
+// The whole schema (the root is a Map whose children are the top-level sections).
+const Field& scenarioSchema();
+
+// Checks `root` against the schema and collects every problem (formatted diagnostics):
+// unknown keys (with a did-you-mean), missing required keys, wrong types, non-finite or
+// out-of-range values, wrong vector lengths, missing referenced files.
+// Then fills in every default, so the tree becomes the effective scenario.
+// `root_file` is used as the location of problems with no better place (a missing top-level key).
+std::vector<std::string> validateAndFillDefaults(Node& root, const std::string& root_file);
+
+// docs/scenarios.md's key reference, generated from the schema.
+std::string schemaMarkdown();
+
+// Levenshtein edit distance (used for did-you-mean suggestions).
+int editDistance(const std::string& a, const std::string& b);
+
+}  // namespace ccsim::scenario

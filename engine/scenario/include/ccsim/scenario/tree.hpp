@@ -1,0 +1,69 @@
+#pragma once
+// A YAML document as a plain tree that remembers where every key and value came from
+// (file, line, column), so that composed scenarios (extends, --set overrides, defaults)
+// still report errors at the place the user wrote them.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ccsim::scenario {
+
+// Where a node was written. line and col are 1-based; 0 means "unknown".
+struct Origin {
+  std::string file;
+  int line = 0;
+  int col = 0;
+  std::string str() const;  // "file:line:col"
+};
+
+struct Node {
+  enum class Kind { Null, Scalar, Sequence, Map };
+  Kind kind = Kind::Null;
+  std::string scalar;     // Scalar only: the text as written
+  bool quoted = false;    // Scalar only: written in quotes (never a number or a bool)
+  std::vector<Node> items;                          // Sequence
+  std::vector<std::pair<std::string, Node>> entries;  // Map, in document order
+  Origin origin;          // where the value starts
+  Origin key_origin;      // for a map entry's value: where its key starts
+
+  bool isMap() const { return kind == Kind::Map; }
+  bool isSeq() const { return kind == Kind::Sequence; }
+  bool isScalar() const { return kind == Kind::Scalar; }
+  bool isNull() const { return kind == Kind::Null; }
+
+  const Node* find(const std::string& key) const;  // Map only; nullptr when absent
+  Node* find(const std::string& key);
+  // Inserts or replaces a map entry; returns the stored value.
+  Node& set(const std::string& key, Node value);
+  bool erase(const std::string& key);
+};
+
+// Thrown for problems that stop loading before validation (syntax errors, missing files).
+// Each entry is already formatted as "file:line:col: key.path: message".
+class ScenarioError : public std::exception {
+ public:
+  explicit ScenarioError(std::vector<std::string> messages);
+  const char* what() const noexcept override { return joined_.c_str(); }
+  const std::vector<std::string>& messages() const { return messages_; }
+
+ private:
+  std::vector<std::string> messages_;
+  std::string joined_;
+};
+
+// Formats one diagnostic the way every ccsim tool prints it.
+std::string diagnostic(const Origin& where, const std::string& key_path, const std::string& message);
+
+// Parses YAML text into a Node tree. `file` is used for origins and messages.
+// Throws ScenarioError on a syntax error (with the line and column yaml-cpp reports).
+Node parseYaml(const std::string& text, const std::string& file);
+// Reads and parses a file; throws ScenarioError naming the file if it cannot be read.
+Node parseYamlFile(const std::string& path);
+
+// Deep merge: maps merge key by key (overlay wins), anything else is replaced by the overlay.
+void mergeInto(Node& base, const Node& overlay);
+
+// Emits the tree as YAML (block style, keys in order).
+std::string emitYaml(const Node& node);
+
+}  // namespace ccsim::scenario

@@ -1,0 +1,150 @@
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "ccsim/scenario/load.hpp"
+#include "ccsim/scenario/schema.hpp"
+#include "scalars.hpp"
+
+namespace ccsim::scenario {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// Typed reads from a validated tree: a failure here is a bug in the schema, not user error.
+const Node& at(const Node& n, const std::string& key) {
+  const Node* v = n.find(key);
+  if (v == nullptr) throw std::logic_error("scenario: key '" + key + "' missing after validation");
+  return *v;
+}
+double number(const Node& n, const std::string& key) { return parseNumber(at(n, key).scalar).value; }
+int integer(const Node& n, const std::string& key) { return static_cast<int>(number(n, key)); }
+bool flag(const Node& n, const std::string& key) { return parseBool(at(n, key).scalar).value_or(false); }
+const std::string& text(const Node& n, const std::string& key) { return at(n, key).scalar; }
+std::vector<double> numbers(const Node& n, const std::string& key, double scale = 1.0) {
+  std::vector<double> out;
+  for (const auto& i : at(n, key).items) out.push_back(parseNumber(i.scalar).value * scale);
+  return out;
+}
+Vec2 vec2(const Node& n, const std::string& key) {
+  auto v = numbers(n, key);
+  return {v.at(0), v.at(1)};
+}
+Vec3 vec3(const Node& n, const std::string& key) {
+  auto v = numbers(n, key);
+  return {v.at(0), v.at(1), v.at(2)};
+}
+
+// The control periods must be whole numbers of plant steps, so the loops stay in phase.
+void checkRate(const Node& controller, const std::string& key, double step_s, std::vector<std::string>& errors) {
+  const double rate = number(controller, key);
+  const double steps = 1.0 / (rate * step_s);
+  if (steps < 1.0 - 1e-9 || std::fabs(steps - std::round(steps)) > 1e-6 * steps)
+    errors.push_back(diagnostic(at(controller, key).origin, "controller." + key,
+                                "the control period (1 / rate) must be a whole number of simulation.step_s steps; "
+                                "1 / (" + at(controller, key).scalar + " Hz * step) = " + std::to_string(steps)));
+}
+
+}  // namespace
+
+Scenario buildScenario(const Node& root, const std::string& source_path) {
+  std::vector<std::string> errors;
+  Scenario s;
+  s.source_path = source_path;
+  s.name = std::filesystem::path(source_path).stem().string();
+
+  const Node& sim = at(root, "simulation");
+  s.simulation.step_s = number(sim, "step_s");
+  s.simulation.duration_s = number(sim, "duration_s");
+  s.simulation.seed = static_cast<std::uint64_t>(number(sim, "seed"));
+
+  const Node& sys = at(root, "system");
+  s.system.dimension = text(sys, "dimension");
+  const Node& base = at(sys, "base");
+  s.system.base = Base{number(base, "mass_kg"), number(base, "inertia_kgm2"), vec2(base, "size_m"),
+                       vec2(base, "position_m"), number(base, "angle_deg") * kDegToRad,
+                       vec2(base, "velocity_mps"), number(base, "angular_velocity_dps") * kDegToRad};
+  for (const auto& w : at(sys, "wheels").items)
+    s.system.wheels.push_back(
+        Wheel{number(w, "inertia_kgm2"), number(w, "mass_kg"), number(w, "initial_rate_dps") * kDegToRad});
+
+  const Node& arm = at(sys, "arm");
+  s.system.arm.mount_m = vec2(arm, "mount_m");
+  for (const auto& l : at(arm, "links").items)
+    s.system.arm.links.push_back(Link{number(l, "mass_kg"), number(l, "inertia_kgm2"), number(l, "joint_to_com_m"),
+                                      number(l, "com_to_next_m"), number(l, "width_m")});
+  s.system.arm.initial_angles_rad = numbers(arm, "initial_angles_deg", kDegToRad);
+  const std::size_t n_links = s.system.arm.links.size();
+  if (s.system.arm.initial_angles_rad.size() != n_links)
+    errors.push_back(diagnostic(at(arm, "initial_angles_deg").origin, "system.arm.initial_angles_deg",
+                                "expected one angle per link (" + std::to_string(n_links) + "), got " +
+                                    std::to_string(s.system.arm.initial_angles_rad.size())));
+
+  const Node& target = at(sys, "target");
+  s.system.target = Target{number(target, "mass_kg"), number(target, "inertia_kgm2"), vec2(target, "size_m"),
+                           vec2(target, "position_m"), number(target, "angle_deg") * kDegToRad,
+                           vec2(target, "velocity_mps"), number(target, "angular_velocity_dps") * kDegToRad};
+  const Node& contact = at(sys, "contact");
+  s.system.contact = Contact{number(contact, "stiffness_Npm"), number(contact, "damping_Nspm")};
+
+  const Node& ctl = at(root, "controller");
+  s.controller.law = text(ctl, "law");
+  s.controller.manipulator_rate_hz = number(ctl, "manipulator_rate_hz");
+  s.controller.spacecraft_rate_hz = number(ctl, "spacecraft_rate_hz");
+  s.controller.joint_pd = JointPdGains{number(at(ctl, "joint_pd"), "natural_frequency_radps"),
+                                       number(at(ctl, "joint_pd"), "damping_ratio")};
+  s.controller.attitude = JointPdGains{number(at(ctl, "attitude"), "natural_frequency_radps"),
+                                       number(at(ctl, "attitude"), "damping_ratio")};
+  checkRate(ctl, "manipulator_rate_hz", s.simulation.step_s, errors);
+  checkRate(ctl, "spacecraft_rate_hz", s.simulation.step_s, errors);
+  if (s.controller.spacecraft_rate_hz > s.controller.manipulator_rate_hz)
+    errors.push_back(diagnostic(at(ctl, "spacecraft_rate_hz").origin, "controller.spacecraft_rate_hz",
+                                "must not exceed controller.manipulator_rate_hz"));
+
+  const Node& traj = at(root, "trajectory");
+  s.trajectory.start_s = number(traj, "start_s");
+  s.trajectory.duration_s = number(traj, "duration_s");
+  s.trajectory.joint_goal_rad = numbers(traj, "joint_goal_deg", kDegToRad);
+  if (s.trajectory.joint_goal_rad.size() != n_links)
+    errors.push_back(diagnostic(at(traj, "joint_goal_deg").origin, "trajectory.joint_goal_deg",
+                                "expected one angle per link (" + std::to_string(n_links) + "), got " +
+                                    std::to_string(s.trajectory.joint_goal_rad.size())));
+
+  const Node& render = at(root, "render");
+  s.render.enabled = flag(render, "enabled");
+  s.render.width = integer(render, "width");
+  s.render.height = integer(render, "height");
+  s.render.fps = integer(render, "fps");
+  s.render.msaa = integer(render, "msaa");
+  // llvmpipe turns 2 samples into 4 (docs/render.md): only 0, 1 (off) and 4 give what they say.
+  if (s.render.msaa == 2 || s.render.msaa == 3)
+    errors.push_back(diagnostic(at(render, "msaa").origin, "render.msaa",
+                                "must be 0 or 1 (off) or 4, got " + std::to_string(s.render.msaa)));
+  s.render.font_path = text(render, "font");
+  s.render.font_size_px = number(render, "font_size_px");
+  const Node& cam = at(render, "camera");
+  s.render.camera = CameraSpec{text(cam, "preset"), vec3(cam, "eye_m"), vec3(cam, "target_m"), number(cam, "fov_y_deg")};
+
+  const Node& out = at(root, "outputs");
+  s.outputs.telemetry_every_ticks = integer(out, "telemetry_every_ticks");
+  s.outputs.snapshot_every_frames = integer(out, "snapshot_every_frames");
+  s.outputs.video = flag(out, "video");
+  s.outputs.video_crf = integer(out, "video_crf");
+  s.outputs.video_preset = text(out, "video_preset");
+  s.outputs.video_threads = integer(out, "video_threads");
+
+  if (!errors.empty()) throw ScenarioError(errors);
+  return s;
+}
+
+LoadedScenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
+  Node root = composeScenario(path, overrides);
+  auto errors = validateAndFillDefaults(root, path);
+  if (!errors.empty()) throw ScenarioError(errors);
+  LoadedScenario loaded;
+  loaded.scenario = buildScenario(root, path);
+  loaded.effective = std::move(root);
+  return loaded;
+}
+
+}  // namespace ccsim::scenario

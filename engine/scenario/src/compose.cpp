@@ -1,0 +1,152 @@
+#include "ccsim/scenario/compose.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace ccsim::scenario {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Loads one file and everything it extends; `chain` holds the canonical paths being loaded.
+Node loadWithExtends(const fs::path& path, const Origin& named_at, std::vector<fs::path>& chain) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    if (chain.empty()) throw ScenarioError({Origin{path.string(), 0, 0}.str() + ": no such scenario file"});
+    throw ScenarioError({diagnostic(named_at, "extends", "no such file: " + path.string())});
+  }
+  fs::path canonical = fs::weakly_canonical(path);
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+    std::string cycle;
+    for (const auto& p : chain) cycle += p.filename().string() + " -> ";
+    cycle += canonical.filename().string();
+    throw ScenarioError({diagnostic(named_at, "extends", "include cycle: " + cycle)});
+  }
+  chain.push_back(canonical);
+  Node own = parseYamlFile(path.string());
+  if (!own.isMap())
+    throw ScenarioError({diagnostic(own.origin, "", "a scenario file must be a map of sections")});
+
+  Node result;
+  result.kind = Node::Kind::Map;
+  result.origin = own.origin;
+  if (const Node* ext = own.find("extends")) {
+    std::vector<const Node*> parents;
+    if (ext->isScalar()) {
+      parents.push_back(ext);
+    } else if (ext->isSeq()) {
+      for (const auto& item : ext->items) parents.push_back(&item);
+    }
+    if (parents.empty() && !ext->isSeq())
+      throw ScenarioError({diagnostic(ext->origin, "extends", "expected a file path or a list of file paths")});
+    for (const Node* p : parents) {
+      if (!p->isScalar() || p->scalar.empty())
+        throw ScenarioError({diagnostic(p->origin, "extends", "expected a file path")});
+      fs::path parent_path = path.parent_path() / p->scalar;
+      Node parent = loadWithExtends(parent_path, p->origin, chain);
+      mergeInto(result, parent);
+    }
+    own.erase("extends");
+  }
+  mergeInto(result, own);
+  result.origin = own.origin;
+  chain.pop_back();
+  return result;
+}
+
+// Splits "a.b.0.c" into segments; empty segments are an error.
+std::vector<std::string> splitPath(const std::string& path) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : path) {
+    if (c == '.') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+bool isIndex(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+}  // namespace
+
+void applyOverride(Node& root, const Override& override_, int index) {
+  const Origin where{"<command line --set #" + std::to_string(index) + ">", 1, 1};
+  const auto eq = override_.assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ScenarioError({diagnostic(where, "", "expected key.path=value, got '" + override_.assignment + "'")});
+  const std::string key_path = override_.assignment.substr(0, eq);
+  const std::string value_text = override_.assignment.substr(eq + 1);
+  const auto segments = splitPath(key_path);
+  if (std::any_of(segments.begin(), segments.end(), [](const std::string& s) { return s.empty(); }))
+    throw ScenarioError({diagnostic(where, key_path, "empty segment in the key path")});
+
+  Node value = parseYaml(value_text.empty() ? "''" : value_text, where.file);
+  // Every node of the value is attributed to the command line.
+  struct Stamp {
+    static void apply(Node& n, const Origin& o) {
+      n.origin = o;
+      n.key_origin = o;
+      for (auto& i : n.items) apply(i, o);
+      for (auto& [k, v] : n.entries) apply(v, o);
+    }
+  };
+  Stamp::apply(value, where);
+
+  Node* cur = &root;
+  std::string walked;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::string& seg = segments[i];
+    walked += (walked.empty() ? "" : ".") + seg;
+    const bool last = (i + 1 == segments.size());
+    if (cur->isSeq()) {
+      if (!isIndex(seg))
+        throw ScenarioError({diagnostic(where, walked, "is a list: use a numeric index")});
+      const std::size_t k = std::stoul(seg);
+      if (k >= cur->items.size())
+        throw ScenarioError({diagnostic(where, walked, "index out of range (the list has " +
+                                                           std::to_string(cur->items.size()) + " items)")});
+      if (last) {
+        cur->items[k] = value;
+        return;
+      }
+      cur = &cur->items[k];
+      continue;
+    }
+    if (cur->isNull()) {
+      cur->kind = Node::Kind::Map;
+      cur->origin = where;
+    }
+    if (!cur->isMap())
+      throw ScenarioError({diagnostic(where, walked, "cannot set a key inside a value that is not a map")});
+    Node* next = cur->find(seg);
+    if (last) {
+      cur->set(seg, value);
+      return;
+    }
+    if (next == nullptr) {
+      Node fresh;
+      fresh.kind = Node::Kind::Map;
+      fresh.origin = where;
+      fresh.key_origin = where;
+      next = &cur->set(seg, fresh);
+    }
+    cur = next;
+  }
+}
+
+Node composeScenario(const std::string& path, const std::vector<Override>& overrides) {
+  std::vector<fs::path> chain;
+  Node root = loadWithExtends(fs::path(path), Origin{path, 0, 0}, chain);
+  int index = 1;
+  for (const auto& o : overrides) applyOverride(root, o, index++);
+  return root;
+}
+
+}  // namespace ccsim::scenario

@@ -1,0 +1,179 @@
+// The scenario schema: every key a scenario file may hold. docs/scenarios.md is generated from it
+// (`ccsim schema`), and a test checks that the document is up to date.
+#include "ccsim/scenario/schema.hpp"
+
+namespace ccsim::scenario {
+namespace {
+
+Range positive() { return Range{0.0, std::nullopt, true, false}; }
+Range nonNegative() { return Range{0.0, std::nullopt, false, false}; }
+Range between(double lo, double hi) { return Range{lo, hi, false, false}; }
+
+Field num(std::string key, std::string doc, std::string def, Range r = {}) {
+  Field f;
+  f.key = std::move(key);
+  f.type = Type::Number;
+  f.doc = std::move(doc);
+  f.default_yaml = std::move(def);
+  f.required = f.default_yaml.empty();
+  f.range = r;
+  return f;
+}
+Field integer(std::string key, std::string doc, std::string def, Range r = {}, bool even = false) {
+  Field f = num(std::move(key), std::move(doc), std::move(def), r);
+  f.type = Type::Integer;
+  f.even = even;
+  return f;
+}
+Field boolean(std::string key, std::string doc, std::string def) {
+  Field f = num(std::move(key), std::move(doc), std::move(def));
+  f.type = Type::Bool;
+  return f;
+}
+Field choice(std::string key, std::string doc, std::string def, std::vector<std::string> choices) {
+  Field f = num(std::move(key), std::move(doc), std::move(def));
+  f.type = Type::Enum;
+  f.choices = std::move(choices);
+  return f;
+}
+Field vec(std::string key, std::string doc, int length, std::string def, Range r = {}) {
+  Field f = num(std::move(key), std::move(doc), std::move(def), r);
+  f.type = Type::Vector;
+  f.length = length;
+  return f;
+}
+Field numbers(std::string key, std::string doc, std::string def, int min_items, int max_items, Range r = {}) {
+  Field f = num(std::move(key), std::move(doc), std::move(def), r);
+  f.type = Type::NumberList;
+  f.min_items = min_items;
+  f.max_items = max_items;
+  return f;
+}
+Field path(std::string key, std::string doc, std::string def) {
+  Field f = num(std::move(key), std::move(doc), std::move(def));
+  f.type = Type::Path;
+  return f;
+}
+Field section(std::string key, std::string doc, std::vector<Field> children, bool required = false) {
+  Field f;
+  f.key = std::move(key);
+  f.type = Type::Map;
+  f.doc = std::move(doc);
+  f.required = required;
+  f.children = std::move(children);
+  return f;
+}
+Field list(std::string key, std::string doc, int min_items, int max_items, std::vector<Field> item_keys,
+           bool required) {
+  Field f = section(std::move(key), std::move(doc), std::move(item_keys), required);
+  f.type = Type::List;
+  f.min_items = min_items;
+  f.max_items = max_items;
+  return f;
+}
+
+Field buildSchema() {
+  const Range angle_deg = between(-3600, 3600);
+  return section("", "a ccsim scenario", {
+    section("simulation", "time stepping and randomness", {
+      num("step_s", "plant integration step (s); the stiff contact needs about 1e-4", "1.0e-4",
+          Range{0.0, 0.01, true, false}),
+      num("duration_s", "simulated time (s)", "", Range{0.0, 86400.0, true, false}),
+      integer("seed", "seed of every random generator of the run", "1", between(0, 9.0e15)),
+    }, true),
+    section("system", "the space manipulator system and its target (paper Sec. IV, Table I)", {
+      choice("dimension", "motion model: planar (the x–y emulator plane)", "planar", {"planar"}),
+      section("base", "the chaser spacecraft (body 0)", {
+        num("mass_kg", "mass (kg)", "", positive()),
+        num("inertia_kgm2", "moment of inertia about the CoM, z axis (kg m^2)", "", positive()),
+        vec("size_m", "box extents for collision and drawing (m)", 2, "[0.5, 0.5]", positive()),
+        vec("position_m", "initial CoM position, world (m)", 2, "[0, 0]"),
+        num("angle_deg", "initial attitude (deg)", "0", angle_deg),
+        vec("velocity_mps", "initial CoM velocity, world (m/s)", 2, "[0, 0]"),
+        num("angular_velocity_dps", "initial angular rate (deg/s)", "0"),
+      }, true),
+      list("wheels", "reaction wheels, spinning about z at the base CoM", 0, 4, {
+        num("inertia_kgm2", "spin-axis inertia (kg m^2)", "", positive()),
+        num("mass_kg", "mass, placed at the base CoM (kg)", "0", nonNegative()),
+        num("initial_rate_dps", "initial spin rate relative to the base (deg/s)", "0"),
+      }, false),
+      section("arm", "the serial manipulator; q = 0 points the arm along the base's +y axis", {
+        vec("mount_m", "joint 1 in the base frame, from the base CoM (m) (r0)", 2, ""),
+        list("links", "links from the base outwards (Table I)", 1, 7, {
+          num("mass_kg", "mass (kg)", "", positive()),
+          num("inertia_kgm2", "inertia about the link CoM, z axis (kg m^2)", "", positive()),
+          num("joint_to_com_m", "joint to CoM distance r_i (m)", "", nonNegative()),
+          num("com_to_next_m", "CoM to next joint (or EE) distance l_i (m)", "", nonNegative()),
+          num("width_m", "thickness for collision and drawing (m)", "0.04", positive()),
+        }, true),
+        numbers("initial_angles_deg", "initial relative joint angles (deg), one per link", "", 1, 7, angle_deg),
+      }, true),
+      section("target", "the free-floating target", {
+        num("mass_kg", "mass (kg)", "", positive()),
+        num("inertia_kgm2", "inertia about the CoM, z axis (kg m^2)", "", positive()),
+        vec("size_m", "box extents (m)", 2, "[0.3, 0.3]", positive()),
+        vec("position_m", "initial CoM position, world (m)", 2, ""),
+        num("angle_deg", "initial attitude (deg)", "0", angle_deg),
+        vec("velocity_mps", "initial velocity, world (m/s)", 2, "[0, 0]"),
+        num("angular_velocity_dps", "initial angular rate (deg/s)", "0"),
+      }, true),
+      section("contact", "compliant EE–target contact (linear spring-damper normal force)", {
+        num("stiffness_Npm", "normal stiffness k_e (N/m)", "1.0e6", positive()),
+        num("damping_Nspm", "normal damping b_e (N s/m)", "100", nonNegative()),
+      }),
+    }, true),
+    section("controller", "the control law and its loops", {
+      choice("law", "control law", "joint_pd", {"joint_pd"}),
+      num("manipulator_rate_hz", "rate of the joint-torque loop (Hz)", "1000", Range{0.0, 1.0e5, true, false}),
+      num("spacecraft_rate_hz", "rate of the wheel-torque (attitude) loop (Hz)", "1000", Range{0.0, 1.0e5, true, false}),
+      section("joint_pd", "joint_pd: per-joint PD on the path, gains from the joint's own inertia", {
+        num("natural_frequency_radps", "closed-loop natural frequency (rad/s)", "2.0", positive()),
+        num("damping_ratio", "closed-loop damping ratio", "1.0", positive()),
+      }),
+      section("attitude", "joint_pd: reaction-wheel PD holding the initial base attitude", {
+        num("natural_frequency_radps", "closed-loop natural frequency (rad/s)", "0.6", positive()),
+        num("damping_ratio", "closed-loop damping ratio", "1.0", positive()),
+      }),
+    }),
+    section("trajectory", "the desired path (quintic rest-to-rest)", {
+      num("start_s", "when the motion starts (s)", "0", nonNegative()),
+      num("duration_s", "duration of the motion (s)", "", positive()),
+      numbers("joint_goal_deg", "joint_pd: final relative joint angles (deg), one per link", "", 1, 7, angle_deg),
+    }, true),
+    section("render", "offscreen frames", {
+      boolean("enabled", "render frames at all (false: telemetry only, like --no-render)", "true"),
+      integer("width", "frame width (px), even", "1280", between(16, 7680), true),
+      integer("height", "frame height (px), even", "720", between(16, 4320), true),
+      integer("fps", "frames per simulated second; frame k shows t = k / fps", "30", between(1, 240)),
+      integer("msaa", "anti-aliasing samples: 0 or 1 (off), or 4", "4", between(0, 4)),
+      path("font", "TTF font of the overlays", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"),
+      num("font_size_px", "overlay font size (px)", "18", between(6, 96)),
+      section("camera", "the view", {
+        choice("preset", "top_down (like the paper's Fig. 8), oblique, or custom (eye/target below)",
+               "top_down", {"top_down", "oblique", "custom"}),
+        vec("eye_m", "custom: camera position, world (m)", 3, "[0, 0.5, 6]"),
+        vec("target_m", "custom: point looked at, world (m)", 3, "[0, 0.5, 0]"),
+        num("fov_y_deg", "vertical field of view (deg)", "40", Range{1.0, 170.0, false, false}),
+      }),
+    }),
+    section("outputs", "what a run writes besides telemetry.csv, summary.json and scenario.yaml", {
+      integer("telemetry_every_ticks", "one telemetry row every N manipulator control ticks", "1", between(1, 1.0e6)),
+      integer("snapshot_every_frames", "write snapshots/frame_NNNNNN.png every N frames (0: none)", "0",
+              between(0, 1.0e6)),
+      boolean("video", "encode video.mp4 (H.264) from the frames", "true"),
+      integer("video_crf", "libx264 constant rate factor (0 lossless .. 51 worst)", "20", between(0, 51)),
+      choice("video_preset", "libx264 speed preset", "veryfast",
+             {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow"}),
+      integer("video_threads", "encoder threads (the file is bit-identical for a fixed count)", "1", between(1, 16)),
+    }),
+  });
+}
+
+}  // namespace
+
+const Field& scenarioSchema() {
+  static const Field schema = buildSchema();
+  return schema;
+}
+
+}  // namespace ccsim::scenario

@@ -1,0 +1,130 @@
+#include "ccsim/sim/scene_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ccsim::sim {
+namespace {
+
+std::array<double, 4> quatZ(double angle_rad) {
+  return {std::cos(angle_rad / 2), 0.0, 0.0, std::sin(angle_rad / 2)};
+}
+
+double lerp(double a, double b, double t) { return a + (b - a) * t; }
+double lerpAngle(double a, double b, double t) { return a + std::remainder(b - a, 2 * M_PI) * t; }
+plant::Pose2 lerpPose(const plant::Pose2& a, const plant::Pose2& b, double t) {
+  return {{lerp(a.position_m[0], b.position_m[0], t), lerp(a.position_m[1], b.position_m[1], t)},
+          lerpAngle(a.angle_rad, b.angle_rad, t)};
+}
+
+render::SceneBody box(std::string name, const plant::Pose2& p, double sx, double sy, double sz, double z,
+                      std::array<float, 4> color) {
+  render::SceneBody b;
+  b.name = std::move(name);
+  b.shape = render::Shape::Box;
+  b.position_m = {p.position_m[0], p.position_m[1], z};
+  b.quaternion_wxyz = quatZ(p.angle_rad);
+  b.size_m = {sx, sy, sz};
+  b.color_rgba = color;
+  return b;
+}
+
+render::SceneBody cylinder(std::string name, const std::array<double, 2>& xy, double angle, double diameter,
+                           double height, double z, std::array<float, 4> color) {
+  render::SceneBody b;
+  b.name = std::move(name);
+  b.shape = render::Shape::Cylinder;
+  b.position_m = {xy[0], xy[1], z};
+  b.quaternion_wxyz = quatZ(angle);
+  b.size_m = {diameter, diameter, height};
+  b.color_rgba = color;
+  return b;
+}
+
+}  // namespace
+
+plant::PlantState interpolate(const plant::PlantState& a, const plant::PlantState& b, double t) {
+  plant::PlantState s = b;
+  s.t_s = lerp(a.t_s, b.t_s, t);
+  s.base = lerpPose(a.base, b.base, t);
+  for (std::size_t i = 0; i < s.link_com.size() && i < a.link_com.size(); ++i)
+    s.link_com[i] = lerpPose(a.link_com[i], b.link_com[i], t);
+  for (std::size_t i = 0; i < s.joint_angle_rad.size() && i < a.joint_angle_rad.size(); ++i)
+    s.joint_angle_rad[i] = lerp(a.joint_angle_rad[i], b.joint_angle_rad[i], t);
+  for (std::size_t i = 0; i < s.wheel_angle_rad.size() && i < a.wheel_angle_rad.size(); ++i)
+    s.wheel_angle_rad[i] = lerp(a.wheel_angle_rad[i], b.wheel_angle_rad[i], t);
+  s.ee = lerpPose(a.ee, b.ee, t);
+  s.target = lerpPose(a.target, b.target, t);
+  s.contact_force_N = lerp(a.contact_force_N, b.contact_force_N, t);
+  return s;
+}
+
+render::Camera cameraFor(const scenario::Scenario& s) {
+  render::Camera cam;
+  cam.fov_y_deg = s.render.camera.fov_y_deg;
+  if (s.render.camera.preset == "custom") {
+    cam.eye_m = s.render.camera.eye_m;
+    cam.target_m = s.render.camera.target_m;
+    return cam;
+  }
+  // Frame the base and the target with a margin.
+  const auto& b = s.system.base.position_m;
+  const auto& t = s.system.target.position_m;
+  const double cx = (b[0] + t[0]) / 2, cy = (b[1] + t[1]) / 2;
+  const double aspect = static_cast<double>(s.render.width) / s.render.height;
+  const double half_h = 0.5 * std::max(std::fabs(t[1] - b[1]), std::fabs(t[0] - b[0]) / aspect) + 0.9;
+  const double dist = half_h / std::tan(cam.fov_y_deg * M_PI / 360.0);
+  cam.target_m = {cx, cy, 0};
+  if (s.render.camera.preset == "oblique") {
+    cam.eye_m = {cx + 0.35 * dist, cy - 0.75 * dist, 0.75 * dist};
+    cam.up = {0, 0, 1};
+  } else {
+    cam.eye_m = {cx, cy, dist};
+    cam.up = {0, 1, 0};
+  }
+  return cam;
+}
+
+render::SceneSnapshot buildScene(const scenario::Scenario& s, const plant::PlantState& st,
+                                 std::vector<std::string> caption) {
+  render::SceneSnapshot scene;
+  scene.t_s = st.t_s;
+  scene.camera = cameraFor(s);
+  scene.caption_lines = std::move(caption);
+  const auto& sys = s.system;
+  constexpr std::array<float, 4> kBase{0.78f, 0.80f, 0.84f, 1}, kLink{0.93f, 0.55f, 0.16f, 1},
+      kJoint{0.25f, 0.27f, 0.30f, 1}, kTarget{0.30f, 0.55f, 0.85f, 1}, kWheel{0.15f, 0.75f, 0.55f, 1},
+      kEe{0.90f, 0.20f, 0.20f, 1};
+  const double h = 0.12;  // body height above the table (m), drawing only
+  scene.bodies.push_back(box("base", st.base, sys.base.size_m[0], sys.base.size_m[1], h, h / 2, kBase));
+  for (std::size_t w = 0; w < sys.wheels.size(); ++w)
+    scene.bodies.push_back(cylinder("wheel", st.base.position_m, st.base.angle_rad + st.wheel_angle_rad[w],
+                                    0.18, 0.03, h + 0.015, kWheel));
+  double joint_angle = st.base.angle_rad;
+  for (std::size_t j = 0; j < sys.arm.links.size(); ++j) {
+    const auto& l = sys.arm.links[j];
+    const plant::Pose2& com = st.link_com[j];
+    joint_angle = com.angle_rad;
+    // The link frame sits at its CoM with +y along the link; draw the box between its two joints.
+    const double len = l.joint_to_com_m + l.com_to_next_m;
+    const double mid = (l.com_to_next_m - l.joint_to_com_m) / 2;
+    const double ax = -std::sin(joint_angle), ay = std::cos(joint_angle);
+    plant::Pose2 centre{{com.position_m[0] + mid * ax, com.position_m[1] + mid * ay}, joint_angle};
+    scene.bodies.push_back(box("link", centre, l.width_m, len, 0.05, h + 0.045, kLink));
+    const std::array<double, 2> joint{com.position_m[0] - l.joint_to_com_m * ax,
+                                      com.position_m[1] - l.joint_to_com_m * ay};
+    scene.bodies.push_back(cylinder("joint", joint, joint_angle, l.width_m * 1.6, 0.07, h + 0.045, kJoint));
+  }
+  render::SceneBody ee;
+  ee.name = "ee";
+  ee.shape = render::Shape::Sphere;
+  ee.position_m = {st.ee.position_m[0], st.ee.position_m[1], h + 0.045};
+  ee.size_m = {0.05, 0.05, 0.05};
+  ee.color_rgba = kEe;
+  scene.bodies.push_back(ee);
+  scene.bodies.push_back(
+      box("target", st.target, sys.target.size_m[0], sys.target.size_m[1], h, h / 2, kTarget));
+  return scene;
+}
+
+}  // namespace ccsim::sim

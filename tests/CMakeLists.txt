@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# ccsim_add_test(NAME SOURCES... LIBS ... [LABELS ...])
+# One executable per subsystem; every TEST becomes its own CTest entry.
+function(ccsim_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  ccsim_warnings(${name})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} ccsim_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    CCSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}"
+    CCSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(NOT T_LABELS)
+    set(T_LABELS fast)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_library(ccsim_test_support STATIC support/test_support.cpp)
+target_include_directories(ccsim_test_support PUBLIC support)
+target_link_libraries(ccsim_test_support PUBLIC GTest::gtest)
+ccsim_warnings(ccsim_test_support)
+
+add_subdirectory(scenario)
+add_subdirectory(render)
+add_subdirectory(sim)
+add_subdirectory(app)

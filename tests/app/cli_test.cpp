@@ -1,0 +1,90 @@
+// The ccsim command line: help, version, exit codes, and that failures create no output.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "run_ccsim.hpp"
+#include "test_support.hpp"
+
+using ccsim::test::runCcsim;
+using ccsim::test::sourcePath;
+using ccsim::test::TempDir;
+namespace fs = std::filesystem;
+
+TEST(Cli, VersionAndHelp) {
+  const auto v = runCcsim("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.out.rfind("ccsim ", 0), 0u);
+  for (const char* cmd : {"--help", "run --help", "validate --help", "schema --help"}) {
+    const auto h = runCcsim(cmd);
+    EXPECT_EQ(h.exit_code, 0) << cmd;
+    EXPECT_NE(h.out.find("usage: ccsim"), std::string::npos) << cmd;
+  }
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(runCcsim("").exit_code, 2);
+  EXPECT_EQ(runCcsim("fly").exit_code, 2);
+  EXPECT_EQ(runCcsim("run").exit_code, 2);
+  const auto r = runCcsim("run a.yaml --bogus");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown option '--bogus'"), std::string::npos);
+}
+
+TEST(Cli, ValidateAcceptsTheShippedScenarios) {
+  const auto r = runCcsim("validate '" + sourcePath("scenarios/demo/approach_joint_pd.yaml") + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("valid"), std::string::npos);
+}
+
+TEST(Cli, InvalidScenarioExitsWithThreeAndCreatesNothing) {
+  TempDir dir;
+  const auto bad = dir.write("bad.yaml", "extends: '" + sourcePath("scenarios/tests/smoke.yaml") +
+                                             "'\nsystem:\n  base:\n    mass_kg: -1\n");
+  const auto out = dir.path() / "out";
+  const auto r = runCcsim("run '" + bad.string() + "' --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find(bad.string() + ":4:14: system.base.mass_kg: out of range"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // Nothing beside it either (no staging directory left behind).
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
+  EXPECT_EQ(entries, 1);
+  const auto v = runCcsim("validate '" + bad.string() + "'");
+  EXPECT_EQ(v.exit_code, 3);
+}
+
+TEST(Cli, BadOverrideIsAnInvalidScenario) {
+  TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/tests/smoke.yaml") + "' --out '" + out.string() +
+                          "' --set render.font=/nonexistent/font.ttf");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("<command line --set #1>:1:1: render.font: no such file: /nonexistent/font.ttf"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, ExistingOutputNeedsForce) {
+  TempDir dir;
+  const auto out = dir.path() / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "keep.txt") << "mine";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/tests/smoke.yaml") + "' --no-render --out '" +
+                          out.string() + "'");
+  EXPECT_EQ(r.exit_code, 4);
+  EXPECT_NE(r.err.find("already exists"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out / "keep.txt"));
+}
+
+TEST(Cli, MissingShadersFailAtStartUpWithNoOutput) {
+  TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/tests/smoke.yaml") + "' --quiet --out '" + out.string() + "'",
+                          "CCSIM_DATA_DIR='" + (dir.path() / "nowhere").string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find((dir.path() / "nowhere" / "shaders").string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}

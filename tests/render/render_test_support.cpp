@@ -1,0 +1,161 @@
+#include "render_test_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+namespace ccsim::render::test {
+
+RendererConfig makeConfig(int width_px, int height_px, int msaa_samples) {
+  RendererConfig config;
+  config.width = width_px;
+  config.height = height_px;
+  config.msaa_samples = msaa_samples;
+  config.fps = 30.0;
+  config.shader_dir = std::string(CCSIM_SOURCE_DIR) + "/shaders";
+  config.mesh_dir = std::string(CCSIM_SOURCE_DIR) + "/assets/meshes";
+  config.font_path = kFontPath;
+  config.font_size_px = 15.0f;
+  return config;
+}
+
+SceneSnapshot makeTestScene() {
+  SceneSnapshot scene;
+  scene.t_s = 1.25;
+  scene.camera.eye_m = {0.4, -1.6, 5.0};
+  scene.camera.target_m = {0.0, 0.3, 0.0};
+  scene.camera.up = {0, 1, 0};
+  scene.camera.fov_y_deg = 40.0;
+  const double half_turn_z = std::numbers::pi / 8.0;  // 22.5 degrees about z
+  SceneBody base;
+  base.name = "chaser_base";
+  base.shape = Shape::Box;
+  base.position_m = {-0.8, 0.2, 0.2};
+  base.quaternion_wxyz = {std::cos(half_turn_z), 0, 0, std::sin(half_turn_z)};
+  base.size_m = {0.6, 0.6, 0.4};
+  base.color_rgba = {0.78f, 0.66f, 0.30f, 1.0f};
+  scene.bodies.push_back(base);
+  SceneBody link = base;
+  link.name = "link1";
+  link.position_m = {-0.15, 0.45, 0.2};
+  link.quaternion_wxyz = {1, 0, 0, 0};
+  link.size_m = {0.8, 0.08, 0.08};
+  link.color_rgba = {0.70f, 0.72f, 0.76f, 1.0f};
+  scene.bodies.push_back(link);
+  SceneBody wheel;
+  wheel.name = "wheel";
+  wheel.shape = Shape::Cylinder;
+  wheel.position_m = {-0.8, 0.2, 0.45};
+  wheel.size_m = {0.3, 0.3, 0.1};
+  wheel.color_rgba = {0.25f, 0.45f, 0.80f, 1.0f};
+  scene.bodies.push_back(wheel);
+  SceneBody target;
+  target.name = "target";
+  target.shape = Shape::Cylinder;
+  target.position_m = {0.9, 0.6, 0.2};
+  target.size_m = {0.7, 0.7, 0.4};
+  target.color_rgba = {0.70f, 0.30f, 0.28f, 1.0f};
+  scene.bodies.push_back(target);
+  SceneBody ee;
+  ee.name = "end_effector";
+  ee.shape = Shape::Sphere;
+  ee.position_m = {0.3, 0.45, 0.2};
+  ee.size_m = {0.14, 0.14, 0.14};
+  ee.color_rgba = {0.35f, 0.75f, 0.40f, 1.0f};
+  scene.bodies.push_back(ee);
+  SceneBody glass;
+  glass.name = "ghost";
+  glass.shape = Shape::Box;
+  glass.position_m = {0.2, -0.5, 0.15};
+  glass.size_m = {0.4, 0.3, 0.3};
+  glass.color_rgba = {0.9f, 0.9f, 1.0f, 0.4f};
+  scene.bodies.push_back(glass);
+  ScenePolyline path;
+  for (int k = 0; k <= 40; ++k) {
+    const double s = k / 40.0;
+    path.points_m.push_back({-0.6 + 1.2 * s, -0.2 + 0.5 * std::sin(std::numbers::pi * s), 0.41});
+  }
+  path.color_rgba = {1.0f, 0.85f, 0.2f, 1.0f};
+  path.width_px = 2.5f;
+  scene.polylines.push_back(path);
+  scene.caption_lines = {"t = 1.250 s", "contact force 12.3 N"};
+  return scene;
+}
+
+double psnrRgb(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size()) return 0.0;
+  double se = 0.0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;
+    const double d = static_cast<double>(a.rgba[i]) - static_cast<double>(b.rgba[i]);
+    se += d * d;
+  }
+  const double mse = se / (static_cast<double>(a.rgba.size()) * 0.75);
+  if (mse == 0.0) return std::numeric_limits<double>::infinity();
+  return 10.0 * std::log10(255.0 * 255.0 / mse);
+}
+
+ImageDiff compareImages(const Image& actual, const Image& expected, int threshold) {
+  ImageDiff d;
+  d.same_size = actual.width == expected.width && actual.height == expected.height &&
+                actual.rgba.size() == expected.rgba.size();
+  if (!d.same_size) return d;
+  d.identical = actual.rgba == expected.rgba;
+  d.psnr_db = psnrRgb(actual, expected);
+  if (d.identical) return d;
+  for (int y = 0; y < actual.height; ++y) {
+    for (int x = 0; x < actual.width; ++x) {
+      const std::size_t o = (static_cast<std::size_t>(y) * static_cast<std::size_t>(actual.width) + x) * 4;
+      int worst = 0;
+      for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(actual.rgba[o + c] - expected.rgba[o + c]));
+      if (worst == 0) continue;
+      if (d.min_x < 0) {
+        d.min_x = d.max_x = x;
+        d.min_y = d.max_y = y;
+      }
+      d.min_x = std::min(d.min_x, x);
+      d.max_x = std::max(d.max_x, x);
+      d.min_y = std::min(d.min_y, y);
+      d.max_y = std::max(d.max_y, y);
+      if (worst > threshold) ++d.pixels_over;
+    }
+  }
+  d.fraction_over = static_cast<double>(d.pixels_over) / (static_cast<double>(actual.width) * actual.height);
+  return d;
+}
+
+std::string ImageDiff::describe() const {
+  std::ostringstream s;
+  if (!same_size) return "images differ in size";
+  if (identical) return "byte-identical";
+  s << pixels_over << " pixels over threshold (" << 100.0 * fraction_over << " %), PSNR " << psnr_db
+    << " dB, changes in x " << min_x << ".." << max_x << ", y " << min_y << ".." << max_y;
+  return s.str();
+}
+
+Image diffImage(const Image& actual, const Image& expected) {
+  Image d;
+  d.width = actual.width;
+  d.height = actual.height;
+  d.rgba.assign(actual.rgba.size(), 255);
+  if (actual.rgba.size() != expected.rgba.size()) return d;
+  for (std::size_t i = 0; i < actual.rgba.size(); ++i) {
+    if (i % 4 == 3) continue;
+    d.rgba[i] = static_cast<std::uint8_t>(std::min(255, 4 * std::abs(actual.rgba[i] - expected.rgba[i])));
+  }
+  return d;
+}
+
+bool isSingleColour(const Image& image) {
+  for (std::size_t i = 4; i < image.rgba.size(); i += 4) {
+    if (!std::equal(image.rgba.begin(), image.rgba.begin() + 4, image.rgba.begin() + static_cast<long>(i))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace ccsim::render::test

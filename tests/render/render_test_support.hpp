@@ -1,0 +1,32 @@
+#pragma once
+// Shared fixtures for the render tests: a fixed scene, a config pointing at the repo's shaders, and an
+// image comparison with a stated metric.
+#include <string>
+
+#include "ccsim/render/renderer.hpp"
+
+namespace ccsim::render::test {
+
+inline constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+RendererConfig makeConfig(int width_px, int height_px, int msaa_samples = 4);
+// A few boxes, a cylinder, a sphere, a polyline and a two-line caption, seen from the default camera.
+SceneSnapshot makeTestScene();
+
+// Byte comparison first; else pixels whose largest channel difference exceeds `threshold` are counted.
+struct ImageDiff {
+  bool same_size = false;
+  bool identical = false;
+  long pixels_over = 0;       // pixels with max channel difference > threshold
+  double fraction_over = 0;   // pixels_over / pixel count
+  double psnr_db = 0;         // over RGB; +inf when identical
+  int min_x = -1, min_y = -1, max_x = -1, max_y = -1;  // bounding box of differing pixels (any difference)
+  std::string describe() const;
+};
+ImageDiff compareImages(const Image& actual, const Image& expected, int threshold);
+// |a - b| per channel, scaled x4 for visibility, alpha opaque.
+Image diffImage(const Image& actual, const Image& expected);
+double psnrRgb(const Image& a, const Image& b);
+bool isSingleColour(const Image& image);
+
+}  // namespace ccsim::render::test

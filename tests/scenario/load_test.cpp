@@ -1,0 +1,96 @@
+// Loading whole scenarios: units, defaults, the effective scenario, and the schema document.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "ccsim/scenario/load.hpp"
+#include "ccsim/scenario/schema.hpp"
+#include "scenario_fixture.hpp"
+#include "test_support.hpp"
+
+using namespace ccsim::scenario;
+using ccsim::test::TempDir;
+
+namespace {
+const std::string kDemo = std::string(CCSIM_SOURCE_DIR) + "/scenarios/demo/approach_joint_pd.yaml";
+constexpr double kDeg = std::numbers::pi / 180.0;
+}  // namespace
+
+TEST(Load, DemoScenarioCarriesTableI) {
+  const auto loaded = loadScenario(kDemo);
+  const Scenario& s = loaded.scenario;
+  EXPECT_EQ(s.name, "approach_joint_pd");
+  EXPECT_DOUBLE_EQ(s.system.base.mass_kg, 19.7);
+  EXPECT_DOUBLE_EQ(s.system.base.inertia_kgm2, 0.616);
+  ASSERT_EQ(s.system.arm.links.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.system.arm.links[2].mass_kg, 1.15);
+  EXPECT_DOUBLE_EQ(s.system.arm.links[2].com_to_next_m, 0.144);
+  EXPECT_DOUBLE_EQ(s.system.arm.mount_m[1], 0.16);
+  EXPECT_DOUBLE_EQ(s.system.target.mass_kg, 16.7);
+  EXPECT_DOUBLE_EQ(s.system.contact.stiffness_Npm, 1.0e6);
+  // Degrees in the file, radians in the structs.
+  EXPECT_DOUBLE_EQ(s.system.arm.initial_angles_rad[0], -57.917 * kDeg);
+  EXPECT_DOUBLE_EQ(s.trajectory.joint_goal_rad[2], 38.723 * kDeg);
+}
+
+TEST(Load, DefaultsAreFilledIntoTheEffectiveScenario) {
+  TempDir dir;
+  const auto path = dir.write("s.yaml", ccsim::test::joinLines(ccsim::test::minimalLines()));
+  const auto loaded = loadScenario(path.string());
+  EXPECT_DOUBLE_EQ(loaded.scenario.simulation.step_s, 1.0e-4);
+  EXPECT_EQ(loaded.scenario.render.width, 1280);
+  EXPECT_EQ(loaded.scenario.controller.law, "joint_pd");
+  const Node* render = loaded.effective.find("render");
+  ASSERT_NE(render, nullptr);
+  ASSERT_NE(render->find("fps"), nullptr);
+  EXPECT_EQ(render->find("fps")->scalar, "30");
+  EXPECT_EQ(render->find("font")->scalar, "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
+}
+
+TEST(Load, EffectiveScenarioReloadsToTheSameScenario) {
+  TempDir dir;
+  const auto first = loadScenario(kDemo, {{"system.base.mass_kg=20.5"}, {"render.width=640"}});
+  const auto path = dir.write("effective.yaml", emitYaml(first.effective));
+  const auto second = loadScenario(path.string());
+  EXPECT_EQ(emitYaml(first.effective), emitYaml(second.effective));
+  EXPECT_DOUBLE_EQ(second.scenario.system.base.mass_kg, 20.5);
+  EXPECT_EQ(second.scenario.render.width, 640);
+  EXPECT_EQ(second.scenario.system.arm.initial_angles_rad, first.scenario.system.arm.initial_angles_rad);
+}
+
+TEST(Load, OverridesReachTheStructs) {
+  const auto loaded = loadScenario(kDemo, {{"trajectory.duration_s=3"}, {"system.arm.links.1.mass_kg=0.5"},
+                                           {"outputs.video=false"}});
+  EXPECT_DOUBLE_EQ(loaded.scenario.trajectory.duration_s, 3.0);
+  EXPECT_DOUBLE_EQ(loaded.scenario.system.arm.links[1].mass_kg, 0.5);
+  EXPECT_FALSE(loaded.scenario.outputs.video);
+}
+
+TEST(Load, EveryShippedScenarioIsValid) {
+  for (const char* rel : {"/scenarios/demo/approach_joint_pd.yaml", "/scenarios/tests/smoke.yaml"}) {
+    const std::string path = std::string(CCSIM_SOURCE_DIR) + rel;
+    EXPECT_NO_THROW(loadScenario(path)) << path;
+  }
+}
+
+TEST(Schema, DocsEmbedTheCurrentReference) {
+  // docs/scenarios.md holds the output of `ccsim schema` between two markers; regenerate with
+  // scripts/update-docs.sh when the schema changes.
+  const std::string doc = ccsim::test::readFile(std::string(CCSIM_SOURCE_DIR) + "/docs/scenarios.md");
+  const std::string begin = "<!-- BEGIN GENERATED: ccsim schema -->\n";
+  const std::string end = "<!-- END GENERATED -->";
+  const auto b = doc.find(begin);
+  const auto e = doc.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), schemaMarkdown())
+      << "docs/scenarios.md is out of date: run scripts/update-docs.sh";
+}
+
+TEST(Schema, EditDistance) {
+  EXPECT_EQ(editDistance("mass_kg", "mass_kg"), 0);
+  EXPECT_EQ(editDistance("mas_kg", "mass_kg"), 1);
+  EXPECT_EQ(editDistance("", "abc"), 3);
+  EXPECT_EQ(editDistance("kitten", "sitting"), 3);
+}

@@ -1,0 +1,167 @@
+// Every class of validation error names the file, line, column and key path.
+// The minimal scenario in scenario_fixture.hpp has known line numbers; each test breaks one thing.
+#include <gtest/gtest.h>
+
+#include "scenario_fixture.hpp"
+
+using ccsim::test::hasError;
+using ccsim::test::loadErrors;
+using ccsim::test::TempDir;
+using ccsim::test::withExtra;
+using ccsim::test::withLine;
+
+class Validation : public ::testing::Test {
+ protected:
+  TempDir dir;
+  std::string file() const { return (dir.path() / "s.yaml").string(); }
+  std::string at(int line, int col) const { return file() + ":" + std::to_string(line) + ":" + std::to_string(col) + ": "; }
+};
+
+TEST_F(Validation, MinimalScenarioIsValid) {
+  EXPECT_TRUE(loadErrors(dir, ccsim::test::joinLines(ccsim::test::minimalLines())).empty());
+}
+
+TEST_F(Validation, SyntaxError) {
+  const auto errors = loadErrors(dir, withLine(8, "    mount_m: [0, 0.16"));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].rfind(file() + ":", 0), 0u) << errors[0];
+  EXPECT_NE(errors[0].find("YAML syntax error"), std::string::npos);
+}
+
+TEST_F(Validation, UnknownKeyWithDidYouMean) {
+  const auto errors = loadErrors(dir, withLine(5, "    mas_kg: 19.7"));
+  EXPECT_TRUE(hasError(errors, at(5, 5) + "system.base.mas_kg: ", "unknown key (did you mean 'mass_kg'?)"));
+  // ... and then the real key is missing, reported at the map that lacks it.
+  EXPECT_TRUE(hasError(errors, at(5, 5) + "system.base.mass_kg: ", "missing required key"));
+}
+
+TEST_F(Validation, UnknownTopLevelSection) {
+  const auto errors = loadErrors(dir, withExtra("controler:\n  law: joint_pd\n"));
+  EXPECT_TRUE(hasError(errors, at(19, 1) + "controler: ", "did you mean 'controller'?"));
+}
+
+TEST_F(Validation, UnknownKeyWithoutCloseMatchHasNoSuggestion) {
+  const auto errors = loadErrors(dir, withExtra("render:\n  zzzzzzzz: 1\n"));
+  ASSERT_TRUE(hasError(errors, at(20, 3) + "render.zzzzzzzz: ", "unknown key"));
+  EXPECT_EQ(errors[0].find("did you mean"), std::string::npos);
+}
+
+TEST_F(Validation, MissingRequiredKey) {
+  const auto errors = loadErrors(dir, withLine(13, "    angle_deg: 0"));
+  EXPECT_TRUE(hasError(errors, at(13, 5) + "system.target.mass_kg: ", "missing required key"));
+}
+
+TEST_F(Validation, MissingRequiredSection) {
+  auto lines = ccsim::test::minimalLines();
+  lines.resize(15);  // drop trajectory
+  const auto errors = loadErrors(dir, ccsim::test::joinLines(lines));
+  EXPECT_TRUE(hasError(errors, at(1, 1) + "trajectory: ", "missing required key"));
+}
+
+TEST_F(Validation, WrongTypes) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(5, "    mass_kg: heavy")), at(5, 14) + "system.base.mass_kg: ",
+                       "expected a number, got 'heavy'"));
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(5, "    mass_kg: \"19.7\"")), at(5, 14) + "system.base.mass_kg: ",
+                       "expected a number"));
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(5, "    mass_kg: [1, 2]")), at(5, 14) + "system.base.mass_kg: ",
+                       "expected a number, got a list"));
+  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  enabled: maybe\n")), at(20, 12) + "render.enabled: ",
+                       "expected true or false"));
+  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  width: 640.5\n")), at(20, 10) + "render.width: ",
+                       "expected an integer, got '640.5'"));
+  EXPECT_TRUE(hasError(loadErrors(dir, ccsim::test::joinLines(ccsim::test::minimalLines()), {{"system.base=3"}}),
+                       "<command line --set #1>:1:1: system.base: ", "expected a map"));
+}
+
+TEST_F(Validation, NonFiniteValues) {
+  for (const char* bad : {".inf", "-.inf", ".nan", "1e999"}) {
+    EXPECT_TRUE(hasError(loadErrors(dir, withLine(6, std::string("    inertia_kgm2: ") + bad)),
+                         at(6, 19) + "system.base.inertia_kgm2: ", "must be a finite number"))
+        << bad;
+  }
+}
+
+TEST_F(Validation, OutOfRangeValues) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(5, "    mass_kg: -19.7")), at(5, 14) + "system.base.mass_kg: ",
+                       "out of range: must be > 0, got '-19.7'"));
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(2, "  step_s: 0\n  duration_s: 1")), at(2, 11) + "simulation.step_s: ",
+                       "out of range: must be > 0 and <= 0.01"));
+  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  fps: 0\n")), at(20, 8) + "render.fps: ",
+                       "out of range: must be >= 1 and <= 240"));
+}
+
+TEST_F(Validation, OddFrameSizeForYuv420) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  width: 641\n")), at(20, 10) + "render.width: ",
+                       "must be even"));
+  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  height: 100000\n")), at(20, 11) + "render.height: ",
+                       "out of range"));
+}
+
+TEST_F(Validation, WrongVectorLength) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(15, "    position_m: [0, 1.2, 3]")), at(15, 17) +
+                       "system.target.position_m: ", "wrong length: expected 2 numbers, got 3"));
+}
+
+TEST_F(Validation, VectorElementsAreChecked) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(15, "    position_m: [0, abc]")), at(15, 21) +
+                       "system.target.position_m.1: ", "expected a number"));
+}
+
+TEST_F(Validation, ListItemCountAndItemKeys) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(10, "      []")), at(10, 7) + "system.arm.links: ",
+                       "expected 1 to 7 items, got 0"));
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(10, "      - {mass_kg: 0.23, inertia_kgm2: 0.028, joint_to_com_m: 0.185}")),
+                       at(10, 9) + "system.arm.links.0.com_to_next_m: ", "missing required key"));
+}
+
+TEST_F(Validation, UnknownEnumValueWithDidYouMean) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  camera: {preset: top_dwn}\n")), at(20, 20) +
+                       "render.camera.preset: ", "unknown value 'top_dwn' (did you mean 'top_down'?)"));
+}
+
+TEST_F(Validation, MissingReferencedFileNamesTheResolvedPath) {
+  const auto errors = loadErrors(dir, withExtra("render:\n  font: fonts/missing.ttf\n"));
+  EXPECT_TRUE(hasError(errors, at(20, 9) + "render.font: ",
+                       "no such file: " + (dir.path() / "fonts/missing.ttf").string()));
+}
+
+TEST_F(Validation, ReferencedFileResolvesRelativeToItsFile) {
+  dir.write("fonts/f.ttf", "not really a font, but a file");
+  EXPECT_TRUE(loadErrors(dir, withExtra("render:\n  font: fonts/f.ttf\n")).empty());
+}
+
+TEST_F(Validation, IncludeCycle) {
+  dir.write("other.yaml", "extends: s.yaml\n");
+  const auto errors = loadErrors(dir, "extends: other.yaml\n" + ccsim::test::joinLines(ccsim::test::minimalLines()));
+  EXPECT_TRUE(hasError(errors, (dir.path() / "other.yaml").string() + ":1:10: extends: ", "include cycle"));
+}
+
+TEST_F(Validation, EveryProblemIsReportedAtOnce) {
+  auto lines = ccsim::test::minimalLines();
+  lines[4] = "    mass_kg: -1";        // line 5
+  lines[13] = "    inertia_kgm2: .nan";  // line 14
+  const auto errors = loadErrors(dir, ccsim::test::joinLines(lines) + "bogus: 1\n");
+  EXPECT_EQ(errors.size(), 3u);
+  EXPECT_TRUE(hasError(errors, at(5, 14), "out of range"));
+  EXPECT_TRUE(hasError(errors, at(14, 19), "finite"));
+  EXPECT_TRUE(hasError(errors, at(19, 1) + "bogus: ", "unknown key"));
+}
+
+TEST_F(Validation, ListLengthsThatMustAgree) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(11, "    initial_angles_deg: [0, 1]")), at(11, 25) +
+                       "system.arm.initial_angles_deg: ", "expected one angle per link (1), got 2"));
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(18, "  joint_goal_deg: [1, 2, 3]")), at(18, 19) +
+                       "trajectory.joint_goal_deg: ", "expected one angle per link (1), got 3"));
+}
+
+TEST_F(Validation, ControlPeriodMustBeWholeSteps) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("controller:\n  manipulator_rate_hz: 3000\n")), at(20, 24) +
+                       "controller.manipulator_rate_hz: ", "whole number of simulation.step_s steps"));
+}
+
+TEST_F(Validation, OverrideErrorsPointAtTheCommandLine) {
+  const auto errors = loadErrors(dir, ccsim::test::joinLines(ccsim::test::minimalLines()),
+                                 {{"system.base.mass_kg=-3"}, {"render.widht=10"}});
+  EXPECT_TRUE(hasError(errors, "<command line --set #1>:1:1: system.base.mass_kg: ", "out of range"));
+  EXPECT_TRUE(hasError(errors, "<command line --set #2>:1:1: render.widht: ", "did you mean 'width'?"));
+}
