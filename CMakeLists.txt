@@ -42,6 +42,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ccsim/
 
 add_subdirectory(engine/ports)
 add_subdirectory(engine/scenario)
+add_subdirectory(engine/model)
 add_subdirectory(engine/sensors)
 add_subdirectory(engine/control)
 add_subdirectory(engine/plant)

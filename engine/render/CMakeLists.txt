@@ -24,6 +24,7 @@ add_library(ccsim_render STATIC
   src/shader.cpp
   src/mesh_cache.cpp
   src/overlay.cpp
+  src/plot_draw.cpp
   src/renderer.cpp
   src/image_io.cpp
   src/video_writer.cpp

@@ -4,6 +4,9 @@ add_library(ccsim_sim STATIC
   src/json.cpp
   src/progress.cpp
   src/scene_builder.cpp
+  src/camera.cpp
+  src/plots.cpp
+  src/frame_sink.cpp
   src/runner.cpp)
 target_include_directories(ccsim_sim PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ccsim_sim PUBLIC ccsim_scenario ccsim_plant ccsim_sensors ccsim_control ccsim_render)

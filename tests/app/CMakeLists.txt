@@ -1,6 +1,15 @@
 # End-to-end tests drive the real ccsim executable, as a user would.
 ccsim_add_test(app_tests
-  SOURCES cli_test.cpp smoke_test.cpp
+  SOURCES cli_test.cpp
   LIBS ccsim_render)
 add_dependencies(app_tests ccsim)
 target_compile_definitions(app_tests PRIVATE CCSIM_EXE="$<TARGET_FILE:ccsim>")
+
+# The smoke suite shares three runs between its tests: one CTest entry, one process.
+add_executable(smoke_tests smoke_test.cpp)
+ccsim_warnings(smoke_tests)
+target_link_libraries(smoke_tests PRIVATE ccsim_render ccsim_test_support GTest::gtest_main)
+target_compile_definitions(smoke_tests PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}" CCSIM_EXE="$<TARGET_FILE:ccsim>")
+add_dependencies(smoke_tests ccsim)
+add_test(NAME smoke COMMAND smoke_tests)
+set_tests_properties(smoke PROPERTIES LABELS fast TIMEOUT 300)

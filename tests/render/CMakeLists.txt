@@ -6,5 +6,6 @@ ccsim_add_test(render_tests
     render_errors_test.cpp
     image_io_test.cpp
     video_writer_test.cpp
+    plot_render_test.cpp
     render_test_support.cpp
   LIBS ccsim_render)

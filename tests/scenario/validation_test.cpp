@@ -165,3 +165,21 @@ TEST_F(Validation, OverrideErrorsPointAtTheCommandLine) {
   EXPECT_TRUE(hasError(errors, "<command line --set #1>:1:1: system.base.mass_kg: ", "out of range"));
   EXPECT_TRUE(hasError(errors, "<command line --set #2>:1:1: render.widht: ", "did you mean 'width'?"));
 }
+
+TEST_F(Validation, MsaaTwoIsRejectedBecauseLlvmpipeGivesFour) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  msaa: 2\n")), at(20, 9) + "render.msaa: ",
+                       "must be 0 or 1 (off) or 4, got 2"));
+}
+
+TEST_F(Validation, JointGoalIsRequiredOnlyByJointPd) {
+  auto lines = ccsim::test::minimalLines();
+  lines.pop_back();  // drop trajectory.joint_goal_deg (line 18)
+  EXPECT_TRUE(hasError(loadErrors(dir, ccsim::test::joinLines(lines)), at(17, 3) + "trajectory.joint_goal_deg: ",
+                       "missing required key"));
+  EXPECT_TRUE(loadErrors(dir, ccsim::test::joinLines(lines) + "controller:\n  law: ccc\n").empty());
+}
+
+TEST_F(Validation, ContactNormalMustBeUnit) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withLine(15, "    position_m: [0, 1.2]\n    contact_normal: [0, 2]")),
+                       at(16, 21) + "system.target.contact_normal: ", "must be a unit vector"));
+}

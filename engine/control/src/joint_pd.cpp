@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ccsim/control/task_law.hpp"
 #include "ccsim/control/trajectory.hpp"
 
 namespace ccsim::control {
@@ -67,7 +68,7 @@ void JointPdController::update(const ports::SensorReadings& r, bool spacecraft_t
 
 std::unique_ptr<Controller> makeController(const scenario::Scenario& s) {
   if (s.controller.law == "joint_pd") return std::make_unique<JointPdController>(s);
-  throw std::invalid_argument("unknown control law '" + s.controller.law + "'");
+  return makeTaskSpaceController(s);
 }
 
 }  // namespace ccsim::control

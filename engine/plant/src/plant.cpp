@@ -5,6 +5,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -36,6 +37,28 @@ void configureForSpace(btMultiBody& mb) {
 
 }  // namespace
 
+// Collects the deepest penetrating point of a contact query (distance < 0 only: the query also
+// reports separated points within its threshold).
+struct DeepestPoint : btCollisionWorld::ContactResultCallback {
+  bool found = false;
+  btVector3 on_a, on_b, normal_on_b;
+  btScalar distance = 0;
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
+    const btScalar d = cp.getDistance();
+    if (d >= 0 || (found && d >= distance)) return 0;
+    // The callback may see the pair in either order: report everything with the EE as A.
+    const bool swapped = a->getCollisionObject() != ee_object;
+    found = true;
+    distance = d;
+    on_a = swapped ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA();
+    on_b = swapped ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB();
+    normal_on_b = swapped ? -cp.m_normalWorldOnB : cp.m_normalWorldOnB;
+    return 0;
+  }
+  const btCollisionObject* ee_object = nullptr;
+};
+
 struct Plant::Impl {
   const scenario::Scenario& sc;
   btDefaultCollisionConfiguration collision_config;
@@ -45,6 +68,14 @@ struct Plant::Impl {
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   std::unique_ptr<btMultiBody> chaser;
   std::unique_ptr<btMultiBody> target;
+  // Contact geometry: a sphere at the EE tip and the target's box, queried on the current state with
+  // Bullet's narrow phase; they are not in the world, so the solver never makes contacts of its own.
+  static constexpr double kTipRadius_m = 0.01;
+  btSphereShape tip_shape{btScalar(kTipRadius_m)};
+  std::unique_ptr<btBoxShape> target_shape;
+  btCollisionObject tip_object, target_object;
+  btVector3 contact_force_on_ee{0, 0, 0}, contact_point_W{0, 0, 0};
+  bool in_contact = false;
   int n_wheels = 0;
   int n_joints = 0;
   long steps = 0;
@@ -58,6 +89,10 @@ struct Plant::Impl {
     world.setGravity(btVector3(0, 0, 0));
     buildChaser();
     buildTarget();
+    tip_object.setCollisionShape(&tip_shape);
+    const auto& ts = sc.system.target.size_m;
+    target_shape = std::make_unique<btBoxShape>(btVector3(btScalar(ts[0] / 2), btScalar(ts[1] / 2), btScalar(0.1)));
+    target_object.setCollisionShape(target_shape.get());
     command.wheel_torque_Nm.assign(n_wheels, 0.0);
     command.joint_torque_Nm.assign(n_joints, 0.0);
   }
@@ -125,6 +160,49 @@ struct Plant::Impl {
   void applyCommand() {
     for (int w = 0; w < n_wheels; ++w) chaser->addJointTorque(w, btScalar(command.wheel_torque_Nm[w]));
     for (int j = 0; j < n_joints; ++j) chaser->addJointTorque(n_wheels + j, btScalar(command.joint_torque_Nm[j]));
+    if (in_contact) {  // equal and opposite, each with its moment about the body's CoM
+      const int last = n_wheels + n_joints - 1;
+      const btVector3 r_ee = contact_point_W - local_origin[last + 1];
+      chaser->addLinkForce(last, contact_force_on_ee);
+      chaser->addLinkTorque(last, r_ee.cross(contact_force_on_ee));
+      const btVector3 r_t = contact_point_W - target->getBasePos();
+      target->addBaseForce(-contact_force_on_ee);
+      target->addBaseTorque(r_t.cross(-contact_force_on_ee));
+    }
+  }
+
+  // The paper's spring-damper normal force F = k_e δ + b_e δ̇ while δ > 0, never pulling, from Bullet's
+  // collision detection on the current state. Sets the force applied before the next step.
+  void computeContact(PlantState& s) {
+    const int last = n_wheels + n_joints - 1;
+    const btQuaternion link_to_world = world_to_local[last + 1].inverse();
+    const btVector3 axis = quatRotate(link_to_world, btVector3(0, 1, 0));
+    const btVector3 ee(btScalar(s.ee.position_m[0]), btScalar(s.ee.position_m[1]), 0);
+    tip_object.setWorldTransform(btTransform(link_to_world, ee - btScalar(kTipRadius_m) * axis));
+    target_object.setWorldTransform(btTransform(target->getWorldToBaseRot().inverse(), target->getBasePos()));
+    DeepestPoint hit;
+    hit.ee_object = &tip_object;
+    world.contactPairTest(&tip_object, &target_object, hit);
+    in_contact = false;
+    s.contact_force_N = 0;
+    s.contact_force_W_N = {0, 0};
+    if (!hit.found) return;
+    const btVector3 n = hit.normal_on_b;  // from the target towards the EE
+    const btVector3 p = (hit.on_a + hit.on_b) * btScalar(0.5);
+    // Velocities of the contact point on each body.
+    const btVector3 v_ee = quatRotate(link_to_world, vel_local[last + 1]) +
+                           quatRotate(link_to_world, omega_local[last + 1]).cross(p - local_origin[last + 1]);
+    const btVector3 v_t = target->getBaseVel() + target->getBaseOmega().cross(p - target->getBasePos());
+    const double depth = -hit.distance;
+    const double depth_rate = -(v_ee - v_t).dot(n);
+    const auto& c = sc.system.contact;
+    const double f = std::max(0.0, c.stiffness_Npm * depth + c.damping_Nspm * depth_rate);
+    if (f <= 0) return;
+    in_contact = true;
+    contact_point_W = p;
+    contact_force_on_ee = btScalar(f) * n;
+    s.contact_force_N = f;
+    s.contact_force_W_N = {-contact_force_on_ee.x(), -contact_force_on_ee.y()};  // EE on target
   }
 
   // Adds one body's momentum (CoM velocity v, rate w, position r) to the totals.
@@ -195,7 +273,7 @@ struct Plant::Impl {
     s.target_velocity_mps = {vt.x(), vt.y()};
     s.target_rate_radps = target->getBaseOmega().z();
     addMomentum(s, target->getBaseMass(), target->getBaseInertia().z(), pt, vt, s.target_rate_radps);
-    s.contact_force_N = 0;
+    computeContact(s);
   }
 
   void checkFinite(const PlantState& s) const {

@@ -4,10 +4,12 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "ccsim/render/renderer.hpp"
+#include "plot_draw.hpp"
 #include "shader.hpp"
 
 namespace ccsim::render::detail {
@@ -71,11 +73,22 @@ Overlay::~Overlay() {
   ImGui::DestroyContext(context_);
 }
 
-void Overlay::draw(const std::vector<std::string>& caption_lines) {
+void Overlay::draw(const std::vector<std::string>& caption_lines, const std::vector<PlotPanel>& panels,
+                   bool caption_as_title) {
   ContextScope scope(context_);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
-  if (!caption_lines.empty()) {
+  // Panels go to the background list: under the caption window, over the scene.
+  ImDrawList& panel_list = *ImGui::GetBackgroundDrawList();
+  for (const auto& panel : panels) drawPlot(panel_list, ImGui::GetFont(), ImGui::GetFontSize(), panel);
+  if (caption_as_title) {
+    float y = kMarginPx;
+    for (const auto& line : caption_lines) {
+      panel_list.AddText(ImGui::GetFont(), ImGui::GetFontSize() * 1.1f, ImVec2(std::round(kMarginPx * 2), y),
+                         IM_COL32(25, 27, 32, 255), line.c_str(), line.c_str() + line.size());
+      y += ImGui::GetFontSize() * 1.35f;
+    }
+  } else if (!caption_lines.empty()) {
     // Fixed size and position: an auto-resizing window is invisible on its first frame.
     const ImGuiStyle& style = ImGui::GetStyle();
     float text_width_px = 0.0f;

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "ccsim/render/plot.hpp"
+
 struct ImGuiContext;
 
 namespace ccsim::render::detail {
@@ -15,8 +17,10 @@ class Overlay {
   Overlay(const Overlay&) = delete;
   Overlay& operator=(const Overlay&) = delete;
 
-  // Draws the caption into the currently bound framebuffer.
-  void draw(const std::vector<std::string>& caption_lines);
+  // Draws the plot panels, then the caption, into the currently bound framebuffer.
+  // `caption_as_title`: the lines are drawn as plain dark text (a figure title on paper), not in a window.
+  void draw(const std::vector<std::string>& caption_lines, const std::vector<PlotPanel>& panels = {},
+            bool caption_as_title = false);
 
  private:
   ImGuiContext* context_ = nullptr;

@@ -85,6 +85,7 @@ struct Renderer::Impl {
 
   // Per-frame buffers, reused across frames.
   std::vector<DrawItem> opaque, transparent;
+  std::vector<SceneBody> strip_bodies;
   std::vector<float> line_points;
   std::vector<std::uint8_t> readback;
   Image image;
@@ -100,7 +101,44 @@ struct Renderer::Impl {
   void loadMeshes();
   const detail::GpuMesh& meshFor(const SceneBody& body);
   void render(const SceneSnapshot& scene);
+  void renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
+                   const std::vector<std::string>& caption_lines);
+  void resolveAndRead(double t_s);
 };
+
+namespace {
+
+// A strip's segments as boxes: local +y along the segment, x across (width), z up (thickness).
+void stripToBoxes(const SceneStrip& strip, std::vector<SceneBody>& out) {
+  for (std::size_t i = 1; i < strip.nodes_m.size(); ++i) {
+    const Vec3 a = strip.nodes_m[i - 1], b = strip.nodes_m[i];
+    const Vec3 d = detail::sub(b, a);
+    const double len = detail::norm(d);
+    if (!(len > 1e-9) || !std::isfinite(len)) continue;
+    const Vec3 u = detail::scale(d, 1.0 / len);
+    // Rotation taking +y onto u: axis y x u, angle acos(y . u).
+    const Vec3 axis{u[2], 0.0, -u[0]};
+    const double s_len = detail::norm(axis);
+    const double angle = std::atan2(s_len, u[1]);
+    std::array<double, 4> q{1, 0, 0, 0};
+    if (s_len > 1e-12) {
+      const double h = std::sin(angle / 2) / s_len;
+      q = {std::cos(angle / 2), axis[0] * h, axis[1] * h, axis[2] * h};
+    } else if (u[1] < 0) {
+      q = {0, 0, 0, 1};  // half turn about z
+    }
+    SceneBody body;
+    body.name = strip.name;
+    body.shape = Shape::Box;
+    body.position_m = detail::scale(detail::add(a, b), 0.5);
+    body.quaternion_wxyz = q;
+    body.size_m = {strip.width_m, len + strip.width_m, strip.thickness_m};  // overlap: no gaps at bends
+    body.color_rgba = strip.color_rgba;
+    out.push_back(body);
+  }
+}
+
+}  // namespace
 
 Renderer::Impl::Impl(const RendererConfig& c) : config(c) {
   if (config.width <= 0 || config.height <= 0) {
@@ -317,7 +355,9 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   opaque.clear();
   transparent.clear();
   Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-  for (const SceneBody& body : scene.bodies) {
+  strip_bodies.clear();
+  for (const SceneStrip& strip : scene.strips) stripToBoxes(strip, strip_bodies);
+  auto addBody = [&](const SceneBody& body) {
     const detail::GpuMesh& mesh = meshFor(body);
     const Mat3 r = detail::rotationFromQuaternion(body.quaternion_wxyz);
     const Vec3 s = body.shape == Shape::Sphere ? Vec3{body.size_m[0], body.size_m[0], body.size_m[0]} : body.size_m;
@@ -350,8 +390,10 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
     item.color = body.color_rgba;
     item.view_depth_m = detail::norm(detail::sub(body.position_m, eye));
     (body.color_rgba[3] < 1.0f ? transparent : opaque).push_back(item);
-  }
-  const bool has_bodies = !scene.bodies.empty();
+  };
+  for (const SceneBody& body : scene.bodies) addBody(body);
+  for (const SceneBody& body : strip_bodies) addBody(body);
+  const bool has_bodies = !scene.bodies.empty() || !strip_bodies.empty();
   const double table_z_m = has_bodies ? lo[2] - kTableGap_m : 0.0;
 
   // Light: orthographic, fitted to the bodies' bounds extended down to the table.
@@ -506,8 +548,28 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
 
   // Overlay, drawn into the same (multisampled) target.
   glDisable(GL_DEPTH_TEST);
-  overlay->draw(scene.caption_lines);
+  overlay->draw(scene.caption_lines, scene.panels);
+  resolveAndRead(scene.t_s);
+}
 
+void Renderer::Impl::renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
+                                 const std::vector<std::string>& caption_lines) {
+  gl->makeCurrent();
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  const bool msaa = config.msaa_samples > 1;
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa_fbo : resolve_fbo);
+  glViewport(0, 0, config.width, config.height);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(background_rgb[0], background_rgb[1], background_rgb[2], 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glDisable(GL_DEPTH_TEST);
+  overlay->draw(caption_lines, panels, true);
+  resolveAndRead(0.0);
+}
+
+void Renderer::Impl::resolveAndRead(double t_s) {
+  const bool msaa = config.msaa_samples > 1;
   if (msaa) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
@@ -529,7 +591,7 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   if (err != GL_NO_ERROR) {
     char buf[16];
     std::snprintf(buf, sizeof buf, "0x%04x", err);
-    throw RenderError(std::string("GL error ") + buf + " while rendering frame at t=" + std::to_string(scene.t_s));
+    throw RenderError(std::string("GL error ") + buf + " while rendering frame at t=" + std::to_string(t_s));
   }
   // glReadPixels is bottom-up; Image is top-down.
   const std::size_t row_bytes = static_cast<std::size_t>(config.width) * 4;
@@ -546,6 +608,12 @@ const ContextInfo& Renderer::info() const { return impl_->info; }
 
 const Image& Renderer::render(const SceneSnapshot& scene) {
   impl_->render(scene);
+  return impl_->image;
+}
+
+const Image& Renderer::renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
+                                   const std::vector<std::string>& caption_lines) {
+  impl_->renderPlots(panels, background_rgb, caption_lines);
   return impl_->image;
 }
 

@@ -84,6 +84,13 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.system.target = Target{number(target, "mass_kg"), number(target, "inertia_kgm2"), vec2(target, "size_m"),
                            vec2(target, "position_m"), number(target, "angle_deg") * kDegToRad,
                            vec2(target, "velocity_mps"), number(target, "angular_velocity_dps") * kDegToRad};
+  auto& tg = s.system.target;
+  tg.contact_point_m = target.find("contact_point_m") ? vec2(target, "contact_point_m") : Vec2{0, -tg.size_m[1] / 2};
+  tg.contact_normal = vec2(target, "contact_normal");
+  const double n_len = std::hypot(tg.contact_normal[0], tg.contact_normal[1]);
+  if (std::fabs(n_len - 1.0) > 1e-9)
+    errors.push_back(diagnostic(at(target, "contact_normal").origin, "system.target.contact_normal",
+                                "must be a unit vector, has length " + std::to_string(n_len)));
   const Node& contact = at(sys, "contact");
   s.system.contact = Contact{number(contact, "stiffness_Npm"), number(contact, "damping_Nspm")};
 
@@ -95,6 +102,24 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
                                        number(at(ctl, "joint_pd"), "damping_ratio")};
   s.controller.attitude = JointPdGains{number(at(ctl, "attitude"), "natural_frequency_radps"),
                                        number(at(ctl, "attitude"), "damping_ratio")};
+  auto spec = [&](const Node& n) {
+    return SecondOrderSpec{number(n, "natural_frequency_radps"), number(n, "damping_ratio")};
+  };
+  s.controller.mbpd = spec(at(ctl, "mbpd"));
+  s.controller.impedance = spec(at(ctl, "impedance"));
+  s.controller.impedance_mass_factor = number(at(ctl, "impedance"), "desired_mass_factor");
+  const Node& ccc = at(ctl, "ccc");
+  auto& c = s.controller.ccc;
+  c.free_space = spec(at(ccc, "free_space"));
+  c.free_space_mass_kg = number(at(ccc, "free_space"), "desired_mass_kg");
+  c.contact = spec(at(ccc, "contact"));
+  c.contact_mass_factor = number(at(ccc, "contact"), "desired_mass_factor");
+  c.desired_force_N = number(ccc, "desired_force_N");
+  c.a1 = number(ccc, "a1");
+  c.a2 = number(ccc, "a2");
+  c.contact_threshold_N = number(ccc, "contact_threshold_N");
+  c.exact_force = flag(ccc, "exact_force");
+  c.force_compensation = text(ccc, "force_compensation");
   checkRate(ctl, "manipulator_rate_hz", s.simulation.step_s, errors);
   checkRate(ctl, "spacecraft_rate_hz", s.simulation.step_s, errors);
   if (s.controller.spacecraft_rate_hz > s.controller.manipulator_rate_hz)
@@ -104,11 +129,23 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   const Node& traj = at(root, "trajectory");
   s.trajectory.start_s = number(traj, "start_s");
   s.trajectory.duration_s = number(traj, "duration_s");
-  s.trajectory.joint_goal_rad = numbers(traj, "joint_goal_deg", kDegToRad);
-  if (s.trajectory.joint_goal_rad.size() != n_links)
-    errors.push_back(diagnostic(at(traj, "joint_goal_deg").origin, "trajectory.joint_goal_deg",
-                                "expected one angle per link (" + std::to_string(n_links) + "), got " +
-                                    std::to_string(s.trajectory.joint_goal_rad.size())));
+  if (traj.find("joint_goal_deg") != nullptr) {
+    s.trajectory.joint_goal_rad = numbers(traj, "joint_goal_deg", kDegToRad);
+    if (s.trajectory.joint_goal_rad.size() != n_links)
+      errors.push_back(diagnostic(at(traj, "joint_goal_deg").origin, "trajectory.joint_goal_deg",
+                                  "expected one angle per link (" + std::to_string(n_links) + "), got " +
+                                      std::to_string(s.trajectory.joint_goal_rad.size())));
+  } else if (s.controller.law == "joint_pd") {
+    errors.push_back(diagnostic(traj.origin, "trajectory.joint_goal_deg", "missing required key (joint_pd needs it)"));
+  }
+  // Task laws: the path ends at the target's contact point, the EE along the contact normal, unless given.
+  const double ct = std::cos(tg.angle_rad), st = std::sin(tg.angle_rad);
+  const Vec2 contact_W{tg.position_m[0] + ct * tg.contact_point_m[0] - st * tg.contact_point_m[1],
+                       tg.position_m[1] + st * tg.contact_point_m[0] + ct * tg.contact_point_m[1]};
+  s.trajectory.ee_goal_m = traj.find("ee_goal_m") ? vec2(traj, "ee_goal_m") : contact_W;
+  s.trajectory.ee_goal_angle_rad =
+      traj.find("ee_goal_angle_deg") ? number(traj, "ee_goal_angle_deg") * kDegToRad
+                                     : tg.angle_rad + std::atan2(tg.contact_normal[1], tg.contact_normal[0]);
 
   const Node& render = at(root, "render");
   s.render.enabled = flag(render, "enabled");
@@ -123,7 +160,26 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.render.font_path = text(render, "font");
   s.render.font_size_px = number(render, "font_size_px");
   const Node& cam = at(render, "camera");
-  s.render.camera = CameraSpec{text(cam, "preset"), vec3(cam, "eye_m"), vec3(cam, "target_m"), number(cam, "fov_y_deg")};
+  s.render.camera = CameraSpec{text(cam, "preset"), vec3(cam, "eye_m"), vec3(cam, "target_m"), number(cam, "fov_y_deg"),
+                               number(cam, "follow_height_m"), {}};
+  for (const auto& k : at(cam, "keyframes").items) {
+    CameraKeyframe kf{number(k, "t_s"), vec3(k, "eye_m"), vec3(k, "target_m"), number(k, "fov_y_deg")};
+    if (!s.render.camera.keyframes.empty() && !(kf.t_s > s.render.camera.keyframes.back().t_s))
+      errors.push_back(diagnostic(at(k, "t_s").origin, "render.camera.keyframes.t_s",
+                                  "keyframe times must increase, got " + at(k, "t_s").scalar + " after " +
+                                      std::to_string(s.render.camera.keyframes.back().t_s)));
+    s.render.camera.keyframes.push_back(kf);
+  }
+  s.render.caption = flag(render, "caption");
+  s.render.ee_path = flag(render, "ee_path");
+  for (const auto& p : at(render, "panels").items) {
+    const auto r = numbers(p, "rect");
+    s.render.panels.push_back(PlotPanelSpec{text(p, "plot"), {r.at(0), r.at(1), r.at(2), r.at(3)}, number(p, "window_s")});
+    if (r[0] + r[2] > 1.0 + 1e-9 || r[1] + r[3] > 1.0 + 1e-9 || r[2] <= 0 || r[3] <= 0)
+      errors.push_back(diagnostic(at(p, "rect").origin, "render.panels.rect",
+                                  "the panel must have a positive size and lie inside the frame (left + width <= 1, "
+                                  "top + height <= 1)"));
+  }
 
   const Node& out = at(root, "outputs");
   s.outputs.telemetry_every_ticks = integer(out, "telemetry_every_ticks");
@@ -132,6 +188,16 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.outputs.video_crf = integer(out, "video_crf");
   s.outputs.video_preset = text(out, "video_preset");
   s.outputs.video_threads = integer(out, "video_threads");
+  s.outputs.snapshot_times_s = numbers(out, "snapshot_times_s");
+  s.outputs.fig8 = flag(out, "fig8");
+  s.outputs.fig8_times_s = numbers(out, "fig8_times_s");
+  if (!s.outputs.fig8_times_s.empty() && s.outputs.fig8_times_s.size() != 3)
+    errors.push_back(diagnostic(at(out, "fig8_times_s").origin, "outputs.fig8_times_s",
+                                "expected no times (automatic) or three, got " +
+                                    std::to_string(s.outputs.fig8_times_s.size())));
+  s.outputs.plots = flag(out, "plots");
+  const auto ps = numbers(out, "plot_size_px");
+  s.outputs.plot_size_px = {static_cast<int>(ps.at(0)), static_cast<int>(ps.at(1))};
 
   if (!errors.empty()) throw ScenarioError(errors);
   return s;

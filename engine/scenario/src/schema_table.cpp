@@ -72,6 +72,12 @@ Field list(std::string key, std::string doc, int min_items, int max_items, std::
   return f;
 }
 
+// An optional key with no default: absent means "derived" (its doc says from what).
+Field optional(Field f) {
+  f.required = false;
+  return f;
+}
+
 Field buildSchema() {
   const Range angle_deg = between(-3600, 3600);
   return section("", "a ccsim scenario", {
@@ -116,6 +122,9 @@ Field buildSchema() {
         num("angle_deg", "initial attitude (deg)", "0", angle_deg),
         vec("velocity_mps", "initial velocity, world (m/s)", 2, "[0, 0]"),
         num("angular_velocity_dps", "initial angular rate (deg/s)", "0"),
+        optional(vec("contact_point_m", "where the EE meets the target, target frame (m); default: the middle "
+                     "of its -y face, [0, -size_m[1]/2]", 2, "")),
+        vec("contact_normal", "unit contact normal into the target, target frame", 2, "[0, 1]"),
       }, true),
       section("contact", "compliant EE–target contact (linear spring-damper normal force)", {
         num("stiffness_Npm", "normal stiffness k_e (N/m)", "1.0e6", positive()),
@@ -123,22 +132,58 @@ Field buildSchema() {
       }),
     }, true),
     section("controller", "the control law and its loops", {
-      choice("law", "control law", "joint_pd", {"joint_pd"}),
+      choice("law", "control law: joint_pd (baseline), mbpd (eqs. 81–84), impedance (85–90), ccc (38–76)",
+             "joint_pd", {"joint_pd", "mbpd", "impedance", "ccc"}),
       num("manipulator_rate_hz", "rate of the joint-torque loop (Hz)", "1000", Range{0.0, 1.0e5, true, false}),
-      num("spacecraft_rate_hz", "rate of the wheel-torque (attitude) loop (Hz)", "1000", Range{0.0, 1.0e5, true, false}),
+      num("spacecraft_rate_hz", "rate of the wheel-torque (attitude) loop (Hz); slower: torque and attitude held",
+          "1000", Range{0.0, 1.0e5, true, false}),
+      section("attitude", "spacecraft attitude loop (eqs. 53–54; joint_pd's wheel PD)", {
+        num("natural_frequency_radps", "ω_n,b (rad/s)", "0.6", positive()),
+        num("damping_ratio", "ζ_b", "1.0", positive()),
+      }),
       section("joint_pd", "joint_pd: per-joint PD on the path, gains from the joint's own inertia", {
         num("natural_frequency_radps", "closed-loop natural frequency (rad/s)", "2.0", positive()),
         num("damping_ratio", "closed-loop damping ratio", "1.0", positive()),
       }),
-      section("attitude", "joint_pd: reaction-wheel PD holding the initial base attitude", {
-        num("natural_frequency_radps", "closed-loop natural frequency (rad/s)", "0.6", positive()),
-        num("damping_ratio", "closed-loop damping ratio", "1.0", positive()),
+      section("mbpd", "model-based PD (eqs. 81–84): unit-mass PD on [θ_b, x_e]", {
+        num("natural_frequency_radps", "ω_n (rad/s)", "0.6", positive()),
+        num("damping_ratio", "ζ", "1.0", positive()),
+      }),
+      section("impedance", "classical impedance (eqs. 85–90), the same gains on all of [θ_b, x_e]", {
+        num("natural_frequency_radps", "ω_n (rad/s)", "7.5", positive()),
+        num("damping_ratio", "ζ", "1.0", positive()),
+        num("desired_mass_factor", "m_d / m_d,min (eq. 90 uses 2)", "2", Range{1.0, 1.0e6, false, false}),
+      }),
+      section("ccc", "Coordinated Compliant Control (eqs. 38–49, 66–76)", {
+        section("free_space", "EE gains in free space (eqs. 58–60)", {
+          num("natural_frequency_radps", "ω_n,e^f (rad/s)", "0.6", positive()),
+          num("damping_ratio", "ζ_e^f", "1.0", positive()),
+          num("desired_mass_kg", "m_d,e^f, arbitrary > 0 (kg)", "1.0", positive()),
+        }),
+        section("contact", "EE gains in contact (eqs. 67–70)", {
+          num("natural_frequency_radps", "ω_n,e^c (rad/s)", "7.5", positive()),
+          num("damping_ratio", "ζ_e^c", "1.0", positive()),
+          num("desired_mass_factor", "m_d,e^c / m_d,e,min^c", "2", Range{1.0, 1.0e6, false, false}),
+        }),
+        num("desired_force_N", "f_d, desired steady contact force (N) (eq. 66)", "1.0", nonNegative()),
+        num("a1", "blending parameter a1 (eq. 75), large", "1.0e12", positive()),
+        num("a2", "blending parameter a2 (eq. 75), small", "1.0e-12", positive()),
+        num("contact_threshold_N", "measured |F| at or below this is not contact (sensor noise, docs/control.md)",
+            "0", nonNegative()),
+        boolean("exact_force", "scale F_des so the steady wall force is f_d instead of f_d k_e/(K_p + k_e)", "false"),
+        choice("force_compensation", "eq. 38's force term: cancel (+J̄e*ᵀF, removes the contact force), "
+               "literal (−J̄e*ᵀF as printed), none", "cancel", {"cancel", "literal", "none"}),
       }),
     }),
-    section("trajectory", "the desired path (quintic rest-to-rest)", {
+    section("trajectory", "the desired path (quintic rest-to-rest, eq. 57 with its sign fixed)", {
       num("start_s", "when the motion starts (s)", "0", nonNegative()),
       num("duration_s", "duration of the motion (s)", "", positive()),
-      numbers("joint_goal_deg", "joint_pd: final relative joint angles (deg), one per link", "", 1, 7, angle_deg),
+      optional(numbers("joint_goal_deg", "joint_pd: final relative joint angles (deg), one per link", "", 1, 7,
+                       angle_deg)),
+      optional(vec("ee_goal_m", "task laws: EE path end, world (m); default: the target's contact point at t = 0",
+                   2, "")),
+      optional(num("ee_goal_angle_deg", "task laws: EE angle at the path end (deg); default: along the contact normal",
+                   "", angle_deg)),
     }, true),
     section("render", "offscreen frames", {
       boolean("enabled", "render frames at all (false: telemetry only, like --no-render)", "true"),
@@ -149,12 +194,34 @@ Field buildSchema() {
       path("font", "TTF font of the overlays", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"),
       num("font_size_px", "overlay font size (px)", "18", between(6, 96)),
       section("camera", "the view", {
-        choice("preset", "top_down (like the paper's Fig. 8), oblique, or custom (eye/target below)",
-               "top_down", {"top_down", "oblique", "custom"}),
+        choice("preset", "top_down (like the paper's Fig. 8), oblique, follow_ee (looks down at the end effector), "
+               "or custom (eye/target below)", "top_down", {"top_down", "oblique", "follow_ee", "custom"}),
         vec("eye_m", "custom: camera position, world (m)", 3, "[0, 0.5, 6]"),
         vec("target_m", "custom: point looked at, world (m)", 3, "[0, 0.5, 0]"),
         num("fov_y_deg", "vertical field of view (deg)", "40", Range{1.0, 170.0, false, false}),
+        num("follow_height_m", "follow_ee: camera height above the end effector (m)", "1.6",
+            Range{0.05, 1000.0, false, false}),
+        list("keyframes", "camera keyframes over time: when given they override the preset; eye, target and "
+             "field of view are interpolated (smoothstep) between neighbours and held before the first and "
+             "after the last", 0, 1000, {
+          num("t_s", "time of the keyframe (s), increasing", "", nonNegative()),
+          vec("eye_m", "camera position, world (m)", 3, ""),
+          vec("target_m", "point looked at, world (m)", 3, ""),
+          num("fov_y_deg", "vertical field of view (deg)", "40", Range{1.0, 170.0, false, false}),
+        }, false),
       }),
+      boolean("caption", "draw the caption (time, phase, controller) top-left", "true"),
+      boolean("ee_path", "draw the end effector's path so far in every frame", "true"),
+      list("panels", "live plot panels drawn over the frames (none by default)", 0, 16, {
+        choice("plot", "what the panel shows: force (true, measured, f_d; Fig. 4/5), ee_error (x and y; Fig. 6 a-b), "
+               "ee_error_x, ee_error_y, "
+               "ee_angle_error (Fig. 6 c), attitude_error (Fig. 6 d), joint_torques, wheel_torques (Fig. 7)", "",
+               {"force", "ee_error", "ee_error_x", "ee_error_y", "ee_angle_error", "attitude_error", "joint_torques",
+                "wheel_torques"}),
+        vec("rect", "left, top, width, height as fractions of the frame (0..1)", 4, "[0.62, 0.03, 0.36, 0.3]",
+            between(0, 1)),
+        num("window_s", "time axis span: the last window_s seconds (0: the whole run)", "0", nonNegative()),
+      }, false),
     }),
     section("outputs", "what a run writes besides telemetry.csv, summary.json and scenario.yaml", {
       integer("telemetry_every_ticks", "one telemetry row every N manipulator control ticks", "1", between(1, 1.0e6)),
@@ -165,6 +232,14 @@ Field buildSchema() {
       choice("video_preset", "libx264 speed preset", "veryfast",
              {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow"}),
       integer("video_threads", "encoder threads (the file is bit-identical for a fixed count)", "1", between(1, 16)),
+      numbers("snapshot_times_s", "also write snapshots/frame_NNNNNN.png at these times (s): the frame "
+              "k = round(t fps)", "[]", 0, 10000, nonNegative()),
+      boolean("fig8", "write fig8.png: the paper's Fig. 8, (a) initial position, (b) free-space motion, (c) contact",
+              "true"),
+      numbers("fig8_times_s", "times of Fig. 8's three panels (s); empty: from the run's phases", "[]", 0, 3,
+              nonNegative()),
+      boolean("plots", "write plots/: force.png (Figs. 4/5), errors.png (Fig. 6), torques.png (Fig. 7)", "true"),
+      vec("plot_size_px", "width and height of each plots/ PNG (px)", 2, "[1600, 1000]", between(64, 8192)),
     }),
   });
 }

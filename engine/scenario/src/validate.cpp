@@ -300,7 +300,8 @@ void markdownSection(std::ostringstream& out, const Field& f, const std::string&
           std::string allowed = g.type == Type::Enum ? choicesText(g) : rangeText(g.range);
           if (g.even) allowed += allowed.empty() ? "even" : ", even";
           out << "| `" << g.key << "` | " << typeName(g) << " | "
-              << (g.default_yaml.empty() ? "**required**" : "`" + g.default_yaml + "`") << " | " << allowed
+              << (!g.default_yaml.empty() ? "`" + g.default_yaml + "`" : g.required ? "**required**" : "derived")
+              << " | " << allowed
               << " | " << g.doc << " |\n";
         }
       }

@@ -23,6 +23,9 @@ void Sensors::sample(const plant::PlantState& truth, ports::SensorReadings& out)
   out.ee_angle_rad = truth.ee.angle_rad;
   out.target_position_m = truth.target.position_m;
   out.target_angle_rad = truth.target.angle_rad;
+  out.target_velocity_mps = truth.target_velocity_mps;
+  out.target_rate_radps = truth.target_rate_radps;
+  out.contact_force_W_N = truth.contact_force_W_N;
   out.contact_force_N = truth.contact_force_N;
 }
 

@@ -7,17 +7,14 @@
 #include <cstdlib>
 #include <fstream>
 #include <memory>
-#include <optional>
 
 #include "ccsim/control/controller.hpp"
 #include "ccsim/plant/plant.hpp"
-#include "ccsim/render/image_io.hpp"
-#include "ccsim/render/renderer.hpp"
 #include "ccsim/sensors/sensors.hpp"
+#include "ccsim/sim/frame_sink.hpp"
 #include "ccsim/sim/json.hpp"
 #include "ccsim/sim/output_dir.hpp"
 #include "ccsim/sim/progress.hpp"
-#include "ccsim/sim/scene_builder.hpp"
 #include "ccsim/sim/telemetry.hpp"
 #include "ccsim/version.hpp"
 
@@ -78,48 +75,6 @@ std::string phaseText(double t, const scenario::Trajectory& tr) {
   return "holding";
 }
 
-class FrameSink {
- public:
-  FrameSink(const scenario::Scenario& s, const fs::path& dir, render::Renderer& r)
-      : s_(s), dir_(dir), renderer_(r) {
-    if (s.outputs.snapshot_every_frames > 0) fs::create_directories(dir / "snapshots");
-    if (s.outputs.video) {
-      render::VideoConfig vc;
-      vc.width = s.render.width;
-      vc.height = s.render.height;
-      vc.fps = s.render.fps;
-      vc.crf = s.outputs.video_crf;
-      vc.preset = s.outputs.video_preset;
-      vc.threads = s.outputs.video_threads;
-      video_ = std::make_unique<render::VideoWriter>((dir / "video.mp4").string(), vc);
-    }
-  }
-
-  void frame(long k, const plant::PlantState& st, const std::string& law) {
-    char t_line[64];
-    std::snprintf(t_line, sizeof t_line, "t = %6.2f s", st.t_s);
-    const auto scene = buildScene(s_, st, {std::string("ccsim ") + kVersion + "  |  " + s_.name, t_line,
-                                           "controller: " + law, "phase: " + phaseText(st.t_s, s_.trajectory)});
-    const render::Image& img = renderer_.render(scene);
-    if (s_.outputs.snapshot_every_frames > 0 && k % s_.outputs.snapshot_every_frames == 0) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%06ld.png", k);
-      render::writePng((dir_ / "snapshots" / name).string(), img);
-    }
-    if (video_) video_->addFrame(img);
-  }
-
-  void finish() {
-    if (video_) video_->finish();
-  }
-
- private:
-  const scenario::Scenario& s_;
-  fs::path dir_;
-  render::Renderer& renderer_;
-  std::unique_ptr<render::VideoWriter> video_;
-};
-
 void writeText(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -145,19 +100,10 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   sensors::Sensors sensors(s);
   auto controller = control::makeController(s);
   const bool rendering = opt.render && s.render.enabled;
-  std::optional<render::Renderer> renderer;
-  if (rendering) {
-    render::RendererConfig rc;
-    rc.width = s.render.width;
-    rc.height = s.render.height;
-    rc.msaa_samples = s.render.msaa;
-    rc.fps = s.render.fps;
-    rc.shader_dir = (dataDir() / "shaders").string();
-    rc.font_path = s.render.font_path;
-    rc.font_size_px = static_cast<float>(s.render.font_size_px);
-    renderer.emplace(rc);
-  }
+  const auto columns = telemetryColumns(s);
+  FrameSink frames(s, columns, dataDir(), rendering);
   StagedOutputDir out(opt.out_dir, opt.force);
+  frames.open(out.staging());
   writeText(out.staging() / "scenario.yaml",
             "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
             "# Source: " + s.source_path + "\n" + scenario::emitYaml(loaded.effective));
@@ -166,22 +112,21 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   const long n_steps = std::lround(s.simulation.duration_s / dt);
   const long ctrl_every = std::lround(1.0 / (s.controller.manipulator_rate_hz * dt));
   const long sc_every = std::lround(1.0 / (s.controller.spacecraft_rate_hz * dt));
-  const long n_frames = rendering ? static_cast<long>(std::floor(s.simulation.duration_s * s.render.fps + 1e-9)) : 0;
+  const long n_frames = static_cast<long>(std::floor(s.simulation.duration_s * s.render.fps + 1e-9));
 
-  CsvWriter csv((out.staging() / "telemetry.csv").string(), telemetryColumns(s));
+  CsvWriter csv((out.staging() / "telemetry.csv").string(), columns);
   std::vector<double> row(csv.columns());
   ports::SensorReadings readings;
   ports::ActuatorCommand command;
   Metrics metrics;
   Progress progress(s.simulation.duration_s, opt.quiet);
-  std::unique_ptr<FrameSink> frames;
-  if (rendering) frames = std::make_unique<FrameSink>(s, out.staging(), *renderer);
   const std::string law = controller->name();
   const std::size_t n_joints = s.system.arm.links.size();
   const double attitude_ref = s.system.base.angle_rad;
 
   long next_frame = 0;
-  if (n_frames > 0) frames->frame(next_frame++, plant.state(), law);
+  auto info = [&](double t) { return FrameInfo{law, phaseText(t, s.trajectory)}; };
+  if (n_frames > 0) frames.frame(next_frame++, plant.state(), info(0.0));
   plant::PlantState previous;
   long tick = 0;
   for (long k = 0; k < n_steps; ++k) {
@@ -209,6 +154,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
                          st.contact_force_N, st.momentum_Ns[0], st.momentum_Ns[1], st.angular_momentum_z_Nms})
           row[c++] = v;
         csv.row(row);
+        frames.record(row);
       }
       for (std::size_t j = 0; j < n_joints; ++j)
         metrics.max_joint_error_deg = std::max(
@@ -225,14 +171,14 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
       const double t_now = plant.time_s();
       if (t_frame > t_now + 1e-12) break;
       const double alpha = (t_frame - previous.t_s) / (t_now - previous.t_s);
-      frames->frame(next_frame++, interpolate(previous, plant.state(), std::clamp(alpha, 0.0, 1.0)), law);
+      frames.frame(next_frame++, interpolate(previous, plant.state(), std::clamp(alpha, 0.0, 1.0)), info(t_frame));
     }
   }
   const plant::PlantState& final_state = plant.state();
   metrics.observe(final_state, std::remainder(final_state.base.angle_rad - attitude_ref, 2 * M_PI) * kRadToDeg);
   progress.finish();
   csv.close();
-  if (frames) frames->finish();
+  frames.finish();
 
   double final_joint_error_deg = 0;
   for (std::size_t j = 0; j < n_joints; ++j)
@@ -254,11 +200,11 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   summary.set("attitude.max_error_deg", metrics.max_attitude_error_deg);
   summary.set("joints.max_tracking_error_deg", metrics.max_joint_error_deg);
   summary.set("joints.final_error_deg", final_joint_error_deg);
-  summary.set("render.frames", next_frame);
+  summary.set("render.frames", rendering ? next_frame : 0L);
   summary.set("render.video", rendering && s.outputs.video);
   writeText(out.staging() / "summary.json", summary.dump());
   out.commit();
-  return RunResult{out.final(), n_steps, next_frame, wall_s};
+  return RunResult{out.final(), n_steps, rendering ? next_frame : 0L, wall_s};
 }
 
 }  // namespace ccsim::sim

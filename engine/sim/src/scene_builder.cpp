@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ccsim/sim/camera.hpp"
+
 namespace ccsim::sim {
 namespace {
 
@@ -89,7 +91,7 @@ render::SceneSnapshot buildScene(const scenario::Scenario& s, const plant::Plant
                                  std::vector<std::string> caption) {
   render::SceneSnapshot scene;
   scene.t_s = st.t_s;
-  scene.camera = cameraFor(s);
+  scene.camera = cameraAt(s, st);
   scene.caption_lines = std::move(caption);
   const auto& sys = s.system;
   constexpr std::array<float, 4> kBase{0.78f, 0.80f, 0.84f, 1}, kLink{0.93f, 0.55f, 0.16f, 1},

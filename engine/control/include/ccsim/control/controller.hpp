@@ -14,6 +14,10 @@ namespace ccsim::control {
 struct ControlTargets {
   std::vector<double> joint_angle_rad;  // desired joint angles (empty if the law has none)
   double base_angle_rad = 0;            // desired attitude
+  std::vector<double> ee_pose;          // desired EE pose x_e,d: planar [x, y, θ] (empty for joint laws)
+  std::vector<double> ee_error;         // e_e = x_e − x_e,d as the controller measured it
+  double contact_weight = 0;            // w2 of eq. 75 (0 free space … 1 contact)
+  double desired_force_N = 0;           // |F_des| of eq. 66
 };
 
 class Controller {

@@ -32,6 +32,7 @@ struct PlantState {
   std::array<double, 2> target_velocity_mps{};
   double target_rate_radps = 0;
   double contact_force_N = 0;                  // true normal force, EE on target (>0 pressing)
+  std::array<double, 2> contact_force_W_N{};   // the same force as a vector in W (EE on target)
   std::array<double, 2> momentum_Ns{};         // total linear momentum of every body
   double angular_momentum_z_Nms = 0;           // total angular momentum about the world origin
   double momentum_scale_Ns = 0;                // sum of the bodies' |m v|: the scale for relative drift

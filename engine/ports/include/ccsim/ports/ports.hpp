@@ -20,7 +20,12 @@ struct SensorReadings {
   double ee_angle_rad = 0;
   std::array<double, 2> target_position_m{};   // camera
   double target_angle_rad = 0;
-  double contact_force_N = 0;                  // wrist F/T: force the EE exerts on the target, >0 pressing
+  std::array<double, 2> target_velocity_mps{};
+  double target_rate_radps = 0;
+  // Wrist F/T sensor: the force the EE exerts ON THE TARGET (positive pressing), world frame,
+  // and its magnitude along the contact normal.
+  std::array<double, 2> contact_force_W_N{};
+  double contact_force_N = 0;
 };
 
 // What the controller commands: reaction-wheel torques (on the wheel, reacting on the base)

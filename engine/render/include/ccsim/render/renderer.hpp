@@ -46,6 +46,10 @@ class Renderer {
   const ContextInfo& info() const;
   // Draws the snapshot and reads it back. The returned image stays valid until the next call.
   const Image& render(const SceneSnapshot& scene);  // throws RenderError
+  // Draws only plot panels (and caption lines, top-left) on a plain background of the frame's size:
+  // the standalone figures (plots/*.png). Same plotting code as the overlay panels.
+  const Image& renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
+                           const std::vector<std::string>& caption_lines = {});
 
  private:
   struct Impl;

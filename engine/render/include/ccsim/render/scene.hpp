@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "ccsim/render/plot.hpp"
+
 namespace ccsim::render {
 
 enum class Shape : std::uint8_t { Box, Cylinder, Sphere, Mesh };
@@ -28,6 +30,17 @@ struct ScenePolyline {
   float width_px = 2.0f;
 };
 
+// A deformable strip (the soft-body panel): a chain of nodes drawn as boxes between neighbours,
+// `width_m` across (in the plane of motion) and `thickness_m` high, so it is lit and casts a shadow.
+// Redrawn from its nodes every frame.
+struct SceneStrip {
+  std::string name;
+  std::vector<std::array<double, 3>> nodes_m;  // world positions, >= 2 to be drawn
+  double width_m = 0.02;
+  double thickness_m = 0.05;
+  std::array<float, 4> color_rgba{0.85f, 0.80f, 0.35f, 1.0f};
+};
+
 struct Camera {
   std::array<double, 3> eye_m{0, 0.5, 6};
   std::array<double, 3> target_m{0, 0.5, 0};
@@ -40,7 +53,9 @@ struct SceneSnapshot {
   Camera camera;
   std::vector<SceneBody> bodies;
   std::vector<ScenePolyline> polylines;
+  std::vector<SceneStrip> strips;
   std::vector<std::string> caption_lines;   // drawn by the ImGui overlay, top-left
+  std::vector<PlotPanel> panels;            // live plots drawn by the overlay, in pixels of the frame
 };
 
 // An RGBA8 image, rows top-down, tightly packed (stride = 4 * width).

@@ -58,6 +58,8 @@ struct Target {
   double angle_rad = 0;
   Vec2 velocity_mps{};
   double angular_velocity_radps = 0;
+  Vec2 contact_point_m{};        // target frame (derived from size_m when not given)
+  Vec2 contact_normal{0, 1};     // unit, target frame, into the target
 };
 
 struct Contact {
@@ -79,25 +81,64 @@ struct JointPdGains {
   double damping_ratio = 1.0;
 };
 
+struct SecondOrderSpec {
+  double natural_frequency_radps = 1;
+  double damping_ratio = 1;
+};
+
+struct CccSpec {
+  SecondOrderSpec free_space{0.6, 1.0};
+  double free_space_mass_kg = 1.0;
+  SecondOrderSpec contact{7.5, 1.0};
+  double contact_mass_factor = 2.0;
+  double desired_force_N = 1.0;
+  double a1 = 1e12, a2 = 1e-12;
+  double contact_threshold_N = 0;
+  bool exact_force = false;
+  std::string force_compensation = "cancel";
+};
+
 struct Controller {
   std::string law = "joint_pd";
   double manipulator_rate_hz = 1000;
   double spacecraft_rate_hz = 1000;
   JointPdGains joint_pd;
   JointPdGains attitude;
+  SecondOrderSpec mbpd{0.6, 1.0};
+  SecondOrderSpec impedance{7.5, 1.0};
+  double impedance_mass_factor = 2.0;
+  CccSpec ccc;
 };
 
 struct Trajectory {
   double start_s = 0;
   double duration_s = 0;
   std::vector<double> joint_goal_rad;  // joint_pd: final joint angles
+  Vec2 ee_goal_m{};                    // task laws: path end (derived: the contact point at t = 0)
+  double ee_goal_angle_rad = 0;        // derived: along the contact normal
+};
+
+struct CameraKeyframe {
+  double t_s = 0;
+  Vec3 eye_m{};
+  Vec3 target_m{};
+  double fov_y_deg = 40;
 };
 
 struct CameraSpec {
-  std::string preset = "top_down";
+  std::string preset = "top_down";   // top_down, oblique, follow_ee, custom
   Vec3 eye_m{};       // used when preset == custom
   Vec3 target_m{};
   double fov_y_deg = 40;
+  double follow_height_m = 1.6;      // follow_ee: height above the EE
+  std::vector<CameraKeyframe> keyframes;  // non-empty: overrides the preset; t_s increasing
+};
+
+// A live plot over the frames; rect is (left, top, width, height) as fractions of the frame.
+struct PlotPanelSpec {
+  std::string plot;   // force, ee_error, ee_angle_error, attitude_error, joint_torques, wheel_torques
+  std::array<double, 4> rect{0.62, 0.03, 0.36, 0.3};
+  double window_s = 0;  // 0: whole run
 };
 
 struct Render {
@@ -109,6 +150,9 @@ struct Render {
   std::string font_path;       // resolved absolute path
   double font_size_px = 18;
   CameraSpec camera;
+  bool caption = true;
+  bool ee_path = true;
+  std::vector<PlotPanelSpec> panels;
 };
 
 struct Outputs {
@@ -118,6 +162,11 @@ struct Outputs {
   int video_crf = 20;
   std::string video_preset = "veryfast";
   int video_threads = 1;
+  std::vector<double> snapshot_times_s;   // extra snapshots at these times (nearest frame)
+  bool fig8 = true;
+  std::vector<double> fig8_times_s;       // empty or 3: the panels' times; empty: from the run's phases
+  bool plots = true;
+  std::array<int, 2> plot_size_px{1600, 1000};
 };
 
 struct Scenario {

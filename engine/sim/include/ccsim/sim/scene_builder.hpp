@@ -13,7 +13,8 @@ namespace ccsim::sim {
 // (angles along the shorter way). Frames are taken at t = k / fps exactly, between plant steps.
 plant::PlantState interpolate(const plant::PlantState& a, const plant::PlantState& b, double alpha);
 
-// The camera of the scenario's preset, framing the chaser and the target.
+// The camera of the scenario's preset, framing the chaser and the target (top_down, oblique, custom;
+// follow_ee and keyframes need the state: see camera.hpp's cameraAt, which buildScene uses).
 render::Camera cameraFor(const scenario::Scenario& s);
 
 render::SceneSnapshot buildScene(const scenario::Scenario& s, const plant::PlantState& state,

@@ -1,0 +1,54 @@
+// The planar Description of a scenario's system (paper Table I conventions), docs/model.md.
+#include <Eigen/Geometry>
+#include <stdexcept>
+
+#include "ccsim/model/from_scenario.hpp"
+
+namespace ccsim::model {
+
+namespace {
+
+// Planar bodies only use I_zz; the same value is put on x and y so the tensor is a valid spatial one too.
+Eigen::Matrix3d isotropic(double I_kgm2) { return I_kgm2 * Eigen::Matrix3d::Identity(); }
+
+}  // namespace
+
+Description describe(const scenario::System& system) {
+  if (system.dimension != "planar")
+    throw std::invalid_argument("model::describe: only planar systems are supported (got '" + system.dimension + "')");
+  Description d;
+  d.dimension = Dimension::Planar;
+  d.base.mass_kg = system.base.mass_kg;
+  d.base.inertia_kgm2 = isotropic(system.base.inertia_kgm2);
+  for (const auto& w : system.wheels) {
+    WheelDescription wd;
+    wd.axis_B = Eigen::Vector3d::UnitZ();
+    wd.position_B = Eigen::Vector3d::Zero();  // the scenario puts the wheel CoM at the base CoM
+    wd.mass_kg = w.mass_kg;                   // the scenario's mass, 0 allowed (the plant's 1e-9 kg is Bullet's)
+    wd.spin_inertia_kgm2 = w.inertia_kgm2;
+    wd.transverse_inertia_kgm2 = 0.5 * w.inertia_kgm2;  // thin disc; irrelevant in the plane
+    d.wheels.push_back(wd);
+  }
+  // Link i: frame origin at joint i, +y along the link (q = 0: along base +y), CoM at (0, r_i), next joint
+  // at (0, r_i + l_i); joint 1 at r0 = mount_m in the base frame.
+  double prev_length_m = 0;
+  for (std::size_t i = 0; i < system.arm.links.size(); ++i) {
+    const auto& l = system.arm.links[i];
+    LinkDescription ld;
+    ld.joint_position_parent_m = i == 0 ? Eigen::Vector3d(system.arm.mount_m[0], system.arm.mount_m[1], 0)
+                                        : Eigen::Vector3d(0, prev_length_m, 0);
+    ld.joint_rotation_parent = Eigen::Matrix3d::Identity();
+    ld.axis = Eigen::Vector3d::UnitZ();
+    ld.inertia.mass_kg = l.mass_kg;
+    ld.inertia.com_m = Eigen::Vector3d(0, l.joint_to_com_m, 0);
+    ld.inertia.inertia_kgm2 = isotropic(l.inertia_kgm2);
+    d.links.push_back(ld);
+    prev_length_m = l.joint_to_com_m + l.com_to_next_m;
+  }
+  // EE at the end of the last link, its x axis along the link: +90° about z from the link frame.
+  d.ee_position_last_m = Eigen::Vector3d(0, prev_length_m, 0);
+  d.ee_rotation_last = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return d;
+}
+
+}  // namespace ccsim::model

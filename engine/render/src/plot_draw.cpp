@@ -1,0 +1,291 @@
+#include "plot_draw.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace ccsim::render {
+
+std::vector<double> niceTicks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo) || target < 1) return ticks;
+  const double raw = (hi - lo) / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  const double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9; k += 1.0) {
+    const double v = k * step;
+    ticks.push_back(std::fabs(v) < step * 1e-9 ? 0.0 : v);
+    if (ticks.size() > 100) break;
+  }
+  return ticks;
+}
+
+std::string tickLabel(double value, double step) {
+  int decimals = 0;
+  if (step > 0 && std::isfinite(step)) decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 9);
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  std::string s(buf);
+  if (s.find_first_not_of("-0.") == std::string::npos) s = "0";  // no "-0.00"
+  return s;
+}
+
+}  // namespace ccsim::render
+
+namespace ccsim::render::detail {
+namespace {
+
+ImU32 rgba(const std::array<float, 4>& c, float alpha_scale = 1.0f) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], c[3] * alpha_scale));
+}
+
+struct Theme {
+  ImU32 background, border, text, dim, grid, axis;
+};
+
+Theme themeFor(PlotTheme t) {
+  if (t == PlotTheme::Light)
+    return {IM_COL32(255, 255, 255, 255), IM_COL32(200, 202, 208, 255), IM_COL32(25, 27, 32, 255),
+            IM_COL32(85, 88, 96, 255),    IM_COL32(0, 0, 0, 26),        IM_COL32(60, 62, 70, 255)};
+  return {IM_COL32(12, 14, 20, 200),    IM_COL32(255, 255, 255, 40), IM_COL32(236, 238, 244, 255),
+          IM_COL32(178, 184, 196, 255), IM_COL32(255, 255, 255, 30), IM_COL32(255, 255, 255, 120)};
+}
+
+// Data range of every finite point, or false when there is none.
+bool dataRange(const PlotPanel& p, double& x0, double& x1, double& y0, double& y1) {
+  x0 = y0 = INFINITY;
+  x1 = y1 = -INFINITY;
+  for (const auto& s : p.series) {
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      x0 = std::min(x0, double(s.x[i]));
+      x1 = std::max(x1, double(s.x[i]));
+      y0 = std::min(y0, double(s.y[i]));
+      y1 = std::max(y1, double(s.y[i]));
+    }
+  }
+  return x0 <= x1;
+}
+
+void widen(double& lo, double& hi) {
+  if (hi - lo > 1e-12 * std::max(1.0, std::fabs(lo))) return;
+  const double pad = std::max(1e-3, std::fabs(lo) * 0.1);
+  lo -= pad;
+  hi += pad;
+}
+
+// Along a polyline, dashes of `on` px with gaps of `off` px.
+void dashedPolyline(ImDrawList& dl, const std::vector<ImVec2>& pts, ImU32 col, float width, float on, float off) {
+  float phase = 0.0f;  // distance into the current on+off period
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const ImVec2 a = pts[i - 1], b = pts[i];
+    const float dx = b.x - a.x, dy = b.y - a.y;
+    const float len = std::sqrt(dx * dx + dy * dy);
+    float pos = 0.0f;
+    while (pos < len) {
+      const bool drawing = phase < on;
+      const float left = drawing ? on - phase : on + off - phase;
+      const float step = std::min(left, len - pos);
+      if (drawing) {
+        const float t0 = pos / len, t1 = (pos + step) / len;
+        dl.AddLine(ImVec2(a.x + dx * t0, a.y + dy * t0), ImVec2(a.x + dx * t1, a.y + dy * t1), col, width);
+      }
+      pos += step;
+      phase += step;
+      if (phase >= on + off) phase -= on + off;
+    }
+  }
+}
+
+}  // namespace
+
+void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
+  const Theme th = themeFor(p.theme);
+  const float fs = font_px * p.font_scale;      // text size
+  const float small = fs * 0.86f;               // tick labels
+  const float pad = std::round(fs * 0.55f);
+  const ImVec2 p0(p.x_px, p.y_px), p1(p.x_px + p.width_px, p.y_px + p.height_px);
+  dl.AddRectFilled(p0, p1, th.background, 6.0f);
+  dl.AddRect(p0, p1, th.border, 6.0f);
+  dl.PushClipRect(p0, p1, true);
+
+  auto textSize = [&](float size, const std::string& s) {
+    return font->CalcTextSizeA(size, 1e9f, 0.0f, s.c_str(), s.c_str() + s.size());
+  };
+  auto text = [&](float size, ImVec2 at, ImU32 col, const std::string& s) {
+    dl.AddText(font, size, ImVec2(std::round(at.x), std::round(at.y)), col, s.c_str(), s.c_str() + s.size());
+  };
+
+  // Title row, then the legend (wrapping), then the plot area with the y label above its axis.
+  float y = p0.y + pad;
+  if (!p.title.empty()) {
+    text(fs, ImVec2(p0.x + pad, y), th.text, p.title);
+    y += fs * 1.2f;
+  }
+  {
+    const float swatch = fs * 1.4f;
+    float x = p0.x + pad;
+    bool any = false;
+    for (const auto& s : p.series) {
+      if (s.label.empty()) continue;
+      const float w = swatch + fs * 0.35f + textSize(small, s.label).x + fs * 0.9f;
+      if (any && x + w > p1.x - pad) {
+        x = p0.x + pad;
+        y += small * 1.25f;
+      }
+      const float cy = y + small * 0.55f;
+      if (s.dashed)
+        dashedPolyline(dl, {ImVec2(x, cy), ImVec2(x + swatch, cy)}, rgba(s.color_rgba), s.width_px, 5, 3);
+      else
+        dl.AddLine(ImVec2(x, cy), ImVec2(x + swatch, cy), rgba(s.color_rgba), std::max(2.0f, s.width_px));
+      text(small, ImVec2(x + swatch + fs * 0.35f, y), th.dim, s.label);
+      x += w;
+      any = true;
+    }
+    if (any) y += small * 1.35f;
+  }
+  if (!p.y_label.empty()) {
+    text(small, ImVec2(p0.x + pad, y), th.dim, p.y_label);
+    y += small * 1.3f;
+  }
+
+  double x0, x1, y0, y1;
+  const bool has_data = dataRange(p, x0, x1, y0, y1);
+  if (!has_data) {
+    x0 = 0;
+    x1 = 1;
+    y0 = 0;
+    y1 = 1;
+  } else {
+    const double pad_y = 0.08 * (y1 - y0);
+    y0 -= pad_y;
+    y1 += pad_y;
+  }
+  if (std::isfinite(p.x_min)) x0 = p.x_min;
+  if (std::isfinite(p.x_max)) x1 = p.x_max;
+  if (std::isfinite(p.y_min)) y0 = p.y_min;
+  if (std::isfinite(p.y_max)) y1 = p.y_max;
+  widen(x0, x1);
+  widen(y0, y1);
+
+  // Plot area: left margin fits the widest y tick label.
+  const float x_label_h = p.x_label.empty() ? 0.0f : small * 1.2f;
+  const float bottom = p1.y - pad - x_label_h - small * 1.25f;
+  const float top = y + small * 0.3f;
+  const float avail_h = bottom - top;
+  const int y_target = std::clamp(static_cast<int>(avail_h / (small * 2.6f)), 2, 8);
+  const auto yt = niceTicks(y0, y1, y_target);
+  const double y_step = yt.size() >= 2 ? yt[1] - yt[0] : (y1 - y0);
+  float label_w = 0.0f;
+  for (double v : yt) label_w = std::max(label_w, textSize(small, tickLabel(v, y_step)).x);
+  const float left = p0.x + pad + label_w + fs * 0.4f;
+  const float right = p1.x - pad - fs * 0.6f;
+  if (!(right - left > 8.0f) || !(avail_h > 8.0f)) {
+    dl.PopClipRect();
+    return;
+  }
+  const int x_target = std::clamp(static_cast<int>((right - left) / (small * 5.5f)), 2, 10);
+  const auto xt = niceTicks(x0, x1, x_target);
+  const double x_step = xt.size() >= 2 ? xt[1] - xt[0] : (x1 - x0);
+  auto sx = [&](double v) { return static_cast<float>(left + (v - x0) / (x1 - x0) * (right - left)); };
+  auto sy = [&](double v) { return static_cast<float>(bottom - (v - y0) / (y1 - y0) * (bottom - top)); };
+
+  for (double v : yt) {
+    const float py = std::round(sy(v)) + 0.5f;
+    dl.AddLine(ImVec2(left, py), ImVec2(right, py), th.grid, 1.0f);
+    const std::string s = tickLabel(v, y_step);
+    text(small, ImVec2(left - fs * 0.3f - textSize(small, s).x, py - small * 0.5f), th.dim, s);
+  }
+  for (double v : xt) {
+    const float px = std::round(sx(v)) + 0.5f;
+    dl.AddLine(ImVec2(px, top), ImVec2(px, bottom), th.grid, 1.0f);
+    dl.AddLine(ImVec2(px, bottom), ImVec2(px, bottom + fs * 0.25f), th.axis, 1.0f);
+    const std::string s = tickLabel(v, x_step);
+    text(small, ImVec2(px - textSize(small, s).x * 0.5f, bottom + fs * 0.3f), th.dim, s);
+  }
+  if (y0 < 0 && y1 > 0) {  // the zero line, a little stronger than the grid
+    const float py = std::round(sy(0.0)) + 0.5f;
+    dl.AddLine(ImVec2(left, py), ImVec2(right, py), th.grid, 1.5f);
+  }
+  dl.AddLine(ImVec2(left, bottom), ImVec2(right, bottom), th.axis, 1.0f);
+  dl.AddLine(ImVec2(left, top), ImVec2(left, bottom), th.axis, 1.0f);
+  if (!p.x_label.empty()) {
+    const float w = textSize(small, p.x_label).x;
+    text(small, ImVec2((left + right) * 0.5f - w * 0.5f, p1.y - pad - small * 1.05f), th.dim, p.x_label);
+  }
+
+  dl.PushClipRect(ImVec2(left, top - 1), ImVec2(right + 1, bottom + 1), true);
+  std::vector<ImVec2> run;
+  for (const auto& s : p.series) {
+    const std::size_t n = std::min(s.x.size(), s.y.size());
+    const ImU32 col = rgba(s.color_rgba);
+    auto flush = [&] {
+      if (run.size() >= 2) {
+        if (s.dashed)
+          dashedPolyline(dl, run, col, s.width_px, 9.0f, 6.0f);
+        else
+          dl.AddPolyline(run.data(), static_cast<int>(run.size()), col, ImDrawFlags_None, s.width_px);
+      } else if (run.size() == 1) {
+        dl.AddCircleFilled(run[0], s.width_px, col);
+      }
+      run.clear();
+    };
+    // Dense series: per pixel column keep the first, min, max and last point (the envelope stays, spikes too).
+    int column = -1 << 30;
+    float cmin = 0, cmax = 0, cfirst = 0, clast = 0;
+    std::size_t in_column = 0;
+    auto emitColumn = [&] {
+      if (in_column == 0) return;
+      const float cx = static_cast<float>(column) + 0.5f;
+      run.emplace_back(cx, cfirst);
+      if (in_column > 1) {
+        const bool rising = clast < cfirst;  // screen y grows downwards
+        run.emplace_back(cx, rising ? cmax : cmin);
+        run.emplace_back(cx, rising ? cmin : cmax);
+        run.emplace_back(cx, clast);
+      }
+      in_column = 0;
+    };
+    const bool dense = n > static_cast<std::size_t>(2 * (right - left));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        emitColumn();
+        flush();
+        continue;
+      }
+      const float px = sx(s.x[i]), py = sy(s.y[i]);
+      if (!dense) {
+        run.emplace_back(px, py);
+        continue;
+      }
+      const int c = static_cast<int>(std::floor(px));
+      if (c != column) {
+        emitColumn();
+        column = c;
+        cfirst = cmin = cmax = py;
+      }
+      cmin = std::min(cmin, py);
+      cmax = std::max(cmax, py);
+      clast = py;
+      ++in_column;
+    }
+    emitColumn();
+    flush();
+  }
+  if (std::isfinite(p.cursor_x) && p.cursor_x >= x0 && p.cursor_x <= x1) {
+    const float px = std::round(sx(p.cursor_x)) + 0.5f;
+    dl.AddLine(ImVec2(px, top), ImVec2(px, bottom), th.axis, 1.0f);
+  }
+  dl.PopClipRect();
+  if (!has_data) {
+    const float w = textSize(fs, p.no_data_text).x;
+    text(fs, ImVec2((left + right) * 0.5f - w * 0.5f, (top + bottom) * 0.5f - fs * 0.5f), th.dim, p.no_data_text);
+  }
+  dl.PopClipRect();
+}
+
+}  // namespace ccsim::render::detail

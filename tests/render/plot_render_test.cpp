@@ -1,0 +1,200 @@
+// Plot panels: tick maths, drawing as overlay panels and as standalone figures, a golden image and determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "ccsim/render/image_io.hpp"
+#include "ccsim/render/plot.hpp"
+#include "ccsim/render/renderer.hpp"
+#include "render_test_support.hpp"
+
+namespace ccsim::render {
+namespace {
+
+// Same golden metric as render_scene_test.cpp (docs/render.md).
+constexpr int kGoldenThreshold = 12;
+constexpr double kGoldenMaxFraction = 1e-4;
+
+PlotPanel forcePanel(float x, float y, float w, float h, PlotTheme theme) {
+  PlotPanel p;
+  p.x_px = x;
+  p.y_px = y;
+  p.width_px = w;
+  p.height_px = h;
+  p.title = "Contact force";
+  p.y_label = "F (N)";
+  p.theme = theme;
+  PlotSeries truth, measured, desired;
+  truth.label = "true";
+  truth.color_rgba = {0.35f, 0.68f, 1.0f, 1};
+  measured.label = "measured";
+  measured.color_rgba = {0.90f, 0.50f, 0.05f, 1};
+  desired.label = "desired f_d";
+  desired.dashed = true;
+  desired.color_rgba = theme == PlotTheme::Dark ? std::array<float, 4>{0.92f, 0.92f, 0.95f, 1}
+                                                : std::array<float, 4>{0.15f, 0.15f, 0.18f, 1};
+  for (int i = 0; i <= 400; ++i) {
+    const float t = static_cast<float>(i) * 0.01f;
+    const float f = t < 1.0f ? 0.0f : 5.0f * (1.0f - std::exp(-(t - 1.0f) * 3.0f));
+    truth.x.push_back(t);
+    truth.y.push_back(f);
+    measured.x.push_back(t);
+    measured.y.push_back(f + 0.3f * std::sin(t * 40.0f));
+    desired.x.push_back(t);
+    desired.y.push_back(t < 1.0f ? 0.0f : 5.0f);
+  }
+  p.series = {truth, measured, desired};
+  p.cursor_x = 3.0;
+  return p;
+}
+
+SceneSnapshot overlayScene() {
+  SceneSnapshot scene = test::makeTestScene();
+  scene.panels.push_back(forcePanel(170, 8, 142, 110, PlotTheme::Dark));
+  PlotPanel empty;
+  empty.x_px = 170;
+  empty.y_px = 124;
+  empty.width_px = 142;
+  empty.height_px = 80;
+  empty.title = "EE error";
+  empty.y_label = "error (mm)";
+  empty.no_data_text = "no data";
+  scene.panels.push_back(empty);
+  SceneStrip strip;
+  strip.name = "panel";
+  for (int i = 0; i <= 8; ++i)
+    strip.nodes_m.push_back({0.2 + 0.06 * i, -0.5 + 0.02 * std::sin(i * 0.8), 0.05});
+  scene.strips.push_back(strip);
+  return scene;
+}
+
+void checkGolden(const Image& actual, const std::string& name) {
+  const std::filesystem::path golden = std::filesystem::path(CCSIM_SOURCE_DIR) / "tests" / "golden" / name;
+  const char* update = std::getenv("CCSIM_UPDATE_GOLDEN");
+  if (update != nullptr && std::string(update) == "1") {
+    std::filesystem::create_directories(golden.parent_path());
+    writePng(golden.string(), actual, 9);
+    GTEST_SKIP() << "regenerated " << golden;
+  }
+  ASSERT_TRUE(std::filesystem::exists(golden))
+      << golden << " is missing; regenerate with CCSIM_UPDATE_GOLDEN=1 (docs/render.md)";
+  const Image expected = readPng(golden.string());
+  const test::ImageDiff d = test::compareImages(actual, expected, kGoldenThreshold);
+  ASSERT_TRUE(d.same_size) << "golden is " << expected.width << "x" << expected.height;
+  if (d.identical) return;
+  std::cout << "golden " << golden << ": not byte-identical: " << d.describe() << "\n";
+  if (d.fraction_over > kGoldenMaxFraction) {
+    const auto out_dir = std::filesystem::path(CCSIM_BINARY_DIR) / "render_golden";
+    std::filesystem::create_directories(out_dir);
+    const std::string stem = std::filesystem::path(name).stem().string();
+    const auto actual_path = out_dir / (stem + ".actual.png");
+    const auto diff_path = out_dir / (stem + ".diff.png");
+    writePng(actual_path.string(), actual);
+    writePng(diff_path.string(), test::diffImage(actual, expected));
+    ADD_FAILURE() << "image differs from " << golden << ": " << d.describe() << "\n  actual: " << actual_path
+                  << "\n  diff:   " << diff_path;
+  }
+}
+
+TEST(PlotTicks, AreNiceAndCoverTheRange) {
+  EXPECT_EQ(niceTicks(0, 10, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  EXPECT_EQ(niceTicks(-0.3, 0.3, 4), (std::vector<double>{-0.2, 0.0, 0.2}));
+  const auto t = niceTicks(0.013, 0.087, 4);
+  ASSERT_GE(t.size(), 3u);
+  EXPECT_NEAR(t[1] - t[0], 0.02, 1e-12);
+  EXPECT_TRUE(niceTicks(1, 1, 5).empty());
+  EXPECT_TRUE(niceTicks(NAN, 1, 5).empty());
+}
+
+TEST(PlotTicks, LabelsUseTheStepsPrecision) {
+  EXPECT_EQ(tickLabel(0.05, 0.05), "0.05");
+  EXPECT_EQ(tickLabel(1.5, 0.5), "1.5");
+  EXPECT_EQ(tickLabel(200, 100), "200");
+  EXPECT_EQ(tickLabel(-1e-17, 0.1), "0");
+}
+
+TEST(PlotRender, OverlayPanelsAreDrawnWhereAsked) {
+  Renderer renderer(test::makeConfig(320, 240));
+  SceneSnapshot scene = overlayScene();
+  scene.strips.clear();
+  const Image with_panels = renderer.render(scene);
+  scene.panels.clear();
+  const test::ImageDiff d = test::compareImages(with_panels, renderer.render(scene), 0);
+  ASSERT_FALSE(d.identical);
+  EXPECT_GE(d.min_x, 170);
+  EXPECT_GE(d.min_y, 8);
+  EXPECT_LE(d.max_x, 170 + 142);
+  EXPECT_LE(d.max_y, 124 + 80);
+}
+
+TEST(PlotRender, StripIsDrawn) {
+  Renderer renderer(test::makeConfig(160, 120));
+  SceneSnapshot scene = test::makeTestScene();
+  const Image without = renderer.render(scene);
+  scene.strips = overlayScene().strips;
+  EXPECT_NE(renderer.render(scene).rgba, without.rgba);
+}
+
+TEST(PlotRender, OverlayMatchesGoldenImage) {
+  Renderer renderer(test::makeConfig(320, 240));
+  checkGolden(renderer.render(overlayScene()), "render_overlay_320x240.png");
+}
+
+TEST(PlotRender, StandaloneFigureMatchesGoldenImage) {
+  Renderer renderer(test::makeConfig(480, 320));
+  const Image& img = renderer.renderPlots({forcePanel(8, 34, 464, 278, PlotTheme::Light)}, {1, 1, 1}, {"Fig. 4"});
+  EXPECT_FALSE(test::isSingleColour(img));
+  EXPECT_EQ(img.rgba[0], 255) << "white paper background";
+  checkGolden(img, "plot_force_480x320.png");
+}
+
+TEST(PlotRender, SameInputGivesIdenticalBytesAcrossRenderers) {
+  Image first, figure;
+  {
+    Renderer renderer(test::makeConfig(320, 240));
+    first = renderer.render(overlayScene());
+    figure = renderer.renderPlots({forcePanel(8, 8, 300, 200, PlotTheme::Light)}, {1, 1, 1});
+    EXPECT_EQ(renderer.render(overlayScene()).rgba, first.rgba);
+  }
+  Renderer other(test::makeConfig(320, 240));
+  EXPECT_EQ(other.render(overlayScene()).rgba, first.rgba);
+  EXPECT_EQ(other.renderPlots({forcePanel(8, 8, 300, 200, PlotTheme::Light)}, {1, 1, 1}).rgba, figure.rgba);
+}
+
+TEST(PlotRender, DenseSeriesKeepsItsSpike) {
+  // 20000 points in a 300 px panel are reduced per pixel column; a one-sample spike must survive.
+  PlotPanel p;
+  p.x_px = 10;
+  p.y_px = 10;
+  p.width_px = 300;
+  p.height_px = 200;
+  p.theme = PlotTheme::Light;
+  p.y_min = 0;
+  p.y_max = 10;
+  PlotSeries s;
+  s.color_rgba = {1, 0, 0, 1};
+  for (int i = 0; i < 20000; ++i) {
+    s.x.push_back(static_cast<float>(i));
+    s.y.push_back(i == 10001 ? 9.5f : 1.0f);
+  }
+  p.series = {s};
+  Renderer renderer(test::makeConfig(320, 240));
+  const Image& img = renderer.renderPlots({p}, {1, 1, 1});
+  // Somewhere in the top part of the plot area there is a red pixel (the spike reaches y = 9.5 of 10).
+  bool red_high = false;
+  for (int y = 20; y < 90 && !red_high; ++y)
+    for (int x = 10; x < 310; ++x) {
+      const std::uint8_t* px = &img.rgba[(static_cast<std::size_t>(y) * 320 + x) * 4];
+      if (px[0] > 200 && px[1] < 80 && px[2] < 80) {
+        red_high = true;
+        break;
+      }
+    }
+  EXPECT_TRUE(red_high);
+}
+
+}  // namespace
+}  // namespace ccsim::render
