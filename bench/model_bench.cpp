@@ -108,3 +108,9 @@ void BM_ComputeDynamicsSpatial7Joints4Wheels(benchmark::State& st) {
 BENCHMARK(BM_ComputeReducedPlanarTableOne)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ComputeReducedSpatial7Joints4Wheels)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ComputeDynamicsSpatial7Joints4Wheels)->Unit(benchmark::kMicrosecond);
+
+// A stand-alone executable by default; define CCSIM_MODEL_BENCH_NO_MAIN when compiling this file into an
+// executable that already has a benchmark main (e.g. next to plant_bench.cpp).
+#ifndef CCSIM_MODEL_BENCH_NO_MAIN
+BENCHMARK_MAIN();
+#endif

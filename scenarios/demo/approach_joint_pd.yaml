@@ -1,5 +1,6 @@
-# Demo: the chaser's arm moves its end effector from (0.55, 0.51) m to 2 cm short of the target's
-# face under the baseline joint_pd law (quintic joint path, reaction wheel holding the attitude).
+# Demo: the chaser's arm moves its end effector from (0.55, 0.41) m towards the target's face under the
+# baseline joint_pd law (quintic joint path, reaction wheel holding the attitude). The joint goal is the
+# IK of the EE 2 cm short of the face with the base at rest; the base recoils, so the EE ends a little off.
 # No contact: the contact-phase laws (MBPD, impedance, CCC) come with scenarios/paper/fig*.yaml.
 extends: ../paper/system.yaml
 
@@ -18,8 +19,8 @@ controller:
 trajectory:
   start_s: 0.5
   duration_s: 8
-  # Inverse kinematics of the EE at (0, 0.98) m, 90 deg, same elbow branch as the start.
-  joint_goal_deg: [28.917, -67.64, 38.723]
+  # Inverse kinematics of the EE at (0, 0.88) m, 90 deg, same elbow branch as the start.
+  joint_goal_deg: [39.588, -95.12, 55.532]
 
 render:
   width: 1280

@@ -5,7 +5,8 @@
 # 0.16 + 0.37 + 0.286 + 0.273 = 1.089 m from the base CoM, but the paper's EE start (0.55, 3.21) m is
 # 3.26 m from the base at the origin, so the printed positions cannot hold together. We keep what the task
 # means — the EE moves by (-0.55, +0.49) m and turns from 95 deg to 90 deg, base at the origin, attitude held —
-# and place it in reach: EE from (0.55, 0.51) m to the contact point (0, 1.0) m, the target's face.
+# and place it in reach: EE from (0.55, 0.41) m to the contact point (0, 0.9) m, the target's face. At the
+# contact the EE is 0.74 m from joint 1 (reach 0.929 m): margin for the base's recoil while pushing.
 system:
   dimension: planar
   base:
@@ -25,15 +26,15 @@ system:
       - {mass_kg: 0.23, inertia_kgm2: 0.028, joint_to_com_m: 0.185, com_to_next_m: 0.185}
       - {mass_kg: 0.38, inertia_kgm2: 0.018, joint_to_com_m: 0.143, com_to_next_m: 0.143}
       - {mass_kg: 1.15, inertia_kgm2: 0.007, joint_to_com_m: 0.129, com_to_next_m: 0.144}
-    # Inverse kinematics of the EE start (0.55, 0.51) m at 95 deg, elbow-right branch (q = 0: arm along base +y).
-    initial_angles_deg: [-57.917, -56.558, 119.475]
+    # Inverse kinematics of the EE start (0.55, 0.41) m at 95 deg, elbow-right branch (q = 0: arm along base +y).
+    initial_angles_deg: [-67.102, -58.359, 130.461]
   target:
     mass_kg: 16.7
     inertia_kgm2: 0.4
     # A uniform square of 16.7 kg with I = 0.4 kg m^2: side sqrt(6 I / m) = 0.379 m.
     size_m: [0.379, 0.379]
-    # CoM half a side above the contact point (0, 1.0) m, so the face the EE meets is at y = 1.0 m.
-    position_m: [0, 1.1895]
+    # CoM half a side above the contact point (0, 0.9) m, so the face the EE meets is at y = 0.9 m.
+    position_m: [0, 1.0895]
     angle_deg: 0
   contact:
     stiffness_Npm: 1.0e6          # k_e = 10^3 kN/m

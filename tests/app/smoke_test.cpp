@@ -1,6 +1,8 @@
 // End to end: `ccsim run` on a short scenario exercises every library and writes every output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -57,7 +59,7 @@ TEST_F(Smoke, TelemetryHasUnitsInTheHeaderAndOneRowPerLoggedTick) {
   std::istringstream csv(readFile(out("a") / "telemetry.csv"));
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("t_s,base_x_m,base_y_m,base_angle_deg,attitude_error_deg", 0), 0u) << header;
+  EXPECT_EQ(header.rfind("t_s,phase,base_x_m,base_y_m,base_angle_deg,attitude_error_deg", 0), 0u) << header;
   for (const char* col : {"ee_x_m", "q1_deg", "q3_desired_deg", "tau2_Nm", "tau_rw1_Nm", "contact_force_N",
                           "momentum_x_Ns", "momentum_y_Ns", "angular_momentum_z_Nms"})
     EXPECT_NE(header.find(col), std::string::npos) << col;
@@ -105,6 +107,37 @@ TEST_F(Smoke, SameScenarioTwiceGivesIdenticalBytes) {
   EXPECT_EQ(withoutTiming(readFile(out("a") / "summary.json")), withoutTiming(readFile(out("b") / "summary.json")));
   EXPECT_EQ(readFile(out("a") / "snapshots/frame_000010.png"), readFile(out("b") / "snapshots/frame_000010.png"));
   EXPECT_EQ(readFile(out("a") / "video.mp4"), readFile(out("b") / "video.mp4"));
+}
+
+TEST_F(Smoke, WritesFig8AndPlotsDeterministically) {
+  ASSERT_EQ(first_.exit_code, 0) << first_.err;
+  const auto fig8 = ccsim::render::readPng((out("a") / "fig8.png").string());
+  EXPECT_GT(fig8.width, 3 * 320);  // three 320x240 panels and two gutters
+  EXPECT_EQ(fig8.height, 240);
+  for (const char* f : {"plots/force.png", "plots/errors.png", "plots/torques.png"}) {
+    ASSERT_TRUE(fs::is_regular_file(out("a") / f)) << f;
+    EXPECT_EQ(readFile(out("a") / f), readFile(out("b") / f)) << f;
+  }
+  EXPECT_EQ(readFile(out("a") / "fig8.png"), readFile(out("b") / "fig8.png"));
+  EXPECT_FALSE(fs::exists(out("c") / "fig8.png"));
+  EXPECT_FALSE(fs::exists(out("c") / "plots"));
+}
+
+TEST_F(Smoke, FirstVideoFrameIsCloseToTheFirstSnapshot) {
+  ASSERT_EQ(first_.exit_code, 0) << first_.err;
+  const auto video = ccsim::render::decodeFirstFrame((out("a") / "video.mp4").string());
+  const auto png = ccsim::render::readPng((out("a") / "snapshots/frame_000000.png").string());
+  ASSERT_EQ(video.width, png.width);
+  ASSERT_EQ(video.height, png.height);
+  double se = 0;
+  long n = 0;
+  for (std::size_t i = 0; i < png.rgba.size(); i += 4)
+    for (std::size_t c = 0; c < 3; ++c, ++n) {
+      const double d = double(video.rgba[i + c]) - double(png.rgba[i + c]);
+      se += d * d;
+    }
+  const double psnr_db = 10.0 * std::log10(255.0 * 255.0 / std::max(se / double(n), 1e-12));
+  EXPECT_GT(psnr_db, 28.0) << "H.264 at crf 20 is lossy (~36 dB) but must show the same picture";
 }
 
 TEST_F(Smoke, RenderingDoesNotChangeThePhysics) {

@@ -159,31 +159,87 @@ TEST(CccOnTheModel, FreeSpaceErrorsFollowTheDesignedCriticallyDampedResponse) {
   EXPECT_LT(worst, 1e-6);
 }
 
-TEST(CccOnTheModel, ContactForceAgainstAWallSettlesToTheDerivedValue) {
-  // The path ends 1 mm beyond a fixed wall at y = 1.0 m, so the EE touches it with a small speed
-  // (paper-notes point 15). In contact the designed loop m_d δ̈ + (K_d + b_e) δ̇ + (K_p + k_e) δ = f_d gives
-  // the steady force f_d k_e / (K_p + k_e) = f_d / 2 with m_d = 2 m_d,min (docs/control.md, point 6).
+namespace {
+
+struct WallRun {
+  double first_contact_s = -1, arrival_speed_mps = 0, peak_N = 0, min_after_N = 1e9, final_N = 0;
+};
+
+// The CCC drives the EE onto a fixed wall at y = 0.9 m along a quintic that ends `overshoot_m` beyond it.
+WallRun runWall(double overshoot_m, double t_end_s, double base_scale = 1.0,
+               const std::string& compensation = "cancel") {
   const auto s = paperCase({{"trajectory.start_s=0"}, {"trajectory.duration_s=5"},
-                            {"trajectory.ee_goal_m=[0, 1.001]"}, {"trajectory.ee_goal_angle_deg=90"},
-                            {"system.target.contact_point_m=[0, 0]"}});
+                            {"controller.ccc.force_compensation=" + compensation},
+                            {"system.base.mass_kg=" + std::to_string(19.7 * base_scale)},
+                            {"system.base.inertia_kgm2=" + std::to_string(0.616 * base_scale)},
+                            {"trajectory.ee_goal_m=[0, " + std::to_string(0.9 + overshoot_m) + "]"},
+                            {"trajectory.ee_goal_angle_deg=90"}, {"system.target.contact_point_m=[0, 0]"}});
   Wall wall;
   wall.present = true;
-  wall.y_m = 1.0;
+  wall.y_m = 0.9;
   ModelPlant plant(s, wall);
   auto law = control::makeTaskSpaceController(s);
   const double dt = 2e-4;
-  double first_contact = -1, min_after = 1e9;
-  const int n = static_cast<int>(std::lround(9.0 / dt));
+  WallRun out;
+  double y_prev = plant.read(plant.state(), 0).ee_position_m[1];
+  const int n = static_cast<int>(std::lround(t_end_s / dt));
   for (int k = 0; k < n; ++k) {
     plant.step(*law, k * dt, dt);
-    if (plant.force() > 0 && first_contact < 0) first_contact = (k + 1) * dt;
-    if (first_contact > 0) min_after = std::min(min_after, plant.force());
+    const double y = plant.read(plant.state(), (k + 1) * dt).ee_position_m[1];
+    if (plant.force() > 0 && out.first_contact_s < 0) {
+      out.first_contact_s = (k + 1) * dt;
+      out.arrival_speed_mps = (y - y_prev) / dt;
+    }
+    if (out.first_contact_s > 0) {
+      out.min_after_N = std::min(out.min_after_N, plant.force());
+      out.peak_N = std::max(out.peak_N, plant.force());
+    }
+    y_prev = y;
   }
-  ASSERT_GT(first_contact, 0) << "the EE never reached the wall";
-  EXPECT_LT(first_contact, 5.0);
-  EXPECT_GT(min_after, 0.0) << "contact was lost";
-  // ~4 s after contact the critically damped 7.5 rad/s transient is below e^-30; what is left is the
-  // chaser recoiling (its base is free), which the exact linearization absorbs.
-  const double expected = 0.5;
-  EXPECT_NEAR(plant.force(), expected, 1e-6 * expected);
+  out.final_N = plant.force();
+  return out;
+}
+
+}  // namespace
+
+TEST(CccOnTheModel, ContactForceAgainstAWallSettlesToTheDerivedValue) {
+  // The path ends 1 µm beyond the wall, so the EE touches it with a very small speed (point 15).
+  // In contact the designed loop m_d δ̈ + (K_d + b_e) δ̇ + (K_p + k_e) δ = f_d gives the steady force
+  // f_d k_e / (K_p + k_e) = f_d / 2 with m_d = 2 m_d,min (docs/control.md, point 6).
+  // The base is made 1000x heavier, so that it does not recede: with the paper's 19.7 kg the first touch's
+  // impulse (~5 N peak) sends it back at ~0.1 m/s and the arm reaches its singularity ~1.6 s later, while the
+  // force is at 0.5016 N (the contact-window limit of paper-notes point 17). The contact loop itself does not
+  // depend on the base's mass.
+  const WallRun r = runWall(1e-6, 9.0, 1000.0);
+  ASSERT_GT(r.first_contact_s, 0) << "the EE never reached the wall";
+  EXPECT_LT(r.first_contact_s, 5.0);
+  EXPECT_GT(r.min_after_N, 0.0) << "contact was lost";
+  // ~4 s after contact the critically damped 7.5 rad/s transient, (1 + ωt) e^{−ωt}, is below 1e-11 of its
+  // size (the first touch peaks at ~5 N); what is left is RK4's error and the heavy base's slow recoil.
+  EXPECT_NEAR(r.final_N, 0.5, 1e-6 * 0.5);
+}
+
+TEST(CccOnTheModel, ImpactPeakIsSetByTheArrivalSpeedAndTheVirtualMass) {
+  // With m_d = 35 556 kg the contact loop barely decelerates the EE at first touch: from δ = 0, δ̇ = v
+  // it gives δ(t) ≈ v t e^{−ω t} (+ the f_d step), whose peak v / (ω e) makes F ≈ k_e v / (ω e) —
+  // 490 N for 1 cm/s. (docs/control.md: the approach speed sets the impact.) f_d's share is ~f_d/2.
+  const WallRun r = runWall(1e-3, 5.2);
+  ASSERT_GT(r.first_contact_s, 0);
+  const double predicted = 1e6 * r.arrival_speed_mps / (7.5 * std::exp(1.0));
+  RecordProperty("arrival_speed_mps", std::to_string(r.arrival_speed_mps));
+  RecordProperty("peak_N", std::to_string(r.peak_N) + " predicted " + std::to_string(predicted));
+  // 5 %: the arrival speed is read from one step's displacement, and b_e δ̇ adds to k_e δ near the peak.
+  EXPECT_NEAR(r.peak_N, predicted, 0.05 * predicted);
+}
+
+TEST(CccOnTheModel, LiteralSignOfEq38CountsTheContactForceTwice) {
+  // paper-notes point 16: with F_ext the force on the target, eq. 38's printed "−J̄e*ᵀ F_ext" adds the contact
+  // force to the EE instead of cancelling it. The same run as the settling test, with the printed sign:
+  // the designed loop no longer holds — the force does not settle to f_d / 2 (or contact is lost).
+  const WallRun r = runWall(1e-6, 9.0, 1000.0, "literal");
+  ASSERT_GT(r.first_contact_s, 0);
+  const bool settled = std::fabs(r.final_N - 0.5) < 0.01 && r.min_after_N > 0;
+  EXPECT_FALSE(settled) << "final " << r.final_N << " N, min after contact " << r.min_after_N << " N";
+  RecordProperty("literal_final_N", std::to_string(r.final_N));
+  RecordProperty("literal_min_after_N", std::to_string(r.min_after_N));
 }

@@ -35,11 +35,13 @@ TEST(ModelAllocation, ComputeReducedAllocatesNothingAfterWarmUp) {
     std::vector<State> states;
     for (int k = 0; k < 10; ++k) states.push_back(randomState(m, rng));
     computeReduced(m, d, states[0]);  // warm-up
+    computeReducedViaCartesian(m, d, states[0]);
     g_allocations = 0;
     g_counting = true;
     for (const auto& s : states) {
       computeDynamics(m, d, s);
       computeReduced(m, d, s);
+      computeReducedViaCartesian(m, d, s);
     }
     g_counting = false;
     EXPECT_EQ(g_allocations.load(), 0) << "nv = " << m.nv();

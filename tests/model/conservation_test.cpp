@@ -113,9 +113,9 @@ TEST(ModelConservation, PlanarMomentumConservedOverThirtySeconds) {
   EXPECT_LT(dr.linear, 1e-9);
   EXPECT_LT(dr.angular, 1e-9);
   EXPECT_LT(dr.energy, 1e-9);
-  RecordProperty("planar_linear", std::to_string(dr.linear));
-  RecordProperty("planar_angular", std::to_string(dr.angular));
-  RecordProperty("planar_energy", std::to_string(dr.energy));
+  RecordProperty("planar_linear", sci(dr.linear));
+  RecordProperty("planar_angular", sci(dr.angular));
+  RecordProperty("planar_energy", sci(dr.energy));
   std::printf("planar drift: linear %.3g angular %.3g energy %.3g\n", dr.linear, dr.angular, dr.energy);
 }
 
@@ -131,8 +131,8 @@ TEST(ModelConservation, SpatialMomentumConservedOverThirtySeconds) {
   EXPECT_LT(dr.linear, 1e-9);
   EXPECT_LT(dr.angular, 1e-9);
   EXPECT_LT(dr.energy, 1e-9);
-  RecordProperty("spatial_linear", std::to_string(dr.linear));
-  RecordProperty("spatial_angular", std::to_string(dr.angular));
-  RecordProperty("spatial_energy", std::to_string(dr.energy));
+  RecordProperty("spatial_linear", sci(dr.linear));
+  RecordProperty("spatial_angular", sci(dr.angular));
+  RecordProperty("spatial_energy", sci(dr.energy));
   std::printf("spatial drift: linear %.3g angular %.3g energy %.3g\n", dr.linear, dr.angular, dr.energy);
 }

@@ -3,6 +3,7 @@
 // spatial arms on a base with four wheels in a pyramid, built here; seeded random states; motion along a
 // constant generalized velocity (v̇_q = 0), which finite differences use as "along the motion".
 #include <Eigen/Geometry>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -118,6 +119,13 @@ inline State advance(const Model& m, const State& s, const Eigen::VectorXd& v_q,
 inline Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
+}
+
+// For RecordProperty: std::to_string prints 0.000000 for small errors.
+inline std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
 }
 
 inline double relErr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {

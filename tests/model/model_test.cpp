@@ -219,7 +219,7 @@ TEST(ModelDynamics, MassMatrixSymmetricPositiveDefiniteAndMatchesKineticEnergy) 
     EXPECT_EQ(worst_sym, 0) << "M_q is symmetrised explicitly";
     // Two sums of the same ~20 positive terms in different orders: a few ε relative.
     EXPECT_LT(worst_energy, 1e-12);
-    RecordProperty(std::string("energy_rel_err_") + c.name, std::to_string(worst_energy));
+    RecordProperty(std::string("energy_rel_err_") + c.name, sci(worst_energy));
   }
 }
 
@@ -252,7 +252,7 @@ TEST(ModelDynamics, PlanarBiasIsTheChristoffelVector) {
     worst = std::max(worst, relErr(d.c_q, c_fd));
   }
   EXPECT_LT(worst, 1e-8);
-  RecordProperty("christoffel_rel_err", std::to_string(worst));
+  RecordProperty("christoffel_rel_err", sci(worst));
 }
 
 TEST(ModelDynamics, MassAndBiasMatchVirtualPowerFromKinematics) {
@@ -275,8 +275,8 @@ TEST(ModelDynamics, MassAndBiasMatchVirtualPowerFromKinematics) {
     }
     EXPECT_LT(worst_M, 1e-8);
     EXPECT_LT(worst_c, 1e-6);
-    RecordProperty(std::string("M_fd_rel_err_") + c.name, std::to_string(worst_M));
-    RecordProperty(std::string("c_fd_rel_err_") + c.name, std::to_string(worst_c));
+    RecordProperty(std::string("M_fd_rel_err_") + c.name, sci(worst_M));
+    RecordProperty(std::string("c_fd_rel_err_") + c.name, sci(worst_c));
   }
 }
 
@@ -324,8 +324,8 @@ TEST(ModelKinematics, EndEffectorJacobianAndItsRateMatchFiniteDifferences) {
     }
     EXPECT_LT(worst_J, 1e-8);
     EXPECT_LT(worst_Jd, 1e-7);
-    RecordProperty(std::string("Je_fd_rel_err_") + c.name, std::to_string(worst_J));
-    RecordProperty(std::string("Jdv_fd_rel_err_") + c.name, std::to_string(worst_Jd));
+    RecordProperty(std::string("Je_fd_rel_err_") + c.name, sci(worst_J));
+    RecordProperty(std::string("Jdv_fd_rel_err_") + c.name, sci(worst_Jd));
   }
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "model_fixtures.hpp"
 
@@ -46,14 +48,16 @@ struct Residual {
 };
 
 // M̄* d/dt v̄_cont + c̄* − J̄c*ᵀ Q_c − J̄e*ᵀ F_ext, relative to the largest term.
-double reducedResidual(const Model& m, Data& d, const State& s, std::mt19937& rng) {
+using ReduceFn = void (*)(const Model&, Data&, const State&);
+
+double reducedResidual(const Model& m, Data& d, const State& s, std::mt19937& rng, ReduceFn reduce) {
   std::uniform_real_distribution<double> u(-1, 1);
   const int nr = m.nWheels(), nm = m.nJoints(), nt = m.nTask(), nl = m.nLinear(), na = m.nAngular();
   VectorXd tau_rw(nr), tau(nm), F(nt);
   for (int k = 0; k < nr; ++k) tau_rw(k) = 0.1 * u(rng);
   for (int k = 0; k < nm; ++k) tau(k) = u(rng);
   for (int k = 0; k < nt; ++k) F(k) = 2 * u(rng);
-  computeReduced(m, d, s);
+  reduce(m, d, s);
   const VectorXd vd = forwardDynamics(m, d, s, tau_rw, tau, F);
   const VectorXd v = s.velocity(m);
   const VectorXd twist = d.J_e * v;
@@ -104,15 +108,28 @@ TEST(ModelReduced, MatchesForwardDynamicsPlanarSquareAndRedundant) {
     double worst = 0;
     for (int trial = 0; trial < 30; ++trial) {
       State s = randomState(m, rng);
+      // Keep away from kinematic singularities, where J_x⁻¹ amplifies rounding without bound
+      // (planar 3R: det ∝ sin q_2): σ_min / σ_max of the arm's EE Jacobian > 0.02.
+      computeDynamics(m, d, s);
+      const Eigen::JacobiSVD<MatrixXd> arm(d.J_e.rightCols(m.nJoints()));
+      const auto& sv = arm.singularValues();
+      if (sv(sv.size() - 1) < 0.02 * sv(0)) continue;
       if (m.dimension() == Dimension::Spatial) {
         // Keep the Euler angles away from θ = ±90° (E singular there): |θ_b|, |θ_e| < 70°.
         computeReduced(m, d, s);
         if (std::fabs(d.theta_b(1)) > 1.2 || std::fabs(d.theta_e(1)) > 1.2) continue;
       }
-      worst = std::max(worst, reducedResidual(m, d, s, rng));
+      const double r = std::max(reducedResidual(m, d, s, rng, &computeReduced),
+                                reducedResidual(m, d, s, rng, &computeReducedViaCartesian));
+      if (std::getenv("CCSIM_MODEL_VERBOSE")) {
+        const Eigen::JacobiSVD<MatrixXd> svd(d.M_bar_star);
+        std::printf("%s residual %.3g cond(M*) %.3g q %s\n", c.name, r,
+                    svd.singularValues()(0) / svd.singularValues().tail(1)(0), ::testing::PrintToString(s.q.transpose()).c_str());
+      }
+      worst = std::max(worst, r);
     }
     EXPECT_LT(worst, 1e-10);
-    RecordProperty(std::string("reduced_rel_residual_") + c.name, std::to_string(worst));
+    RecordProperty(std::string("reduced_rel_residual_") + c.name, sci(worst));
   }
 }
 
@@ -155,4 +172,28 @@ TEST(ModelReduced, RejectsArmsWithFewerJointsThanTaskCoordinates) {
   Data d(m);
   std::mt19937 rng(1);
   EXPECT_THROW(computeReduced(m, d, randomState(m, rng)), std::invalid_argument);
+}
+
+TEST(ModelReduced, DirectRouteEqualsThePapersCartesianRoute) {
+  // Same quantities by two exact routes (direct Λ_c inverse vs J_x, M_x and the Schur complement, eqs. 13–30);
+  // away from singularities they agree to rounding amplified by cond(J_x) ≲ 1e3: 1e-10 relative.
+  for (const auto& desc : {tableOne(), spatialArm(6), spatialArm(7)}) {
+    const Model m = Model::build(desc);
+    Data a(m), b(m);
+    std::mt19937 rng(61);
+    double worst = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+      const State s = randomState(m, rng);
+      computeDynamics(m, a, s);
+      const Eigen::JacobiSVD<MatrixXd> arm(a.J_e.rightCols(m.nJoints()));
+      const auto& sv = arm.singularValues();
+      if (sv(sv.size() - 1) < 0.02 * sv(0)) continue;
+      computeReduced(m, a, s);
+      computeReducedViaCartesian(m, b, s);
+      worst = std::max({worst, relErr(a.M_bar_star, b.M_bar_star), relErr(a.c_bar_star, b.c_bar_star),
+                        relErr(a.Jc_bar_star_T, b.Jc_bar_star_T), relErr(a.Je_bar_star_T, b.Je_bar_star_T)});
+    }
+    EXPECT_LT(worst, 1e-10) << "nv = " << m.nv();
+    RecordProperty("routes_rel_diff_nv" + std::to_string(m.nv()), sci(worst));
+  }
 }

@@ -41,9 +41,9 @@ TEST(Plant, InitialStateFollowsTheScenario) {
   EXPECT_EQ(st.t_s, 0.0);
   ASSERT_EQ(st.joint_angle_rad.size(), 3u);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(st.joint_angle_rad[i], s.system.arm.initial_angles_rad[i], 1e-15);
-  // The demo's start is the IK of the paper's EE start (0.55, 0.51) m at 95 deg (rounded to 1e-3 deg).
+  // The start is the IK of the EE start (0.55, 0.41) m at 95 deg (angles rounded to 1e-3 deg: ~2e-5 m).
   EXPECT_NEAR(st.ee.position_m[0], 0.55, 2e-5);
-  EXPECT_NEAR(st.ee.position_m[1], 0.51, 2e-5);
+  EXPECT_NEAR(st.ee.position_m[1], 0.41, 2e-5);
   EXPECT_NEAR(st.ee.angle_rad * 180 / M_PI, 95.0, 1e-3);
 }
 
@@ -71,7 +71,7 @@ TEST(Plant, FreeTargetMovesUniformly) {
   // No force on the target: x = x0 + v t, θ = θ0 + ω t, up to rounding accumulated over n steps:
   // n · ε · |x| ≈ 2e4 · 1.1e-16 · 1.2 ≈ 3e-12; 1e-11 allows for that, nothing more.
   EXPECT_NEAR(p.state().target.position_m[0], 0.0 + 0.01 * t, 1e-11);
-  EXPECT_NEAR(p.state().target.position_m[1], 1.1895 - 0.02 * t, 1e-11);
+  EXPECT_NEAR(p.state().target.position_m[1], 1.0895 - 0.02 * t, 1e-11);
   EXPECT_NEAR(p.state().target.angle_rad, 3.0 * M_PI / 180 * t, 1e-11);
 }
 

@@ -53,12 +53,14 @@ PlotPanel forcePanel(float x, float y, float w, float h, PlotTheme theme) {
 
 SceneSnapshot overlayScene() {
   SceneSnapshot scene = test::makeTestScene();
-  scene.panels.push_back(forcePanel(170, 8, 142, 110, PlotTheme::Dark));
+  scene.panels.push_back(forcePanel(170, 8, 142, 120, PlotTheme::Dark));
+  scene.panels.back().font_scale = 0.7f;
   PlotPanel empty;
   empty.x_px = 170;
-  empty.y_px = 124;
+  empty.y_px = 134;
   empty.width_px = 142;
   empty.height_px = 80;
+  empty.font_scale = 0.7f;
   empty.title = "EE error";
   empty.y_label = "error (mm)";
   empty.no_data_text = "no data";
@@ -101,7 +103,7 @@ void checkGolden(const Image& actual, const std::string& name) {
 
 TEST(PlotTicks, AreNiceAndCoverTheRange) {
   EXPECT_EQ(niceTicks(0, 10, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
-  EXPECT_EQ(niceTicks(-0.3, 0.3, 4), (std::vector<double>{-0.2, 0.0, 0.2}));
+  EXPECT_EQ(niceTicks(-0.3, 0.3, 3), (std::vector<double>{-0.2, 0.0, 0.2}));
   const auto t = niceTicks(0.013, 0.087, 4);
   ASSERT_GE(t.size(), 3u);
   EXPECT_NEAR(t[1] - t[0], 0.02, 1e-12);
@@ -127,7 +129,7 @@ TEST(PlotRender, OverlayPanelsAreDrawnWhereAsked) {
   EXPECT_GE(d.min_x, 170);
   EXPECT_GE(d.min_y, 8);
   EXPECT_LE(d.max_x, 170 + 142);
-  EXPECT_LE(d.max_y, 124 + 80);
+  EXPECT_LE(d.max_y, 134 + 80);
 }
 
 TEST(PlotRender, StripIsDrawn) {

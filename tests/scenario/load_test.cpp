@@ -30,8 +30,8 @@ TEST(Load, DemoScenarioCarriesTableI) {
   EXPECT_DOUBLE_EQ(s.system.target.mass_kg, 16.7);
   EXPECT_DOUBLE_EQ(s.system.contact.stiffness_Npm, 1.0e6);
   // Degrees in the file, radians in the structs.
-  EXPECT_DOUBLE_EQ(s.system.arm.initial_angles_rad[0], -57.917 * kDeg);
-  EXPECT_DOUBLE_EQ(s.trajectory.joint_goal_rad[2], 38.723 * kDeg);
+  EXPECT_DOUBLE_EQ(s.system.arm.initial_angles_rad[0], -67.102 * kDeg);
+  EXPECT_DOUBLE_EQ(s.trajectory.joint_goal_rad[2], 55.532 * kDeg);
 }
 
 TEST(Load, DefaultsAreFilledIntoTheEffectiveScenario) {

@@ -116,6 +116,9 @@ struct Data::Work {
   // Reduced form (docs/model.md). x' = [v_b, q̇_rw | ω_b, v_e, ω_e] = [u | c]: eq. (12) reordered.
   MatrixXd Jx, G, MG, Mx, Minv_JxT, Lambda, Jcx_T, Jex_T, K_T, Jbar_c, Jbar_e, Estar, Edstar, EtM;
   VectorXd Jdx, cx, cbar, vbar, tmp_c;
+  MatrixXd Jc, A, Lambda_c;            // direct route: controlled rows of J_x, M⁻¹ J_cᵀ, J_c M⁻¹ J_cᵀ
+  VectorXd y;
+  Eigen::LLT<MatrixXd> llt_Lambda_c;
   Eigen::LDLT<MatrixXd> ldlt_M;
   Eigen::LLT<MatrixXd> llt_M, llt_Lambda, llt_Muu;
   Eigen::PartialPivLU<MatrixXd> lu_Jx;
@@ -292,6 +295,12 @@ Data::Data(const Model& m) : work(std::make_shared<Work>()) {
   w.Jx.block(nl, m.nBase(), nr, nr).setIdentity();                       // q̇_rw rows
   w.Jx.block(nl + nr, nl, na, na).setIdentity();                         // ω_b rows
   w.Jdx.setZero(nx);
+  w.Jc.setZero(nc, nv);
+  w.Jc.block(0, nl, na, na).setIdentity();                               // ω_b rows
+  w.A.setZero(nv, nc);
+  w.Lambda_c.setZero(nc, nc);
+  w.y.setZero(nv);
+  w.llt_Lambda_c = Eigen::LLT<MatrixXd>(nc);
   w.G.setZero(nv, nx);
   w.MG.setZero(nv, nx);
   w.Mx.setZero(nx, nx);
@@ -509,12 +518,18 @@ void computeDynamics(const Model& m, Data& d, const State& s) {
 // ----------------------------------------------------------------------------------------------------------
 // Reduced Euler-angle form (eqs. 12–37), docs/model.md.
 
-void computeReduced(const Model& m, Data& d, const State& s) {
+namespace {
+
+void requireReducible(const Model& m) {
   if (m.nJoints() < m.nTask())
     throw std::invalid_argument("computeReduced: the arm needs at least as many joints as EE task coordinates");
-  computeDynamics(m, d, s);
+}
+
+// The paper's route, eqs. (13)–(28): Cartesian form, then elimination of u = [v_b, q̇_rw] by the Schur
+// complement. Leaves M̄ in d.M_bar_star and c̄, J̄cᵀ, J̄eᵀ in the workspace.
+void reduceViaCartesian(const Model& m, Data& d) {
   Data::Work& w = *d.work;
-  const int nl = m.nLinear(), na = m.nAngular(), nr = m.nWheels(), nt = m.nTask(), nm = m.nJoints();
+  const int nl = m.nLinear(), nr = m.nWheels(), nt = m.nTask(), nm = m.nJoints();
   const int nu = nl + nr, nc = m.nControlled(), nact = m.nActuators();
 
   // eq. (13)–(14): J_x, rows reordered to [v_b, q̇_rw | ω_b, v_e, ω_e]; J̇_x v has only the EE rows.
@@ -561,7 +576,40 @@ void computeReduced(const Model& m, Data& d, const State& s) {
   w.Jbar_c.noalias() -= w.K_T.transpose() * w.Jcx_T.topRows(nu);
   w.Jbar_e = w.Jex_T.bottomRows(nc);
   w.Jbar_e.noalias() -= w.K_T.transpose() * w.Jex_T.topRows(nu);
+}
 
+// The same reduced dynamics by the direct route (docs/model.md): with J_c the rows of J_x for the controlled
+// coordinates (ω_b and J_e), v̇_c = J_c M⁻¹ (Q − c) + J̇_c v exactly, so M̄ = (J_c M⁻¹ J_cᵀ)⁻¹ (the Schur
+// complement M_cc − M_cu M_uu⁻¹ M_uc of M_x = (J_x M⁻¹ J_xᵀ)⁻¹ by the block-inverse identity),
+// c̄ = M̄ (J_c M⁻¹ c − J̇_c v), J̄cᵀ = M̄ J_c M⁻¹ B = M̄ (rows B of M⁻¹ J_cᵀ)ᵀ with B the actuated
+// columns [q̇_rw, q̇] of the identity, and J̄eᵀ = M̄ J_c M⁻¹ J_eᵀ = [0; I] because J_e is
+// a block of J_c. Identical to reduceViaCartesian for square and redundant arms; cheaper (no n × n inverse).
+void reduceDirect(const Model& m, Data& d) {
+  Data::Work& w = *d.work;
+  const int nt = m.nTask(), nact = m.nActuators();
+  w.Jc.bottomRows(nt) = d.J_e;                               // the ω_b rows are constant (set in Data)
+  w.llt_M.compute(d.M_q);
+  w.A = w.Jc.transpose();
+  w.llt_M.solveInPlace(w.A);                                 // A = M⁻¹ J_cᵀ
+  w.Lambda_c.noalias() = w.Jc.lazyProduct(w.A);              // Λ_c = J_c M⁻¹ J_cᵀ
+  w.llt_Lambda_c.compute(w.Lambda_c);
+  d.M_bar_star.setIdentity();
+  w.llt_Lambda_c.solveInPlace(d.M_bar_star);                 // M̄ = Λ_c⁻¹
+  d.M_bar_star = 0.5 * (d.M_bar_star + d.M_bar_star.transpose()).eval();
+  w.y = d.c_q;
+  w.llt_M.solveInPlace(w.y);                                 // M⁻¹ c
+  w.tmp_c.noalias() = w.Jc.lazyProduct(w.y);
+  w.tmp_c.tail(nt) -= d.Jdot_e_v;                            // J_c M⁻¹ c − J̇_c v (ω_b rows: J̇ = 0)
+  w.cbar.noalias() = d.M_bar_star.lazyProduct(w.tmp_c);
+  w.Jbar_c.noalias() = d.M_bar_star.lazyProduct(w.A.bottomRows(nact).transpose());
+  w.Jbar_e.setZero();
+  w.Jbar_e.bottomRows(nt).setIdentity();
+}
+
+// Euler-angle form (eqs. 31–37) from M̄ (in d.M_bar_star), c̄, J̄cᵀ, J̄eᵀ.
+void eulerForm(const Model& m, Data& d, const State& s) {
+  Data::Work& w = *d.work;
+  const int nl = m.nLinear(), na = m.nAngular(), nr = m.nWheels(), nm = m.nJoints();
   // Euler angles and rates (eqs. 31–33): v_cont = E* v̄_cont.
   if (m.dimension() == Dimension::Planar) {
     w.v_q(0) = s.v_WB.x();
@@ -610,6 +658,22 @@ void computeReduced(const Model& m, Data& d, const State& s) {
   d.M_bar_star = 0.5 * (d.M_bar_star + d.M_bar_star.transpose()).eval();
   d.Jc_bar_star_T.noalias() = w.Estar.transpose() * w.Jbar_c;
   d.Je_bar_star_T.noalias() = w.Estar.transpose() * w.Jbar_e;
+}
+
+}  // namespace
+
+void computeReduced(const Model& m, Data& d, const State& s) {
+  requireReducible(m);
+  computeDynamics(m, d, s);
+  reduceDirect(m, d);
+  eulerForm(m, d, s);
+}
+
+void computeReducedViaCartesian(const Model& m, Data& d, const State& s) {
+  requireReducible(m);
+  computeDynamics(m, d, s);
+  reduceViaCartesian(m, d);
+  eulerForm(m, d, s);
 }
 
 // ----------------------------------------------------------------------------------------------------------

@@ -4,10 +4,23 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+// The deformable solver's Krylov templates trip GCC's -Wmaybe-uninitialized through btAlignedObjectArray.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <BulletSoftBody/btDeformableBodySolver.h>
+#include <BulletSoftBody/btDeformableGravityForce.h>
+#include <BulletSoftBody/btDeformableMassSpringForce.h>
+#include <BulletSoftBody/btDeformableMultiBodyConstraintSolver.h>
+#include <BulletSoftBody/btDeformableMultiBodyDynamicsWorld.h>
+#include <BulletSoftBody/btSoftBody.h>
+#include <BulletSoftBody/btSoftBodyRigidBodyCollisionConfiguration.h>
+#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 static_assert(sizeof(btScalar) == 8, "ccsim needs Bullet in double precision (pkg-config bullet-float64)");
 
@@ -23,6 +36,13 @@ double planarAngle(const btQuaternion& world_to_body) {
   return 2.0 * std::atan2(q.z(), q.w());
 }
 double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// Bullet needs a positive link mass; a massless wheel or the slosh x carriage gets this much, taken
+// from the base so the chaser's total mass (and its mass matrix) stays exact.
+constexpr double kPlaceholderMass_kg = 1e-9;
+// Truss verticals and diagonals are this much stiffer than the chords, so shear barely adds to bending
+// (shared/bullet-facts.md: ~100x measured to work).
+constexpr double kWebStiffnessFactor = 100;
 
 // Bullet's defaults that break a space simulation (shared/bullet-facts.md): damping, clamped
 // coordinate velocities, sleeping.
@@ -61,13 +81,25 @@ struct DeepestPoint : btCollisionWorld::ContactResultCallback {
 
 struct Plant::Impl {
   const scenario::Scenario& sc;
-  btDefaultCollisionConfiguration collision_config;
+  // A deformable multibody world, so the panel (a btSoftBody) can be anchored to the base and coupled
+  // both ways; without a panel it steps the multibodies alone.
+  btSoftBodyRigidBodyCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  btDeformableBodySolver deformable_solver;
+  btDeformableMultiBodyConstraintSolver solver;
+  btDeformableMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config, &deformable_solver};
   std::unique_ptr<btMultiBody> chaser;
   std::unique_ptr<btMultiBody> target;
+  // Panel: the truss soft body, its forces, and the base collider its root nodes are anchored to.
+  std::unique_ptr<btBoxShape> base_shape;
+  std::unique_ptr<btMultiBodyLinkCollider> base_collider;
+  std::unique_ptr<btSoftBody> panel;
+  std::unique_ptr<btDeformableMassSpringForce> panel_springs;
+  std::unique_ptr<btDeformableGravityForce> panel_gravity;
+  // Slosh: chaser links slosh_x (prismatic along base x) and slosh_x + 1 (along y, carrying m_s).
+  bool slosh_on = false;
+  int slosh_x = -1;
   // Contact geometry: a sphere at the EE tip and the target's box, queried on the current state with
   // Bullet's narrow phase; they are not in the world, so the solver never makes contacts of its own.
   static constexpr double kTipRadius_m = 0.01;
@@ -86,8 +118,12 @@ struct Plant::Impl {
   std::vector<btVector3> omega_local, vel_local;
 
   explicit Impl(const scenario::Scenario& s) : sc(s) {
+    solver.setDeformableSolver(&deformable_solver);
     world.setGravity(btVector3(0, 0, 0));
+    world.getWorldInfo().m_gravity.setValue(0, 0, 0);
+    slosh_on = sc.system.slosh.enabled;
     buildChaser();
+    if (sc.system.panel.enabled) buildPanel();
     buildTarget();
     tip_object.setCollisionShape(&tip_shape);
     const auto& ts = sc.system.target.size_m;
@@ -98,6 +134,11 @@ struct Plant::Impl {
   }
 
   ~Impl() {
+    if (panel) {
+      world.removeSoftBodyForce(panel.get());
+      world.removeSoftBody(panel.get());
+    }
+    if (base_collider) world.removeCollisionObject(base_collider.get());
     if (target) world.removeMultiBody(target.get());
     if (chaser) world.removeMultiBody(chaser.get());
   }
@@ -107,7 +148,14 @@ struct Plant::Impl {
     n_wheels = static_cast<int>(sys.wheels.size());
     n_joints = static_cast<int>(sys.arm.links.size());
     const auto& b = sys.base;
-    chaser = std::make_unique<btMultiBody>(n_wheels + n_joints, btScalar(b.mass_kg),
+    const auto& sl = sys.slosh;
+    if (slosh_on) slosh_x = n_wheels + n_joints;
+    // The rigid base carries what the wheel and slosh placeholders and (when included) m_s do not.
+    int n_placeholders = slosh_on ? 1 : 0;
+    for (const auto& wh : sys.wheels) n_placeholders += wh.mass_kg > 0 ? 0 : 1;
+    const double base_mass_kg = b.mass_kg - (slosh_on && sl.included_in_base_mass ? sl.mass_kg : 0.0) -
+                                n_placeholders * kPlaceholderMass_kg;
+    chaser = std::make_unique<btMultiBody>(n_wheels + n_joints + (slosh_on ? 2 : 0), btScalar(base_mass_kg),
                                            btVector3(btScalar(b.inertia_kgm2), btScalar(b.inertia_kgm2),
                                                      btScalar(b.inertia_kgm2)),
                                            false, false);
@@ -115,7 +163,7 @@ struct Plant::Impl {
     // negligible mass (Bullet needs a positive link mass); its spin inertia is what matters.
     for (int w = 0; w < n_wheels; ++w) {
       const auto& wh = sys.wheels[w];
-      const double mass = wh.mass_kg > 0 ? wh.mass_kg : 1e-9;
+      const double mass = wh.mass_kg > 0 ? wh.mass_kg : kPlaceholderMass_kg;
       const btScalar i_spin = btScalar(wh.inertia_kgm2);
       chaser->setupRevolute(w, btScalar(mass), btVector3(i_spin / 2, i_spin / 2, i_spin), -1, btQuaternion::getIdentity(),
                             kZ, btVector3(0, 0, 0), btVector3(0, 0, 0), true);
@@ -133,6 +181,17 @@ struct Plant::Impl {
                             btQuaternion::getIdentity(), kZ, pivot_from_parent_com,
                             btVector3(0, btScalar(l.joint_to_com_m), 0), true);
     }
+    // Slosh: two prismatic links at the base CoM (after the arm, so wheel and joint indices do not move):
+    // a placeholder carriage along base x, then the point mass m_s along y on it. Spring and damper are
+    // applied by us every step (Bullet's joint damping is not implemented).
+    if (slosh_on) {
+      chaser->setupPrismatic(slosh_x, btScalar(kPlaceholderMass_kg), btVector3(0, 0, 0), -1,
+                             btQuaternion::getIdentity(), btVector3(1, 0, 0), btVector3(0, 0, 0),
+                             btVector3(0, 0, 0), true);
+      chaser->setupPrismatic(slosh_x + 1, btScalar(sl.mass_kg), btVector3(0, 0, 0), slosh_x,
+                             btQuaternion::getIdentity(), btVector3(0, 1, 0), btVector3(0, 0, 0),
+                             btVector3(0, 0, 0), true);
+    }
     chaser->finalizeMultiDof();
     configureForSpace(*chaser);
     chaser->setBasePos(btVector3(btScalar(b.position_m[0]), btScalar(b.position_m[1]), 0));
@@ -141,7 +200,98 @@ struct Plant::Impl {
     chaser->setBaseOmega(btVector3(0, 0, btScalar(b.angular_velocity_radps)));
     for (int w = 0; w < n_wheels; ++w) chaser->setJointVel(w, btScalar(sys.wheels[w].initial_rate_radps));
     for (int j = 0; j < n_joints; ++j) chaser->setJointPos(n_wheels + j, btScalar(sys.arm.initial_angles_rad[j]));
+    if (slosh_on) {
+      chaser->setJointPos(slosh_x, btScalar(sl.initial_displacement_m[0]));
+      chaser->setJointPos(slosh_x + 1, btScalar(sl.initial_displacement_m[1]));
+    }
     world.addMultiBody(chaser.get());
+  }
+
+  // The panel as a two-chord mass-spring truss in the bending plane (docs/plant.md): chords d apart with
+  // axial stiffness 2EI/d² (so the pair bends like EI), stiff verticals and diagonals, node masses lumped
+  // per bay (summing to ρLWH), root pair anchored to the base's collider.
+  void buildPanel() {
+    const auto& pn = sc.system.panel;
+    const auto& b = sc.system.base;
+    const int n = pn.bays;
+    const double d_m = pn.chord_spacing_m;
+    const double bay_m = pn.length_m / n;
+    const double second_moment_m4 = pn.height_m * std::pow(pn.thickness_m, 3) / 12.0;
+    const double k_chord_Npm = 2.0 * pn.youngs_modulus_Pa * second_moment_m4 / (d_m * d_m) / bay_m;
+    const double mass_kg = pn.density_kgpm3 * pn.length_m * pn.thickness_m * pn.height_m;
+
+    // The base's collider: the anchors follow it. It is in the world only to carry the anchors, with an
+    // empty collision mask, so it never generates contacts.
+    base_shape = std::make_unique<btBoxShape>(
+        btVector3(btScalar(b.size_m[0] / 2), btScalar(b.size_m[1] / 2), btScalar(0.1)));
+    base_collider = std::make_unique<btMultiBodyLinkCollider>(chaser.get(), -1);
+    base_collider->setCollisionShape(base_shape.get());
+    base_collider->setWorldTransform(btTransform(chaser->getWorldToBaseRot().inverse(), chaser->getBasePos()));
+    chaser->setBaseCollider(base_collider.get());
+    world.addCollisionObject(base_collider.get(), btBroadphaseProxy::StaticFilter, 0);
+
+    // Undeformed geometry in W at t = 0.
+    const double c = std::cos(b.angle_rad), s = std::sin(b.angle_rad);
+    const double phi = b.angle_rad + pn.direction_rad;
+    const btVector3 axis(btScalar(std::cos(phi)), btScalar(std::sin(phi)), 0);
+    const btVector3 normal(-axis.y(), axis.x(), 0);
+    const btVector3 base_W = chaser->getBasePos();
+    const btVector3 root = base_W + btVector3(btScalar(c * pn.mount_m[0] - s * pn.mount_m[1]),
+                                              btScalar(s * pn.mount_m[0] + c * pn.mount_m[1]), 0);
+    std::vector<btVector3> x;
+    std::vector<btScalar> m;
+    for (int i = 0; i <= n; ++i) {
+      // Each bay's mass split over its four nodes: interior stations get two quarters per chord.
+      const double node_mass = mass_kg / (2.0 * n) * ((i == 0 || i == n) ? 0.5 : 1.0);
+      for (const double side : {0.5, -0.5}) {
+        x.push_back(root + btScalar(i * bay_m) * axis + btScalar(side * d_m) * normal);
+        m.push_back(btScalar(node_mass));
+      }
+    }
+    panel = std::make_unique<btSoftBody>(&world.getWorldInfo(), static_cast<int>(x.size()), x.data(), m.data());
+    auto link = [&](int a, int bb, bool web) {
+      panel->appendLink(a, bb);
+      panel->m_links[panel->m_links.size() - 1].m_bbending = web ? -1 : 0;  // 1-bit signed: -1 is "set"; webs take the second stiffness
+    };
+    for (int i = 0; i < n; ++i) {
+      link(2 * i, 2 * i + 2, false);
+      link(2 * i + 1, 2 * i + 3, false);
+      link(2 * i, 2 * i + 3, true);   // both diagonals: the bay is symmetric in ±deflection
+      link(2 * i + 1, 2 * i + 2, true);
+    }
+    for (int i = 0; i <= n; ++i) link(2 * i, 2 * i + 1, true);
+    // Rest lengths from the undeformed geometry now, not at the first step (facts file pitfall).
+    panel->updateConstants();
+    panel->m_bUpdateRtCst = false;
+    panel->m_cfg.collisions = 0;
+    panel->m_cfg.kDP = 0;
+    panel->m_cfg.drag = 0;
+    world.addSoftBody(panel.get(), btBroadphaseProxy::DefaultFilter, 0);
+    // Never asleep: a slowly swinging panel must not be frozen (set after adding, which activates it).
+    panel->setActivationState(DISABLE_DEACTIVATION);
+    // Initial velocity (after adding: the world resets it): the base's rigid motion plus the excitation
+    // along the static deflection shape.
+    const btVector3 v_base = chaser->getBaseVel(), w_base = chaser->getBaseOmega();
+    for (int k = 0; k < panel->m_nodes.size(); ++k) {
+      auto& node = panel->m_nodes[k];
+      const double xi = (k / 2) * bay_m / pn.length_m;
+      const double shape = 0.5 * xi * xi * (3.0 - xi);
+      node.m_v = v_base + w_base.cross(node.m_x - base_W) + btScalar(pn.initial_tip_velocity_mps * shape) * normal;
+      node.m_vn = node.m_v;
+    }
+    // One mass-spring force: chords elastic, webs "bending" (its second stiffness); no spring damping.
+    panel_springs = std::make_unique<btDeformableMassSpringForce>(btScalar(k_chord_Npm), btScalar(0), true,
+                                                                   btScalar(kWebStiffnessFactor * k_chord_Npm));
+    world.addForce(panel.get(), panel_springs.get());
+    panel_gravity = std::make_unique<btDeformableGravityForce>(btVector3(0, 0, 0));  // implicit mode needs one
+    world.addForce(panel.get(), panel_gravity.get());
+    world.setImplicit(true);
+    world.setLineSearch(false);
+    world.setUseProjection(true);
+    deformable_solver.setImplicit(true);
+    deformable_solver.m_useProjection = true;
+    panel->appendDeformableAnchor(0, base_collider.get());
+    panel->appendDeformableAnchor(1, base_collider.get());
   }
 
   void buildTarget() {
@@ -160,6 +310,12 @@ struct Plant::Impl {
   void applyCommand() {
     for (int w = 0; w < n_wheels; ++w) chaser->addJointTorque(w, btScalar(command.wheel_torque_Nm[w]));
     for (int j = 0; j < n_joints; ++j) chaser->addJointTorque(n_wheels + j, btScalar(command.joint_torque_Nm[j]));
+    if (slosh_on) {  // spring-damper on the relative displacement (a force on a prismatic joint)
+      const auto& sl = sc.system.slosh;
+      for (int a = 0; a < 2; ++a)
+        chaser->addJointTorque(slosh_x + a, btScalar(-sl.stiffness_Npm * chaser->getJointPos(slosh_x + a) -
+                                                     sl.damping_Nspm * chaser->getJointVel(slosh_x + a)));
+    }
     if (in_contact) {  // equal and opposite, each with its moment about the body's CoM
       const int last = n_wheels + n_joints - 1;
       const btVector3 r_ee = contact_point_W - local_origin[last + 1];
@@ -234,8 +390,8 @@ struct Plant::Impl {
     s.link_com.resize(n_joints);
 
     const int n_links = chaser->getNumLinks();
-    world_to_local.resize(n_links + 1);
-    local_origin.resize(n_links + 1);
+    world_to_local.resize(n_links + 1, btQuaternion::getIdentity());
+    local_origin.resize(n_links + 1, btVector3(0, 0, 0));
     omega_local.resize(n_links + 1);
     vel_local.resize(n_links + 1);
     chaser->forwardKinematics(world_to_local, local_origin);
@@ -266,6 +422,12 @@ struct Plant::Impl {
     s.ee.position_m = {last.position_m[0] + l_n * std::cos(axis), last.position_m[1] + l_n * std::sin(axis)};
     s.ee.angle_rad = wrap(axis);
 
+    if (slosh_on) {
+      s.slosh_displacement_m = {chaser->getJointPos(slosh_x), chaser->getJointPos(slosh_x + 1)};
+      s.slosh_velocity_mps = {chaser->getJointVel(slosh_x), chaser->getJointVel(slosh_x + 1)};
+    }
+    if (panel) readPanel(s, pb, s.base.angle_rad);
+
     const btVector3 pt = target->getBasePos();
     const btVector3 vt = target->getBaseVel();
     s.target.position_m = {pt.x(), pt.y()};
@@ -274,6 +436,71 @@ struct Plant::Impl {
     s.target_rate_radps = target->getBaseOmega().z();
     addMomentum(s, target->getBaseMass(), target->getBaseInertia().z(), pt, vt, s.target_rate_radps);
     computeContact(s);
+  }
+
+  // Panel nodes (positions, momentum as point masses) and the tip deflection in the base frame.
+  void readPanel(PlantState& s, const btVector3& pb, double base_angle_rad) {
+    const auto& pn = sc.system.panel;
+    const int n_nodes = panel->m_nodes.size();
+    s.panel_nodes_m.resize(static_cast<std::size_t>(n_nodes));
+    for (int k = 0; k < n_nodes; ++k) {
+      const auto& node = panel->m_nodes[k];
+      s.panel_nodes_m[static_cast<std::size_t>(k)] = {node.m_x.x(), node.m_x.y()};
+      addMomentum(s, 1.0 / node.m_im, 0.0, node.m_x, node.m_v, 0.0);
+    }
+    const double c = std::cos(base_angle_rad), sn = std::sin(base_angle_rad);
+    const double root_x = pb.x() + c * pn.mount_m[0] - sn * pn.mount_m[1];
+    const double root_y = pb.y() + sn * pn.mount_m[0] + c * pn.mount_m[1];
+    const double phi = base_angle_rad + pn.direction_rad;
+    const auto& tip_a = s.panel_nodes_m[static_cast<std::size_t>(n_nodes - 2)];
+    const auto& tip_b = s.panel_nodes_m[static_cast<std::size_t>(n_nodes - 1)];
+    const double tx = 0.5 * (tip_a[0] + tip_b[0]) - root_x, ty = 0.5 * (tip_a[1] + tip_b[1]) - root_y;
+    s.panel_tip_deflection_m = -std::sin(phi) * tx + std::cos(phi) * ty;
+  }
+
+  // M⁻¹ column by column (unit generalized forces; the articulated-body quantities for the current state
+  // from a dt = 0 pass, which changes no velocity), inverted, then reordered to the model's v_q.
+  std::vector<double> massMatrix() {
+    if (slosh_on || panel) throw std::logic_error("plant: massMatrix() covers the rigid chaser only (slosh and panel off)");
+    const int n_dof = chaser->getNumDofs();
+    const int n = 6 + n_dof;  // Bullet: [ω (W), v (W), joints]
+    btAlignedObjectArray<btScalar> scratch_r;
+    btAlignedObjectArray<btVector3> scratch_v;
+    btAlignedObjectArray<btMatrix3x3> scratch_m;
+    chaser->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0, scratch_r, scratch_v, scratch_m, false, false, false);
+    // Augmented [M⁻¹ | I], Gauss-Jordan with partial pivoting gives M.
+    std::vector<double> a(static_cast<std::size_t>(n * 2 * n), 0.0);
+    auto at = [&](int r, int col) -> double& { return a[static_cast<std::size_t>(r * 2 * n + col)]; };
+    std::vector<btScalar> force(static_cast<std::size_t>(n)), response(static_cast<std::size_t>(n));
+    for (int col = 0; col < n; ++col) {
+      std::fill(force.begin(), force.end(), btScalar(0));
+      force[static_cast<std::size_t>(col)] = 1;
+      chaser->calcAccelerationDeltasMultiDof(force.data(), response.data(), scratch_r, scratch_v);
+      for (int r = 0; r < n; ++r) at(r, col) = response[static_cast<std::size_t>(r)];
+      at(col, n + col) = 1;
+    }
+    for (int col = 0; col < n; ++col) {
+      int pivot = col;
+      for (int r = col + 1; r < n; ++r)
+        if (std::fabs(at(r, col)) > std::fabs(at(pivot, col))) pivot = r;
+      for (int k = 0; k < 2 * n; ++k) std::swap(at(col, k), at(pivot, k));
+      const double inv = 1.0 / at(col, col);
+      for (int k = 0; k < 2 * n; ++k) at(col, k) *= inv;
+      for (int r = 0; r < n; ++r) {
+        if (r == col || at(r, col) == 0) continue;
+        const double f = at(r, col);
+        for (int k = 0; k < 2 * n; ++k) at(r, k) -= f * at(col, k);
+      }
+    }
+    // Model ordering [v_x, v_y, ω_z, wheels, joints] from Bullet's [ω_x, ω_y, ω_z, v_x, v_y, v_z, dofs].
+    std::vector<int> index = {3, 4, 2};
+    for (int k = 0; k < n_dof; ++k) index.push_back(6 + k);
+    const int nv = static_cast<int>(index.size());
+    std::vector<double> m(static_cast<std::size_t>(nv * nv));
+    for (int r = 0; r < nv; ++r)
+      for (int col = 0; col < nv; ++col)
+        m[static_cast<std::size_t>(r * nv + col)] = at(index[static_cast<std::size_t>(r)], n + index[static_cast<std::size_t>(col)]);
+    return m;
   }
 
   void checkFinite(const PlantState& s) const {
@@ -298,6 +525,14 @@ struct Plant::Impl {
       check("joint " + std::to_string(j + 1), "angle_rad", s.joint_angle_rad[j], kMaxRate_radps);
       check("joint " + std::to_string(j + 1), "rate_radps", s.joint_rate_radps[j], kMaxRate_radps);
     }
+    for (std::size_t k = 0; k < s.panel_nodes_m.size(); ++k) {
+      check("panel node " + std::to_string(k), "x_m", s.panel_nodes_m[k][0], kMaxPos_m);
+      check("panel node " + std::to_string(k), "y_m", s.panel_nodes_m[k][1], kMaxPos_m);
+    }
+    if (slosh_on) {
+      check("slosh", "x_m", s.slosh_displacement_m[0], kMaxPos_m);
+      check("slosh", "y_m", s.slosh_displacement_m[1], kMaxPos_m);
+    }
     check("target", "x_m", s.target.position_m[0], kMaxPos_m);
     check("target", "y_m", s.target.position_m[1], kMaxPos_m);
   }
@@ -308,6 +543,8 @@ Plant::Plant(const scenario::Scenario& scenario) : impl_(std::make_unique<Impl>(
 }
 
 Plant::~Plant() = default;
+
+std::vector<double> Plant::massMatrix() const { return impl_->massMatrix(); }
 
 void Plant::setCommand(const ports::ActuatorCommand& command) {
   if (command.wheel_torque_Nm.size() != static_cast<std::size_t>(impl_->n_wheels) ||

@@ -73,7 +73,7 @@ bool dataRange(const PlotPanel& p, double& x0, double& x1, double& y0, double& y
 
 void widen(double& lo, double& hi) {
   if (hi - lo > 1e-12 * std::max(1.0, std::fabs(lo))) return;
-  const double pad = std::max(1e-3, std::fabs(lo) * 0.1);
+  const double pad = std::fabs(lo) > 1e-9 ? std::fabs(lo) * 0.1 : 1.0;  // a flat zero line: [-1, 1]
   lo -= pad;
   hi += pad;
 }
@@ -194,6 +194,14 @@ void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
   auto sx = [&](double v) { return static_cast<float>(left + (v - x0) / (x1 - x0) * (right - left)); };
   auto sy = [&](double v) { return static_cast<float>(bottom - (v - y0) / (y1 - y0) * (bottom - top)); };
 
+  if (!has_data) {  // no ticks for an empty panel: only the frame and the message
+    dl.AddLine(ImVec2(left, bottom), ImVec2(right, bottom), th.axis, 1.0f);
+    dl.AddLine(ImVec2(left, top), ImVec2(left, bottom), th.axis, 1.0f);
+    const float w = textSize(fs, p.no_data_text).x;
+    text(fs, ImVec2((left + right) * 0.5f - w * 0.5f, (top + bottom) * 0.5f - fs * 0.5f), th.dim, p.no_data_text);
+    dl.PopClipRect();
+    return;
+  }
   for (double v : yt) {
     const float py = std::round(sy(v)) + 0.5f;
     dl.AddLine(ImVec2(left, py), ImVec2(right, py), th.grid, 1.0f);
@@ -281,10 +289,6 @@ void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
     dl.AddLine(ImVec2(px, top), ImVec2(px, bottom), th.axis, 1.0f);
   }
   dl.PopClipRect();
-  if (!has_data) {
-    const float w = textSize(fs, p.no_data_text).x;
-    text(fs, ImVec2((left + right) * 0.5f - w * 0.5f, (top + bottom) * 0.5f - fs * 0.5f), th.dim, p.no_data_text);
-  }
   dl.PopClipRect();
 }
 

@@ -1,6 +1,7 @@
 #include "ccsim/render/renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -89,6 +90,15 @@ struct Renderer::Impl {
   std::vector<float> line_points;
   std::vector<std::uint8_t> readback;
   Image image;
+  StageTimes times;
+  std::chrono::steady_clock::time_point stage_start;
+  double lap() {  // ms since the last lap, after the GL work so far has finished (when profiling)
+    if (config.profile_stages) glFinish();
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - stage_start).count();
+    stage_start = now;
+    return ms;
+  }
 
   explicit Impl(const RendererConfig& c);
   ~Impl();
@@ -335,6 +345,7 @@ const detail::GpuMesh& Renderer::Impl::meshFor(const SceneBody& body) {
 
 void Renderer::Impl::render(const SceneSnapshot& scene) {
   gl->makeCurrent();
+  stage_start = std::chrono::steady_clock::now();
   while (glGetError() != GL_NO_ERROR) {
   }  // report only this frame's errors
   const Camera& cam = scene.camera;
@@ -548,8 +559,11 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
 
   // Overlay, drawn into the same (multisampled) target.
   glDisable(GL_DEPTH_TEST);
+  times.scene_ms = lap();
   overlay->draw(scene.caption_lines, scene.panels);
+  times.overlay_ms = lap();
   resolveAndRead(scene.t_s);
+  times.readback_ms = lap();
 }
 
 void Renderer::Impl::renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
@@ -605,6 +619,7 @@ Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>(
 Renderer::~Renderer() = default;
 
 const ContextInfo& Renderer::info() const { return impl_->info; }
+const StageTimes& Renderer::stageTimes() const { return impl_->times; }
 
 const Image& Renderer::render(const SceneSnapshot& scene) {
   impl_->render(scene);

@@ -93,6 +93,19 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
                                 "must be a unit vector, has length " + std::to_string(n_len)));
   const Node& contact = at(sys, "contact");
   s.system.contact = Contact{number(contact, "stiffness_Npm"), number(contact, "damping_Nspm")};
+  const Node& panel = at(sys, "panel");
+  s.system.panel = Panel{flag(panel, "enabled"), number(panel, "youngs_modulus_Pa"), number(panel, "density_kgpm3"),
+                         number(panel, "length_m"), number(panel, "thickness_m"), number(panel, "height_m"),
+                         integer(panel, "bays"), number(panel, "chord_spacing_m"), vec2(panel, "mount_m"),
+                         number(panel, "direction_deg") * kDegToRad, number(panel, "initial_tip_velocity_mps")};
+  const Node& slosh = at(sys, "slosh");
+  s.system.slosh = Slosh{flag(slosh, "enabled"), number(slosh, "mass_kg"), number(slosh, "stiffness_Npm"),
+                         number(slosh, "damping_Nspm"), flag(slosh, "included_in_base_mass"),
+                         vec2(slosh, "initial_displacement_m")};
+  if (s.system.slosh.enabled && s.system.slosh.included_in_base_mass &&
+      !(s.system.slosh.mass_kg < s.system.base.mass_kg))
+    errors.push_back(diagnostic(at(slosh, "mass_kg").origin, "system.slosh.mass_kg",
+                                "must be less than system.base.mass_kg when included_in_base_mass is true"));
 
   const Node& ctl = at(root, "controller");
   s.controller.law = text(ctl, "law");

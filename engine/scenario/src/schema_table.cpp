@@ -130,6 +130,31 @@ Field buildSchema() {
         num("stiffness_Npm", "normal stiffness k_e (N/m)", "1.0e6", positive()),
         num("damping_Nspm", "normal damping b_e (N s/m)", "100", nonNegative()),
       }),
+      section("panel", "flexible solar panel (Table II), cantilevered on the base, bending in the x–y plane; "
+              "a two-chord mass-spring truss (docs/plant.md); its mass rho L W H is in addition to base.mass_kg", {
+        boolean("enabled", "simulate the panel", "false"),
+        num("youngs_modulus_Pa", "Young's modulus E (N/m^2)", "15.0e6", positive()),
+        num("density_kgpm3", "density rho (kg/m^3)", "2700", positive()),
+        num("length_m", "length L, root to tip (m)", "0.75", positive()),
+        num("thickness_m", "thickness W, the bending direction, in the plane (m)", "0.002", positive()),
+        num("height_m", "height H, out of the plane (m)", "0.3", positive()),
+        integer("bays", "truss bays along the length", "10", between(1, 200)),
+        num("chord_spacing_m", "distance d of the truss's two chords (m)", "0.02", positive()),
+        vec("mount_m", "root midpoint, base frame (m); default: the middle of the base's -x side", 2,
+            "[-0.2165, 0]"),
+        num("direction_deg", "panel axis in the base frame, from base +x (deg); 180: along -x", "180", angle_deg),
+        num("initial_tip_velocity_mps", "initial transverse tip velocity relative to the base, along the static "
+            "deflection shape (m/s)", "0"),
+      }),
+      section("slosh", "fuel slosh: a point mass on a spring-damper at the base CoM, in the base frame", {
+        boolean("enabled", "simulate the slosh mass", "false"),
+        num("mass_kg", "slosh mass m_s (kg)", "1", positive()),
+        num("stiffness_Npm", "spring k_s (N/m)", "0.41", nonNegative()),
+        num("damping_Nspm", "damper b_s (N s/m)", "0.02", nonNegative()),
+        boolean("included_in_base_mass", "true: m_s is part of base.mass_kg (the rigid base carries "
+                "base.mass_kg - m_s, chaser totals as Table I); false: in addition", "true"),
+        vec("initial_displacement_m", "initial slosh displacement from the base CoM, base frame (m)", 2, "[0, 0]"),
+      }),
     }, true),
     section("controller", "the control law and its loops", {
       choice("law", "control law: joint_pd (baseline), mbpd (eqs. 81–84), impedance (85–90), ccc (38–76)",

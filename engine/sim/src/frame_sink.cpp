@@ -127,6 +127,33 @@ struct FrameSink::Impl {
     return info.phase;
   }
 
+  // Top-down, framing the chaser's and target's start and the whole EE path (like the paper's photos).
+  render::Camera fig8Camera() const {
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    auto grow = [&](double x, double y, double r) {
+      lo[0] = std::min(lo[0], x - r);
+      lo[1] = std::min(lo[1], y - r);
+      hi[0] = std::max(hi[0], x + r);
+      hi[1] = std::max(hi[1], y + r);
+    };
+    for (const auto& st : {states.front(), states.back()}) {
+      grow(st.base.position_m[0], st.base.position_m[1], 0.75 * std::hypot(s.system.base.size_m[0], s.system.base.size_m[1]));
+      grow(st.target.position_m[0], st.target.position_m[1],
+           0.75 * std::hypot(s.system.target.size_m[0], s.system.target.size_m[1]));
+    }
+    for (const auto& p : ee_path) grow(p[0], p[1], 0.1);
+    render::Camera cam;
+    cam.fov_y_deg = s.render.camera.fov_y_deg;
+    const double aspect = static_cast<double>(s.render.width) / s.render.height;
+    const double half_h = 0.5 * std::max(hi[1] - lo[1], (hi[0] - lo[0]) / aspect) + 0.1;
+    const double dist = half_h / std::tan(cam.fov_y_deg * M_PI / 360.0);
+    const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+    cam.eye_m = {cx, cy, dist};
+    cam.target_m = {cx, cy, 0};
+    cam.up = {0, 1, 0};
+    return cam;
+  }
+
   void writeFig8() {
     if (states.empty()) return;
     Fig8Times times;
@@ -142,6 +169,7 @@ struct FrameSink::Impl {
       const long k = std::clamp<long>(std::lround(times.t_s[i] * s.render.fps), 0, static_cast<long>(states.size()) - 1);
       const plant::PlantState& st = states[static_cast<std::size_t>(k)];
       render::SceneSnapshot scene = buildScene(s, st, {kLabels[i], fmtTime(st.t_s)});
+      if (s.render.camera.keyframes.empty() && s.render.camera.preset != "custom") scene.camera = fig8Camera();
       render::ScenePolyline whole;
       for (const auto& p : ee_path) whole.points_m.push_back(p);
       whole.color_rgba = {kPathRgba[0], kPathRgba[1], kPathRgba[2], 0.30f};

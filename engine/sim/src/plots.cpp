@@ -105,8 +105,8 @@ render::PlotPanel makePanel(const std::string& kind, const TelemetryStore& store
       const float from = static_cast<float>(o.t_end_s - o.window_s);
       begin = static_cast<std::size_t>(std::lower_bound(t->begin(), t->begin() + static_cast<long>(end), from) -
                                        t->begin());
-      p.x_min = o.t_end_s - o.window_s;
-      p.x_max = o.t_end_s;
+      p.x_min = std::max(0.0, o.t_end_s - o.window_s);  // the axis starts at 0 until the window is full
+      p.x_max = p.x_min + o.window_s;
     }
   }
   const std::size_t stride = std::max<std::size_t>(1, o.stride);

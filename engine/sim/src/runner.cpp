@@ -15,6 +15,7 @@
 #include "ccsim/sim/json.hpp"
 #include "ccsim/sim/output_dir.hpp"
 #include "ccsim/sim/progress.hpp"
+#include "ccsim/sim/scene_builder.hpp"
 #include "ccsim/sim/telemetry.hpp"
 #include "ccsim/version.hpp"
 
@@ -24,22 +25,102 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-std::vector<std::string> telemetryColumns(const scenario::Scenario& s) {
-  std::vector<std::string> c = {"t_s",      "base_x_m", "base_y_m",      "base_angle_deg", "attitude_error_deg",
-                                "base_rate_dps", "ee_x_m", "ee_y_m", "ee_angle_deg"};
-  const std::size_t n = s.system.arm.links.size();
-  for (std::size_t j = 1; j <= n; ++j) c.push_back("q" + std::to_string(j) + "_deg");
-  for (std::size_t j = 1; j <= n; ++j) c.push_back("q" + std::to_string(j) + "_desired_deg");
-  for (std::size_t j = 1; j <= n; ++j) c.push_back("tau" + std::to_string(j) + "_Nm");
-  for (std::size_t w = 1; w <= s.system.wheels.size(); ++w) {
-    c.push_back("tau_rw" + std::to_string(w) + "_Nm");
-    c.push_back("wheel" + std::to_string(w) + "_rate_radps");
+// One telemetry row, defined once for both the header and the values: in naming mode add() records the
+// column names, afterwards it fills the values in the same order.
+class Row {
+ public:
+  void add(const std::string& name, double value) {
+    if (naming_) {
+      names_.push_back(name);
+      values_.push_back(0.0);
+    } else {
+      values_[i_++] = value;
+    }
   }
-  for (const char* k : {"target_x_m", "target_y_m", "target_angle_deg", "contact_force_N", "momentum_x_Ns",
-                        "momentum_y_Ns", "angular_momentum_z_Nms"})
-    c.push_back(k);
-  return c;
+  void begin() { i_ = 0; }
+  void endNaming() { naming_ = false; }
+  const std::vector<std::string>& names() const { return names_; }
+  const std::vector<double>& values() const { return values_; }
+
+ private:
+  bool naming_ = true;
+  std::size_t i_ = 0;
+  std::vector<std::string> names_;
+  std::vector<double> values_;
+};
+
+// The columns of telemetry.csv (docs/outputs.md). Which ones exist depends on the law and the system.
+void fillRow(Row& row, const scenario::Scenario& s, const plant::PlantState& st, const ports::SensorReadings& meas,
+             const ports::ActuatorCommand& cmd, const control::ControlTargets& tg, bool task_law) {
+  const double attitude_error = std::remainder(st.base.angle_rad - s.system.base.angle_rad, 2 * M_PI);
+  row.begin();
+  row.add("t_s", st.t_s);
+  row.add("phase", tg.contact_weight > 0.5 ? 1.0 : 0.0);
+  row.add("base_x_m", st.base.position_m[0]);
+  row.add("base_y_m", st.base.position_m[1]);
+  row.add("base_angle_deg", st.base.angle_rad * kRadToDeg);
+  row.add("attitude_error_deg", attitude_error * kRadToDeg);
+  row.add("base_rate_dps", st.base_rate_radps * kRadToDeg);
+  row.add("ee_x_m", st.ee.position_m[0]);
+  row.add("ee_y_m", st.ee.position_m[1]);
+  row.add("ee_angle_deg", st.ee.angle_rad * kRadToDeg);
+  if (task_law) {
+    row.add("ee_x_desired_m", tg.ee_pose[0]);
+    row.add("ee_y_desired_m", tg.ee_pose[1]);
+    row.add("ee_angle_desired_deg", tg.ee_pose[2] * kRadToDeg);
+    // True errors: the plant's EE pose against the law's desired pose.
+    row.add("ee_error_x_m", st.ee.position_m[0] - tg.ee_pose[0]);
+    row.add("ee_error_y_m", st.ee.position_m[1] - tg.ee_pose[1]);
+    row.add("ee_error_angle_deg", std::remainder(st.ee.angle_rad - tg.ee_pose[2], 2 * M_PI) * kRadToDeg);
+  }
+  const std::size_t n = s.system.arm.links.size();
+  for (std::size_t j = 0; j < n; ++j) row.add("q" + std::to_string(j + 1) + "_deg", st.joint_angle_rad[j] * kRadToDeg);
+  if (!task_law)
+    for (std::size_t j = 0; j < n; ++j)
+      row.add("q" + std::to_string(j + 1) + "_desired_deg", tg.joint_angle_rad[j] * kRadToDeg);
+  for (std::size_t j = 0; j < n; ++j) row.add("tau" + std::to_string(j + 1) + "_Nm", cmd.joint_torque_Nm[j]);
+  for (std::size_t w = 0; w < s.system.wheels.size(); ++w) {
+    row.add("tau_rw" + std::to_string(w + 1) + "_Nm", cmd.wheel_torque_Nm[w]);
+    row.add("wheel" + std::to_string(w + 1) + "_rate_radps", st.wheel_rate_radps[w]);
+  }
+  row.add("target_x_m", st.target.position_m[0]);
+  row.add("target_y_m", st.target.position_m[1]);
+  row.add("target_angle_deg", st.target.angle_rad * kRadToDeg);
+  row.add("target_vx_mps", st.target_velocity_mps[0]);
+  row.add("target_vy_mps", st.target_velocity_mps[1]);
+  row.add("contact_force_N", st.contact_force_N);
+  row.add("contact_force_measured_N", meas.contact_force_N);
+  row.add("contact_force_desired_N", tg.desired_force_N);
+  row.add("contact_weight", tg.contact_weight);
+  row.add("momentum_x_Ns", st.momentum_Ns[0]);
+  row.add("momentum_y_Ns", st.momentum_Ns[1]);
+  row.add("angular_momentum_z_Nms", st.angular_momentum_z_Nms);
 }
+
+// Contact metrics from the true force, every plant step (summary.json's contact.*).
+struct ContactMetrics {
+  double first_time_s = -1, peak_N = 0, duration_s = 0, last_time_s = -1;
+  long losses = 0;
+  bool touching = false;
+  double final_sum = 0;
+  long final_count = 0;
+
+  void observe(double t, double force_N, double dt, double final_window_start_s) {
+    const bool now = force_N > 0;
+    if (now && first_time_s < 0) first_time_s = t;
+    if (touching && !now) ++losses;
+    if (now) {
+      duration_s += dt;
+      last_time_s = t;
+    }
+    touching = now;
+    peak_N = std::max(peak_N, force_N);
+    if (t >= final_window_start_s) {
+      final_sum += force_N;
+      ++final_count;
+    }
+  }
+};
 
 // Running maxima for summary.json.
 struct Metrics {
@@ -100,7 +181,16 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   sensors::Sensors sensors(s);
   auto controller = control::makeController(s);
   const bool rendering = opt.render && s.render.enabled;
-  const auto columns = telemetryColumns(s);
+  const bool task_law = s.controller.law != "joint_pd";
+  ports::SensorReadings readings;
+  ports::ActuatorCommand command;
+  Row row;
+  sensors.sample(plant.state(), readings);
+  command.wheel_torque_Nm.assign(s.system.wheels.size(), 0.0);
+  command.joint_torque_Nm.assign(s.system.arm.links.size(), 0.0);
+  fillRow(row, s, plant.state(), readings, command, controller->targets(), task_law);  // names the columns
+  row.endNaming();
+  const auto& columns = row.names();
   FrameSink frames(s, columns, dataDir(), rendering);
   StagedOutputDir out(opt.out_dir, opt.force);
   frames.open(out.staging());
@@ -115,10 +205,9 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   const long n_frames = static_cast<long>(std::floor(s.simulation.duration_s * s.render.fps + 1e-9));
 
   CsvWriter csv((out.staging() / "telemetry.csv").string(), columns);
-  std::vector<double> row(csv.columns());
-  ports::SensorReadings readings;
-  ports::ActuatorCommand command;
   Metrics metrics;
+  ContactMetrics contact;
+  double max_free_ee_error_m = 0;
   Progress progress(s.simulation.duration_s, opt.quiet);
   const std::string law = controller->name();
   const std::size_t n_joints = s.system.arm.links.size();
@@ -137,26 +226,15 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
       controller->update(readings, k % sc_every == 0, command);
       plant.setCommand(command);
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
-        std::size_t c = 0;
-        const auto& targets = controller->targets();
-        for (double v : {st.t_s, st.base.position_m[0], st.base.position_m[1], st.base.angle_rad * kRadToDeg,
-                         attitude_error_deg, st.base_rate_radps * kRadToDeg, st.ee.position_m[0],
-                         st.ee.position_m[1], st.ee.angle_rad * kRadToDeg})
-          row[c++] = v;
-        for (std::size_t j = 0; j < n_joints; ++j) row[c++] = st.joint_angle_rad[j] * kRadToDeg;
-        for (std::size_t j = 0; j < n_joints; ++j) row[c++] = targets.joint_angle_rad[j] * kRadToDeg;
-        for (std::size_t j = 0; j < n_joints; ++j) row[c++] = command.joint_torque_Nm[j];
-        for (std::size_t w = 0; w < command.wheel_torque_Nm.size(); ++w) {
-          row[c++] = command.wheel_torque_Nm[w];
-          row[c++] = st.wheel_rate_radps[w];
-        }
-        for (double v : {st.target.position_m[0], st.target.position_m[1], st.target.angle_rad * kRadToDeg,
-                         st.contact_force_N, st.momentum_Ns[0], st.momentum_Ns[1], st.angular_momentum_z_Nms})
-          row[c++] = v;
-        csv.row(row);
-        frames.record(row);
+        fillRow(row, s, st, readings, command, controller->targets(), task_law);
+        csv.row(row.values());
+        frames.record(row.values());
       }
-      for (std::size_t j = 0; j < n_joints; ++j)
+      const auto& tg = controller->targets();
+      if (task_law && contact.first_time_s < 0)
+        max_free_ee_error_m = std::max(max_free_ee_error_m, std::hypot(st.ee.position_m[0] - tg.ee_pose[0],
+                                                                       st.ee.position_m[1] - tg.ee_pose[1]));
+      for (std::size_t j = 0; j < n_joints && !task_law; ++j)
         metrics.max_joint_error_deg = std::max(
             metrics.max_joint_error_deg,
             std::fabs(st.joint_angle_rad[j] - controller->targets().joint_angle_rad[j]) * kRadToDeg);
@@ -164,6 +242,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
     metrics.observe(st, attitude_error_deg);
     if (next_frame < n_frames) previous = st;
     plant.step();
+    contact.observe(plant.time_s(), plant.state().contact_force_N, dt, s.simulation.duration_s - 1.0);
     progress.update(plant.time_s());
     // Frames whose time falls in (t_prev, t_now]: the state at exactly j / fps.
     while (next_frame < n_frames) {
@@ -181,7 +260,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   frames.finish();
 
   double final_joint_error_deg = 0;
-  for (std::size_t j = 0; j < n_joints; ++j)
+  for (std::size_t j = 0; j < n_joints && !task_law; ++j)
     final_joint_error_deg = std::max(final_joint_error_deg,
                                      std::fabs(std::remainder(final_state.joint_angle_rad[j] -
                                                                   s.trajectory.joint_goal_rad[j], 2 * M_PI)) *
@@ -198,8 +277,19 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   summary.set("momentum.max_linear_drift_Ns", metrics.max_dp);
   summary.set("momentum.max_angular_drift_Nms", metrics.max_dl);
   summary.set("attitude.max_error_deg", metrics.max_attitude_error_deg);
-  summary.set("joints.max_tracking_error_deg", metrics.max_joint_error_deg);
-  summary.set("joints.final_error_deg", final_joint_error_deg);
+  if (!task_law) {
+    summary.set("joints.max_tracking_error_deg", metrics.max_joint_error_deg);
+    summary.set("joints.final_error_deg", final_joint_error_deg);
+  } else {
+    summary.set("ee.max_free_error_m", max_free_ee_error_m);
+  }
+  const bool touched = contact.first_time_s >= 0;
+  summary.set("contact.first_time_s", touched ? contact.first_time_s : std::nan(""));
+  summary.set("contact.last_time_s", touched ? contact.last_time_s : std::nan(""));
+  summary.set("contact.peak_force_N", contact.peak_N);
+  summary.set("contact.final_force_N", contact.final_count > 0 ? contact.final_sum / static_cast<double>(contact.final_count) : 0.0);
+  summary.set("contact.losses", contact.losses);
+  summary.set("contact.duration_s", contact.duration_s);
   summary.set("render.frames", rendering ? next_frame : 0L);
   summary.set("render.video", rendering && s.outputs.video);
   writeText(out.staging() / "summary.json", summary.dump());

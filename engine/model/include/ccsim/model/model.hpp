@@ -130,8 +130,12 @@ struct Data {
 void forwardKinematics(const Model& m, Data& d, const State& s);
 // Kinematics, M_q, c_q, J_e and J̇_e v_q at the state.
 void computeDynamics(const Model& m, Data& d, const State& s);
-// computeDynamics plus the reduced Euler-angle form.
+// computeDynamics plus the reduced Euler-angle form. Needs nJoints() >= nTask() (throws std::invalid_argument),
+// and, spatially, Euler pitch angles away from ±90° (E singular there).
 void computeReduced(const Model& m, Data& d, const State& s);
+// The same outputs by the paper's route (eqs. 13–30: J_x, Cartesian M_x, c_x, Schur elimination of [v_b, q̇_rw]);
+// slower, kept as the reference the direct route is tested against.
+void computeReducedViaCartesian(const Model& m, Data& d, const State& s);
 // v̇_q from M_q v̇_q + c_q = [0, 0, τ_rw, τ] + J_eᵀ F_ext (computeDynamics first). F_ext may be empty (zero).
 Eigen::VectorXd forwardDynamics(const Model& m, Data& d, const State& s, const Eigen::VectorXd& tau_rw,
                                 const Eigen::VectorXd& tau, const Eigen::VectorXd& F_ext);

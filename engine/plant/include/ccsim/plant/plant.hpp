@@ -33,6 +33,15 @@ struct PlantState {
   double target_rate_radps = 0;
   double contact_force_N = 0;                  // true normal force, EE on target (>0 pressing)
   std::array<double, 2> contact_force_W_N{};   // the same force as a vector in W (EE on target)
+  // Flexible panel (system.panel.enabled; empty otherwise): truss node positions in W (x, y), two per
+  // station from root (0) to tip (bays): [2i] on the chord at +d/2 along the panel normal (the axis turned
+  // +90 deg), [2i+1] on the chord at -d/2. The root pair is anchored to the base.
+  std::vector<std::array<double, 2>> panel_nodes_m;
+  double panel_tip_deflection_m = 0;           // tip midpoint off the undeformed axis, along the normal (m)
+  // Fuel slosh (system.slosh.enabled; zero otherwise): the mass relative to the base CoM, base frame.
+  std::array<double, 2> slosh_displacement_m{};
+  std::array<double, 2> slosh_velocity_mps{};  // rate of the displacement in the base frame
+  // Momentum totals include the panel nodes and the slosh mass.
   std::array<double, 2> momentum_Ns{};         // total linear momentum of every body
   double angular_momentum_z_Nms = 0;           // total angular momentum about the world origin
   double momentum_scale_Ns = 0;                // sum of the bodies' |m v|: the scale for relative drift
@@ -58,6 +67,11 @@ class Plant {
   // Advances one fixed step of the scenario's simulation.step_s. Throws DivergenceError.
   void step();
   const PlantState& state() const { return state_; }
+  // Bullet's joint-space mass matrix of the rigid chaser at the current state, row-major nv × nv in the
+  // model's ordering v_q = [v_x, v_y, ω_z, q̇_rw, q̇] (base CoM velocity and rate in W), from the
+  // articulated-body routines (M⁻¹ column by column, inverted). Does not change the simulation.
+  // Throws std::logic_error when the slosh or the panel is enabled (their coordinates are not in v_q).
+  std::vector<double> massMatrix() const;
   double time_s() const { return state_.t_s; }
 
  private:

@@ -27,6 +27,12 @@ struct RendererConfig {
   std::string font_path;           // TTF used by the overlay
   float font_size_px = 16.0f;
   std::array<float, 3> background_rgb{0.06f, 0.07f, 0.10f};
+  bool profile_stages = false;     // glFinish between stages so stageTimes() is meaningful (benchmarks only)
+};
+
+// Wall time of the last render()'s stages (ms); only meaningful with profile_stages.
+struct StageTimes {
+  double scene_ms = 0, overlay_ms = 0, readback_ms = 0;
 };
 
 // Facts about the GL context, checked at start-up.
@@ -44,6 +50,7 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   const ContextInfo& info() const;
+  const StageTimes& stageTimes() const;
   // Draws the snapshot and reads it back. The returned image stays valid until the next call.
   const Image& render(const SceneSnapshot& scene);  // throws RenderError
   // Draws only plot panels (and caption lines, top-left) on a plain background of the frame's size:

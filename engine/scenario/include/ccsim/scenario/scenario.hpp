@@ -67,6 +67,32 @@ struct Contact {
   double damping_Nspm = 100;
 };
 
+// The flexible solar panel (paper Table II): a cantilever on the base, bending in the x–y plane. Its mass
+// rho L W H is carried in addition to the base's mass (docs/plant.md).
+struct Panel {
+  bool enabled = false;
+  double youngs_modulus_Pa = 15e6;
+  double density_kgpm3 = 2700;
+  double length_m = 0.75;
+  double thickness_m = 0.002;      // W: bends across this (in the plane of motion)
+  double height_m = 0.3;           // H: out of the plane
+  int bays = 10;                   // truss bays along the length
+  double chord_spacing_m = 0.02;   // d: distance of the truss chords
+  Vec2 mount_m{-0.2165, 0};        // root midpoint in the base frame (the base's -x side)
+  double direction_rad = 3.141592653589793;  // panel axis in the base frame, from base +x
+  double initial_tip_velocity_mps = 0;       // transverse, along the static deflection shape (excitation)
+};
+
+// Fuel slosh (paper Sec. IV): a point mass on a planar spring-damper at the base CoM.
+struct Slosh {
+  bool enabled = false;
+  double mass_kg = 1;
+  double stiffness_Npm = 0.41;
+  double damping_Nspm = 0.02;
+  bool included_in_base_mass = true;   // true: the rigid base carries base.mass_kg - mass_kg
+  Vec2 initial_displacement_m{};       // base frame, from the base CoM
+};
+
 struct System {
   std::string dimension = "planar";
   Base base;
@@ -74,6 +100,8 @@ struct System {
   Arm arm;
   Target target;
   Contact contact;
+  Panel panel;
+  Slosh slosh;
 };
 
 struct JointPdGains {

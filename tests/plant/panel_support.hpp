@@ -1,0 +1,46 @@
+#pragma once
+// Shared by the panel tests: scenarios with the panel on, the Euler–Bernoulli truth, and a measurement
+// of the panel's period from the tip deflection.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ccsim/plant/plant.hpp"
+#include "ccsim/scenario/load.hpp"
+#include "oscillation.hpp"
+
+namespace ccsim::plant::test {
+
+// The demo scenario with the panel on; heavy: a 1e6 kg base (a fixed cantilever root, for the frequency).
+inline scenario::Scenario panelScenario(std::vector<scenario::Override> o, bool heavy, double tip_velocity_mps = 0.01) {
+  o.insert(o.begin(), {{"system.panel.enabled=true"},
+                       {"system.panel.initial_tip_velocity_mps=" + std::to_string(tip_velocity_mps)}});
+  if (heavy) {
+    o.push_back({"system.base.mass_kg=1e6"});
+    o.push_back({"system.base.inertia_kgm2=1e6"});
+  }
+  return scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/demo/approach_joint_pd.yaml", o).scenario;
+}
+
+// First cantilever bending frequency (Hz): (β1 L)² / (2π) · sqrt(E I / (ρ A L⁴)), I = H W³ / 12, A = H W.
+inline double eulerBernoulliF1(const scenario::Panel& p) {
+  const double beta1_l = 1.8751040687119611;
+  const double inertia_m4 = p.height_m * std::pow(p.thickness_m, 3) / 12;
+  const double area_m2 = p.height_m * p.thickness_m;
+  return beta1_l * beta1_l / (2 * M_PI) *
+         std::sqrt(p.youngs_modulus_Pa * inertia_m4 / (p.density_kgpm3 * area_m2 * std::pow(p.length_m, 4)));
+}
+
+inline Oscillation measurePanel(const scenario::Scenario& s, double duration_s) {
+  Plant p(s);
+  p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}});
+  std::vector<double> tip;
+  const long n = std::lround(duration_s / s.simulation.step_s);
+  for (long k = 0; k < n; ++k) {
+    p.step();
+    tip.push_back(p.state().panel_tip_deflection_m);
+  }
+  return measureOscillation(tip, s.simulation.step_s);
+}
+
+}  // namespace ccsim::plant::test

@@ -1,0 +1,135 @@
+// Camera presets and keyframes, the telemetry store behind the plots, panels with absent columns,
+// and the automatic times of Fig. 8. GL-free: no renderer is started.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "ccsim/sim/camera.hpp"
+#include "ccsim/sim/plots.hpp"
+
+namespace ccsim::sim {
+namespace {
+
+scenario::CameraKeyframe key(double t, double x, double fov) { return {t, {x, 0, 5}, {x, 0, 0}, fov}; }
+
+TEST(Camera, KeyframesHoldOutsideAndEaseBetween) {
+  const std::vector<scenario::CameraKeyframe> keys{key(1, 0, 40), key(3, 2, 20)};
+  EXPECT_DOUBLE_EQ(cameraFromKeyframes(keys, 0.0).eye_m[0], 0.0);
+  EXPECT_DOUBLE_EQ(cameraFromKeyframes(keys, 9.0).eye_m[0], 2.0);
+  EXPECT_DOUBLE_EQ(cameraFromKeyframes(keys, 9.0).fov_y_deg, 20.0);
+  EXPECT_NEAR(cameraFromKeyframes(keys, 2.0).eye_m[0], 1.0, 1e-12);  // smoothstep is symmetric
+  EXPECT_NEAR(cameraFromKeyframes(keys, 2.0).fov_y_deg, 30.0, 1e-12);
+  // Eased: a quarter of the way in time is less than a quarter of the way in space.
+  EXPECT_LT(cameraFromKeyframes(keys, 1.5).eye_m[0], 0.5);
+  EXPECT_GT(cameraFromKeyframes(keys, 1.5).eye_m[0], 0.0);
+  // Looking straight down: y is up.
+  EXPECT_EQ(cameraFromKeyframes(keys, 2.0).up, (std::array<double, 3>{0, 1, 0}));
+}
+
+TEST(Camera, PresetsAndKeyframesOverride) {
+  scenario::Scenario s;
+  s.system.base.position_m = {0, 0};
+  s.system.target.position_m = {0, 1.5};
+  plant::PlantState st;
+  st.t_s = 2.0;
+  st.ee.position_m = {0.4, 0.9};
+  s.render.camera.preset = "follow_ee";
+  s.render.camera.follow_height_m = 1.2;
+  render::Camera c = cameraAt(s, st);
+  EXPECT_EQ(c.eye_m, (std::array<double, 3>{0.4, 0.9, 1.2}));
+  EXPECT_EQ(c.target_m, (std::array<double, 3>{0.4, 0.9, 0.0}));
+  s.render.camera.preset = "top_down";
+  c = cameraAt(s, st);
+  EXPECT_DOUBLE_EQ(c.target_m[1], 0.75);  // between base and target
+  EXPECT_GT(c.eye_m[2], 1.0);
+  s.render.camera.preset = "oblique";
+  c = cameraAt(s, st);
+  EXPECT_LT(c.eye_m[1], c.target_m[1]);  // from in front, looking back and down
+  EXPECT_EQ(c.up, (std::array<double, 3>{0, 0, 1}));
+  s.render.camera.keyframes = {key(0, 7, 33)};
+  c = cameraAt(s, st);
+  EXPECT_DOUBLE_EQ(c.eye_m[0], 7.0);
+  EXPECT_DOUBLE_EQ(c.fov_y_deg, 33.0);
+}
+
+TelemetryStore store(const std::vector<std::string>& cols, int rows,
+                     const std::function<std::vector<double>(double)>& row_at) {
+  TelemetryStore st(cols);
+  for (int i = 0; i < rows; ++i) st.add(row_at(i * 0.01));
+  return st;
+}
+
+TEST(Plots, PanelsLookColumnsUpByName) {
+  const auto st = store({"t_s", "contact_force_N", "tau1_Nm", "tau2_Nm", "tau_rw1_Nm"}, 300,
+                        [](double t) { return std::vector<double>{t, t > 1 ? 2.0 : 0.0, t, -t, 0.5}; });
+  const auto force = makePanel("force", st, {});
+  ASSERT_EQ(force.series.size(), 1u);  // measured and f_d are not logged here: skipped
+  EXPECT_EQ(force.series[0].label, "true");
+  EXPECT_EQ(force.series[0].x.size(), 300u);
+  EXPECT_FLOAT_EQ(force.series[0].y.back(), 2.0f);
+  const auto joints = makePanel("joint_torques", st, {});
+  ASSERT_EQ(joints.series.size(), 2u);
+  EXPECT_EQ(joints.series[1].label, "joint 2");
+  EXPECT_EQ(makePanel("wheel_torques", st, {}).series.size(), 1u);
+  EXPECT_EQ(makePanel("ee_error", st, {}).series.size(), 0u);
+  EXPECT_NE(makePanel("ee_error", st, {}).no_data_text.find("ee_error_x_m"), std::string::npos);
+  EXPECT_THROW(makePanel("nonsense", st, {}), std::invalid_argument);
+}
+
+TEST(Plots, LivePanelStopsAtTheFrameTimeAndKeepsItsWindow) {
+  const auto st = store({"t_s", "attitude_error_deg"}, 1000, [](double t) { return std::vector<double>{t, t}; });
+  PanelOptions o;
+  o.t_end_s = 5.0;
+  o.window_s = 2.0;
+  o.stride = 7;
+  const auto p = makePanel("attitude_error", st, o);
+  ASSERT_FALSE(p.series[0].x.empty());
+  EXPECT_LE(p.series[0].x.back(), 5.0f + 1e-6f);
+  EXPECT_GE(p.series[0].x.front(), 3.0f - 1e-6f);
+  EXPECT_NEAR(p.series[0].x.back(), 5.0f, 1e-5f);  // ends at the newest row
+  EXPECT_DOUBLE_EQ(p.x_min, 3.0);
+  EXPECT_DOUBLE_EQ(p.x_max, 5.0);
+  o.t_end_s = 0.5;  // early: the window starts at 0
+  EXPECT_DOUBLE_EQ(makePanel("attitude_error", st, o).x_min, 0.0);
+}
+
+TEST(Plots, PaperFiguresHaveTheirPanels) {
+  const auto st = store({"t_s", "attitude_error_deg"}, 10, [](double t) { return std::vector<double>{t, t}; });
+  const auto figs = paperFigures(st, 1600, 1000, 24);
+  ASSERT_EQ(figs.size(), 3u);
+  EXPECT_EQ(figs[0].file, "force.png");
+  EXPECT_EQ(figs[1].panels.size(), 4u);
+  EXPECT_EQ(figs[2].panels.size(), 2u);
+  for (const auto& f : figs)
+    for (const auto& p : f.panels) {
+      EXPECT_GE(p.x_px, 0);
+      EXPECT_LE(p.x_px + p.width_px, 1600.5f);
+      EXPECT_LE(p.y_px + p.height_px, 1000.5f);
+    }
+}
+
+TEST(Fig8, TimesFromPhaseThenForceThenFallback) {
+  // phase: contact from 4 s to 8 s.
+  auto with_phase = store({"t_s", "contact_force_N", "phase"}, 1000, [](double t) {
+    return std::vector<double>{t, t > 5 ? 1.0 : 0.0, (t >= 4 && t < 8) ? 1.0 : 0.0};
+  });
+  Fig8Times r = fig8Times(with_phase, 10);
+  EXPECT_EQ(r.source, "phase");
+  EXPECT_NEAR(r.t_s[1], 2.0, 0.011);
+  EXPECT_NEAR(r.t_s[2], 6.0, 0.011);
+  auto with_force = store({"t_s", "contact_force_N"}, 1000, [](double t) {
+    return std::vector<double>{t, t > 3 ? 5.0 - std::fabs(t - 6) : 0.0};
+  });
+  r = fig8Times(with_force, 10);
+  EXPECT_EQ(r.source, "contact_force_N");
+  EXPECT_NEAR(r.t_s[1], 1.5, 0.011);
+  EXPECT_NEAR(r.t_s[2], 6.0, 0.011);  // the largest force
+  auto none = store({"t_s", "contact_force_N"}, 100, [](double t) { return std::vector<double>{t, 0.0}; });
+  r = fig8Times(none, 12);
+  EXPECT_EQ(r.source, "fallback");
+  EXPECT_EQ(r.t_s, (std::array<double, 3>{0, 6, 12}));
+}
+
+}  // namespace
+}  // namespace ccsim::sim
