@@ -12,6 +12,7 @@
 #include "ccsim/render/renderer.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/scenario/schema.hpp"
+#include "ccsim/sim/inspect.hpp"
 #include "ccsim/sim/output_dir.hpp"
 #include "ccsim/sim/runner.hpp"
 #include "ccsim/version.hpp"
@@ -27,6 +28,8 @@ usage: ccsim <command> [options]
 commands:
   run SCENARIO       simulate a scenario and write its outputs
   validate SCENARIO  check a scenario file (and its extends and overrides) without running it
+  inspect SCENARIO --state STATE.json
+                     print the controller model's M_q, c_q, J_e and reduced dynamics at a state (JSON)
   schema             print the reference of every scenario key (Markdown)
 
 options:
@@ -61,6 +64,16 @@ Composes SCENARIO (extends, overrides), checks every key and prints every proble
 file:line:col: key.path: what is wrong. Exit code 0 if valid, 3 if not. Creates nothing.
 )";
 
+constexpr const char* kInspectHelp = R"(usage: ccsim inspect SCENARIO --state STATE.json [--set key.path=value]...
+
+Prints, as JSON, the controller model of SCENARIO's system evaluated at the state in STATE.json:
+M_q and c_q (eqs. 3-4), J_e (eq. 11), the EE pose, and the reduced Euler-angle form M_bar_star,
+c_bar_star, Jc_bar_star_T, Je_bar_star_T (eqs. 34-37), with every ordering in the output.
+STATE.json (planar): {"base": {"position": [x, y], "angle": th, "velocity": [vx, vy],
+"angular_velocity": w}, "wheels": {"angle": [...], "rate": [...]}, "joints": {"angle": [...], "rate": [...]}}
+in SI units (m, rad, m/s, rad/s). See docs/inspect.md. Exit code 3 for a bad scenario or state file.
+)";
+
 constexpr const char* kSchemaHelp = R"(usage: ccsim schema
 
 Prints the reference of every scenario key, type, default and allowed range (Markdown);
@@ -70,6 +83,7 @@ docs/scenarios.md embeds it.
 struct Args {
   std::string scenario;
   std::string out;
+  std::string state;
   std::vector<ccsim::scenario::Override> overrides;
   bool no_render = false, force = false, quiet = false, help = false;
 };
@@ -80,7 +94,8 @@ int usage(const std::string& message, const char* help) {
 }
 
 // Parses the options after the subcommand. Returns a non-negative exit code to stop with, or -1.
-int parse(int argc, char** argv, int first, bool allow_run_options, const char* help, Args& a) {
+int parse(int argc, char** argv, int first, bool allow_run_options, const char* help, Args& a,
+          bool allow_state = false) {
   for (int i = first; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const char* name) -> const char* {
@@ -98,6 +113,10 @@ int parse(int argc, char** argv, int first, bool allow_run_options, const char* 
       const char* v = arg == "--out" ? value("--out") : argv[i] + 6;
       if (v == nullptr || *v == '\0') return usage("--out needs a directory", help);
       a.out = v;
+    } else if (allow_state && (arg == "--state" || arg.rfind("--state=", 0) == 0)) {
+      const char* v = arg == "--state" ? value("--state") : argv[i] + 8;
+      if (v == nullptr || *v == '\0') return usage("--state needs a file", help);
+      a.state = v;
     } else if (allow_run_options && arg == "--no-render") {
       a.no_render = true;
     } else if (allow_run_options && arg == "--force") {
@@ -136,6 +155,22 @@ int cmdValidate(int argc, char** argv) {
     return printScenarioErrors(e);
   }
   std::printf("%s: valid\n", a.scenario.c_str());
+  return kOk;
+}
+
+int cmdInspect(int argc, char** argv) {
+  Args a;
+  if (int rc = parse(argc, argv, 2, false, kInspectHelp, a, true); rc >= 0) return rc;
+  if (a.state.empty()) return usage("missing --state STATE.json", kInspectHelp);
+  try {
+    const auto loaded = ccsim::scenario::loadScenario(a.scenario, a.overrides);
+    std::fputs(ccsim::sim::inspectState(loaded.scenario, a.state).c_str(), stdout);
+  } catch (const ccsim::scenario::ScenarioError& e) {
+    return printScenarioErrors(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kRuntime;
+  }
   return kOk;
 }
 
@@ -192,6 +227,7 @@ int main(int argc, char** argv) {
   }
   if (cmd == "run") return cmdRun(argc, argv);
   if (cmd == "validate") return cmdValidate(argc, argv);
+  if (cmd == "inspect") return cmdInspect(argc, argv);
   if (cmd == "schema") {
     if (argc > 2 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0)) {
       std::fputs(kSchemaHelp, stdout);

@@ -7,7 +7,8 @@ add_library(ccsim_sim STATIC
   src/camera.cpp
   src/plots.cpp
   src/frame_sink.cpp
-  src/runner.cpp)
+  src/runner.cpp
+  src/inspect.cpp)
 target_include_directories(ccsim_sim PUBLIC include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(ccsim_sim PUBLIC ccsim_scenario ccsim_plant ccsim_sensors ccsim_control ccsim_render)
+target_link_libraries(ccsim_sim PUBLIC ccsim_model ccsim_scenario ccsim_plant ccsim_sensors ccsim_control ccsim_render)
 ccsim_warnings(ccsim_sim)

@@ -58,6 +58,8 @@ plant::PlantState interpolate(const plant::PlantState& a, const plant::PlantStat
   s.ee = lerpPose(a.ee, b.ee, t);
   s.target = lerpPose(a.target, b.target, t);
   s.contact_force_N = lerp(a.contact_force_N, b.contact_force_N, t);
+  for (std::size_t i = 0; i < s.panel_nodes_m.size() && i < a.panel_nodes_m.size(); ++i)
+    for (int c = 0; c < 2; ++c) s.panel_nodes_m[i][c] = lerp(a.panel_nodes_m[i][c], b.panel_nodes_m[i][c], t);
   return s;
 }
 
@@ -124,6 +126,22 @@ render::SceneSnapshot buildScene(const scenario::Scenario& s, const plant::Plant
   ee.size_m = {0.05, 0.05, 0.05};
   ee.color_rgba = kEe;
   scene.bodies.push_back(ee);
+  // The flexible panel, from its truss nodes every frame: a strip along the station midpoints.
+  if (st.panel_nodes_m.size() >= 4) {
+    render::SceneStrip strip;
+    strip.name = "panel";
+    double width = 0;
+    for (std::size_t i = 0; i + 1 < st.panel_nodes_m.size(); i += 2) {
+      const auto& p = st.panel_nodes_m[i];
+      const auto& q = st.panel_nodes_m[i + 1];
+      strip.nodes_m.push_back({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, h / 2});
+      width = std::max(width, std::hypot(p[0] - q[0], p[1] - q[1]));
+    }
+    strip.width_m = std::max(width, 0.01);
+    strip.thickness_m = 0.02;
+    strip.color_rgba = {0.22f, 0.30f, 0.62f, 1};
+    scene.strips.push_back(std::move(strip));
+  }
   scene.bodies.push_back(
       box("target", st.target, sys.target.size_m[0], sys.target.size_m[1], h, h / 2, kTarget));
   return scene;
