@@ -438,6 +438,21 @@ struct Plant::Impl {
     computeContact(s);
   }
 
+  // The truss is planar: it has no out-of-plane stiffness, and a chord in compression has a negative geometric
+  // stiffness out of plane (-C/l per segment). Round-off z (~1e-40 m at the start) then
+  // grows exponentially, ~18 /s for the stiff panel, until after tens of e-foldings the panel buckles out of the
+  // plane and the in-plane tip drifts (docs/plant.md). The plant is planar, so z is not a degree of freedom: every
+  // node goes back onto the plane z = 0 after each step. In-plane state and momentum are untouched.
+  void keepPanelInPlane() {
+    for (int k = 0; k < panel->m_nodes.size(); ++k) {
+      auto& node = panel->m_nodes[k];
+      node.m_x.setZ(0);
+      node.m_q.setZ(0);
+      node.m_v.setZ(0);
+      node.m_vn.setZ(0);
+    }
+  }
+
   // Panel nodes (positions, momentum as point masses) and the tip deflection in the base frame.
   void readPanel(PlantState& s, const btVector3& pb, double base_angle_rad) {
     const auto& pn = sc.system.panel;
@@ -565,6 +580,7 @@ void Plant::step() {
   impl_->applyCommand();
   const btScalar dt = btScalar(impl_->sc.simulation.step_s);
   impl_->world.stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
+  if (impl_->panel) impl_->keepPanelInPlane();
   ++impl_->steps;
   impl_->readState(state_);
   impl_->checkFinite(state_);

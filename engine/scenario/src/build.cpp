@@ -139,6 +139,32 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
     errors.push_back(diagnostic(at(ctl, "spacecraft_rate_hz").origin, "controller.spacecraft_rate_hz",
                                 "must not exceed controller.manipulator_rate_hz"));
 
+  const Node& sens = at(root, "sensors");
+  auto& se = s.sensors;
+  se.noise = flag(sens, "noise");
+  se.encoder_resolution_rad = number(sens, "encoder_resolution_rad");
+  se.camera_position_sigma_m = number(sens, "camera_position_sigma_m");
+  se.camera_angle_sigma_rad = number(sens, "camera_angle_sigma_rad");
+  se.force_sigma_N = number(sens, "force_sigma_N");
+  se.velocity_difference_period_s = number(sens, "velocity_difference_period_s");
+  se.velocity_model = text(sens, "velocity_model");
+  const Node& gyro = at(sens, "gyro");
+  se.gyro = GyroSpec{number(gyro, "rate_noise_radps_sqrt_s"), number(gyro, "bias_walk_radps_per_sqrt_s"),
+                     number(gyro, "initial_bias_deg_per_hr") * kDegToRad / 3600.0};
+  const Node& cond = at(root, "conditions");
+  const Node& unc = at(cond, "uncertainty");
+  s.conditions.ideal = flag(cond, "ideal");
+  s.conditions.uncertainty = Uncertainty{number(unc, "base_mass_factor"), number(unc, "base_inertia_factor"),
+                                         vec2(unc, "base_com_offset_m"), number(unc, "contact_stiffness_factor"),
+                                         number(unc, "contact_damping_factor")};
+  if (s.conditions.ideal) {  // the paper's ideal conditions: every non-ideal effect off
+    s.system.panel.enabled = false;
+    s.system.slosh.enabled = false;
+    s.sensors.noise = false;
+    s.controller.spacecraft_rate_hz = s.controller.manipulator_rate_hz;
+    s.conditions.uncertainty = Uncertainty{};
+  }
+
   const Node& traj = at(root, "trajectory");
   s.trajectory.start_s = number(traj, "start_s");
   s.trajectory.duration_s = number(traj, "duration_s");

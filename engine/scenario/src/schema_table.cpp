@@ -200,6 +200,34 @@ Field buildSchema() {
                "literal (−J̄e*ᵀF as printed), none", "cancel", {"cancel", "literal", "none"}),
       }),
     }),
+    section("sensors", "what the controller measures (paper Table III, eqs. 77–78; docs/sensors.md)", {
+      boolean("noise", "false: exact readings (ideal conditions); true: the noise models below", "false"),
+      num("encoder_resolution_rad", "encoder quantum q (rad); 500 counts: 0.003", "0.003", positive()),
+      num("camera_position_sigma_m", "camera position noise σ for base, EE and target (m)", "1.5e-5", nonNegative()),
+      num("camera_angle_sigma_rad", "camera angle noise σ for EE and target (rad): √2 σ_p / 0.1 m marker baseline",
+          "2.1213e-4", nonNegative()),
+      num("force_sigma_N", "F/T force noise σ per component (N)", "0.0077", nonNegative()),
+      num("velocity_difference_period_s", "ΔT of the first-difference rate estimates (eq. 77) (s)", "0.05", positive()),
+      choice("velocity_model", "rates: noise (true rate + the eq. 77 noise, no lag) or difference (actual first "
+             "differences of the noisy positions over ΔT)", "noise", {"noise", "difference"}),
+      section("gyro", "base rate gyro, eq. 78 (Crassidis–Markley; units as corrected in paper-notes point 8)", {
+        num("rate_noise_radps_sqrt_s", "angle random walk σ_v (rad/s^½)", "3.1623e-7", nonNegative()),
+        num("bias_walk_radps_per_sqrt_s", "bias random walk σ_u (rad/s^3/2)", "3.1623e-10", nonNegative()),
+        num("initial_bias_deg_per_hr", "initial bias b_0 (deg/hr)", "0.1"),
+      }),
+    }),
+    section("conditions", "ideal or non-ideal operating conditions and the controller's model uncertainty", {
+      boolean("ideal", "true: no panel, no slosh, no noise, one loop rate, no uncertainty (overrides those keys)",
+              "false"),
+      section("uncertainty", "the controller's model vs the plant (±10 % in the paper)", {
+        num("base_mass_factor", "controller's base mass / true", "1.0", positive()),
+        num("base_inertia_factor", "controller's base inertia / true", "1.0", positive()),
+        vec("base_com_offset_m", "error of the controller's base CoM, base frame (m): its joint-1 mount is r0 − offset",
+            2, "[0, 0]"),
+        num("contact_stiffness_factor", "controller's k_e / true", "1.0", positive()),
+        num("contact_damping_factor", "controller's b_e / true", "1.0", positive()),
+      }),
+    }),
     section("trajectory", "the desired path (quintic rest-to-rest, eq. 57 with its sign fixed)", {
       num("start_s", "when the motion starts (s)", "0", nonNegative()),
       num("duration_s", "duration of the motion (s)", "", positive()),

@@ -185,7 +185,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   ports::SensorReadings readings;
   ports::ActuatorCommand command;
   Row row;
-  sensors.sample(plant.state(), readings);
+  sensors::Sensors::exact(plant.state(), readings);
   command.wheel_torque_Nm.assign(s.system.wheels.size(), 0.0);
   command.joint_torque_Nm.assign(s.system.arm.links.size(), 0.0);
   fillRow(row, s, plant.state(), readings, command, controller->targets(), task_law);  // names the columns
@@ -222,8 +222,9 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
     const plant::PlantState& st = plant.state();
     const double attitude_error_deg = std::remainder(st.base.angle_rad - attitude_ref, 2 * M_PI) * kRadToDeg;
     if (k % ctrl_every == 0) {
-      sensors.sample(st, readings);
-      controller->update(readings, k % sc_every == 0, command);
+      const bool spacecraft_tick = k % sc_every == 0;
+      sensors.sample(st, spacecraft_tick, readings);
+      controller->update(readings, spacecraft_tick, command);
       plant.setCommand(command);
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
         fillRow(row, s, st, readings, command, controller->targets(), task_law);

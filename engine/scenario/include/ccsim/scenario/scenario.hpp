@@ -197,11 +197,41 @@ struct Outputs {
   std::array<int, 2> plot_size_px{1600, 1000};
 };
 
+struct GyroSpec {
+  double rate_noise_radps_sqrt_s = 3.1623e-7;     // σ_v
+  double bias_walk_radps_per_sqrt_s = 3.1623e-10; // σ_u
+  double initial_bias_radps = 0;
+};
+
+struct Sensors {
+  bool noise = false;
+  double encoder_resolution_rad = 0.003;
+  double camera_position_sigma_m = 1.5e-5;
+  double camera_angle_sigma_rad = 2.1213e-4;
+  double force_sigma_N = 0.0077;
+  double velocity_difference_period_s = 0.05;
+  std::string velocity_model = "noise";
+  GyroSpec gyro;
+};
+
+struct Uncertainty {
+  double base_mass_factor = 1, base_inertia_factor = 1;
+  Vec2 base_com_offset_m{};
+  double contact_stiffness_factor = 1, contact_damping_factor = 1;
+};
+
+struct Conditions {
+  bool ideal = false;
+  Uncertainty uncertainty;
+};
+
 struct Scenario {
   std::string name;            // file stem of the top-level scenario
   std::string source_path;     // as given on the command line
   Simulation simulation;
   System system;
+  Sensors sensors;
+  Conditions conditions;
   Controller controller;
   Trajectory trajectory;
   Render render;
