@@ -13,3 +13,11 @@ target_compile_definitions(smoke_tests PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_
 add_dependencies(smoke_tests ccsim)
 add_test(NAME smoke COMMAND smoke_tests)
 set_tests_properties(smoke PROPERTIES LABELS fast TIMEOUT 300)
+
+# The paper's cases end to end: the slow suite (CI runs it too).
+add_executable(paper_cases_tests paper_cases_test.cpp)
+ccsim_warnings(paper_cases_tests)
+target_link_libraries(paper_cases_tests PRIVATE ccsim_scenario ccsim_test_support GTest::gtest_main)
+target_compile_definitions(paper_cases_tests PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}" CCSIM_EXE="$<TARGET_FILE:ccsim>")
+add_dependencies(paper_cases_tests ccsim)
+gtest_discover_tests(paper_cases_tests PROPERTIES LABELS slow TIMEOUT 600 DISCOVERY_TIMEOUT 60)

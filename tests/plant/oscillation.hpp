@@ -11,6 +11,8 @@ struct Oscillation {
   double period_s = 0;         // damped period
   double damping_ratio = 0;    // from the log decrement (0 when fewer than two peaks)
   int crossings = 0;
+  double first_peak = 0, last_peak = 0;  // first and last positive peak (0 when none)
+  double mean = 0;  // mean of x over whole periods (first crossing to the last one a whole period on): ~0 without drift
 };
 
 inline Oscillation measureOscillation(const std::vector<double>& x, double dt_s) {
@@ -26,6 +28,18 @@ inline Oscillation measureOscillation(const std::vector<double>& x, double dt_s)
     }
   }
   out.crossings = static_cast<int>(crossings.size());
+  if (!peaks.empty()) {
+    out.first_peak = peaks.front();
+    out.last_peak = peaks.back();
+  }
+  if (crossings.size() >= 3) {
+    const std::size_t last = (crossings.size() - 1) / 2 * 2;  // an even number of half periods
+    const auto k0 = static_cast<std::size_t>(std::ceil(crossings.front() / dt_s));
+    const auto k1 = static_cast<std::size_t>(std::floor(crossings[last] / dt_s));
+    double sum = 0;
+    for (std::size_t k = k0; k <= k1 && k < x.size(); ++k) sum += x[k];
+    if (k1 >= k0) out.mean = sum / static_cast<double>(k1 - k0 + 1);
+  }
   if (crossings.size() >= 2)
     out.period_s = 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   if (peaks.size() >= 2) {

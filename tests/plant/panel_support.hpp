@@ -1,6 +1,8 @@
 #pragma once
 // Shared by the panel tests: scenarios with the panel on, the Euler–Bernoulli truth, and a measurement
 // of the panel's period from the tip deflection.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -41,6 +43,16 @@ inline Oscillation measurePanel(const scenario::Scenario& s, double duration_s) 
     tip.push_back(p.state().panel_tip_deflection_m);
   }
   return measureOscillation(tip, s.simulation.step_s);
+}
+
+// A clean oscillation over `periods` periods: every zero crossing there (no drift stops them), about zero (the
+// mean over whole periods), and no growth or decay of the peaks beyond the implicit step's damping (2π²·f·dt per
+// period: 8e-4 at 0.43 Hz and dt = 1e-4). Before the out-of-plane fix (docs/plant.md) the tip drifted away after a few periods.
+inline void expectCleanOscillation(const Oscillation& osc, double periods, const std::string& what,
+                                   double peak_tolerance = 0.02) {
+  EXPECT_GE(osc.crossings, static_cast<int>(2 * periods) - 1) << what;
+  EXPECT_LT(std::fabs(osc.mean), 0.02 * osc.first_peak) << what;
+  EXPECT_NEAR(osc.last_peak / osc.first_peak, 1.0, peak_tolerance) << what;
 }
 
 }  // namespace ccsim::plant::test

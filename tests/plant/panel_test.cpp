@@ -16,19 +16,22 @@ using plant::test::eulerBernoulliF1;
 using plant::test::panelScenario;
 
 TEST(Panel, StiffCantileverFrequencyMatchesEulerBernoulli) {
-  // E x 100: f1 x 10 (0.428 Hz); the truss discretisation error does not depend on E (same geometry), so
-  // this checks the mapping the slow test checks on the paper panel. Two periods only: after ~4.7 s the
-  // N = 20 truss starts an unexplained slow drift (docs/plant.md, open issue).
+  // E x 100: f1 x 10 (0.428 Hz); the truss discretisation error does not depend on E (same geometry), so this
+  // checks the mapping the slow test checks on the paper panel. 3.2 periods (7.5 s): past the 4.7 s where the
+  // N = 20 truss used to buckle out of plane and drift (docs/plant.md), so the oscillation must stay clean.
   for (const int bays : {10, 20}) {
     const auto s = panelScenario({{"system.panel.youngs_modulus_Pa=15.0e8"},
                                   {"system.panel.bays=" + std::to_string(bays)}}, true);
     const double f1 = eulerBernoulliF1(s.system.panel);
-    const auto osc = plant::test::measurePanel(s, 1.9 / f1);
-    ASSERT_GE(osc.crossings, 3);
+    const double periods = 3.2;
+    const auto osc = plant::test::measurePanel(s, periods / f1);
+    ASSERT_GE(osc.crossings, 6);
+    plant::test::expectCleanOscillation(osc, periods, "bays = " + std::to_string(bays));
     const double rel = 1.0 / (osc.period_s * f1) - 1.0;
     EXPECT_NEAR(rel, 0.0, 0.01) << "bays = " << bays;
-    std::printf("stiff panel, N = %d: f = %.5f Hz, Euler-Bernoulli %.5f Hz, rel %+.3e\n", bays, 1.0 / osc.period_s,
-                f1, rel);
+    std::printf("stiff panel, N = %d: f = %.5f Hz, Euler-Bernoulli %.5f Hz, rel %+.3e; %d crossings, mean %.1e m, "
+                "peaks %.4e -> %.4e m\n", bays, 1.0 / osc.period_s, f1, rel, osc.crossings, osc.mean, osc.first_peak,
+                osc.last_peak);
     RecordProperty("rel_error_N" + std::to_string(bays), std::to_string(rel));
   }
 }

@@ -116,7 +116,8 @@ void TaskSpaceController::update(const ports::SensorReadings& r, bool spacecraft
       const Eigen::Vector3d xd_c(r.target_velocity_mps[0], r.target_velocity_mps[1], r.target_rate_radps);
       x_d = w1 * x_f + w2 * x_cw;  // eq. 76
       xd_d = w1 * xd_f + w2 * xd_c;
-      xdd_d = w1 * xdd_f;          // the target's acceleration is not measured (point 17)
+      xdd_d = w1 * xdd_f;          // as written: the target's acceleration is not measured (point 17)
+      if (cfg_.target_mass_kg > 0) xdd_d += w2 * force_ / cfg_.target_mass_kg;  // the push accelerates it
       const Eigen::Vector3d n(c * n_T.x() - s * n_T.y(), s * n_T.x() + c * n_T.y(), 0.0);
       double f_d = cfg_.desired_force_N;
       if (cfg_.exact_force) f_d *= (cfg_.contact.k_p + cfg_.design_k_e_Npm) / cfg_.design_k_e_Npm;
@@ -175,9 +176,23 @@ void TaskSpaceController::update(const ports::SensorReadings& r, bool spacecraft
 
 namespace ccsim::control {
 
+scenario::System believedSystem(const scenario::Scenario& s) {
+  // The controller's own description: the scenario's rigid system with its model errors (conditions.uncertainty).
+  // The panel and the slosh are unmodelled: the model has only the rigid bodies.
+  scenario::System b = s.system;
+  const auto& u = s.conditions.uncertainty;
+  b.base.mass_kg *= u.base_mass_factor;
+  b.base.inertia_kgm2 *= u.base_inertia_factor;
+  b.arm.mount_m = {b.arm.mount_m[0] - u.base_com_offset_m[0], b.arm.mount_m[1] - u.base_com_offset_m[1]};
+  b.contact.stiffness_Npm *= u.contact_stiffness_factor;
+  b.contact.damping_Nspm *= u.contact_damping_factor;
+  return b;
+}
+
 std::unique_ptr<Controller> makeTaskSpaceController(const scenario::Scenario& s) {
   const auto& c = s.controller;
-  const double k_e = s.system.contact.stiffness_Npm, b_e = s.system.contact.damping_Nspm;
+  const scenario::System believed = believedSystem(s);
+  const double k_e = believed.contact.stiffness_Npm, b_e = believed.contact.damping_Nspm;
   TaskLawConfig cfg;
   cfg.path_start_s = s.trajectory.start_s;
   cfg.path_duration_s = s.trajectory.duration_s;
@@ -205,6 +220,7 @@ std::unique_ptr<Controller> makeTaskSpaceController(const scenario::Scenario& s)
     cfg.a2 = c.ccc.a2;
     cfg.contact_threshold_N = c.ccc.contact_threshold_N;
     cfg.exact_force = c.ccc.exact_force;
+    if (c.ccc.target_acceleration == "from_force") cfg.target_mass_kg = believed.target.mass_kg;
     cfg.compensation = c.ccc.force_compensation == "literal" ? ForceCompensation::Literal
                        : c.ccc.force_compensation == "none"  ? ForceCompensation::None
                                                              : ForceCompensation::Cancel;
@@ -212,7 +228,7 @@ std::unique_ptr<Controller> makeTaskSpaceController(const scenario::Scenario& s)
     throw std::invalid_argument("not a task-space law: '" + c.law + "'");
   }
   // The impedance law feeds the force back with the eq. 38 compensation as well (eq. 85).
-  return std::make_unique<TaskSpaceController>(model::Model::build(model::describe(s.system)), cfg, c.law);
+  return std::make_unique<TaskSpaceController>(model::Model::build(model::describe(believed)), cfg, c.law);
 }
 
 }  // namespace ccsim::control

@@ -438,11 +438,11 @@ struct Plant::Impl {
     computeContact(s);
   }
 
-  // The truss is planar: it has no out-of-plane stiffness, and a chord in compression has a negative geometric
-  // stiffness out of plane (-C/l per segment). Round-off z (~1e-40 m at the start) then
-  // grows exponentially, ~18 /s for the stiff panel, until after tens of e-foldings the panel buckles out of the
-  // plane and the in-plane tip drifts (docs/plant.md). The plant is planar, so z is not a degree of freedom: every
-  // node goes back onto the plane z = 0 after each step. In-plane state and momentum are untouched.
+  // The truss is planar: no out-of-plane stiffness, and a chord in compression has a negative geometric stiffness
+  // out of plane (-C/l per segment). Round-off z (~1e-40 m) then grows exponentially (~18 /s for the stiff panel)
+  // until, after ~80 e-foldings, the panel buckles out of the plane and its in-plane tip drifts (docs/plant.md).
+  // The plant is planar, z is no degree of freedom: every node goes back onto z = 0 after each step. The in-plane
+  // state and momentum are untouched.
   void keepPanelInPlane() {
     for (int k = 0; k < panel->m_nodes.size(); ++k) {
       auto& node = panel->m_nodes[k];

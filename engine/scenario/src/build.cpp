@@ -133,6 +133,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   c.contact_threshold_N = number(ccc, "contact_threshold_N");
   c.exact_force = flag(ccc, "exact_force");
   c.force_compensation = text(ccc, "force_compensation");
+  c.target_acceleration = text(ccc, "target_acceleration");
   checkRate(ctl, "manipulator_rate_hz", s.simulation.step_s, errors);
   checkRate(ctl, "spacecraft_rate_hz", s.simulation.step_s, errors);
   if (s.controller.spacecraft_rate_hz > s.controller.manipulator_rate_hz)
@@ -168,6 +169,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   const Node& traj = at(root, "trajectory");
   s.trajectory.start_s = number(traj, "start_s");
   s.trajectory.duration_s = number(traj, "duration_s");
+  s.trajectory.capture_window_s = number(traj, "capture_window_s");
   if (traj.find("joint_goal_deg") != nullptr) {
     s.trajectory.joint_goal_rad = numbers(traj, "joint_goal_deg", kDegToRad);
     if (s.trajectory.joint_goal_rad.size() != n_links)

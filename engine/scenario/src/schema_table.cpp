@@ -198,6 +198,9 @@ Field buildSchema() {
         boolean("exact_force", "scale F_des so the steady wall force is f_d instead of f_d k_e/(K_p + k_e)", "false"),
         choice("force_compensation", "eq. 38's force term: cancel (+J̄e*ᵀF, removes the contact force), "
                "literal (−J̄e*ᵀF as printed), none", "cancel", {"cancel", "literal", "none"}),
+        choice("target_acceleration", "ẍ_e,d in contact: none (as written, eq. 76) or from_force (F_ext / m_t, "
+               "the free target's acceleration under the push; docs/control.md point 17)", "none",
+               {"none", "from_force"}),
       }),
     }),
     section("sensors", "what the controller measures (paper Table III, eqs. 77–78; docs/sensors.md)", {
@@ -237,6 +240,8 @@ Field buildSchema() {
                    2, "")),
       optional(num("ee_goal_angle_deg", "task laws: EE angle at the path end (deg); default: along the contact normal",
                    "", angle_deg)),
+      num("capture_window_s", "how long contact must hold without a loss for the capture to count (s)", "1.0",
+          nonNegative()),
     }, true),
     section("render", "offscreen frames", {
       boolean("enabled", "render frames at all (false: telemetry only, like --no-render)", "true"),

@@ -100,6 +100,7 @@ void fillRow(Row& row, const scenario::Scenario& s, const plant::PlantState& st,
 // Contact metrics from the true force, every plant step (summary.json's contact.*).
 struct ContactMetrics {
   double first_time_s = -1, peak_N = 0, duration_s = 0, last_time_s = -1;
+  double streak_start_s = -1, longest_streak_s = 0;  // contact held without a loss
   long losses = 0;
   bool touching = false;
   double final_sum = 0;
@@ -109,9 +110,11 @@ struct ContactMetrics {
     const bool now = force_N > 0;
     if (now && first_time_s < 0) first_time_s = t;
     if (touching && !now) ++losses;
+    if (now && !touching) streak_start_s = t - dt;
     if (now) {
       duration_s += dt;
       last_time_s = t;
+      longest_streak_s = std::max(longest_streak_s, t - streak_start_s);
     }
     touching = now;
     peak_N = std::max(peak_N, force_N);
@@ -291,6 +294,9 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   summary.set("contact.final_force_N", contact.final_count > 0 ? contact.final_sum / static_cast<double>(contact.final_count) : 0.0);
   summary.set("contact.losses", contact.losses);
   summary.set("contact.duration_s", contact.duration_s);
+  summary.set("contact.longest_hold_s", contact.longest_streak_s);
+  summary.set("contact.capture_window_s", s.trajectory.capture_window_s);
+  summary.set("contact.held_capture_window", touched && contact.longest_streak_s >= s.trajectory.capture_window_s);
   summary.set("render.frames", rendering ? next_frame : 0L);
   summary.set("render.video", rendering && s.outputs.video);
   writeText(out.staging() / "summary.json", summary.dump());

@@ -34,6 +34,9 @@ struct TaskLawConfig {
   bool exact_force = false;       // scale F_des by (K_p + k_e)/k_e so the wall force is f_d (point 6)
   double design_k_e_Npm = 1e6;    // the contact stiffness the controller believes (for exact_force)
   ForceCompensation compensation = ForceCompensation::Cancel;
+  // ẍ_e,d^c: 0 as written (the target's acceleration is not measured), or the acceleration the measured
+  // contact force gives the free target, F_ext / m_t (point 17). target_mass_kg <= 0: as written.
+  double target_mass_kg = 0;
   // Path (eq. 57, sign fixed): x_e,d = x_in + S(t)(x_fin − x_in), x_in measured at the first tick.
   double path_start_s = 0, path_duration_s = 1;
   Eigen::VectorXd ee_goal;        // x_fin: planar [x, y, θ]
@@ -84,6 +87,10 @@ class TaskSpaceController final : public Controller {
   Eigen::VectorXd held_tau_rw_, v_q_, rhs_, tau_;
   Allocator full_alloc_, joint_alloc_;
 };
+
+// The system as the controller believes it: the scenario's rigid system with conditions.uncertainty applied
+// (base mass and inertia factors, CoM offset, contact k_e and b_e factors).
+scenario::System believedSystem(const scenario::Scenario& s);
 
 // Builds a task-space law from the scenario (controller.law = mbpd, impedance or ccc).
 std::unique_ptr<Controller> makeTaskSpaceController(const scenario::Scenario& s);

@@ -124,6 +124,7 @@ struct CccSpec {
   double contact_threshold_N = 0;
   bool exact_force = false;
   std::string force_compensation = "cancel";
+  std::string target_acceleration = "none";
 };
 
 struct Controller {
@@ -144,6 +145,7 @@ struct Trajectory {
   std::vector<double> joint_goal_rad;  // joint_pd: final joint angles
   Vec2 ee_goal_m{};                    // task laws: path end (derived: the contact point at t = 0)
   double ee_goal_angle_rad = 0;        // derived: along the contact normal
+  double capture_window_s = 1.0;       // contact must hold this long without a loss
 };
 
 struct CameraKeyframe {

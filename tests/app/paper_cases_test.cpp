@@ -1,0 +1,130 @@
+// The paper's four cases, run end to end (slow suite): what ccsim measures, asserted against the
+// analysis in docs/results.md and docs/control.md, not against hoped-for numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "ccsim/scenario/tree.hpp"
+#include "run_ccsim.hpp"
+#include "test_support.hpp"
+
+using ccsim::test::readFile;
+using ccsim::test::runCcsim;
+using ccsim::test::sourcePath;
+using ccsim::test::TempDir;
+
+namespace {
+
+struct CaseRun {
+  int exit_code = -1;
+  std::string err;
+  ccsim::scenario::Node summary;
+  std::string telemetry;
+};
+
+CaseRun run(const TempDir& dir, const std::string& name, const std::string& extra = "") {
+  const auto out = dir.path() / (name + std::to_string(std::hash<std::string>{}(extra)));
+  const auto r = runCcsim("run '" + sourcePath("scenarios/paper/" + name + ".yaml") + "' --no-render --quiet --out '" +
+                          out.string() + "' " + extra);
+  CaseRun result;
+  result.exit_code = r.exit_code;
+  result.err = r.err;
+  if (r.exit_code == 0) {
+    result.summary = ccsim::scenario::parseYaml(readFile(out / "summary.json"), "summary.json");
+    result.telemetry = readFile(out / "telemetry.csv");
+  }
+  return result;
+}
+
+double number(const ccsim::scenario::Node& root, const std::string& section, const std::string& key) {
+  const auto* s = root.find(section);
+  const auto* v = s ? s->find(key) : nullptr;
+  return v && v->scalar != "null" ? std::stod(v->scalar) : std::nan("");
+}
+
+// The values of one telemetry column.
+std::vector<double> column(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream header(line);
+  int index = -1, i = 0;
+  while (std::getline(header, cell, ',')) {
+    if (cell == name) index = i;
+    ++i;
+  }
+  std::vector<double> out;
+  while (index >= 0 && std::getline(in, line)) {
+    std::istringstream row(line);
+    for (int c = 0; std::getline(row, cell, ','); ++c)
+      if (c == index) out.push_back(std::stod(cell));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(PaperCases, CccAsWrittenLosesAFreeTargetAfterHalfARelativePeriod) {
+  // docs/results.md: with x_e,d^c = x_t but no target acceleration, the EE–target relative loop is
+  // m_d δ̈ + (K_d + b_e(1 + m_d/m_t)) δ̇ + (K_p + k_e(1 + m_d/m_t)) δ = f_d: ω' = 244.8 rad/s, ζ' = 0.043, so the
+  // first touch rebounds and separates after about π/ω_d = 12.8 ms. At a 10 kHz control rate (so that the
+  // 1 kHz hold does not blur it) the contact must last that long within 5 % (first-contact step 0.8 %, the
+  // hold at 1e-4 s and the arm's own dynamics the rest).
+  TempDir dir;
+  const CaseRun r = run(dir, "fig5a_ccc_ideal",
+                    "--set controller.manipulator_rate_hz=10000 --set controller.spacecraft_rate_hz=10000");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double md = 2 * 1e6 / (7.5 * 7.5), ratio = 1 + md / 16.7;
+  const double w = std::sqrt((1e6 + 1e6 * ratio) / md);
+  const double zeta = (2 * 7.5 * md - 100 + 100 * ratio) / (2 * std::sqrt((1e6 + 1e6 * ratio) * md));
+  const double half_period = M_PI / (w * std::sqrt(1 - zeta * zeta));
+  EXPECT_NEAR(number(r.summary, "contact", "duration_s"), half_period, 0.05 * half_period);
+  EXPECT_GE(number(r.summary, "contact", "losses"), 1.0);
+}
+
+TEST(PaperCases, CccWithTheTargetAccelerationHoldsContactThroughTheCaptureWindow) {
+  TempDir dir;
+  const CaseRun r = run(dir, "../variants/ccc_ideal_target_accel");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.summary.find("contact")->find("held_capture_window")->scalar, "true");
+  EXPECT_EQ(number(r.summary, "contact", "losses"), 0.0);
+  EXPECT_LT(number(r.summary, "attitude", "max_error_deg"), 0.01);  // the paper's ideal attitude claim
+  EXPECT_LT(number(r.summary, "ee", "max_free_error_m"), 1e-3);
+}
+
+TEST(PaperCases, MbpdAndImpedanceLoseContact) {
+  // The paper's Fig. 4: unsatisfactory contact with both baselines; ccsim measures a loss for each.
+  TempDir dir;
+  for (const char* name : {"fig4a_mbpd", "fig4b_impedance"}) {
+    const CaseRun r = run(dir, name);
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    EXPECT_GE(number(r.summary, "contact", "losses"), 1.0) << name;
+    EXPECT_GT(number(r.summary, "contact", "peak_force_N"), 0.0) << name;
+  }
+}
+
+TEST(PaperCases, NoisyForceDoesNotSwitchToContactGainsInFreeSpace) {
+  // paper-notes point 7: with the F/T noise and the 5σ threshold the law stays in free space until the touch;
+  // with the threshold at 0 (the literal law) noise alone switches it to contact during the approach.
+  TempDir dir;
+  const CaseRun with = run(dir, "fig5b_ccc_nonideal", "--set simulation.duration_s=8");
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  for (double p : column(with.telemetry, "phase")) ASSERT_EQ(p, 0.0);
+  const CaseRun literal = run(dir, "fig5b_ccc_nonideal",
+                          "--set simulation.duration_s=1 --set controller.ccc.contact_threshold_N=0");
+  ASSERT_EQ(literal.exit_code, 0) << literal.err;
+  const auto phase = column(literal.telemetry, "phase");
+  double switched = 0;
+  for (double p : phase) switched += p;
+  EXPECT_GT(switched, 0.9 * static_cast<double>(phase.size()));
+}
+
+TEST(PaperCases, NonIdealRunIsDeterministic) {
+  TempDir dir;
+  const CaseRun a = run(dir, "fig5b_ccc_nonideal", "--set simulation.duration_s=10.5");
+  const CaseRun b = run(dir, "fig5b_ccc_nonideal", "--set simulation.duration_s=10.5 ");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(a.telemetry, b.telemetry);
+}

@@ -1,0 +1,3 @@
+ccsim_add_test(sensors_tests
+  SOURCES sensors_test.cpp
+  LIBS ccsim_sensors)
