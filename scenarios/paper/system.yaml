@@ -1,7 +1,7 @@
 # The paper's planar space manipulator system (Nanos & Papadopoulos, Sec. IV, Table I) and its target.
 # Shared by every scenario under scenarios/; a scenario extends this file and adds its own sections.
 #
-# Geometry decision (docs/paper-decisions.md, point 1): with Table I the arm reaches at most
+# Geometry decision (paper-notes point 1; docs/scenarios.md): with Table I the arm reaches at most
 # 0.16 + 0.37 + 0.286 + 0.273 = 1.089 m from the base CoM, but the paper's EE start (0.55, 3.21) m is
 # 3.26 m from the base at the origin, so the printed positions cannot hold together. We keep what the task
 # means — the EE moves by (-0.55, +0.49) m and turns from 95 deg to 90 deg, base at the origin, attitude held —
@@ -36,6 +36,27 @@ system:
     # CoM half a side above the contact point (0, 0.9) m, so the face the EE meets is at y = 0.9 m.
     position_m: [0, 1.0895]
     angle_deg: 0
+  panel:
+    # Table II, disabled here; fig5b enables it. Its mass rho L W H = 1.215 kg is IN ADDITION to the base's
+    # 19.7 kg (Table I describes the rigid bodies; the paper adds the panel in Simscape). The 2 mm thickness
+    # bends in the plane of motion: first cantilever mode 0.0428 Hz (paper-notes point 12; docs/plant.md).
+    enabled: false
+    youngs_modulus_Pa: 15.0e6
+    density_kgpm3: 2700
+    length_m: 0.75
+    thickness_m: 0.002
+    height_m: 0.3
+    bays: 10
+    mount_m: [-0.2165, 0]         # the middle of the base's -x side
+    direction_deg: 180            # pointing along the base's -x axis, away from the arm
+  slosh:
+    # Fuel slosh, disabled here; fig5b enables it. The 1 kg is INSIDE the base's 19.7 kg (paper-notes point 10):
+    # the rigid base carries 18.7 kg, so the chaser's total is Table I's. k_s and b_s printed "Nm", "Nms": N/m, N s/m.
+    enabled: false
+    mass_kg: 1.0
+    stiffness_Npm: 0.41
+    damping_Nspm: 0.02
+    included_in_base_mass: true
   contact:
     stiffness_Npm: 1.0e6          # k_e = 10^3 kN/m
     damping_Nspm: 100             # b_e, printed "Nms" in the paper: read as N s/m
