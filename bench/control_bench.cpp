@@ -4,10 +4,13 @@
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 
+#include "ccsim/control/task_core.hpp"
 #include "ccsim/control/task_law.hpp"
+#include "ccsim/model/model.hpp"
 #include "ccsim/scenario/load.hpp"
 
 namespace {
@@ -60,6 +63,86 @@ void BM_ControlTick(benchmark::State& state, const char* law) {
 }
 BENCHMARK_CAPTURE(BM_ControlTick, ccc_planar, "ccc");
 BENCHMARK_CAPTURE(BM_ControlTick, mbpd_planar, "mbpd");
+
+// A 100 kg base with four wheels in a pyramid and an n-joint arm (the shape of tests/model/model_fixtures.hpp's
+// spatialArm, with fixed generic numbers here).
+ccsim::model::Description spatialSystem(int n_joints) {
+  using namespace ccsim::model;
+  Description d;
+  d.dimension = Dimension::Spatial;
+  d.base.mass_kg = 100;
+  d.base.inertia_kgm2 << 10, 0.3, -0.2, 0.3, 12, 0.4, -0.2, 0.4, 9;
+  const double beta = std::acos(1 / std::sqrt(3.0));
+  for (int k = 0; k < 4; ++k) {
+    const double az = M_PI / 4 + k * M_PI / 2;
+    WheelDescription w;
+    w.axis_B = Eigen::Vector3d(std::sin(beta) * std::cos(az), std::sin(beta) * std::sin(az), std::cos(beta));
+    w.position_B = Eigen::Vector3d(0.3 * std::cos(az), 0.3 * std::sin(az), -0.2);
+    w.mass_kg = 1.0;
+    w.spin_inertia_kgm2 = 0.02;
+    w.transverse_inertia_kgm2 = 0.011;
+    d.wheels.push_back(w);
+  }
+  for (int i = 0; i < n_joints; ++i) {
+    LinkDescription l;
+    l.joint_position_parent_m = i == 0 ? Eigen::Vector3d(0.1, 0.05, 0.6) : Eigen::Vector3d(0.02, -0.01, 0.3);
+    l.joint_rotation_parent = Eigen::AngleAxisd(0.2 * (i + 1), Eigen::Vector3d(1, 0.5, 0.2).normalized()).toRotationMatrix();
+    l.axis = ((i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY()) + Eigen::Vector3d(0.05, -0.03, 0.02)).normalized();
+    l.inertia.mass_kg = 2.0;
+    l.inertia.com_m = Eigen::Vector3d(0.01, -0.01, 0.15);
+    l.inertia.inertia_kgm2 = Eigen::Vector3d(0.05, 0.04, 0.02).asDiagonal();
+    d.links.push_back(l);
+  }
+  d.ee_position_last_m = Eigen::Vector3d(0.01, -0.02, 0.25);
+  return d;
+}
+
+// One spatial CCC control tick: model update (computeReduced at the measured state), z and ż, the core law
+// (eqs. 38–45) and the minimum-norm allocation (eq. 51), in contact (force feedback, F_des, compensation).
+void BM_SpatialControlTick(benchmark::State& state, int n_joints) {
+  using namespace ccsim;
+  const model::Model m = model::Model::build(spatialSystem(n_joints));
+  model::Data d(m);
+  control::TaskCore core(m);
+  model::State s;
+  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
+  s.v_WB = Eigen::Vector3d(0.002, -0.001, 0.0015);
+  s.omega_W = Eigen::Vector3d(0.01, -0.02, 0.015);
+  s.q_rw = Eigen::VectorXd::LinSpaced(4, 0.1, 0.7);
+  s.qd_rw = Eigen::VectorXd::LinSpaced(4, -0.5, 1.0);
+  s.q = Eigen::VectorXd::LinSpaced(n_joints, 0.4, -0.6);
+  s.qd = Eigen::VectorXd::LinSpaced(n_joints, 0.04, -0.03);
+  const int nc = m.nControlled(), nt = m.nTask();
+  Eigen::VectorXd v_q(m.nv()), z(nc), z_dot(nc), z_d(nc), z_d_dot = Eigen::VectorXd::Zero(nc),
+      z_d_ddot = Eigen::VectorXd::Zero(nc), F(nt), F_des(nt);
+  model::computeReduced(m, d, s);
+  v_q << s.v_WB, s.omega_W, s.qd_rw, s.qd;
+  control::measuredTaskCoordinates(m, d, v_q, z, z_dot);
+  z_d = z.array() + 0.01;
+  F << 0, 0.3, 0, 0, 0, 0.01;
+  F_des << 0, 0.5, 0, 0, 0, 0;
+  const control::ImpedanceGains att = control::pdGains(1, 0.6), ee = control::contactGains(1, 7.5, 1e6, 100, 2);
+  auto tick = [&] {
+    model::computeReduced(m, d, s);
+    v_q << s.v_WB, s.omega_W, s.qd_rw, s.qd;
+    control::measuredTaskCoordinates(m, d, v_q, z, z_dot);
+    core.law(d, z, z_dot, z_d, z_d_dot, z_d_ddot, att, ee, F, F_des, true, control::ForceCompensation::Cancel);
+    core.allocate(d, true);
+  };
+  tick();  // warm-up
+  long ticks = 0;
+  const long before = g_allocations.load();
+  for (auto _ : state) {
+    s.q(0) += 1e-9;  // a new measured state each tick
+    tick();
+    benchmark::DoNotOptimize(core.qC().data());
+    ++ticks;
+  }
+  state.counters["allocs_per_tick"] =
+      static_cast<double>(g_allocations.load() - before) / static_cast<double>(ticks > 0 ? ticks : 1);
+}
+BENCHMARK_CAPTURE(BM_SpatialControlTick, ccc_spatial_7joint_4wheel, 7);
+BENCHMARK_CAPTURE(BM_SpatialControlTick, ccc_spatial_6joint_4wheel, 6);
 
 }  // namespace
 

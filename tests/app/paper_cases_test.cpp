@@ -24,7 +24,10 @@ struct CaseRun {
 };
 
 CaseRun run(const TempDir& dir, const std::string& name, const std::string& extra = "") {
-  const auto out = dir.path() / (name + std::to_string(std::hash<std::string>{}(extra)));
+  std::string stem = name;  // "../variants/x" must stay inside the temporary directory
+  for (char& c : stem)
+    if (c == '/' || c == '.') c = '_';
+  const auto out = dir.path() / (stem + std::to_string(std::hash<std::string>{}(extra)));
   const auto r = runCcsim("run '" + sourcePath("scenarios/paper/" + name + ".yaml") + "' --no-render --quiet --out '" +
                           out.string() + "' " + extra);
   CaseRun result;

@@ -8,42 +8,20 @@
 
 namespace ccsim::control {
 
-Allocator::Allocator(int rows, int cols) : lu_(rows), ldlt_(rows), AAt_(rows, rows), y_(rows) {
-  if (cols < rows) throw std::invalid_argument("allocation: fewer actuators than controlled coordinates");
-}
-
-void Allocator::solve(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
-  if (A.rows() == A.cols()) {
-    lu_.compute(A);
-    x.noalias() = lu_.solve(b);
-  } else {  // minimum norm: x = Aᵀ (A Aᵀ)⁻¹ b, i.e. J̄c* (J̄c*ᵀ J̄c*)⁻¹ Q_contr
-    AAt_.noalias() = A * A.transpose();
-    ldlt_.compute(AAt_);
-    y_.noalias() = ldlt_.solve(b);
-    x.noalias() = A.transpose() * y_;
-  }
-}
-
 TaskSpaceController::TaskSpaceController(model::Model model, TaskLawConfig config, std::string name)
     : model_(std::move(model)),
       data_(model_),
       cfg_(std::move(config)),
       name_(std::move(name)),
-      full_alloc_(model_.nControlled(), model_.nActuators()),
-      joint_alloc_(model_.nTask(), model_.nJoints()) {
+      core_(model_) {
   if (model_.dimension() != model::Dimension::Planar)
     throw std::invalid_argument(name_ + ": the task-space laws are wired for planar systems so far");
   const int nz = model_.nControlled(), nt = model_.nTask();
   if (cfg_.ee_goal.size() != nt) throw std::invalid_argument(name_ + ": EE goal has the wrong size");
-  for (Eigen::VectorXd* v : {&z_, &z_dot_, &z_d_, &z_d_dot_, &z_d_ddot_, &e_, &e_dot_, &u_, &q_contr_})
-    v->setZero(nz);
+  for (Eigen::VectorXd* v : {&z_, &z_dot_, &z_d_, &z_d_dot_, &z_d_ddot_}) v->setZero(nz);
   force_.setZero(nt);
   f_des_.setZero(nt);
-  q_c_.setZero(model_.nActuators());
-  held_tau_rw_.setZero(model_.nWheels());
   v_q_.setZero(model_.nv());
-  rhs_.setZero(nt);
-  tau_.setZero(model_.nJoints());
   state_.q_rw.setZero(model_.nWheels());
   state_.qd_rw.setZero(model_.nWheels());
   state_.q.setZero(model_.nJoints());
@@ -125,48 +103,24 @@ void TaskSpaceController::update(const ports::SensorReadings& r, bool spacecraft
     }
   }
 
-  // e, ė (eq. 45) and u (eqs. 40, 82, 86).
+  // e, ė (eq. 45), u (eqs. 40, 82, 86), Q_contr (eq. 38) and the allocation (eq. 51): the generic core.
   z_d_ << theta_b_d_, x_d;
   z_d_dot_ << 0, xd_d;
   z_d_ddot_ << 0, xdd_d;
-  e_ = z_ - z_d_;
-  e_(0) = std::remainder(e_(0), 2 * M_PI);
-  e_dot_ = z_dot_ - z_d_dot_;
-  u_(0) = z_d_ddot_(0) + (-cfg_.attitude.k_d * e_dot_(0) - cfg_.attitude.k_p * e_(0)) / cfg_.attitude.m_d;
   const bool uses_force = cfg_.law != TaskLaw::Mbpd;
-  for (int i = 0; i < 3; ++i) {
-    const double f_term = uses_force ? (-force_(i) + f_des_(i)) : 0.0;
-    u_(1 + i) = z_d_ddot_(1 + i) + (-ee.k_d * e_dot_(1 + i) - ee.k_p * e_(1 + i) + f_term) / ee.m_d;
-  }
-
-  // Q_contr = M̄* u + c̄* ± J̄e*ᵀ F_ext (eq. 38; F_ext here is the force on the target).
-  q_contr_.noalias() = data_.M_bar_star * u_;
-  q_contr_ += data_.c_bar_star;
-  if (uses_force && cfg_.compensation == ForceCompensation::Cancel) q_contr_.noalias() += data_.Je_bar_star_T * force_;
-  if (uses_force && cfg_.compensation == ForceCompensation::Literal) q_contr_.noalias() -= data_.Je_bar_star_T * force_;
-
-  // Allocation (eq. 51). Multi-rate: the wheel torque is computed on spacecraft ticks and held; in
-  // between, the joint torques solve the EE rows with the held wheel torque (zero-order hold).
-  const Eigen::MatrixXd& A = data_.Jc_bar_star_T;
-  if (spacecraft_tick) {
-    full_alloc_.solve(A, q_contr_, q_c_);
-    held_tau_rw_ = q_c_.head(nw);
-  } else {
-    const int nt = model_.nTask();
-    rhs_ = q_contr_.tail(nt);
-    rhs_.noalias() -= A.bottomLeftCorner(nt, nw) * held_tau_rw_;
-    joint_alloc_.solve(A.bottomRightCorner(nt, nj), rhs_, tau_);
-    q_c_ << held_tau_rw_, tau_;
-  }
+  core_.law(data_, z_, z_dot_, z_d_, z_d_dot_, z_d_ddot_, cfg_.attitude, ee, force_, f_des_, uses_force,
+            cfg_.compensation);
+  core_.allocate(data_, spacecraft_tick);
+  const Eigen::VectorXd& q_c = core_.qC();
   out.wheel_torque_Nm.resize(nw);
   out.joint_torque_Nm.resize(nj);
-  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[w] = q_c_[w];
-  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[j] = q_c_[nw + j];
+  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[w] = q_c[w];
+  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[j] = q_c[nw + j];
 
   targets_.base_angle_rad = theta_b_d_;
   for (int i = 0; i < 3; ++i) {
     targets_.ee_pose[i] = x_d(i);
-    targets_.ee_error[i] = e_(1 + i);
+    targets_.ee_error[i] = core_.e()(1 + i);
   }
   targets_.contact_weight = w2;
   targets_.desired_force_N = f_des_.norm();

@@ -12,16 +12,14 @@
 
 #include "ccsim/control/controller.hpp"
 #include "ccsim/control/gains.hpp"
+#include "ccsim/control/task_core.hpp"
 #include "ccsim/model/model.hpp"
 
 namespace ccsim::control {
 
 enum class TaskLaw { Mbpd, Impedance, Ccc };
 
-// How eq. 38's contact-force term is applied. Cancel: + J̄e*ᵀ F_ext, which removes the contact force
-// from the reduced dynamics as eq. 26 requires (the default). Literal: − J̄e*ᵀ F_ext as printed, which
-// with F_ext the force on the target counts the contact force twice. None: no feed-forward.
-enum class ForceCompensation { Cancel, Literal, None };
+// ForceCompensation and Allocator: task_core.hpp.
 
 struct TaskLawConfig {
   TaskLaw law = TaskLaw::Ccc;
@@ -46,21 +44,6 @@ struct TaskLawConfig {
   double contact_angle_offset_rad = 0;  // θ_e,d^c = θ_t + offset (the EE keeps its approach angle)
 };
 
-// Solves A x = b with A = J̄c*ᵀ (rows: controlled coordinates, columns: actuators): the plain inverse
-// when square, the minimum-norm solution J̄c* (J̄c*ᵀ J̄c*)⁻¹ Q_contr when actuators outnumber the
-// controlled coordinates (eq. 51, paper-notes point 4). Workspace sized once: no allocation per solve.
-class Allocator {
- public:
-  Allocator(int rows, int cols);
-  void solve(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::VectorXd& b, Eigen::VectorXd& x);
-
- private:
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
-  Eigen::MatrixXd AAt_;
-  Eigen::VectorXd y_;
-};
-
 class TaskSpaceController final : public Controller {
  public:
   TaskSpaceController(model::Model model, TaskLawConfig config, std::string name);
@@ -69,8 +52,8 @@ class TaskSpaceController final : public Controller {
   std::string name() const override { return name_; }
 
   // The last tick's reduced-space command Q_contr (eq. 38) and acceleration command u (eq. 40).
-  const Eigen::VectorXd& qContr() const { return q_contr_; }
-  const Eigen::VectorXd& u() const { return u_; }
+  const Eigen::VectorXd& qContr() const { return core_.qContr(); }
+  const Eigen::VectorXd& u() const { return core_.u(); }
   const model::Data& modelData() const { return data_; }
 
  private:
@@ -83,9 +66,8 @@ class TaskSpaceController final : public Controller {
   Eigen::VectorXd x_in_;
   double theta_b_d_ = 0;
   model::State state_;
-  Eigen::VectorXd z_, z_dot_, z_d_, z_d_dot_, z_d_ddot_, e_, e_dot_, u_, q_contr_, q_c_, force_, f_des_;
-  Eigen::VectorXd held_tau_rw_, v_q_, rhs_, tau_;
-  Allocator full_alloc_, joint_alloc_;
+  Eigen::VectorXd z_, z_dot_, z_d_, z_d_dot_, z_d_ddot_, force_, f_des_, v_q_;
+  TaskCore core_;  // e, u, Q_contr and the allocation (dimension-generic)
 };
 
 // The system as the controller believes it: the scenario's rigid system with conditions.uncertainty applied
