@@ -13,7 +13,7 @@ PACKAGES=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libyaml-cpp-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  ffmpeg fonts-dejavu-core python3
+  ffmpeg fonts-dejavu-core python3 time
 )
 
 missing=()

@@ -36,7 +36,13 @@ class OsMesaContext final : public GlContext {
                         "stencil 8 bits (is libOSMesa built with llvmpipe?)");
     }
   }
-  ~OsMesaContext() override { OSMesaDestroyContext(context_); }
+  // The context is released, not destroyed: OSMesaDestroyContext (Mesa 22.3, llvmpipe) crashes now and then
+  // under load (a call through a bad pointer inside it; seen in parallel test runs, also after unbinding
+  // first). The Renderer deletes its GL objects before this runs; what the context itself holds is
+  // reclaimed with the process. Recycling contexts instead leaked GL state between renderers.
+  ~OsMesaContext() override {
+    if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  }
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;
 
