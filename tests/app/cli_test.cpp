@@ -88,3 +88,13 @@ TEST(Cli, MissingShadersFailAtStartUpWithNoOutput) {
   EXPECT_NE(r.err.find((dir.path() / "nowhere" / "shaders").string()), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST(Cli, SpatialSystemsAreForInspectOnly) {
+  TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/tests/spatial_7joint.yaml") + "' --no-render --out '" +
+                          out.string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("spatial systems are supported by `ccsim inspect` only"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}

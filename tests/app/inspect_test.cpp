@@ -117,3 +117,94 @@ TEST(Inspect, BadStateFileNamesLineAndKey) {
       << r.err;
   EXPECT_NE(r.err.find(state.string() + ":4:22: joints.angle: expected 3 numbers"), std::string::npos) << r.err;
 }
+
+namespace {
+
+std::vector<double> numbersOf(const scenario::Node& n) {
+  std::vector<double> v;
+  for (const auto& x : n.items) v.push_back(std::stod(x.scalar));
+  return v;
+}
+
+scenario::Node inspect(const TempDir& dir, const std::string& scenario_rel, const std::string& state_text) {
+  const auto state = dir.write("state.json", state_text);
+  const auto r = runCcsim("inspect '" + sourcePath(scenario_rel) + "' --state '" + state.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return scenario::parseYaml(r.out, "inspect output");
+}
+
+const char* kSpatialState7 =
+    "{\"base\": {\"position\": [0.1, -0.2, 0.3], \"quaternion\": [0.9263205431062713, 0.1006870155550295, "
+    "0.201374031110059, 0.3020610466650885], \"velocity\": [0.01, -0.02, 0.03], \"angular_velocity\": [0.01, 0.02, "
+    "-0.03]},\n \"wheels\": {\"angle\": [0.1, 0.2, 0.3, 0.4], \"rate\": [1, -2, 3, -4]},\n"
+    " \"joints\": {\"angle\": [%.17g, %.17g, %.17g, %.17g, %.17g, %.17g, %.17g], \"rate\": [0.1, 0.2, -0.1, 0.05, 0.0, "
+    "-0.2, 0.3]}}\n";
+
+std::string spatialState(const double q[7]) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf, kSpatialState7, q[0], q[1], q[2], q[3], q[4], q[5], q[6]);
+  return buf;
+}
+
+}  // namespace
+
+TEST(Inspect, TableOneDescribedSpatiallyGivesThePlanarDynamics) {
+  // The same bodies through the spatial keys (scenarios/tests/table1_spatial.yaml): the planar rows and columns
+  // [v_b.x, v_b.y, ω_b.z, q̇_rw, q̇] of the spatial M_q, c_q and J_e equal the planar ones. Two descriptions
+  // of the scenario and two code paths; only rounding can differ (1e-13).
+  TempDir dir;
+  const auto planar = inspect(dir, "scenarios/demo/approach_joint_pd.yaml", stateJson());
+  char spatial_state[512];
+  std::snprintf(spatial_state, sizeof spatial_state,
+                "{\"base\": {\"position\": [%.17g, %.17g, 0], \"quaternion\": [%.17g, 0, 0, %.17g], \"velocity\": "
+                "[0.01, -0.02, 0], \"angular_velocity\": [0, 0, 0.03]},\n \"wheels\": {\"angle\": [0.3], \"rate\": [2.0]},\n"
+                " \"joints\": {\"angle\": [%.17g, %.17g, %.17g], \"rate\": [0.1, 0.2, -0.1]}}\n",
+                kX, kY, std::cos(kTh / 2), std::sin(kTh / 2), kQ[0], kQ[1], kQ[2]);
+  const auto spatial = inspect(dir, "scenarios/tests/table1_spatial.yaml", spatial_state);
+  const int idx[7] = {0, 1, 5, 6, 7, 8, 9};
+  const auto Mp = matrix(*planar.find("M_q")), Ms = matrix(*spatial.find("M_q"));
+  ASSERT_EQ(Ms.size(), 10u);
+  for (int a = 0; a < 7; ++a)
+    for (int b = 0; b < 7; ++b) EXPECT_NEAR(Ms[idx[a]][idx[b]], Mp[a][b], 1e-13) << a << "," << b;
+  const auto cp = numbersOf(*planar.find("c_q")), cs = numbersOf(*spatial.find("c_q"));
+  for (int a = 0; a < 7; ++a) EXPECT_NEAR(cs[idx[a]], cp[a], 1e-13) << a;
+  const auto Jp = matrix(*planar.find("J_e")), Js = matrix(*spatial.find("J_e"));
+  const int rows[3] = {0, 1, 5};
+  for (int r = 0; r < 3; ++r)
+    for (int b = 0; b < 7; ++b) EXPECT_NEAR(Js[rows[r]][idx[b]], Jp[r][b], 1e-13) << r << "," << b;
+  EXPECT_NE(spatial.find("reduced_note"), nullptr);  // 3 joints cannot carry a 6-coordinate EE task
+}
+
+TEST(Inspect, SpatialSevenJointJacobianMatchesTheReportedEePose) {
+  // J_e's joint columns against central differences of the EE position inspect itself reports at perturbed
+  // joint angles (h = 1e-6: truncation ~h² ≈ 1e-12, rounding of 17-digit output ~1e-16/h ≈ 1e-10).
+  TempDir dir;
+  const double q0[7] = {0.3, -0.5, 0.4, 0.8, -0.2, 0.6, 0.1};
+  const auto out = inspect(dir, "scenarios/tests/spatial_7joint.yaml", spatialState(q0));
+  const auto J = matrix(*out.find("J_e"));
+  ASSERT_EQ(J.size(), 6u);
+  ASSERT_EQ(J[0].size(), 17u);  // 6 base + 4 wheels + 7 joints
+  const double h = 1e-6;
+  for (int j = 0; j < 7; ++j) {
+    double qp[7], qm[7];
+    for (int k = 0; k < 7; ++k) qp[k] = qm[k] = q0[k];
+    qp[j] += h;
+    qm[j] -= h;
+    const auto ep = numbersOf(*inspect(dir, "scenarios/tests/spatial_7joint.yaml", spatialState(qp)).find("ee_position"));
+    const auto em = numbersOf(*inspect(dir, "scenarios/tests/spatial_7joint.yaml", spatialState(qm)).find("ee_position"));
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(J[r][10 + j], (ep[r] - em[r]) / (2 * h), 1e-8) << r << "," << j;
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(J[r][c], r == c ? 1.0 : 0.0);  // eq. 11: v_e = v_b + ...
+  // The reduced Euler-angle form: 9 controlled coordinates, 11 actuators, and an EE force maps to [0; I].
+  const auto Mbar = matrix(*out.find("M_bar_star"));
+  const auto JcT = matrix(*out.find("Jc_bar_star_T"));
+  const auto JeT = matrix(*out.find("Je_bar_star_T"));
+  ASSERT_EQ(Mbar.size(), 9u);
+  ASSERT_EQ(JcT[0].size(), 11u);
+  ASSERT_EQ(JeT.size(), 9u);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 6; ++c) EXPECT_NEAR(JeT[r][c], 0.0, 1e-12);
+  for (int i = 0; i < 9; ++i)
+    for (int k = 0; k < i; ++k) EXPECT_NEAR(Mbar[i][k], Mbar[k][i], 1e-10 * std::fabs(Mbar[i][i]));
+}

@@ -192,10 +192,12 @@ TEST(ModelFromScenario, TableOneKinematicsMatchClosedForm) {
   }
 }
 
-TEST(ModelFromScenario, RejectsSpatialScenarios) {
+TEST(ModelFromScenario, RejectsUnknownDimensionsAndSpatialSystemsWithoutLinks) {
   auto sys = tableOneSystem();
-  sys.dimension = "spatial";
+  sys.dimension = "cylindrical";
   EXPECT_THROW((void)describe(sys), std::invalid_argument);
+  sys.dimension = "spatial";  // system.spatial left empty: no links
+  EXPECT_THROW((void)Model::build(describe(sys)), std::invalid_argument);
 }
 
 TEST(ModelDynamics, MassMatrixSymmetricPositiveDefiniteAndMatchesKineticEnergy) {

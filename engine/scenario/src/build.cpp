@@ -60,6 +60,30 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
 
   const Node& sys = at(root, "system");
   s.system.dimension = text(sys, "dimension");
+  {
+    const Node& sp = at(sys, "spatial");
+    auto v6 = [&](const Node& n, const std::string& key) {
+      auto v = numbers(n, key);
+      return Vec6{v.at(0), v.at(1), v.at(2), v.at(3), v.at(4), v.at(5)};
+    };
+    auto& ss = s.system.spatial;
+    ss.base_inertia_kgm2 = v6(sp, "base_inertia_kgm2");
+    for (const auto& w : at(sp, "wheels").items)
+      ss.wheels.push_back(SpatialWheel{vec3(w, "axis"), vec3(w, "position_m"), number(w, "mass_kg"),
+                                       number(w, "spin_inertia_kgm2"), number(w, "transverse_inertia_kgm2")});
+    for (const auto& l : at(sp, "links").items) {
+      const Vec3 rpy = vec3(l, "joint_rpy_deg");
+      ss.links.push_back(SpatialLink{vec3(l, "joint_position_m"),
+                                     {rpy[0] * kDegToRad, rpy[1] * kDegToRad, rpy[2] * kDegToRad},
+                                     vec3(l, "axis"), vec3(l, "com_m"), number(l, "mass_kg"), v6(l, "inertia_kgm2")});
+    }
+    ss.ee_position_m = vec3(sp, "ee_position_m");
+    const Vec3 ee_rpy = vec3(sp, "ee_rpy_deg");
+    ss.ee_rpy_rad = {ee_rpy[0] * kDegToRad, ee_rpy[1] * kDegToRad, ee_rpy[2] * kDegToRad};
+    if (s.system.dimension == "spatial" && ss.links.empty())
+      errors.push_back(diagnostic(at(sp, "links").origin, "system.spatial.links",
+                                  "a spatial system needs at least one link"));
+  }
   const Node& base = at(sys, "base");
   s.system.base = Base{number(base, "mass_kg"), number(base, "inertia_kgm2"), vec2(base, "size_m"),
                        vec2(base, "position_m"), number(base, "angle_deg") * kDegToRad,

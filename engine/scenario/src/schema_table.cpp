@@ -88,7 +88,8 @@ Field buildSchema() {
       integer("seed", "seed of every random generator of the run", "1", between(0, 9.0e15)),
     }, true),
     section("system", "the space manipulator system and its target (paper Sec. IV, Table I)", {
-      choice("dimension", "motion model: planar (the x–y emulator plane)", "planar", {"planar"}),
+      choice("dimension", "motion model: planar (the x–y emulator plane), or spatial (system.spatial; `ccsim inspect` "
+             "only — the plant is planar)", "planar", {"planar", "spatial"}),
       section("base", "the chaser spacecraft (body 0)", {
         num("mass_kg", "mass (kg)", "", positive()),
         num("inertia_kgm2", "moment of inertia about the CoM, z axis (kg m^2)", "", positive()),
@@ -129,6 +130,29 @@ Field buildSchema() {
       section("contact", "compliant EE–target contact (linear spring-damper normal force)", {
         num("stiffness_Npm", "normal stiffness k_e (N/m)", "1.0e6", positive()),
         num("damping_Nspm", "normal damping b_e (N s/m)", "100", nonNegative()),
+      }),
+      section("spatial", "dimension: spatial — the 3D description of base inertia, wheels, arm and EE (the planar "
+              "keys of base, wheels and arm other than base.mass_kg are then not used; docs/model.md)", {
+        vec("base_inertia_kgm2", "base inertia about its CoM, base axes: [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2)", 6,
+            "[1, 1, 1, 0, 0, 0]"),
+        list("wheels", "reaction wheels", 0, 8, {
+          vec("axis", "spin axis, base frame (normalised)", 3, ""),
+          vec("position_m", "wheel CoM, base frame (m)", 3, "[0, 0, 0]"),
+          num("mass_kg", "mass (kg)", "0", nonNegative()),
+          num("spin_inertia_kgm2", "inertia about the spin axis (kg m^2)", "", positive()),
+          num("transverse_inertia_kgm2", "inertia about an axis across the spin axis (kg m^2)", "0", nonNegative()),
+        }, false),
+        list("links", "the serial arm, from the base outwards; link i's frame is at joint i", 0, 7, {
+          vec("joint_position_m", "joint i in the parent frame (base frame for joint 1) at q = 0 (m)", 3, ""),
+          vec("joint_rpy_deg", "rotation parent -> joint frame at q = 0: roll, pitch, yaw about x, y, z (deg)", 3,
+              "[0, 0, 0]"),
+          vec("axis", "revolute axis in the link frame (normalised)", 3, "[0, 0, 1]"),
+          vec("com_m", "link CoM in the link frame (m)", 3, ""),
+          num("mass_kg", "mass (kg)", "", positive()),
+          vec("inertia_kgm2", "inertia about the CoM, link axes: [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2)", 6, ""),
+        }, false),
+        vec("ee_position_m", "EE point in the last link frame (m)", 3, "[0, 0, 0]"),
+        vec("ee_rpy_deg", "EE frame in the last link frame: roll, pitch, yaw (deg)", 3, "[0, 0, 0]"),
       }),
       section("panel", "flexible solar panel (Table II), cantilevered on the base, bending in the x–y plane; "
               "a two-chord mass-spring truss (docs/plant.md); its mass rho L W H is in addition to base.mass_kg", {

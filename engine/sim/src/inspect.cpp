@@ -101,28 +101,64 @@ std::string inspectState(const scenario::Scenario& s, const std::string& state_p
   const model::Model m = model::Model::build(model::describe(s.system));
   const std::size_t nw = static_cast<std::size_t>(m.nWheels()), nj = static_cast<std::size_t>(m.nJoints());
   StateReader r(root);
+  const bool spatial = m.dimension() == model::Dimension::Spatial;
+  const std::size_t n_lin = spatial ? 3 : 2, n_ang = spatial ? 3 : 1;
   const Node* base = r.section("base");
   const Node* wheels = nw > 0 ? r.section("wheels") : nullptr;
   const Node* joints = r.section("joints");
-  const auto p = r.numbers(base, "base", "position", 2);
-  const auto th = r.numbers(base, "base", "angle", 1);
-  const auto v = r.numbers(base, "base", "velocity", 2);
-  const auto w = r.numbers(base, "base", "angular_velocity", 1);
+  const auto p = r.numbers(base, "base", "position", n_lin);
+  const auto orient = r.numbers(base, "base", spatial ? "quaternion" : "angle", spatial ? 4 : 1);
+  const auto v = r.numbers(base, "base", "velocity", n_lin);
+  const auto w = r.numbers(base, "base", "angular_velocity", n_ang);
   const auto q_rw = r.numbers(wheels, "wheels", "angle", nw);
   const auto qd_rw = r.numbers(wheels, "wheels", "rate", nw);
   const auto q = r.numbers(joints, "joints", "angle", nj);
   const auto qd = r.numbers(joints, "joints", "rate", nj);
+  if (spatial && base != nullptr) {
+    const double norm = std::sqrt(orient[0] * orient[0] + orient[1] * orient[1] + orient[2] * orient[2] +
+                                  orient[3] * orient[3]);
+    if (std::fabs(norm - 1.0) > 1e-9)
+      r.errors.push_back(diagnostic(base->find("quaternion") ? base->find("quaternion")->origin : base->origin,
+                                    "base.quaternion", "must be a unit quaternion [w, x, y, z], has norm " +
+                                                           std::to_string(norm)));
+  }
   if (!r.errors.empty()) throw ScenarioError(r.errors);
 
   auto vec = [](const std::vector<double>& x) {
     return Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size())).eval();
   };
-  const model::State st = model::State::planar(p[0], p[1], th[0], v[0], v[1], w[0], vec(q_rw), vec(qd_rw), vec(q), vec(qd));
+  model::State st;
+  if (spatial) {
+    st.p_WB = Eigen::Vector3d(p[0], p[1], p[2]);
+    st.q_WB = Eigen::Quaterniond(orient[0], orient[1], orient[2], orient[3]);
+    st.v_WB = Eigen::Vector3d(v[0], v[1], v[2]);
+    st.omega_W = Eigen::Vector3d(w[0], w[1], w[2]);
+    st.q_rw = vec(q_rw);
+    st.qd_rw = vec(qd_rw);
+    st.q = vec(q);
+    st.qd = vec(qd);
+  } else {
+    st = model::State::planar(p[0], p[1], orient[0], v[0], v[1], w[0], vec(q_rw), vec(qd_rw), vec(q), vec(qd));
+  }
   model::Data d(m);
-  model::computeReduced(m, d, st);
+  // The reduced form needs at least as many joints as EE task coordinates (6 in space): a 3-joint arm
+  // described spatially has joint-space dynamics only.
+  const bool reduced = m.nJoints() >= m.nTask();
+  if (reduced)
+    model::computeReduced(m, d, st);
+  else
+    model::computeDynamics(m, d, st);
 
-  std::vector<std::string> vq = {"v_b.x", "v_b.y", "omega_b.z"};
-  std::vector<std::string> act, vcont = {"theta_b_dot", "v_e.x", "v_e.y", "theta_e_dot"}, task = {"x", "y", "theta"};
+  std::vector<std::string> vq = {"v_b.x", "v_b.y", "omega_b.z"}, act, task = {"v_e.x", "v_e.y", "omega_e.z"};
+  std::vector<std::string> vcont = {"theta_b_dot", "v_e.x", "v_e.y", "theta_e_dot"},
+                           force = {"f.x", "f.y", "n.z"};
+  if (spatial) {
+    vq = {"v_b.x", "v_b.y", "v_b.z", "omega_b.x", "omega_b.y", "omega_b.z"};
+    task = {"v_e.x", "v_e.y", "v_e.z", "omega_e.x", "omega_e.y", "omega_e.z"};
+    // ZYX Euler angles ordered [phi (x), theta (y), psi (z)] (docs/model.md).
+    vcont = {"phi_b_dot", "theta_b_dot", "psi_b_dot", "v_e.x", "v_e.y", "v_e.z", "phi_e_dot", "theta_e_dot", "psi_e_dot"};
+    force = {"f.x", "f.y", "f.z", "n.x", "n.y", "n.z"};
+  }
   for (std::size_t i = 1; i <= nw; ++i) {
     vq.push_back("q_rw" + std::to_string(i) + "_dot");
     act.push_back("tau_rw" + std::to_string(i));
@@ -133,31 +169,42 @@ std::string inspectState(const scenario::Scenario& s, const std::string& state_p
   }
   std::ostringstream o;
   o << "{\n";
-  o << "  \"system\": \"planar\",\n";
+  o << "  \"system\": \"" << (spatial ? "spatial" : "planar") << "\",\n";
   o << "  \"units\": \"SI: m, kg, s, rad; world frame; base velocity of the CoM; joint rates relative\",\n";
   o << "  \"ordering\": {\n    \"v_q\": " << names(vq) << ",\n    \"v_bar_cont\": " << names(vcont)
-    << ",\n    \"Q_c\": " << names(act) << ",\n    \"F_ext\": [\"f.x\", \"f.y\", \"n.z\"],\n    \"task\": "
-    << names({"v_e.x", "v_e.y", "omega_e.z"}) << "\n  },\n";
+    << ",\n    \"Q_c\": " << names(act) << ",\n    \"F_ext\": " << names(force) << ",\n    \"task\": " << names(task)
+    << "\n  },\n";
   o << "  \"F_ext_convention\": \"force and moment applied ON the end effector, world frame (eq. 6)\",\n";
   o << "  \"ee_position\": ";
-  emitVector(o, d.p_WE.head<2>());
-  o << ",\n  \"ee_angle\": ";
-  emitNumber(o, d.ee_angle_rad);
-  (void)task;
+  emitVector(o, spatial ? Eigen::VectorXd(d.p_WE) : Eigen::VectorXd(d.p_WE.head<2>()));
+  if (spatial) {
+    const Eigen::Quaterniond q_WE(d.T_WE.rotation());
+    o << ",\n  \"ee_quaternion\": ";
+    emitVector(o, Eigen::Vector4d(q_WE.w(), q_WE.x(), q_WE.y(), q_WE.z()));
+  } else {
+    o << ",\n  \"ee_angle\": ";
+    emitNumber(o, d.ee_angle_rad);
+  }
   o << ",\n  \"M_q\": ";
   emitMatrix(o, d.M_q);
   o << ",\n  \"c_q\": ";
   emitVector(o, d.c_q);
   o << ",\n  \"J_e\": ";
   emitMatrix(o, d.J_e);
-  o << ",\n  \"M_bar_star\": ";
-  emitMatrix(o, d.M_bar_star);
-  o << ",\n  \"c_bar_star\": ";
-  emitVector(o, d.c_bar_star);
-  o << ",\n  \"Jc_bar_star_T\": ";
-  emitMatrix(o, d.Jc_bar_star_T);
-  o << ",\n  \"Je_bar_star_T\": ";
-  emitMatrix(o, d.Je_bar_star_T);
+  if (reduced) {
+    o << ",\n  \"M_bar_star\": ";
+    emitMatrix(o, d.M_bar_star);
+    o << ",\n  \"c_bar_star\": ";
+    emitVector(o, d.c_bar_star);
+    o << ",\n  \"Jc_bar_star_T\": ";
+    emitMatrix(o, d.Jc_bar_star_T);
+    o << ",\n  \"Je_bar_star_T\": ";
+    emitMatrix(o, d.Je_bar_star_T);
+  } else {
+    o << ",\n  \"M_bar_star\": null,\n  \"c_bar_star\": null,\n  \"Jc_bar_star_T\": null,\n"
+      << "  \"Je_bar_star_T\": null,\n  \"reduced_note\": \"the reduced form needs at least " << m.nTask()
+      << " joints (the EE task coordinates); this arm has " << m.nJoints() << "\"";
+  }
   o << "\n}\n";
   return o.str();
 }

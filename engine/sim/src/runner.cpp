@@ -178,6 +178,9 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   const auto wall_start = std::chrono::steady_clock::now();
 
   // Everything that can fail at start-up fails before any output exists.
+  if (s.system.dimension != "planar")
+    throw std::runtime_error("system.dimension: " + s.system.dimension +
+                             " systems are supported by `ccsim inspect` only: the plant is planar");
   if (fs::exists(opt.out_dir) && !opt.force)
     throw OutputDirError("output directory " + opt.out_dir.string() + " already exists (use --force to replace it)");
   plant::Plant plant(s);

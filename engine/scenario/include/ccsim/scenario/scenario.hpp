@@ -93,8 +93,33 @@ struct Slosh {
   Vec2 initial_displacement_m{};       // base frame, from the base CoM
 };
 
+using Vec6 = std::array<double, 6>;
+
+// dimension: spatial (docs/model.md): the 3D description used by the model and `ccsim inspect`.
+struct SpatialWheel {
+  Vec3 axis{0, 0, 1};
+  Vec3 position_m{};
+  double mass_kg = 0, spin_inertia_kgm2 = 0, transverse_inertia_kgm2 = 0;
+};
+struct SpatialLink {
+  Vec3 joint_position_m{};
+  Vec3 joint_rpy_rad{};
+  Vec3 axis{0, 0, 1};
+  Vec3 com_m{};
+  double mass_kg = 0;
+  Vec6 inertia_kgm2{};  // Ixx, Iyy, Izz, Ixy, Ixz, Iyz
+};
+struct SpatialSystem {
+  Vec6 base_inertia_kgm2{1, 1, 1, 0, 0, 0};
+  std::vector<SpatialWheel> wheels;
+  std::vector<SpatialLink> links;
+  Vec3 ee_position_m{};
+  Vec3 ee_rpy_rad{};
+};
+
 struct System {
   std::string dimension = "planar";
+  SpatialSystem spatial;
   Base base;
   std::vector<Wheel> wheels;
   Arm arm;
