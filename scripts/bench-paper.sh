@@ -28,5 +28,5 @@ echo "|---|---|"
 for d in 30 300; do
   /usr/bin/time -f "%M" -o "$tmp/rss" "$exe" run "$root/scenarios/paper/fig5b_ccc_nonideal.yaml" --no-render --quiet \
     --force --out "$tmp/m$d" --set simulation.duration_s=$d >/dev/null 2>&1 || true
-  echo "| ${d} s simulated | $(( $(cat "$tmp/rss") / 1024 )) MiB |"
+  echo "| ${d} s simulated | $(( $(tail -n 1 "$tmp/rss") / 1024 )) MiB |"
 done

@@ -75,3 +75,4 @@ TEST(Quintic, RestToRestAndDerivatives) {
     EXPECT_NEAR(m.s_ddot, (b.s_dot - a.s_dot) / (2 * h), 1e-9);
   }
 }
+
