@@ -25,7 +25,7 @@ done
 echo
 echo "| fig5b_ccc_nonideal, --no-render | peak RSS |"
 echo "|---|---|"
-for d in 30 300; do
+for d in 5 50; do  # 10x longer; past ~54 s the drifting base takes the held EE out of reach (docs/results.md)
   /usr/bin/time -f "%M" -o "$tmp/rss" "$exe" run "$root/scenarios/paper/fig5b_ccc_nonideal.yaml" --no-render --quiet \
     --force --out "$tmp/m$d" --set simulation.duration_s=$d >/dev/null 2>&1 || true
   echo "| ${d} s simulated | $(( $(tail -n 1 "$tmp/rss") / 1024 )) MiB |"
