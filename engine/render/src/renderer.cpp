@@ -113,7 +113,8 @@ struct Renderer::Impl {
   void render(const SceneSnapshot& scene);
   void renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
                    const std::vector<std::string>& caption_lines);
-  void resolveAndRead(double t_s);
+  void resolve();            // MSAA target -> single-sampled target, which is then bound
+  void read(double t_s);     // single-sampled target -> image
 };
 
 namespace {
@@ -557,12 +558,15 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   glBindVertexArray(0);
   glDisable(GL_BLEND);
 
-  // Overlay, drawn into the same (multisampled) target.
+  // The overlay goes on after the resolve, into the single-sampled target: ImGui anti-aliases its own lines,
+  // text and fills, and drawing its large translucent panels at 4 samples cost ~4x the fill (23 ms a frame
+  // for three panels at 720p).
   glDisable(GL_DEPTH_TEST);
   times.scene_ms = lap();
+  resolve();
   overlay->draw(scene.caption_lines, scene.panels);
   times.overlay_ms = lap();
-  resolveAndRead(scene.t_s);
+  read(scene.t_s);
   times.readback_ms = lap();
 }
 
@@ -578,18 +582,23 @@ void Renderer::Impl::renderPlots(const std::vector<PlotPanel>& panels, const std
   glClearColor(background_rgb[0], background_rgb[1], background_rgb[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
+  resolve();
   overlay->draw(caption_lines, panels, true);
-  resolveAndRead(0.0);
+  read(0.0);
 }
 
-void Renderer::Impl::resolveAndRead(double t_s) {
-  const bool msaa = config.msaa_samples > 1;
-  if (msaa) {
+void Renderer::Impl::resolve() {
+  if (config.msaa_samples > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
     glBlitFramebuffer(0, 0, config.width, config.height, 0, 0, config.width, config.height, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
   }
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+  glViewport(0, 0, config.width, config.height);
+}
+
+void Renderer::Impl::read(double t_s) {
   // Opaque output whatever blending did to alpha.
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
   glDisable(GL_SCISSOR_TEST);
