@@ -10,6 +10,7 @@
 
 #include "ccsim/control/task_core.hpp"
 #include "ccsim/control/task_law.hpp"
+#include "ccsim/model/from_scenario.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/scenario/load.hpp"
 
@@ -64,36 +65,12 @@ void BM_ControlTick(benchmark::State& state, const char* law) {
 BENCHMARK_CAPTURE(BM_ControlTick, ccc_planar, "ccc");
 BENCHMARK_CAPTURE(BM_ControlTick, mbpd_planar, "mbpd");
 
-// A 100 kg base with four wheels in a pyramid and an n-joint arm (the shape of tests/model/model_fixtures.hpp's
-// spatialArm, with fixed generic numbers here).
+// The spatial 7-joint arm with four wheels in a pyramid of scenarios/tests/spatial_7joint.yaml; the 6-joint
+// system is the same without its last link.
 ccsim::model::Description spatialSystem(int n_joints) {
-  using namespace ccsim::model;
-  Description d;
-  d.dimension = Dimension::Spatial;
-  d.base.mass_kg = 100;
-  d.base.inertia_kgm2 << 10, 0.3, -0.2, 0.3, 12, 0.4, -0.2, 0.4, 9;
-  const double beta = std::acos(1 / std::sqrt(3.0));
-  for (int k = 0; k < 4; ++k) {
-    const double az = M_PI / 4 + k * M_PI / 2;
-    WheelDescription w;
-    w.axis_B = Eigen::Vector3d(std::sin(beta) * std::cos(az), std::sin(beta) * std::sin(az), std::cos(beta));
-    w.position_B = Eigen::Vector3d(0.3 * std::cos(az), 0.3 * std::sin(az), -0.2);
-    w.mass_kg = 1.0;
-    w.spin_inertia_kgm2 = 0.02;
-    w.transverse_inertia_kgm2 = 0.011;
-    d.wheels.push_back(w);
-  }
-  for (int i = 0; i < n_joints; ++i) {
-    LinkDescription l;
-    l.joint_position_parent_m = i == 0 ? Eigen::Vector3d(0.1, 0.05, 0.6) : Eigen::Vector3d(0.02, -0.01, 0.3);
-    l.joint_rotation_parent = Eigen::AngleAxisd(0.2 * (i + 1), Eigen::Vector3d(1, 0.5, 0.2).normalized()).toRotationMatrix();
-    l.axis = ((i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY()) + Eigen::Vector3d(0.05, -0.03, 0.02)).normalized();
-    l.inertia.mass_kg = 2.0;
-    l.inertia.com_m = Eigen::Vector3d(0.01, -0.01, 0.15);
-    l.inertia.inertia_kgm2 = Eigen::Vector3d(0.05, 0.04, 0.02).asDiagonal();
-    d.links.push_back(l);
-  }
-  d.ee_position_last_m = Eigen::Vector3d(0.01, -0.02, 0.25);
+  auto d = ccsim::model::describe(
+      ccsim::scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/tests/spatial_7joint.yaml").scenario.system);
+  d.links.resize(static_cast<std::size_t>(n_joints));
   return d;
 }
 

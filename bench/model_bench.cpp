@@ -1,6 +1,6 @@
 // One computeReduced call (kinematics, M_q, c_q, J_e, J̇_e v and the reduced Euler-angle form) for the
 // planar Table I system and for a 7-joint spatial arm on a base with 4 wheels. Targets for the whole control
-// tick: ≤ 5 µs planar, ≤ 30 µs spatial. Links against ccsim_model and benchmark::benchmark only.
+// tick: ≤ 5 µs planar, ≤ 30 µs spatial.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -10,52 +10,19 @@
 
 #include "ccsim/model/from_scenario.hpp"
 #include "ccsim/model/model.hpp"
+#include "ccsim/scenario/load.hpp"
 
 using namespace ccsim::model;
 
 namespace {
 
-// The paper's Table I system (the same numbers as scenarios/paper/system.yaml), built without the scenario
-// loader so that the benchmark needs no files.
-Description tableOne() {
-  ccsim::scenario::System s;
-  s.base.mass_kg = 19.7;
-  s.base.inertia_kgm2 = 0.616;
-  s.wheels.push_back({0.01, 0.0, 0.0});
-  s.arm.mount_m = {0, 0.16};
-  s.arm.links = {{0.23, 0.028, 0.185, 0.185, 0.04}, {0.38, 0.018, 0.143, 0.143, 0.04}, {1.15, 0.007, 0.129, 0.144, 0.04}};
-  return describe(s);
+// The systems come from the scenario files users see: the paper's Table I system and the spatial 7-joint arm
+// with four wheels in a pyramid (scenarios/tests/spatial_7joint.yaml).
+Description fromScenario(const char* rel) {
+  return describe(ccsim::scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + rel).scenario.system);
 }
-
-Description spatialArm7() {
-  Description d;
-  d.dimension = Dimension::Spatial;
-  d.base.mass_kg = 100;
-  d.base.inertia_kgm2 = Eigen::Vector3d(10, 12, 9).asDiagonal();
-  const double beta = std::acos(1 / std::sqrt(3.0));
-  for (int k = 0; k < 4; ++k) {
-    const double az = M_PI / 4 + k * M_PI / 2;
-    WheelDescription w;
-    w.axis_B = Eigen::Vector3d(std::sin(beta) * std::cos(az), std::sin(beta) * std::sin(az), std::cos(beta));
-    w.position_B = Eigen::Vector3d(0.3 * std::cos(az), 0.3 * std::sin(az), -0.2);
-    w.mass_kg = 1;
-    w.spin_inertia_kgm2 = 0.02;
-    w.transverse_inertia_kgm2 = 0.011;
-    d.wheels.push_back(w);
-  }
-  for (int i = 0; i < 7; ++i) {
-    LinkDescription l;
-    l.joint_position_parent_m = i == 0 ? Eigen::Vector3d(0.1, 0.05, 0.6) : Eigen::Vector3d(0, 0, 0.3);
-    l.joint_rotation_parent = Eigen::AngleAxisd(0.2 * i, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    l.axis = i % 2 == 0 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
-    l.inertia.mass_kg = 2;
-    l.inertia.com_m = Eigen::Vector3d(0.01, 0, 0.15);
-    l.inertia.inertia_kgm2 = Eigen::Vector3d(0.02, 0.02, 0.005).asDiagonal();
-    d.links.push_back(l);
-  }
-  d.ee_position_last_m = Eigen::Vector3d(0, 0, 0.25);
-  return d;
-}
+Description tableOne() { return fromScenario("/scenarios/demo/approach_joint_pd.yaml"); }
+Description spatialArm7() { return fromScenario("/scenarios/tests/spatial_7joint.yaml"); }
 
 State stateFor(const Model& m) {
   std::mt19937 rng(1);
