@@ -17,10 +17,8 @@ target_link_libraries(ccsim_model_bench PRIVATE ccsim_model ccsim_scenario bench
 target_compile_definitions(ccsim_model_bench PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}")
 ccsim_warnings(ccsim_model_bench)
 
-add_executable(ccsim_control_bench control_bench.cpp)
+add_executable(ccsim_control_bench control_bench.cpp ${CCSIM_SOURCE_DIR}/tests/support/allocation_counter.cpp)
+target_include_directories(ccsim_control_bench PRIVATE ${CCSIM_SOURCE_DIR}/tests/support)
 target_link_libraries(ccsim_control_bench PRIVATE ccsim_control ccsim_scenario benchmark::benchmark)
 target_compile_definitions(ccsim_control_bench PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}")
 ccsim_warnings(ccsim_control_bench)
-# This program replaces the global operator new/delete to count allocations; GCC 12 then misreads the
-# std::free in the replaced sized delete as a mismatch with the library's new.
-target_compile_options(ccsim_control_bench PRIVATE -Wno-mismatched-new-delete)

@@ -1,33 +1,16 @@
 // One control tick of the task-space laws: model update, reduced dynamics, law, allocation.
-// Counts heap allocations per tick (global operator new is replaced in this program).
+// Counts heap allocations per tick (tests/support/allocation_counter.cpp replaces operator new in this program).
 // Run: build/bench/ccsim_control_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
+#include "allocation_counter.hpp"
 #include "ccsim/control/task_core.hpp"
 #include "ccsim/control/task_law.hpp"
 #include "ccsim/model/from_scenario.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/scenario/load.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -52,7 +35,7 @@ void BM_ControlTick(benchmark::State& state, const char* law) {
   ccsim::ports::ActuatorCommand cmd;
   controller->update(r, true, cmd);  // warm-up: sizes every buffer
   long ticks = 0;
-  const long before = g_allocations.load();
+  const long before = ccsim::test::heapAllocations();
   for (auto _ : state) {
     r.t_s += 1e-3;
     controller->update(r, true, cmd);
@@ -60,7 +43,7 @@ void BM_ControlTick(benchmark::State& state, const char* law) {
     ++ticks;
   }
   state.counters["allocs_per_tick"] =
-      static_cast<double>(g_allocations.load() - before) / static_cast<double>(ticks > 0 ? ticks : 1);
+      static_cast<double>(ccsim::test::heapAllocations() - before) / static_cast<double>(ticks > 0 ? ticks : 1);
 }
 BENCHMARK_CAPTURE(BM_ControlTick, ccc_planar, "ccc");
 BENCHMARK_CAPTURE(BM_ControlTick, mbpd_planar, "mbpd");
@@ -108,7 +91,7 @@ void BM_SpatialControlTick(benchmark::State& state, int n_joints) {
   };
   tick();  // warm-up
   long ticks = 0;
-  const long before = g_allocations.load();
+  const long before = ccsim::test::heapAllocations();
   for (auto _ : state) {
     s.q(0) += 1e-9;  // a new measured state each tick
     tick();
@@ -116,7 +99,7 @@ void BM_SpatialControlTick(benchmark::State& state, int n_joints) {
     ++ticks;
   }
   state.counters["allocs_per_tick"] =
-      static_cast<double>(g_allocations.load() - before) / static_cast<double>(ticks > 0 ? ticks : 1);
+      static_cast<double>(ccsim::test::heapAllocations() - before) / static_cast<double>(ticks > 0 ? ticks : 1);
 }
 BENCHMARK_CAPTURE(BM_SpatialControlTick, ccc_spatial_7joint_4wheel, 7);
 BENCHMARK_CAPTURE(BM_SpatialControlTick, ccc_spatial_6joint_4wheel, 6);

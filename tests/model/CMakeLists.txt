@@ -1,3 +1,4 @@
 ccsim_add_test(model_tests
   SOURCES model_test.cpp reduced_test.cpp conservation_test.cpp allocation_test.cpp
+    ../support/allocation_counter.cpp
   LIBS ccsim_model)

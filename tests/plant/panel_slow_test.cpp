@@ -13,17 +13,8 @@ using namespace ccsim;
 TEST(PanelSlow, PaperPanelFrequencyMatchesEulerBernoulli) {
   for (const int bays : {10, 20}) {
     const auto s = plant::test::panelScenario({{"system.panel.bays=" + std::to_string(bays)}}, true);
-    const double f1 = plant::test::eulerBernoulliF1(s.system.panel);
-    EXPECT_NEAR(f1, 0.0428, 0.0001);
-    const double periods = 3.2;
-    const auto osc = plant::test::measurePanel(s, periods / f1);
-    ASSERT_GE(osc.crossings, 6);
-    plant::test::expectCleanOscillation(osc, periods, "bays = " + std::to_string(bays));
-    const double rel = 1.0 / (osc.period_s * f1) - 1.0;
-    EXPECT_NEAR(rel, 0.0, 0.01) << "bays = " << bays;
-    std::printf("paper panel, N = %d: f = %.6f Hz, Euler-Bernoulli %.6f Hz, rel %+.3e; %d crossings, mean %.1e m, "
-                "peaks %.4e -> %.4e m\n", bays, 1.0 / osc.period_s, f1, rel, osc.crossings, osc.mean, osc.first_peak,
-                osc.last_peak);
+    EXPECT_NEAR(plant::test::eulerBernoulliF1(s.system.panel), 0.0428, 0.0001);
+    const double rel = plant::test::expectEulerBernoulliFrequency(s, "paper panel, N = " + std::to_string(bays));
     RecordProperty("rel_error_N" + std::to_string(bays), std::to_string(rel));
   }
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,32 @@ inline void expectCleanOscillation(const Oscillation& osc, double periods, const
   EXPECT_GE(osc.crossings, static_cast<int>(2 * periods) - 1) << what;
   EXPECT_LT(std::fabs(osc.mean), 0.02 * osc.first_peak) << what;
   EXPECT_NEAR(osc.last_peak / osc.first_peak, 1.0, peak_tolerance) << what;
+}
+
+// The cantilevered panel's first bending frequency over 3.2 periods against Euler–Bernoulli (within 1 %), with a
+// clean oscillation; prints and records the numbers. Returns the relative error.
+inline double expectEulerBernoulliFrequency(const scenario::Scenario& s, const std::string& label) {
+  const double f1 = eulerBernoulliF1(s.system.panel);
+  const double periods = 3.2;
+  const auto osc = measurePanel(s, periods / f1);
+  EXPECT_GE(osc.crossings, 6) << label;
+  expectCleanOscillation(osc, periods, label);
+  const double rel = 1.0 / (osc.period_s * f1) - 1.0;
+  EXPECT_NEAR(rel, 0.0, 0.01) << label;
+  std::printf("%s: f = %.6f Hz, Euler-Bernoulli %.6f Hz, rel %+.3e; %d crossings, mean %.1e m, peaks %.4e -> %.4e m\n",
+              label.c_str(), 1.0 / osc.period_s, f1, rel, osc.crossings, osc.mean, osc.first_peak, osc.last_peak);
+  return rel;
+}
+
+// Steps two plants with the same changing commands (a determinism check compares them afterwards).
+inline void stepTwins(Plant& a, Plant& b, int steps) {
+  for (int k = 0; k < steps; ++k) {
+    const ports::ActuatorCommand cmd{{0.01 * std::cos(k * 0.01)}, {0.1, -0.05 * std::sin(k * 0.02), 0.02}};
+    a.setCommand(cmd);
+    b.setCommand(cmd);
+    a.step();
+    b.step();
+  }
 }
 
 }  // namespace ccsim::plant::test

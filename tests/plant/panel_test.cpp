@@ -22,16 +22,7 @@ TEST(Panel, StiffCantileverFrequencyMatchesEulerBernoulli) {
   for (const int bays : {10, 20}) {
     const auto s = panelScenario({{"system.panel.youngs_modulus_Pa=15.0e8"},
                                   {"system.panel.bays=" + std::to_string(bays)}}, true);
-    const double f1 = eulerBernoulliF1(s.system.panel);
-    const double periods = 3.2;
-    const auto osc = plant::test::measurePanel(s, periods / f1);
-    ASSERT_GE(osc.crossings, 6);
-    plant::test::expectCleanOscillation(osc, periods, "bays = " + std::to_string(bays));
-    const double rel = 1.0 / (osc.period_s * f1) - 1.0;
-    EXPECT_NEAR(rel, 0.0, 0.01) << "bays = " << bays;
-    std::printf("stiff panel, N = %d: f = %.5f Hz, Euler-Bernoulli %.5f Hz, rel %+.3e; %d crossings, mean %.1e m, "
-                "peaks %.4e -> %.4e m\n", bays, 1.0 / osc.period_s, f1, rel, osc.crossings, osc.mean, osc.first_peak,
-                osc.last_peak);
+    const double rel = plant::test::expectEulerBernoulliFrequency(s, "stiff panel, N = " + std::to_string(bays));
     RecordProperty("rel_error_N" + std::to_string(bays), std::to_string(rel));
   }
 }
@@ -77,13 +68,7 @@ TEST(Panel, SameInputsGiveBitIdenticalStatesWithPanelAndSlosh) {
   const auto s = panelScenario({{"system.slosh.enabled=true"}, {"system.slosh.initial_displacement_m=[0.01, 0.02]"}},
                                false, 0.01);
   plant::Plant a(s), b(s);
-  for (int k = 0; k < 3000; ++k) {
-    const ports::ActuatorCommand cmd{{0.01 * std::cos(k * 0.01)}, {0.1, -0.05 * std::sin(k * 0.02), 0.02}};
-    a.setCommand(cmd);
-    b.setCommand(cmd);
-    a.step();
-    b.step();
-  }
+  plant::test::stepTwins(a, b, 3000);
   EXPECT_EQ(a.state().panel_nodes_m, b.state().panel_nodes_m);
   EXPECT_EQ(a.state().slosh_displacement_m, b.state().slosh_displacement_m);
   EXPECT_EQ(a.state().ee.position_m, b.state().ee.position_m);

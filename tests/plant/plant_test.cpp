@@ -6,6 +6,7 @@
 
 #include "ccsim/plant/plant.hpp"
 #include "ccsim/scenario/load.hpp"
+#include "panel_support.hpp"
 
 using namespace ccsim;
 
@@ -121,13 +122,7 @@ TEST(Plant, MomentumDriftUnderInternalTorquesVanishesWithTheStep) {
 TEST(Plant, SameInputsGiveBitIdenticalStates) {
   const auto s = demo();
   plant::Plant a(s), b(s);
-  for (int k = 0; k < 3000; ++k) {
-    const ports::ActuatorCommand cmd{{0.01 * std::cos(k * 0.01)}, {0.1, -0.05 * std::sin(k * 0.02), 0.02}};
-    a.setCommand(cmd);
-    b.setCommand(cmd);
-    a.step();
-    b.step();
-  }
+  plant::test::stepTwins(a, b, 3000);
   EXPECT_EQ(a.state().ee.position_m, b.state().ee.position_m);
   EXPECT_EQ(a.state().joint_angle_rad, b.state().joint_angle_rad);
   EXPECT_EQ(a.state().angular_momentum_z_Nms, b.state().angular_momentum_z_Nms);

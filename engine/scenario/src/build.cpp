@@ -99,10 +99,14 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
                                       number(l, "com_to_next_m"), number(l, "width_m")});
   s.system.arm.initial_angles_rad = numbers(arm, "initial_angles_deg", kDegToRad);
   const std::size_t n_links = s.system.arm.links.size();
-  if (s.system.arm.initial_angles_rad.size() != n_links)
-    errors.push_back(diagnostic(at(arm, "initial_angles_deg").origin, "system.arm.initial_angles_deg",
-                                "expected one angle per link (" + std::to_string(n_links) + "), got " +
-                                    std::to_string(s.system.arm.initial_angles_rad.size())));
+  // Lists that must hold one entry per link.
+  auto onePerLink = [&](const Node& parent, const std::string& key, const std::string& path, std::size_t got) {
+    if (got != n_links)
+      errors.push_back(diagnostic(at(parent, key).origin, path, "expected one angle per link (" +
+                                                                    std::to_string(n_links) + "), got " +
+                                                                    std::to_string(got)));
+  };
+  onePerLink(arm, "initial_angles_deg", "system.arm.initial_angles_deg", s.system.arm.initial_angles_rad.size());
 
   const Node& target = at(sys, "target");
   s.system.target = Target{number(target, "mass_kg"), number(target, "inertia_kgm2"), vec2(target, "size_m"),
@@ -135,13 +139,11 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.controller.law = text(ctl, "law");
   s.controller.manipulator_rate_hz = number(ctl, "manipulator_rate_hz");
   s.controller.spacecraft_rate_hz = number(ctl, "spacecraft_rate_hz");
-  s.controller.joint_pd = JointPdGains{number(at(ctl, "joint_pd"), "natural_frequency_radps"),
-                                       number(at(ctl, "joint_pd"), "damping_ratio")};
-  s.controller.attitude = JointPdGains{number(at(ctl, "attitude"), "natural_frequency_radps"),
-                                       number(at(ctl, "attitude"), "damping_ratio")};
   auto spec = [&](const Node& n) {
     return SecondOrderSpec{number(n, "natural_frequency_radps"), number(n, "damping_ratio")};
   };
+  s.controller.joint_pd = spec(at(ctl, "joint_pd"));
+  s.controller.attitude = spec(at(ctl, "attitude"));
   s.controller.mbpd = spec(at(ctl, "mbpd"));
   s.controller.impedance = spec(at(ctl, "impedance"));
   s.controller.impedance_mass_factor = number(at(ctl, "impedance"), "desired_mass_factor");
@@ -196,10 +198,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.trajectory.capture_window_s = number(traj, "capture_window_s");
   if (traj.find("joint_goal_deg") != nullptr) {
     s.trajectory.joint_goal_rad = numbers(traj, "joint_goal_deg", kDegToRad);
-    if (s.trajectory.joint_goal_rad.size() != n_links)
-      errors.push_back(diagnostic(at(traj, "joint_goal_deg").origin, "trajectory.joint_goal_deg",
-                                  "expected one angle per link (" + std::to_string(n_links) + "), got " +
-                                      std::to_string(s.trajectory.joint_goal_rad.size())));
+    onePerLink(traj, "joint_goal_deg", "trajectory.joint_goal_deg", s.trajectory.joint_goal_rad.size());
   } else if (s.controller.law == "joint_pd") {
     errors.push_back(diagnostic(traj.origin, "trajectory.joint_goal_deg", "missing required key (joint_pd needs it)"));
   }

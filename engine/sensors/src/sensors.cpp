@@ -47,7 +47,8 @@ Sensors::Sensors(const scenario::Scenario& s)
       manip_dt_s_(1.0 / s.controller.manipulator_rate_hz),
       sc_dt_s_(1.0 / s.controller.spacecraft_rate_hz),
       rng_(s.simulation.seed * 0x100000001b3ULL + 0x5e15017ULL),  // the sensors' own stream of the run's seed
-      bias_radps_(s.sensors.gyro.initial_bias_radps) {
+      bias_radps_(s.sensors.gyro.initial_bias_radps),
+      difference_rates_(s.sensors.velocity_model == "difference") {
   history_len_ = static_cast<std::size_t>(std::lround(cfg_.velocity_difference_period_s / manip_dt_s_));
   if (history_len_ < 1) history_len_ = 1;
 }
@@ -73,14 +74,10 @@ void Sensors::exact(const plant::PlantState& truth, ports::SensorReadings& out) 
 
 void Sensors::sample(const plant::PlantState& truth, bool spacecraft_tick, ports::SensorReadings& out) {
   if (!cfg_.noise) {  // ideal sensors still follow the loops' sampling: the attitude is held
-    const double held_angle = attitude_rad_, held_rate = rate_radps_;
     exact(truth, out);
     if (spacecraft_tick || first_) {
       attitude_rad_ = truth.base.angle_rad;
       rate_radps_ = truth.base_rate_radps;
-    } else {
-      out.base_angle_rad = held_angle;
-      out.base_rate_radps = held_rate;
     }
     out.base_angle_rad = attitude_rad_;
     out.base_rate_radps = rate_radps_;
@@ -104,7 +101,7 @@ void Sensors::sample(const plant::PlantState& truth, bool spacecraft_tick, ports
   out.wheel_rate_radps.resize(nw);
   const double dT = cfg_.velocity_difference_period_s;
   const double s_qdot = std::sqrt(2.0 / (dT * dT) * q * q / 12.0), s_xdot = std::sqrt(2.0 / (dT * dT)) * sp;
-  if (cfg_.velocity_model == "noise") {
+  if (!difference_rates_) {
     out.base_velocity_mps = {truth.base_velocity_mps[0] + noisy(s_xdot), truth.base_velocity_mps[1] + noisy(s_xdot)};
     out.target_velocity_mps = {truth.target_velocity_mps[0] + noisy(s_xdot),
                                truth.target_velocity_mps[1] + noisy(s_xdot)};

@@ -177,33 +177,28 @@ std::string inspectState(const scenario::Scenario& s, const std::string& state_p
   o << "  \"F_ext_convention\": \"force and moment applied ON the end effector, world frame (eq. 6)\",\n";
   o << "  \"ee_position\": ";
   emitVector(o, spatial ? Eigen::VectorXd(d.p_WE) : Eigen::VectorXd(d.p_WE.head<2>()));
+  auto field = [&o](const char* name) -> std::ostringstream& {
+    o << ",\n  \"" << name << "\": ";
+    return o;
+  };
   if (spatial) {
     const Eigen::Quaterniond q_WE(d.T_WE.rotation());
-    o << ",\n  \"ee_quaternion\": ";
-    emitVector(o, Eigen::Vector4d(q_WE.w(), q_WE.x(), q_WE.y(), q_WE.z()));
+    emitVector(field("ee_quaternion"), Eigen::Vector4d(q_WE.w(), q_WE.x(), q_WE.y(), q_WE.z()));
   } else {
-    o << ",\n  \"ee_angle\": ";
-    emitNumber(o, d.ee_angle_rad);
+    emitNumber(field("ee_angle"), d.ee_angle_rad);
   }
-  o << ",\n  \"M_q\": ";
-  emitMatrix(o, d.M_q);
-  o << ",\n  \"c_q\": ";
-  emitVector(o, d.c_q);
-  o << ",\n  \"J_e\": ";
-  emitMatrix(o, d.J_e);
+  emitMatrix(field("M_q"), d.M_q);
+  emitVector(field("c_q"), d.c_q);
+  emitMatrix(field("J_e"), d.J_e);
   if (reduced) {
-    o << ",\n  \"M_bar_star\": ";
-    emitMatrix(o, d.M_bar_star);
-    o << ",\n  \"c_bar_star\": ";
-    emitVector(o, d.c_bar_star);
-    o << ",\n  \"Jc_bar_star_T\": ";
-    emitMatrix(o, d.Jc_bar_star_T);
-    o << ",\n  \"Je_bar_star_T\": ";
-    emitMatrix(o, d.Je_bar_star_T);
+    emitMatrix(field("M_bar_star"), d.M_bar_star);
+    emitVector(field("c_bar_star"), d.c_bar_star);
+    emitMatrix(field("Jc_bar_star_T"), d.Jc_bar_star_T);
+    emitMatrix(field("Je_bar_star_T"), d.Je_bar_star_T);
   } else {
-    o << ",\n  \"M_bar_star\": null,\n  \"c_bar_star\": null,\n  \"Jc_bar_star_T\": null,\n"
-      << "  \"Je_bar_star_T\": null,\n  \"reduced_note\": \"the reduced form needs at least " << m.nTask()
-      << " joints (the EE task coordinates); this arm has " << m.nJoints() << "\"";
+    for (const char* name : {"M_bar_star", "c_bar_star", "Jc_bar_star_T", "Je_bar_star_T"}) field(name) << "null";
+    field("reduced_note") << "\"the reduced form needs at least " << m.nTask()
+                          << " joints (the EE task coordinates); this arm has " << m.nJoints() << "\"";
   }
   o << "\n}\n";
   return o.str();

@@ -29,9 +29,18 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 // column names, afterwards it fills the values in the same order.
 class Row {
  public:
-  void add(const std::string& name, double value) {
+  void add(const char* name, double value) {
     if (naming_) {
-      names_.push_back(name);
+      names_.emplace_back(name);
+      values_.push_back(0.0);
+    } else {
+      values_[i_++] = value;
+    }
+  }
+  // "<prefix><index><suffix>", e.g. q2_deg; the name is only built while naming (not on every logged tick).
+  void add(const char* prefix, std::size_t index, const char* suffix, double value) {
+    if (naming_) {
+      names_.push_back(prefix + std::to_string(index) + suffix);
       values_.push_back(0.0);
     } else {
       values_[i_++] = value;
@@ -74,14 +83,13 @@ void fillRow(Row& row, const scenario::Scenario& s, const plant::PlantState& st,
     row.add("ee_error_angle_deg", std::remainder(st.ee.angle_rad - tg.ee_pose[2], 2 * M_PI) * kRadToDeg);
   }
   const std::size_t n = s.system.arm.links.size();
-  for (std::size_t j = 0; j < n; ++j) row.add("q" + std::to_string(j + 1) + "_deg", st.joint_angle_rad[j] * kRadToDeg);
+  for (std::size_t j = 0; j < n; ++j) row.add("q", j + 1, "_deg", st.joint_angle_rad[j] * kRadToDeg);
   if (!task_law)
-    for (std::size_t j = 0; j < n; ++j)
-      row.add("q" + std::to_string(j + 1) + "_desired_deg", tg.joint_angle_rad[j] * kRadToDeg);
-  for (std::size_t j = 0; j < n; ++j) row.add("tau" + std::to_string(j + 1) + "_Nm", cmd.joint_torque_Nm[j]);
+    for (std::size_t j = 0; j < n; ++j) row.add("q", j + 1, "_desired_deg", tg.joint_angle_rad[j] * kRadToDeg);
+  for (std::size_t j = 0; j < n; ++j) row.add("tau", j + 1, "_Nm", cmd.joint_torque_Nm[j]);
   for (std::size_t w = 0; w < s.system.wheels.size(); ++w) {
-    row.add("tau_rw" + std::to_string(w + 1) + "_Nm", cmd.wheel_torque_Nm[w]);
-    row.add("wheel" + std::to_string(w + 1) + "_rate_radps", st.wheel_rate_radps[w]);
+    row.add("tau_rw", w + 1, "_Nm", cmd.wheel_torque_Nm[w]);
+    row.add("wheel", w + 1, "_rate_radps", st.wheel_rate_radps[w]);
   }
   row.add("target_x_m", st.target.position_m[0]);
   row.add("target_y_m", st.target.position_m[1]);
@@ -220,6 +228,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   const double attitude_ref = s.system.base.angle_rad;
 
   long next_frame = 0;
+  auto frameTime = [&](long j) { return static_cast<double>(j) / s.render.fps; };
   auto info = [&](double t) { return FrameInfo{law, phaseText(t, s.trajectory)}; };
   if (n_frames > 0) frames.frame(next_frame++, plant.state(), info(0.0));
   plant::PlantState previous;
@@ -247,13 +256,14 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
             std::fabs(st.joint_angle_rad[j] - controller->targets().joint_angle_rad[j]) * kRadToDeg);
     }
     metrics.observe(st, attitude_error_deg);
-    if (next_frame < n_frames) previous = st;
+    // Keep the state before the step only when a frame falls inside it (interpolation needs both ends).
+    if (next_frame < n_frames && frameTime(next_frame) <= static_cast<double>(k + 1) * dt + 1e-12) previous = st;
     plant.step();
     contact.observe(plant.time_s(), plant.state().contact_force_N, dt, s.simulation.duration_s - 1.0);
     progress.update(plant.time_s());
     // Frames whose time falls in (t_prev, t_now]: the state at exactly j / fps.
     while (next_frame < n_frames) {
-      const double t_frame = static_cast<double>(next_frame) / s.render.fps;
+      const double t_frame = frameTime(next_frame);
       const double t_now = plant.time_s();
       if (t_frame > t_now + 1e-12) break;
       const double alpha = (t_frame - previous.t_s) / (t_now - previous.t_s);

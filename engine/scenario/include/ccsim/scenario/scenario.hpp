@@ -129,11 +129,7 @@ struct System {
   Slosh slosh;
 };
 
-struct JointPdGains {
-  double natural_frequency_radps = 2.0;
-  double damping_ratio = 1.0;
-};
-
+// A desired second-order error behaviour (ω_n, ζ), from which a law's gains are designed.
 struct SecondOrderSpec {
   double natural_frequency_radps = 1;
   double damping_ratio = 1;
@@ -156,8 +152,8 @@ struct Controller {
   std::string law = "joint_pd";
   double manipulator_rate_hz = 1000;
   double spacecraft_rate_hz = 1000;
-  JointPdGains joint_pd;
-  JointPdGains attitude;
+  SecondOrderSpec joint_pd{2.0, 1.0};
+  SecondOrderSpec attitude{0.6, 1.0};
   SecondOrderSpec mbpd{0.6, 1.0};
   SecondOrderSpec impedance{7.5, 1.0};
   double impedance_mass_factor = 2.0;

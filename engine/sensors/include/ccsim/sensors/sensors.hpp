@@ -45,6 +45,7 @@ class Sensors {
   Gaussian rng_;
   bool first_ = true;
   double bias_radps_ = 0;
+  bool difference_rates_ = false;  // sensors.velocity_model: difference (else the eq. 77 noise model)
   double attitude_rad_ = 0, rate_radps_ = 0;   // held between spacecraft ticks
   // Past noisy positions for first differences: [base x, y, ee x, y, target x, y, target θ, joints..., wheels...].
   std::deque<std::vector<double>> history_;
