@@ -25,6 +25,7 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavuti
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 
 # Warnings for the project's own code only (not for third-party sources).
 function(ccsim_warnings target)

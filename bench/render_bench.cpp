@@ -63,10 +63,14 @@ ChildRun runChild(const std::string& cmd) {
 int main(int argc, char** argv) {
   int n_frames = 60;
   bool memory = true;
+  int msaa = 4;
+  bool fxaa = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames" && i + 1 < argc) n_frames = std::atoi(argv[++i]);
     if (a == "--skip-memory") memory = false;
+    if (a == "--msaa" && i + 1 < argc) msaa = std::atoi(argv[++i]);
+    if (a == "--fxaa") fxaa = true;
   }
   const fs::path src = CCSIM_SOURCE_DIR;
   const std::string exe = CCSIM_EXE;
@@ -87,7 +91,8 @@ int main(int argc, char** argv) {
   ccsim::render::RendererConfig rc;
   rc.width = 1280;
   rc.height = 720;
-  rc.msaa_samples = 4;
+  rc.msaa_samples = fxaa ? 0 : msaa;
+  rc.fxaa = fxaa;
   rc.fps = 30;
   rc.shader_dir = (src / "shaders").string();
   rc.mesh_dir = (src / "assets/meshes").string();

@@ -1,5 +1,5 @@
 #version 330 core
-// Blinn-Phong with one directional key light, ambient fill and a filtered shadow map.
+// The bodies: Blinn-Phong with one directional key light, ambient fill and a filtered shadow map.
 in vec3 v_position_w;
 in vec3 v_normal_w;
 in vec4 v_position_light;
@@ -13,7 +13,6 @@ uniform float u_specular;
 uniform float u_shininess;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;    // 1 / shadow map size
-uniform float u_grid_m;          // > 0: draw grid lines with this spacing in the xy plane (table)
 
 out vec4 frag_color;
 
@@ -38,11 +37,5 @@ void main() {
   float specular = diffuse > 0.0 ? u_specular * pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
   float lit = litFraction();
   vec3 rgb = u_color.rgb * (u_ambient_rgb + lit * diffuse * u_light_rgb) + lit * specular * u_light_rgb;
-  if (u_grid_m > 0.0) {
-    // Anti-aliased lines one pixel wide: distance to the nearest grid line in screen-space units.
-    vec2 cell = v_position_w.xy / u_grid_m;
-    vec2 dist = abs(fract(cell - 0.5) - 0.5) / max(fwidth(cell), vec2(1e-6));
-    rgb *= 1.0 - 0.18 * (1.0 - clamp(min(dist.x, dist.y), 0.0, 1.0));
-  }
   frag_color = vec4(rgb, u_color.a);
 }

@@ -37,4 +37,4 @@ ccsim_warnings(ccsim_render)
 # Our objects come first on the link line, then -limgui -lstb; libOSMesa exports the GL entry points
 # itself: never link -lGL (glvnd's stubs would silently swallow every call).
 target_link_libraries(ccsim_render
-  PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP PkgConfig::IMGUI PkgConfig::LIBAV PkgConfig::PNG)
+  PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP PkgConfig::IMGUI PkgConfig::LIBAV PkgConfig::PNG Threads::Threads)

@@ -12,7 +12,7 @@ render:
   width: 320
   height: 240
   fps: 10
-  msaa: 4
+  antialiasing: msaa
 
 outputs:
   telemetry_every_ticks: 10

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <string>
 
 #include "ccsim/render/image_io.hpp"
@@ -57,13 +58,11 @@ TEST(RenderScene, BodiesMoveThePicture) {
   EXPECT_NE(renderer.render(scene).rgba, before.rgba);
 }
 
-TEST(RenderScene, MatchesGoldenImage) {
-  const std::filesystem::path golden =
-      std::filesystem::path(CCSIM_SOURCE_DIR) / "tests" / "golden" / "render_basic_320x240.png";
-  Renderer renderer(test::makeConfig(320, 240));
-  const Image& actual = renderer.render(test::makeTestScene());
-  const char* update = std::getenv("CCSIM_UPDATE_GOLDEN");
-  if (update != nullptr && std::string(update) == "1") {
+// Compares `actual` with tests/golden/<name>.png (CCSIM_UPDATE_GOLDEN=1 rewrites it); on failure writes the
+// actual and a diff image next to the build.
+void expectGolden(const std::string& name, const Image& actual) {
+  const std::filesystem::path golden = std::filesystem::path(CCSIM_SOURCE_DIR) / "tests" / "golden" / (name + ".png");
+  if (const char* update = std::getenv("CCSIM_UPDATE_GOLDEN"); update != nullptr && std::string(update) == "1") {
     std::filesystem::create_directories(golden.parent_path());
     writePng(golden.string(), actual, 9);
     GTEST_SKIP() << "regenerated " << golden;
@@ -78,13 +77,49 @@ TEST(RenderScene, MatchesGoldenImage) {
   if (d.fraction_over > kGoldenMaxFraction) {
     const std::filesystem::path out_dir = std::filesystem::path(CCSIM_BINARY_DIR) / "render_golden";
     std::filesystem::create_directories(out_dir);
-    const auto actual_path = out_dir / "render_basic_320x240.actual.png";
-    const auto diff_path = out_dir / "render_basic_320x240.diff.png";
+    const auto actual_path = out_dir / (name + ".actual.png");
+    const auto diff_path = out_dir / (name + ".diff.png");
     writePng(actual_path.string(), actual);
     writePng(diff_path.string(), test::diffImage(actual, expected));
     ADD_FAILURE() << "frame differs from " << golden << ": " << d.describe() << "\n  actual: " << actual_path
                   << "\n  diff:   " << diff_path;
   }
+}
+
+RendererConfig fxaaConfig(int width_px, int height_px) {
+  RendererConfig c = test::makeConfig(width_px, height_px, 0);
+  c.fxaa = true;
+  return c;
+}
+
+TEST(RenderScene, MatchesGoldenImage) {
+  Renderer renderer(test::makeConfig(320, 240));  // 4x MSAA
+  expectGolden("render_basic_320x240", renderer.render(test::makeTestScene()));
+}
+
+TEST(RenderScene, MatchesGoldenImageWithFxaa) {
+  Renderer renderer(fxaaConfig(320, 240));
+  expectGolden("render_fxaa_320x240", renderer.render(test::makeTestScene()));
+}
+
+// FXAA changes only the rectangle that holds the bodies (the table's grid is anti-aliased in its shader),
+// changes it (edges are softened), and leaves flat regions inside it alone.
+TEST(RenderScene, FxaaSoftensEdgesInsideTheBodiesRectangleOnly) {
+  SceneSnapshot scene = test::makeTestScene();
+  scene.caption_lines.clear();
+  scene.panels.clear();
+  Renderer plain(test::makeConfig(320, 240, 0));
+  const Image a = plain.render(scene);
+  Renderer fxaa(fxaaConfig(320, 240));
+  const Image& b = fxaa.render(scene);
+  const test::ImageDiff d = test::compareImages(b, a, 0);
+  ASSERT_FALSE(d.identical) << "FXAA changed nothing";
+  std::cout << "FXAA vs no anti-aliasing: " << d.describe() << "\n";
+  // Edge pixels change; the share of changed pixels stays that of edges, not of the whole frame.
+  EXPECT_LT(d.fraction_over, 0.15) << d.describe();
+  // The test scene keeps to the middle of the frame: the left and bottom borders (table only) are untouched.
+  EXPECT_GT(d.min_x, 8) << d.describe();
+  EXPECT_LT(d.max_y, 240 - 8) << d.describe();
 }
 
 }  // namespace

@@ -166,9 +166,10 @@ TEST_F(Validation, OverrideErrorsPointAtTheCommandLine) {
   EXPECT_TRUE(hasError(errors, "<command line --set #2>:1:1: render.widht: ", "did you mean 'width'?"));
 }
 
-TEST_F(Validation, MsaaTwoIsRejectedBecauseLlvmpipeGivesFour) {
-  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  msaa: 2\n")), at(20, 9) + "render.msaa: ",
-                       "must be 0 or 1 (off) or 4, got 2"));
+TEST_F(Validation, AntialiasingIsOneOfTheNamedModes) {
+  EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  antialiasing: msaa2\n")), at(20, 17) + "render.antialiasing: ",
+                       "unknown value 'msaa2'"));
+  EXPECT_TRUE(loadErrors(dir, withExtra("render:\n  antialiasing: none\n")).empty());
 }
 
 TEST_F(Validation, JointGoalIsRequiredOnlyByJointPd) {

@@ -12,6 +12,8 @@ class GlContext {
   // Binds the context to the calling thread; all GL calls of one Renderer happen between this and the
   // next makeCurrent of another context. Throws RenderError.
   virtual void makeCurrent() = 0;
+  // Unbinds the context from the calling thread (if bound there), so that another thread may bind it.
+  virtual void release() = 0;
   virtual std::string backendName() const = 0;
 };
 

@@ -53,6 +53,9 @@ class OsMesaContext final : public GlContext {
       throw RenderError("OSMesaMakeCurrent failed");
     }
   }
+  void release() override {
+    if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  }
   std::string backendName() const override { return "osmesa"; }
 
  private:

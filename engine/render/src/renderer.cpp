@@ -67,14 +67,23 @@ struct Renderer::Impl {
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0;
   GLuint resolve_fbo = 0, resolve_color = 0, resolve_depth = 0;
   GLuint shadow_fbo = 0, shadow_tex = 0;
+  GLuint aa_fbo = 0, aa_tex = 0;  // FXAA: a copy of the bodies' rectangle of the frame, read by the pass
+  GLuint empty_vao = 0;           // core profile: a draw needs a VAO even when the vertex shader has no inputs
   GLuint line_vao = 0, line_vbo = 0;
   GLsizeiptr line_vbo_bytes = 0;
 
-  std::optional<detail::ShaderProgram> scene_prog, shadow_prog, line_prog;
+  std::optional<detail::ShaderProgram> scene_prog, shadow_prog, line_prog, fxaa_prog;
+  GLint fxaa_scene = -1, fxaa_texel = -1;
+  std::array<int, 4> aa_rect{};  // x, y, width, height (GL's bottom-up pixels) the FXAA pass covers
+  std::array<std::optional<detail::ShaderProgram>, 2> table_progs;  // SHADOW_TAPS 1 and 4
   struct {
     GLint model, normal_matrix, view_proj, light_view_proj, color, to_light, eye, light_rgb, ambient_rgb, specular,
-        shininess, shadow_map, shadow_texel, grid;
+        shininess, shadow_map, shadow_texel, shadow_offset;
   } su{};
+  struct TableUniforms {
+    GLint model, normal_matrix, view_proj, light_view_proj, unlit_rgb, lit_rgb, shadow_map, shadow_texel, grid;
+  };
+  std::array<TableUniforms, 2> tu{};
   GLint shadow_mvp = -1;
   GLint line_view_proj = -1, line_viewport = -1, line_width = -1, line_color = -1;
 
@@ -113,7 +122,11 @@ struct Renderer::Impl {
   void render(const SceneSnapshot& scene);
   void renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
                    const std::vector<std::string>& caption_lines);
-  void resolve();            // MSAA target -> single-sampled target, which is then bound
+  // The frame's rectangle that holds geometry edges (bodies and polylines, projected, with a margin); the
+  // table's grid is anti-aliased in its shader and needs no pass. Empty when there is nothing to filter.
+  std::array<int, 4> edgeRect(const Mat4& view_proj, const Vec3& lo, const Vec3& hi,
+                              const std::vector<ScenePolyline>& polylines) const;
+  void resolve();            // MSAA target -> single-sampled target (or FXAA in place), which is then bound
   void read(double t_s);     // single-sampled target -> image
 };
 
@@ -160,6 +173,7 @@ Renderer::Impl::Impl(const RendererConfig& c) : config(c) {
     throw RenderError("msaa_samples must be 0..4, got " + std::to_string(config.msaa_samples));
   }
   if (!(config.fps > 0.0)) throw RenderError("renderer fps must be > 0");
+  if (config.fxaa && config.msaa_samples > 1) throw RenderError("choose FXAA or MSAA, not both");
   gl = detail::createOsMesaContext();
   gl->makeCurrent();
   checkContext();
@@ -189,8 +203,13 @@ Renderer::Impl::~Impl() {
   quad.reset();
   meshes.reset();
   scene_prog.reset();
+  for (auto& p : table_progs) p.reset();
   shadow_prog.reset();
   line_prog.reset();
+  fxaa_prog.reset();
+  glDeleteTextures(1, &aa_tex);
+  glDeleteFramebuffers(1, &aa_fbo);
+  glDeleteVertexArrays(1, &empty_vao);
   glDeleteBuffers(1, &line_vbo);
   glDeleteVertexArrays(1, &line_vao);
   glDeleteTextures(1, &shadow_tex);
@@ -290,6 +309,22 @@ void Renderer::Impl::createTargets() {
   checkFramebuffer("shadow map");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
+  if (config.fxaa) {
+    glGenTextures(1, &aa_tex);
+    glBindTexture(GL_TEXTURE_2D, aa_tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenFramebuffers(1, &aa_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, aa_fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, aa_tex, 0);
+    checkFramebuffer("FXAA copy");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  glGenVertexArrays(1, &empty_vao);
   glGenVertexArrays(1, &line_vao);
   glGenBuffers(1, &line_vbo);
   glBindVertexArray(line_vao);
@@ -304,12 +339,24 @@ void Renderer::Impl::loadShaders() {
   scene_prog.emplace(path("scene.vert"), "", path("scene.frag"));
   shadow_prog.emplace(path("shadow.vert"), "", path("shadow.frag"));
   line_prog.emplace(path("line.vert"), path("line.geom"), path("line.frag"));
+  if (config.fxaa) {
+    fxaa_prog.emplace(path("fxaa.vert"), "", path("fxaa.frag"));
+    fxaa_scene = fxaa_prog->uniform("u_scene");
+    fxaa_texel = fxaa_prog->uniform("u_texel");
+  }
   const auto& s = *scene_prog;
   su = {s.uniform("u_model"),      s.uniform("u_normal_matrix"), s.uniform("u_view_proj"),
         s.uniform("u_light_view_proj"), s.uniform("u_color"),  s.uniform("u_to_light_w"),
         s.uniform("u_eye_w"),      s.uniform("u_light_rgb"),     s.uniform("u_ambient_rgb"),
         s.uniform("u_specular"),   s.uniform("u_shininess"),     s.uniform("u_shadow_map"),
-        s.uniform("u_shadow_texel"), s.uniform("u_grid_m")};
+        s.uniform("u_shadow_texel"), s.uniform("u_shadow_offset_m")};
+  for (std::size_t i = 0; i < table_progs.size(); ++i) {
+    const auto& t = table_progs[i].emplace(path("scene.vert"), "", path("table.frag"),
+                                           i == 0 ? "#define SHADOW_TAPS 1\n" : "#define SHADOW_TAPS 4\n");
+    tu[i] = {t.uniform("u_model"),     t.uniform("u_normal_matrix"), t.uniform("u_view_proj"),
+             t.uniform("u_light_view_proj"), t.uniform("u_unlit_rgb"), t.uniform("u_lit_rgb"),
+             t.uniform("u_shadow_map"), t.uniform("u_shadow_texel"), t.uniform("u_grid_m")};
+  }
   shadow_mvp = shadow_prog->uniform("u_light_mvp");
   line_view_proj = line_prog->uniform("u_view_proj");
   line_viewport = line_prog->uniform("u_viewport_px");
@@ -406,10 +453,13 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   for (const SceneBody& body : scene.bodies) addBody(body);
   for (const SceneBody& body : strip_bodies) addBody(body);
   const bool has_bodies = !scene.bodies.empty() || !strip_bodies.empty();
+  aa_rect = {0, 0, 0, 0};
+  if (config.fxaa) aa_rect = edgeRect(view_proj, lo, hi, scene.polylines);
   const double table_z_m = has_bodies ? lo[2] - kTableGap_m : 0.0;
 
   // Light: orthographic, fitted to the bodies' bounds extended down to the table.
   Mat4 light_view_proj = detail::identity4();
+  double shadow_texel_m = 0.0;  // world size of one shadow-map texel
   if (has_bodies) {
     const Vec3 centre = detail::scale(detail::add(lo, Vec3{hi[0], hi[1], table_z_m}), 0.5);
     const Vec3 light_eye = detail::add(centre, kToLight);
@@ -426,6 +476,7 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
     const double margin_m = 0.02 + 0.02 * detail::norm(detail::sub(hi, lo));
     // Light looks down -z in its view space: near/far are negated z.
     const double far_m = -llo[2] + margin_m + detail::norm(detail::sub(hi, lo));
+    shadow_texel_m = (std::max(lhi[0] - llo[0], lhi[1] - llo[1]) + 2 * margin_m) / kShadowMapSize;
     light_view_proj = detail::mul(detail::ortho(llo[0] - margin_m, lhi[0] + margin_m, llo[1] - margin_m,
                                                 lhi[1] + margin_m, -lhi[2] - margin_m, far_m),
                                   light_view);
@@ -480,6 +531,7 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   glUniform3fv(su.light_rgb, 1, kLightRgb.data());
   glUniform3fv(su.ambient_rgb, 1, kAmbientRgb.data());
   glUniform1f(su.shadow_texel, 1.0f / static_cast<float>(kShadowMapSize));
+  glUniform1f(su.shadow_offset, static_cast<float>(2.0 * shadow_texel_m));
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadow_tex);
   glUniform1i(su.shadow_map, 0);
@@ -491,28 +543,44 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
     item.mesh->draw();
   };
 
-  // Table: a large quad centred under the camera target, with a faint grid for scale and motion.
+  // Table: a large quad centred under the camera target, with a faint grid for scale and motion; its own
+  // program (shaders/table.frag). One shadow tap where a shadow-map texel is no larger than a pixel at the
+  // camera's target distance, four where it is larger (close-up cameras).
   {
+    const double pixel_m = 2.0 * distance_m * std::tan(cam.fov_y_deg * std::numbers::pi / 360.0) / config.height;
+    const std::size_t variant = shadow_texel_m <= pixel_m ? 0 : 1;
+    const TableUniforms& t = tu[variant];
     const double side_m = distance_m * 40.0;
-    DrawItem table;
-    table.mesh = &*quad;
     Mat4 model = detail::identity4();
     model[0] = side_m;
     model[5] = side_m;
     model[12] = target[0];
     model[13] = target[1];
     model[14] = table_z_m;
-    table.model = detail::toFloat(model);
-    table.normal_matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    table.color = kTableRgba;
-    glUniform1f(su.specular, 0.08f);
-    glUniform1f(su.shininess, 16.0f);
-    glUniform1f(su.grid, kTableGrid_m);
-    drawItem(table);
+    const auto model_f = detail::toFloat(model);
+    const std::array<float, 9> normal_f{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    // Matte: ambient + Lambert with the fixed normal (seen from below, the lit side faces away).
+    const float diffuse = eye[2] >= table_z_m ? static_cast<float>(std::max(kToLight[2], 0.0)) : 0.0f;
+    std::array<float, 3> unlit{}, lit{};
+    for (int c = 0; c < 3; ++c) {
+      unlit[c] = kTableRgba[c] * kAmbientRgb[c];
+      lit[c] = kTableRgba[c] * (kAmbientRgb[c] + diffuse * kLightRgb[c]);
+    }
+    glUseProgram(table_progs[variant]->id());
+    glUniformMatrix4fv(t.view_proj, 1, GL_FALSE, view_proj_f.data());
+    glUniformMatrix4fv(t.light_view_proj, 1, GL_FALSE, light_vp_f.data());
+    glUniformMatrix4fv(t.model, 1, GL_FALSE, model_f.data());
+    glUniformMatrix3fv(t.normal_matrix, 1, GL_FALSE, normal_f.data());
+    glUniform3fv(t.unlit_rgb, 1, unlit.data());
+    glUniform3fv(t.lit_rgb, 1, lit.data());
+    glUniform1i(t.shadow_map, 0);
+    glUniform1f(t.shadow_texel, 1.0f / static_cast<float>(kShadowMapSize));
+    glUniform1f(t.grid, kTableGrid_m);
+    quad->draw();
+    glUseProgram(scene_prog->id());
   }
   glUniform1f(su.specular, 0.30f);
   glUniform1f(su.shininess, 40.0f);
-  glUniform1f(su.grid, 0.0f);
   for (const auto& item : opaque) drawItem(item);
   if (!transparent.empty()) {
     std::stable_sort(transparent.begin(), transparent.end(),
@@ -573,6 +641,7 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
 void Renderer::Impl::renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
                                  const std::vector<std::string>& caption_lines) {
   gl->makeCurrent();
+  aa_rect = {0, 0, 0, 0};  // plots only: ImGui anti-aliases its own drawing
   while (glGetError() != GL_NO_ERROR) {
   }
   const bool msaa = config.msaa_samples > 1;
@@ -587,6 +656,40 @@ void Renderer::Impl::renderPlots(const std::vector<PlotPanel>& panels, const std
   read(0.0);
 }
 
+std::array<int, 4> Renderer::Impl::edgeRect(const Mat4& view_proj, const Vec3& lo, const Vec3& hi,
+                                            const std::vector<ScenePolyline>& polylines) const {
+  Vec3 blo = lo, bhi = hi;
+  for (const auto& line : polylines) {
+    for (const auto& p : line.points_m) {
+      for (int i = 0; i < 3; ++i) {
+        blo[i] = std::min(blo[i], p[i]);
+        bhi[i] = std::max(bhi[i], p[i]);
+      }
+    }
+  }
+  if (!(blo[0] <= bhi[0])) return {0, 0, 0, 0};  // nothing drawn but the table
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (int corner = 0; corner < 8; ++corner) {
+    const double p[4] = {(corner & 1) ? bhi[0] : blo[0], (corner & 2) ? bhi[1] : blo[1], (corner & 4) ? bhi[2] : blo[2], 1.0};
+    double c[4] = {0, 0, 0, 0};
+    for (int row = 0; row < 4; ++row) {
+      for (int k = 0; k < 4; ++k) c[row] += view_proj[k * 4 + row] * p[k];
+    }
+    if (!(c[3] > 1e-9)) return {0, 0, config.width, config.height};  // a corner behind the eye: filter all
+    const double px = (c[0] / c[3] * 0.5 + 0.5) * config.width, py = (c[1] / c[3] * 0.5 + 0.5) * config.height;
+    x0 = std::min(x0, px);
+    y0 = std::min(y0, py);
+    x1 = std::max(x1, px);
+    y1 = std::max(y1, py);
+  }
+  constexpr double kMarginPx = 8.0;  // wide lines, and the filter's reach of a few pixels
+  const int ix0 = static_cast<int>(std::clamp(std::floor(x0 - kMarginPx), 0.0, static_cast<double>(config.width)));
+  const int iy0 = static_cast<int>(std::clamp(std::floor(y0 - kMarginPx), 0.0, static_cast<double>(config.height)));
+  const int ix1 = static_cast<int>(std::clamp(std::ceil(x1 + kMarginPx), 0.0, static_cast<double>(config.width)));
+  const int iy1 = static_cast<int>(std::clamp(std::ceil(y1 + kMarginPx), 0.0, static_cast<double>(config.height)));
+  return {ix0, iy0, std::max(0, ix1 - ix0), std::max(0, iy1 - iy0)};
+}
+
 void Renderer::Impl::resolve() {
   if (config.msaa_samples > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
@@ -596,6 +699,32 @@ void Renderer::Impl::resolve() {
   }
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
   glViewport(0, 0, config.width, config.height);
+  if (config.fxaa && aa_rect[2] > 0 && aa_rect[3] > 0) {
+    // Copy the rectangle, then filter it back in place: the pass reads the copy, writes the frame. The copy
+    // reaches further than the filter's reach (4.5 px) so the pass never reads what was not copied.
+    const auto [x, y, w, h] = aa_rect;
+    constexpr int kReachPx = 6;
+    const int cx0 = std::max(0, x - kReachPx), cy0 = std::max(0, y - kReachPx);
+    const int cx1 = std::min(config.width, x + w + kReachPx), cy1 = std::min(config.height, y + h + kReachPx);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, aa_fbo);
+    glBlitFramebuffer(cx0, cy0, cx1, cy1, cx0, cy0, cx1, cy1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glUseProgram(fxaa_prog->id());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, aa_tex);
+    glUniform1i(fxaa_scene, 0);
+    glUniform2f(fxaa_texel, 1.0f / static_cast<float>(config.width), 1.0f / static_cast<float>(config.height));
+    glBindVertexArray(empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glDisable(GL_SCISSOR_TEST);
+  }
 }
 
 void Renderer::Impl::read(double t_s) {
@@ -628,6 +757,7 @@ Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>(
 Renderer::~Renderer() = default;
 
 const ContextInfo& Renderer::info() const { return impl_->info; }
+void Renderer::release() { impl_->gl->release(); }
 const StageTimes& Renderer::stageTimes() const { return impl_->times; }
 
 const Image& Renderer::render(const SceneSnapshot& scene) {

@@ -39,8 +39,14 @@ std::string programLog(GLuint program) {
   return std::string(log.data());
 }
 
-GLuint compile(GLenum stage, const std::string& path) {
-  const std::string source = readSource(path);
+// `defines` (lines like "#define X 1\n") go right after the #version line, which GLSL requires first.
+GLuint compile(GLenum stage, const std::string& path, const std::string& defines) {
+  std::string source = readSource(path);
+  if (!defines.empty()) {
+    const std::size_t eol = source.rfind("#version", 0) == 0 ? source.find('\n') : std::string::npos;
+    if (eol == std::string::npos) throw RenderError("shader " + path + " must start with a #version line");
+    source.insert(eol + 1, defines);
+  }
   const GLuint shader = glCreateShader(stage);
   const char* text = source.c_str();
   const auto length = static_cast<GLint>(source.size());
@@ -67,13 +73,13 @@ std::string resolvePath(const std::string& dir, const std::string& name) {
 }
 
 ShaderProgram::ShaderProgram(const std::string& vertex_path, const std::string& geometry_path,
-                             const std::string& fragment_path)
+                             const std::string& fragment_path, const std::string& fragment_defines)
     : label_(vertex_path + " + " + (geometry_path.empty() ? "" : geometry_path + " + ") + fragment_path) {
   std::vector<GLuint> shaders;
   try {
-    shaders.push_back(compile(GL_VERTEX_SHADER, vertex_path));
-    if (!geometry_path.empty()) shaders.push_back(compile(GL_GEOMETRY_SHADER, geometry_path));
-    shaders.push_back(compile(GL_FRAGMENT_SHADER, fragment_path));
+    shaders.push_back(compile(GL_VERTEX_SHADER, vertex_path, ""));
+    if (!geometry_path.empty()) shaders.push_back(compile(GL_GEOMETRY_SHADER, geometry_path, ""));
+    shaders.push_back(compile(GL_FRAGMENT_SHADER, fragment_path, fragment_defines));
   } catch (...) {
     for (GLuint s : shaders) glDeleteShader(s);
     throw;

@@ -10,9 +10,10 @@ namespace ccsim::render::detail {
 class ShaderProgram {
  public:
   ShaderProgram() = default;
-  // Each path may be empty (no geometry stage). Throws RenderError.
-  ShaderProgram(const std::string& vertex_path, const std::string& geometry_path,
-                const std::string& fragment_path);
+  // The geometry path may be empty (no geometry stage); `fragment_defines` ("#define X 1\n" lines) are
+  // inserted after the fragment shader's #version line (compile-time variants). Throws RenderError.
+  ShaderProgram(const std::string& vertex_path, const std::string& geometry_path, const std::string& fragment_path,
+                const std::string& fragment_defines = "");
   ~ShaderProgram();
   ShaderProgram(ShaderProgram&& other) noexcept;
   ShaderProgram& operator=(ShaderProgram&& other) noexcept;

@@ -10,8 +10,14 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <condition_variable>
 #include <cstring>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 #include "ccsim/render/image_io.hpp"
 
@@ -65,6 +71,12 @@ void openInput(InputFile& in, const std::string& path, int& stream_index) {
 
 }  // namespace
 
+// Frames are converted and encoded on a worker thread while the caller renders the next ones (on two
+// cores the encoder would otherwise wait for the renderer and vice versa). The queue is bounded, so memory
+// stays flat whatever the video's length; frames are encoded strictly in order, so the output is the same
+// bytes as a synchronous encode.
+constexpr std::size_t kQueuedFrames = 3;
+
 struct VideoWriter::Impl {
   std::string path;
   std::string partial;
@@ -75,11 +87,70 @@ struct VideoWriter::Impl {
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
   SwsContext* sws = nullptr;
-  long frames = 0;
+  long frames = 0;    // accepted by addFrame
+  long encoded = 0;   // sent to the encoder (worker thread)
   bool header_written = false;
   bool finished = false;
 
+  std::thread worker;
+  std::mutex mutex;
+  std::condition_variable work_ready, space_ready;
+  std::deque<std::vector<std::uint8_t>> queue;  // RGBA frames waiting for the encoder
+  std::vector<std::vector<std::uint8_t>> spare;  // buffers to reuse
+  bool closing = false;
+  std::exception_ptr error;  // first failure on the worker, rethrown to the caller
+
+  void stopWorker() {
+    {
+      std::lock_guard lock(mutex);
+      closing = true;
+    }
+    work_ready.notify_all();
+    if (worker.joinable()) worker.join();
+  }
+
+  void run() {
+    for (;;) {
+      std::vector<std::uint8_t> rgba;
+      {
+        std::unique_lock lock(mutex);
+        work_ready.wait(lock, [&] { return !queue.empty() || closing; });
+        if (queue.empty()) return;
+        rgba = std::move(queue.front());
+        queue.pop_front();
+      }
+      try {
+        encode(rgba.data());
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        error = std::current_exception();
+        queue.clear();
+        closing = true;
+        space_ready.notify_all();
+        return;
+      }
+      {
+        std::lock_guard lock(mutex);
+        spare.push_back(std::move(rgba));
+      }
+      space_ready.notify_one();
+    }
+  }
+
+  void encode(const std::uint8_t* rgba) {
+    int rc = av_frame_make_writable(frame);  // the encoder may still hold the previous buffer
+    if (rc < 0) fail("frame not writable", rc);
+    const std::uint8_t* src[1] = {rgba};
+    const int src_stride[1] = {4 * config.width};
+    sws_scale(sws, src, src_stride, 0, config.height, frame->data, frame->linesize);
+    frame->pts = encoded;  // frame k at t = k / fps
+    if ((rc = avcodec_send_frame(codec, frame)) < 0) fail("cannot send a frame", rc);
+    ++encoded;
+    drain(false);
+  }
+
   ~Impl() {
+    stopWorker();
     sws_freeContext(sws);
     av_packet_free(&packet);
     av_frame_free(&frame);
@@ -179,6 +250,7 @@ VideoWriter::VideoWriter(const std::string& path, const VideoConfig& config) : i
   if ((rc = avio_open(&v.format->pb, v.partial.c_str(), AVIO_FLAG_WRITE)) < 0) v.fail("cannot open " + v.partial, rc);
   if ((rc = avformat_write_header(v.format, nullptr)) < 0) v.fail("cannot write the mp4 header", rc);
   v.header_written = true;
+  v.worker = std::thread([&v] { v.run(); });
 }
 
 VideoWriter::~VideoWriter() = default;
@@ -192,20 +264,30 @@ void VideoWriter::addFrame(const Image& image) {
                std::to_string(v.config.width) + "x" + std::to_string(v.config.height),
            0);
   }
-  int rc = av_frame_make_writable(v.frame);  // the encoder may still hold the previous buffer
-  if (rc < 0) v.fail("frame not writable", rc);
-  const std::uint8_t* src[1] = {image.rgba.data()};
-  const int src_stride[1] = {4 * image.width};
-  sws_scale(v.sws, src, src_stride, 0, image.height, v.frame->data, v.frame->linesize);
-  v.frame->pts = v.frames;  // frame k at t = k / fps
-  if ((rc = avcodec_send_frame(v.codec, v.frame)) < 0) v.fail("cannot send a frame", rc);
+  std::vector<std::uint8_t> buffer;
+  {
+    std::unique_lock lock(v.mutex);
+    v.space_ready.wait(lock, [&] { return v.queue.size() < kQueuedFrames || v.error != nullptr; });
+    if (v.error != nullptr) std::rethrow_exception(v.error);
+    if (!v.spare.empty()) {
+      buffer = std::move(v.spare.back());
+      v.spare.pop_back();
+    }
+  }
+  buffer.assign(image.rgba.begin(), image.rgba.end());
+  {
+    std::lock_guard lock(v.mutex);
+    v.queue.push_back(std::move(buffer));
+  }
+  v.work_ready.notify_one();
   ++v.frames;
-  v.drain(false);
 }
 
 void VideoWriter::finish() {
   Impl& v = *impl_;
   if (v.finished) return;
+  v.stopWorker();  // encodes what is queued, then returns
+  if (v.error != nullptr) std::rethrow_exception(v.error);
   int rc = avcodec_send_frame(v.codec, nullptr);
   if (rc < 0) v.fail("cannot flush the encoder", rc);
   v.drain(true);

@@ -216,11 +216,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.render.width = integer(render, "width");
   s.render.height = integer(render, "height");
   s.render.fps = integer(render, "fps");
-  s.render.msaa = integer(render, "msaa");
-  // llvmpipe turns 2 samples into 4 (docs/render.md): only 0, 1 (off) and 4 give what they say.
-  if (s.render.msaa == 2 || s.render.msaa == 3)
-    errors.push_back(diagnostic(at(render, "msaa").origin, "render.msaa",
-                                "must be 0 or 1 (off) or 4, got " + std::to_string(s.render.msaa)));
+  s.render.antialiasing = text(render, "antialiasing");
   s.render.font_path = text(render, "font");
   s.render.font_size_px = number(render, "font_size_px");
   const Node& cam = at(render, "camera");

@@ -272,7 +272,9 @@ Field buildSchema() {
       integer("width", "frame width (px), even", "1280", between(16, 7680), true),
       integer("height", "frame height (px), even", "720", between(16, 4320), true),
       integer("fps", "frames per simulated second; frame k shows t = k / fps", "30", between(1, 240)),
-      integer("msaa", "anti-aliasing samples: 0 or 1 (off), or 4", "4", between(0, 4)),
+      choice("antialiasing", "fxaa (post-process over the rectangle that holds the bodies and the path: the "
+             "fast default), msaa (4 samples: ~1.5x the render time on llvmpipe), or none", "fxaa",
+             {"fxaa", "msaa", "none"}),
       path("font", "TTF font of the overlays", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"),
       num("font_size_px", "overlay font size (px)", "18", between(6, 96)),
       section("camera", "the view", {

@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <optional>
 #include <set>
+#include <thread>
 
 #include "ccsim/render/image_io.hpp"
 #include "ccsim/render/renderer.hpp"
@@ -21,6 +26,7 @@ constexpr double kPathZ_m = 0.2;  // the EE path is drawn above every body (top-
 constexpr std::array<float, 4> kPathRgba{1.0f, 0.85f, 0.25f, 0.95f};
 constexpr std::array<float, 3> kPaperRgb{1.0f, 1.0f, 1.0f};
 constexpr std::size_t kLivePanelPoints = 1000;  // at most this many points per live series over the run
+constexpr std::size_t kQueuedFrames = 2;        // scenes built ahead of the render thread
 
 // Horizontal concatenation with a `gap_px` white gutter (Fig. 8's three panels).
 render::Image hconcat(const std::vector<render::Image>& parts, int gap_px) {
@@ -47,6 +53,16 @@ std::string fmtTime(double t) {
 
 }  // namespace
 
+// The run's thread builds each frame's scene (state, caption, path, live panels copied from the telemetry)
+// and hands it to a render thread, which draws it, writes its snapshot and passes it to the video encoder
+// (itself a thread): simulation, rendering and encoding overlap. The queue is bounded and frames are drawn
+// in order, so the outputs are the same bytes as drawing in the run's thread.
+struct FrameJob {
+  long k = 0;
+  render::SceneSnapshot scene;
+  bool snapshot = false;
+};
+
 struct FrameSink::Impl {
   const scenario::Scenario& s;
   std::vector<std::string> columns;
@@ -61,11 +77,81 @@ struct FrameSink::Impl {
   std::string controller;
   std::size_t live_stride = 1;
 
+  std::thread worker;
+  std::mutex mutex;
+  std::condition_variable job_ready, space_ready;
+  std::deque<FrameJob> jobs;
+  bool closing = false;
+  std::exception_ptr error;  // the render thread's first failure, rethrown in the run's thread
+
+  ~Impl() { stopWorker(); }
+
+  void startWorker() {
+    renderer->release();  // bound next on the render thread
+    worker = std::thread([this] { renderLoop(); });
+  }
+
+  void stopWorker() {
+    {
+      std::lock_guard lock(mutex);
+      closing = true;
+    }
+    job_ready.notify_all();
+    if (worker.joinable()) worker.join();
+  }
+
+  void renderLoop() {
+    for (;;) {
+      FrameJob job;
+      {
+        std::unique_lock lock(mutex);
+        job_ready.wait(lock, [&] { return !jobs.empty() || closing; });
+        if (jobs.empty()) break;
+        job = std::move(jobs.front());
+        jobs.pop_front();
+      }
+      space_ready.notify_one();
+      try {
+        draw(job);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        error = std::current_exception();
+        jobs.clear();
+        closing = true;
+        space_ready.notify_all();
+        break;
+      }
+    }
+    renderer->release();  // figures are drawn in the run's thread after the join
+  }
+
+  void draw(const FrameJob& job) {
+    const render::Image& img = renderer->render(job.scene);
+    if (job.snapshot) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06ld.png", job.k);
+      render::writePng((dir / "snapshots" / name).string(), img);
+    }
+    if (video) video->addFrame(img);
+  }
+
+  void enqueue(FrameJob job) {
+    {
+      std::unique_lock lock(mutex);
+      space_ready.wait(lock, [&] { return jobs.size() < kQueuedFrames || error != nullptr; });
+      if (error != nullptr) std::rethrow_exception(error);
+      jobs.push_back(std::move(job));
+    }
+    job_ready.notify_one();
+  }
+
   static render::RendererConfig config(const scenario::Scenario& sc, const fs::path& data_dir) {
     render::RendererConfig rc;
     rc.width = sc.render.width;
     rc.height = sc.render.height;
-    rc.msaa_samples = sc.render.msaa;
+    // llvmpipe has 4x MSAA only (a request for 2 gives 4: docs/render.md).
+    rc.msaa_samples = sc.render.antialiasing == "msaa" ? 4 : 0;
+    rc.fxaa = sc.render.antialiasing == "fxaa";
     rc.fps = sc.render.fps;
     rc.shader_dir = (data_dir / "shaders").string();
     rc.mesh_dir = (data_dir / "assets" / "meshes").string();
@@ -223,6 +309,7 @@ void FrameSink::open(const fs::path& dir) {
     vc.threads = s.outputs.video_threads;
     impl_->video = std::make_unique<render::VideoWriter>((dir / "video.mp4").string(), vc);
   }
+  impl_->startWorker();
 }
 
 void FrameSink::record(const std::vector<double>& row) {
@@ -249,18 +336,14 @@ void FrameSink::frame(long k, const plant::PlantState& st, const FrameInfo& info
     scene.polylines.push_back(std::move(path));
   }
   scene.panels = m.livePanels(st.t_s);
-  const render::Image& img = m.renderer->render(scene);
   const bool every = s.outputs.snapshot_every_frames > 0 && k % s.outputs.snapshot_every_frames == 0;
-  if (every || m.snapshot_frames.count(k) > 0) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%06ld.png", k);
-    render::writePng((m.dir / "snapshots" / name).string(), img);
-  }
-  if (m.video) m.video->addFrame(img);
+  m.enqueue(FrameJob{k, std::move(scene), every || m.snapshot_frames.count(k) > 0});
 }
 
 void FrameSink::finish() {
   auto& m = *impl_;
+  m.stopWorker();  // draws what is queued
+  if (m.error != nullptr) std::rethrow_exception(m.error);
   if (m.video) m.video->finish();
   if (!m.renderer) return;
   if (m.s.outputs.fig8) m.writeFig8();

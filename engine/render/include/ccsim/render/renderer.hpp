@@ -21,6 +21,7 @@ struct RendererConfig {
   int width = 640;                 // pixels, > 0
   int height = 360;
   int msaa_samples = 4;            // 0 or 1: off; at most 4 on llvmpipe
+  bool fxaa = false;               // post-process anti-aliasing over the bodies' rectangle (msaa_samples <= 1)
   double fps = 30.0;               // used for ImGui's DeltaTime (1 / fps)
   std::string shader_dir;          // folder with the GLSL files
   std::string mesh_dir;            // folder with unit_box.obj, unit_cylinder.obj; empty: <shader_dir>/../assets/meshes
@@ -50,6 +51,9 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   const ContextInfo& info() const;
+  // A Renderer may move between threads, one at a time: call release() on the thread that used it last,
+  // then the next call on another thread binds its context there.
+  void release();
   const StageTimes& stageTimes() const;
   // Draws the snapshot and reads it back. The returned image stays valid until the next call.
   const Image& render(const SceneSnapshot& scene);  // throws RenderError

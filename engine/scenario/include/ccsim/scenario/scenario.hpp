@@ -197,7 +197,7 @@ struct Render {
   int width = 1280;
   int height = 720;
   int fps = 30;
-  int msaa = 4;
+  std::string antialiasing = "fxaa";  // fxaa | msaa (4 samples) | none
   std::string font_path;       // resolved absolute path
   double font_size_px = 18;
   CameraSpec camera;
