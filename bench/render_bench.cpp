@@ -1,7 +1,9 @@
-// Rendering benchmark, one run: per-stage frame rates at 1280x720 with 4x MSAA (scene, overlay, resolve +
+// Rendering benchmark, one run: per-stage frame times at 1280x720 (scene, overlay with the anti-aliasing pass,
 // readback, PNG writing, H.264 encoding), the encoder against the ffmpeg CLI on the same raw frames and
-// settings, `ccsim run` end to end, and peak memory of `ccsim run` for 30 s against 300 s of video.
-// Usage: ccsim_render_bench [--frames N] [--skip-memory]   (prints a Markdown table; docs/benchmarks.md)
+// settings, `ccsim run scenarios/paper/fig5b_ccc_nonideal.yaml` end to end with its video, and peak memory of
+// `ccsim run` at 1280x720 for 30 s against 300 s of video.
+// Usage: ccsim_render_bench [--frames N] [--aa fxaa|msaa|none] [--skip-memory] [--skip-e2e]
+// (prints Markdown; docs/benchmarks.md)
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -62,15 +64,22 @@ ChildRun runChild(const std::string& cmd) {
 
 int main(int argc, char** argv) {
   int n_frames = 60;
-  bool memory = true;
-  int msaa = 4;
-  bool fxaa = false;
+  bool memory = true, e2e_runs = true;
+  std::string aa = "fxaa";  // the scenario default (render.antialiasing)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--frames" && i + 1 < argc) n_frames = std::atoi(argv[++i]);
-    if (a == "--skip-memory") memory = false;
-    if (a == "--msaa" && i + 1 < argc) msaa = std::atoi(argv[++i]);
-    if (a == "--fxaa") fxaa = true;
+    if (a == "--frames" && i + 1 < argc) n_frames = std::max(2, std::atoi(argv[++i]));
+    else if (a == "--aa" && i + 1 < argc) aa = argv[++i];
+    else if (a == "--skip-memory") memory = false;
+    else if (a == "--skip-e2e") e2e_runs = false;
+    else {
+      std::fprintf(stderr, "usage: ccsim_render_bench [--frames N] [--aa fxaa|msaa|none] [--skip-memory] [--skip-e2e]\n");
+      return 2;
+    }
+  }
+  if (aa != "fxaa" && aa != "msaa" && aa != "none") {
+    std::fprintf(stderr, "--aa must be fxaa, msaa or none\n");
+    return 2;
   }
   const fs::path src = CCSIM_SOURCE_DIR;
   const std::string exe = CCSIM_EXE;
@@ -91,8 +100,8 @@ int main(int argc, char** argv) {
   ccsim::render::RendererConfig rc;
   rc.width = 1280;
   rc.height = 720;
-  rc.msaa_samples = fxaa ? 0 : msaa;
-  rc.fxaa = fxaa;
+  rc.msaa_samples = aa == "msaa" ? 4 : 0;
+  rc.fxaa = aa == "fxaa";
   rc.fps = 30;
   rc.shader_dir = (src / "shaders").string();
   rc.mesh_dir = (src / "assets/meshes").string();
@@ -142,13 +151,18 @@ int main(int argc, char** argv) {
     png_ms.push_back(msSince(t1));
   }
 
-  // Encoding: in-process VideoWriter (veryfast, crf 20, 1 thread) vs the ffmpeg CLI on the same raw frames.
-  std::vector<double> enc_fps, cli_fps;
-  {
-    std::ofstream raw(tmp / "frames.rgba", std::ios::binary);
-    for (const auto& f : frames) raw.write(reinterpret_cast<const char*>(f.rgba.data()), static_cast<std::streamsize>(f.rgba.size()));
-  }
-  for (int rep = 0; rep < 3; ++rep) {
+  // Encoding, on equal terms: the in-process VideoWriter and the ffmpeg CLI encode the same raw RGBA frames
+  // with the same settings (libx264 veryfast, crf 20, 1 thread, yuv420p, BT.709), each for all N frames and
+  // for 1 frame. The difference, over N - 1, is the cost of a frame without start-up (the CLI's process
+  // start, its reading of the file, both encoders' open and flush), which is what the ratio compares.
+  auto writeRaw = [&](const fs::path& path, std::size_t count) {
+    std::ofstream raw(path, std::ios::binary);
+    for (std::size_t i = 0; i < count; ++i)
+      raw.write(reinterpret_cast<const char*>(frames[i].rgba.data()), static_cast<std::streamsize>(frames[i].rgba.size()));
+  };
+  writeRaw(tmp / "frames.rgba", frames.size());
+  writeRaw(tmp / "one.rgba", 1);
+  auto inProcess = [&](std::size_t count) {
     ccsim::render::VideoConfig vc;
     vc.width = 1280;
     vc.height = 720;
@@ -157,38 +171,59 @@ int main(int argc, char** argv) {
     vc.preset = "veryfast";
     vc.threads = 1;
     const auto t0 = Clock::now();
-    {
-      ccsim::render::VideoWriter w((tmp / "bench.mp4").string(), vc);
-      for (const auto& f : frames) w.addFrame(f);
-      w.finish();
-    }
-    enc_fps.push_back(static_cast<double>(frames.size()) / (msSince(t0) / 1000.0));
+    ccsim::render::VideoWriter w((tmp / "bench.mp4").string(), vc);
+    for (std::size_t i = 0; i < count; ++i) w.addFrame(frames[i]);
+    w.finish();
+    return msSince(t0) / 1000.0;
+  };
+  auto cli = [&](const fs::path& raw) {
     const std::string cmd = "ffmpeg -nostdin -loglevel error -y -f rawvideo -pix_fmt rgba -s 1280x720 -r 30 -i '" +
-                            (tmp / "frames.rgba").string() +
+                            raw.string() +
                             "' -c:v libx264 -preset veryfast -crf 20 -threads 1 -pix_fmt yuv420p "
                             "-color_primaries bt709 -color_trc bt709 -colorspace bt709 '" +
                             (tmp / "cli.mp4").string() + "'";
     const ChildRun c = runChild(cmd);
     if (c.status != 0) std::fprintf(stderr, "ffmpeg CLI failed (status %d): %s\n", c.status, cmd.c_str());
-    cli_fps.push_back(static_cast<double>(frames.size()) / c.wall_s);
+    return c.wall_s;
+  };
+  std::vector<double> in_n, in_1, cli_n, cli_1;
+  for (int rep = 0; rep < 5; ++rep) {
+    in_n.push_back(inProcess(frames.size()));
+    in_1.push_back(inProcess(1));
+    cli_n.push_back(cli(tmp / "frames.rgba"));
+    cli_1.push_back(cli(tmp / "one.rgba"));
   }
+  const double n = static_cast<double>(frames.size());
+  const double in_frame_ms = 1000.0 * (median(in_n) - median(in_1)) / (n - 1);
+  const double cli_frame_ms = 1000.0 * (median(cli_n) - median(cli_1)) / (n - 1);
   frames.clear();
   frames.shrink_to_fit();
 
-  // ccsim run end to end at 1280x720 with panels (4 s, 120 frames, video + fig8 + plots).
-  const std::string panels =
-      " --set 'render.panels=[{plot: force, rect: [0.66, 0.03, 0.32, 0.3]}, {plot: attitude_error, rect: [0.66, 0.35, "
-      "0.32, 0.28]}, {plot: joint_torques, rect: [0.66, 0.65, 0.32, 0.32]}]'";
-  const std::string base_cmd = "'" + exe + "' run '" + (src / "scenarios/demo/approach_joint_pd.yaml").string() +
-                               "' --quiet --force" + panels;
-  const ChildRun e2e = runChild(base_cmd + " --set simulation.duration_s=4 --set outputs.snapshot_every_frames=0 --out '" +
-                                (tmp / "e2e").string() + "'");
-  const ChildRun nr = runChild(base_cmd + " --no-render --set simulation.duration_s=4 --out '" + (tmp / "e2e_nr").string() + "'");
+  // ccsim run end to end: the paper's fig5b case with its 30 fps video, fig8 and plots (the README's main job),
+  // and the same run without rendering, alternated three times.
+  const std::string fig5b = "'" + exe + "' run '" + (src / "scenarios/paper/fig5b_ccc_nonideal.yaml").string() +
+                            "' --quiet --force --set render.antialiasing=" + aa;
+  std::vector<double> e2e_s, nr_s;
+  int e2e_status = 0;
+  double sim_s = 14.0;
+  if (e2e_runs) {
+    sim_s = ccsim::scenario::loadScenario((src / "scenarios/paper/fig5b_ccc_nonideal.yaml").string(), {})
+                .scenario.simulation.duration_s;
+    for (int rep = 0; rep < 3; ++rep) {
+      const ChildRun r = runChild(fig5b + " --out '" + (tmp / "e2e").string() + "'");
+      e2e_status |= r.status;
+      e2e_s.push_back(r.wall_s);
+      const ChildRun q = runChild(fig5b + " --no-render --out '" + (tmp / "e2e_nr").string() + "'");
+      e2e_status |= q.status;
+      nr_s.push_back(q.wall_s);
+    }
+  }
 
+  // Peak memory at 1280x720 with every output but snapshots (video, fig8, plots), 30 s against 300 s.
   ChildRun m30, m300;
   if (memory) {
-    const std::string mem = base_cmd + " --set render.width=320 --set render.height=240 --set outputs.snapshot_every_frames=0"
-                                       " --set outputs.fig8=false --set outputs.plots=false";
+    const std::string mem = "'" + exe + "' run '" + (src / "scenarios/demo/approach_joint_pd.yaml").string() +
+                            "' --quiet --force --set outputs.snapshot_every_frames=0 --set render.antialiasing=" + aa;
     m30 = runChild(mem + " --set simulation.duration_s=30 --out '" + (tmp / "m30").string() + "'");
     m300 = runChild(mem + " --set simulation.duration_s=300 --out '" + (tmp / "m300").string() + "'");
   }
@@ -196,23 +231,32 @@ int main(int argc, char** argv) {
 
   auto fps = [](double ms) { return ms > 0 ? 1000.0 / ms : 0.0; };
   const ccsim::render::ContextInfo& info = renderer.info();
-  std::printf("renderer: %s, %d MSAA samples, 1280x720, %d frames, LP_NUM_THREADS=%s\n\n", info.renderer.c_str(),
-              info.samples, n_frames, std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default)");
+  std::printf("renderer: %s, anti-aliasing %s (%d MSAA samples), 1280x720, %d frames, LP_NUM_THREADS=%s\n\n",
+              info.renderer.c_str(), aa.c_str(), info.samples, n_frames,
+              std::getenv("LP_NUM_THREADS") ? std::getenv("LP_NUM_THREADS") : "(default)");
   std::printf("| stage | median ms/frame | fps |\n|---|---|---|\n");
-  std::printf("| scene (shadow + lit pass, MSAA 4x) | %.2f | %.1f |\n", median(scene_ms), fps(median(scene_ms)));
-  std::printf("| overlay (caption + 3 plot panels) | %.2f | %.1f |\n", median(overlay_ms), fps(median(overlay_ms)));
-  std::printf("| resolve + readback | %.2f | %.1f |\n", median(readback_ms), fps(median(readback_ms)));
+  std::printf("| scene (shadow pass + table + bodies + path) | %.2f | %.1f |\n", median(scene_ms), fps(median(scene_ms)));
+  std::printf("| anti-aliasing pass + overlay (caption + 3 plot panels) | %.2f | %.1f |\n", median(overlay_ms),
+              fps(median(overlay_ms)));
+  std::printf("| readback | %.2f | %.1f |\n", median(readback_ms), fps(median(readback_ms)));
   std::printf("| render total | %.2f | %.1f |\n", median(total_ms), fps(median(total_ms)));
   std::printf("| PNG write (zlib 1, SUB) | %.2f | %.1f |\n", median(png_ms), fps(median(png_ms)));
-  std::printf("| H.264 encode in-process (veryfast, crf 20, 1 thread) | %.2f | %.1f |\n", 1000.0 / median(enc_fps),
-              median(enc_fps));
-  std::printf("| ffmpeg CLI, same raw frames and settings | %.2f | %.1f |\n\n", 1000.0 / median(cli_fps), median(cli_fps));
-  std::printf("encode ratio in-process / CLI: %.2f\n", median(enc_fps) / median(cli_fps));
-  std::printf("ccsim run end to end (4 s, 120 frames 1280x720 + video + fig8 + plots): %.2f s wall (status %d), "
-              "%.1f frames/s; --no-render: %.2f s\n", e2e.wall_s, e2e.status, 120.0 / e2e.wall_s, nr.wall_s);
+  std::printf("| H.264 encode in-process, per frame without start-up | %.2f | %.1f |\n", in_frame_ms, fps(in_frame_ms));
+  std::printf("| ffmpeg CLI, same raw frames and settings, per frame without start-up | %.2f | %.1f |\n\n",
+              cli_frame_ms, fps(cli_frame_ms));
+  std::printf("encode per frame, in-process / CLI: %.2f (whole runs of %d frames: in-process %.3f s, CLI %.3f s; "
+              "1 frame: %.3f s, %.3f s; medians of 5)\n",
+              in_frame_ms / cli_frame_ms, n_frames, median(in_n), median(cli_n), median(in_1), median(cli_1));
+  if (e2e_runs)
+    std::printf("ccsim run fig5b_ccc_nonideal end to end (%.0f s simulated, %.0f frames at 1280x720, video + fig8 + "
+                "plots): median %.2f s wall (runs %.2f, %.2f, %.2f; status %d) = %.2fx real time; --no-render "
+                "median %.2f s\n",
+                sim_s, sim_s * 30, median(e2e_s), e2e_s[0], e2e_s[1], e2e_s[2], e2e_status, sim_s / median(e2e_s),
+                median(nr_s));
   if (memory)
-    std::printf("peak RSS of ccsim run, 320x240 video + 3 panels: 30 s %.1f MiB (status %d), 300 s %.1f MiB (status %d): "
-                "ratio %.3f\n", m30.max_rss_mib, m30.status, m300.max_rss_mib, m300.status,
+    std::printf("peak RSS of ccsim run (demo scenario), 1280x720 video + fig8 + plots: 30 s %.1f MiB (status %d), "
+                "300 s %.1f MiB (status %d): ratio %.3f\n",
+                m30.max_rss_mib, m30.status, m300.max_rss_mib, m300.status,
                 m300.max_rss_mib / std::max(m30.max_rss_mib, 1e-9));
   return 0;
 }
