@@ -89,6 +89,30 @@ TEST(Cli, MissingShadersFailAtStartUpWithNoOutput) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A corrupt mesh named in the scenario fails the renderer's start-up, naming the key (with file and line)
+// and the resolved path, before any output exists; a missing one is a validation error.
+TEST(Cli, CorruptMeshNamesTheScenarioKeyAndPathWithNoOutput) {
+  TempDir dir;
+  const auto mesh = dir.write("broken.obj", "v 0 0 0\nf 1 2 3 4 5\nthis is not an OBJ file\n");
+  const auto scenario = dir.write("mesh.yaml", "extends: '" + sourcePath("scenarios/tests/smoke.yaml") +
+                                                   "'\nrender:\n  meshes:\n    target: broken.obj\n");
+  const auto out = dir.path() / "out";
+  const auto r = runCcsim("run '" + scenario.string() + "' --quiet --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(scenario.string() + ":4:13: render.meshes.target"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(mesh.string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  const auto missing = dir.write("missing.yaml", "extends: '" + sourcePath("scenarios/tests/smoke.yaml") +
+                                                     "'\nrender:\n  meshes:\n    base: nowhere.glb\n");
+  const auto m = runCcsim("run '" + missing.string() + "' --quiet --out '" + out.string() + "'");
+  EXPECT_EQ(m.exit_code, 3);
+  EXPECT_NE(m.err.find("render.meshes.base: no such file: " + (dir.path() / "nowhere.glb").string()),
+            std::string::npos)
+      << m.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, SpatialSystemsAreForInspectOnly) {
   TempDir dir;
   const auto out = dir.path() / "out";

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include <cstdio>
+
 #include <filesystem>
 #include <string>
 
@@ -95,6 +99,53 @@ TEST(RenderErrors, CustomMeshRendersAndIsCached) {
   scene.bodies.push_back(body);
   const Image first = renderer.render(scene);
   EXPECT_EQ(renderer.render(scene).rgba, first.rgba);
+}
+
+// A mesh is fitted into the body's size: scaled uniformly and its bounds centred on the body's origin. The
+// unit box moved to [2, 3]^3 (off-centre, side 1), fitted into a 0.25 m cube, draws the same picture as the
+// built-in box of that size at the same place, up to float rounding of the offset (the golden metric).
+TEST(RenderErrors, MeshIsFittedIntoTheBodySize) {
+  ccsim::test::TempDir dir;
+  // The project's unit box (flat normals) with every vertex moved by +2.5 m: only the fit differs.
+  std::ifstream unit(std::string(CCSIM_SOURCE_DIR) + "/assets/meshes/unit_box.obj");
+  std::string obj, line;
+  while (std::getline(unit, line)) {
+    double x = 0, y = 0, z = 0;
+    if (line.rfind("v ", 0) == 0 && std::sscanf(line.c_str(), "v %lf %lf %lf", &x, &y, &z) == 3) {
+      obj += "v " + std::to_string(x + 2.5) + " " + std::to_string(y + 2.5) + " " + std::to_string(z + 2.5) + "\n";
+    } else {
+      obj += line + "\n";
+    }
+  }
+  const auto path = dir.write("offset_box.obj", obj);
+  Renderer renderer(test::makeConfig(160, 120, 0));
+  SceneSnapshot scene = test::makeTestScene();
+  SceneBody body;
+  body.name = "fitted";
+  body.shape = Shape::Box;
+  body.position_m = {0.3, -0.4, 0.15};
+  body.size_m = {0.25, 0.25, 0.25};
+  body.color_rgba = {0.2f, 0.8f, 0.3f, 1.0f};
+  scene.bodies.push_back(body);
+  const Image as_box = renderer.render(scene);
+  scene.bodies.back().shape = Shape::Mesh;
+  scene.bodies.back().mesh = path.string();
+  const Image& as_mesh = renderer.render(scene);
+  const test::ImageDiff d = test::compareImages(as_mesh, as_box, 12);
+  EXPECT_LE(d.fraction_over, 1e-4) << d.describe();
+  // And it is drawn at all: without the body the picture differs.
+  scene.bodies.pop_back();
+  EXPECT_NE(renderer.render(scene).rgba, as_box.rgba);
+}
+
+TEST(RenderErrors, PreloadedCorruptMeshNamesLabelAndPath) {
+  ccsim::test::TempDir dir;
+  const auto path = dir.write("corrupt.obj", "f 1 2 3\nnot an obj\n");
+  RendererConfig config = test::makeConfig(32, 32);
+  config.preload_meshes = {{"scenario.yaml:7:13: render.meshes.target", path.string()}};
+  const std::string message = renderErrorOf([&] { Renderer r(config); });
+  EXPECT_NE(message.find("scenario.yaml:7:13: render.meshes.target: "), std::string::npos) << message;
+  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
 }
 
 }  // namespace

@@ -371,6 +371,13 @@ void Renderer::Impl::loadMeshes() {
   meshes.emplace();
   box = &meshes->get(detail::resolvePath(dir, "unit_box.obj"));
   cylinder = &meshes->get(detail::resolvePath(dir, "unit_cylinder.obj"));
+  for (const auto& [label, path] : config.preload_meshes) {
+    try {
+      meshes->get(path);
+    } catch (const RenderError& e) {
+      throw RenderError(label + ": " + e.what());
+    }
+  }
   std::vector<detail::MeshVertex> vertices;
   std::vector<GLuint> indices;
   detail::makeSphere(48, 24, vertices, indices);
@@ -419,7 +426,18 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   auto addBody = [&](const SceneBody& body) {
     const detail::GpuMesh& mesh = meshFor(body);
     const Mat3 r = detail::rotationFromQuaternion(body.quaternion_wxyz);
-    const Vec3 s = body.shape == Shape::Sphere ? Vec3{body.size_m[0], body.size_m[0], body.size_m[0]} : body.size_m;
+    Vec3 s = body.shape == Shape::Sphere ? Vec3{body.size_m[0], body.size_m[0], body.size_m[0]} : body.size_m;
+    Vec3 centre{0, 0, 0};  // of the mesh's bounds, in its own frame
+    if (body.shape == Shape::Mesh) {
+      double k = INFINITY;
+      for (int c = 0; c < 3; ++c) {
+        const double extent = mesh.boundsMax()[c] - mesh.boundsMin()[c];
+        centre[c] = 0.5 * (mesh.boundsMax()[c] + mesh.boundsMin()[c]);
+        if (c < 2 && extent > 1e-12) k = std::min(k, body.size_m[c] / extent);  // the footprint decides
+      }
+      if (!std::isfinite(k)) throw RenderError("mesh " + body.mesh + " of body '" + body.name + "' has no extent");
+      s = {k, k, k};
+    }
     Mat4 model = detail::identity4();
     Mat3 normal{};
     for (int c = 0; c < 3; ++c) {
@@ -429,9 +447,12 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
         normal[c * 3 + row] = r[c * 3 + row] * inv;
       }
     }
-    model[12] = body.position_m[0];
-    model[13] = body.position_m[1];
-    model[14] = body.position_m[2];
+    // Origin: the body's position, less the rotated, scaled centre of a mesh's bounds.
+    for (int row = 0; row < 3; ++row) {
+      double offset = 0;
+      for (int c = 0; c < 3; ++c) offset += model[c * 4 + row] * centre[c];
+      model[12 + row] = body.position_m[static_cast<std::size_t>(row)] - offset;
+    }
     for (int corner = 0; corner < 8; ++corner) {
       const Vec3 local{(corner & 1) ? mesh.boundsMax()[0] : mesh.boundsMin()[0],
                        (corner & 2) ? mesh.boundsMax()[1] : mesh.boundsMin()[1],

@@ -217,6 +217,12 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.render.height = integer(render, "height");
   s.render.fps = integer(render, "fps");
   s.render.antialiasing = text(render, "antialiasing");
+  const Node& meshes = at(render, "meshes");
+  for (auto [role, mesh] : {std::pair{"base", &s.render.base_mesh}, std::pair{"target", &s.render.target_mesh}}) {
+    if (!meshes.find(role)) continue;
+    mesh->path = text(meshes, role);
+    mesh->where = at(meshes, role).origin.str() + ": render.meshes." + role;
+  }
   s.render.font_path = text(render, "font");
   s.render.font_size_px = number(render, "font_size_px");
   const Node& cam = at(render, "camera");

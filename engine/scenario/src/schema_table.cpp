@@ -294,6 +294,11 @@ Field buildSchema() {
           num("fov_y_deg", "vertical field of view (deg)", "40", Range{1.0, 170.0, false, false}),
         }, false),
       }),
+      section("meshes", "meshes (OBJ, glTF or GLB, read with assimp; z up) drawn instead of boxes; each is "
+              "scaled uniformly to fit the body's footprint (its size_m) and centred on the body", {
+        optional(path("base", "the chaser base's mesh; default: a box", "")),
+        optional(path("target", "the target's mesh; default: a box", "")),
+      }),
       boolean("caption", "draw the caption (time, phase, controller) top-left", "true"),
       boolean("ee_path", "draw the end effector's path so far in every frame", "true"),
       list("panels", "live plot panels drawn over the frames (none by default)", 0, 16, {

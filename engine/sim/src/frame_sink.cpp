@@ -157,6 +157,8 @@ struct FrameSink::Impl {
     rc.mesh_dir = (data_dir / "assets" / "meshes").string();
     rc.font_path = sc.render.font_path;
     rc.font_size_px = static_cast<float>(sc.render.font_size_px);
+    for (const auto* m : {&sc.render.base_mesh, &sc.render.target_mesh})
+      if (!m->path.empty()) rc.preload_meshes.emplace_back(m->where, m->path);
     return rc;
   }
 

@@ -100,7 +100,16 @@ render::SceneSnapshot buildScene(const scenario::Scenario& s, const plant::Plant
       kJoint{0.25f, 0.27f, 0.30f, 1}, kTarget{0.30f, 0.55f, 0.85f, 1}, kWheel{0.15f, 0.75f, 0.55f, 1},
       kEe{0.90f, 0.20f, 0.20f, 1};
   const double h = 0.12;  // body height above the table (m), drawing only
-  scene.bodies.push_back(box("base", st.base, sys.base.size_m[0], sys.base.size_m[1], h, h / 2, kBase));
+  // A mesh from render.meshes replaces a box, fitted into the same extents.
+  auto withMesh = [](render::SceneBody b, const std::string& mesh) {
+    if (!mesh.empty()) {
+      b.shape = render::Shape::Mesh;
+      b.mesh = mesh;
+    }
+    return b;
+  };
+  scene.bodies.push_back(
+      withMesh(box("base", st.base, sys.base.size_m[0], sys.base.size_m[1], h, h / 2, kBase), s.render.base_mesh.path));
   for (std::size_t w = 0; w < sys.wheels.size(); ++w)
     scene.bodies.push_back(cylinder("wheel", st.base.position_m, st.base.angle_rad + st.wheel_angle_rad[w],
                                     0.18, 0.03, h + 0.015, kWheel));
@@ -142,8 +151,8 @@ render::SceneSnapshot buildScene(const scenario::Scenario& s, const plant::Plant
     strip.color_rgba = {0.22f, 0.30f, 0.62f, 1};
     scene.strips.push_back(std::move(strip));
   }
-  scene.bodies.push_back(
-      box("target", st.target, sys.target.size_m[0], sys.target.size_m[1], h, h / 2, kTarget));
+  scene.bodies.push_back(withMesh(box("target", st.target, sys.target.size_m[0], sys.target.size_m[1], h, h / 2, kTarget),
+                                  s.render.target_mesh.path));
   return scene;
 }
 

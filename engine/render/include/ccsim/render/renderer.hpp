@@ -5,6 +5,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ccsim/render/scene.hpp"
 
@@ -26,6 +28,9 @@ struct RendererConfig {
   std::string shader_dir;          // folder with the GLSL files
   std::string mesh_dir;            // folder with unit_box.obj, unit_cylinder.obj; empty: <shader_dir>/../assets/meshes
   std::string font_path;           // TTF used by the overlay
+  // Meshes loaded at start-up, so a missing or corrupt file fails before any output exists: (label for the
+  // message, e.g. the scenario key, and the path). Bodies naming them later find them loaded.
+  std::vector<std::pair<std::string, std::string>> preload_meshes;
   float font_size_px = 16.0f;
   std::array<float, 3> background_rgb{0.06f, 0.07f, 0.10f};
   bool profile_stages = false;     // glFinish between stages so stageTimes() is meaningful (benchmarks only)

@@ -19,7 +19,10 @@ struct SceneBody {
   std::string mesh;                         // resolved path, only for Shape::Mesh
   std::array<double, 3> position_m{};       // world position of the body's frame origin
   std::array<double, 4> quaternion_wxyz{1, 0, 0, 0};  // world orientation
-  std::array<double, 3> size_m{1, 1, 1};    // Box: full extents; Cylinder: (diameter, diameter, height along local z); Sphere: diameter; Mesh: scale
+  // Box: full extents; Cylinder: (diameter, diameter, height along local z); Sphere: diameter; Mesh: the
+  // footprint (x, y) the mesh is fitted into, scaled uniformly (z alike) with its bounds centred on the
+  // body's origin.
+  std::array<double, 3> size_m{1, 1, 1};
   std::array<float, 4> color_rgba{0.7f, 0.7f, 0.7f, 1.0f};
 };
 

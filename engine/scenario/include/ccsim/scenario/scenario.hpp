@@ -198,6 +198,11 @@ struct Render {
   int height = 720;
   int fps = 30;
   std::string antialiasing = "fxaa";  // fxaa | msaa (4 samples) | none
+  // render.meshes.<role>: resolved path ("" = a box) and where it was set ("file:line:col: render.meshes.<role>")
+  struct Mesh {
+    std::string path, where;
+  };
+  Mesh base_mesh, target_mesh;
   std::string font_path;       // resolved absolute path
   double font_size_px = 18;
   CameraSpec camera;
