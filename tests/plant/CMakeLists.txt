@@ -1,6 +1,9 @@
 ccsim_add_test(plant_tests
-  SOURCES plant_test.cpp contact_test.cpp slosh_test.cpp panel_test.cpp mass_matrix_test.cpp
+  SOURCES plant_test.cpp contact_test.cpp slosh_test.cpp panel_test.cpp mass_matrix_test.cpp spring_force_test.cpp
   LIBS ccsim_plant ccsim_model)
+# spring_force_test.cpp checks an internal unit of the plant (engine/plant/src) against Bullet's own.
+target_include_directories(plant_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/plant/src)
+target_link_libraries(plant_tests PRIVATE PkgConfig::BULLET)
 
 # The paper's panel at its own 0.043 Hz: minutes of simulated time, so labelled slow.
 ccsim_add_test(plant_slow_tests

@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <LinearMath/btQuickprof.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 // The deformable solver's Krylov templates trip GCC's -Wmaybe-uninitialized through btAlignedObjectArray.
@@ -15,6 +16,7 @@
 #include <BulletSoftBody/btDeformableMultiBodyDynamicsWorld.h>
 #include <BulletSoftBody/btSoftBody.h>
 #include <BulletSoftBody/btSoftBodyRigidBodyCollisionConfiguration.h>
+#include "undamped_spring_force.hpp"
 #pragma GCC diagnostic pop
 
 #include <algorithm>
@@ -81,21 +83,24 @@ struct DeepestPoint : btCollisionWorld::ContactResultCallback {
 
 struct Plant::Impl {
   const scenario::Scenario& sc;
-  // A deformable multibody world, so the panel (a btSoftBody) can be anchored to the base and coupled
-  // both ways; without a panel it steps the multibodies alone.
+  // With a panel, a deformable multibody world, so the panel (a btSoftBody) can be anchored to the base and
+  // coupled both ways; without one, Bullet's plain multibody world, which steps the same Featherstone
+  // multibodies without the deformable solver's per-step work (docs/plant.md, docs/benchmarks.md).
   btSoftBodyRigidBodyCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btDeformableBodySolver deformable_solver;
-  btDeformableMultiBodyConstraintSolver solver;
-  btDeformableMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config, &deformable_solver};
+  btDeformableMultiBodyConstraintSolver deformable_constraint_solver;
+  btMultiBodyConstraintSolver rigid_solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  btDeformableMultiBodyDynamicsWorld* deformable = nullptr;  // == world when the panel is on
   std::unique_ptr<btMultiBody> chaser;
   std::unique_ptr<btMultiBody> target;
   // Panel: the truss soft body, its forces, and the base collider its root nodes are anchored to.
   std::unique_ptr<btBoxShape> base_shape;
   std::unique_ptr<btMultiBodyLinkCollider> base_collider;
   std::unique_ptr<btSoftBody> panel;
-  std::unique_ptr<btDeformableMassSpringForce> panel_springs;
+  std::unique_ptr<UndampedMassSpringForce> panel_springs;
   std::unique_ptr<btDeformableGravityForce> panel_gravity;
   // Slosh: chaser links slosh_x (prismatic along base x) and slosh_x + 1 (along y, carrying m_s).
   bool slosh_on = false;
@@ -107,6 +112,8 @@ struct Plant::Impl {
   std::unique_ptr<btBoxShape> target_shape;
   btCollisionObject tip_object, target_object;
   btVector3 contact_force_on_ee{0, 0, 0}, contact_point_W{0, 0, 0};
+  double contact_force_N = 0;
+  btScalar target_bound_radius_m = 0;  // the target box's bounding sphere (half diagonal, margin, 1 mm)
   bool in_contact = false;
   int n_wheels = 0;
   int n_joints = 0;
@@ -118,9 +125,21 @@ struct Plant::Impl {
   std::vector<btVector3> omega_local, vel_local;
 
   explicit Impl(const scenario::Scenario& s) : sc(s) {
-    solver.setDeformableSolver(&deformable_solver);
-    world.setGravity(btVector3(0, 0, 0));
-    world.getWorldInfo().m_gravity.setValue(0, 0, 0);
+    // Bullet's built-in profiler (BT_PROFILE zones in every step) records into a global tree nobody reads
+    // here: about 2.5 % of a step, measured. Process-wide; ccsim never reads Bullet's profile.
+    btSetCustomEnterProfileZoneFunc([](const char*) {});
+    btSetCustomLeaveProfileZoneFunc([] {});
+    if (sc.system.panel.enabled) {
+      deformable_constraint_solver.setDeformableSolver(&deformable_solver);
+      auto w = std::make_unique<btDeformableMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &deformable_constraint_solver,
+                                                                   &collision_config, &deformable_solver);
+      deformable = w.get();
+      deformable->getWorldInfo().m_gravity.setValue(0, 0, 0);
+      world = std::move(w);
+    } else {
+      world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &rigid_solver, &collision_config);
+    }
+    world->setGravity(btVector3(0, 0, 0));
     slosh_on = sc.system.slosh.enabled;
     buildChaser();
     if (sc.system.panel.enabled) buildPanel();
@@ -129,18 +148,19 @@ struct Plant::Impl {
     const auto& ts = sc.system.target.size_m;
     target_shape = std::make_unique<btBoxShape>(btVector3(btScalar(ts[0] / 2), btScalar(ts[1] / 2), btScalar(0.1)));
     target_object.setCollisionShape(target_shape.get());
+    target_bound_radius_m = target_shape->getHalfExtentsWithMargin().length() + 1e-3;
     command.wheel_torque_Nm.assign(n_wheels, 0.0);
     command.joint_torque_Nm.assign(n_joints, 0.0);
   }
 
   ~Impl() {
     if (panel) {
-      world.removeSoftBodyForce(panel.get());
-      world.removeSoftBody(panel.get());
+      deformable->removeSoftBodyForce(panel.get());
+      deformable->removeSoftBody(panel.get());
     }
-    if (base_collider) world.removeCollisionObject(base_collider.get());
-    if (target) world.removeMultiBody(target.get());
-    if (chaser) world.removeMultiBody(chaser.get());
+    if (base_collider) world->removeCollisionObject(base_collider.get());
+    if (target) world->removeMultiBody(target.get());
+    if (chaser) world->removeMultiBody(chaser.get());
   }
 
   void buildChaser() {
@@ -204,7 +224,7 @@ struct Plant::Impl {
       chaser->setJointPos(slosh_x, btScalar(sl.initial_displacement_m[0]));
       chaser->setJointPos(slosh_x + 1, btScalar(sl.initial_displacement_m[1]));
     }
-    world.addMultiBody(chaser.get());
+    world->addMultiBody(chaser.get());
   }
 
   // The panel as a two-chord mass-spring truss in the bending plane (docs/plant.md): chords d apart with
@@ -228,7 +248,7 @@ struct Plant::Impl {
     base_collider->setCollisionShape(base_shape.get());
     base_collider->setWorldTransform(btTransform(chaser->getWorldToBaseRot().inverse(), chaser->getBasePos()));
     chaser->setBaseCollider(base_collider.get());
-    world.addCollisionObject(base_collider.get(), btBroadphaseProxy::StaticFilter, 0);
+    world->addCollisionObject(base_collider.get(), btBroadphaseProxy::StaticFilter, 0);
 
     // Undeformed geometry in W at t = 0.
     const double c = std::cos(b.angle_rad), s = std::sin(b.angle_rad);
@@ -248,7 +268,7 @@ struct Plant::Impl {
         m.push_back(btScalar(node_mass));
       }
     }
-    panel = std::make_unique<btSoftBody>(&world.getWorldInfo(), static_cast<int>(x.size()), x.data(), m.data());
+    panel = std::make_unique<btSoftBody>(&deformable->getWorldInfo(), static_cast<int>(x.size()), x.data(), m.data());
     auto link = [&](int a, int bb, bool web) {
       panel->appendLink(a, bb);
       panel->m_links[panel->m_links.size() - 1].m_bbending = web ? -1 : 0;  // 1-bit signed: -1 is "set"; webs take the second stiffness
@@ -266,7 +286,7 @@ struct Plant::Impl {
     panel->m_cfg.collisions = 0;
     panel->m_cfg.kDP = 0;
     panel->m_cfg.drag = 0;
-    world.addSoftBody(panel.get(), btBroadphaseProxy::DefaultFilter, 0);
+    deformable->addSoftBody(panel.get(), btBroadphaseProxy::DefaultFilter, 0);
     // Never asleep: a slowly swinging panel must not be frozen (set after adding, which activates it).
     panel->setActivationState(DISABLE_DEACTIVATION);
     // Initial velocity (after adding: the world resets it): the base's rigid motion plus the excitation
@@ -280,14 +300,14 @@ struct Plant::Impl {
       node.m_vn = node.m_v;
     }
     // One mass-spring force: chords elastic, webs "bending" (its second stiffness); no spring damping.
-    panel_springs = std::make_unique<btDeformableMassSpringForce>(btScalar(k_chord_Npm), btScalar(0), true,
-                                                                   btScalar(kWebStiffnessFactor * k_chord_Npm));
-    world.addForce(panel.get(), panel_springs.get());
+    panel_springs = std::make_unique<UndampedMassSpringForce>(btScalar(k_chord_Npm),
+                                                              btScalar(kWebStiffnessFactor * k_chord_Npm));
+    deformable->addForce(panel.get(), panel_springs.get());
     panel_gravity = std::make_unique<btDeformableGravityForce>(btVector3(0, 0, 0));  // implicit mode needs one
-    world.addForce(panel.get(), panel_gravity.get());
-    world.setImplicit(true);
-    world.setLineSearch(false);
-    world.setUseProjection(true);
+    deformable->addForce(panel.get(), panel_gravity.get());
+    deformable->setImplicit(true);
+    deformable->setLineSearch(false);
+    deformable->setUseProjection(true);
     deformable_solver.setImplicit(true);
     deformable_solver.m_useProjection = true;
     panel->appendDeformableAnchor(0, base_collider.get());
@@ -304,7 +324,7 @@ struct Plant::Impl {
     target->setWorldToBaseRot(worldToBody(t.angle_rad));
     target->setBaseVel(btVector3(btScalar(t.velocity_mps[0]), btScalar(t.velocity_mps[1]), 0));
     target->setBaseOmega(btVector3(0, 0, btScalar(t.angular_velocity_radps)));
-    world.addMultiBody(target.get());
+    world->addMultiBody(target.get());
   }
 
   void applyCommand() {
@@ -329,19 +349,24 @@ struct Plant::Impl {
 
   // The paper's spring-damper normal force F = k_e δ + b_e δ̇ while δ > 0, never pulling, from Bullet's
   // collision detection on the current state. Sets the force applied before the next step.
-  void computeContact(PlantState& s) {
+  void computeContact() {
     const int last = n_wheels + n_joints - 1;
     const btQuaternion link_to_world = world_to_local[last + 1].inverse();
     const btVector3 axis = quatRotate(link_to_world, btVector3(0, 1, 0));
-    const btVector3 ee(btScalar(s.ee.position_m[0]), btScalar(s.ee.position_m[1]), 0);
+    const Pose2 ee_pose = eePose();
+    const btVector3 ee(btScalar(ee_pose.position_m[0]), btScalar(ee_pose.position_m[1]), 0);
     tip_object.setWorldTransform(btTransform(link_to_world, ee - btScalar(kTipRadius_m) * axis));
     target_object.setWorldTransform(btTransform(target->getWorldToBaseRot().inverse(), target->getBasePos()));
+    in_contact = false;
+    contact_force_N = 0;
+    contact_force_on_ee = btVector3(0, 0, 0);
+    // Bounding spheres apart: no penetration is possible, and the narrow phase would report none (Bullet's own
+    // broadphase makes the same test with boxes). Most steps of a run are approach steps.
+    const btVector3 gap = tip_object.getWorldTransform().getOrigin() - target_object.getWorldTransform().getOrigin();
+    if (gap.length() > btScalar(kTipRadius_m) + target_bound_radius_m) return;
     DeepestPoint hit;
     hit.ee_object = &tip_object;
-    world.contactPairTest(&tip_object, &target_object, hit);
-    in_contact = false;
-    s.contact_force_N = 0;
-    s.contact_force_W_N = {0, 0};
+    world->contactPairTest(&tip_object, &target_object, hit);
     if (!hit.found) return;
     const btVector3 n = hit.normal_on_b;  // from the target towards the EE
     const btVector3 p = (hit.on_a + hit.on_b) * btScalar(0.5);
@@ -357,8 +382,7 @@ struct Plant::Impl {
     in_contact = true;
     contact_point_W = p;
     contact_force_on_ee = btScalar(f) * n;
-    s.contact_force_N = f;
-    s.contact_force_W_N = {-contact_force_on_ee.x(), -contact_force_on_ee.y()};  // EE on target
+    contact_force_N = f;
   }
 
   // Adds one body's momentum (CoM velocity v, rate w, position r) to the totals.
@@ -371,7 +395,29 @@ struct Plant::Impl {
     s.angular_momentum_scale_Nms += std::fabs(orbital) + std::fabs(inertia * w);
   }
 
-  void readState(PlantState& s) {
+  // Every step: the chaser's link frames and velocities (the contact needs the EE's), then the contact.
+  void kinematicsAndContact() {
+    const int n_links = chaser->getNumLinks();
+    world_to_local.resize(n_links + 1, btQuaternion::getIdentity());
+    local_origin.resize(n_links + 1, btVector3(0, 0, 0));
+    omega_local.resize(n_links + 1);
+    vel_local.resize(n_links + 1);
+    chaser->forwardKinematics(world_to_local, local_origin);
+    chaser->compTreeLinkVelocities(omega_local.data(), vel_local.data());
+    computeContact();
+  }
+
+  // The EE: l_n beyond the last link's CoM along its axis; its angle is the link axis from world x.
+  Pose2 eePose() const {
+    const int link = n_wheels + n_joints - 1;
+    const btVector3& o = local_origin[link + 1];
+    const double l_n = sc.system.arm.links.back().com_to_next_m;
+    const double axis = planarAngle(world_to_local[link + 1]) + M_PI / 2;
+    return Pose2{{o.x() + l_n * std::cos(axis), o.y() + l_n * std::sin(axis)}, wrap(axis)};
+  }
+
+  // On demand (Plant::state()): everything else of the true state, from the kinematics of this step.
+  void readState(PlantState& s) const {
     s.t_s = static_cast<double>(steps) * sc.simulation.step_s;
     const btVector3 pb = chaser->getBasePos();
     s.base.position_m = {pb.x(), pb.y()};
@@ -388,14 +434,7 @@ struct Plant::Impl {
     s.joint_angle_rad.resize(n_joints);
     s.joint_rate_radps.resize(n_joints);
     s.link_com.resize(n_joints);
-
     const int n_links = chaser->getNumLinks();
-    world_to_local.resize(n_links + 1, btQuaternion::getIdentity());
-    local_origin.resize(n_links + 1, btVector3(0, 0, 0));
-    omega_local.resize(n_links + 1);
-    vel_local.resize(n_links + 1);
-    chaser->forwardKinematics(world_to_local, local_origin);
-    chaser->compTreeLinkVelocities(omega_local.data(), vel_local.data());
 
     s.momentum_Ns = {0, 0};
     s.angular_momentum_z_Nms = 0;
@@ -415,12 +454,7 @@ struct Plant::Impl {
       const btVector3& o = local_origin[link + 1];
       s.link_com[j] = Pose2{{o.x(), o.y()}, planarAngle(world_to_local[link + 1])};
     }
-    // EE: l_n beyond the last link's CoM along its axis; its angle is the link axis from world x.
-    const Pose2& last = s.link_com.back();
-    const double l_n = sc.system.arm.links.back().com_to_next_m;
-    const double axis = last.angle_rad + M_PI / 2;
-    s.ee.position_m = {last.position_m[0] + l_n * std::cos(axis), last.position_m[1] + l_n * std::sin(axis)};
-    s.ee.angle_rad = wrap(axis);
+    s.ee = eePose();
 
     if (slosh_on) {
       s.slosh_displacement_m = {chaser->getJointPos(slosh_x), chaser->getJointPos(slosh_x + 1)};
@@ -435,7 +469,8 @@ struct Plant::Impl {
     s.target_velocity_mps = {vt.x(), vt.y()};
     s.target_rate_radps = target->getBaseOmega().z();
     addMomentum(s, target->getBaseMass(), target->getBaseInertia().z(), pt, vt, s.target_rate_radps);
-    computeContact(s);
+    s.contact_force_N = contact_force_N;
+    s.contact_force_W_N = {-contact_force_on_ee.x(), -contact_force_on_ee.y()};  // EE on target
   }
 
   // The truss is planar: no out-of-plane stiffness, and a chord in compression has a negative geometric stiffness
@@ -454,7 +489,7 @@ struct Plant::Impl {
   }
 
   // Panel nodes (positions, momentum as point masses) and the tip deflection in the base frame.
-  void readPanel(PlantState& s, const btVector3& pb, double base_angle_rad) {
+  void readPanel(PlantState& s, const btVector3& pb, double base_angle_rad) const {
     const auto& pn = sc.system.panel;
     const int n_nodes = panel->m_nodes.size();
     s.panel_nodes_m.resize(static_cast<std::size_t>(n_nodes));
@@ -518,44 +553,61 @@ struct Plant::Impl {
     return m;
   }
 
-  void checkFinite(const PlantState& s) const {
-    auto bad = [&](const std::string& body, const std::string& coordinate, double value) {
+  // Every step, on Bullet's own coordinates (no derived state, no strings unless it fails): a value that is not
+  // finite or absurd (far outside any emulator table, or spinning faster than any real hardware) stops the run.
+  void checkFinite() const {
+    constexpr double kMaxPos_m = 1e3, kMaxVel_mps = 1e3, kMaxRate_radps = 1e5;
+    const double t_s = static_cast<double>(steps) * sc.simulation.step_s;
+    auto check = [&](const char* body, int index, const char* coord, double v, double limit) {
+      if (std::isfinite(v) && std::fabs(v) <= limit) return;
       std::ostringstream msg;
-      msg << "simulation diverged at t = " << s.t_s << " s: " << body << " " << coordinate << " = " << value;
+      msg << "simulation diverged at t = " << t_s << " s: " << body;
+      if (index >= 0) msg << " " << index;
+      msg << " " << coord << " = " << v;
       throw DivergenceError(msg.str());
     };
-    // Absurd: far outside any emulator table, or spinning faster than any real hardware.
-    constexpr double kMaxPos_m = 1e3, kMaxVel_mps = 1e3, kMaxRate_radps = 1e5;
-    auto check = [&](const std::string& body, const std::string& coord, double v, double limit) {
-      if (!std::isfinite(v) || std::fabs(v) > limit) bad(body, coord, v);
-    };
-    check("base", "x_m", s.base.position_m[0], kMaxPos_m);
-    check("base", "y_m", s.base.position_m[1], kMaxPos_m);
-    check("base", "vx_mps", s.base_velocity_mps[0], kMaxVel_mps);
-    check("base", "vy_mps", s.base_velocity_mps[1], kMaxVel_mps);
-    check("base", "rate_radps", s.base_rate_radps, kMaxRate_radps);
-    for (int w = 0; w < n_wheels; ++w)
-      check("wheel " + std::to_string(w), "rate_radps", s.wheel_rate_radps[w], kMaxRate_radps);
+    const btVector3 pb = chaser->getBasePos(), vb = chaser->getBaseVel();
+    check("base", -1, "x_m", pb.x(), kMaxPos_m);
+    check("base", -1, "y_m", pb.y(), kMaxPos_m);
+    check("base", -1, "vx_mps", vb.x(), kMaxVel_mps);
+    check("base", -1, "vy_mps", vb.y(), kMaxVel_mps);
+    check("base", -1, "rate_radps", chaser->getBaseOmega().z(), kMaxRate_radps);
+    for (int w = 0; w < n_wheels; ++w) check("wheel", w, "rate_radps", chaser->getJointVel(w), kMaxRate_radps);
     for (int j = 0; j < n_joints; ++j) {
-      check("joint " + std::to_string(j + 1), "angle_rad", s.joint_angle_rad[j], kMaxRate_radps);
-      check("joint " + std::to_string(j + 1), "rate_radps", s.joint_rate_radps[j], kMaxRate_radps);
+      check("joint", j + 1, "angle_rad", chaser->getJointPos(n_wheels + j), kMaxRate_radps);
+      check("joint", j + 1, "rate_radps", chaser->getJointVel(n_wheels + j), kMaxRate_radps);
     }
-    for (std::size_t k = 0; k < s.panel_nodes_m.size(); ++k) {
-      check("panel node " + std::to_string(k), "x_m", s.panel_nodes_m[k][0], kMaxPos_m);
-      check("panel node " + std::to_string(k), "y_m", s.panel_nodes_m[k][1], kMaxPos_m);
+    if (panel) {
+      for (int k = 0; k < panel->m_nodes.size(); ++k) {
+        check("panel node", k, "x_m", panel->m_nodes[k].m_x.x(), kMaxPos_m);
+        check("panel node", k, "y_m", panel->m_nodes[k].m_x.y(), kMaxPos_m);
+      }
     }
     if (slosh_on) {
-      check("slosh", "x_m", s.slosh_displacement_m[0], kMaxPos_m);
-      check("slosh", "y_m", s.slosh_displacement_m[1], kMaxPos_m);
+      check("slosh", -1, "x_m", chaser->getJointPos(slosh_x), kMaxPos_m);
+      check("slosh", -1, "y_m", chaser->getJointPos(slosh_x + 1), kMaxPos_m);
     }
-    check("target", "x_m", s.target.position_m[0], kMaxPos_m);
-    check("target", "y_m", s.target.position_m[1], kMaxPos_m);
+    const btVector3 pt = target->getBasePos();
+    check("target", -1, "x_m", pt.x(), kMaxPos_m);
+    check("target", -1, "y_m", pt.y(), kMaxPos_m);
   }
 };
 
 Plant::Plant(const scenario::Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {
-  impl_->readState(state_);
+  impl_->kinematicsAndContact();
 }
+
+const PlantState& Plant::state() const {
+  if (state_steps_ != impl_->steps) {
+    impl_->readState(state_);
+    state_steps_ = impl_->steps;
+  }
+  return state_;
+}
+
+double Plant::time_s() const { return static_cast<double>(impl_->steps) * impl_->sc.simulation.step_s; }
+
+double Plant::contactForce_N() const { return impl_->contact_force_N; }
 
 Plant::~Plant() = default;
 
@@ -578,12 +630,13 @@ void Plant::setCommand(const ports::ActuatorCommand& command) {
 
 void Plant::step() {
   impl_->applyCommand();
+  if (impl_->panel_springs) impl_->panel_springs->markStale();
   const btScalar dt = btScalar(impl_->sc.simulation.step_s);
-  impl_->world.stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
+  impl_->world->stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
   if (impl_->panel) impl_->keepPanelInPlane();
   ++impl_->steps;
-  impl_->readState(state_);
-  impl_->checkFinite(state_);
+  impl_->kinematicsAndContact();
+  impl_->checkFinite();
 }
 
 }  // namespace ccsim::plant

@@ -234,9 +234,12 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   plant::PlantState previous;
   long tick = 0;
   for (long k = 0; k < n_steps; ++k) {
-    const plant::PlantState& st = plant.state();
-    const double attitude_error_deg = std::remainder(st.base.angle_rad - attitude_ref, 2 * M_PI) * kRadToDeg;
+    // The whole state is read at control ticks and around frames only; every plant step checks the contact
+    // (below) and its own divergence. Momentum and attitude metrics are sampled at the control rate.
     if (k % ctrl_every == 0) {
+      const plant::PlantState& st = plant.state();
+      const double attitude_error_deg = std::remainder(st.base.angle_rad - attitude_ref, 2 * M_PI) * kRadToDeg;
+      metrics.observe(st, attitude_error_deg);
       const bool spacecraft_tick = k % sc_every == 0;
       sensors.sample(st, spacecraft_tick, readings);
       controller->update(readings, spacecraft_tick, command);
@@ -255,11 +258,11 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
             metrics.max_joint_error_deg,
             std::fabs(st.joint_angle_rad[j] - controller->targets().joint_angle_rad[j]) * kRadToDeg);
     }
-    metrics.observe(st, attitude_error_deg);
     // Keep the state before the step only when a frame falls inside it (interpolation needs both ends).
-    if (next_frame < n_frames && frameTime(next_frame) <= static_cast<double>(k + 1) * dt + 1e-12) previous = st;
+    if (next_frame < n_frames && frameTime(next_frame) <= static_cast<double>(k + 1) * dt + 1e-12)
+      previous = plant.state();
     plant.step();
-    contact.observe(plant.time_s(), plant.state().contact_force_N, dt, s.simulation.duration_s - 1.0);
+    contact.observe(plant.time_s(), plant.contactForce_N(), dt, s.simulation.duration_s - 1.0);
     progress.update(plant.time_s());
     // Frames whose time falls in (t_prev, t_now]: the state at exactly j / fps.
     while (next_frame < n_frames) {

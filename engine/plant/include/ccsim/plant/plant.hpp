@@ -66,18 +66,23 @@ class Plant {
   void setCommand(const ports::ActuatorCommand& command);
   // Advances one fixed step of the scenario's simulation.step_s. Throws DivergenceError.
   void step();
-  const PlantState& state() const { return state_; }
+  // The whole true state after the last step, computed on the first call after it (a step computes only
+  // what it needs itself: the link kinematics and the contact).
+  const PlantState& state() const;
   // Bullet's joint-space mass matrix of the rigid chaser at the current state, row-major nv × nv in the
   // model's ordering v_q = [v_x, v_y, ω_z, q̇_rw, q̇] (base CoM velocity and rate in W), from the
   // articulated-body routines (M⁻¹ column by column, inverted). Does not change the simulation.
   // Throws std::logic_error when the slosh or the panel is enabled (their coordinates are not in v_q).
   std::vector<double> massMatrix() const;
-  double time_s() const { return state_.t_s; }
+  double time_s() const;
+  // The true contact force magnitude after the last step (= state().contact_force_N, without the rest).
+  double contactForce_N() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  PlantState state_;
+  mutable PlantState state_;
+  mutable long state_steps_ = -1;  // the step state_ was read at
 };
 
 }  // namespace ccsim::plant

@@ -1,0 +1,85 @@
+#pragma once
+// The panel truss's spring force: Bullet's btDeformableMassSpringForce with less work (see below).
+// Internal to the plant; tests/plant/spring_force_test.cpp checks it against Bullet's own, bit for bit.
+#include <vector>
+
+#include <BulletSoftBody/btDeformableMassSpringForce.h>
+#include <BulletSoftBody/btSoftBody.h>
+
+namespace ccsim::plant {
+
+// Bullet's mass-spring force, for the panel's undamped truss, doing the same arithmetic with less work:
+// - its damping terms add exact zeros when the damping is zero (the truss's damping is not modelled:
+//   docs/plant.md), yet run over every link: the damping force once a step and its differential in every
+//   conjugate-gradient iteration of the implicit solve. They are skipped.
+// - the elastic force differential (the CG's matrix-vector product) recomputes each link's direction and
+//   stretch ratio from the nodes' predicted positions m_q in every iteration, although m_q stays put during a
+//   step's solve (one linear solve a step: implicit, no line search). They are computed at the first product
+//   of each step (Plant::step marks them stale) and reused; the products are formed in Bullet's order from the
+//   same values, so the results are the same bits (checked: identical fig5b telemetry).
+class UndampedMassSpringForce final : public btDeformableMassSpringForce {
+ public:
+  UndampedMassSpringForce(btScalar k, btScalar bending_k)
+      : btDeformableMassSpringForce(k, btScalar(0), true, bending_k), k_(k), bending_k_(bending_k) {}
+  void addScaledDampingForce(btScalar, TVStack&) override {}
+  void addScaledDampingForceDifferential(btScalar, const TVStack&, TVStack&) override {}
+  void buildDampingForceDifferentialDiagonal(btScalar, TVStack&) override {}
+
+  void markStale() { stale_ = true; }
+
+  void addScaledElasticForceDifferential(btScalar scale, const TVStack& dx, TVStack& df) override {
+    if (stale_) refresh();
+    for (const LinkGeometry& g : links_) {
+      const btVector3 dx_diff = dx[g.id1] - dx[g.id2];
+      btVector3 scaled_df = btVector3(0, 0, 0);
+      const btScalar scaled_k = scale * g.k;
+      if (g.stretched) {
+        scaled_df -= scaled_k * g.n.dot(dx_diff) * g.n;
+        scaled_df += scaled_k * g.n.dot(dx_diff) * g.ratio * g.n;
+        scaled_df -= scaled_k * g.ratio * dx_diff;
+      }
+      df[g.id1] += scaled_df;
+      df[g.id2] -= scaled_df;
+    }
+  }
+
+ private:
+  struct LinkGeometry {
+    int id1 = 0, id2 = 0;
+    btScalar k = 0;
+    bool stretched = false;  // |q1 - q2| > SIMD_EPSILON
+    btVector3 n;            // (q1 - q2) normalised
+    btScalar ratio = 0;     // (|q1 - q2| - rest) / |q1 - q2|
+  };
+
+  void refresh() {
+    std::size_t count = 0;
+    for (int i = 0; i < m_softBodies.size(); ++i)
+      if (m_softBodies[i]->isActive()) count += static_cast<std::size_t>(m_softBodies[i]->m_links.size());
+    if (links_.size() != count) links_.assign(count, LinkGeometry{});
+    std::size_t at = 0;
+    for (int i = 0; i < m_softBodies.size(); ++i) {
+      const btSoftBody* psb = m_softBodies[i];
+      if (!psb->isActive()) continue;
+      for (int j = 0; j < psb->m_links.size(); ++j, ++at) {
+        const btSoftBody::Link& link = psb->m_links[j];
+        LinkGeometry& g = links_[at];
+        g.id1 = link.m_n[0]->index;
+        g.id2 = link.m_n[1]->index;
+        g.k = link.m_bbending ? bending_k_ : k_;
+        const btVector3 dir = link.m_n[0]->m_q - link.m_n[1]->m_q;
+        const btScalar dir_norm = dir.norm();
+        g.stretched = dir_norm > SIMD_EPSILON;
+        g.n = g.stretched ? dir.normalized() : btVector3(0, 0, 0);
+        g.ratio = g.stretched ? (dir_norm - link.m_rl) / dir_norm : btScalar(0);
+      }
+    }
+    stale_ = false;
+  }
+
+  btScalar k_, bending_k_;
+  std::vector<LinkGeometry> links_;
+  bool stale_ = true;
+};
+
+}  // namespace ccsim::plant
