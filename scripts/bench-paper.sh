@@ -8,25 +8,44 @@ build="${CCSIM_BUILD_DIR:-$root/build}"
 exe="$build/app/ccsim"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-floor=$("$build/bench/ccsim_bench" --benchmark_filter=BM_PlantStep --benchmark_repetitions=5 \
-          --benchmark_report_aggregates_only=true --benchmark_format=json |
-        python3 -c 'import json,sys; d=json.load(sys.stdin); print([b for b in d["benchmarks"] if b["name"].endswith("_median")][0]["sim_s_per_wall_s"])')
-echo "| case | simulated s / wall s | ratio to the floor (${floor%.*}x) | overhead over the floor |"
-echo "|---|---|---|---|"
+# Floors: the rigid model (panel and slosh off: fig4a, fig4b, fig5a) and fig5b's (panel and slosh on).
+floors=$("$build/bench/ccsim_bench" --benchmark_repetitions=5 --benchmark_min_time=1 --benchmark_report_aggregates_only=true \
+           --benchmark_filter='BM_PlantStep$|BM_PlantStepPanelSlosh' --benchmark_format=json |
+         python3 -c 'import json,sys; d=json.load(sys.stdin); m={b["run_name"]: b["sim_s_per_wall_s"] for b in d["benchmarks"] if b["name"].endswith("_median")}; print(m["BM_PlantStep"], m["BM_PlantStepPanelSlosh"])')
+read -r floor_rigid floor_panel <<< "$floors"
+echo "floors: rigid model ${floor_rigid} s/s, with panel and slosh ${floor_panel} s/s (medians of 5)"
+echo
+echo "| case | simulated s / wall s | its floor | ratio to the floor | overhead over the floor |"
+echo "|---|---|---|---|---|"
 for f in fig4a_mbpd fig4b_impedance fig5a_ccc_ideal fig5b_ccc_nonideal; do
-  "$exe" run "$root/scenarios/paper/$f.yaml" --no-render --quiet --force --out "$tmp/$f"
-  python3 - "$tmp/$f/summary.json" "$floor" "$f" <<'PY'
-import json, sys
-rtf = json.load(open(sys.argv[1]))["timing"]["real_time_factor"]
-floor = float(sys.argv[2])
-print(f"| {sys.argv[3]} | {rtf:.1f} | {rtf / floor:.2f} | {floor / rtf - 1:+.0%} |")
+  floor=$floor_rigid
+  [ "$f" = fig5b_ccc_nonideal ] && floor=$floor_panel
+  for rep in 1 2 3; do  # the machine is noisy: the median of three runs
+    "$exe" run "$root/scenarios/paper/$f.yaml" --no-render --quiet --force --out "$tmp/$f.$rep"
+  done
+  python3 - "$floor" "$f" "$tmp/$f".{1,2,3}/summary.json <<'PY'
+import json, statistics, sys
+floor = float(sys.argv[1])
+rtf = statistics.median(json.load(open(p))["timing"]["real_time_factor"] for p in sys.argv[3:])
+print(f"| {sys.argv[2]} | {rtf:.1f} | {floor:.1f} | {rtf / floor:.2f} | {floor / rtf - 1:+.0%} |")
 PY
 done
 echo
-echo "| fig5b_ccc_nonideal, --no-render | peak RSS |"
-echo "|---|---|"
-for d in 5 50; do  # 10x longer; past ~54 s the drifting base takes the held EE out of reach (docs/results.md)
+echo "| fig5b_ccc_nonideal, --no-render | simulated | peak RSS |"
+echo "|---|---|---|"
+rss() {  # label, duration, extra options...
+  local label="$1" d="$2"
+  shift 2
   /usr/bin/time -f "%M" -o "$tmp/rss" "$exe" run "$root/scenarios/paper/fig5b_ccc_nonideal.yaml" --no-render --quiet \
-    --force --out "$tmp/m$d" --set simulation.duration_s=$d >/dev/null 2>&1 || true
-  echo "| ${d} s simulated | $(( $(tail -n 1 "$tmp/rss") / 1024 )) MiB |"
+    --force --out "$tmp/m$d" --set simulation.duration_s="$d" "$@" >/dev/null 2>&1 || true
+  echo "| $label | ${d} s | $(( $(tail -n 1 "$tmp/rss") / 1024 )) MiB |"
+}
+# The capture case itself: past ~54 s the drifting base takes the held EE out of reach (docs/results.md).
+rss "as written" 5
+rss "as written" 50
+# The same plant (panel, slosh, noise, multi-rate, uncertainty) and controller with the target moved out of
+# reach and the path ending at a reachable point: no contact, so it runs 300 s.
+for d in 30 300; do
+  rss "target at (0, 3) m, path end (0.3, 0.85) m" "$d" --set 'system.target.position_m=[0, 3.0]' \
+    --set 'trajectory.ee_goal_m=[0.3, 0.85]'
 done
