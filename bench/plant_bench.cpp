@@ -10,17 +10,25 @@
 
 namespace {
 
-const ccsim::scenario::Scenario& load(const char* relative) {
+const ccsim::scenario::Scenario& load(const std::string& relative, const std::string& override_text = "") {
   static std::map<std::string, ccsim::scenario::LoadedScenario> cache;
-  auto it = cache.find(relative);
-  if (it == cache.end())
-    it = cache.emplace(relative, ccsim::scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/" + relative)).first;
+  const std::string key = relative + "|" + override_text;
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    std::vector<ccsim::scenario::Override> overrides;
+    if (!override_text.empty()) overrides.push_back({override_text});
+    it = cache.emplace(key, ccsim::scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/" + relative, overrides))
+             .first;
+  }
   return it->second.scenario;
 }
 
 // The rigid paper system (panel and slosh off: the ideal cases) and fig5b's (panel and slosh on).
 const ccsim::scenario::Scenario& rigidSystem() { return load("scenarios/demo/approach_joint_pd.yaml"); }
 const ccsim::scenario::Scenario& panelSystem() { return load("scenarios/paper/fig5b_ccc_nonideal.yaml"); }
+const ccsim::scenario::Scenario& panel20System() {
+  return load("scenarios/paper/fig5b_ccc_nonideal.yaml", "system.panel.bays=20");
+}
 
 // `full_state`: also read the whole true state every step (what the runner does only at control ticks).
 void stepLoop(benchmark::State& state, const ccsim::scenario::Scenario& sc, bool full_state) {
@@ -45,9 +53,11 @@ void stepLoop(benchmark::State& state, const ccsim::scenario::Scenario& sc, bool
 void BM_PlantStep(benchmark::State& state) { stepLoop(state, rigidSystem(), false); }
 void BM_PlantStepWithFullState(benchmark::State& state) { stepLoop(state, rigidSystem(), true); }
 void BM_PlantStepPanelSlosh(benchmark::State& state) { stepLoop(state, panelSystem(), false); }
+void BM_PlantStepPanel20BaysSlosh(benchmark::State& state) { stepLoop(state, panel20System(), false); }
 BENCHMARK(BM_PlantStep);
 BENCHMARK(BM_PlantStepWithFullState);
 BENCHMARK(BM_PlantStepPanelSlosh);
+BENCHMARK(BM_PlantStepPanel20BaysSlosh);
 
 }  // namespace
 

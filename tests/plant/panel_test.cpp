@@ -75,17 +75,3 @@ TEST(Panel, SameInputsGiveBitIdenticalStatesWithPanelAndSlosh) {
   EXPECT_EQ(a.state().angular_momentum_z_Nms, b.state().angular_momentum_z_Nms);
 }
 
-TEST(Panel, StepCost) {
-  // Not a pass/fail timing: records the cost of a step with the panel for docs/plant.md.
-  for (const int bays : {0, 10, 20}) {
-    const auto s = bays == 0 ? panelScenario({{"system.panel.enabled=false"}}, false)
-                             : panelScenario({{"system.panel.bays=" + std::to_string(bays)}}, false);
-    plant::Plant p(s);
-    const int n = 5000;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < n; ++k) p.step();
-    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / n;
-    std::printf("step cost, panel bays = %d: %.1f us\n", bays, us);
-    RecordProperty("step_us_bays" + std::to_string(bays), std::to_string(us));
-  }
-}
