@@ -96,6 +96,26 @@ TEST(PaperCases, CccWithTheTargetAccelerationHoldsContactThroughTheCaptureWindow
   EXPECT_LT(number(r.summary, "ee", "max_free_error_m"), 1e-3);
 }
 
+// docs/results.md: under the non-ideal conditions the law with the target acceleration is broken by the eq. 77
+// joint/wheel rate noise, not by the quantisation of the angles. With the paper's 0.003 rad encoders but the rate
+// noise 100x smaller (ΔT = 5 s; the noise model has no lag) contact holds through the capture window; with the
+// rate noise as written but the angles quantised 30000x finer (and the cameras' noise kept as written) it diverges.
+TEST(PaperCases, NonIdealTargetAccelerationIsBrokenByTheRateNoiseNotTheQuantisation) {
+  TempDir dir;
+  const CaseRun quiet_rates = run(dir, "../variants/ccc_nonideal_target_accel",
+                                  "--set sensors.velocity_difference_period_s=5");
+  ASSERT_EQ(quiet_rates.exit_code, 0) << quiet_rates.err;
+  EXPECT_EQ(quiet_rates.summary.find("contact")->find("held_capture_window")->scalar, "true");
+  EXPECT_EQ(number(quiet_rates.summary, "contact", "losses"), 0.0);
+  const CaseRun fine_angles = run(dir, "../variants/ccc_nonideal_target_accel",
+                                  "--set sensors.encoder_resolution_rad=1e-7 "
+                                  "--set sensors.velocity_difference_period_s=1.66667e-6 "
+                                  "--set sensors.camera_position_sigma_m=5e-10 "
+                                  "--set sensors.camera_angle_sigma_rad=7.0711e-9");
+  EXPECT_EQ(fine_angles.exit_code, 1);
+  EXPECT_NE(fine_angles.err.find("simulation diverged at t = 10.0"), std::string::npos) << fine_angles.err;
+}
+
 TEST(PaperCases, MbpdAndImpedanceLoseContact) {
   // The paper's Fig. 4: unsatisfactory contact with both baselines; ccsim measures a loss for each.
   TempDir dir;
