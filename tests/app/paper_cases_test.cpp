@@ -116,6 +116,18 @@ TEST(PaperCases, NonIdealTargetAccelerationIsBrokenByTheRateNoiseNotTheQuantisat
   EXPECT_NE(fine_angles.err.find("simulation diverged at t = 10.0"), std::string::npos) << fine_angles.err;
 }
 
+// Issue 4's conservation check: over a 30 s ideal run (approach, the touch, the rebound, 20 s of drift) the total
+// momentum of chaser and target (their only external forces are none) stays within 1e-4 of its scale. Measured
+// 2.5e-5: Bullet's generalized-coordinate integration under internal torques drifts O(dt) (docs/plant.md).
+TEST(PaperCases, IdealThirtySecondRunConservesMomentum) {
+  TempDir dir;
+  const CaseRun r = run(dir, "fig5a_ccc_ideal", "--set simulation.duration_s=30");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(number(r.summary, "timing", "sim_duration_s"), 30.0);
+  EXPECT_LT(number(r.summary, "momentum", "max_rel_drift"), 1e-4);
+  EXPECT_GT(number(r.summary, "contact", "peak_force_N"), 0.0);  // the run includes the impact
+}
+
 TEST(PaperCases, MbpdAndImpedanceLoseContact) {
   // The paper's Fig. 4: unsatisfactory contact with both baselines; ccsim measures a loss for each.
   TempDir dir;
