@@ -113,6 +113,23 @@ TEST(Cli, CorruptMeshNamesTheScenarioKeyAndPathWithNoOutput) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A rendered run that diverges part-way (here at t = 0.925 s: rate noise far beyond any sensor's) stops with the
+// error and leaves nothing behind: no output directory, no staging directory, although the render and encoder
+// threads were writing snapshots and video into it when the plant stopped.
+TEST(Cli, RenderedRunThatDivergesLeavesNoOutput) {
+  TempDir dir;
+  const auto out = dir.path() / "out";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/variants/ccc_nonideal_target_accel.yaml") +
+                          "' --quiet --out '" + out.string() +
+                          "' --set sensors.encoder_resolution_rad=1e-7 --set sensors.velocity_difference_period_s=1.6667e-6"
+                          " --set render.width=160 --set render.height=120 --set outputs.snapshot_every_frames=1"
+                          " --set outputs.plots=false");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("simulation diverged at t = 0.9"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(fs::is_empty(dir.path())) << "something was left in " << dir.path();
+}
+
 TEST(Cli, SpatialSystemsAreForInspectOnly) {
   TempDir dir;
   const auto out = dir.path() / "out";

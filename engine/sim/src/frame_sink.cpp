@@ -84,17 +84,19 @@ struct FrameSink::Impl {
   bool closing = false;
   std::exception_ptr error;  // the render thread's first failure, rethrown in the run's thread
 
-  ~Impl() { stopWorker(); }
+  // Destroyed without finish() (the run failed): what is queued is dropped, the frame being drawn completes.
+  ~Impl() { stopWorker(true); }
 
   void startWorker() {
     renderer->release();  // bound next on the render thread
     worker = std::thread([this] { renderLoop(); });
   }
 
-  void stopWorker() {
+  void stopWorker(bool discard = false) {
     {
       std::lock_guard lock(mutex);
       closing = true;
+      if (discard) jobs.clear();
     }
     job_ready.notify_all();
     if (worker.joinable()) worker.join();

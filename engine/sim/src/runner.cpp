@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include "ccsim/control/controller.hpp"
 #include "ccsim/plant/plant.hpp"
@@ -205,8 +206,11 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   fillRow(row, s, plant.state(), readings, command, controller->targets(), task_law);  // names the columns
   row.endNaming();
   const auto& columns = row.names();
+  // The staging directory outlives the frame sink: on a failure the sink's render thread stops before the
+  // directory is removed (it may be writing a snapshot into it).
+  std::optional<StagedOutputDir> staged;
   FrameSink frames(s, columns, dataDir(), rendering);
-  StagedOutputDir out(opt.out_dir, opt.force);
+  StagedOutputDir& out = staged.emplace(opt.out_dir, opt.force);
   frames.open(out.staging());
   writeText(out.staging() / "scenario.yaml",
             "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
