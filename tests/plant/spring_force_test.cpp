@@ -97,10 +97,7 @@ struct TrussWorld {
     world->removeSoftBodyForce(body.get());
     world->removeSoftBody(body.get());
   }
-  void step() {
-    if (ours != nullptr) ours->markStale();  // as Plant::step does
-    world->stepSimulation(btScalar(1e-4), 0, btScalar(1e-4));
-  }
+  void step() { world->stepSimulation(btScalar(1e-4), 0, btScalar(1e-4)); }
 };
 
 TEST(SpringForce, UndampedForceStepsBitIdenticalToBulletsOwn) {

@@ -619,24 +619,23 @@ void Plant::setCommand(const ports::ActuatorCommand& command) {
     throw std::invalid_argument("plant: actuator command has the wrong number of wheel or joint torques");
   for (std::size_t i = 0; i < command.wheel_torque_Nm.size(); ++i)
     if (!std::isfinite(command.wheel_torque_Nm[i]))
-      throw DivergenceError("controller output is not finite at t = " + std::to_string(state_.t_s) +
+      throw DivergenceError("controller output is not finite at t = " + std::to_string(time_s()) +
                             " s: wheel " + std::to_string(i) + " torque");
   for (std::size_t i = 0; i < command.joint_torque_Nm.size(); ++i)
     if (!std::isfinite(command.joint_torque_Nm[i]))
-      throw DivergenceError("controller output is not finite at t = " + std::to_string(state_.t_s) +
+      throw DivergenceError("controller output is not finite at t = " + std::to_string(time_s()) +
                             " s: joint " + std::to_string(i + 1) + " torque");
   impl_->command = command;
 }
 
 void Plant::step() {
   impl_->applyCommand();
-  if (impl_->panel_springs) impl_->panel_springs->markStale();
   const btScalar dt = btScalar(impl_->sc.simulation.step_s);
   impl_->world->stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
   if (impl_->panel) impl_->keepPanelInPlane();
   ++impl_->steps;
+  impl_->checkFinite();  // first: a non-finite state must not reach the contact query
   impl_->kinematicsAndContact();
-  impl_->checkFinite();
 }
 
 }  // namespace ccsim::plant

@@ -14,9 +14,12 @@ namespace ccsim::plant {
 //   conjugate-gradient iteration of the implicit solve. They are skipped.
 // - the elastic force differential (the CG's matrix-vector product) recomputes each link's direction and
 //   stretch ratio from the nodes' predicted positions m_q in every iteration, although m_q stays put during a
-//   step's solve (one linear solve a step: implicit, no line search). They are computed at the first product
-//   of each step (Plant::step marks them stale) and reused; the products are formed in Bullet's order from the
-//   same values, so the results are the same bits (checked: identical fig5b telemetry).
+//   step's solve (Bullet 3.24, implicit, no line search: one Newton iteration, so one linear solve a step, after
+//   m_q is set). They are computed at the first product after reinitialize(), which the deformable solver calls
+//   at the start of every step, and reused; the products are formed in Bullet's order from the same values, so
+//   the results are the same bits (tests/plant/spring_force_test.cpp; fig5b's telemetry is byte-identical).
+static_assert(BT_BULLET_VERSION == 324, "UndampedMassSpringForce relies on Bullet 3.24's one linear solve a step");
+
 class UndampedMassSpringForce final : public btDeformableMassSpringForce {
  public:
   UndampedMassSpringForce(btScalar k, btScalar bending_k)
@@ -25,7 +28,10 @@ class UndampedMassSpringForce final : public btDeformableMassSpringForce {
   void addScaledDampingForceDifferential(btScalar, const TVStack&, TVStack&) override {}
   void buildDampingForceDifferentialDiagonal(btScalar, TVStack&) override {}
 
-  void markStale() { stale_ = true; }
+  void reinitialize(bool node_updated) override {
+    btDeformableMassSpringForce::reinitialize(node_updated);
+    stale_ = true;
+  }
 
   void addScaledElasticForceDifferential(btScalar scale, const TVStack& dx, TVStack& df) override {
     if (stale_) refresh();

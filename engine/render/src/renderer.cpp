@@ -475,7 +475,16 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   for (const SceneBody& body : strip_bodies) addBody(body);
   const bool has_bodies = !scene.bodies.empty() || !strip_bodies.empty();
   aa_rect = {0, 0, 0, 0};
-  if (config.fxaa) aa_rect = edgeRect(view_proj, lo, hi, scene.polylines);
+  if (config.fxaa) {
+    aa_rect = edgeRect(view_proj, lo, hi, scene.polylines);
+    // A tilted camera may see the table's far edge (the quad reaches 20 camera distances from the target):
+    // then the whole frame is filtered. Straight-down views (top_down, follow_ee) keep the rectangle.
+    const Vec3 dir = detail::scale(detail::sub(target, eye), 1.0 / distance_m);
+    const double tilt = std::acos(std::clamp(-dir[2], -1.0, 1.0));
+    const double half_diag =
+        std::atan(std::tan(cam.fov_y_deg * std::numbers::pi / 360.0) * std::sqrt(1.0 + aspect * aspect));
+    if (tilt + half_diag > std::atan(20.0)) aa_rect = {0, 0, config.width, config.height};
+  }
   const double table_z_m = has_bodies ? lo[2] - kTableGap_m : 0.0;
 
   // Light: orthographic, fitted to the bodies' bounds extended down to the table.

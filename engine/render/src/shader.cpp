@@ -57,7 +57,8 @@ GLuint compile(GLenum stage, const std::string& path, const std::string& defines
   if (ok != GL_TRUE) {
     const std::string log = shaderLog(shader);
     glDeleteShader(shader);
-    throw RenderError("cannot compile shader " + path + ":\n" + log);
+    const std::string variant = defines.empty() ? "" : " (with " + defines.substr(0, defines.find('\n')) + ")";
+    throw RenderError("cannot compile shader " + path + variant + ":\n" + log);
   }
   return shader;
 }
@@ -74,7 +75,8 @@ std::string resolvePath(const std::string& dir, const std::string& name) {
 
 ShaderProgram::ShaderProgram(const std::string& vertex_path, const std::string& geometry_path,
                              const std::string& fragment_path, const std::string& fragment_defines)
-    : label_(vertex_path + " + " + (geometry_path.empty() ? "" : geometry_path + " + ") + fragment_path) {
+    : label_(vertex_path + " + " + (geometry_path.empty() ? "" : geometry_path + " + ") + fragment_path +
+             (fragment_defines.empty() ? "" : " with " + fragment_defines.substr(0, fragment_defines.find('\n')))) {
   std::vector<GLuint> shaders;
   try {
     shaders.push_back(compile(GL_VERTEX_SHADER, vertex_path, ""));

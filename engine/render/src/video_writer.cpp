@@ -100,10 +100,11 @@ struct VideoWriter::Impl {
   bool closing = false;
   std::exception_ptr error;  // first failure on the worker, rethrown to the caller
 
-  void stopWorker() {
+  void stopWorker(bool discard = false) {
     {
       std::lock_guard lock(mutex);
       closing = true;
+      if (discard) queue.clear();  // an unfinished file is deleted anyway: do not encode into it
     }
     work_ready.notify_all();
     if (worker.joinable()) worker.join();
@@ -121,6 +122,8 @@ struct VideoWriter::Impl {
       }
       try {
         encode(rgba.data());
+        std::lock_guard lock(mutex);
+        spare.push_back(std::move(rgba));
       } catch (...) {
         std::lock_guard lock(mutex);
         error = std::current_exception();
@@ -128,10 +131,6 @@ struct VideoWriter::Impl {
         closing = true;
         space_ready.notify_all();
         return;
-      }
-      {
-        std::lock_guard lock(mutex);
-        spare.push_back(std::move(rgba));
       }
       space_ready.notify_one();
     }
@@ -150,7 +149,7 @@ struct VideoWriter::Impl {
   }
 
   ~Impl() {
-    stopWorker();
+    stopWorker(!finished);
     sws_freeContext(sws);
     av_packet_free(&packet);
     av_frame_free(&frame);
@@ -267,8 +266,9 @@ void VideoWriter::addFrame(const Image& image) {
   std::vector<std::uint8_t> buffer;
   {
     std::unique_lock lock(v.mutex);
-    v.space_ready.wait(lock, [&] { return v.queue.size() < kQueuedFrames || v.error != nullptr; });
+    v.space_ready.wait(lock, [&] { return v.queue.size() < kQueuedFrames || v.error != nullptr || v.closing; });
     if (v.error != nullptr) std::rethrow_exception(v.error);
+    if (v.closing) v.fail("addFrame after finish", 0);
     if (!v.spare.empty()) {
       buffer = std::move(v.spare.back());
       v.spare.pop_back();

@@ -140,8 +140,9 @@ struct FrameSink::Impl {
   void enqueue(FrameJob job) {
     {
       std::unique_lock lock(mutex);
-      space_ready.wait(lock, [&] { return jobs.size() < kQueuedFrames || error != nullptr; });
+      space_ready.wait(lock, [&] { return jobs.size() < kQueuedFrames || error != nullptr || closing; });
       if (error != nullptr) std::rethrow_exception(error);
+      if (closing) throw render::RenderError("frame after the frame sink finished");
       jobs.push_back(std::move(job));
     }
     job_ready.notify_one();
@@ -280,6 +281,8 @@ struct FrameSink::Impl {
     render::RendererConfig rc = config(s, data_dir);
     rc.width = w;
     rc.height = h;
+    rc.preload_meshes.clear();  // plots only: no bodies, no anti-aliasing pass
+    rc.fxaa = false;
     rc.font_size_px = std::clamp(std::round(static_cast<float>(std::min(w, static_cast<int>(h * 1.6))) / 64.0f), 11.0f, 48.0f);
     std::optional<render::Renderer> plots;
     start(plots, rc, data_dir);
