@@ -130,6 +130,18 @@ TEST(Cli, RenderedRunThatDivergesLeavesNoOutput) {
   EXPECT_TRUE(fs::is_empty(dir.path())) << "something was left in " << dir.path();
 }
 
+TEST(Cli, CorruptFontNamesTheScenarioKeyAndPathWithNoOutput) {
+  TempDir dir;
+  const auto font = dir.write("font.ttf", std::string(200, 'x'));
+  const auto out = dir.path() / "out";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/tests/smoke.yaml") + "' --quiet --out '" + out.string() +
+                          "' --set render.font='" + font.string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("render.font = " + font.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not a TrueType/OpenType font: " + font.string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Cli, SpatialSystemsAreForInspectOnly) {
   TempDir dir;
   const auto out = dir.path() / "out";

@@ -55,6 +55,24 @@ TEST(RenderErrors, MissingFontNamesPath) {
   EXPECT_NE(message.find("/nonexistent/fonts/NoSuchFont.ttf"), std::string::npos) << message;
 }
 
+// ImGui asserts (aborting the process) on a file that is not a font; the renderer refuses it first: a text
+// file, and a real font cut to its first 2000 bytes (the table directory survives, the tables do not).
+TEST(RenderErrors, CorruptFontNamesPathInsteadOfAborting) {
+  ccsim::test::TempDir dir;
+  const auto text = dir.write("text.ttf", std::string(200, 'x'));
+  std::ifstream real(test::kFontPath, std::ios::binary);
+  std::string head(2000, '\0');
+  real.read(head.data(), static_cast<std::streamsize>(head.size()));
+  ASSERT_EQ(real.gcount(), 2000);
+  const auto truncated = dir.write("truncated.ttf", head);
+  for (const auto& path : {text, truncated}) {
+    RendererConfig config = test::makeConfig(32, 32);
+    config.font_path = path.string();
+    const std::string message = renderErrorOf([&] { Renderer r(config); });
+    EXPECT_NE(message.find("not a TrueType/OpenType font: " + path.string()), std::string::npos) << message;
+  }
+}
+
 TEST(RenderErrors, MissingUnitMeshDirNamesPath) {
   ccsim::test::TempDir dir;
   RendererConfig config = test::makeConfig(32, 32);

@@ -3,10 +3,14 @@
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 
+#include <stb/stb_truetype.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <vector>
 
 #include "ccsim/render/renderer.hpp"
 #include "plot_draw.hpp"
@@ -31,16 +35,43 @@ class ContextScope {
 
 constexpr float kMarginPx = 8.0f;
 
+// ImGui asserts (aborts the process) on a file that is not a font: check it with stb_truetype first (the same
+// parser ImGui uses): a TrueType/OpenType header at offset 0 and the tables a font needs.
+void checkFont(const std::string& resolved) {
+  std::ifstream in(resolved, std::ios::binary);
+  if (!in) throw RenderError("cannot read overlay font: " + resolved);
+  const std::vector<unsigned char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bad = "overlay font is not a TrueType/OpenType font: " + resolved;
+  constexpr std::size_t kMinFontBytes = 64;  // header and table directory of the smallest real font
+  const int offset = data.size() >= kMinFontBytes ? stbtt_GetFontOffsetForIndex(data.data(), 0) : -1;
+  if (offset < 0) throw RenderError(bad);
+  // stb_truetype trusts the table directory: every table must lie inside the file (a truncated font would
+  // otherwise be read past its end). Big-endian: numTables at +4, 16-byte records from +12.
+  auto u16 = [&](std::size_t at) { return static_cast<std::size_t>(data[at] << 8 | data[at + 1]); };
+  auto u32 = [&](std::size_t at) { return u16(at) << 16 | u16(at + 2); };
+  const auto base = static_cast<std::size_t>(offset);
+  if (base + 12 > data.size()) throw RenderError(bad);
+  const std::size_t tables = u16(base + 4);
+  if (tables == 0 || base + 12 + 16 * tables > data.size()) throw RenderError(bad);
+  for (std::size_t t = 0; t < tables; ++t) {
+    const std::size_t record = base + 12 + 16 * t;
+    const std::size_t at = u32(record + 8), length = u32(record + 12);
+    if (at > data.size() || length > data.size() - at) throw RenderError(bad + " (truncated)");
+  }
+  stbtt_fontinfo info;
+  if (stbtt_InitFont(&info, data.data(), offset) == 0) throw RenderError(bad);
+}
+
 }  // namespace
 
 Overlay::Overlay(int width_px, int height_px, double fps, const std::string& font_path, float font_size_px) {
-  // ImGui aborts (rather than returning null) on a missing font: check first.
+  // ImGui aborts (rather than returning null) on a missing or corrupt font: check first.
   const std::string resolved = resolvePath("", font_path);
   std::error_code ec;
   if (font_path.empty() || !std::filesystem::is_regular_file(resolved, ec)) {
     throw RenderError("overlay font not found: " + resolved);
   }
-  if (!std::ifstream(resolved, std::ios::binary)) throw RenderError("cannot read overlay font: " + resolved);
+  checkFont(resolved);
   if (!(font_size_px > 0.0f)) throw RenderError("font_size_px must be > 0");
   if (!(fps > 0.0)) throw RenderError("fps must be > 0 (ImGui's DeltaTime is 1 / fps)");
 
