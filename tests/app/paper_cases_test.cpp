@@ -128,6 +128,30 @@ TEST(PaperCases, IdealThirtySecondRunConservesMomentum) {
   EXPECT_GT(number(r.summary, "contact", "peak_force_N"), 0.0);  // the run includes the impact
 }
 
+// docs/results.md: the relative loop against a free body of mass m_t, m_d δ̈ + K_d δ̇ + K_p δ = f_d − F − m_d ẍ_t with
+// ẍ_t = F/m_t, settles (when contact holds) to F = f_d k_e / (K_p + k_e + k_e m_d/m_t) = f_d / (2 + m_d/m_t) with
+// K_p = k_e; with the target acceleration added (from_force) the m_d/m_t term cancels: f_d / 2. Checked on the
+// Bullet plant against a 1e6 kg body with a 1000x heavier base (so that neither recedes before the loop settles)
+// and the loop at every plant step (10 kHz: at the paper's 1 kHz the 1 ms hold slows the settling to seconds).
+// m_d = 35 556 kg is the paper's design (tests/control). Tolerance 0.2 %: the loop's 7.5 rad/s transient has
+// decayed to ~1e-9 three seconds after the touch; measured 1.6e-6 (as written) and 1.4e-6 (from_force).
+TEST(PaperCases, CccAgainstAHeavyFreeBodySettlesToTheDerivedForce) {
+  TempDir dir;
+  const std::string wall =
+      "--set controller.manipulator_rate_hz=10000 --set simulation.duration_s=14 --set system.target.mass_kg=1e6 "
+      "--set system.target.inertia_kgm2=1e6 --set system.base.mass_kg=19700 --set system.base.inertia_kgm2=1000";
+  constexpr double kFd = 1.0, kMd = 35556.0, kMt = 1e6;
+  const CaseRun as_written = run(dir, "fig5a_ccc_ideal", wall);
+  ASSERT_EQ(as_written.exit_code, 0) << as_written.err;
+  EXPECT_EQ(number(as_written.summary, "contact", "losses"), 0.0);
+  const double predicted = kFd / (2.0 + kMd / kMt);  // 0.491266 N
+  EXPECT_NEAR(number(as_written.summary, "contact", "final_force_N"), predicted, 2e-3 * predicted);
+  const CaseRun with_accel = run(dir, "../variants/ccc_ideal_target_accel", wall);
+  ASSERT_EQ(with_accel.exit_code, 0) << with_accel.err;
+  EXPECT_EQ(number(with_accel.summary, "contact", "losses"), 0.0);
+  EXPECT_NEAR(number(with_accel.summary, "contact", "final_force_N"), kFd / 2, 2e-3 * kFd / 2);
+}
+
 TEST(PaperCases, MbpdAndImpedanceLoseContact) {
   // The paper's Fig. 4: unsatisfactory contact with both baselines; ccsim measures a loss for each.
   TempDir dir;
