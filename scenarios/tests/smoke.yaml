@@ -12,7 +12,10 @@ render:
   width: 320
   height: 240
   fps: 10
-  antialiasing: msaa
+  antialiasing: fxaa              # the default path (MSAA is covered by the golden images)
+  panels:                         # the ImGui overlay on every frame (its blending must keep alpha opaque)
+    - plot: joint_torques
+      rect: [0.55, 0.05, 0.42, 0.4]
 
 outputs:
   telemetry_every_ticks: 10

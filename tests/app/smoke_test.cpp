@@ -87,6 +87,8 @@ TEST_F(Smoke, SnapshotIsARealPicture) {
     colours.insert(static_cast<std::uint32_t>(img.rgba[i]) << 16 | static_cast<std::uint32_t>(img.rgba[i + 1]) << 8 |
                    img.rgba[i + 2]);
   EXPECT_GT(colours.size(), 50u) << "a lit scene with an overlay has many distinct colours";
+  // Opaque: no pass fixes alpha up, the blending keeps it at 1 (engine/render/src/renderer.cpp, read()).
+  for (std::size_t i = 3; i < img.rgba.size(); i += 4) ASSERT_EQ(img.rgba[i], 255) << "alpha of pixel " << i / 4;
 }
 
 TEST_F(Smoke, VideoHasTheExpectedFramesAndDuration) {
@@ -114,6 +116,9 @@ TEST_F(Smoke, WritesFig8AndPlotsDeterministically) {
   const auto fig8 = ccsim::render::readPng((out("a") / "fig8.png").string());
   EXPECT_GT(fig8.width, 3 * 320);  // three 320x240 panels and two gutters
   EXPECT_EQ(fig8.height, 240);
+  for (std::size_t i = 3; i < fig8.rgba.size(); i += 4) ASSERT_EQ(fig8.rgba[i], 255) << "fig8 alpha, pixel " << i / 4;
+  const auto plot = ccsim::render::readPng((out("a") / "plots/force.png").string());
+  for (std::size_t i = 3; i < plot.rgba.size(); i += 4) ASSERT_EQ(plot.rgba[i], 255) << "plot alpha, pixel " << i / 4;
   for (const char* f : {"plots/force.png", "plots/errors.png", "plots/torques.png"}) {
     ASSERT_TRUE(fs::is_regular_file(out("a") / f)) << f;
     EXPECT_EQ(readFile(out("a") / f), readFile(out("b") / f)) << f;

@@ -758,13 +758,12 @@ void Renderer::Impl::resolve() {
 }
 
 void Renderer::Impl::read(double t_s) {
-  // Opaque output whatever blending did to alpha.
+  // Alpha is 1 everywhere without a fix-up pass: targets are cleared opaque, opaque draws write 1, and every
+  // blended draw (transparent bodies, polylines, ImGui) keeps the destination's 1 (alpha blend ONE,
+  // ONE_MINUS_SRC_ALPHA: a + 1 (1 - a) = 1). A masked full-frame clear cost 1.2 ms a 720p frame on llvmpipe.
+  // tests/render (every pixel of the test scene) and the smoke test (snapshots, fig8) check it.
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
   glDisable(GL_SCISSOR_TEST);
-  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
