@@ -67,13 +67,18 @@ class ModelPlant {
     return r;
   }
 
-  // One RK4 step of the closed loop.
-  void step(control::Controller& c, double t, double dt) {
+  // One RK4 step of the closed loop: the law at every stage (continuous control), or, with `held`, the given
+  // command held over the step (a sampled controller's zero-order hold).
+  void step(control::Controller& c, double t, double dt, const ports::ActuatorCommand* held = nullptr) {
     const int nv = model_.nv();
     auto deriv = [&](const model::State& s, double ts) {
       const ports::SensorReadings r = read(s, ts);
       ports::ActuatorCommand cmd;
-      c.update(r, true, cmd);
+      if (held != nullptr) {
+        cmd = *held;
+      } else {
+        c.update(r, true, cmd);
+      }
       Eigen::VectorXd tau_rw = Eigen::Map<const Eigen::VectorXd>(cmd.wheel_torque_Nm.data(),
                                                                  static_cast<Eigen::Index>(cmd.wheel_torque_Nm.size()));
       Eigen::VectorXd tau = Eigen::Map<const Eigen::VectorXd>(cmd.joint_torque_Nm.data(),
@@ -166,8 +171,10 @@ struct WallRun {
 };
 
 // The CCC drives the EE onto a fixed wall at y = 0.9 m along a quintic that ends `overshoot_m` beyond it.
+// `hold_steps` > 0: the law is sampled every hold_steps plant steps and its command held in between (ZOH).
 WallRun runWall(double overshoot_m, double t_end_s, double base_scale = 1.0,
-               const std::string& compensation = "cancel") {
+               const std::string& compensation = "cancel", int hold_steps = 0, double dt = 2e-4,
+               std::vector<std::pair<double, double>>* force_log = nullptr) {
   const auto s = paperCase({{"trajectory.start_s=0"}, {"trajectory.duration_s=5"},
                             {"controller.ccc.force_compensation=" + compensation},
                             {"system.base.mass_kg=" + std::to_string(19.7 * base_scale)},
@@ -179,12 +186,18 @@ WallRun runWall(double overshoot_m, double t_end_s, double base_scale = 1.0,
   wall.y_m = 0.9;
   ModelPlant plant(s, wall);
   auto law = control::makeTaskSpaceController(s);
-  const double dt = 2e-4;
   WallRun out;
+  ports::ActuatorCommand held;
   double y_prev = plant.read(plant.state(), 0).ee_position_m[1];
   const int n = static_cast<int>(std::lround(t_end_s / dt));
   for (int k = 0; k < n; ++k) {
-    plant.step(*law, k * dt, dt);
+    if (hold_steps > 0) {
+      if (k % hold_steps == 0) law->update(plant.read(plant.state(), k * dt), true, held);
+      plant.step(*law, k * dt, dt, &held);
+    } else {
+      plant.step(*law, k * dt, dt);
+    }
+    if (force_log != nullptr && (k + 1) % 100 == 0) force_log->emplace_back((k + 1) * dt, plant.force());
     const double y = plant.read(plant.state(), (k + 1) * dt).ee_position_m[1];
     if (plant.force() > 0 && out.first_contact_s < 0) {
       out.first_contact_s = (k + 1) * dt;
@@ -217,6 +230,31 @@ TEST(CccOnTheModel, ContactForceAgainstAWallSettlesToTheDerivedValue) {
   // ~4 s after contact the critically damped 7.5 rad/s transient, (1 + ωt) e^{−ωt}, is below 1e-11 of its
   // size (the first touch peaks at ~5 N); what is left is RK4's error and the heavy base's slow recoil.
   EXPECT_NEAR(r.final_N, 0.5, 1e-6 * 0.5);
+}
+
+// docs/results.md: on the Bullet plant at the paper's 1 kHz the wall force approaches f_d/2 with a time constant of
+// ~5 s instead of the designed loop's 0.13 s. The model plant reproduces it with nothing but the sampling: the same
+// law and wall, the command computed every 1 ms and held (zero-order hold) instead of at every RK4 stage. So the
+// slow mode belongs to the sampled law, not to Bullet. Measured: excess 3.06 N at +2 s and 1.58 N at +6 s after
+// the touch (τ = 6.1 s); the bounds say "seconds, not the designed tenth of a second".
+TEST(CccOnTheModel, OneMillisecondHoldAddsASlowModeAgainstAWall) {
+  std::vector<std::pair<double, double>> log;
+  const WallRun r = runWall(1e-6, 11.5, 1000.0, "cancel", 5, 2e-4, &log);  // 5 steps of 0.2 ms: a 1 kHz loop
+  ASSERT_GT(r.first_contact_s, 0);
+  EXPECT_GT(r.min_after_N, 0.0) << "contact was lost";
+  auto excessAt = [&](double after_s) {
+    const auto it = std::lower_bound(log.begin(), log.end(), std::make_pair(r.first_contact_s + after_s, -1e300));
+    return it == log.end() ? std::nan("") : it->second - 0.5;
+  };
+  const double e2 = excessAt(2.0), e6 = excessAt(6.0);
+  RecordProperty("excess_N_at_2s", std::to_string(e2));
+  RecordProperty("excess_N_at_6s", std::to_string(e6));
+  const double tau_s = 4.0 / std::log(e2 / e6);
+  RecordProperty("tau_s", std::to_string(tau_s));
+  // Continuous control has settled to 1e-4 N two seconds after the touch (ContactForceAgainstAWall...).
+  EXPECT_GT(e2, 0.1);
+  EXPECT_GT(tau_s, 2.0);
+  EXPECT_LT(tau_s, 20.0);
 }
 
 TEST(CccOnTheModel, ImpactPeakIsSetByTheArrivalSpeedAndTheVirtualMass) {
