@@ -68,8 +68,11 @@ class ModelPlant {
   }
 
   // One RK4 step of the closed loop: the law at every stage (continuous control), or, with `held`, the given
-  // command held over the step (a sampled controller's zero-order hold).
-  void step(control::Controller& c, double t, double dt, const ports::ActuatorCommand* held = nullptr) {
+  // command held over the step (a sampled controller's zero-order hold). With `held_force_N` as well, the EE
+  // feels that contact force over the step instead of the wall's current one (an experiment: the force the
+  // held command cancels is then exactly the force acting).
+  void step(control::Controller& c, double t, double dt, const ports::ActuatorCommand* held = nullptr,
+            const double* held_force_N = nullptr) {
     const int nv = model_.nv();
     auto deriv = [&](const model::State& s, double ts) {
       const ports::SensorReadings r = read(s, ts);
@@ -84,7 +87,7 @@ class ModelPlant {
       Eigen::VectorXd tau = Eigen::Map<const Eigen::VectorXd>(cmd.joint_torque_Nm.data(),
                                                               static_cast<Eigen::Index>(cmd.joint_torque_Nm.size()));
       Eigen::VectorXd F_on_ee = Eigen::VectorXd::Zero(3);
-      F_on_ee(1) = -r.contact_force_W_N[1];  // the wall pushes the EE back
+      F_on_ee(1) = -(held_force_N != nullptr ? *held_force_N : r.contact_force_W_N[1]);  // the wall pushes back
       model::computeDynamics(model_, data_, s);
       Eigen::VectorXd acc = model::forwardDynamics(model_, data_, s, tau_rw, tau, F_on_ee);
       Eigen::VectorXd dy(2 * nv);
@@ -174,7 +177,7 @@ struct WallRun {
 // `hold_steps` > 0: the law is sampled every hold_steps plant steps and its command held in between (ZOH).
 WallRun runWall(double overshoot_m, double t_end_s, double base_scale = 1.0,
                const std::string& compensation = "cancel", int hold_steps = 0, double dt = 2e-4,
-               std::vector<std::pair<double, double>>* force_log = nullptr) {
+               std::vector<std::pair<double, double>>* force_log = nullptr, bool hold_contact_force = false) {
   const auto s = paperCase({{"trajectory.start_s=0"}, {"trajectory.duration_s=5"},
                             {"controller.ccc.force_compensation=" + compensation},
                             {"system.base.mass_kg=" + std::to_string(19.7 * base_scale)},
@@ -188,12 +191,17 @@ WallRun runWall(double overshoot_m, double t_end_s, double base_scale = 1.0,
   auto law = control::makeTaskSpaceController(s);
   WallRun out;
   ports::ActuatorCommand held;
+  double held_force_N = 0;
   double y_prev = plant.read(plant.state(), 0).ee_position_m[1];
   const int n = static_cast<int>(std::lround(t_end_s / dt));
   for (int k = 0; k < n; ++k) {
     if (hold_steps > 0) {
-      if (k % hold_steps == 0) law->update(plant.read(plant.state(), k * dt), true, held);
-      plant.step(*law, k * dt, dt, &held);
+      if (k % hold_steps == 0) {
+        const ports::SensorReadings sampled = plant.read(plant.state(), k * dt);
+        held_force_N = sampled.contact_force_W_N[1];
+        law->update(sampled, true, held);
+      }
+      plant.step(*law, k * dt, dt, &held, hold_contact_force ? &held_force_N : nullptr);
     } else {
       plant.step(*law, k * dt, dt);
     }
@@ -255,6 +263,18 @@ TEST(CccOnTheModel, OneMillisecondHoldAddsASlowModeAgainstAWall) {
   EXPECT_GT(e2, 0.1);
   EXPECT_GT(tau_s, 2.0);
   EXPECT_LT(tau_s, 20.0);
+
+  // The mechanism (docs/results.md): the wall's force follows the EE during the hold while the held torques
+  // cancel the sampled one. Hold the contact force over the interval too (the cancelled force is then exactly
+  // the acting one) and the slow mode goes: measured excess 0.011 N two seconds after the touch (the designed
+  // loop's transient has decayed; what is left is the held computed torque's own small error) against 3.06 N.
+  std::vector<std::pair<double, double>> log_held;
+  const WallRun h = runWall(1e-6, 11.5, 1000.0, "cancel", 5, 2e-4, &log_held, true);
+  ASSERT_GT(h.first_contact_s, 0);
+  const auto it = std::lower_bound(log_held.begin(), log_held.end(), std::make_pair(h.first_contact_s + 2.0, -1e300));
+  ASSERT_NE(it, log_held.end());
+  RecordProperty("excess_N_at_2s_force_held", std::to_string(it->second - 0.5));
+  EXPECT_LT(std::fabs(it->second - 0.5), 0.05);
 }
 
 TEST(CccOnTheModel, ImpactPeakIsSetByTheArrivalSpeedAndTheVirtualMass) {
