@@ -113,7 +113,7 @@ struct Plant::Impl {
   btCollisionObject tip_object, target_object;
   btVector3 contact_force_on_ee{0, 0, 0}, contact_point_W{0, 0, 0};
   double contact_force_N = 0;
-  btScalar target_bound_radius_m = 0;  // the target box's bounding sphere (half diagonal, margin, 1 mm)
+  btVector3 target_half_extents_m{0, 0, 0};  // the target box as Bullet was given it (margin included)
   bool in_contact = false;
   int n_wheels = 0;
   int n_joints = 0;
@@ -148,7 +148,7 @@ struct Plant::Impl {
     const auto& ts = sc.system.target.size_m;
     target_shape = std::make_unique<btBoxShape>(btVector3(btScalar(ts[0] / 2), btScalar(ts[1] / 2), btScalar(0.1)));
     target_object.setCollisionShape(target_shape.get());
-    target_bound_radius_m = target_shape->getHalfExtentsWithMargin().length() + 1e-3;
+    target_half_extents_m = target_shape->getHalfExtentsWithMargin();
     command.wheel_torque_Nm.assign(n_wheels, 0.0);
     command.joint_torque_Nm.assign(n_joints, 0.0);
   }
@@ -360,10 +360,16 @@ struct Plant::Impl {
     in_contact = false;
     contact_force_N = 0;
     contact_force_on_ee = btVector3(0, 0, 0);
-    // Bounding spheres apart: no penetration is possible, and the narrow phase would report none (Bullet's own
-    // broadphase makes the same test with boxes). Most steps of a run are approach steps.
-    const btVector3 gap = tip_object.getWorldTransform().getOrigin() - target_object.getWorldTransform().getOrigin();
-    if (gap.length() > btScalar(kTipRadius_m) + target_bound_radius_m) return;
+    // The tip sphere clear of the target's box (its sharp corners: Bullet's box with its margin lies inside
+    // them): no penetration is possible, and the narrow phase would report none. A 1 mm allowance keeps the test
+    // conservative. Most steps of a run are approach or separation steps; contactPairTest builds a collision
+    // algorithm every call (a sixth of an ideal run's time when it ran every step near the target).
+    const btVector3 local = target_object.getWorldTransform().invXform(tip_object.getWorldTransform().getOrigin());
+    const btVector3& half = target_half_extents_m;
+    const btVector3 outside(std::max(std::fabs(local.x()) - half.x(), btScalar(0)),
+                            std::max(std::fabs(local.y()) - half.y(), btScalar(0)),
+                            std::max(std::fabs(local.z()) - half.z(), btScalar(0)));
+    if (!(outside.length() <= btScalar(kTipRadius_m + 1e-3))) return;  // also false for a non-finite state
     DeepestPoint hit;
     hit.ee_object = &tip_object;
     world->contactPairTest(&tip_object, &target_object, hit);
