@@ -14,10 +14,6 @@
 namespace ccsim::render {
 namespace {
 
-// Same golden metric as render_scene_test.cpp (docs/render.md).
-constexpr int kGoldenThreshold = 12;
-constexpr double kGoldenMaxFraction = 1e-4;
-
 PlotPanel forcePanel(float x, float y, float w, float h, PlotTheme theme) {
   PlotPanel p;
   p.x_px = x;
@@ -73,34 +69,6 @@ SceneSnapshot overlayScene() {
   return scene;
 }
 
-void checkGolden(const Image& actual, const std::string& name) {
-  const std::filesystem::path golden = std::filesystem::path(CCSIM_SOURCE_DIR) / "tests" / "golden" / name;
-  const char* update = std::getenv("CCSIM_UPDATE_GOLDEN");
-  if (update != nullptr && std::string(update) == "1") {
-    std::filesystem::create_directories(golden.parent_path());
-    writePng(golden.string(), actual, 9);
-    GTEST_SKIP() << "regenerated " << golden;
-  }
-  ASSERT_TRUE(std::filesystem::exists(golden))
-      << golden << " is missing; regenerate with CCSIM_UPDATE_GOLDEN=1 (docs/render.md)";
-  const Image expected = readPng(golden.string());
-  const test::ImageDiff d = test::compareImages(actual, expected, kGoldenThreshold);
-  ASSERT_TRUE(d.same_size) << "golden is " << expected.width << "x" << expected.height;
-  if (d.identical) return;
-  std::cout << "golden " << golden << ": not byte-identical: " << d.describe() << "\n";
-  if (d.fraction_over > kGoldenMaxFraction) {
-    const auto out_dir = std::filesystem::path(CCSIM_BINARY_DIR) / "render_golden";
-    std::filesystem::create_directories(out_dir);
-    const std::string stem = std::filesystem::path(name).stem().string();
-    const auto actual_path = out_dir / (stem + ".actual.png");
-    const auto diff_path = out_dir / (stem + ".diff.png");
-    writePng(actual_path.string(), actual);
-    writePng(diff_path.string(), test::diffImage(actual, expected));
-    ADD_FAILURE() << "image differs from " << golden << ": " << d.describe() << "\n  actual: " << actual_path
-                  << "\n  diff:   " << diff_path;
-  }
-}
-
 TEST(PlotTicks, AreNiceAndCoverTheRange) {
   EXPECT_EQ(niceTicks(0, 10, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
   EXPECT_EQ(niceTicks(-0.3, 0.3, 3), (std::vector<double>{-0.2, 0.0, 0.2}));
@@ -142,7 +110,7 @@ TEST(PlotRender, StripIsDrawn) {
 
 TEST(PlotRender, OverlayMatchesGoldenImage) {
   Renderer renderer(test::makeConfig(320, 240));
-  checkGolden(renderer.render(overlayScene()), "render_overlay_320x240.png");
+  test::expectMatchesGolden(renderer.render(overlayScene()), "render_overlay_320x240.png");
 }
 
 TEST(PlotRender, StandaloneFigureMatchesGoldenImage) {
@@ -150,7 +118,7 @@ TEST(PlotRender, StandaloneFigureMatchesGoldenImage) {
   const Image& img = renderer.renderPlots({forcePanel(8, 34, 464, 278, PlotTheme::Light)}, {1, 1, 1}, {"Fig. 4"});
   EXPECT_FALSE(test::isSingleColour(img));
   EXPECT_EQ(img.rgba[0], 255) << "white paper background";
-  checkGolden(img, "plot_force_480x320.png");
+  test::expectMatchesGolden(img, "plot_force_480x320.png");
 }
 
 TEST(PlotRender, SameInputGivesIdenticalBytesAcrossRenderers) {

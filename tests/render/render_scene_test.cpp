@@ -12,11 +12,6 @@
 namespace ccsim::render {
 namespace {
 
-// Golden metric: byte-exact first; else at most 0.01 % of pixels may differ by more than 12 in a channel
-// (other CPU feature sets move a few pixels by 1; see docs/render.md).
-constexpr int kGoldenThreshold = 12;
-constexpr double kGoldenMaxFraction = 1e-4;
-
 TEST(RenderScene, FrameIsNotASingleColour) {
   Renderer renderer(test::makeConfig(320, 240));
   const Image& image = renderer.render(test::makeTestScene());
@@ -58,34 +53,6 @@ TEST(RenderScene, BodiesMoveThePicture) {
   EXPECT_NE(renderer.render(scene).rgba, before.rgba);
 }
 
-// Compares `actual` with tests/golden/<name>.png (CCSIM_UPDATE_GOLDEN=1 rewrites it); on failure writes the
-// actual and a diff image next to the build.
-void expectGolden(const std::string& name, const Image& actual) {
-  const std::filesystem::path golden = std::filesystem::path(CCSIM_SOURCE_DIR) / "tests" / "golden" / (name + ".png");
-  if (const char* update = std::getenv("CCSIM_UPDATE_GOLDEN"); update != nullptr && std::string(update) == "1") {
-    std::filesystem::create_directories(golden.parent_path());
-    writePng(golden.string(), actual, 9);
-    GTEST_SKIP() << "regenerated " << golden;
-  }
-  ASSERT_TRUE(std::filesystem::exists(golden))
-      << golden << " is missing; regenerate with CCSIM_UPDATE_GOLDEN=1 (docs/render.md)";
-  const Image expected = readPng(golden.string());
-  const test::ImageDiff d = test::compareImages(actual, expected, kGoldenThreshold);
-  ASSERT_TRUE(d.same_size) << "golden is " << expected.width << "x" << expected.height;
-  if (d.identical) return;
-  std::cout << "golden " << golden << ": not byte-identical: " << d.describe() << "\n";
-  if (d.fraction_over > kGoldenMaxFraction) {
-    const std::filesystem::path out_dir = std::filesystem::path(CCSIM_BINARY_DIR) / "render_golden";
-    std::filesystem::create_directories(out_dir);
-    const auto actual_path = out_dir / (name + ".actual.png");
-    const auto diff_path = out_dir / (name + ".diff.png");
-    writePng(actual_path.string(), actual);
-    writePng(diff_path.string(), test::diffImage(actual, expected));
-    ADD_FAILURE() << "frame differs from " << golden << ": " << d.describe() << "\n  actual: " << actual_path
-                  << "\n  diff:   " << diff_path;
-  }
-}
-
 RendererConfig fxaaConfig(int width_px, int height_px) {
   RendererConfig c = test::makeConfig(width_px, height_px, 0);
   c.fxaa = true;
@@ -94,12 +61,12 @@ RendererConfig fxaaConfig(int width_px, int height_px) {
 
 TEST(RenderScene, MatchesGoldenImage) {
   Renderer renderer(test::makeConfig(320, 240));  // 4x MSAA
-  expectGolden("render_basic_320x240", renderer.render(test::makeTestScene()));
+  test::expectMatchesGolden(renderer.render(test::makeTestScene()), "render_basic_320x240.png");
 }
 
 TEST(RenderScene, MatchesGoldenImageWithFxaa) {
   Renderer renderer(fxaaConfig(320, 240));
-  expectGolden("render_fxaa_320x240", renderer.render(test::makeTestScene()));
+  test::expectMatchesGolden(renderer.render(test::makeTestScene()), "render_fxaa_320x240.png");
 }
 
 // FXAA changes only the rectangle that holds the bodies (the table's grid is anti-aliased in its shader),

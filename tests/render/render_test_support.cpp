@@ -1,11 +1,17 @@
 #include "render_test_support.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <limits>
 #include <numbers>
 #include <sstream>
+
+#include "ccsim/render/image_io.hpp"
 
 namespace ccsim::render::test {
 
@@ -156,6 +162,35 @@ bool isSingleColour(const Image& image) {
     }
   }
   return true;
+}
+
+void expectMatchesGolden(const Image& actual, const std::string& file_name) {
+  constexpr int kGoldenThreshold = 12;
+  constexpr double kGoldenMaxFraction = 1e-4;
+  const std::filesystem::path golden = std::filesystem::path(CCSIM_SOURCE_DIR) / "tests" / "golden" / file_name;
+  if (const char* update = std::getenv("CCSIM_UPDATE_GOLDEN"); update != nullptr && std::string(update) == "1") {
+    std::filesystem::create_directories(golden.parent_path());
+    writePng(golden.string(), actual, 9);
+    GTEST_SKIP() << "regenerated " << golden;
+  }
+  ASSERT_TRUE(std::filesystem::exists(golden))
+      << golden << " is missing; regenerate with CCSIM_UPDATE_GOLDEN=1 (docs/render.md)";
+  const Image expected = readPng(golden.string());
+  const ImageDiff d = compareImages(actual, expected, kGoldenThreshold);
+  ASSERT_TRUE(d.same_size) << "golden is " << expected.width << "x" << expected.height;
+  if (d.identical) return;
+  std::cout << "golden " << golden << ": not byte-identical: " << d.describe() << "\n";
+  if (d.fraction_over > kGoldenMaxFraction) {
+    const auto out_dir = std::filesystem::path(CCSIM_BINARY_DIR) / "render_golden";
+    std::filesystem::create_directories(out_dir);
+    const std::string stem = std::filesystem::path(file_name).stem().string();
+    const auto actual_path = out_dir / (stem + ".actual.png");
+    const auto diff_path = out_dir / (stem + ".diff.png");
+    writePng(actual_path.string(), actual);
+    writePng(diff_path.string(), diffImage(actual, expected));
+    ADD_FAILURE() << "image differs from " << golden << ": " << d.describe() << "\n  actual: " << actual_path
+                  << "\n  diff:   " << diff_path;
+  }
 }
 
 }  // namespace ccsim::render::test

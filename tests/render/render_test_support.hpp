@@ -29,4 +29,10 @@ Image diffImage(const Image& actual, const Image& expected);
 double psnrRgb(const Image& a, const Image& b);
 bool isSingleColour(const Image& image);
 
+// The golden-image check (docs/render.md): `actual` against tests/golden/<file_name>, byte-exact first, else at
+// most 0.01 % of pixels may differ by more than 12 in a channel (other CPU feature sets move a few pixels by 1).
+// CCSIM_UPDATE_GOLDEN=1 rewrites the reference and skips the test; a failure writes the actual and a diff image
+// into <build>/render_golden/. Uses GoogleTest assertions.
+void expectMatchesGolden(const Image& actual, const std::string& file_name);
+
 }  // namespace ccsim::render::test

@@ -48,6 +48,20 @@ void checkFramebuffer(const char* what) {
   }
 }
 
+// A 2D texture with linear filtering and clamped edges (the shadow map, the FXAA copy); left unbound.
+GLuint makeClampedTexture(GLint internal_format, GLsizei w, GLsizei h, GLenum format, GLenum type) {
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, internal_format, w, h, 0, format, type, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return tex;
+}
+
 struct DrawItem {
   const detail::GpuMesh* mesh = nullptr;
   std::array<float, 16> model{};
@@ -290,14 +304,9 @@ void Renderer::Impl::createTargets() {
   }
 
   // Shadow map: depth texture compared in the shader (sampler2DShadow, hardware 2x2 PCF).
-  glGenTextures(1, &shadow_tex);
+  shadow_tex = makeClampedTexture(GL_DEPTH_COMPONENT24, kShadowMapSize, kShadowMapSize, GL_DEPTH_COMPONENT,
+                                  GL_UNSIGNED_INT);
   glBindTexture(GL_TEXTURE_2D, shadow_tex);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, kShadowMapSize, kShadowMapSize, 0, GL_DEPTH_COMPONENT,
-               GL_UNSIGNED_INT, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   glBindTexture(GL_TEXTURE_2D, 0);
@@ -310,14 +319,7 @@ void Renderer::Impl::createTargets() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
   if (config.fxaa) {
-    glGenTextures(1, &aa_tex);
-    glBindTexture(GL_TEXTURE_2D, aa_tex);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    aa_tex = makeClampedTexture(GL_RGBA8, w, h, GL_RGBA, GL_UNSIGNED_BYTE);
     glGenFramebuffers(1, &aa_fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, aa_fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, aa_tex, 0);

@@ -10,16 +10,14 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
-#include <condition_variable>
 #include <cstring>
-#include <deque>
-#include <exception>
 #include <filesystem>
-#include <mutex>
-#include <thread>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "ccsim/render/image_io.hpp"
+#include "ccsim/render/ordered_worker.hpp"
 
 namespace ccsim::render {
 namespace {
@@ -92,49 +90,8 @@ struct VideoWriter::Impl {
   bool header_written = false;
   bool finished = false;
 
-  std::thread worker;
-  std::mutex mutex;
-  std::condition_variable work_ready, space_ready;
-  std::deque<std::vector<std::uint8_t>> queue;  // RGBA frames waiting for the encoder
-  std::vector<std::vector<std::uint8_t>> spare;  // buffers to reuse
-  bool closing = false;
-  std::exception_ptr error;  // first failure on the worker, rethrown to the caller
-
-  void stopWorker(bool discard = false) {
-    {
-      std::lock_guard lock(mutex);
-      closing = true;
-      if (discard) queue.clear();  // an unfinished file is deleted anyway: do not encode into it
-    }
-    work_ready.notify_all();
-    if (worker.joinable()) worker.join();
-  }
-
-  void run() {
-    for (;;) {
-      std::vector<std::uint8_t> rgba;
-      {
-        std::unique_lock lock(mutex);
-        work_ready.wait(lock, [&] { return !queue.empty() || closing; });
-        if (queue.empty()) return;
-        rgba = std::move(queue.front());
-        queue.pop_front();
-      }
-      try {
-        encode(rgba.data());
-        std::lock_guard lock(mutex);
-        spare.push_back(std::move(rgba));
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        error = std::current_exception();
-        queue.clear();
-        closing = true;
-        space_ready.notify_all();
-        return;
-      }
-      space_ready.notify_one();
-    }
-  }
+  // Last of the state it uses: destroyed (queue dropped, thread joined) before anything above.
+  std::unique_ptr<OrderedWorker<std::vector<std::uint8_t>>> encoder;
 
   void encode(const std::uint8_t* rgba) {
     int rc = av_frame_make_writable(frame);  // the encoder may still hold the previous buffer
@@ -149,7 +106,7 @@ struct VideoWriter::Impl {
   }
 
   ~Impl() {
-    stopWorker(!finished);
+    encoder.reset();  // an unfinished file is deleted below: what is still queued is not encoded into it
     sws_freeContext(sws);
     av_packet_free(&packet);
     av_frame_free(&frame);
@@ -249,7 +206,8 @@ VideoWriter::VideoWriter(const std::string& path, const VideoConfig& config) : i
   if ((rc = avio_open(&v.format->pb, v.partial.c_str(), AVIO_FLAG_WRITE)) < 0) v.fail("cannot open " + v.partial, rc);
   if ((rc = avformat_write_header(v.format, nullptr)) < 0) v.fail("cannot write the mp4 header", rc);
   v.header_written = true;
-  v.worker = std::thread([&v] { v.run(); });
+  v.encoder = std::make_unique<OrderedWorker<std::vector<std::uint8_t>>>(
+      kQueuedFrames, [&v](std::vector<std::uint8_t>& rgba) { v.encode(rgba.data()); });
 }
 
 VideoWriter::~VideoWriter() = default;
@@ -263,31 +221,20 @@ void VideoWriter::addFrame(const Image& image) {
                std::to_string(v.config.width) + "x" + std::to_string(v.config.height),
            0);
   }
-  std::vector<std::uint8_t> buffer;
-  {
-    std::unique_lock lock(v.mutex);
-    v.space_ready.wait(lock, [&] { return v.queue.size() < kQueuedFrames || v.error != nullptr || v.closing; });
-    if (v.error != nullptr) std::rethrow_exception(v.error);
-    if (v.closing) v.fail("addFrame after finish", 0);
-    if (!v.spare.empty()) {
-      buffer = std::move(v.spare.back());
-      v.spare.pop_back();
-    }
-  }
+  std::vector<std::uint8_t> buffer = v.encoder->recycled();
   buffer.assign(image.rgba.begin(), image.rgba.end());
-  {
-    std::lock_guard lock(v.mutex);
-    v.queue.push_back(std::move(buffer));
+  try {
+    v.encoder->push(std::move(buffer));
+  } catch (const std::logic_error&) {  // closed by a finish() that failed part-way
+    v.fail("addFrame after finish", 0);
   }
-  v.work_ready.notify_one();
   ++v.frames;
 }
 
 void VideoWriter::finish() {
   Impl& v = *impl_;
   if (v.finished) return;
-  v.stopWorker();  // encodes what is queued, then returns
-  if (v.error != nullptr) std::rethrow_exception(v.error);
+  v.encoder->finish();  // encodes what is queued; rethrows an encoding failure
   int rc = avcodec_send_frame(v.codec, nullptr);
   if (rc < 0) v.fail("cannot flush the encoder", rc);
   v.drain(true);

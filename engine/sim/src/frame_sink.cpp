@@ -2,17 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <cstring>
-#include <deque>
-#include <exception>
-#include <mutex>
+#include <memory>
 #include <optional>
 #include <set>
-#include <thread>
+#include <stdexcept>
 
 #include "ccsim/render/image_io.hpp"
+#include "ccsim/render/ordered_worker.hpp"
 #include "ccsim/render/renderer.hpp"
 #include "ccsim/sim/plots.hpp"
 #include "ccsim/sim/scene_builder.hpp"
@@ -77,54 +75,15 @@ struct FrameSink::Impl {
   std::string controller;
   std::size_t live_stride = 1;
 
-  std::thread worker;
-  std::mutex mutex;
-  std::condition_variable job_ready, space_ready;
-  std::deque<FrameJob> jobs;
-  bool closing = false;
-  std::exception_ptr error;  // the render thread's first failure, rethrown in the run's thread
+  std::unique_ptr<render::OrderedWorker<FrameJob>> drawer;  // the render thread, from open() on
 
   // Destroyed without finish() (the run failed): what is queued is dropped, the frame being drawn completes.
-  ~Impl() { stopWorker(true); }
+  ~Impl() { drawer.reset(); }
 
-  void startWorker() {
-    renderer->release();  // bound next on the render thread
-    worker = std::thread([this] { renderLoop(); });
-  }
-
-  void stopWorker(bool discard = false) {
-    {
-      std::lock_guard lock(mutex);
-      closing = true;
-      if (discard) jobs.clear();
-    }
-    job_ready.notify_all();
-    if (worker.joinable()) worker.join();
-  }
-
-  void renderLoop() {
-    for (;;) {
-      FrameJob job;
-      {
-        std::unique_lock lock(mutex);
-        job_ready.wait(lock, [&] { return !jobs.empty() || closing; });
-        if (jobs.empty()) break;
-        job = std::move(jobs.front());
-        jobs.pop_front();
-      }
-      space_ready.notify_one();
-      try {
-        draw(job);
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        error = std::current_exception();
-        jobs.clear();
-        closing = true;
-        space_ready.notify_all();
-        break;
-      }
-    }
-    renderer->release();  // figures are drawn in the run's thread after the join
+  void startDrawer() {
+    renderer->release();  // bound next on the render thread; released there again at its end, for the figures
+    drawer = std::make_unique<render::OrderedWorker<FrameJob>>(
+        kQueuedFrames, [this](FrameJob& job) { draw(job); }, [this] { renderer->release(); });
   }
 
   void draw(const FrameJob& job) {
@@ -138,30 +97,30 @@ struct FrameSink::Impl {
   }
 
   void enqueue(FrameJob job) {
-    {
-      std::unique_lock lock(mutex);
-      space_ready.wait(lock, [&] { return jobs.size() < kQueuedFrames || error != nullptr || closing; });
-      if (error != nullptr) std::rethrow_exception(error);
-      if (closing) throw render::RenderError("frame after the frame sink finished");
-      jobs.push_back(std::move(job));
+    try {
+      drawer->push(std::move(job));
+    } catch (const std::logic_error&) {
+      throw render::RenderError("frame after the frame sink finished");
     }
-    job_ready.notify_one();
   }
 
-  static render::RendererConfig config(const scenario::Scenario& sc, const fs::path& data_dir) {
+
+  // The scenario's renderer; `frames` adds what only the frames need (anti-aliasing, the scenario's meshes),
+  // not the standalone figures.
+  static render::RendererConfig config(const scenario::Scenario& sc, const fs::path& data_dir, bool frames) {
     render::RendererConfig rc;
     rc.width = sc.render.width;
     rc.height = sc.render.height;
     // llvmpipe has 4x MSAA only (a request for 2 gives 4: docs/render.md).
-    rc.msaa_samples = sc.render.antialiasing == "msaa" ? 4 : 0;
-    rc.fxaa = sc.render.antialiasing == "fxaa";
+    rc.msaa_samples = frames && sc.render.antialiasing == "msaa" ? 4 : 0;
+    rc.fxaa = frames && sc.render.antialiasing == "fxaa";
     rc.fps = sc.render.fps;
     rc.shader_dir = (data_dir / "shaders").string();
     rc.mesh_dir = (data_dir / "assets" / "meshes").string();
     rc.font_path = sc.render.font_path;
     rc.font_size_px = static_cast<float>(sc.render.font_size_px);
     for (const auto* m : {&sc.render.base_mesh, &sc.render.target_mesh})
-      if (!m->path.empty()) rc.preload_meshes.emplace_back(m->where, m->path);
+      if (frames && !m->path.empty()) rc.preload_meshes.emplace_back(m->where, m->path);
     return rc;
   }
 
@@ -179,7 +138,7 @@ struct FrameSink::Impl {
   Impl(const scenario::Scenario& sc, std::vector<std::string> cols, const fs::path& dd, bool render)
       : s(sc), columns(std::move(cols)), data_dir(dd), store(columns) {
     if (!render) return;
-    start(renderer, config(sc, data_dir), data_dir);
+    start(renderer, config(sc, data_dir, true), data_dir);
     for (double t : sc.outputs.snapshot_times_s) snapshot_frames.insert(std::lround(t * sc.render.fps));
     const double row_period_s = sc.outputs.telemetry_every_ticks / sc.controller.manipulator_rate_hz;
     const double expected_rows = sc.simulation.duration_s / row_period_s;
@@ -278,11 +237,9 @@ struct FrameSink::Impl {
 
   void writePlots() {
     const int w = s.outputs.plot_size_px[0], h = s.outputs.plot_size_px[1];
-    render::RendererConfig rc = config(s, data_dir);
+    render::RendererConfig rc = config(s, data_dir, false);
     rc.width = w;
     rc.height = h;
-    rc.preload_meshes.clear();  // plots only: no bodies, no anti-aliasing pass
-    rc.fxaa = false;
     rc.font_size_px = std::clamp(std::round(static_cast<float>(std::min(w, static_cast<int>(h * 1.6))) / 64.0f), 11.0f, 48.0f);
     std::optional<render::Renderer> plots;
     start(plots, rc, data_dir);
@@ -316,7 +273,7 @@ void FrameSink::open(const fs::path& dir) {
     vc.threads = s.outputs.video_threads;
     impl_->video = std::make_unique<render::VideoWriter>((dir / "video.mp4").string(), vc);
   }
-  impl_->startWorker();
+  impl_->startDrawer();
 }
 
 void FrameSink::record(const std::vector<double>& row) {
@@ -349,8 +306,7 @@ void FrameSink::frame(long k, const plant::PlantState& st, const FrameInfo& info
 
 void FrameSink::finish() {
   auto& m = *impl_;
-  m.stopWorker();  // draws what is queued
-  if (m.error != nullptr) std::rethrow_exception(m.error);
+  if (m.drawer) m.drawer->finish();  // draws what is queued; rethrows a drawing failure
   if (m.video) m.video->finish();
   if (!m.renderer) return;
   if (m.s.outputs.fig8) m.writeFig8();
