@@ -31,8 +31,10 @@ const ccsim::scenario::Scenario& panel20System() {
 }
 
 // `full_state`: also read the whole true state every step (what the runner does only at control ticks).
-void stepLoop(benchmark::State& state, const ccsim::scenario::Scenario& sc, bool full_state) {
-  ccsim::plant::Plant plant(sc);
+// `through_world`: step the rigid plant with btMultiBodyDynamicsWorld::stepSimulation (the bare Bullet world)
+// instead of the Featherstone routines directly (bit-identical; tests/plant/plant_test.cpp).
+void stepLoop(benchmark::State& state, const ccsim::scenario::Scenario& sc, bool full_state, bool through_world = false) {
+  ccsim::plant::Plant plant(sc, ccsim::plant::PlantOptions{.step_through_world = through_world});
   ccsim::ports::ActuatorCommand cmd;
   cmd.wheel_torque_Nm.assign(sc.system.wheels.size(), 0.001);
   cmd.joint_torque_Nm.assign(sc.system.arm.links.size(), 0.0);
@@ -51,10 +53,12 @@ void stepLoop(benchmark::State& state, const ccsim::scenario::Scenario& sc, bool
 }
 
 void BM_PlantStep(benchmark::State& state) { stepLoop(state, rigidSystem(), false); }
+void BM_PlantStepThroughWorld(benchmark::State& state) { stepLoop(state, rigidSystem(), false, true); }
 void BM_PlantStepWithFullState(benchmark::State& state) { stepLoop(state, rigidSystem(), true); }
 void BM_PlantStepPanelSlosh(benchmark::State& state) { stepLoop(state, panelSystem(), false); }
 void BM_PlantStepPanel20BaysSlosh(benchmark::State& state) { stepLoop(state, panel20System(), false); }
 BENCHMARK(BM_PlantStep);
+BENCHMARK(BM_PlantStepThroughWorld);
 BENCHMARK(BM_PlantStepWithFullState);
 BENCHMARK(BM_PlantStepPanelSlosh);
 BENCHMARK(BM_PlantStepPanel20BaysSlosh);

@@ -151,3 +151,43 @@ TEST(Plant, AbsurdStateStopsWithTimeBodyAndCoordinate) {
     EXPECT_TRUE(what.find("joint") != std::string::npos || what.find("base") != std::string::npos) << what;
   }
 }
+
+// The rigid plant steps its multibodies with Bullet's Featherstone routines directly; btMultiBodyDynamicsWorld
+// makes the same calls in the same order (plus collision, island and constraint passes that have nothing to do
+// here). Bit for bit the same, through joint torques, slosh springs and a contact that comes and goes.
+TEST(Plant, DirectSteppingEqualsBulletsWorldStepBitForBit) {
+  const double tip_y = 0.16 + 0.37 + 0.286 + 0.273;
+  const auto s = demo({{"system.slosh.enabled=true"},
+                       {"system.slosh.initial_displacement_m=[0.01, -0.005]"},
+                       {"system.arm.initial_angles_deg=[0, 0, 0]"},
+                       {"system.target.position_m=[0.02, " + std::to_string(tip_y + 1e-3 + 0.379 / 2) + "]"},
+                       {"system.target.velocity_mps=[0, -0.05]"},
+                       {"system.target.angular_velocity_dps=5"}});
+  plant::Plant direct(s), world(s, plant::PlantOptions{.step_through_world = true});
+  int contact_steps = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double t = k * s.simulation.step_s;
+    const ports::ActuatorCommand c{{0.02 * std::sin(3 * t)}, {0.05 * std::sin(t), -0.04 * std::cos(2 * t), 0.03}};
+    direct.setCommand(c);
+    world.setCommand(c);
+    direct.step();
+    world.step();
+    ASSERT_EQ(direct.contactForce_N(), world.contactForce_N()) << "step " << k;
+    contact_steps += direct.contactForce_N() > 0 ? 1 : 0;
+    if (k % 97 != 0) continue;
+    const auto &a = direct.state(), &b = world.state();
+    ASSERT_EQ(a.base.position_m, b.base.position_m) << "step " << k;
+    ASSERT_EQ(a.base.angle_rad, b.base.angle_rad) << "step " << k;
+    ASSERT_EQ(a.base_velocity_mps, b.base_velocity_mps) << "step " << k;
+    ASSERT_EQ(a.wheel_rate_radps, b.wheel_rate_radps) << "step " << k;
+    ASSERT_EQ(a.joint_angle_rad, b.joint_angle_rad) << "step " << k;
+    ASSERT_EQ(a.joint_rate_radps, b.joint_rate_radps) << "step " << k;
+    ASSERT_EQ(a.slosh_displacement_m, b.slosh_displacement_m) << "step " << k;
+    ASSERT_EQ(a.target.position_m, b.target.position_m) << "step " << k;
+    ASSERT_EQ(a.target_rate_radps, b.target_rate_radps) << "step " << k;
+    ASSERT_EQ(a.angular_momentum_z_Nms, b.angular_momentum_z_Nms) << "step " << k;
+  }
+  // The contact was exercised (the stiff impact lasts ~9 ms, 93 steps, of the 2 s) and the bodies parted again.
+  EXPECT_GT(contact_steps, 20);
+  EXPECT_LT(contact_steps, 19000);
+}

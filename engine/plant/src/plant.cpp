@@ -83,6 +83,10 @@ struct DeepestPoint : btCollisionWorld::ContactResultCallback {
 
 struct Plant::Impl {
   const scenario::Scenario& sc;
+  // Without a panel the multibodies are stepped directly with Bullet's Featherstone routines (the same calls, in
+  // the same order, as btMultiBodyDynamicsWorld::stepSimulation makes for them; bit-identical, tested) instead of
+  // through the world, whose collision, island and constraint passes have nothing to do in this plant.
+  bool step_directly = false;
   // With a panel, a deformable multibody world, so the panel (a btSoftBody) can be anchored to the base and
   // coupled both ways; without one, Bullet's plain multibody world, which steps the same Featherstone
   // multibodies without the deformable solver's per-step work (docs/plant.md, docs/benchmarks.md).
@@ -122,9 +126,13 @@ struct Plant::Impl {
   // Scratch buffers reused every step (no allocation in the loop).
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
-  std::vector<btVector3> omega_local, vel_local;
+  mutable std::vector<btVector3> omega_local, vel_local;
+  mutable bool velocities_fresh = false;  // omega_local, vel_local are this step's (computed on first use)
+  btAlignedObjectArray<btScalar> aba_r;
+  btAlignedObjectArray<btVector3> aba_v;
+  btAlignedObjectArray<btMatrix3x3> aba_m;
 
-  explicit Impl(const scenario::Scenario& s) : sc(s) {
+  Impl(const scenario::Scenario& s, const PlantOptions& options) : sc(s) {
     // Bullet's built-in profiler (BT_PROFILE zones in every step) records into a global tree nobody reads
     // here: about 2.5 % of a step, measured. Process-wide; ccsim never reads Bullet's profile.
     btSetCustomEnterProfileZoneFunc([](const char*) {});
@@ -141,6 +149,7 @@ struct Plant::Impl {
     }
     world->setGravity(btVector3(0, 0, 0));
     slosh_on = sc.system.slosh.enabled;
+    step_directly = !sc.system.panel.enabled && !options.step_through_world;
     buildChaser();
     if (sc.system.panel.enabled) buildPanel();
     buildTarget();
@@ -310,7 +319,7 @@ struct Plant::Impl {
     deformable->setUseProjection(true);
     deformable_solver.setImplicit(true);
     deformable_solver.m_useProjection = true;
-    panel->appendDeformableAnchor(0, base_collider.get());
+        panel->appendDeformableAnchor(0, base_collider.get());
     panel->appendDeformableAnchor(1, base_collider.get());
   }
 
@@ -353,9 +362,10 @@ struct Plant::Impl {
     const int last = n_wheels + n_joints - 1;
     const btQuaternion link_to_world = world_to_local[last + 1].inverse();
     const btVector3 axis = quatRotate(link_to_world, btVector3(0, 1, 0));
-    const Pose2 ee_pose = eePose();
-    const btVector3 ee(btScalar(ee_pose.position_m[0]), btScalar(ee_pose.position_m[1]), 0);
-    tip_object.setWorldTransform(btTransform(link_to_world, ee - btScalar(kTipRadius_m) * axis));
+    // The tip sphere's centre: kTipRadius_m short of the EE (l_n beyond the last link's CoM along its axis).
+    const double l_n = sc.system.arm.links.back().com_to_next_m;
+    tip_object.setWorldTransform(
+        btTransform(link_to_world, local_origin[last + 1] + btScalar(l_n - kTipRadius_m) * axis));
     target_object.setWorldTransform(btTransform(target->getWorldToBaseRot().inverse(), target->getBasePos()));
     in_contact = false;
     contact_force_N = 0;
@@ -377,6 +387,7 @@ struct Plant::Impl {
     const btVector3 n = hit.normal_on_b;  // from the target towards the EE
     const btVector3 p = (hit.on_a + hit.on_b) * btScalar(0.5);
     // Velocities of the contact point on each body.
+    linkVelocities();
     const btVector3 v_ee = quatRotate(link_to_world, vel_local[last + 1]) +
                            quatRotate(link_to_world, omega_local[last + 1]).cross(p - local_origin[last + 1]);
     const btVector3 v_t = target->getBaseVel() + target->getBaseOmega().cross(p - target->getBasePos());
@@ -406,11 +417,36 @@ struct Plant::Impl {
     const int n_links = chaser->getNumLinks();
     world_to_local.resize(n_links + 1, btQuaternion::getIdentity());
     local_origin.resize(n_links + 1, btVector3(0, 0, 0));
-    omega_local.resize(n_links + 1);
-    vel_local.resize(n_links + 1);
     chaser->forwardKinematics(world_to_local, local_origin);
-    chaser->compTreeLinkVelocities(omega_local.data(), vel_local.data());
+    velocities_fresh = false;
     computeContact();
+  }
+
+  // The link velocities in their own frames, computed once a step and only when something needs them (the
+  // contact, when the tip is at the target; the state, when it is read).
+  void linkVelocities() const {
+    if (velocities_fresh) return;
+    const int n_links = chaser->getNumLinks();
+    omega_local.resize(static_cast<std::size_t>(n_links + 1));
+    vel_local.resize(static_cast<std::size_t>(n_links + 1));
+    chaser->compTreeLinkVelocities(omega_local.data(), vel_local.data());
+    velocities_fresh = true;
+  }
+
+  // One step of every multibody as btMultiBodyDynamicsWorld::stepSimulation does it with no collision objects,
+  // constraints or gravity: the articulated-body algorithm with the applied forces, which also integrates the
+  // velocities; the (zero) constraint velocity deltas; the positions; then the forces cleared.
+  void stepMultiBodies(btScalar dt) {
+    for (btMultiBody* mb : {chaser.get(), target.get()}) {
+      const int n = mb->getNumLinks() + 1;
+      aba_r.resize(n);
+      aba_v.resize(n);
+      aba_m.resize(n);
+      mb->computeAccelerationsArticulatedBodyAlgorithmMultiDof(dt, aba_r, aba_v, aba_m, false, false, false);
+      mb->processDeltaVeeMultiDof2();
+      mb->stepPositionsMultiDof(dt);
+      mb->clearForcesAndTorques();
+    }
   }
 
   // The EE: l_n beyond the last link's CoM along its axis; its angle is the link axis from world x.
@@ -441,6 +477,7 @@ struct Plant::Impl {
     s.joint_rate_radps.resize(n_joints);
     s.link_com.resize(n_joints);
     const int n_links = chaser->getNumLinks();
+    linkVelocities();
 
     s.momentum_Ns = {0, 0};
     s.angular_momentum_z_Nms = 0;
@@ -599,7 +636,8 @@ struct Plant::Impl {
   }
 };
 
-Plant::Plant(const scenario::Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {
+Plant::Plant(const scenario::Scenario& scenario, const PlantOptions& options)
+    : impl_(std::make_unique<Impl>(scenario, options)) {
   impl_->kinematicsAndContact();
 }
 
@@ -637,7 +675,10 @@ void Plant::setCommand(const ports::ActuatorCommand& command) {
 void Plant::step() {
   impl_->applyCommand();
   const btScalar dt = btScalar(impl_->sc.simulation.step_s);
-  impl_->world->stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
+  if (impl_->step_directly)
+    impl_->stepMultiBodies(dt);
+  else
+    impl_->world->stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
   if (impl_->panel) impl_->keepPanelInPlane();
   ++impl_->steps;
   impl_->checkFinite();  // first: a non-finite state must not reach the contact query

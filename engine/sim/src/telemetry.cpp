@@ -1,5 +1,6 @@
 #include "ccsim/sim/telemetry.hpp"
 
+#include <charconv>
 #include <stdexcept>
 
 namespace ccsim::sim {
@@ -18,8 +19,17 @@ CsvWriter::~CsvWriter() {
 
 void CsvWriter::row(const std::vector<double>& values) {
   if (values.size() != n_) throw std::logic_error("telemetry row has the wrong number of columns");
-  for (std::size_t i = 0; i < values.size(); ++i) std::fprintf(f_, "%s%.17g", i ? "," : "", values[i]);
-  std::fputc('\n', f_);
+  // The shortest text that reads back to the same double (std::to_chars), a few times faster than printf's %.17g.
+  line_.clear();
+  char buf[32];
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) line_.push_back(',');
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, values[i]);
+    if (ec != std::errc()) throw std::logic_error("telemetry: number does not fit its buffer");
+    line_.append(buf, end);
+  }
+  line_.push_back('\n');
+  std::fwrite(line_.data(), 1, line_.size(), f_);
 }
 
 void CsvWriter::close() {

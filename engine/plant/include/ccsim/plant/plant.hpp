@@ -54,9 +54,17 @@ class DivergenceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct PlantOptions {
+  // Step the rigid plant (no panel) through btMultiBodyDynamicsWorld::stepSimulation instead of calling Bullet's
+  // Featherstone routines directly. Both give the same numbers bit for bit (tests/plant); the world path is the
+  // reference for that test and the floor the benchmarks measure against. With a panel the deformable world is
+  // always stepped (it couples the soft body and the multibody in one solve).
+  bool step_through_world = false;
+};
+
 class Plant {
  public:
-  explicit Plant(const scenario::Scenario& scenario);
+  explicit Plant(const scenario::Scenario& scenario, const PlantOptions& options = {});
   ~Plant();
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;

@@ -15,7 +15,7 @@ class CsvWriter {
   CsvWriter& operator=(const CsvWriter&) = delete;
 
   std::size_t columns() const { return n_; }
-  // Values in column order; printed with 17 significant digits (round-trips doubles exactly).
+  // Values in column order; each printed as the shortest text that reads back to the same double.
   void row(const std::vector<double>& values);
   void close();  // flushes and checks for write errors; throws std::runtime_error
 
@@ -23,6 +23,7 @@ class CsvWriter {
   std::FILE* f_ = nullptr;
   std::string path_;
   std::size_t n_ = 0;
+  std::string line_;  // one row's text, reused
 };
 
 }  // namespace ccsim::sim
