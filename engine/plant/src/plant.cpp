@@ -57,6 +57,16 @@ void configureForSpace(btMultiBody& mb) {
   mb.setUseGyroTerm(true);
 }
 
+// Bullet's default pools hold 4096 manifolds and 4096 collision algorithms, built and touched at construction
+// (a third of a 14 s rigid run's wall time before this, measured: 29.5x -> 43.9x real time for fig5a). This plant
+// makes one contact query at a time; the pools fall back to the heap if ever exhausted.
+btDefaultCollisionConstructionInfo smallPools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 16;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 16;
+  return info;
+}
+
 }  // namespace
 
 // Collects the deepest penetrating point of a contact query (distance < 0 only: the query also
@@ -90,7 +100,7 @@ struct Plant::Impl {
   // With a panel, a deformable multibody world, so the panel (a btSoftBody) can be anchored to the base and
   // coupled both ways; without one, Bullet's plain multibody world, which steps the same Featherstone
   // multibodies without the deformable solver's per-step work (docs/plant.md, docs/benchmarks.md).
-  btSoftBodyRigidBodyCollisionConfiguration collision_config;
+  btSoftBodyRigidBodyCollisionConfiguration collision_config{smallPools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btDeformableBodySolver deformable_solver;
