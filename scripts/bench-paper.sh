@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 4's benchmark: simulated seconds per wall second of each paper case without rendering, against
-# the floor (stepping the bare Bullet world of the same model, build/bench/ccsim_bench), in one run;
+# the floors (stepping the bare Bullet world of the same model, and the plant's own step; build/bench/ccsim_bench), in one run;
 # and peak memory for a short and a ten-times-longer run. Prints a Markdown table (docs/benchmarks.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -8,26 +8,28 @@ build="${CCSIM_BUILD_DIR:-$root/build}"
 exe="$build/app/ccsim"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-# Floors: the rigid model (panel and slosh off: fig4a, fig4b, fig5a) and fig5b's (panel and slosh on).
+# Floors, medians of 5: stepping the bare Bullet world of each model (btMultiBodyDynamicsWorld::stepSimulation for
+# the rigid model of fig4a, fig4b, fig5a; the deformable world for fig5b's panel and slosh), and the rigid plant's own
+# step (Bullet's Featherstone routines called directly, bit-identical to the world's step; docs/plant.md).
 floors=$("$build/bench/ccsim_bench" --benchmark_repetitions=5 --benchmark_min_time=1 --benchmark_report_aggregates_only=true \
-           --benchmark_filter='BM_PlantStep$|BM_PlantStepPanelSlosh' --benchmark_format=json |
-         python3 -c 'import json,sys; d=json.load(sys.stdin); m={b["run_name"]: b["sim_s_per_wall_s"] for b in d["benchmarks"] if b["name"].endswith("_median")}; print(m["BM_PlantStep"], m["BM_PlantStepPanelSlosh"])')
-read -r floor_rigid floor_panel <<< "$floors"
-echo "floors: rigid model ${floor_rigid} s/s, with panel and slosh ${floor_panel} s/s (medians of 5)"
+           --benchmark_filter='BM_PlantStep$|BM_PlantStepThroughWorld$|BM_PlantStepPanelSlosh$' --benchmark_format=json |
+         python3 -c 'import json,sys; d=json.load(sys.stdin); m={b["run_name"]: b["sim_s_per_wall_s"] for b in d["benchmarks"] if b["name"].endswith("_median")}; print(m["BM_PlantStepThroughWorld"], m["BM_PlantStep"], m["BM_PlantStepPanelSlosh"])')
+read -r world_rigid plant_rigid world_panel <<< "$floors"
+echo "floors (s/s, medians of 5): rigid model through Bullet's world ${world_rigid}, the rigid plant's direct step ${plant_rigid}; panel and slosh (deformable world) ${world_panel}"
 echo
-echo "| case | simulated s / wall s | its floor | ratio to the floor | overhead over the floor |"
-echo "|---|---|---|---|---|"
+echo "| case | simulated s / wall s | bare Bullet world | ratio to it | the plant's step | overhead over the plant's step |"
+echo "|---|---|---|---|---|---|"
 for f in fig4a_mbpd fig4b_impedance fig5a_ccc_ideal fig5b_ccc_nonideal; do
-  floor=$floor_rigid
-  [ "$f" = fig5b_ccc_nonideal ] && floor=$floor_panel
+  world=$world_rigid plant=$plant_rigid
+  [ "$f" = fig5b_ccc_nonideal ] && world=$world_panel plant=$world_panel
   for rep in 1 2 3; do  # the machine is noisy: the median of three runs
     "$exe" run "$root/scenarios/paper/$f.yaml" --no-render --quiet --force --out "$tmp/$f.$rep"
   done
-  python3 - "$floor" "$f" "$tmp/$f".{1,2,3}/summary.json <<'PY'
+  python3 - "$world" "$plant" "$f" "$tmp/$f".{1,2,3}/summary.json <<'PY'
 import json, statistics, sys
-floor = float(sys.argv[1])
-rtf = statistics.median(json.load(open(p))["timing"]["real_time_factor"] for p in sys.argv[3:])
-print(f"| {sys.argv[2]} | {rtf:.1f} | {floor:.1f} | {rtf / floor:.2f} | {floor / rtf - 1:+.0%} |")
+world, plant = float(sys.argv[1]), float(sys.argv[2])
+rtf = statistics.median(json.load(open(p))["timing"]["real_time_factor"] for p in sys.argv[4:])
+print(f"| {sys.argv[3]} | {rtf:.1f} | {world:.1f} | {rtf / world:.2f} | {plant:.1f} | {plant / rtf - 1:+.0%} |")
 PY
 done
 echo

@@ -58,8 +58,8 @@ void configureForSpace(btMultiBody& mb) {
 }
 
 // Bullet's default pools hold 4096 manifolds and 4096 collision algorithms, built and touched at construction
-// (a third of a 14 s rigid run's wall time before this, measured: 29.5x -> 43.9x real time for fig5a). This plant
-// makes one contact query at a time; the pools fall back to the heap if ever exhausted.
+// (~2000 page faults, ~30 ms of a 0.4 s rigid run, measured). This plant makes one contact query at a time; the
+// pools fall back to the heap if ever exhausted.
 btDefaultCollisionConstructionInfo smallPools() {
   btDefaultCollisionConstructionInfo info;
   info.m_defaultMaxPersistentManifoldPoolSize = 16;
@@ -381,15 +381,16 @@ struct Plant::Impl {
     contact_force_N = 0;
     contact_force_on_ee = btVector3(0, 0, 0);
     // The tip sphere clear of the target's box (its sharp corners: Bullet's box with its margin lies inside
-    // them): no penetration is possible, and the narrow phase would report none. A 1 mm allowance keeps the test
-    // conservative. Most steps of a run are approach or separation steps; contactPairTest builds a collision
-    // algorithm every call (a sixth of an ideal run's time when it ran every step near the target).
+    // them): no penetration is possible, and the narrow phase would report none. The 1 µm allowance is far above
+    // GJK's distance error at these sizes (it was 1 mm: the four paper cases' telemetry is byte-identical, and the
+    // ideal cases, whose held tip stays within a millimetre of the receding target for seconds, ran GJK at every
+    // such step: 8 % of fig5a's plant time). Most steps of a run are approach or separation steps.
     const btVector3 local = target_object.getWorldTransform().invXform(tip_object.getWorldTransform().getOrigin());
     const btVector3& half = target_half_extents_m;
     const btVector3 outside(std::max(std::fabs(local.x()) - half.x(), btScalar(0)),
                             std::max(std::fabs(local.y()) - half.y(), btScalar(0)),
                             std::max(std::fabs(local.z()) - half.z(), btScalar(0)));
-    if (!(outside.length() <= btScalar(kTipRadius_m + 1e-3))) return;  // also false for a non-finite state
+    if (!(outside.length() <= btScalar(kTipRadius_m + 1e-6))) return;  // also false for a non-finite state
     DeepestPoint hit;
     hit.ee_object = &tip_object;
     world->contactPairTest(&tip_object, &target_object, hit);
