@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 4's benchmark: simulated seconds per wall second of each paper case without rendering, against
-# the floors (stepping the bare Bullet world of the same model, and the plant's own step; build/bench/ccsim_bench), in one run;
+# the floors (stepping the bare Bullet world of the same model, and the plant's own step; build/bench/ccsim_bench), in turns;
 # and peak memory for a short and a ten-times-longer run. Prints a Markdown table (docs/benchmarks.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -8,30 +8,45 @@ build="${CCSIM_BUILD_DIR:-$root/build}"
 exe="$build/app/ccsim"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-# Floors, medians of 5: stepping the bare Bullet world of each model (btMultiBodyDynamicsWorld::stepSimulation for
-# the rigid model of fig4a, fig4b, fig5a; the deformable world for fig5b's panel and slosh), and the rigid plant's own
-# step (Bullet's Featherstone routines called directly, bit-identical to the world's step; docs/plant.md).
-floors=$("$build/bench/ccsim_bench" --benchmark_repetitions=5 --benchmark_min_time=1 --benchmark_report_aggregates_only=true \
-           --benchmark_filter='BM_PlantStep$|BM_PlantStepThroughWorld$|BM_PlantStepPanelSlosh$' --benchmark_format=json |
-         python3 -c 'import json,sys; d=json.load(sys.stdin); m={b["run_name"]: b["sim_s_per_wall_s"] for b in d["benchmarks"] if b["name"].endswith("_median")}; print(m["BM_PlantStepThroughWorld"], m["BM_PlantStep"], m["BM_PlantStepPanelSlosh"])')
-read -r world_rigid plant_rigid world_panel <<< "$floors"
-echo "floors (s/s, medians of 5): rigid model through Bullet's world ${world_rigid}, the rigid plant's direct step ${plant_rigid}; panel and slosh (deformable world) ${world_panel}"
-echo
-echo "| case | simulated s / wall s | bare Bullet world | ratio to it | the plant's step | overhead over the plant's step |"
-echo "|---|---|---|---|---|---|"
-for f in fig4a_mbpd fig4b_impedance fig5a_ccc_ideal fig5b_ccc_nonideal; do
-  world=$world_rigid plant=$plant_rigid
-  [ "$f" = fig5b_ccc_nonideal ] && world=$world_panel plant=$world_panel
-  for rep in 1 2 3; do  # the machine is noisy: the median of three runs
+# The floors: stepping the bare Bullet world of each model (btMultiBodyDynamicsWorld::stepSimulation for the rigid
+# model of fig4a, fig4b, fig5a; the deformable world for fig5b's panel and slosh), and the rigid plant's own step
+# (Bullet's Featherstone routines called directly, bit-identical to the world's step; docs/plant.md).
+# This machine's speed swings by tens of percent over seconds, so floors and cases are measured in turns: five
+# rounds, each the floors then the four cases; a case's ratio is taken within its round; medians over the rounds.
+for rep in 1 2 3 4 5; do
+  "$build/bench/ccsim_bench" --benchmark_min_time=0.5 --benchmark_format=json \
+    --benchmark_filter='BM_PlantStep$|BM_PlantStepThroughWorld$|BM_PlantStepPanelSlosh$' > "$tmp/floors.$rep.json"
+  for f in fig4a_mbpd fig4b_impedance fig5a_ccc_ideal fig5b_ccc_nonideal; do
     "$exe" run "$root/scenarios/paper/$f.yaml" --no-render --quiet --force --out "$tmp/$f.$rep"
   done
-  python3 - "$world" "$plant" "$f" "$tmp/$f".{1,2,3}/summary.json <<'PY'
-import json, statistics, sys
-world, plant = float(sys.argv[1]), float(sys.argv[2])
-rtf = statistics.median(json.load(open(p))["timing"]["real_time_factor"] for p in sys.argv[4:])
-print(f"| {sys.argv[3]} | {rtf:.1f} | {world:.1f} | {rtf / world:.2f} | {plant:.1f} | {plant / rtf - 1:+.0%} |")
-PY
 done
+python3 - "$tmp" <<'PY'
+import json, statistics, sys
+tmp = sys.argv[1]
+cases = ["fig4a_mbpd", "fig4b_impedance", "fig5a_ccc_ideal", "fig5b_ccc_nonideal"]
+med = statistics.median
+rounds = []
+for rep in range(1, 6):
+    b = {x["name"]: x["sim_s_per_wall_s"] for x in json.load(open(f"{tmp}/floors.{rep}.json"))["benchmarks"]}
+    rtf = {c: json.load(open(f"{tmp}/{c}.{rep}/summary.json"))["timing"]["real_time_factor"] for c in cases}
+    rounds.append((b, rtf))
+world_rigid = med(b["BM_PlantStepThroughWorld"] for b, _ in rounds)
+plant_rigid = med(b["BM_PlantStep"] for b, _ in rounds)
+world_panel = med(b["BM_PlantStepPanelSlosh"] for b, _ in rounds)
+print(f"floors (simulated s / wall s, medians of 5 rounds): rigid model through Bullet's world {world_rigid:.1f}, "
+      f"the rigid plant's direct step {plant_rigid:.1f}; panel and slosh (deformable world) {world_panel:.1f}")
+print()
+print("| case | simulated s / wall s (range) | bare Bullet world | ratio to it | the plant's own step | overhead over it |")
+print("|---|---|---|---|---|---|")
+for c in cases:
+    world_key = "BM_PlantStepPanelSlosh" if c == "fig5b_ccc_nonideal" else "BM_PlantStepThroughWorld"
+    plant_key = "BM_PlantStepPanelSlosh" if c == "fig5b_ccc_nonideal" else "BM_PlantStep"
+    r = [rtf[c] for _, rtf in rounds]
+    to_world = med(rtf[c] / b[world_key] for b, rtf in rounds)
+    over_plant = med(b[plant_key] / rtf[c] - 1 for b, rtf in rounds)
+    print(f"| {c} | {med(r):.1f} ({min(r):.1f}–{max(r):.1f}) | {med(b[world_key] for b, _ in rounds):.1f} | "
+          f"{to_world:.2f} | {med(b[plant_key] for b, _ in rounds):.1f} | {over_plant:+.0%} |")
+PY
 echo
 echo "| fig5b_ccc_nonideal, --no-render | simulated | peak RSS |"
 echo "|---|---|---|"
