@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 4's benchmark: simulated seconds per wall second of each paper case without rendering, against
-# the floors (stepping the bare Bullet world of the same model, and the plant's own step; build/bench/ccsim_bench), in turns;
+# the floors (the plant stepped through Bullet's world of the same model, and the plant's own step; build/bench/ccsim_bench), in turns;
 # and peak memory for a short and a ten-times-longer run. Prints a Markdown table (docs/benchmarks.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -8,7 +8,7 @@ build="${CCSIM_BUILD_DIR:-$root/build}"
 exe="$build/app/ccsim"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-# The floors: stepping the bare Bullet world of each model (btMultiBodyDynamicsWorld::stepSimulation for the rigid
+# The floors: the plant stepped through Bullet's world of each model (btMultiBodyDynamicsWorld::stepSimulation for the rigid
 # model of fig4a, fig4b, fig5a; the deformable world for fig5b's panel and slosh), and the rigid plant's own step
 # (Bullet's Featherstone routines called directly, bit-identical to the world's step; docs/plant.md).
 # This machine's speed swings by tens of percent over seconds, so floors and cases are measured in turns: five
@@ -36,7 +36,7 @@ world_panel = med(b["BM_PlantStepPanelSlosh"] for b, _ in rounds)
 print(f"floors (simulated s / wall s, medians of 5 rounds): rigid model through Bullet's world {world_rigid:.1f}, "
       f"the rigid plant's direct step {plant_rigid:.1f}; panel and slosh (deformable world) {world_panel:.1f}")
 print()
-print("| case | simulated s / wall s (range) | bare Bullet world | ratio to it | the plant's own step | overhead over it |")
+print("| case | simulated s / wall s (range) | through Bullet's world | ratio to it | the plant's own step | overhead over it |")
 print("|---|---|---|---|---|---|")
 for c in cases:
     world_key = "BM_PlantStepPanelSlosh" if c == "fig5b_ccc_nonideal" else "BM_PlantStepThroughWorld"

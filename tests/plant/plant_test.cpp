@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "ccsim/plant/plant.hpp"
 #include "ccsim/scenario/load.hpp"
@@ -152,42 +154,56 @@ TEST(Plant, AbsurdStateStopsWithTimeBodyAndCoordinate) {
   }
 }
 
+// Every number of a PlantState, in a fixed order, for a bitwise comparison.
+std::vector<double> flatten(const plant::PlantState& st) {
+  std::vector<double> v{st.t_s, st.base.position_m[0], st.base.position_m[1], st.base.angle_rad,
+                        st.base_velocity_mps[0], st.base_velocity_mps[1], st.base_rate_radps,
+                        st.ee.position_m[0], st.ee.position_m[1], st.ee.angle_rad,
+                        st.target.position_m[0], st.target.position_m[1], st.target.angle_rad,
+                        st.target_velocity_mps[0], st.target_velocity_mps[1], st.target_rate_radps,
+                        st.contact_force_N, st.contact_force_W_N[0], st.contact_force_W_N[1],
+                        st.panel_tip_deflection_m, st.slosh_displacement_m[0], st.slosh_displacement_m[1],
+                        st.slosh_velocity_mps[0], st.slosh_velocity_mps[1], st.momentum_Ns[0], st.momentum_Ns[1],
+                        st.angular_momentum_z_Nms, st.momentum_scale_Ns, st.angular_momentum_scale_Nms};
+  for (const auto* list : {&st.wheel_angle_rad, &st.wheel_rate_radps, &st.joint_angle_rad, &st.joint_rate_radps})
+    v.insert(v.end(), list->begin(), list->end());
+  for (const auto& p : st.link_com) v.insert(v.end(), {p.position_m[0], p.position_m[1], p.angle_rad});
+  for (const auto& n : st.panel_nodes_m) v.insert(v.end(), n.begin(), n.end());
+  return v;
+}
+
 // The rigid plant steps its multibodies with Bullet's Featherstone routines directly; btMultiBodyDynamicsWorld
 // makes the same calls in the same order (plus collision, island and constraint passes that have nothing to do
-// here). Bit for bit the same, through joint torques, slosh springs and a contact that comes and goes.
+// here). Bit for bit the same (memcmp: -0 and +0 differ) in every number of the state at every step, through
+// two wheels (one with mass), initial velocities, joint torques, slosh springs and a contact that comes and goes.
 TEST(Plant, DirectSteppingEqualsBulletsWorldStepBitForBit) {
   const double tip_y = 0.16 + 0.37 + 0.286 + 0.273;
   const auto s = demo({{"system.slosh.enabled=true"},
                        {"system.slosh.initial_displacement_m=[0.01, -0.005]"},
+                       {"system.wheels=[{inertia_kgm2: 0.02, mass_kg: 0, initial_rate_dps: 170}, "
+                        "{inertia_kgm2: 0.01, mass_kg: 0.5, initial_rate_dps: -60}]"},
+                       {"system.base.velocity_mps=[0.001, -0.002]"},
                        {"system.arm.initial_angles_deg=[0, 0, 0]"},
                        {"system.target.position_m=[0.02, " + std::to_string(tip_y + 1e-3 + 0.379 / 2) + "]"},
                        {"system.target.velocity_mps=[0, -0.05]"},
                        {"system.target.angular_velocity_dps=5"}});
+  ASSERT_EQ(s.system.wheels.size(), 2u);
   plant::Plant direct(s), world(s, plant::PlantOptions{.step_through_world = true});
   int contact_steps = 0;
   for (int k = 0; k < 20000; ++k) {
     const double t = k * s.simulation.step_s;
-    const ports::ActuatorCommand c{{0.02 * std::sin(3 * t)}, {0.05 * std::sin(t), -0.04 * std::cos(2 * t), 0.03}};
+    const ports::ActuatorCommand c{{0.02 * std::sin(3 * t), -0.01},
+                                   {0.05 * std::sin(t), -0.04 * std::cos(2 * t), 0.03}};
     direct.setCommand(c);
     world.setCommand(c);
     direct.step();
     world.step();
-    ASSERT_EQ(direct.contactForce_N(), world.contactForce_N()) << "step " << k;
+    const std::vector<double> a = flatten(direct.state()), b = flatten(world.state());
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0) << "step " << k;
     contact_steps += direct.contactForce_N() > 0 ? 1 : 0;
-    if (k % 97 != 0) continue;
-    const auto &a = direct.state(), &b = world.state();
-    ASSERT_EQ(a.base.position_m, b.base.position_m) << "step " << k;
-    ASSERT_EQ(a.base.angle_rad, b.base.angle_rad) << "step " << k;
-    ASSERT_EQ(a.base_velocity_mps, b.base_velocity_mps) << "step " << k;
-    ASSERT_EQ(a.wheel_rate_radps, b.wheel_rate_radps) << "step " << k;
-    ASSERT_EQ(a.joint_angle_rad, b.joint_angle_rad) << "step " << k;
-    ASSERT_EQ(a.joint_rate_radps, b.joint_rate_radps) << "step " << k;
-    ASSERT_EQ(a.slosh_displacement_m, b.slosh_displacement_m) << "step " << k;
-    ASSERT_EQ(a.target.position_m, b.target.position_m) << "step " << k;
-    ASSERT_EQ(a.target_rate_radps, b.target_rate_radps) << "step " << k;
-    ASSERT_EQ(a.angular_momentum_z_Nms, b.angular_momentum_z_Nms) << "step " << k;
   }
-  // The contact was exercised (the stiff impact lasts ~9 ms, 93 steps, of the 2 s) and the bodies parted again.
+  // The contact was exercised (the stiff impact lasts ~9 ms, about 90 steps, of the 2 s) and the bodies parted.
   EXPECT_GT(contact_steps, 20);
   EXPECT_LT(contact_steps, 19000);
 }

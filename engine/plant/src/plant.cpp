@@ -98,8 +98,8 @@ struct Plant::Impl {
   // through the world, whose collision, island and constraint passes have nothing to do in this plant.
   bool step_directly = false;
   // With a panel, a deformable multibody world, so the panel (a btSoftBody) can be anchored to the base and
-  // coupled both ways; without one, Bullet's plain multibody world, which steps the same Featherstone
-  // multibodies without the deformable solver's per-step work (docs/plant.md, docs/benchmarks.md).
+  // coupled both ways; without one, Bullet's plain multibody world, which holds the multibodies and answers the
+  // contact query; it steps them only with PlantOptions::step_through_world (docs/plant.md, docs/benchmarks.md).
   btSoftBodyRigidBodyCollisionConfiguration collision_config{smallPools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
@@ -163,6 +163,7 @@ struct Plant::Impl {
     buildChaser();
     if (sc.system.panel.enabled) buildPanel();
     buildTarget();
+    if (step_directly) checkDirectSteppingApplies();
     tip_object.setCollisionShape(&tip_shape);
     const auto& ts = sc.system.target.size_m;
     target_shape = std::make_unique<btBoxShape>(btVector3(btScalar(ts[0] / 2), btScalar(ts[1] / 2), btScalar(0.1)));
@@ -329,8 +330,23 @@ struct Plant::Impl {
     deformable->setUseProjection(true);
     deformable_solver.setImplicit(true);
     deformable_solver.m_useProjection = true;
-        panel->appendDeformableAnchor(0, base_collider.get());
+    panel->appendDeformableAnchor(0, base_collider.get());
     panel->appendDeformableAnchor(1, base_collider.get());
+  }
+
+  // The direct step (stepMultiBodies) equals the world's only while the world has nothing else to do for the
+  // multibodies: no colliders or constraints, no gravity, no sleeping, explicit Euler on dynamic bases. A change to
+  // the plant that breaks one of these must step through the world instead (or extend stepMultiBodies).
+  void checkDirectSteppingApplies() const {
+    const btVector3 g = world->getGravity();
+    bool ok = world->getNumCollisionObjects() == 0 && world->getNumConstraints() == 0 &&
+              world->getNumMultiBodyConstraints() == 0 && g.x() == 0 && g.y() == 0 && g.z() == 0;
+    for (const btMultiBody* mb : {chaser.get(), target.get()}) {
+      ok = ok && mb->getBaseCollider() == nullptr && !mb->isUsingRK4Integration() && !mb->isBaseKinematic() &&
+           !mb->getCanSleep() && !mb->internalNeedsJointFeedback();
+      for (int i = 0; i < mb->getNumLinks(); ++i) ok = ok && mb->getLink(i).m_collider == nullptr;
+    }
+    if (!ok) throw std::logic_error("plant: the direct multibody step does not apply to this world (docs/plant.md)");
   }
 
   void buildTarget() {
@@ -371,11 +387,9 @@ struct Plant::Impl {
   void computeContact() {
     const int last = n_wheels + n_joints - 1;
     const btQuaternion link_to_world = world_to_local[last + 1].inverse();
-    const btVector3 axis = quatRotate(link_to_world, btVector3(0, 1, 0));
-    // The tip sphere's centre: kTipRadius_m short of the EE (l_n beyond the last link's CoM along its axis).
-    const double l_n = sc.system.arm.links.back().com_to_next_m;
-    tip_object.setWorldTransform(
-        btTransform(link_to_world, local_origin[last + 1] + btScalar(l_n - kTipRadius_m) * axis));
+    const btVector3 axis = eeAxis();
+    // The tip sphere's centre: kTipRadius_m short of the EE.
+    tip_object.setWorldTransform(btTransform(link_to_world, eePoint() - btScalar(kTipRadius_m) * axis));
     target_object.setWorldTransform(btTransform(target->getWorldToBaseRot().inverse(), target->getBasePos()));
     in_contact = false;
     contact_force_N = 0;
@@ -423,7 +437,8 @@ struct Plant::Impl {
     s.angular_momentum_scale_Nms += std::fabs(orbital) + std::fabs(inertia * w);
   }
 
-  // Every step: the chaser's link frames and velocities (the contact needs the EE's), then the contact.
+  // Every step: the chaser's link frames (the contact needs the EE's), then the contact. The link velocities
+  // follow on first use (linkVelocities).
   void kinematicsAndContact() {
     const int n_links = chaser->getNumLinks();
     world_to_local.resize(n_links + 1, btQuaternion::getIdentity());
@@ -460,13 +475,21 @@ struct Plant::Impl {
     }
   }
 
-  // The EE: l_n beyond the last link's CoM along its axis; its angle is the link axis from world x.
+  // The last link's axis (its +y) in W, and the EE: l_n beyond the link's CoM along it. One formula for the contact's
+  // tip and the state's EE.
+  btVector3 eeAxis() const {
+    const int link = n_wheels + n_joints - 1;
+    return quatRotate(world_to_local[link + 1].inverse(), btVector3(0, 1, 0));
+  }
+  btVector3 eePoint() const {
+    const int link = n_wheels + n_joints - 1;
+    return local_origin[link + 1] + btScalar(sc.system.arm.links.back().com_to_next_m) * eeAxis();
+  }
+  // The EE pose; its angle is the link axis from world x.
   Pose2 eePose() const {
     const int link = n_wheels + n_joints - 1;
-    const btVector3& o = local_origin[link + 1];
-    const double l_n = sc.system.arm.links.back().com_to_next_m;
-    const double axis = planarAngle(world_to_local[link + 1]) + M_PI / 2;
-    return Pose2{{o.x() + l_n * std::cos(axis), o.y() + l_n * std::sin(axis)}, wrap(axis)};
+    const btVector3 ee = eePoint();
+    return Pose2{{ee.x(), ee.y()}, wrap(planarAngle(world_to_local[link + 1]) + M_PI / 2)};
   }
 
   // On demand (Plant::state()): everything else of the true state, from the kinematics of this step.

@@ -62,6 +62,8 @@ struct PlantOptions {
   bool step_through_world = false;
 };
 
+// One thread at a time: state() fills a cache on first use after a step (the runner owns the plant on its thread;
+// frames get copies of the state).
 class Plant {
  public:
   explicit Plant(const scenario::Scenario& scenario, const PlantOptions& options = {});
