@@ -53,8 +53,13 @@ echo "|---|---|---|"
 rss() {  # label, duration, extra options...
   local label="$1" d="$2"
   shift 2
+  local rc=0
   /usr/bin/time -f "%M" -o "$tmp/rss" "$exe" run "$root/scenarios/paper/fig5b_ccc_nonideal.yaml" --no-render --quiet \
-    --force --out "$tmp/m$d" --set simulation.duration_s="$d" "$@" >/dev/null 2>&1 || true
+    --force --out "$tmp/m$d" --set simulation.duration_s="$d" "$@" >/dev/null 2>"$tmp/rss.err" || rc=$?
+  if [ "$rc" -ne 0 ]; then  # a run that fails measures nothing: say so instead of printing its memory
+    echo "| $label | ${d} s | run failed (exit $rc): $(tail -n 1 "$tmp/rss.err") |"
+    return
+  fi
   echo "| $label | ${d} s | $(( $(tail -n 1 "$tmp/rss") / 1024 )) MiB |"
 }
 # The capture case itself: past ~54 s the drifting base takes the held EE out of reach (docs/results.md).
