@@ -19,6 +19,7 @@
 #include <BulletSoftBody/btSoftBodyRigidBodyCollisionConfiguration.h>
 #include <btBulletDynamicsCommon.h>
 
+#include "panel_truss.hpp"
 #include "undamped_spring_force.hpp"
 #pragma GCC diagnostic pop
 
@@ -53,23 +54,8 @@ struct TrussWorld {
       }
     }
     body = std::make_unique<btSoftBody>(&world->getWorldInfo(), static_cast<int>(x.size()), x.data(), m.data());
-    for (int i = 0; i < kBays; ++i) {
-      body->appendLink(2 * i, 2 * i + 2);
-      body->appendLink(2 * i + 1, 2 * i + 3);
-      body->appendLink(2 * i, 2 * i + 3);
-      body->m_links[body->m_links.size() - 1].m_bbending = -1;
-      body->appendLink(2 * i + 1, 2 * i + 2);
-      body->m_links[body->m_links.size() - 1].m_bbending = -1;
-    }
-    for (int i = 0; i <= kBays; ++i) {
-      body->appendLink(2 * i, 2 * i + 1);
-      body->m_links[body->m_links.size() - 1].m_bbending = -1;
-    }
-    body->updateConstants();
-    body->m_bUpdateRtCst = false;
-    body->m_cfg.collisions = 0;
-    body->m_cfg.kDP = 0;
-    body->m_cfg.drag = 0;
+    ccsim::plant::appendTrussLinks(*body, kBays);
+    ccsim::plant::fixTrussRestState(*body);
     world->addSoftBody(body.get(), btBroadphaseProxy::DefaultFilter, 0);
     body->setActivationState(DISABLE_DEACTIVATION);
     for (int k = 0; k < body->m_nodes.size(); ++k) {

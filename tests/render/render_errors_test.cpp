@@ -138,13 +138,8 @@ TEST(RenderErrors, MeshIsFittedIntoTheBodySize) {
   const auto path = dir.write("offset_box.obj", obj);
   Renderer renderer(test::makeConfig(160, 120, 0));
   SceneSnapshot scene = test::makeTestScene();
-  SceneBody body;
-  body.name = "fitted";
-  body.shape = Shape::Box;
-  body.position_m = {0.3, -0.4, 0.15};
-  body.size_m = {0.25, 0.25, 0.25};
-  body.color_rgba = {0.2f, 0.8f, 0.3f, 1.0f};
-  scene.bodies.push_back(body);
+  scene.bodies.push_back(
+      test::body("fitted", Shape::Box, {0.3, -0.4, 0.15}, {0.25, 0.25, 0.25}, {0.2f, 0.8f, 0.3f, 1.0f}));
   const Image as_box = renderer.render(scene);
   scene.bodies.back().shape = Shape::Mesh;
   scene.bodies.back().mesh = path.string();

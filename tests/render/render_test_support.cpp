@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include "ccsim/render/image_io.hpp"
 
@@ -28,6 +29,17 @@ RendererConfig makeConfig(int width_px, int height_px, int msaa_samples) {
   return config;
 }
 
+SceneBody body(std::string name, Shape shape, std::array<double, 3> position_m, std::array<double, 3> size_m,
+               std::array<float, 4> color_rgba) {
+  SceneBody b;
+  b.name = std::move(name);
+  b.shape = shape;
+  b.position_m = position_m;
+  b.size_m = size_m;
+  b.color_rgba = color_rgba;
+  return b;
+}
+
 SceneSnapshot makeTestScene() {
   SceneSnapshot scene;
   scene.t_s = 1.25;
@@ -36,49 +48,15 @@ SceneSnapshot makeTestScene() {
   scene.camera.up = {0, 1, 0};
   scene.camera.fov_y_deg = 40.0;
   const double half_turn_z = std::numbers::pi / 8.0;  // 22.5 degrees about z
-  SceneBody base;
-  base.name = "chaser_base";
-  base.shape = Shape::Box;
-  base.position_m = {-0.8, 0.2, 0.2};
+  SceneBody base = body("chaser_base", Shape::Box, {-0.8, 0.2, 0.2}, {0.6, 0.6, 0.4}, {0.78f, 0.66f, 0.30f, 1.0f});
   base.quaternion_wxyz = {std::cos(half_turn_z), 0, 0, std::sin(half_turn_z)};
-  base.size_m = {0.6, 0.6, 0.4};
-  base.color_rgba = {0.78f, 0.66f, 0.30f, 1.0f};
   scene.bodies.push_back(base);
-  SceneBody link = base;
-  link.name = "link1";
-  link.position_m = {-0.15, 0.45, 0.2};
-  link.quaternion_wxyz = {1, 0, 0, 0};
-  link.size_m = {0.8, 0.08, 0.08};
-  link.color_rgba = {0.70f, 0.72f, 0.76f, 1.0f};
-  scene.bodies.push_back(link);
-  SceneBody wheel;
-  wheel.name = "wheel";
-  wheel.shape = Shape::Cylinder;
-  wheel.position_m = {-0.8, 0.2, 0.45};
-  wheel.size_m = {0.3, 0.3, 0.1};
-  wheel.color_rgba = {0.25f, 0.45f, 0.80f, 1.0f};
-  scene.bodies.push_back(wheel);
-  SceneBody target;
-  target.name = "target";
-  target.shape = Shape::Cylinder;
-  target.position_m = {0.9, 0.6, 0.2};
-  target.size_m = {0.7, 0.7, 0.4};
-  target.color_rgba = {0.70f, 0.30f, 0.28f, 1.0f};
-  scene.bodies.push_back(target);
-  SceneBody ee;
-  ee.name = "end_effector";
-  ee.shape = Shape::Sphere;
-  ee.position_m = {0.3, 0.45, 0.2};
-  ee.size_m = {0.14, 0.14, 0.14};
-  ee.color_rgba = {0.35f, 0.75f, 0.40f, 1.0f};
-  scene.bodies.push_back(ee);
-  SceneBody glass;
-  glass.name = "ghost";
-  glass.shape = Shape::Box;
-  glass.position_m = {0.2, -0.5, 0.15};
-  glass.size_m = {0.4, 0.3, 0.3};
-  glass.color_rgba = {0.9f, 0.9f, 1.0f, 0.4f};
-  scene.bodies.push_back(glass);
+  scene.bodies.push_back(body("link1", Shape::Box, {-0.15, 0.45, 0.2}, {0.8, 0.08, 0.08}, {0.70f, 0.72f, 0.76f, 1.0f}));
+  scene.bodies.push_back(body("wheel", Shape::Cylinder, {-0.8, 0.2, 0.45}, {0.3, 0.3, 0.1}, {0.25f, 0.45f, 0.80f, 1.0f}));
+  scene.bodies.push_back(body("target", Shape::Cylinder, {0.9, 0.6, 0.2}, {0.7, 0.7, 0.4}, {0.70f, 0.30f, 0.28f, 1.0f}));
+  scene.bodies.push_back(
+      body("end_effector", Shape::Sphere, {0.3, 0.45, 0.2}, {0.14, 0.14, 0.14}, {0.35f, 0.75f, 0.40f, 1.0f}));
+  scene.bodies.push_back(body("ghost", Shape::Box, {0.2, -0.5, 0.15}, {0.4, 0.3, 0.3}, {0.9f, 0.9f, 1.0f, 0.4f}));
   ScenePolyline path;
   for (int k = 0; k <= 40; ++k) {
     const double s = k / 40.0;

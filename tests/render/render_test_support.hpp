@@ -1,6 +1,7 @@
 #pragma once
 // Shared fixtures for the render tests: a fixed scene, a config pointing at the repo's shaders, and an
 // image comparison with a stated metric.
+#include <array>
 #include <string>
 
 #include "ccsim/render/renderer.hpp"
@@ -10,6 +11,9 @@ namespace ccsim::render::test {
 inline constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 RendererConfig makeConfig(int width_px, int height_px, int msaa_samples = 4);
+// A body at `position_m`, unrotated.
+SceneBody body(std::string name, Shape shape, std::array<double, 3> position_m, std::array<double, 3> size_m,
+               std::array<float, 4> color_rgba);
 // A few boxes, a cylinder, a sphere, a polyline and a two-line caption, seen from the default camera.
 SceneSnapshot makeTestScene();
 

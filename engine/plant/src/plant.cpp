@@ -16,6 +16,7 @@
 #include <BulletSoftBody/btDeformableMultiBodyDynamicsWorld.h>
 #include <BulletSoftBody/btSoftBody.h>
 #include <BulletSoftBody/btSoftBodyRigidBodyCollisionConfiguration.h>
+#include "panel_truss.hpp"
 #include "undamped_spring_force.hpp"
 #pragma GCC diagnostic pop
 
@@ -289,23 +290,8 @@ struct Plant::Impl {
       }
     }
     panel = std::make_unique<btSoftBody>(&deformable->getWorldInfo(), static_cast<int>(x.size()), x.data(), m.data());
-    auto link = [&](int a, int bb, bool web) {
-      panel->appendLink(a, bb);
-      panel->m_links[panel->m_links.size() - 1].m_bbending = web ? -1 : 0;  // 1-bit signed: -1 is "set"; webs take the second stiffness
-    };
-    for (int i = 0; i < n; ++i) {
-      link(2 * i, 2 * i + 2, false);
-      link(2 * i + 1, 2 * i + 3, false);
-      link(2 * i, 2 * i + 3, true);   // both diagonals: the bay is symmetric in ±deflection
-      link(2 * i + 1, 2 * i + 2, true);
-    }
-    for (int i = 0; i <= n; ++i) link(2 * i, 2 * i + 1, true);
-    // Rest lengths from the undeformed geometry now, not at the first step (facts file pitfall).
-    panel->updateConstants();
-    panel->m_bUpdateRtCst = false;
-    panel->m_cfg.collisions = 0;
-    panel->m_cfg.kDP = 0;
-    panel->m_cfg.drag = 0;
+    appendTrussLinks(*panel, n);
+    fixTrussRestState(*panel);
     deformable->addSoftBody(panel.get(), btBroadphaseProxy::DefaultFilter, 0);
     // Never asleep: a slowly swinging panel must not be frozen (set after adding, which activates it).
     panel->setActivationState(DISABLE_DEACTIVATION);
