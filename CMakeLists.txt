@@ -15,6 +15,10 @@ option(CCSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 # Bit-reproducibility: no FMA contraction, no fast-math (see docs/determinism.md).
 add_compile_options(-ffp-contract=off -fno-fast-math)
+# The renderer module (engine/sim: ccsim_frames) links the project's static libraries, so they are built
+# position-independent; no semantic interposition, so calls inside them still inline as in an executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)

@@ -7,20 +7,16 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/sim/frame_backend.hpp"
 #include "ccsim/scenario/scenario.hpp"
 
 namespace ccsim::sim {
 
-// What a frame's caption says beyond the state itself.
-struct FrameInfo {
-  std::string controller;  // law name
-  std::string phase;       // "free space", "contact", ...
-};
-
 class FrameSink {
  public:
-  // With `render` true, starts the renderer: fails (render::RenderError) before any output exists.
-  // Without, frame() only records what it would have drawn (for the replay log, when there is one).
+  // With `render` true, loads the renderer module and starts the renderer: fails (render::RenderError, or
+  // std::runtime_error when the module cannot be loaded) before any output exists. Without, every call does
+  // nothing, and the renderer's libraries are never loaded.
   // `telemetry_columns` names the values of every record() row (the telemetry.csv header).
   FrameSink(const scenario::Scenario& s, std::vector<std::string> telemetry_columns, std::filesystem::path data_dir,
             bool render);
@@ -38,8 +34,7 @@ class FrameSink {
   void finish();
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<FrameBackend> backend_;  // null without rendering
 };
 
 }  // namespace ccsim::sim

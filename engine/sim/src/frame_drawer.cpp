@@ -1,0 +1,330 @@
+// The renderer side of FrameSink, built as a module (ccsim_frames) that FrameSink loads when a run renders: a run
+// without frames, and every other ccsim command, never maps OSMesa, LLVM, FFmpeg or assimp (docs/render.md).
+#include "ccsim/sim/frame_backend.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+#include "ccsim/render/image_io.hpp"
+#include "ccsim/render/ordered_worker.hpp"
+#include "ccsim/render/renderer.hpp"
+#include "ccsim/sim/plots.hpp"
+#include "ccsim/sim/scene_builder.hpp"
+#include "ccsim/version.hpp"
+
+namespace ccsim::sim {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kPathZ_m = 0.2;  // the EE path is drawn above every body (top-down views)
+constexpr std::array<float, 4> kPathRgba{1.0f, 0.85f, 0.25f, 0.95f};
+constexpr std::array<float, 3> kPaperRgb{1.0f, 1.0f, 1.0f};
+constexpr std::size_t kLivePanelPoints = 1000;  // at most this many points per live series over the run
+constexpr std::size_t kQueuedFrames = 2;        // scenes built ahead of the render thread
+
+// Horizontal concatenation with a `gap_px` white gutter (Fig. 8's three panels).
+render::Image hconcat(const std::vector<render::Image>& parts, int gap_px) {
+  render::Image out;
+  out.height = parts.empty() ? 0 : parts.front().height;
+  for (const auto& p : parts) out.width += p.width;
+  out.width += gap_px * static_cast<int>(parts.size() > 0 ? parts.size() - 1 : 0);
+  out.rgba.assign(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4, 255);
+  int x0 = 0;
+  for (const auto& p : parts) {
+    for (int y = 0; y < p.height && y < out.height; ++y)
+      std::memcpy(&out.rgba[(static_cast<std::size_t>(y) * out.width + x0) * 4], &p.rgba[static_cast<std::size_t>(y) * p.width * 4],
+                  static_cast<std::size_t>(p.width) * 4);
+    x0 += p.width + gap_px;
+  }
+  return out;
+}
+
+std::string fmtTime(double t) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "t = %6.2f s", t);
+  return buf;
+}
+
+}  // namespace
+
+namespace {
+
+// The run's thread builds each frame's scene (state, caption, path, live panels copied from the telemetry)
+// and hands it to a render thread, which draws it, writes its snapshot and passes it to the video encoder
+// (itself a thread): simulation, rendering and encoding overlap. The queue is bounded and frames are drawn
+// in order, so the outputs are the same bytes as drawing in the run's thread.
+struct FrameJob {
+  long k = 0;
+  render::SceneSnapshot scene;
+  bool snapshot = false;
+};
+
+struct Drawer {
+  const scenario::Scenario& s;
+  std::vector<std::string> columns;
+  fs::path data_dir;
+  std::optional<render::Renderer> renderer;
+  fs::path dir;
+  std::unique_ptr<render::VideoWriter> video;
+  TelemetryStore store;
+  std::set<long> snapshot_frames;             // from outputs.snapshot_times_s
+  std::vector<std::array<double, 3>> ee_path;  // one point per frame
+  std::vector<plant::PlantState> states;       // one per frame, for fig8 (kept only when fig8 is on)
+  std::string controller;
+  std::size_t live_stride = 1;
+
+  // The render thread, from open() on. The last member, so destroyed first: without finish() (the run failed), what
+  // is queued is dropped and the frame being drawn completes before anything it uses goes.
+  std::unique_ptr<render::OrderedWorker<FrameJob>> drawer;
+
+  void startDrawer() {
+    renderer->release();  // bound next on the render thread; released there again at its end, for the figures
+    drawer = std::make_unique<render::OrderedWorker<FrameJob>>(
+        kQueuedFrames, [this](FrameJob& job) { draw(job); }, [this] { renderer->release(); });
+  }
+
+  void draw(const FrameJob& job) {
+    const render::Image& img = renderer->render(job.scene);
+    if (job.snapshot) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06ld.png", job.k);
+      render::writePng((dir / "snapshots" / name).string(), img);
+    }
+    if (video) video->addFrame(img);
+  }
+
+  void enqueue(FrameJob job) {
+    try {
+      drawer->push(std::move(job));
+    } catch (const std::logic_error&) {
+      throw render::RenderError("frame after the frame sink finished");
+    }
+  }
+
+
+  // The scenario's renderer; `frames` adds what only the frames need (anti-aliasing, the scenario's meshes),
+  // not the standalone figures.
+  static render::RendererConfig config(const scenario::Scenario& sc, const fs::path& data_dir, bool frames) {
+    render::RendererConfig rc;
+    rc.width = sc.render.width;
+    rc.height = sc.render.height;
+    // llvmpipe has 4x MSAA only (a request for 2 gives 4: docs/render.md).
+    rc.msaa_samples = frames && sc.render.antialiasing == "msaa" ? 4 : 0;
+    rc.fxaa = frames && sc.render.antialiasing == "fxaa";
+    rc.fps = sc.render.fps;
+    rc.shader_dir = (data_dir / "shaders").string();
+    rc.mesh_dir = (data_dir / "assets" / "meshes").string();
+    rc.font_path = sc.render.font_path;
+    rc.font_size_px = static_cast<float>(sc.render.font_size_px);
+    for (const auto* m : {&sc.render.base_mesh, &sc.render.target_mesh})
+      if (frames && !m->path.empty()) rc.preload_meshes.emplace_back(m->where, m->path);
+    return rc;
+  }
+
+  // Start-up failures name the scenario key or data folder behind the resolved path in the message.
+  static void start(std::optional<render::Renderer>& r, const render::RendererConfig& rc, const fs::path& data_dir) {
+    try {
+      r.emplace(rc);
+    } catch (const render::RenderError& e) {
+      throw render::RenderError(std::string("renderer start-up failed (render.font = ") + rc.font_path +
+                                "; shaders in " + rc.shader_dir + ", meshes in " + rc.mesh_dir +
+                                ", from CCSIM_DATA_DIR or the source tree " + data_dir.string() + "): " + e.what());
+    }
+  }
+
+  Drawer(const scenario::Scenario& sc, std::vector<std::string> cols, const fs::path& dd)
+      : s(sc), columns(std::move(cols)), data_dir(dd), store(columns) {
+    start(renderer, config(sc, data_dir, true), data_dir);
+    for (double t : sc.outputs.snapshot_times_s) snapshot_frames.insert(std::lround(t * sc.render.fps));
+    const double row_period_s = sc.outputs.telemetry_every_ticks / sc.controller.manipulator_rate_hz;
+    const double expected_rows = sc.simulation.duration_s / row_period_s;
+    live_stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(expected_rows / kLivePanelPoints)));
+  }
+
+  std::vector<render::PlotPanel> livePanels(double t_s) const {
+    std::vector<render::PlotPanel> out;
+    const auto W = static_cast<float>(s.render.width), H = static_cast<float>(s.render.height);
+    for (const auto& spec : s.render.panels) {
+      PanelOptions o;
+      o.t_end_s = t_s;
+      o.window_s = spec.window_s;
+      o.stride = live_stride;
+      render::PlotPanel p = makePanel(spec.plot, store, o);
+      p.x_px = std::round(static_cast<float>(spec.rect[0]) * W);
+      p.y_px = std::round(static_cast<float>(spec.rect[1]) * H);
+      p.width_px = std::round(static_cast<float>(spec.rect[2]) * W);
+      p.height_px = std::round(static_cast<float>(spec.rect[3]) * H);
+      p.font_scale = 0.85f;
+      if (spec.window_s <= 0) {  // the whole run's time axis from the start: the curve grows into it
+        p.x_min = 0;
+        p.x_max = s.simulation.duration_s;
+      }
+      p.cursor_x = t_s;
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
+
+  std::string phaseText(const FrameInfo& info) const {
+    if (store.rows() == 0) return info.phase;
+    const double phase = store.last("phase", NAN);
+    if (std::isfinite(phase)) return phase >= 0.5 ? "contact" : "free space";
+    if (store.last("contact_force_N", 0.0) > 0.0) return "contact";
+    return info.phase;
+  }
+
+  // Top-down, framing the chaser's and target's start and the whole EE path (like the paper's photos).
+  render::Camera fig8Camera() const {
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    auto grow = [&](double x, double y, double r) {
+      lo[0] = std::min(lo[0], x - r);
+      lo[1] = std::min(lo[1], y - r);
+      hi[0] = std::max(hi[0], x + r);
+      hi[1] = std::max(hi[1], y + r);
+    };
+    for (const auto& st : {states.front(), states.back()}) {
+      grow(st.base.position_m[0], st.base.position_m[1], 0.75 * std::hypot(s.system.base.size_m[0], s.system.base.size_m[1]));
+      grow(st.target.position_m[0], st.target.position_m[1],
+           0.75 * std::hypot(s.system.target.size_m[0], s.system.target.size_m[1]));
+    }
+    for (const auto& p : ee_path) grow(p[0], p[1], 0.1);
+    render::Camera cam;
+    cam.fov_y_deg = s.render.camera.fov_y_deg;
+    const double aspect = static_cast<double>(s.render.width) / s.render.height;
+    const double half_h = 0.5 * std::max(hi[1] - lo[1], (hi[0] - lo[0]) / aspect) + 0.1;
+    const double dist = half_h / std::tan(cam.fov_y_deg * M_PI / 360.0);
+    const double cx = 0.5 * (lo[0] + hi[0]), cy = 0.5 * (lo[1] + hi[1]);
+    cam.eye_m = {cx, cy, dist};
+    cam.target_m = {cx, cy, 0};
+    cam.up = {0, 1, 0};
+    return cam;
+  }
+
+  void writeFig8() {
+    if (states.empty()) return;
+    Fig8Times times;
+    if (s.outputs.fig8_times_s.size() == 3) {
+      times.t_s = {s.outputs.fig8_times_s[0], s.outputs.fig8_times_s[1], s.outputs.fig8_times_s[2]};
+      times.source = "scenario";
+    } else {
+      times = fig8Times(store, s.simulation.duration_s);
+    }
+    static constexpr std::array<const char*, 3> kLabels{"(a) initial position", "(b) free-space motion", "(c) contact"};
+    std::vector<render::Image> parts;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const long k = std::clamp<long>(std::lround(times.t_s[i] * s.render.fps), 0, static_cast<long>(states.size()) - 1);
+      const plant::PlantState& st = states[static_cast<std::size_t>(k)];
+      render::SceneSnapshot scene = buildScene(s, st, {kLabels[i], fmtTime(st.t_s)});
+      if (s.render.camera.keyframes.empty() && s.render.camera.preset != "custom") scene.camera = fig8Camera();
+      render::ScenePolyline whole;
+      for (const auto& p : ee_path) whole.points_m.push_back(p);
+      whole.color_rgba = {kPathRgba[0], kPathRgba[1], kPathRgba[2], 0.30f};
+      whole.width_px = 2.0f;
+      render::ScenePolyline done;
+      done.points_m.assign(ee_path.begin(), ee_path.begin() + k + 1);
+      done.color_rgba = kPathRgba;
+      done.width_px = 3.0f;
+      scene.polylines.push_back(std::move(whole));
+      scene.polylines.push_back(std::move(done));
+      parts.push_back(renderer->render(scene));
+    }
+    render::writePng((dir / "fig8.png").string(), hconcat(parts, std::max(4, s.render.width / 160)));
+  }
+
+  void writePlots() {
+    const int w = s.outputs.plot_size_px[0], h = s.outputs.plot_size_px[1];
+    render::RendererConfig rc = config(s, data_dir, false);
+    rc.width = w;
+    rc.height = h;
+    rc.font_size_px = std::clamp(std::round(static_cast<float>(std::min(w, static_cast<int>(h * 1.6))) / 64.0f), 11.0f, 48.0f);
+    std::optional<render::Renderer> plots;
+    start(plots, rc, data_dir);
+    for (const Figure& f : paperFigures(store, w, h, rc.font_size_px)) {
+      const render::Image& img = plots->renderPlots(f.panels, kPaperRgb, {f.title});
+      render::writePng((dir / "plots" / f.file).string(), img);
+    }
+  }
+};
+
+class DrawerBackend final : public FrameBackend {
+ public:
+  DrawerBackend(const scenario::Scenario& s, std::vector<std::string> columns, const fs::path& data_dir)
+      : impl_(std::make_unique<Drawer>(s, std::move(columns), data_dir)) {}
+  void open(const fs::path& dir) override;
+  void record(const std::vector<double>& row) override;
+  void frame(long k, const plant::PlantState& state, const FrameInfo& info) override;
+  void finish() override;
+
+ private:
+  std::unique_ptr<Drawer> impl_;
+};
+
+void DrawerBackend::open(const fs::path& dir) {
+  impl_->dir = dir;
+  const auto& s = impl_->s;
+  if (s.outputs.snapshot_every_frames > 0 || !s.outputs.snapshot_times_s.empty())
+    fs::create_directories(dir / "snapshots");
+  if (s.outputs.plots) fs::create_directories(dir / "plots");
+  if (s.outputs.video) {
+    render::VideoConfig vc;
+    vc.width = s.render.width;
+    vc.height = s.render.height;
+    vc.fps = s.render.fps;
+    vc.crf = s.outputs.video_crf;
+    vc.preset = s.outputs.video_preset;
+    vc.threads = s.outputs.video_threads;
+    impl_->video = std::make_unique<render::VideoWriter>((dir / "video.mp4").string(), vc);
+  }
+  impl_->startDrawer();
+}
+
+void DrawerBackend::record(const std::vector<double>& row) {
+  impl_->store.add(row);
+}
+
+void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& info) {
+  auto& m = *impl_;
+  const auto& s = m.s;
+  m.controller = info.controller;
+  m.ee_path.push_back({st.ee.position_m[0], st.ee.position_m[1], kPathZ_m});
+  if (s.outputs.fig8) m.states.push_back(st);
+  std::vector<std::string> caption;
+  if (s.render.caption)
+    caption = {std::string("ccsim ") + kVersion + "  |  " + s.name, fmtTime(st.t_s), "controller: " + info.controller,
+               "phase: " + m.phaseText(info)};
+  render::SceneSnapshot scene = buildScene(s, st, std::move(caption));
+  if (s.render.ee_path && m.ee_path.size() >= 2) {
+    render::ScenePolyline path;
+    path.points_m = m.ee_path;
+    path.color_rgba = kPathRgba;
+    path.width_px = 2.5f;
+    scene.polylines.push_back(std::move(path));
+  }
+  scene.panels = m.livePanels(st.t_s);
+  const bool every = s.outputs.snapshot_every_frames > 0 && k % s.outputs.snapshot_every_frames == 0;
+  m.enqueue(FrameJob{k, std::move(scene), every || m.snapshot_frames.count(k) > 0});
+}
+
+void DrawerBackend::finish() {
+  auto& m = *impl_;
+  if (m.drawer) m.drawer->finish();  // draws what is queued; rethrows a drawing failure
+  if (m.video) m.video->finish();
+  if (m.s.outputs.fig8) m.writeFig8();
+  if (m.s.outputs.plots) m.writePlots();
+}
+
+}  // namespace
+}  // namespace ccsim::sim
+
+// The module's one entry point (FrameSink looks it up by this name): starts the renderer, which throws
+// render::RenderError before any output exists.
+extern "C" __attribute__((visibility("default"))) ccsim::sim::FrameBackend* ccsim_make_frame_backend(
+    const ccsim::scenario::Scenario& s, std::vector<std::string> columns, const std::filesystem::path& data_dir) {
+  return new ccsim::sim::DrawerBackend(s, std::move(columns), data_dir);
+}
