@@ -40,9 +40,7 @@ class OsMesaContext final : public GlContext {
   // under load (a call through a bad pointer inside it; seen in parallel test runs, also after unbinding
   // first). The Renderer deletes its GL objects before this runs; what the context itself holds is
   // reclaimed with the process. Recycling contexts instead leaked GL state between renderers.
-  ~OsMesaContext() override {
-    if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  }
+  ~OsMesaContext() override { OsMesaContext::release(); }
   OsMesaContext(const OsMesaContext&) = delete;
   OsMesaContext& operator=(const OsMesaContext&) = delete;
 

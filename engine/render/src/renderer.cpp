@@ -88,7 +88,6 @@ struct Renderer::Impl {
 
   std::optional<detail::ShaderProgram> scene_prog, shadow_prog, line_prog, fxaa_prog;
   GLint fxaa_scene = -1, fxaa_texel = -1;
-  std::array<int, 4> aa_rect{};  // x, y, width, height (GL's bottom-up pixels) the FXAA pass covers
   std::array<std::optional<detail::ShaderProgram>, 2> table_progs;  // SHADOW_TAPS 1 and 4
   struct {
     GLint model, normal_matrix, view_proj, light_view_proj, color, to_light, eye, light_rgb, ambient_rgb, specular,
@@ -140,7 +139,9 @@ struct Renderer::Impl {
   // table's grid is anti-aliased in its shader and needs no pass. Empty when there is nothing to filter.
   std::array<int, 4> edgeRect(const Mat4& view_proj, const Vec3& lo, const Vec3& hi,
                               const std::vector<ScenePolyline>& polylines) const;
-  void resolve();            // MSAA target -> single-sampled target (or FXAA in place), which is then bound
+  // MSAA target -> single-sampled target, then FXAA in place over aa_rect (x, y, width, height in GL's bottom-up
+  // pixels; empty: none); the single-sampled target is then bound.
+  void resolve(const std::array<int, 4>& aa_rect);
   void read(double t_s);     // single-sampled target -> image
 };
 
@@ -476,7 +477,7 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   for (const SceneBody& body : scene.bodies) addBody(body);
   for (const SceneBody& body : strip_bodies) addBody(body);
   const bool has_bodies = !scene.bodies.empty() || !strip_bodies.empty();
-  aa_rect = {0, 0, 0, 0};
+  std::array<int, 4> aa_rect{0, 0, 0, 0};
   if (config.fxaa) {
     aa_rect = edgeRect(view_proj, lo, hi, scene.polylines);
     // A tilted camera may see the table's far edge (the quad reaches 20 camera distances from the target):
@@ -663,7 +664,7 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   // for three panels at 720p).
   glDisable(GL_DEPTH_TEST);
   times.scene_ms = lap();
-  resolve();
+  resolve(aa_rect);
   overlay->draw(scene.caption_lines, scene.panels);
   times.overlay_ms = lap();
   read(scene.t_s);
@@ -673,17 +674,16 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
 void Renderer::Impl::renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
                                  const std::vector<std::string>& caption_lines) {
   gl->makeCurrent();
-  aa_rect = {0, 0, 0, 0};  // plots only: ImGui anti-aliases its own drawing
   while (glGetError() != GL_NO_ERROR) {
   }
-  const bool msaa = config.msaa_samples > 1;
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa_fbo : resolve_fbo);
+  // Plots only, straight into the single-sampled target: a plain background needs no multisampling, and ImGui
+  // anti-aliases its own drawing.
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
   glViewport(0, 0, config.width, config.height);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(background_rgb[0], background_rgb[1], background_rgb[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
-  resolve();
   overlay->draw(caption_lines, panels, true);
   read(0.0);
 }
@@ -722,7 +722,7 @@ std::array<int, 4> Renderer::Impl::edgeRect(const Mat4& view_proj, const Vec3& l
   return {ix0, iy0, std::max(0, ix1 - ix0), std::max(0, iy1 - iy0)};
 }
 
-void Renderer::Impl::resolve() {
+void Renderer::Impl::resolve(const std::array<int, 4>& aa_rect) {
   if (config.msaa_samples > 1) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);

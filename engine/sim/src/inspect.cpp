@@ -102,7 +102,7 @@ std::string inspectState(const scenario::Scenario& s, const std::string& state_p
   const std::size_t nw = static_cast<std::size_t>(m.nWheels()), nj = static_cast<std::size_t>(m.nJoints());
   StateReader r(root);
   const bool spatial = m.dimension() == model::Dimension::Spatial;
-  const std::size_t n_lin = spatial ? 3 : 2, n_ang = spatial ? 3 : 1;
+  const auto n_lin = static_cast<std::size_t>(m.nLinear()), n_ang = static_cast<std::size_t>(m.nAngular());
   const Node* base = r.section("base");
   const Node* wheels = nw > 0 ? r.section("wheels") : nullptr;
   const Node* joints = r.section("joints");

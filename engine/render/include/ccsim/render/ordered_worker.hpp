@@ -3,7 +3,8 @@
 // threads of the render pipeline (the frame sink's render thread, the video writer's encoder thread). The
 // producer blocks while `capacity` items wait, so memory stays flat; the worker's first failure is kept and
 // rethrown to the producer at its next push() or at finish(); items the worker is done with can be taken back
-// for reuse (recycled()), so large buffers are not reallocated every time.
+// for reuse (recycled()), so large buffers are not reallocated every time; a worker whose producer never asks for
+// them keeps none.
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -44,6 +45,7 @@ class OrderedWorker {
   // An item the worker has processed, to refill (a default T when there is none).
   T recycled() {
     std::lock_guard lock(mutex_);
+    recycling_ = true;
     if (spare_.empty()) return T{};
     T item = std::move(spare_.back());
     spare_.pop_back();
@@ -88,7 +90,7 @@ class OrderedWorker {
       try {
         process_(item);
         std::lock_guard lock(mutex_);
-        if (spare_.size() < capacity_) spare_.push_back(std::move(item));
+        if (recycling_ && spare_.size() < capacity_) spare_.push_back(std::move(item));
       } catch (...) {
         fail(std::current_exception());
         break;
@@ -111,6 +113,7 @@ class OrderedWorker {
   std::condition_variable work_, space_;
   std::deque<T> queue_;
   std::vector<T> spare_;
+  bool recycling_ = false;  // the producer has asked for a spare: keep them from now on
   bool closing_ = false;
   std::exception_ptr error_;
   std::thread thread_;  // last: started once everything above exists
