@@ -30,12 +30,15 @@ std::string stateJson() {
   return buf;
 }
 
+std::vector<double> numbersOf(const scenario::Node& n) {
+  std::vector<double> v;
+  for (const auto& x : n.items) v.push_back(std::stod(x.scalar));
+  return v;
+}
+
 std::vector<std::vector<double>> matrix(const scenario::Node& n) {
   std::vector<std::vector<double>> m;
-  for (const auto& row : n.items) {
-    m.emplace_back();
-    for (const auto& v : row.items) m.back().push_back(std::stod(v.scalar));
-  }
+  for (const auto& row : n.items) m.push_back(numbersOf(row));
   return m;
 }
 
@@ -119,12 +122,6 @@ TEST(Inspect, BadStateFileNamesLineAndKey) {
 }
 
 namespace {
-
-std::vector<double> numbersOf(const scenario::Node& n) {
-  std::vector<double> v;
-  for (const auto& x : n.items) v.push_back(std::stod(x.scalar));
-  return v;
-}
 
 scenario::Node inspect(const TempDir& dir, const std::string& scenario_rel, const std::string& state_text) {
   const auto state = dir.write("state.json", state_text);
