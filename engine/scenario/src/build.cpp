@@ -126,6 +126,9 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
                          number(panel, "length_m"), number(panel, "thickness_m"), number(panel, "height_m"),
                          integer(panel, "bays"), number(panel, "chord_spacing_m"), vec2(panel, "mount_m"),
                          number(panel, "direction_deg") * kDegToRad, number(panel, "initial_tip_velocity_mps")};
+  const Node& grip = at(sys, "gripper");
+  s.system.gripper = Gripper{flag(grip, "enabled"), number(grip, "closing_time_s"), number(grip, "capture_radius_m"),
+                             number(grip, "capture_angle_deg") * kDegToRad};
   const Node& slosh = at(sys, "slosh");
   s.system.slosh = Slosh{flag(slosh, "enabled"), number(slosh, "mass_kg"), number(slosh, "stiffness_Npm"),
                          number(slosh, "damping_Nspm"), flag(slosh, "included_in_base_mass"),
@@ -160,6 +163,28 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   c.exact_force = flag(ccc, "exact_force");
   c.force_compensation = text(ccc, "force_compensation");
   c.target_acceleration = text(ccc, "target_acceleration");
+  const Node& est = at(ctl, "estimator");
+  s.controller.estimator = EstimatorSpec{text(est, "type"), number(est, "base_bandwidth_radps"),
+                                         number(est, "ee_bandwidth_radps"), number(est, "target_bandwidth_radps"),
+                                         number(est, "wheel_bandwidth_radps")};
+  const Node& rob = at(ctl, "ccc_robust");
+  s.controller.ccc_robust = CccRobustSpec{number(rob, "contact_mass_ratio"), number(rob, "contact_damping_ratio"),
+                                          number(rob, "desired_force_N"), number(rob, "contact_threshold_N"),
+                                          number(rob, "contact_latch_s"), text(rob, "target_acceleration"),
+                                          text(rob, "wheel_torque_hold")};
+  const Node& cap = at(ctl, "capture");
+  auto& cs = s.controller.capture;
+  cs.window_s = cap.find("window_s") ? number(cap, "window_s") : number(at(root, "trajectory"), "capture_window_s");
+  cs.max_normal_speed_mps = number(cap, "max_normal_speed_mps");
+  cs.max_tangential_offset_m = number(cap, "max_tangential_offset_m");
+  cs.stabilise = spec(at(cap, "stabilise"));
+  if (cap.find("hold_joint_angles_deg") != nullptr) {
+    cs.hold_joint_angles_rad = numbers(cap, "hold_joint_angles_deg", kDegToRad);
+    onePerLink(cap, "hold_joint_angles_deg", "controller.capture.hold_joint_angles_deg", cs.hold_joint_angles_rad.size());
+  }
+  cs.hold_motion_s = number(cap, "hold_motion_s");
+  cs.stabilised_speed_mps = number(cap, "stabilised_speed_mps");
+  cs.stabilised_rate_radps = number(cap, "stabilised_rate_dps") * kDegToRad;
   checkRate(ctl, "manipulator_rate_hz", s.simulation.step_s, errors);
   checkRate(ctl, "spacecraft_rate_hz", s.simulation.step_s, errors);
   if (s.controller.spacecraft_rate_hz > s.controller.manipulator_rate_hz)

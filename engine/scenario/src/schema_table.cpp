@@ -179,10 +179,21 @@ Field buildSchema() {
                 "base.mass_kg - m_s, chaser totals as Table I); false: in addition", "true"),
         vec("initial_displacement_m", "initial slosh displacement from the base CoM, base frame (m)", 2, "[0, 0]"),
       }),
+      section("gripper", "the gripper at the EE (docs/plant.md): closed on the controller's command over closing_time_s; "
+              "if the EE tip is then within the capture envelope of the target's contact point it holds the target "
+              "rigidly (a Bullet multibody fixed constraint), otherwise it has closed on nothing", {
+        boolean("enabled", "fit a gripper (its telemetry columns and summary keys appear)", "false"),
+        num("closing_time_s", "time from the close command to closed (s)", "0.2", positive()),
+        num("capture_radius_m", "largest distance of the EE tip from the target's contact point at closure (m)",
+            "0.01", positive()),
+        num("capture_angle_deg", "largest angle of the EE axis from the contact normal at closure (deg)", "10",
+            between(0, 180)),
+      }),
     }, true),
     section("controller", "the control law and its loops", {
-      choice("law", "control law: joint_pd (baseline), mbpd (eqs. 81–84), impedance (85–90), ccc (38–76)",
-             "joint_pd", {"joint_pd", "mbpd", "impedance", "ccc"}),
+      choice("law", "control law: joint_pd (baseline), mbpd (eqs. 81–84), impedance (85–90), ccc (38–76), "
+             "ccc_robust (the CCC for a free target, with capture: docs/control.md)",
+             "joint_pd", {"joint_pd", "mbpd", "impedance", "ccc", "ccc_robust"}),
       num("manipulator_rate_hz", "rate of the joint-torque loop (Hz)", "1000", Range{0.0, 1.0e5, true, false}),
       num("spacecraft_rate_hz", "rate of the wheel-torque (attitude) loop (Hz); slower: torque and attitude held",
           "1000", Range{0.0, 1.0e5, true, false}),
@@ -225,6 +236,50 @@ Field buildSchema() {
         choice("target_acceleration", "ẍ_e,d in contact: none (as written, eq. 76) or from_force (F_ext / m_t, "
                "the free target's acceleration under the push; docs/control.md point 17)", "none",
                {"none", "from_force"}),
+      }),
+      section("estimator", "state estimation between the sensors and the law (docs/estimation.md)", {
+        choice("type", "none (the law sees the readings) or kalman (model-based Kalman filters on the camera poses, "
+               "attitude and gyro, driven by the commanded torques through the controller's model)", "none",
+               {"none", "kalman"}),
+        num("base_bandwidth_radps", "bandwidth of the base position and attitude filters (rad/s)", "10", positive()),
+        num("ee_bandwidth_radps", "bandwidth of the EE pose filters, from which the joint rates follow (rad/s)", "30",
+            positive()),
+        num("target_bandwidth_radps", "bandwidth of the target pose filters (rad/s)", "10", positive()),
+        num("wheel_bandwidth_radps", "bandwidth of the wheel-rate filter (rad/s)", "5", positive()),
+      }),
+      section("ccc_robust", "ccc_robust: the CCC against a free-floating target (docs/control.md, capture); free-space "
+              "gains from ccc.free_space, attitude gains from controller.attitude", {
+        num("contact_mass_ratio", "virtual mass in contact over the believed target mass, m_d / m_t; K_p = 0 and "
+            "ω = sqrt(k_e / m_d)", "2", Range{0.01, 1.0e6, false, false}),
+        num("contact_damping_ratio", "ζ of the relative contact loop", "1.0", positive()),
+        num("desired_force_N", "f_d, the steady contact force (N)", "1.0", nonNegative()),
+        num("contact_threshold_N", "measured |F| at or below this is not contact (N)", "0", nonNegative()),
+        num("contact_latch_s", "contact mode holds this long after |F| falls to the threshold (s)", "0.05",
+            nonNegative()),
+        choice("target_acceleration", "ẍ_e,d in contact: estimate (the estimator's target acceleration, or F/m_t "
+               "without one) or none", "estimate", {"estimate", "none"}),
+        choice("wheel_torque_hold", "the wheel torque held between spacecraft ticks: average (allocated against the "
+               "joint torques' mean over the last hold) or instantaneous (against this tick's, as the ccc)", "average",
+               {"average", "instantaneous"}),
+      }),
+      section("capture", "ccc_robust: when the gripper closes, and the stabilisation after the grasp", {
+        optional(num("window_s", "contact held continuously this long before the close command (s); default "
+                     "trajectory.capture_window_s", "", nonNegative())),
+        num("max_normal_speed_mps", "largest relative normal speed of the EE to the target's face (m/s)", "0.005",
+            positive()),
+        num("max_tangential_offset_m", "largest offset of the EE from the contact point along the face (m)", "0.005",
+            positive()),
+        section("stabilise", "joint loop after the grasp: brings the target to rest relative to the base", {
+          num("natural_frequency_radps", "closed-loop natural frequency (rad/s)", "1.0", positive()),
+          num("damping_ratio", "closed-loop damping ratio", "1.0", positive()),
+        }),
+        optional(numbers("hold_joint_angles_deg", "the joint angles the stack is held in (deg), one per link; "
+                         "default: the pose at the grasp", "", 1, 7, angle_deg)),
+        num("hold_motion_s", "duration of the quintic from the grasp pose to the hold pose (s)", "3", positive()),
+        num("stabilised_speed_mps", "summary: the target's speed relative to the base below which it is at rest (m/s)",
+            "0.001", positive()),
+        num("stabilised_rate_dps", "summary: the target's rate relative to the base below which it is at rest "
+            "(deg/s)", "0.1", positive()),
       }),
     }),
     section("sensors", "what the controller measures (paper Table III, eqs. 77–78; docs/sensors.md)", {

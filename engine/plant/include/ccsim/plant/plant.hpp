@@ -41,6 +41,15 @@ struct PlantState {
   // Fuel slosh (system.slosh.enabled; zero otherwise): the mass relative to the base CoM, base frame.
   std::array<double, 2> slosh_displacement_m{};
   std::array<double, 2> slosh_velocity_mps{};  // rate of the displacement in the base frame
+  // Gripper (system.gripper.enabled; docs/plant.md): 0 open, 1 closing, 2 holding the target (a Bullet multibody
+  // fixed constraint between the last link and the target, frames from the relative pose at closure), 3 closed on
+  // nothing (the target was outside the capture envelope when the fingers closed).
+  int gripper_state = 0;
+  double gripper_closure = 0;                  // 0 open .. 1 closed (linear over system.gripper.closing_time_s)
+  double grasp_time_s = -1;                    // when the constraint engaged (-1: not yet)
+  // The constraint's force and moment on the target (the applied impulses / dt), W; zero unless holding.
+  std::array<double, 2> grasp_force_W_N{};
+  double grasp_torque_Nm = 0;                  // about +z, at the target's CoM
   // Momentum totals include the panel nodes and the slosh mass.
   std::array<double, 2> momentum_Ns{};         // total linear momentum of every body
   double angular_momentum_z_Nms = 0;           // total angular momentum about the world origin

@@ -26,6 +26,15 @@ struct SensorReadings {
   // and its magnitude along the contact normal.
   std::array<double, 2> contact_force_W_N{};
   double contact_force_N = 0;
+  // Gripper (system.gripper.enabled): its finger switches, as on hardware: closure 0 (open) .. 1 (closed), and
+  // whether it holds the target (closed on it) or closed on nothing (missed).
+  double gripper_closure = 0;
+  bool gripper_holding = false;
+  bool gripper_missed = false;
+  // No sensor measures the target's acceleration: 0 from the sensors. A state estimator (engine/estimation) fills
+  // it from the measured contact force and the believed target mass (m/s², rad/s²; W).
+  std::array<double, 2> target_acceleration_mps2{};
+  double target_angular_acceleration_radps2 = 0;
 };
 
 // What the controller commands: reaction-wheel torques (on the wheel, reacting on the base)
@@ -33,6 +42,8 @@ struct SensorReadings {
 struct ActuatorCommand {
   std::vector<double> wheel_torque_Nm;
   std::vector<double> joint_torque_Nm;
+  // Close the gripper (system.gripper.enabled). Latched by the plant: once closing starts it completes.
+  bool gripper_close = false;
 };
 
 }  // namespace ccsim::ports

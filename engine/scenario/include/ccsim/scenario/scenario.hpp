@@ -117,6 +117,16 @@ struct SpatialSystem {
   Vec3 ee_rpy_rad{};
 };
 
+// The gripper at the EE (docs/plant.md): commanded closed by the controller (ActuatorCommand::gripper_close), it
+// closes over closing_time_s; if the EE tip is then within the capture envelope of the target's contact point it
+// holds the target rigidly (a Bullet multibody fixed constraint), otherwise it has closed on nothing.
+struct Gripper {
+  bool enabled = false;
+  double closing_time_s = 0.2;
+  double capture_radius_m = 0.01;      // tip to the target's contact point, at closure
+  double capture_angle_rad = 0.1745;   // EE axis to the contact normal, at closure
+};
+
 struct System {
   std::string dimension = "planar";
   SpatialSystem spatial;
@@ -127,6 +137,7 @@ struct System {
   Contact contact;
   Panel panel;
   Slosh slosh;
+  Gripper gripper;
 };
 
 // A desired second-order error behaviour (ω_n, ζ), from which a law's gains are designed.
@@ -148,6 +159,38 @@ struct CccSpec {
   std::string target_acceleration = "none";
 };
 
+// controller.estimator (docs/estimation.md): between the sensors and the law; none passes the readings through.
+struct EstimatorSpec {
+  std::string type = "none";            // none | kalman
+  double base_bandwidth_radps = 10;     // base position and attitude filters
+  double ee_bandwidth_radps = 30;       // EE pose filters (the joint rates follow from them)
+  double target_bandwidth_radps = 10;   // target pose filters
+  double wheel_bandwidth_radps = 5;     // wheel-rate filter
+};
+
+// controller.ccc_robust (docs/control.md, capture): the CCC with a virtual mass sized against the target.
+struct CccRobustSpec {
+  double contact_mass_ratio = 2;        // m_d = ratio · m_t (believed); K_p = 0, ω = sqrt(k_e / m_d)
+  double contact_damping_ratio = 1;     // ζ of the relative contact loop
+  double desired_force_N = 1;
+  double contact_threshold_N = 0;
+  double contact_latch_s = 0.05;        // contact mode is kept this long after the force falls below threshold
+  std::string target_acceleration = "estimate";   // estimate | none
+  std::string wheel_torque_hold = "average";      // average | instantaneous
+};
+
+// controller.capture: when to close the gripper, and the stabilisation after the grasp.
+struct CaptureSpec {
+  double window_s = 1.0;                // contact held continuously this long (default trajectory.capture_window_s)
+  double max_normal_speed_mps = 0.005;  // relative normal speed of the EE to the target's face
+  double max_tangential_offset_m = 0.005;
+  SecondOrderSpec stabilise{1.0, 1.0};  // the joint loop that brings the target to rest relative to the base
+  std::vector<double> hold_joint_angles_rad;  // the pose the stack is held in (empty: the pose at the grasp)
+  double hold_motion_s = 3.0;           // quintic from the grasp pose to the hold pose
+  double stabilised_speed_mps = 1e-3;   // summary: capture.stabilised_time_s thresholds
+  double stabilised_rate_radps = 1.7453e-3;
+};
+
 struct Controller {
   std::string law = "joint_pd";
   double manipulator_rate_hz = 1000;
@@ -158,6 +201,9 @@ struct Controller {
   SecondOrderSpec impedance{7.5, 1.0};
   double impedance_mass_factor = 2.0;
   CccSpec ccc;
+  EstimatorSpec estimator;
+  CccRobustSpec ccc_robust;
+  CaptureSpec capture;
 };
 
 struct Trajectory {
