@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ccsim/control/capture_law.hpp"
 #include "ccsim/control/task_law.hpp"
 #include "ccsim/control/trajectory.hpp"
 
@@ -68,6 +69,7 @@ void JointPdController::update(const ports::SensorReadings& r, bool spacecraft_t
 
 std::unique_ptr<Controller> makeController(const scenario::Scenario& s) {
   if (s.controller.law == "joint_pd") return std::make_unique<JointPdController>(s);
+  if (s.controller.law == "ccc_robust") return std::make_unique<CaptureController>(s);
   return makeTaskSpaceController(s);
 }
 

@@ -130,22 +130,9 @@ void TaskSpaceController::update(const ports::SensorReadings& r, bool spacecraft
 
 namespace ccsim::control {
 
-scenario::System believedSystem(const scenario::Scenario& s) {
-  // The controller's own description: the scenario's rigid system with its model errors (conditions.uncertainty).
-  // The panel and the slosh are unmodelled: the model has only the rigid bodies.
-  scenario::System b = s.system;
-  const auto& u = s.conditions.uncertainty;
-  b.base.mass_kg *= u.base_mass_factor;
-  b.base.inertia_kgm2 *= u.base_inertia_factor;
-  b.arm.mount_m = {b.arm.mount_m[0] - u.base_com_offset_m[0], b.arm.mount_m[1] - u.base_com_offset_m[1]};
-  b.contact.stiffness_Npm *= u.contact_stiffness_factor;
-  b.contact.damping_Nspm *= u.contact_damping_factor;
-  return b;
-}
-
 std::unique_ptr<Controller> makeTaskSpaceController(const scenario::Scenario& s) {
   const auto& c = s.controller;
-  const scenario::System believed = believedSystem(s);
+  const scenario::System believed = model::believedSystem(s);
   const double k_e = believed.contact.stiffness_Npm, b_e = believed.contact.damping_Nspm;
   TaskLawConfig cfg;
   cfg.path_start_s = s.trajectory.start_s;

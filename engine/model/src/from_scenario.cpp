@@ -96,4 +96,15 @@ Description describe(const scenario::System& system) {
   return d;
 }
 
+scenario::System believedSystem(const scenario::Scenario& s) {
+  scenario::System b = s.system;
+  const auto& u = s.conditions.uncertainty;
+  b.base.mass_kg *= u.base_mass_factor;
+  b.base.inertia_kgm2 *= u.base_inertia_factor;
+  b.arm.mount_m = {b.arm.mount_m[0] - u.base_com_offset_m[0], b.arm.mount_m[1] - u.base_com_offset_m[1]};
+  b.contact.stiffness_Npm *= u.contact_stiffness_factor;
+  b.contact.damping_Nspm *= u.contact_damping_factor;
+  return b;
+}
+
 }  // namespace ccsim::model

@@ -166,11 +166,12 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   const Node& est = at(ctl, "estimator");
   s.controller.estimator = EstimatorSpec{text(est, "type"), number(est, "base_bandwidth_radps"),
                                          number(est, "ee_bandwidth_radps"), number(est, "target_bandwidth_radps"),
-                                         number(est, "wheel_bandwidth_radps")};
+                                         number(est, "wheel_bandwidth_radps"), number(est, "bias_bandwidth_radps")};
   const Node& rob = at(ctl, "ccc_robust");
   s.controller.ccc_robust = CccRobustSpec{number(rob, "contact_mass_ratio"), number(rob, "contact_damping_ratio"),
                                           number(rob, "desired_force_N"), number(rob, "contact_threshold_N"),
-                                          number(rob, "contact_latch_s"), text(rob, "target_acceleration"),
+                                          number(rob, "contact_latch_s"), number(rob, "approach_speed_mps"),
+                                          text(rob, "target_acceleration"),
                                           text(rob, "wheel_torque_hold")};
   const Node& cap = at(ctl, "capture");
   auto& cs = s.controller.capture;

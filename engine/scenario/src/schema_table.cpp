@@ -246,6 +246,8 @@ Field buildSchema() {
             positive()),
         num("target_bandwidth_radps", "bandwidth of the target pose filters (rad/s)", "10", positive()),
         num("wheel_bandwidth_radps", "bandwidth of the wheel-rate filter (rad/s)", "5", positive()),
+        num("bias_bandwidth_radps", "bandwidth of the EE filters' acceleration-bias state, which learns the model's "
+            "persistent acceleration error (rad/s)", "5", positive()),
       }),
       section("ccc_robust", "ccc_robust: the CCC against a free-floating target (docs/control.md, capture); free-space "
               "gains from ccc.free_space, attitude gains from controller.attitude", {
@@ -256,6 +258,8 @@ Field buildSchema() {
         num("contact_threshold_N", "measured |F| at or below this is not contact (N)", "0", nonNegative()),
         num("contact_latch_s", "contact mode holds this long after |F| falls to the threshold (s)", "0.05",
             nonNegative()),
+        num("approach_speed_mps", "final approach, from the end of the path to the touch: the EE's speed towards the "
+            "target's face along the normal, relative to the target (m/s)", "3.0e-4", nonNegative()),
         choice("target_acceleration", "ẍ_e,d in contact: estimate (the estimator's target acceleration, or F/m_t "
                "without one) or none", "estimate", {"estimate", "none"}),
         choice("wheel_torque_hold", "the wheel torque held between spacecraft ticks: average (allocated against the "

@@ -174,7 +174,12 @@ struct Drawer {
   std::string phaseText(const FrameInfo& info) const {
     if (store.rows() == 0) return info.phase;
     const double phase = store.last("phase", NAN);
-    if (std::isfinite(phase)) return phase >= 0.5 ? "contact" : "free space";
+    // 0 free space, 1 contact; ccc_robust also 2 grasping, 3 captured, 4 missed (docs/outputs.md).
+    if (std::isfinite(phase)) {
+      static const char* const kNames[] = {"free space", "contact", "grasping", "captured", "missed"};
+      const long k = std::lround(phase);
+      return kNames[k < 0 ? 0 : (k > 4 ? 4 : k)];
+    }
     if (store.last("contact_force_N", 0.0) > 0.0) return "contact";
     return info.phase;
   }

@@ -193,7 +193,7 @@ Fig8Times fig8Times(const TelemetryStore& store, double duration_s) {
       for (std::size_t i = 0; i < ph->size(); ++i) {
         if (first == ph->size()) {
           if ((*ph)[i] >= 0.5f) first = i;
-        } else if ((*ph)[i] < 0.5f) {
+        } else if ((*ph)[i] < 0.5f || (*ph)[i] >= 1.5f) {  // contact is phase 1 (2.. grasping, captured)
           last = i;
           break;
         }

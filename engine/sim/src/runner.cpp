@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "ccsim/control/controller.hpp"
+#include "ccsim/estimation/estimator.hpp"
 #include "ccsim/plant/plant.hpp"
 #include "ccsim/sensors/sensors.hpp"
 #include "ccsim/sim/frame_sink.hpp"
@@ -60,12 +61,24 @@ class Row {
 };
 
 // The columns of telemetry.csv (docs/outputs.md). Which ones exist depends on the law and the system.
+// The target's motion relative to the base (W): speed of its CoM against the base's rigid motion, and rate.
+double relativeSpeed(const plant::PlantState& st) {
+  const double rx = st.target.position_m[0] - st.base.position_m[0], ry = st.target.position_m[1] - st.base.position_m[1];
+  const double vx = st.target_velocity_mps[0] - st.base_velocity_mps[0] + st.base_rate_radps * ry;
+  const double vy = st.target_velocity_mps[1] - st.base_velocity_mps[1] - st.base_rate_radps * rx;
+  return std::hypot(vx, vy);
+}
+double relativeRate(const plant::PlantState& st) { return st.target_rate_radps - st.base_rate_radps; }
+
+// seen: what the law saw (the estimate when controller.estimator is on, else the readings).
 void fillRow(Row& row, const scenario::Scenario& s, const plant::PlantState& st, const ports::SensorReadings& meas,
-             const ports::ActuatorCommand& cmd, const control::ControlTargets& tg, bool task_law) {
+             const ports::SensorReadings& seen, const ports::ActuatorCommand& cmd, const control::ControlTargets& tg,
+             bool task_law) {
   const double attitude_error = std::remainder(st.base.angle_rad - s.system.base.angle_rad, 2 * M_PI);
+  const bool capture_law = s.controller.law == "ccc_robust";
   row.begin();
   row.add("t_s", st.t_s);
-  row.add("phase", tg.contact_weight > 0.5 ? 1.0 : 0.0);
+  row.add("phase", capture_law ? static_cast<double>(tg.phase) : (tg.contact_weight > 0.5 ? 1.0 : 0.0));
   row.add("base_x_m", st.base.position_m[0]);
   row.add("base_y_m", st.base.position_m[1]);
   row.add("base_angle_deg", st.base.angle_rad * kRadToDeg);
@@ -104,6 +117,23 @@ void fillRow(Row& row, const scenario::Scenario& s, const plant::PlantState& st,
   row.add("momentum_x_Ns", st.momentum_Ns[0]);
   row.add("momentum_y_Ns", st.momentum_Ns[1]);
   row.add("angular_momentum_z_Nms", st.angular_momentum_z_Nms);
+  if (s.system.gripper.enabled) {
+    row.add("gripper_closure", st.gripper_closure);
+    row.add("grasp_force_x_N", st.grasp_force_W_N[0]);
+    row.add("grasp_force_y_N", st.grasp_force_W_N[1]);
+    row.add("grasp_torque_Nm", st.grasp_torque_Nm);
+    row.add("target_relative_speed_mps", relativeSpeed(st));
+    row.add("target_relative_rate_dps", relativeRate(st) * kRadToDeg);
+  }
+  if (s.controller.estimator.type != "none") {  // the joint rates: true, as measured (eq. 77), as estimated
+    for (std::size_t j = 0; j < n; ++j) {
+      row.add("qdot", j + 1, "_radps", st.joint_rate_radps[j]);
+      row.add("qdot", j + 1, "_measured_radps", meas.joint_rate_radps[j]);
+      row.add("qdot", j + 1, "_estimated_radps", seen.joint_rate_radps[j]);
+    }
+    row.add("target_ax_estimated_mps2", seen.target_acceleration_mps2[0]);
+    row.add("target_ay_estimated_mps2", seen.target_acceleration_mps2[1]);
+  }
 }
 
 // Contact metrics from the true force, every plant step (summary.json's contact.*).
@@ -115,10 +145,11 @@ struct ContactMetrics {
   double final_sum = 0;
   long final_count = 0;
 
-  void observe(double t, double force_N, double dt, double final_window_start_s) {
+  // held: the gripper holds the target; a separation of the face under its load is then no loss.
+  void observe(double t, double force_N, double dt, double final_window_start_s, bool held = false) {
     const bool now = force_N > 0;
     if (now && first_time_s < 0) first_time_s = t;
-    if (touching && !now) ++losses;
+    if (touching && !now && !held) ++losses;
     if (now && !touching) streak_start_s = t - dt;
     if (now) {
       duration_s += dt;
@@ -168,6 +199,19 @@ std::string phaseText(double t, const scenario::Trajectory& tr) {
   return "holding";
 }
 
+// The capture's metrics (summary.json capture.*), from the true state at control ticks.
+struct CaptureMetrics {
+  double grasp_time_s = -1, peak_grasp_force_N = 0, rest_since_s = -1;
+  void observe(const plant::PlantState& st, const scenario::CaptureSpec& c) {
+    if (st.gripper_state != 2) return;
+    if (grasp_time_s < 0) grasp_time_s = st.grasp_time_s;
+    peak_grasp_force_N = std::max(peak_grasp_force_N, std::hypot(st.grasp_force_W_N[0], st.grasp_force_W_N[1]));
+    const bool at_rest = relativeSpeed(st) < c.stabilised_speed_mps && std::fabs(relativeRate(st)) < c.stabilised_rate_radps;
+    if (!at_rest) rest_since_s = -1;
+    else if (rest_since_s < 0) rest_since_s = st.t_s;
+  }
+};
+
 void writeText(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -195,6 +239,8 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   plant::Plant plant(s);
   sensors::Sensors sensors(s);
   auto controller = control::makeController(s);
+  auto estimator = estimation::makeEstimator(s);  // nullptr: the law sees the readings
+  ports::SensorReadings estimate;
   const bool rendering = opt.render && s.render.enabled;
   const bool task_law = s.controller.law != "joint_pd";
   ports::SensorReadings readings;
@@ -203,7 +249,9 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   sensors::Sensors::exact(plant.state(), readings);
   command.wheel_torque_Nm.assign(s.system.wheels.size(), 0.0);
   command.joint_torque_Nm.assign(s.system.arm.links.size(), 0.0);
-  fillRow(row, s, plant.state(), readings, command, controller->targets(), task_law);  // names the columns
+  if (estimator) estimate = readings;
+  fillRow(row, s, plant.state(), readings, estimator ? estimate : readings, command, controller->targets(),
+          task_law);  // names the columns
   row.endNaming();
   const auto& columns = row.names();
   // The staging directory outlives the frame sink: on a failure the sink's render thread stops before the
@@ -234,6 +282,8 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   long next_frame = 0;
   auto frameTime = [&](long j) { return static_cast<double>(j) / s.render.fps; };
   auto info = [&](double t) { return FrameInfo{law, phaseText(t, s.trajectory)}; };
+  CaptureMetrics capture;
+  bool held = false;  // the gripper holds the target (seen at the last control tick)
   if (n_frames > 0) frames.frame(next_frame++, plant.state(), info(0.0));
   plant::PlantState previous;
   long tick = 0;
@@ -246,10 +296,17 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
       metrics.observe(st, attitude_error_deg);
       const bool spacecraft_tick = k % sc_every == 0;
       sensors.sample(st, spacecraft_tick, readings);
-      controller->update(readings, spacecraft_tick, command);
+      // The estimator sees the readings and the command held since the last tick; the law sees its estimate.
+      if (estimator) estimator->update(readings, command, spacecraft_tick, estimate);
+      const ports::SensorReadings& seen = estimator ? estimate : readings;
+      controller->update(seen, spacecraft_tick, command);
       plant.setCommand(command);
+      if (s.system.gripper.enabled) {
+        capture.observe(st, s.controller.capture);
+        held = st.gripper_state == 2;
+      }
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
-        fillRow(row, s, st, readings, command, controller->targets(), task_law);
+        fillRow(row, s, st, readings, seen, command, controller->targets(), task_law);
         csv.row(row.values());
         frames.record(row.values());
       }
@@ -266,7 +323,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
     if (next_frame < n_frames && frameTime(next_frame) <= static_cast<double>(k + 1) * dt + 1e-12)
       previous = plant.state();
     plant.step();
-    contact.observe(plant.time_s(), plant.contactForce_N(), dt, s.simulation.duration_s - 1.0);
+    contact.observe(plant.time_s(), plant.contactForce_N(), dt, s.simulation.duration_s - 1.0, held);
     progress.update(plant.time_s());
     // Frames whose time falls in (t_prev, t_now]: the state at exactly j / fps.
     while (next_frame < n_frames) {
@@ -317,6 +374,19 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   summary.set("contact.longest_hold_s", contact.longest_streak_s);
   summary.set("contact.capture_window_s", s.trajectory.capture_window_s);
   summary.set("contact.held_capture_window", touched && contact.longest_streak_s >= s.trajectory.capture_window_s);
+  if (s.system.gripper.enabled) {
+    capture.observe(final_state, s.controller.capture);
+    const bool grasped = capture.grasp_time_s >= 0;
+    summary.set("capture.grasped", grasped);
+    summary.set("capture.grasp_time_s", grasped ? capture.grasp_time_s : std::nan(""));
+    summary.set("capture.contact_before_grasp_s",
+                grasped && touched ? capture.grasp_time_s - contact.first_time_s : std::nan(""));
+    summary.set("capture.peak_grasp_force_N", capture.peak_grasp_force_N);
+    summary.set("capture.stabilised_time_s",
+                grasped && capture.rest_since_s >= 0 ? capture.rest_since_s - capture.grasp_time_s : std::nan(""));
+    summary.set("capture.final_relative_speed_mps", relativeSpeed(final_state));
+    summary.set("capture.final_relative_rate_dps", std::fabs(relativeRate(final_state)) * kRadToDeg);
+  }
   summary.set("render.frames", rendering ? next_frame : 0L);
   summary.set("render.video", rendering && s.outputs.video);
   writeText(out.staging() / "summary.json", summary.dump());

@@ -18,6 +18,9 @@ struct ControlTargets {
   std::vector<double> ee_error;         // e_e = x_e − x_e,d as the controller measured it
   double contact_weight = 0;            // w2 of eq. 75 (0 free space … 1 contact)
   double desired_force_N = 0;           // |F_des| of eq. 66
+  // The law's own phase (ccc_robust; docs/control.md): 0 free space (path and final approach), 1 contact,
+  // 2 grasping (the close command sent), 3 captured (the gripper holds; stabilisation), 4 missed (closed on nothing).
+  int phase = 0;
 };
 
 class Controller {

@@ -70,10 +70,6 @@ class TaskSpaceController final : public Controller {
   TaskCore core_;  // e, u, Q_contr and the allocation (dimension-generic)
 };
 
-// The system as the controller believes it: the scenario's rigid system with conditions.uncertainty applied
-// (base mass and inertia factors, CoM offset, contact k_e and b_e factors).
-scenario::System believedSystem(const scenario::Scenario& s);
-
 // Builds a task-space law from the scenario (controller.law = mbpd, impedance or ccc).
 std::unique_ptr<Controller> makeTaskSpaceController(const scenario::Scenario& s);
 

@@ -9,4 +9,9 @@ namespace ccsim::model {
 
 Description describe(const scenario::System& system);
 
+// The system as the controller (and its estimator) believes it: the scenario's rigid system with
+// conditions.uncertainty applied (base mass and inertia factors, CoM offset, contact k_e and b_e factors).
+// The panel and the slosh are unmodelled: the model has only the rigid bodies.
+scenario::System believedSystem(const scenario::Scenario& s);
+
 }  // namespace ccsim::model

@@ -166,6 +166,7 @@ struct EstimatorSpec {
   double ee_bandwidth_radps = 30;       // EE pose filters (the joint rates follow from them)
   double target_bandwidth_radps = 10;   // target pose filters
   double wheel_bandwidth_radps = 5;     // wheel-rate filter
+  double bias_bandwidth_radps = 5;      // the EE filters' acceleration-bias state (the model's persistent error)
 };
 
 // controller.ccc_robust (docs/control.md, capture): the CCC with a virtual mass sized against the target.
@@ -175,6 +176,7 @@ struct CccRobustSpec {
   double desired_force_N = 1;
   double contact_threshold_N = 0;
   double contact_latch_s = 0.05;        // contact mode is kept this long after the force falls below threshold
+  double approach_speed_mps = 3e-4;     // final approach after the path: EE speed along the normal, relative
   std::string target_acceleration = "estimate";   // estimate | none
   std::string wheel_torque_hold = "average";      // average | instantaneous
 };

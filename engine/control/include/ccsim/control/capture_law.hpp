@@ -1,0 +1,78 @@
+#pragma once
+// ccc_robust: the CCC against a free-floating target, through to the capture (docs/control.md, "Capture").
+// Phases: the quintic path in free space (the CCC's free-space law, eqs. 38–60), a final approach at a set speed
+// relative to the target's face, contact with a virtual mass sized against the target's mass, the grasp decision,
+// and after the gripper holds, the stabilisation of the stack. The paper's laws (task_law.hpp) are untouched.
+//
+// Contact (planar), in the target's contact frame (n into the target, t along the face):
+//   normal  u_n = a_c·n + (−K_dn (ė_n − v_app) − F_n + f_d) / m_n,   m_n = ratio · m_t, K_pn = 0, ω_n = √(k_e/m_n),
+//           K_dn = 2 ζ ω_n m_n − b_e (the eq. 67–70 design at the smallest mass for that ω: the wall force is f_d);
+//   tangent u_t = a_c·t − k_d ė_t − k_p e_t, angle u_θ = α_t − k_d ė_θ − k_p e_θ (unit mass, ccc.contact's ω, ζ);
+//   Q_contr = M̄* u + c̄* + J̄e*ᵀ F_ext (the force cancelled, point 16), allocated as eq. 51.
+// a_c: the target contact point's acceleration (the estimator's, from the measured force and the believed mass).
+// Everything is sized in the constructor; the grasp builds the stack's model once.
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+
+#include "ccsim/control/controller.hpp"
+#include "ccsim/control/gains.hpp"
+#include "ccsim/control/task_core.hpp"
+#include "ccsim/model/model.hpp"
+
+namespace ccsim::control {
+
+// The designed contact gains along the normal (m_n, K_dn, K_pn = 0) for a believed target mass and contact.
+ImpedanceGains robustContactGains(double mass_ratio, double damping_ratio, double target_mass_kg, double k_e,
+                                  double b_e);
+
+class CaptureController final : public Controller {
+ public:
+  explicit CaptureController(const scenario::Scenario& s);
+  void update(const ports::SensorReadings& readings, bool spacecraft_tick, ports::ActuatorCommand& out) override;
+  const ControlTargets& targets() const override { return targets_; }
+  std::string name() const override { return "ccc_robust"; }
+  const ImpedanceGains& normalGains() const { return normal_; }
+
+ private:
+  enum Phase { Free = 0, Contact = 1, Grasping = 2, Captured = 3, Missed = 4 };
+  void contactLaw(const ports::SensorReadings& r, bool touching);
+  void freeLaw(const ports::SensorReadings& r);
+  void allocate(const model::Data& d, bool spacecraft_tick);
+  void startStabilisation(const ports::SensorReadings& r);
+  void stabilise(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out);
+
+  scenario::System believed_;
+  scenario::CaptureSpec capture_;
+  scenario::Trajectory path_;
+  model::Model model_;
+  model::Data data_;
+  model::State state_;
+  ControlTargets targets_;
+  Phase phase_ = Free;
+  bool started_ = false, approaching_ = false;
+  double theta_b_d_ = 0;
+  Eigen::Vector3d x_in_, goal_;
+  // Gains.
+  ImpedanceGains attitude_, free_, normal_, tangent_;
+  double f_d_, threshold_, latch_s_, v_app_, target_mass_kg_, target_inertia_kgm2_;
+  bool use_target_accel_, average_hold_;
+  Eigen::Vector2d contact_point_T_, contact_normal_T_;
+  double contact_angle_offset_;
+  // Contact detection and the grasp condition.
+  double last_touch_s_ = -1, streak_start_s_ = -1;
+  // Per tick.
+  Eigen::VectorXd z_, z_dot_, v_q_, u_, q_contr_, q_c_, force_, held_tau_rw_, tau_sum_, tau_mean_, rhs_, tau_, x_d_;
+  Eigen::VectorXd e_;
+  long hold_ticks_ = 0;
+  Allocator full_alloc_, joint_alloc_;
+  // After the grasp: the stack's model (the target on the last link, as believed) and the EE pose relative to the
+  // base to hold (from the grasp's to the hold pose's), tracked with the MBPD structure on the stack's dynamics.
+  std::unique_ptr<model::Model> stack_;
+  std::unique_ptr<model::Data> stack_data_;
+  Eigen::Vector3d rel_grasp_, rel_hold_;
+  ImpedanceGains stabilise_;
+  double grasp_s_ = 0;
+};
+
+}  // namespace ccsim::control

@@ -1,0 +1,329 @@
+#include "ccsim/control/capture_law.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "ccsim/control/trajectory.hpp"
+#include "ccsim/model/from_scenario.hpp"
+#include "ccsim/model/payload.hpp"
+
+namespace ccsim::control {
+namespace {
+
+Eigen::Vector2d rotate(double angle_rad, const Eigen::Vector2d& v) {
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+}  // namespace
+
+ImpedanceGains robustContactGains(double mass_ratio, double damping_ratio, double target_mass_kg, double k_e,
+                                  double b_e) {
+  ImpedanceGains g;
+  g.m_d = mass_ratio * target_mass_kg;
+  const double wn = std::sqrt(k_e / g.m_d);
+  g.k_p = 0;  // ω_n² m_d − k_e at the smallest mass for ω_n
+  g.k_d = std::max(0.0, 2 * damping_ratio * wn * g.m_d - b_e);
+  return g;
+}
+
+CaptureController::CaptureController(const scenario::Scenario& s)
+    : believed_(model::believedSystem(s)),
+      capture_(s.controller.capture),
+      path_(s.trajectory),
+      model_(model::Model::build(model::describe(believed_))),
+      data_(model_),
+      full_alloc_(model_.nControlled(), model_.nActuators()),
+      joint_alloc_(model_.nTask(), model_.nJoints()) {
+  if (model_.dimension() != model::Dimension::Planar)
+    throw std::invalid_argument("ccc_robust: wired for planar systems");
+  const auto& c = s.controller;
+  const auto& rob = c.ccc_robust;
+  attitude_ = pdGains(c.attitude.damping_ratio, c.attitude.natural_frequency_radps);
+  free_ = freeSpaceGains(c.ccc.free_space.damping_ratio, c.ccc.free_space.natural_frequency_radps,
+                         c.ccc.free_space_mass_kg);
+  target_mass_kg_ = believed_.target.mass_kg;
+  target_inertia_kgm2_ = believed_.target.inertia_kgm2;
+  normal_ = robustContactGains(rob.contact_mass_ratio, rob.contact_damping_ratio, target_mass_kg_,
+                               believed_.contact.stiffness_Npm, believed_.contact.damping_Nspm);
+  tangent_ = pdGains(c.ccc.contact.damping_ratio, c.ccc.contact.natural_frequency_radps);
+  f_d_ = rob.desired_force_N;
+  threshold_ = rob.contact_threshold_N;
+  latch_s_ = rob.contact_latch_s;
+  v_app_ = rob.approach_speed_mps;
+  use_target_accel_ = rob.target_acceleration == "estimate";
+  average_hold_ = rob.wheel_torque_hold == "average";
+  contact_point_T_ = Eigen::Vector2d(believed_.target.contact_point_m[0], believed_.target.contact_point_m[1]);
+  contact_normal_T_ = Eigen::Vector2d(believed_.target.contact_normal[0], believed_.target.contact_normal[1]);
+  contact_angle_offset_ = s.trajectory.ee_goal_angle_rad - s.system.target.angle_rad;
+  goal_ = Eigen::Vector3d(s.trajectory.ee_goal_m[0], s.trajectory.ee_goal_m[1], s.trajectory.ee_goal_angle_rad);
+
+  const int nz = model_.nControlled(), nt = model_.nTask(), nw = model_.nWheels(), nj = model_.nJoints();
+  for (Eigen::VectorXd* v : {&z_, &z_dot_, &u_, &q_contr_, &e_}) v->setZero(nz);
+  x_d_.setZero(nt);
+  v_q_.setZero(model_.nv());
+  q_c_.setZero(model_.nActuators());
+  force_.setZero(nt);
+  held_tau_rw_.setZero(nw);
+  tau_sum_.setZero(nj);
+  tau_mean_.setZero(nj);
+  tau_.setZero(nj);
+  rhs_.setZero(nt);
+  state_.q_rw.setZero(nw);
+  state_.qd_rw.setZero(nw);
+  state_.q.setZero(nj);
+  state_.qd.setZero(nj);
+  targets_.ee_pose.assign(static_cast<std::size_t>(nt), 0.0);
+  targets_.ee_error.assign(static_cast<std::size_t>(nt), 0.0);
+  targets_.joint_angle_rad.assign(static_cast<std::size_t>(nj), 0.0);
+}
+
+void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out) {
+  const int nw = model_.nWheels(), nj = model_.nJoints();
+  if (static_cast<int>(r.joint_angle_rad.size()) != nj || static_cast<int>(r.wheel_rate_radps.size()) != nw)
+    throw std::invalid_argument("ccc_robust: readings have the wrong number of joints or wheels");
+  out.wheel_torque_Nm.resize(static_cast<std::size_t>(nw));
+  out.joint_torque_Nm.resize(static_cast<std::size_t>(nj));
+
+  // The model at the measured (estimated) state, as the CCC does (docs/control.md, point 9).
+  for (int j = 0; j < nj; ++j) {
+    state_.q[j] = r.joint_angle_rad[static_cast<std::size_t>(j)];
+    state_.qd[j] = r.joint_rate_radps[static_cast<std::size_t>(j)];
+  }
+  for (int w = 0; w < nw; ++w) state_.qd_rw[w] = r.wheel_rate_radps[static_cast<std::size_t>(w)];
+  state_.p_WB = Eigen::Vector3d(r.base_position_m[0], r.base_position_m[1], 0);
+  state_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(r.base_angle_rad, Eigen::Vector3d::UnitZ()));
+  state_.v_WB = Eigen::Vector3d(r.base_velocity_mps[0], r.base_velocity_mps[1], 0);
+  state_.omega_W = Eigen::Vector3d(0, 0, r.base_rate_radps);
+  model::computeReduced(model_, data_, state_);
+  if (!started_) {
+    x_in_ = Eigen::Vector3d(r.ee_position_m[0], r.ee_position_m[1], r.ee_angle_rad);
+    theta_b_d_ = r.base_angle_rad;
+    started_ = true;
+  }
+  z_ << r.base_angle_rad, r.ee_position_m[0], r.ee_position_m[1], r.ee_angle_rad;
+  v_q_ << r.base_velocity_mps[0], r.base_velocity_mps[1], r.base_rate_radps, state_.qd_rw, state_.qd;
+  z_dot_(0) = r.base_rate_radps;
+  z_dot_.tail(3).noalias() = data_.J_e * v_q_;
+
+  // The gripper's switches end the contact phases.
+  if ((phase_ == Grasping || phase_ == Contact) && r.gripper_holding) startStabilisation(r);
+  if (phase_ == Grasping && r.gripper_missed) {
+    phase_ = Missed;
+    startStabilisation(r);
+  }
+  if (phase_ == Captured || phase_ == Missed) {
+    stabilise(r, spacecraft_tick, out);
+    targets_.phase = phase_;
+    return;
+  }
+
+  // Contact: the measured force above the noise threshold, latched for contact_latch_s (point 7).
+  force_ << r.contact_force_W_N[0], r.contact_force_W_N[1], 0.0;
+  const bool touching_now = r.contact_force_N > threshold_;
+  if (!touching_now) force_.setZero();
+  if (touching_now) {
+    if (last_touch_s_ < 0 || r.t_s - last_touch_s_ > latch_s_) streak_start_s_ = r.t_s;
+    last_touch_s_ = r.t_s;
+  }
+  const bool in_contact = last_touch_s_ >= 0 && r.t_s - last_touch_s_ <= latch_s_;
+  if (phase_ == Free && in_contact) phase_ = Contact;
+  // The final approach starts where the path ends.
+  if (phase_ == Free && r.t_s >= path_.start_s + path_.duration_s) approaching_ = true;
+
+  if (phase_ == Free && !approaching_)
+    freeLaw(r);
+  else
+    contactLaw(r, in_contact);
+
+  // The grasp condition, from the controller's own estimates: contact held without a break for the window, the
+  // EE nearly at rest on the face (normal speed) and on the contact point (tangential offset).
+  if (phase_ == Contact && in_contact && r.t_s - streak_start_s_ >= capture_.window_s) {
+    const double theta_t = r.target_angle_rad;
+    const Eigen::Vector2d n = rotate(theta_t, contact_normal_T_);
+    const Eigen::Vector2d t(-n.y(), n.x());
+    const Eigen::Vector2d e_xy(e_(1), e_(2));
+    const Eigen::Vector2d edot_xy(z_dot_(1) - (r.target_velocity_mps[0] - r.target_rate_radps * rotate(theta_t, contact_point_T_).y()),
+                                  z_dot_(2) - (r.target_velocity_mps[1] + r.target_rate_radps * rotate(theta_t, contact_point_T_).x()));
+    if (std::fabs(edot_xy.dot(n)) < capture_.max_normal_speed_mps &&
+        std::fabs(e_xy.dot(t)) < capture_.max_tangential_offset_m)
+      phase_ = Grasping;
+  }
+  if (phase_ == Contact && !in_contact) phase_ = Free;  // lost: back to the final approach
+  out.gripper_close = phase_ == Grasping;
+
+  allocate(data_, spacecraft_tick);
+  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = q_c_[w];
+  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = q_c_[nw + j];
+  targets_.phase = phase_;
+  targets_.base_angle_rad = theta_b_d_;
+  for (int i = 0; i < 3; ++i) {
+    targets_.ee_pose[static_cast<std::size_t>(i)] = x_d_(i);
+    targets_.ee_error[static_cast<std::size_t>(i)] = e_(1 + i);
+  }
+  targets_.contact_weight = (phase_ == Free && !approaching_) ? 0.0 : 1.0;
+  targets_.desired_force_N = targets_.contact_weight * f_d_;
+}
+
+// Free space: the CCC's path law (eq. 57 with the sign fixed, eqs. 58–60), no force terms.
+void CaptureController::freeLaw(const ports::SensorReadings& r) {
+  const Scaling sc = quinticScaling(r.t_s, path_.start_s, path_.duration_s);
+  const Eigen::Vector3d span = goal_ - x_in_;
+  x_d_ = x_in_ + sc.s * span;
+  x_d_(2) = z_(3) + std::remainder(x_d_(2) - z_(3), 2 * M_PI);
+  e_(0) = std::remainder(z_(0) - theta_b_d_, 2 * M_PI);
+  e_.tail(3) = z_.tail(3) - x_d_;
+  e_(3) = std::remainder(e_(3), 2 * M_PI);
+  u_(0) = -attitude_.k_d * z_dot_(0) - attitude_.k_p * e_(0);
+  for (int i = 0; i < 3; ++i) {
+    const double edot = z_dot_(1 + i) - sc.s_dot * span(i);
+    u_(1 + i) = sc.s_ddot * span(i) + (-free_.k_d * edot - free_.k_p * e_(1 + i)) / free_.m_d;
+  }
+  q_contr_.noalias() = data_.M_bar_star * u_;
+  q_contr_ += data_.c_bar_star;
+}
+
+// The final approach and contact: the target's contact point as x_e,d (eq. 63), its velocity and acceleration
+// fed forward, the normal as a force loop with the virtual mass m_n, the tangent and angle as unit-mass PDs.
+void CaptureController::contactLaw(const ports::SensorReadings& r, bool touching) {
+  const double theta_t = r.target_angle_rad, w_t = r.target_rate_radps;
+  const Eigen::Vector2d rc = rotate(theta_t, contact_point_T_);
+  const Eigen::Vector2d n = rotate(theta_t, contact_normal_T_);
+  const Eigen::Vector2d t(-n.y(), n.x());
+  const Eigen::Vector2d p_c = Eigen::Vector2d(r.target_position_m[0], r.target_position_m[1]) + rc;
+  const Eigen::Vector2d v_c = Eigen::Vector2d(r.target_velocity_mps[0], r.target_velocity_mps[1]) +
+                              w_t * Eigen::Vector2d(-rc.y(), rc.x());
+  Eigen::Vector2d a_c = Eigen::Vector2d::Zero();
+  double alpha_t = 0;
+  if (use_target_accel_) {
+    alpha_t = r.target_angular_acceleration_radps2;
+    a_c = Eigen::Vector2d(r.target_acceleration_mps2[0], r.target_acceleration_mps2[1]) +
+          alpha_t * Eigen::Vector2d(-rc.y(), rc.x()) - w_t * w_t * rc;
+    if (r.target_acceleration_mps2[0] == 0 && r.target_acceleration_mps2[1] == 0 && touching)  // no estimator
+      a_c = Eigen::Vector2d(force_(0), force_(1)) / target_mass_kg_;
+  }
+  x_d_ << p_c.x(), p_c.y(), theta_t + contact_angle_offset_;
+  x_d_(2) = z_(3) + std::remainder(x_d_(2) - z_(3), 2 * M_PI);
+  e_(0) = std::remainder(z_(0) - theta_b_d_, 2 * M_PI);
+  e_.tail(3) = z_.tail(3) - x_d_;
+  e_(3) = std::remainder(e_(3), 2 * M_PI);
+  const Eigen::Vector2d e_xy(e_(1), e_(2));
+  const Eigen::Vector2d edot_xy = Eigen::Vector2d(z_dot_(1), z_dot_(2)) - v_c;
+  const double edot_theta = z_dot_(3) - w_t;
+  const Eigen::Vector2d F(force_(0), force_(1));
+  // Towards the face at v_app until the touch, then the force loop alone.
+  const double v_ref = touching ? 0.0 : v_app_;
+  const double u_n = a_c.dot(n) + (-normal_.k_d * (edot_xy.dot(n) - v_ref) - normal_.k_p * e_xy.dot(n) - F.dot(n) + f_d_) /
+                                      normal_.m_d;
+  const double u_t = a_c.dot(t) - tangent_.k_d * edot_xy.dot(t) - tangent_.k_p * e_xy.dot(t);
+  u_(0) = -attitude_.k_d * z_dot_(0) - attitude_.k_p * e_(0);
+  u_(1) = u_n * n.x() + u_t * t.x();
+  u_(2) = u_n * n.y() + u_t * t.y();
+  u_(3) = alpha_t - tangent_.k_d * edot_theta - tangent_.k_p * e_(3);
+  q_contr_.noalias() = data_.M_bar_star * u_;
+  q_contr_ += data_.c_bar_star;
+  q_contr_.noalias() += data_.Je_bar_star_T * force_;  // cancel the contact force (eq. 38, point 16)
+}
+
+// eq. 51 with the multi-rate hold (point 11). average: on spacecraft ticks the wheel torque solves the attitude row
+// against the joint torques' mean over the hold just ended (the arm's reaction it will most likely see next),
+// instead of this tick's joint torques, which carry the contact loop's fast terms into a torque held for 100 ms.
+void CaptureController::allocate(const model::Data& d, bool spacecraft_tick) {
+  const Eigen::MatrixXd& A = d.Jc_bar_star_T;
+  const int nw = model_.nWheels(), nt = model_.nTask(), nj = model_.nJoints(), na = model_.nAngular();
+  if (spacecraft_tick) {
+    if (average_hold_ && hold_ticks_ > 0 && nw == na) {
+      tau_mean_ = tau_sum_ / static_cast<double>(hold_ticks_);
+      const double rhs = q_contr_(0) - A.row(0).tail(nj).dot(tau_mean_);
+      held_tau_rw_(0) = rhs / A(0, 0);
+    } else {
+      full_alloc_.solve(A, q_contr_, q_c_);
+      held_tau_rw_ = q_c_.head(nw);
+    }
+    tau_sum_.setZero();
+    hold_ticks_ = 0;
+  }
+  rhs_ = q_contr_.tail(nt);
+  rhs_.noalias() -= A.bottomLeftCorner(nt, nw) * held_tau_rw_;
+  joint_alloc_.solve(A.bottomRightCorner(nt, nj), rhs_, tau_);
+  q_c_ << held_tau_rw_, tau_;
+  tau_sum_ += tau_;
+  ++hold_ticks_;
+}
+
+namespace {
+// The EE pose in the base frame: position of the EE point from the base CoM, and the EE angle from the base's.
+Eigen::Vector3d relativePose(const Eigen::Vector3d& z_ee, const Eigen::Vector2d& p_b, double theta_b) {
+  const Eigen::Vector2d r = rotate(-theta_b, Eigen::Vector2d(z_ee.x(), z_ee.y()) - p_b);
+  return {r.x(), r.y(), std::remainder(z_ee.z() - theta_b, 2 * M_PI)};
+}
+}  // namespace
+
+// The grasp: from here on the law is the MBPD structure (eqs. 81–84) on the stack's reduced dynamics — the target
+// on the last link as the controller believes it — holding the EE at rest relative to the base (then moving it to
+// the hold pose), with the attitude held; the contact force is internal to the stack now and no longer fed forward.
+void CaptureController::startStabilisation(const ports::SensorReadings& r) {
+  if (phase_ != Missed) phase_ = Captured;
+  grasp_s_ = r.t_s;
+  const bool carry = phase_ == Captured;
+  stack_ = std::make_unique<model::Model>(model::Model::build(
+      carry ? model::withPayload(model_, data_, Eigen::Vector3d(r.target_position_m[0], r.target_position_m[1], 0),
+                                 target_mass_kg_, target_inertia_kgm2_)
+            : model_.description()));
+  stack_data_ = std::make_unique<model::Data>(*stack_);
+  const Eigen::Vector2d p_b(r.base_position_m[0], r.base_position_m[1]);
+  rel_grasp_ = relativePose(z_.tail(3), p_b, r.base_angle_rad);
+  rel_hold_ = rel_grasp_;
+  if (!capture_.hold_joint_angles_rad.empty()) {  // the hold pose's EE in the base frame, from the joint angles
+    model::State held = state_;
+    held.p_WB.setZero();
+    held.q_WB.setIdentity();
+    for (int j = 0; j < model_.nJoints(); ++j) held.q[j] = capture_.hold_joint_angles_rad[static_cast<std::size_t>(j)];
+    model::forwardKinematics(*stack_, *stack_data_, held);
+    rel_hold_ << stack_data_->p_WE.x(), stack_data_->p_WE.y(), std::remainder(stack_data_->ee_angle_rad, 2 * M_PI);
+  }
+  stabilise_ = pdGains(capture_.stabilise.damping_ratio, capture_.stabilise.natural_frequency_radps);
+}
+
+void CaptureController::stabilise(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out) {
+  const int nj = model_.nJoints(), nw = model_.nWheels();
+  model::computeReduced(*stack_, *stack_data_, state_);
+  const model::Data& d = *stack_data_;
+  z_.tail(3) << d.p_WE.x(), d.p_WE.y(), d.ee_angle_rad;
+  z_dot_.tail(3).noalias() = d.J_e * v_q_;
+  // The desired EE pose: the base-relative pose moved along a quintic from the grasp's to the hold's.
+  const Scaling sc = quinticScaling(r.t_s, grasp_s_, capture_.hold_motion_s);
+  const Eigen::Vector3d span(rel_hold_.x() - rel_grasp_.x(), rel_hold_.y() - rel_grasp_.y(),
+                             std::remainder(rel_hold_.z() - rel_grasp_.z(), 2 * M_PI));
+  const Eigen::Vector3d rel = rel_grasp_ + sc.s * span, rel_dot = sc.s_dot * span, rel_ddot = sc.s_ddot * span;
+  const double tb = r.base_angle_rad, wb = r.base_rate_radps;
+  const Eigen::Vector2d p_b(r.base_position_m[0], r.base_position_m[1]), v_b(r.base_velocity_mps[0], r.base_velocity_mps[1]);
+  const Eigen::Vector2d r_W = rotate(tb, rel.head<2>()), rdot_W = rotate(tb, rel_dot.head<2>());
+  const Eigen::Vector2d p_d = p_b + r_W;
+  const Eigen::Vector2d v_d = v_b + wb * Eigen::Vector2d(-r_W.y(), r_W.x()) + rdot_W;
+  const Eigen::Vector2d a_d = rotate(tb, rel_ddot.head<2>());
+  x_d_ << p_d.x(), p_d.y(), tb + rel.z();
+  e_(0) = std::remainder(z_(0) - theta_b_d_, 2 * M_PI);
+  e_(1) = z_(1) - p_d.x();
+  e_(2) = z_(2) - p_d.y();
+  e_(3) = std::remainder(z_(3) - x_d_(2), 2 * M_PI);
+  u_(0) = -attitude_.k_d * z_dot_(0) - attitude_.k_p * e_(0);
+  u_(1) = a_d.x() - stabilise_.k_d * (z_dot_(1) - v_d.x()) - stabilise_.k_p * e_(1);
+  u_(2) = a_d.y() - stabilise_.k_d * (z_dot_(2) - v_d.y()) - stabilise_.k_p * e_(2);
+  u_(3) = rel_ddot.z() - stabilise_.k_d * (z_dot_(3) - wb - rel_dot.z()) - stabilise_.k_p * e_(3);
+  q_contr_.noalias() = d.M_bar_star * u_;
+  q_contr_ += d.c_bar_star;
+  allocate(d, spacecraft_tick);
+  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = q_c_[w];
+  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = q_c_[nw + j];
+  out.gripper_close = true;
+  targets_.base_angle_rad = theta_b_d_;
+  targets_.contact_weight = 0;
+  targets_.desired_force_N = 0;
+  for (int i = 0; i < 3; ++i) {
+    targets_.ee_pose[static_cast<std::size_t>(i)] = x_d_(i);
+    targets_.ee_error[static_cast<std::size_t>(i)] = e_(1 + i);
+  }
+}
+
+}  // namespace ccsim::control

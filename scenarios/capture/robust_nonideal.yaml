@@ -1,0 +1,31 @@
+# Capture under the paper's non-ideal conditions (fig5b: panel, slosh, Table III noise, 10 Hz spacecraft loop,
+# 1 kHz manipulator loop, ±10 % model errors): the ccc_robust law with the Kalman estimator, a final approach at a
+# set speed, contact held with a virtual mass sized against the target's mass, the gripper closing after the
+# capture window, and the stack stabilised (docs/control.md "Capture", docs/results.md "Capture").
+extends: ../paper/fig5b_ccc_nonideal.yaml
+
+simulation:
+  duration_s: 20
+
+system:
+  gripper:
+    enabled: true
+    closing_time_s: 0.2
+
+controller:
+  law: ccc_robust
+  estimator:
+    type: kalman
+  ccc_robust:
+    contact_mass_ratio: 2          # m_d = 2 m_t (believed): omega = sqrt(k_e / m_d) ~ 170 rad/s, K_p = 0
+    contact_damping_ratio: 1.0
+    desired_force_N: 1.0
+    contact_threshold_N: 0.0385    # 5 sigma of the F/T noise (paper-notes point 7)
+    approach_speed_mps: 5.0e-4     # the touch speed (paper-notes point 15)
+  capture:
+    window_s: 0.5
+
+trajectory:
+  # The path ends 1 mm before the target's face (contact point (0, 0.9) m); the final approach closes the gap.
+  ee_goal_m: [0, 0.899]
+  capture_window_s: 0.5
