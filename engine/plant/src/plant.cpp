@@ -19,6 +19,7 @@
 #include "panel_truss.hpp"
 #include "undamped_spring_force.hpp"
 #pragma GCC diagnostic pop
+#include "gripper.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -142,6 +143,9 @@ struct Plant::Impl {
   btAlignedObjectArray<btScalar> aba_r;
   btAlignedObjectArray<btVector3> aba_v;
   btAlignedObjectArray<btMatrix3x3> aba_m;
+  // The gripper (system.gripper.enabled; null otherwise). Declared after the world and the multibodies, so it is
+  // destroyed before them (it removes its constraint and colliders from the world).
+  std::unique_ptr<Gripper> gripper;
 
   Impl(const scenario::Scenario& s, const PlantOptions& options) : sc(s) {
     // Bullet's built-in profiler (BT_PROFILE zones in every step) records into a global tree nobody reads
@@ -165,6 +169,9 @@ struct Plant::Impl {
     if (sc.system.panel.enabled) buildPanel();
     buildTarget();
     if (step_directly) checkDirectSteppingApplies();
+    if (sc.system.gripper.enabled)
+      gripper = std::make_unique<Gripper>(sc.system, sc.simulation.step_s, *world, *chaser, n_wheels + n_joints - 1,
+                                          *target);
     tip_object.setCollisionShape(&tip_shape);
     const auto& ts = sc.system.target.size_m;
     target_shape = std::make_unique<btBoxShape>(btVector3(btScalar(ts[0] / 2), btScalar(ts[1] / 2), btScalar(0.1)));
@@ -534,6 +541,15 @@ struct Plant::Impl {
     addMomentum(s, target->getBaseMass(), target->getBaseInertia().z(), pt, vt, s.target_rate_radps);
     s.contact_force_N = contact_force_N;
     s.contact_force_W_N = {-contact_force_on_ee.x(), -contact_force_on_ee.y()};  // EE on target
+    if (gripper) gripper->read(s);
+  }
+
+  // After every step's kinematics: the gripper's closure, envelope test and grasp. Once it holds, every step goes
+  // through the world, whose solver enforces the constraint (the direct path has no constraint solve).
+  void updateGripper() {
+    const int link = n_wheels + n_joints - 1;
+    if (gripper->afterStep(steps, eePoint(), eeAxis(), world_to_local[link + 1], local_origin[link + 1]))
+      step_directly = false;
   }
 
   // The truss is planar: no out-of-plane stiffness, and a chord in compression has a negative geometric stiffness
@@ -690,10 +706,12 @@ void Plant::setCommand(const ports::ActuatorCommand& command) {
       throw DivergenceError("controller output is not finite at t = " + std::to_string(time_s()) +
                             " s: joint " + std::to_string(i + 1) + " torque");
   impl_->command = command;
+  if (impl_->gripper && impl_->gripper->command(command.gripper_close, impl_->steps)) state_steps_ = -1;
 }
 
 void Plant::step() {
   impl_->applyCommand();
+  if (impl_->gripper) impl_->gripper->beforeStep();
   const btScalar dt = btScalar(impl_->sc.simulation.step_s);
   if (impl_->step_directly)
     impl_->stepMultiBodies(dt);
@@ -703,6 +721,7 @@ void Plant::step() {
   ++impl_->steps;
   impl_->checkFinite();  // first: a non-finite state must not reach the contact query
   impl_->kinematicsAndContact();
+  if (impl_->gripper) impl_->updateGripper();
 }
 
 }  // namespace ccsim::plant

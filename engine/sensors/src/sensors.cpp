@@ -42,6 +42,15 @@ double Gaussian::next() {
   return r * std::cos(2 * M_PI * u2);
 }
 
+namespace {
+// The gripper's finger switches (closure, holding, closed on nothing): exact on either path, as on hardware.
+void gripperSwitches(const plant::PlantState& truth, ports::SensorReadings& out) {
+  out.gripper_closure = truth.gripper_closure;
+  out.gripper_holding = truth.gripper_state == 2;
+  out.gripper_missed = truth.gripper_state == 3;
+}
+}  // namespace
+
 Sensors::Sensors(const scenario::Scenario& s)
     : cfg_(s.sensors),
       manip_dt_s_(1.0 / s.controller.manipulator_rate_hz),
@@ -70,6 +79,7 @@ void Sensors::exact(const plant::PlantState& truth, ports::SensorReadings& out) 
   out.target_rate_radps = truth.target_rate_radps;
   out.contact_force_W_N = truth.contact_force_W_N;
   out.contact_force_N = truth.contact_force_N;
+  gripperSwitches(truth, out);
 }
 
 void Sensors::sample(const plant::PlantState& truth, bool spacecraft_tick, ports::SensorReadings& out) {
@@ -137,6 +147,7 @@ void Sensors::sample(const plant::PlantState& truth, bool spacecraft_tick, ports
   out.contact_force_W_N = {truth.contact_force_W_N[0] + noisy(cfg_.force_sigma_N),
                            truth.contact_force_W_N[1] + noisy(cfg_.force_sigma_N)};
   out.contact_force_N = std::hypot(out.contact_force_W_N[0], out.contact_force_W_N[1]);
+  gripperSwitches(truth, out);
   // Gyro (eq. 78) and attitude by integrating it, on spacecraft ticks (Crassidis–Markley discretisation).
   if (first_) {
     attitude_rad_ = truth.base.angle_rad;  // the initial attitude is known

@@ -67,7 +67,8 @@ struct PlantOptions {
   // Step the rigid plant (no panel) through btMultiBodyDynamicsWorld::stepSimulation instead of calling Bullet's
   // Featherstone routines directly. Both give the same numbers bit for bit (tests/plant); the world path is the
   // reference for that test and the floor the benchmarks measure against. With a panel the deformable world is
-  // always stepped (it couples the soft body and the multibody in one solve).
+  // always stepped (it couples the soft body and the multibody in one solve). Once the gripper holds the target,
+  // every step goes through the world too: its solver enforces the grasp constraint, the direct path has none.
   bool step_through_world = false;
 };
 
