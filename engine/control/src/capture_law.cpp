@@ -289,7 +289,7 @@ void CaptureController::stabilise(const ports::SensorReadings& r, bool spacecraf
   const int nj = model_.nJoints(), nw = model_.nWheels();
   model::computeReduced(*stack_, *stack_data_, state_);
   const model::Data& d = *stack_data_;
-  z_.tail(3) << d.p_WE.x(), d.p_WE.y(), d.ee_angle_rad;
+  // z from the cameras, as at the grasp (the model's forward kinematics carry its CoM error: 16 mm in fig5b).
   z_dot_.tail(3).noalias() = d.J_e * v_q_;
   // The desired EE pose: the base-relative pose moved along a quintic from the grasp's to the hold's.
   const Scaling sc = quinticScaling(r.t_s, grasp_s_, capture_.hold_motion_s);

@@ -102,7 +102,11 @@ void Estimator::predictAccelerations(const ports::SensorReadings& r, const ports
     for (int j = 0; j < nj; ++j) rhs_[3 + nw + j] = applied.joint_torque_Nm[static_cast<std::size_t>(j)];
   }
   rhs_ -= data_.c_q;
-  f_on_ee_ << -r.contact_force_W_N[0], -r.contact_force_W_N[1], 0.0;
+  // Once the gripper holds, the tip's contact with the face is internal to the stack: no external force.
+  if (holding_)
+    f_on_ee_.setZero();
+  else
+    f_on_ee_ << -r.contact_force_W_N[0], -r.contact_force_W_N[1], 0.0;
   rhs_.noalias() += data_.J_e.transpose() * f_on_ee_;
   ldlt_.compute(data_.M_q);
   a_q_ = ldlt_.solve(rhs_);

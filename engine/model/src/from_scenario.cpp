@@ -104,6 +104,8 @@ scenario::System believedSystem(const scenario::Scenario& s) {
   b.arm.mount_m = {b.arm.mount_m[0] - u.base_com_offset_m[0], b.arm.mount_m[1] - u.base_com_offset_m[1]};
   b.contact.stiffness_Npm *= u.contact_stiffness_factor;
   b.contact.damping_Nspm *= u.contact_damping_factor;
+  b.target.mass_kg *= u.target_mass_factor;
+  b.target.inertia_kgm2 *= u.target_mass_factor;
   return b;
 }
 

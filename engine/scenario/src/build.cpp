@@ -209,7 +209,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.conditions.ideal = flag(cond, "ideal");
   s.conditions.uncertainty = Uncertainty{number(unc, "base_mass_factor"), number(unc, "base_inertia_factor"),
                                          vec2(unc, "base_com_offset_m"), number(unc, "contact_stiffness_factor"),
-                                         number(unc, "contact_damping_factor")};
+                                         number(unc, "contact_damping_factor"), number(unc, "target_mass_factor")};
   if (s.conditions.ideal) {  // the paper's ideal conditions: every non-ideal effect off
     s.system.panel.enabled = false;
     s.system.slosh.enabled = false;

@@ -242,12 +242,12 @@ Field buildSchema() {
                "attitude and gyro, driven by the commanded torques through the controller's model)", "none",
                {"none", "kalman"}),
         num("base_bandwidth_radps", "bandwidth of the base position and attitude filters (rad/s)", "10", positive()),
-        num("ee_bandwidth_radps", "bandwidth of the EE pose filters, from which the joint rates follow (rad/s)", "30",
+        num("ee_bandwidth_radps", "bandwidth of the EE pose filters, from which the joint rates follow (rad/s)", "10",
             positive()),
         num("target_bandwidth_radps", "bandwidth of the target pose filters (rad/s)", "10", positive()),
         num("wheel_bandwidth_radps", "bandwidth of the wheel-rate filter (rad/s)", "5", positive()),
         num("bias_bandwidth_radps", "bandwidth of the EE filters' acceleration-bias state, which learns the model's "
-            "persistent acceleration error (rad/s)", "5", positive()),
+            "persistent acceleration error (rad/s)", "3", positive()),
       }),
       section("ccc_robust", "ccc_robust: the CCC against a free-floating target (docs/control.md, capture); free-space "
               "gains from ccc.free_space, attitude gains from controller.attitude", {
@@ -312,6 +312,7 @@ Field buildSchema() {
             2, "[0, 0]"),
         num("contact_stiffness_factor", "controller's k_e / true", "1.0", positive()),
         num("contact_damping_factor", "controller's b_e / true", "1.0", positive()),
+        num("target_mass_factor", "controller's target mass and inertia / true", "1.0", positive()),
       }),
     }),
     section("trajectory", "the desired path (quintic rest-to-rest, eq. 57 with its sign fixed)", {

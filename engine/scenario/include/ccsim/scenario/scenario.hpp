@@ -163,10 +163,10 @@ struct CccSpec {
 struct EstimatorSpec {
   std::string type = "none";            // none | kalman
   double base_bandwidth_radps = 10;     // base position and attitude filters
-  double ee_bandwidth_radps = 30;       // EE pose filters (the joint rates follow from them)
+  double ee_bandwidth_radps = 10;       // EE pose filters (the joint rates follow from them)
   double target_bandwidth_radps = 10;   // target pose filters
   double wheel_bandwidth_radps = 5;     // wheel-rate filter
-  double bias_bandwidth_radps = 5;      // the EE filters' acceleration-bias state (the model's persistent error)
+  double bias_bandwidth_radps = 3;      // the EE filters' acceleration-bias state (the model's persistent error)
 };
 
 // controller.ccc_robust (docs/control.md, capture): the CCC with a virtual mass sized against the target.
@@ -294,6 +294,7 @@ struct Uncertainty {
   double base_mass_factor = 1, base_inertia_factor = 1;
   Vec2 base_com_offset_m{};
   double contact_stiffness_factor = 1, contact_damping_factor = 1;
+  double target_mass_factor = 1;   // the controller's target mass (and inertia) / true
 };
 
 struct Conditions {
