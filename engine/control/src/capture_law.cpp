@@ -1,5 +1,6 @@
 #include "ccsim/control/capture_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,6 +52,10 @@ CaptureController::CaptureController(const scenario::Scenario& s)
   threshold_ = rob.contact_threshold_N;
   latch_s_ = rob.contact_latch_s;
   v_app_ = rob.approach_speed_mps;
+  release_s_ = rob.approach_release_s;
+  gap_m_ = rob.contact_gap_m;
+  k_i_ = rob.force_integral_per_s;
+  dt_s_ = 1.0 / c.manipulator_rate_hz;
   use_target_accel_ = rob.target_acceleration == "estimate";
   average_hold_ = rob.wheel_torque_hold == "average";
   contact_point_T_ = Eigen::Vector2d(believed_.target.contact_point_m[0], believed_.target.contact_point_m[1]);
@@ -120,7 +125,10 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
 
   // Contact: the measured force above the noise threshold, latched for contact_latch_s (point 7).
   force_ << r.contact_force_W_N[0], r.contact_force_W_N[1], 0.0;
-  const bool touching_now = r.contact_force_N > threshold_;
+  // A reading above the threshold counts only with the EE within contact_gap_m of the face by the cameras: the
+  // magnitude of the F/T noise exceeds 5σ once in ~3e5 samples (Rayleigh), i.e. in ~4 % of 12 s runs, and the contact
+  // law pulled from 12 cm away is a kick (measured: seed 4 of fig5b's noise).
+  const bool touching_now = r.contact_force_N > threshold_ && faceGap(r) < gap_m_;
   if (!touching_now) force_.setZero();
   if (touching_now) {
     if (last_touch_s_ < 0 || r.t_s - last_touch_s_ > latch_s_) streak_start_s_ = r.t_s;
@@ -163,6 +171,14 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
   }
   targets_.contact_weight = (phase_ == Free && !approaching_) ? 0.0 : 1.0;
   targets_.desired_force_N = targets_.contact_weight * f_d_;
+}
+
+// The EE's distance before the target's face along its normal, by the cameras (negative: past the face).
+double CaptureController::faceGap(const ports::SensorReadings& r) const {
+  const Eigen::Vector2d rc = rotate(r.target_angle_rad, contact_point_T_);
+  const Eigen::Vector2d n = rotate(r.target_angle_rad, contact_normal_T_);
+  const Eigen::Vector2d p_c = Eigen::Vector2d(r.target_position_m[0], r.target_position_m[1]) + rc;
+  return (p_c - Eigen::Vector2d(r.ee_position_m[0], r.ee_position_m[1])).dot(n);
 }
 
 // Free space: the CCC's path law (eq. 57 with the sign fixed, eqs. 58–60), no force terms.
@@ -211,10 +227,16 @@ void CaptureController::contactLaw(const ports::SensorReadings& r, bool touching
   const Eigen::Vector2d edot_xy = Eigen::Vector2d(z_dot_(1), z_dot_(2)) - v_c;
   const double edot_theta = z_dot_(3) - w_t;
   const Eigen::Vector2d F(force_(0), force_(1));
-  // Towards the face at v_app until the touch, then the force loop alone.
-  const double v_ref = touching ? 0.0 : v_app_;
-  const double u_n = a_c.dot(n) + (-normal_.k_d * (edot_xy.dot(n) - v_ref) - normal_.k_p * e_xy.dot(n) - F.dot(n) + f_d_) /
-                                      normal_.m_d;
+  // Towards the face at v_app until the touch; from the touch the reference decays to zero over approach_release_s
+  // (a step to zero would ask for K_dn v_app of force at once: 5.7 N at 0.5 mm/s, and the face separates).
+  const double v_ref = !touching ? v_app_ : v_app_ * std::exp(-(r.t_s - streak_start_s_) / release_s_);
+  // The force's slow integral corrects what the model's errors do to the realised acceleration (ΔF = m_n Δa).
+  if (touching)
+    force_integral_ = std::clamp(force_integral_ + k_i_ * (f_d_ - F.dot(n)) * dt_s_, -f_d_, 2 * f_d_);
+  else
+    force_integral_ = 0;
+  const double u_n = a_c.dot(n) + (-normal_.k_d * (edot_xy.dot(n) - v_ref) - normal_.k_p * e_xy.dot(n) - F.dot(n) + f_d_ +
+                                   force_integral_) / normal_.m_d;
   const double u_t = a_c.dot(t) - tangent_.k_d * edot_xy.dot(t) - tangent_.k_p * e_xy.dot(t);
   u_(0) = -attitude_.k_d * z_dot_(0) - attitude_.k_p * e_(0);
   u_(1) = u_n * n.x() + u_t * t.x();

@@ -171,6 +171,8 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.controller.ccc_robust = CccRobustSpec{number(rob, "contact_mass_ratio"), number(rob, "contact_damping_ratio"),
                                           number(rob, "desired_force_N"), number(rob, "contact_threshold_N"),
                                           number(rob, "contact_latch_s"), number(rob, "approach_speed_mps"),
+                                          number(rob, "approach_release_s"), number(rob, "contact_gap_m"),
+                                          number(rob, "force_integral_per_s"),
                                           text(rob, "target_acceleration"),
                                           text(rob, "wheel_torque_hold")};
   const Node& cap = at(ctl, "capture");

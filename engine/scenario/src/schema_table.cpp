@@ -260,6 +260,12 @@ Field buildSchema() {
             nonNegative()),
         num("approach_speed_mps", "final approach, from the end of the path to the touch: the EE's speed towards the "
             "target's face along the normal, relative to the target (m/s)", "3.0e-4", nonNegative()),
+        num("approach_release_s", "from the touch, the approach speed's reference decays to zero with this time "
+            "constant (s)", "0.05", positive()),
+        num("contact_gap_m", "a measured force counts as contact only while the cameras put the EE within this distance "
+            "of the target's face (m)", "0.005", positive()),
+        num("force_integral_per_s", "gain k_i of the integral of f_d − F_n in contact (1/s; 0: none)", "5",
+            nonNegative()),
         choice("target_acceleration", "ẍ_e,d in contact: estimate (the estimator's target acceleration, or F/m_t "
                "without one) or none", "estimate", {"estimate", "none"}),
         choice("wheel_torque_hold", "the wheel torque held between spacecraft ticks: average (allocated against the "
@@ -273,8 +279,9 @@ Field buildSchema() {
             positive()),
         num("max_tangential_offset_m", "largest offset of the EE from the contact point along the face (m)", "0.005",
             positive()),
-        section("stabilise", "joint loop after the grasp: brings the target to rest relative to the base", {
-          num("natural_frequency_radps", "closed-loop natural frequency (rad/s)", "1.0", positive()),
+        section("stabilise", "after the grasp: the EE held at rest relative to the base (unit-mass PD on the stack's "
+                "reduced dynamics), which brings the target to rest relative to the base", {
+          num("natural_frequency_radps", "closed-loop natural frequency (rad/s)", "2.0", positive()),
           num("damping_ratio", "closed-loop damping ratio", "1.0", positive()),
         }),
         optional(numbers("hold_joint_angles_deg", "the joint angles the stack is held in (deg), one per link; "

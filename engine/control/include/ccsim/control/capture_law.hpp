@@ -5,7 +5,7 @@
 // and after the gripper holds, the stabilisation of the stack. The paper's laws (task_law.hpp) are untouched.
 //
 // Contact (planar), in the target's contact frame (n into the target, t along the face):
-//   normal  u_n = a_c·n + (−K_dn (ė_n − v_app) − F_n + f_d) / m_n,   m_n = ratio · m_t, K_pn = 0, ω_n = √(k_e/m_n),
+//   normal  u_n = a_c·n + (−K_dn (ė_n − v_ref) − F_n + f_d + k_i ∫(f_d − F_n)) / m_n,   m_n = ratio · m_t, K_pn = 0, ω_n = √(k_e/m_n),
 //           K_dn = 2 ζ ω_n m_n − b_e (the eq. 67–70 design at the smallest mass for that ω: the wall force is f_d);
 //   tangent u_t = a_c·t − k_d ė_t − k_p e_t, angle u_θ = α_t − k_d ė_θ − k_p e_θ (unit mass, ccc.contact's ω, ζ);
 //   Q_contr = M̄* u + c̄* + J̄e*ᵀ F_ext (the force cancelled, point 16), allocated as eq. 51.
@@ -38,6 +38,7 @@ class CaptureController final : public Controller {
   enum Phase { Free = 0, Contact = 1, Grasping = 2, Captured = 3, Missed = 4 };
   void contactLaw(const ports::SensorReadings& r, bool touching);
   void freeLaw(const ports::SensorReadings& r);
+  double faceGap(const ports::SensorReadings& r) const;
   void allocate(const model::Data& d, bool spacecraft_tick);
   void startStabilisation(const ports::SensorReadings& r);
   void stabilise(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out);
@@ -55,7 +56,7 @@ class CaptureController final : public Controller {
   Eigen::Vector3d x_in_, goal_;
   // Gains.
   ImpedanceGains attitude_, free_, normal_, tangent_;
-  double f_d_, threshold_, latch_s_, v_app_, target_mass_kg_, target_inertia_kgm2_;
+  double f_d_, threshold_, latch_s_, v_app_, release_s_, gap_m_, k_i_, dt_s_, force_integral_ = 0, target_mass_kg_, target_inertia_kgm2_;
   bool use_target_accel_, average_hold_;
   Eigen::Vector2d contact_point_T_, contact_normal_T_;
   double contact_angle_offset_;

@@ -177,6 +177,9 @@ struct CccRobustSpec {
   double contact_threshold_N = 0;
   double contact_latch_s = 0.05;        // contact mode is kept this long after the force falls below threshold
   double approach_speed_mps = 3e-4;     // final approach after the path: EE speed along the normal, relative
+  double approach_release_s = 0.05;
+  double contact_gap_m = 0.005;         // a force counts as contact only with the EE this close to the face (cameras)
+  double force_integral_per_s = 5;      // k_i of the force error's integral     // after the touch the approach speed's reference decays with this time constant
   std::string target_acceleration = "estimate";   // estimate | none
   std::string wheel_torque_hold = "average";      // average | instantaneous
 };
@@ -186,7 +189,7 @@ struct CaptureSpec {
   double window_s = 1.0;                // contact held continuously this long (default trajectory.capture_window_s)
   double max_normal_speed_mps = 0.005;  // relative normal speed of the EE to the target's face
   double max_tangential_offset_m = 0.005;
-  SecondOrderSpec stabilise{1.0, 1.0};  // the joint loop that brings the target to rest relative to the base
+  SecondOrderSpec stabilise{2.0, 1.0};  // the EE held at rest relative to the base after the grasp
   std::vector<double> hold_joint_angles_rad;  // the pose the stack is held in (empty: the pose at the grasp)
   double hold_motion_s = 3.0;           // quintic from the grasp pose to the hold pose
   double stabilised_speed_mps = 1e-3;   // summary: capture.stabilised_time_s thresholds
