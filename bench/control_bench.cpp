@@ -8,6 +8,7 @@
 #include "allocation_counter.hpp"
 #include "ccsim/control/task_core.hpp"
 #include "ccsim/control/task_law.hpp"
+#include "ccsim/estimation/estimator.hpp"
 #include "ccsim/model/from_scenario.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/scenario/load.hpp"
@@ -46,6 +47,53 @@ void BM_ControlTick(benchmark::State& state, const char* law) {
       static_cast<double>(ccsim::test::heapAllocations() - before) / static_cast<double>(ticks > 0 ? ticks : 1);
 }
 BENCHMARK_CAPTURE(BM_ControlTick, ccc_planar, "ccc");
+
+// One ccc_robust tick under fig5b's sensors: the estimator (model dynamics, nine filters, the joint rates) and the
+// law in contact (reduced dynamics, the contact law, the allocation with the averaged wheel hold). part: "estimator",
+// "law" or "both" (the control tick issue 10's benchmark is about).
+void BM_CaptureTick(benchmark::State& state, const char* part) {
+  using namespace ccsim;
+  const auto s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/capture/robust_nonideal.yaml").scenario;
+  auto controller = control::makeController(s);
+  auto estimator = estimation::makeEstimator(s);
+  ports::SensorReadings r, est;
+  r.base_position_m = {0.01, -0.02};
+  r.base_angle_rad = 0.001;
+  r.base_velocity_mps = {0.001, 0.002};
+  r.base_rate_radps = 0.0005;
+  r.wheel_rate_radps = {1.0};
+  r.joint_angle_rad = {0.68, -1.41, 0.73};
+  r.joint_rate_radps = {0.01, -0.02, 0.03};
+  r.ee_position_m = {0.0, 0.9};
+  r.ee_angle_rad = M_PI / 2;
+  r.target_position_m = {0, 1.0895};
+  r.contact_force_W_N = {0.0, 1.0};  // in contact
+  r.contact_force_N = 1.0;
+  r.t_s = 11.0;  // past the path: the contact law
+  ports::ActuatorCommand cmd;
+  const std::string which(part);
+  for (int i = 0; i < 3; ++i) {  // warm-up: sizes every buffer, starts the filters, enters contact
+    r.t_s += 1e-3;
+    estimator->update(r, cmd, i == 0, est);
+    controller->update(est, i == 0, cmd);
+  }
+  long ticks = 0;
+  const long before = ccsim::test::heapAllocations();
+  for (auto _ : state) {
+    r.t_s += 1e-3;
+    const bool sc = ticks % 100 == 0;
+    if (which != "law") estimator->update(r, cmd, sc, est);
+    if (which != "estimator") controller->update(est, sc, cmd);
+    benchmark::DoNotOptimize(cmd.joint_torque_Nm.data());
+    benchmark::DoNotOptimize(est.joint_rate_radps.data());
+    ++ticks;
+  }
+  state.counters["allocs_per_tick"] =
+      static_cast<double>(ccsim::test::heapAllocations() - before) / static_cast<double>(ticks > 0 ? ticks : 1);
+}
+BENCHMARK_CAPTURE(BM_CaptureTick, estimator_and_law, "both");
+BENCHMARK_CAPTURE(BM_CaptureTick, estimator_only, "estimator");
+BENCHMARK_CAPTURE(BM_CaptureTick, law_only, "law");
 BENCHMARK_CAPTURE(BM_ControlTick, mbpd_planar, "mbpd");
 
 // The spatial 7-joint arm with four wheels in a pyramid of scenarios/tests/spatial_7joint.yaml; the 6-joint

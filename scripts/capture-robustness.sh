@@ -38,7 +38,13 @@ run target_mass_true_+10pct system.target.mass_kg=18.37 system.target.inertia_kg
 run target_mass_true_-10pct system.target.mass_kg=15.03 system.target.inertia_kgm2=0.36 conditions.uncertainty.target_mass_factor=1.11111
 # Ablation: each ingredient removed in turn.
 run without_estimator controller.estimator.type=none
-run without_target_acceleration controller.ccc_robust.target_acceleration=none
+run with_target_acceleration controller.ccc_robust.target_acceleration=estimate
+run with_target_acceleration_mass_-10pct controller.ccc_robust.target_acceleration=estimate \
+    conditions.uncertainty.target_mass_factor=0.9
+run camera_normal_rate controller.ccc_robust.normal_rate=cameras
+run camera_normal_rate_mass_-10pct controller.ccc_robust.normal_rate=cameras conditions.uncertainty.target_mass_factor=0.9
+run without_force_integral controller.ccc_robust.force_integral_per_s=0
+run release_50ms controller.ccc_robust.approach_release_s=0.05
 run paper_virtual_mass controller.ccc_robust.contact_mass_ratio=2129
 run instantaneous_wheel_hold controller.ccc_robust.wheel_torque_hold=instantaneous
 run touch_at_5mm_per_s controller.ccc_robust.approach_speed_mps=5e-3

@@ -4,7 +4,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh"
-scenario="${1:-$root/scenarios/paper/fig5b_ccc_nonideal.yaml}"
+scenario="${1:-$root/scenarios/capture/robust_nonideal.yaml}"
 shift || true
 name="$(basename "$scenario" .yaml)"
 exec "${CCSIM_BUILD_DIR:-$root/build}/app/ccsim" run "$scenario" --out "$root/out/$name" --force "$@"

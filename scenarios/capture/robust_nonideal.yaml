@@ -22,6 +22,9 @@ controller:
     desired_force_N: 1.0
     contact_threshold_N: 0.0385    # 5 sigma of the F/T noise (paper-notes point 7)
     approach_speed_mps: 5.0e-4     # the touch speed (paper-notes point 15)
+    # No target-acceleration feed-forward: with m_d sized against the target and the force integral it adds nothing
+    # at the believed mass, and with the target's mass 10 % off the controller's belief it diverged (docs/results.md).
+    target_acceleration: none
   capture:
     window_s: 0.5
 
@@ -29,3 +32,13 @@ trajectory:
   # The path ends 1 mm before the target's face (contact point (0, 0.9) m); the final approach closes the gap.
   ee_goal_m: [0, 0.899]
   capture_window_s: 0.5
+
+render:
+  panels:
+    - {plot: force, rect: [0.66, 0.03, 0.32, 0.28]}
+    - {plot: attitude_error, rect: [0.66, 0.34, 0.32, 0.22]}
+    - {plot: ee_error, rect: [0.66, 0.59, 0.32, 0.22]}
+
+outputs:
+  # The touch, the grasp and the stabilised stack, besides every third second.
+  snapshot_times_s: [11.7, 12.3, 16]

@@ -21,3 +21,11 @@ target_link_libraries(paper_cases_tests PRIVATE ccsim_scenario ccsim_test_suppor
 target_compile_definitions(paper_cases_tests PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}" CCSIM_EXE="$<TARGET_FILE:ccsim>")
 add_dependencies(paper_cases_tests ccsim)
 gtest_discover_tests(paper_cases_tests PROPERTIES LABELS slow TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+
+# The capture cases end to end: the slow suite.
+add_executable(capture_cases_tests capture_cases_test.cpp)
+ccsim_warnings(capture_cases_tests)
+target_link_libraries(capture_cases_tests PRIVATE ccsim_scenario ccsim_test_support GTest::gtest_main)
+target_compile_definitions(capture_cases_tests PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}" CCSIM_EXE="$<TARGET_FILE:ccsim>")
+add_dependencies(capture_cases_tests ccsim)
+gtest_discover_tests(capture_cases_tests PROPERTIES LABELS slow TIMEOUT 600 DISCOVERY_TIMEOUT 60)

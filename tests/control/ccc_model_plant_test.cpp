@@ -1,6 +1,7 @@
 // The task-space laws with the controller's own rigid-body model as the plant (no Bullet, no
 // sampling): the CCC must produce exactly the designed error dynamics of eq. 50.
 // The law is evaluated at every RK4 stage (continuous feedback), so what is left is RK4's error.
+// The plant (RK4 on the model, the wall) is model_plant.hpp, shared with capture_model_plant_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "ccsim/control/task_law.hpp"
 #include "ccsim/model/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
+#include "model_plant.hpp"
 
 using namespace ccsim;
 
@@ -20,111 +22,8 @@ scenario::Scenario paperCase(const std::vector<scenario::Override>& extra) {
   return scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/demo/approach_joint_pd.yaml", o).scenario;
 }
 
-// A fixed wall y = y_wall (normal +y) with the paper's spring-damper contact, never pulling.
-struct Wall {
-  bool present = false;
-  double y_m = 0, k_e = 1e6, b_e = 100;
-};
-
-// Integrates the model's own forward dynamics (planar) with RK4, the controller evaluated at each stage.
-class ModelPlant {
- public:
-  ModelPlant(const scenario::Scenario& s, Wall wall)
-      : model_(model::Model::build(model::describe(s.system))), data_(model_), wall_(wall) {
-    const int nw = model_.nWheels(), nj = model_.nJoints();
-    Eigen::VectorXd q(nj), qd = Eigen::VectorXd::Zero(nj), z = Eigen::VectorXd::Zero(nw);
-    for (int j = 0; j < nj; ++j) q[j] = s.system.arm.initial_angles_rad[j];
-    state_ = model::State::planar(s.system.base.position_m[0], s.system.base.position_m[1], s.system.base.angle_rad,
-                                  0, 0, 0, z, z, q, qd);
-  }
-
-  model::State& state() { return state_; }
-  const model::Model& model() const { return model_; }
-  double force() const { return force_N_; }
-
-  // Readings of the exact state (ideal sensors) and the contact force for this state.
-  ports::SensorReadings read(const model::State& s, double t) {
-    model::computeDynamics(model_, data_, s);
-    ports::SensorReadings r;
-    r.t_s = t;
-    r.base_position_m = {s.p_WB.x(), s.p_WB.y()};
-    r.base_angle_rad = 2 * std::atan2(s.q_WB.z(), s.q_WB.w());
-    r.base_velocity_mps = {s.v_WB.x(), s.v_WB.y()};
-    r.base_rate_radps = s.omega_W.z();
-    r.wheel_rate_radps.assign(s.qd_rw.data(), s.qd_rw.data() + s.qd_rw.size());
-    r.joint_angle_rad.assign(s.q.data(), s.q.data() + s.q.size());
-    r.joint_rate_radps.assign(s.qd.data(), s.qd.data() + s.qd.size());
-    r.ee_position_m = {data_.p_WE.x(), data_.p_WE.y()};
-    r.ee_angle_rad = data_.ee_angle_rad;
-    r.target_position_m = {0.0, wall_.y_m};
-    r.target_angle_rad = 0;
-    const Eigen::VectorXd twist = data_.J_e * s.velocity(model_);
-    const double depth = data_.p_WE.y() - wall_.y_m;
-    double f = 0;
-    if (wall_.present && depth > 0) f = std::max(0.0, wall_.k_e * depth + wall_.b_e * twist(1));
-    r.contact_force_W_N = {0.0, f};
-    r.contact_force_N = f;
-    return r;
-  }
-
-  // One RK4 step of the closed loop: the law at every stage (continuous control), or, with `held`, the given
-  // command held over the step (a sampled controller's zero-order hold). With `held_force_N` as well, the EE
-  // feels that contact force over the step instead of the wall's current one (an experiment: the force the
-  // held command cancels is then exactly the force acting).
-  void step(control::Controller& c, double t, double dt, const ports::ActuatorCommand* held = nullptr,
-            const double* held_force_N = nullptr) {
-    const int nv = model_.nv();
-    auto deriv = [&](const model::State& s, double ts) {
-      const ports::SensorReadings r = read(s, ts);
-      ports::ActuatorCommand cmd;
-      if (held != nullptr) {
-        cmd = *held;
-      } else {
-        c.update(r, true, cmd);
-      }
-      Eigen::VectorXd tau_rw = Eigen::Map<const Eigen::VectorXd>(cmd.wheel_torque_Nm.data(),
-                                                                 static_cast<Eigen::Index>(cmd.wheel_torque_Nm.size()));
-      Eigen::VectorXd tau = Eigen::Map<const Eigen::VectorXd>(cmd.joint_torque_Nm.data(),
-                                                              static_cast<Eigen::Index>(cmd.joint_torque_Nm.size()));
-      Eigen::VectorXd F_on_ee = Eigen::VectorXd::Zero(3);
-      F_on_ee(1) = -(held_force_N != nullptr ? *held_force_N : r.contact_force_W_N[1]);  // the wall pushes back
-      model::computeDynamics(model_, data_, s);
-      Eigen::VectorXd acc = model::forwardDynamics(model_, data_, s, tau_rw, tau, F_on_ee);
-      Eigen::VectorXd dy(2 * nv);
-      dy << s.velocity(model_), acc;
-      return dy;
-    };
-    auto pack = [&](const model::State& s) {
-      Eigen::VectorXd y(2 * nv);
-      y << s.p_WB.x(), s.p_WB.y(), 2 * std::atan2(s.q_WB.z(), s.q_WB.w()), s.q_rw, s.q, s.velocity(model_);
-      return y;
-    };
-    auto unpack = [&](const Eigen::VectorXd& y) {
-      model::State s = state_;
-      const int nw = model_.nWheels(), nj = model_.nJoints();
-      s.p_WB = Eigen::Vector3d(y(0), y(1), 0);
-      s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(y(2), Eigen::Vector3d::UnitZ()));
-      s.q_rw = y.segment(3, nw);
-      s.q = y.segment(3 + nw, nj);
-      s.setVelocity(model_, y.tail(nv));
-      return s;
-    };
-    const Eigen::VectorXd y0 = pack(state_);
-    const Eigen::VectorXd k1 = deriv(state_, t);
-    const Eigen::VectorXd k2 = deriv(unpack(y0 + 0.5 * dt * k1), t + 0.5 * dt);
-    const Eigen::VectorXd k3 = deriv(unpack(y0 + 0.5 * dt * k2), t + 0.5 * dt);
-    const Eigen::VectorXd k4 = deriv(unpack(y0 + dt * k3), t + dt);
-    state_ = unpack(y0 + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4));
-    force_N_ = read(state_, t + dt).contact_force_N;
-  }
-
- private:
-  model::Model model_;
-  model::Data data_;
-  model::State state_;
-  Wall wall_;
-  double force_N_ = 0;
-};
+using modelplant::ModelPlant;
+using modelplant::Wall;
 
 }  // namespace
 

@@ -56,6 +56,8 @@ CaptureController::CaptureController(const scenario::Scenario& s)
   gap_m_ = rob.contact_gap_m;
   k_i_ = rob.force_integral_per_s;
   dt_s_ = 1.0 / c.manipulator_rate_hz;
+  force_rate_ = rob.normal_rate == "force";
+  k_e_ = believed_.contact.stiffness_Npm;
   use_target_accel_ = rob.target_acceleration == "estimate";
   average_hold_ = rob.wheel_torque_hold == "average";
   contact_point_T_ = Eigen::Vector2d(believed_.target.contact_point_m[0], believed_.target.contact_point_m[1]);
@@ -227,6 +229,15 @@ void CaptureController::contactLaw(const ports::SensorReadings& r, bool touching
   const Eigen::Vector2d edot_xy = Eigen::Vector2d(z_dot_(1), z_dot_(2)) - v_c;
   const double edot_theta = z_dot_(3) - w_t;
   const Eigen::Vector2d F(force_(0), force_(1));
+  // The relative normal speed: in contact, from the force, δ̇ = Ḟ_n / k_e (F = k_e δ + b_e δ̇; b_e/k_e = 1e-4 s), which
+  // does not depend on the target's believed mass. From the cameras' (estimated) EE and target velocities it does:
+  // the target's filter is driven by F/m_t, and with m_t believed 10 % light its velocity ran ahead by ~1e-3 m/s per
+  // newton, which K_dn ≈ 1.1e4 N s/m fed back as ~10 N per newton: the force grew e-fold every ~0.1 s (measured).
+  const double f_n_raw = Eigen::Vector2d(r.contact_force_W_N[0], r.contact_force_W_N[1]).dot(n);
+  double edot_n = edot_xy.dot(n);
+  if (force_rate_ && touching && have_prev_force_) edot_n = (f_n_raw - prev_force_n_) / (k_e_ * dt_s_);
+  prev_force_n_ = f_n_raw;
+  have_prev_force_ = true;
   // Towards the face at v_app until the touch; from the touch the reference decays to zero over approach_release_s
   // (a step to zero would ask for K_dn v_app of force at once: 5.7 N at 0.5 mm/s, and the face separates).
   const double v_ref = !touching ? v_app_ : v_app_ * std::exp(-(r.t_s - streak_start_s_) / release_s_);
@@ -235,7 +246,7 @@ void CaptureController::contactLaw(const ports::SensorReadings& r, bool touching
     force_integral_ = std::clamp(force_integral_ + k_i_ * (f_d_ - F.dot(n)) * dt_s_, -f_d_, 2 * f_d_);
   else
     force_integral_ = 0;
-  const double u_n = a_c.dot(n) + (-normal_.k_d * (edot_xy.dot(n) - v_ref) - normal_.k_p * e_xy.dot(n) - F.dot(n) + f_d_ +
+  const double u_n = a_c.dot(n) + (-normal_.k_d * (edot_n - v_ref) - normal_.k_p * e_xy.dot(n) - F.dot(n) + f_d_ +
                                    force_integral_) / normal_.m_d;
   const double u_t = a_c.dot(t) - tangent_.k_d * edot_xy.dot(t) - tangent_.k_p * e_xy.dot(t);
   u_(0) = -attitude_.k_d * z_dot_(0) - attitude_.k_p * e_(0);

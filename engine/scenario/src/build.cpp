@@ -172,7 +172,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
                                           number(rob, "desired_force_N"), number(rob, "contact_threshold_N"),
                                           number(rob, "contact_latch_s"), number(rob, "approach_speed_mps"),
                                           number(rob, "approach_release_s"), number(rob, "contact_gap_m"),
-                                          number(rob, "force_integral_per_s"),
+                                          number(rob, "force_integral_per_s"), text(rob, "normal_rate"),
                                           text(rob, "target_acceleration"),
                                           text(rob, "wheel_torque_hold")};
   const Node& cap = at(ctl, "capture");

@@ -261,11 +261,13 @@ Field buildSchema() {
         num("approach_speed_mps", "final approach, from the end of the path to the touch: the EE's speed towards the "
             "target's face along the normal, relative to the target (m/s)", "3.0e-4", nonNegative()),
         num("approach_release_s", "from the touch, the approach speed's reference decays to zero with this time "
-            "constant (s)", "0.05", positive()),
+            "constant (s); 1 ms: at once", "0.001", positive()),
         num("contact_gap_m", "a measured force counts as contact only while the cameras put the EE within this distance "
             "of the target's face (m)", "0.005", positive()),
         num("force_integral_per_s", "gain k_i of the integral of f_d − F_n in contact (1/s; 0: none)", "5",
             nonNegative()),
+        choice("normal_rate", "the relative normal speed the contact loop damps: force (Ḟ_n / k_e, from the F/T "
+               "sensor) or cameras (the estimated EE and target velocities)", "force", {"force", "cameras"}),
         choice("target_acceleration", "ẍ_e,d in contact: estimate (the estimator's target acceleration, or F/m_t "
                "without one) or none", "estimate", {"estimate", "none"}),
         choice("wheel_torque_hold", "the wheel torque held between spacecraft ticks: average (allocated against the "

@@ -5,7 +5,7 @@
 // and after the gripper holds, the stabilisation of the stack. The paper's laws (task_law.hpp) are untouched.
 //
 // Contact (planar), in the target's contact frame (n into the target, t along the face):
-//   normal  u_n = a_c·n + (−K_dn (ė_n − v_ref) − F_n + f_d + k_i ∫(f_d − F_n)) / m_n,   m_n = ratio · m_t, K_pn = 0, ω_n = √(k_e/m_n),
+//   normal  u_n = a_c·n + (−K_dn (ė_n − v_ref) − F_n + f_d + k_i ∫(f_d − F_n)) / m_n, ė_n = Ḟ_n / k_e in contact,   m_n = ratio · m_t, K_pn = 0, ω_n = √(k_e/m_n),
 //           K_dn = 2 ζ ω_n m_n − b_e (the eq. 67–70 design at the smallest mass for that ω: the wall force is f_d);
 //   tangent u_t = a_c·t − k_d ė_t − k_p e_t, angle u_θ = α_t − k_d ė_θ − k_p e_θ (unit mass, ccc.contact's ω, ζ);
 //   Q_contr = M̄* u + c̄* + J̄e*ᵀ F_ext (the force cancelled, point 16), allocated as eq. 51.
@@ -57,7 +57,8 @@ class CaptureController final : public Controller {
   // Gains.
   ImpedanceGains attitude_, free_, normal_, tangent_;
   double f_d_, threshold_, latch_s_, v_app_, release_s_, gap_m_, k_i_, dt_s_, force_integral_ = 0, target_mass_kg_, target_inertia_kgm2_;
-  bool use_target_accel_, average_hold_;
+  bool use_target_accel_, average_hold_, force_rate_, have_prev_force_ = false;
+  double k_e_ = 0, prev_force_n_ = 0;
   Eigen::Vector2d contact_point_T_, contact_normal_T_;
   double contact_angle_offset_;
   // Contact detection and the grasp condition.

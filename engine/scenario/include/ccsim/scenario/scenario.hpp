@@ -177,9 +177,10 @@ struct CccRobustSpec {
   double contact_threshold_N = 0;
   double contact_latch_s = 0.05;        // contact mode is kept this long after the force falls below threshold
   double approach_speed_mps = 3e-4;     // final approach after the path: EE speed along the normal, relative
-  double approach_release_s = 0.05;
+  double approach_release_s = 0.001;     // after the touch the approach speed's reference decays with this time constant
   double contact_gap_m = 0.005;         // a force counts as contact only with the EE this close to the face (cameras)
-  double force_integral_per_s = 5;      // k_i of the force error's integral     // after the touch the approach speed's reference decays with this time constant
+  double force_integral_per_s = 5;      // k_i of the force error's integral
+  std::string normal_rate = "force";    // the relative normal speed in contact: force (Ḟ/k_e) | cameras
   std::string target_acceleration = "estimate";   // estimate | none
   std::string wheel_torque_hold = "average";      // average | instantaneous
 };

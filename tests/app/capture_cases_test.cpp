@@ -1,0 +1,174 @@
+// The capture cases end to end (slow suite): scenarios/capture/robust_{nonideal,ideal}.yaml, asserted against the
+// acceptance of docs/results.md "Capture" and against the analysis behind each threshold, not hoped-for numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "ccsim/scenario/tree.hpp"
+#include "run_ccsim.hpp"
+#include "test_support.hpp"
+
+using ccsim::test::readFile;
+using ccsim::test::runCcsim;
+using ccsim::test::sourcePath;
+using ccsim::test::TempDir;
+
+namespace {
+
+struct CaseRun {
+  int exit_code = -1;
+  std::string err;
+  ccsim::scenario::Node summary;
+  std::string telemetry;
+};
+
+CaseRun run(const TempDir& dir, const std::string& name, const std::string& extra = "") {
+  const auto out = dir.path() / (name + std::to_string(std::hash<std::string>{}(extra)));
+  const auto r = runCcsim("run '" + sourcePath("scenarios/capture/" + name + ".yaml") + "' --no-render --quiet --out '" +
+                          out.string() + "' " + extra);
+  CaseRun result;
+  result.exit_code = r.exit_code;
+  result.err = r.err;
+  if (r.exit_code == 0) {
+    result.summary = ccsim::scenario::parseYaml(readFile(out / "summary.json"), "summary.json");
+    result.telemetry = readFile(out / "telemetry.csv");
+  }
+  return result;
+}
+
+const ccsim::scenario::Node* key(const ccsim::scenario::Node& root, const std::string& section, const std::string& k) {
+  const auto* s = root.find(section);
+  return s ? s->find(k) : nullptr;
+}
+double number(const ccsim::scenario::Node& root, const std::string& section, const std::string& k) {
+  const auto* v = key(root, section, k);
+  return v && v->scalar != "null" ? std::stod(v->scalar) : std::nan("");
+}
+bool flag(const ccsim::scenario::Node& root, const std::string& section, const std::string& k) {
+  const auto* v = key(root, section, k);
+  return v && v->scalar == "true";
+}
+
+// Every telemetry column by name.
+std::map<std::string, std::vector<double>> columns(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::istringstream header(line);
+  while (std::getline(header, cell, ',')) names.push_back(cell);
+  std::map<std::string, std::vector<double>> out;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (std::size_t c = 0; std::getline(row, cell, ',') && c < names.size(); ++c) out[names[c]].push_back(std::stod(cell));
+  }
+  return out;
+}
+
+// The acceptance of issue 10 (docs/results.md "Capture"), for one run of a capture scenario. f_d = 1 N is the law's
+// steady force (K_p = 0 and the force integral: the wall force is f_d, docs/control.md); 0.82 deg is fig5b as written.
+void expectCapture(const CaseRun& r, double max_attitude_deg) {
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(flag(r.summary, "capture", "grasped"));
+  EXPECT_EQ(number(r.summary, "contact", "losses"), 0.0);  // from the first touch to the grasp
+  // The grasp follows the capture window (0.5 s) and the closing (0.2 s) from the first touch, give or take the
+  // 1 ms loop and the contact detection.
+  EXPECT_NEAR(number(r.summary, "capture", "contact_before_grasp_s"), 0.7, 0.01);
+  EXPECT_LE(number(r.summary, "contact", "peak_force_N"), 3.0 * 1.0);
+  EXPECT_LE(number(r.summary, "attitude", "max_error_deg"), max_attitude_deg);
+  // After the grasp the target comes to rest relative to the base (1 mm/s, 0.1 deg/s) and stays so to the end.
+  EXPECT_TRUE(std::isfinite(number(r.summary, "capture", "stabilised_time_s")));
+  EXPECT_LT(number(r.summary, "capture", "final_relative_speed_mps"), 1e-3);
+  EXPECT_LT(number(r.summary, "capture", "final_relative_rate_dps"), 0.1);
+}
+
+}  // namespace
+
+// One run shared by the tests that read it.
+class RobustNonideal : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    run_ = new CaseRun(run(*dir_, "robust_nonideal"));
+  }
+  static void TearDownTestSuite() {
+    delete run_;
+    delete dir_;
+  }
+  static TempDir* dir_;
+  static CaseRun* run_;
+};
+TempDir* RobustNonideal::dir_ = nullptr;
+CaseRun* RobustNonideal::run_ = nullptr;
+
+TEST_F(RobustNonideal, CapturesWithoutALossAndStabilisesTheStack) { expectCapture(*run_, 0.82); }
+
+// The estimator's joint rates against the plant's truth, and eq. 77's rates (the fig5b sensors' noise model) against
+// the same truth, over the run up to the grasp (free space, approach, contact): issue 10 asks for >= 10x lower rms.
+// Measured (docs/estimation.md): 69x, 56x, 18x for joints 1-3 in free space, 43x, 16x, 24x in contact.
+TEST_F(RobustNonideal, EstimatedJointRatesAreTenTimesCloserToTheTruthThanEq77) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->err;
+  auto c = columns(run_->telemetry);
+  const double t_grasp = number(run_->summary, "capture", "grasp_time_s");
+  ASSERT_TRUE(std::isfinite(t_grasp));
+  for (int j = 1; j <= 3; ++j) {
+    const auto& truth = c["qdot" + std::to_string(j) + "_radps"];
+    const auto& est = c["qdot" + std::to_string(j) + "_estimated_radps"];
+    const auto& meas = c["qdot" + std::to_string(j) + "_measured_radps"];
+    const auto& t = c["t_s"];
+    ASSERT_FALSE(truth.empty());
+    double se = 0, sm = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < 1.0 || t[i] > t_grasp) continue;  // the first second: the filters converge from eq. 77's start
+      se += (est[i] - truth[i]) * (est[i] - truth[i]);
+      sm += (meas[i] - truth[i]) * (meas[i] - truth[i]);
+    }
+    EXPECT_GE(std::sqrt(sm / se), 10.0) << "joint " << j;
+  }
+}
+
+TEST(CaptureCases, RobustIdealCapturesWithoutALoss) {
+  TempDir dir;
+  const CaseRun r = run(dir, "robust_ideal");
+  expectCapture(r, 0.01);  // the paper's ideal attitude claim
+  // No external force acts on chaser and target, through the grasp too: the momentum stays within the plant's
+  // first-order drift (1e-4 of its scale over a 30 s run, PaperCases.IdealThirtySecondRunConservesMomentum).
+  EXPECT_LT(number(r.summary, "momentum", "max_rel_drift"), 1e-4);
+}
+
+// Robust to what the paper calls robustness: other noise seeds, the ±10 % model errors flipped in sign, and the
+// target's mass 10 % off the controller's belief either way (scripts/capture-robustness.sh runs the full table).
+TEST(CaptureCases, RobustNonidealCapturesForOtherSeedsAndFlippedErrors) {
+  TempDir dir;
+  for (const char* seed : {"2", "3"}) {
+    SCOPED_TRACE(std::string("seed ") + seed);
+    expectCapture(run(dir, "robust_nonideal", std::string("--set simulation.seed=") + seed), 0.82);
+  }
+  SCOPED_TRACE("flipped errors");
+  expectCapture(run(dir, "robust_nonideal",
+                    "--set conditions.uncertainty.base_mass_factor=0.9 --set conditions.uncertainty.base_inertia_factor=1.1 "
+                    "--set 'conditions.uncertainty.base_com_offset_m=[0, -0.016]' "
+                    "--set conditions.uncertainty.contact_stiffness_factor=0.9 "
+                    "--set conditions.uncertainty.contact_damping_factor=1.1"),
+                0.82);
+}
+
+TEST(CaptureCases, RobustNonidealCapturesWithTheTargetMassTenPercentOff) {
+  TempDir dir;
+  for (const char* factor : {"1.1", "0.9"}) {
+    SCOPED_TRACE(std::string("believed / true target mass ") + factor);
+    expectCapture(run(dir, "robust_nonideal", std::string("--set conditions.uncertainty.target_mass_factor=") + factor),
+                  0.82);
+  }
+}
+
+// Ablation (docs/results.md): under the fig5b noise the same law fed eq. 77's rates instead of the estimator's does
+// not hold the contact: the force loop's damping K_dn ≈ 1.1e4 N s/m acts on EE velocities with ~1e-2 m/s of noise.
+TEST(CaptureCases, WithoutTheEstimatorTheLawDoesNotSurviveTheTouch) {
+  TempDir dir;
+  const CaseRun r = run(dir, "robust_nonideal", "--set controller.estimator.type=none");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("simulation diverged"), std::string::npos) << r.err;
+}
