@@ -107,7 +107,8 @@ TEST_F(RobustNonideal, CapturesWithoutALossAndStabilisesTheStack) { expectCaptur
 
 // The estimator's joint rates against the plant's truth, and eq. 77's rates (the fig5b sensors' noise model) against
 // the same truth, over the run up to the grasp (free space, approach, contact): issue 10 asks for >= 10x lower rms.
-// Measured (docs/estimation.md): 69x, 56x, 18x for joints 1-3 in free space, 43x, 16x, 24x in contact.
+// Measured (docs/estimation.md): 62x, 36x, 17x for joints 1-3 over that window (69x, 56x, 18x in free space, 33x,
+// 11x, 17x in contact).
 TEST_F(RobustNonideal, EstimatedJointRatesAreTenTimesCloserToTheTruthThanEq77) {
   ASSERT_EQ(run_->exit_code, 0) << run_->err;
   auto c = columns(run_->telemetry);
@@ -164,11 +165,15 @@ TEST(CaptureCases, RobustNonidealCapturesWithTheTargetMassTenPercentOff) {
   }
 }
 
-// Ablation (docs/results.md): under the fig5b noise the same law fed eq. 77's rates instead of the estimator's does
-// not hold the contact: the force loop's damping K_dn ≈ 1.1e4 N s/m acts on EE velocities with ~1e-2 m/s of noise.
-TEST(CaptureCases, WithoutTheEstimatorTheLawDoesNotSurviveTheTouch) {
+// Ablation (docs/results.md): under the fig5b noise, the same law fed eq. 77's rates instead of the estimator's still
+// holds the contact (its normal loop damps the F/T's rate, not the encoders'), but after the grasp the stabilisation
+// damps eq. 77's 0.0245 rad/s of joint-rate noise, ~1e-2 m/s at the target: it never comes to rest (measured: 1.3e-2
+// m/s at the end; with the estimator 4-6e-4 m/s).
+TEST(CaptureCases, WithoutTheEstimatorTheStackNeverComesToRest) {
   TempDir dir;
   const CaseRun r = run(dir, "robust_nonideal", "--set controller.estimator.type=none");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("simulation diverged"), std::string::npos) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(flag(r.summary, "capture", "grasped"));
+  EXPECT_FALSE(std::isfinite(number(r.summary, "capture", "stabilised_time_s")));
+  EXPECT_GT(number(r.summary, "capture", "final_relative_speed_mps"), 5e-3);
 }

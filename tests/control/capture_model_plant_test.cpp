@@ -539,3 +539,24 @@ TEST(CaptureOnTheModel, PaperCccLosesContactWithinTwentyFiveMillisecondsWhereCcc
     EXPECT_GT(r.min_after, 0.0) << "ccc_robust lost contact (hold " << hold << ")";
   }
 }
+
+TEST(CaptureOnTheModel, ForceRateDampingAtOneKilohertzHoldsAndSettlesToFd) {
+  // The law's default normal rate: δ̇ from the F/T's first difference over the 1 ms tick, Ḟ_n / k_e, instead of the
+  // readings' exact δ̇ (F = k_e δ + b_e δ̇, so Ḟ/k_e = δ̇ + (b_e/k_e) δ̈ with b_e/k_e = 1e-4 s, and the difference is
+  // centred half a tick back: 5° of phase at the loop's 173 rad/s). The loop and its derivations above stand with that
+  // small change; what is asserted here is the outcome at the runner's rate with the law's defaults (release 1 ms,
+  // k_i = 5 1/s): contact never lost, a touch peak under the critically damped bound of the first test
+  // (f_d + k_e v0/(ω e) + b_e v0 with v0 = v_app + f_d/K_dn), and the force within 1 % of f_d 1.4 s after the touch
+  // (the integral's slow pole, 0.17 s, previous test).
+  std::vector<scenario::Override> keys = robustKeys("0.001", "5", "average");
+  keys.push_back({"controller.ccc_robust.normal_rate=force"});
+  const Case c = freeTargetCase("ccc_robust", keys);
+  const Design D = design(c);
+  const FreeRun r = runFree(c, 1.5, kStep_s, 10);
+  ASSERT_GT(r.t_touch, 0);
+  EXPECT_GT(r.min_after, 0.0) << "contact lost";
+  const double v0 = D.v_app + D.f_d / D.K_dn, w = std::sqrt(D.k_e / D.m_n);
+  RecordProperty("peak_N", num(r.peak));
+  EXPECT_LT(r.peak, D.f_d + D.k_e * v0 / (w * std::exp(1.0)) + D.b_e * v0);
+  EXPECT_NEAR(forceAt(r, r.t_touch + 1.4), D.f_d, 0.01 * D.f_d);
+}
