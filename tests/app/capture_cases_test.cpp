@@ -42,9 +42,11 @@ const ccsim::scenario::Node* key(const ccsim::scenario::Node& root, const std::s
   const auto* s = root.find(section);
   return s ? s->find(k) : nullptr;
 }
+// NaN for a missing key or a JSON null (which the YAML reader keeps as its own null scalar, not the text "null").
 double number(const ccsim::scenario::Node& root, const std::string& section, const std::string& k) {
   const auto* v = key(root, section, k);
-  return v && v->scalar != "null" ? std::stod(v->scalar) : std::nan("");
+  if (v == nullptr || v->scalar.empty() || v->scalar == "null" || v->scalar == "~") return std::nan("");
+  return std::stod(v->scalar);
 }
 bool flag(const ccsim::scenario::Node& root, const std::string& section, const std::string& k) {
   const auto* v = key(root, section, k);
