@@ -34,10 +34,18 @@ trajectory:
   capture_window_s: 0.5
 
 render:
+  camera:
+    # The whole system, then a close-up of the touch, the held contact, the grasp and the stack, then the whole again.
+    keyframes:
+      - {t_s: 0, eye_m: [0, 0.545, 3.97], target_m: [0, 0.545, 0]}
+      - {t_s: 9.5, eye_m: [0, 0.545, 3.97], target_m: [0, 0.545, 0]}
+      - {t_s: 11.2, eye_m: [0.4, 0.8, 2.1], target_m: [0.4, 0.8, 0]}
+      - {t_s: 15.0, eye_m: [0.4, 0.8, 2.1], target_m: [0.4, 0.8, 0]}
+      - {t_s: 17.5, eye_m: [0, 0.545, 3.97], target_m: [0, 0.545, 0]}
   panels:
-    - {plot: force, rect: [0.66, 0.03, 0.32, 0.28]}
+    - {plot: force, rect: [0.66, 0.03, 0.32, 0.28], window_s: 10}
     - {plot: attitude_error, rect: [0.66, 0.34, 0.32, 0.22]}
-    - {plot: ee_error, rect: [0.66, 0.59, 0.32, 0.22]}
+    - {plot: ee_error, rect: [0.66, 0.59, 0.32, 0.22], window_s: 10}
 
 outputs:
   # The touch, the grasp and the stabilised stack, besides every third second.

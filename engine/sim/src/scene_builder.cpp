@@ -136,18 +136,18 @@ render::SceneSnapshot buildScene(const scenario::Scenario& s, const plant::Plant
   ee.size_m = {0.05, 0.05, 0.05};
   ee.color_rgba = kEe;
   scene.bodies.push_back(ee);
-  // The gripper's two fingers astride the EE axis, from open (6 cm apart) to closed (on a 2 cm handle) with its
-  // closure, reaching 2 cm past the tip; green once they hold the target.
+  // The gripper's two jaws astride the EE axis, from open (8 cm apart) to closed (on a 2.8 cm handle) with its
+  // closure, reaching 6 cm past the tip; green once they hold the target.
   if (sys.gripper.enabled) {
     const double c = std::cos(st.ee.angle_rad), sn = std::sin(st.ee.angle_rad);
-    const double half_gap = lerp(0.03, 0.0125, std::clamp(st.gripper_closure, 0.0, 1.0));
+    const double half_gap = lerp(0.04, 0.014, std::clamp(st.gripper_closure, 0.0, 1.0));
     const std::array<float, 4> color = st.gripper_state == 2 ? std::array<float, 4>{0.20f, 0.70f, 0.35f, 1}
                                                              : std::array<float, 4>{0.35f, 0.37f, 0.40f, 1};
     for (const double side : {-1.0, 1.0}) {
-      const double along = 0.0, across = side * half_gap;  // finger centre: at the tip, beside the axis
+      const double along = 0.02, across = side * half_gap;  // jaw centre: 2 cm past the tip, beside the axis
       const plant::Pose2 finger{{st.ee.position_m[0] + along * c - across * sn, st.ee.position_m[1] + along * sn + across * c},
                                 st.ee.angle_rad};
-      scene.bodies.push_back(box("finger", finger, 0.05, 0.008, 0.03, h + 0.045, color));
+      scene.bodies.push_back(box("finger", finger, 0.08, 0.012, 0.03, h + 0.06, color));
     }
   }
   // The flexible panel, from its truss nodes every frame: a strip along the station midpoints.
