@@ -185,6 +185,7 @@ double CaptureController::faceGap(const ports::SensorReadings& r) const {
 
 // Free space: the CCC's path law (eq. 57 with the sign fixed, eqs. 58–60), no force terms.
 void CaptureController::freeLaw(const ports::SensorReadings& r) {
+  have_prev_force_ = false;  // the force rate restarts from the next contact-law tick
   const Scaling sc = quinticScaling(r.t_s, path_.start_s, path_.duration_s);
   const Eigen::Vector3d span = goal_ - x_in_;
   x_d_ = x_in_ + sc.s * span;
@@ -265,7 +266,7 @@ void CaptureController::allocate(const model::Data& d, bool spacecraft_tick) {
   const Eigen::MatrixXd& A = d.Jc_bar_star_T;
   const int nw = model_.nWheels(), nt = model_.nTask(), nj = model_.nJoints(), na = model_.nAngular();
   if (spacecraft_tick) {
-    if (average_hold_ && hold_ticks_ > 0 && nw == na) {
+    if (average_hold_ && hold_ticks_ > 1 && nw == na) {  // one tick a hold (equal rates): allocate in full
       tau_mean_ = tau_sum_ / static_cast<double>(hold_ticks_);
       const double rhs = q_contr_(0) - A.row(0).tail(nj).dot(tau_mean_);
       held_tau_rw_(0) = rhs / A(0, 0);
@@ -316,6 +317,9 @@ void CaptureController::startStabilisation(const ports::SensorReadings& r) {
     rel_hold_ << stack_data_->p_WE.x(), stack_data_->p_WE.y(), std::remainder(stack_data_->ee_angle_rad, 2 * M_PI);
   }
   stabilise_ = pdGains(capture_.stabilise.damping_ratio, capture_.stabilise.natural_frequency_radps);
+  // The wheel hold keeps its running mean of the joint torques across the grasp: the last hold's torques are the best
+  // guess of the arm's reaction over the next. Restarting it (a full allocation at the grasp's transient, held for
+  // 100 ms) raised the attitude error to 0.8–3.5° in four of seven runs (measured).
 }
 
 void CaptureController::stabilise(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out) {

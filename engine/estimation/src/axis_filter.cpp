@@ -35,7 +35,7 @@ void AxisFilter::measure(int row, double innovation, double r) {
   const Eigen::Vector3d k = P_.col(row) / s;
   x_ += k * innovation;
   P_ -= k * P_.row(row);
-  P_ = 0.5 * (P_ + P_.transpose());  // keep it symmetric against round-off
+  P_ = (0.5 * (P_ + P_.transpose())).eval();  // keep it symmetric against round-off (eval: no aliasing)
 }
 
 void AxisFilter::measurePosition(double z, double r) {

@@ -11,7 +11,8 @@ namespace ccsim::estimation {
 namespace {
 
 // Ideal sensors report exact values: the filters then get a variance this small instead of zero, so that every
-// gain stays defined and the estimate follows the readings.
+// gain stays defined. The process noises scale with the same r (q = ω⁴ r T), so the filters keep their bandwidths:
+// with ideal sensors the estimate is still a filter of the model's prediction errors, with no measurement noise.
 constexpr double kExactVariance = 1e-18;
 
 double variance(bool noisy, double sigma) { return noisy ? std::max(sigma * sigma, kExactVariance) : kExactVariance; }
@@ -35,7 +36,8 @@ Estimator::Estimator(const scenario::Scenario& s)
   r_pos_ = variance(noisy, se.camera_position_sigma_m);
   r_ee_angle_ = r_target_angle_ = variance(noisy, se.camera_angle_sigma_rad);
   // The attitude is the gyro's rate integrated from a known start: its error is the angle random walk and the
-  // bias's drift over the run; 1e-5 rad covers both for runs of minutes (docs/sensors.md: ~1e-3 deg in 30 s).
+  // bias's drift over the run, ~1e-3 deg (1.7e-5 rad) in 30 s (docs/sensors.md); 1e-5 rad is that order for the
+  // capture runs' 20 s.
   r_attitude_ = variance(noisy, 1e-5);
   const double su = se.gyro.bias_walk_radps_per_sqrt_s, sv = se.gyro.rate_noise_radps_sqrt_s;
   r_gyro_ = variance(noisy, std::sqrt(sv * sv / sc_dt + su * su * sc_dt / 12.0 +

@@ -689,6 +689,8 @@ double Plant::time_s() const { return static_cast<double>(impl_->steps) * impl_-
 
 double Plant::contactForce_N() const { return impl_->contact_force_N; }
 
+bool Plant::gripperHolding() const { return impl_->gripper && impl_->gripper->holding(); }
+
 Plant::~Plant() = default;
 
 std::vector<double> Plant::massMatrix() const { return impl_->massMatrix(); }

@@ -167,6 +167,10 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.controller.estimator = EstimatorSpec{text(est, "type"), number(est, "base_bandwidth_radps"),
                                          number(est, "ee_bandwidth_radps"), number(est, "target_bandwidth_radps"),
                                          number(est, "wheel_bandwidth_radps"), number(est, "bias_bandwidth_radps")};
+  if (s.controller.estimator.type == "kalman" && s.system.dimension == "planar" && s.system.arm.links.size() != 3)
+    errors.push_back(diagnostic(at(est, "type").origin, "controller.estimator.type",
+                                "kalman needs as many joints as planar task coordinates (3), got " +
+                                    std::to_string(s.system.arm.links.size())));
   const Node& rob = at(ctl, "ccc_robust");
   s.controller.ccc_robust = CccRobustSpec{number(rob, "contact_mass_ratio"), number(rob, "contact_damping_ratio"),
                                           number(rob, "desired_force_N"), number(rob, "contact_threshold_N"),

@@ -283,7 +283,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   auto frameTime = [&](long j) { return static_cast<double>(j) / s.render.fps; };
   auto info = [&](double t) { return FrameInfo{law, phaseText(t, s.trajectory)}; };
   CaptureMetrics capture;
-  bool held = false;  // the gripper holds the target (seen at the last control tick)
+  bool held = false;  // the gripper holds the target (after the last plant step)
   if (n_frames > 0) frames.frame(next_frame++, plant.state(), info(0.0));
   plant::PlantState previous;
   long tick = 0;
@@ -301,10 +301,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
       const ports::SensorReadings& seen = estimator ? estimate : readings;
       controller->update(seen, spacecraft_tick, command);
       plant.setCommand(command);
-      if (s.system.gripper.enabled) {
-        capture.observe(st, s.controller.capture);
-        held = st.gripper_state == 2;
-      }
+      if (s.system.gripper.enabled) capture.observe(st, s.controller.capture);
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
         fillRow(row, s, st, readings, seen, command, controller->targets(), task_law);
         csv.row(row.values());
@@ -323,6 +320,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
     if (next_frame < n_frames && frameTime(next_frame) <= static_cast<double>(k + 1) * dt + 1e-12)
       previous = plant.state();
     plant.step();
+    held = held || plant.gripperHolding();  // from the step the grasp engaged in
     contact.observe(plant.time_s(), plant.contactForce_N(), dt, s.simulation.duration_s - 1.0, held);
     progress.update(plant.time_s());
     // Frames whose time falls in (t_prev, t_now]: the state at exactly j / fps.

@@ -97,6 +97,8 @@ class Plant {
   double time_s() const;
   // The true contact force magnitude after the last step (= state().contact_force_N, without the rest).
   double contactForce_N() const;
+  // Whether the gripper holds the target after the last step (= state().gripper_state == 2, without the rest).
+  bool gripperHolding() const;
 
  private:
   struct Impl;
