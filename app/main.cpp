@@ -1,5 +1,6 @@
 // ccsim: command-line entry point. Thin: parses arguments, dispatches to subcommands, maps
 // failures to documented exit codes (README.md, docs/cli.md).
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -212,9 +213,38 @@ int cmdRun(int argc, char** argv) {
   return kOk;
 }
 
+
+// Whatever was written to standard output must have reached it: a full disk or a closed pipe is a failure.
+int finishStdout(int rc) {
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "ccsim: cannot write to standard output: %s\n", std::strerror(errno));
+    return rc == kOk ? kRuntime : rc;
+  }
+  return rc;
+}
+
+int dispatch(int argc, char** argv);
+
 }  // namespace
 
+// Every exception reaches a handler: no input, however bad, ends in an abort.
 int main(int argc, char** argv) {
+  try {
+    return finishStdout(dispatch(argc, argv));
+  } catch (const ccsim::scenario::ScenarioError& e) {
+    return printScenarioErrors(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kRuntime;
+  } catch (...) {
+    std::fprintf(stderr, "ccsim: unexpected error\n");
+    return kRuntime;
+  }
+}
+
+namespace {
+
+int dispatch(int argc, char** argv) {
   if (argc < 2) return usage("missing command", kMainHelp);
   const std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
@@ -239,3 +269,5 @@ int main(int argc, char** argv) {
   }
   return usage("unknown command '" + cmd + "'", kMainHelp);
 }
+
+}  // namespace

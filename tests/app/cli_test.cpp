@@ -151,3 +151,20 @@ TEST(Cli, SpatialSystemsAreForInspectOnly) {
   EXPECT_NE(r.err.find("spatial systems are supported by `ccsim inspect` only"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
+
+// Issue 13, items 5 and 12: an index past any list in a --set path is an invalid scenario (exit 3), not an uncaught
+// std::out_of_range (exit 134); a write error on standard output is a failure (exit 1), not exit 0.
+TEST(Cli, HugeListIndexAndFullStdoutAreErrors) {
+  const auto r = runCcsim("validate '" + sourcePath("scenarios/paper/fig5a_ccc_ideal.yaml") +
+                          "' --set system.arm.links.99999999999999999999.mass_kg=1");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("system.arm.links.99999999999999999999: index out of range"), std::string::npos) << r.err;
+  if (fs::exists("/dev/full")) {  // runCcsim redirects stdout itself: this one goes to the full device
+    TempDir dir;
+    const auto err = dir.path() / "err.txt";
+    const int status =
+        std::system(("'" + std::string(CCSIM_EXE) + "' schema >/dev/full 2>'" + err.string() + "'").c_str());
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1);
+    EXPECT_NE(ccsim::test::readFile(err).find("cannot write to standard output"), std::string::npos);
+  }
+}

@@ -184,3 +184,21 @@ TEST_F(Validation, ContactNormalMustBeUnit) {
   EXPECT_TRUE(hasError(loadErrors(dir, withLine(15, "    position_m: [0, 1.2]\n    contact_normal: [0, 2]")),
                        at(16, 21) + "system.target.contact_normal: ", "must be a unit vector"));
 }
+
+// Issue 13, item 9: a run is a whole number of steps, at least one and at most 1e10; a step of 1e-300 s overflowed the
+// step count (a run of -9.2e18 steps that wrote an empty telemetry and exited 0) and a duration between two steps was
+// silently rounded.
+TEST_F(Validation, StepCountMustBeWholeAndBounded) {
+  auto contains = [](const std::vector<std::string>& errors, const std::string& where, const std::string& what) {
+    for (const auto& e : errors)
+      if (e.find(where) != std::string::npos && e.find(what) != std::string::npos) return true;
+    return false;
+  };
+  const auto tiny = loadErrors(dir, withLine(2, "  duration_s: 1\n  step_s: 1.0e-300"));
+  EXPECT_TRUE(contains(tiny, file() + ":3:", "simulation.step_s: duration_s / step_s = 1e+300 steps: a run is 1 to 1e10"))
+      << (tiny.empty() ? "" : tiny[0]);
+  const auto between = loadErrors(dir, withLine(2, "  duration_s: 1.00005"));
+  EXPECT_TRUE(contains(between, file() + ":2:", "simulation.duration_s: must be a whole number of simulation.step_s"))
+      << (between.empty() ? "" : between[0]);
+  EXPECT_TRUE(loadErrors(dir, withLine(2, "  duration_s: 1.0001")).empty());  // 10001 steps
+}

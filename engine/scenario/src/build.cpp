@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 
@@ -57,6 +58,18 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.simulation.step_s = number(sim, "step_s");
   s.simulation.duration_s = number(sim, "duration_s");
   s.simulation.seed = static_cast<std::uint64_t>(number(sim, "seed"));
+  {  // The run is a whole number of steps, at least one and at most 1e10 (a bound far above any run that finishes).
+    const double steps = s.simulation.duration_s / s.simulation.step_s;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", steps);
+    if (!(steps >= 1.0 - 1e-9) || steps > 1e10)
+      errors.push_back(diagnostic(at(sim, "step_s").origin, "simulation.step_s",
+                                  std::string("duration_s / step_s = ") + text + " steps: a run is 1 to 1e10 steps"));
+    else if (std::fabs(steps - std::round(steps)) > 1e-6 * steps)
+      errors.push_back(diagnostic(at(sim, "duration_s").origin, "simulation.duration_s",
+                                  std::string("must be a whole number of simulation.step_s steps (") + text +
+                                      " steps)"));
+  }
 
   const Node& sys = at(root, "system");
   s.system.dimension = text(sys, "dimension");

@@ -108,7 +108,8 @@ void applyOverride(Node& root, const Override& override_, int index) {
     if (cur->isSeq()) {
       if (!isIndex(seg))
         throw ScenarioError({diagnostic(where, walked, "is a list: use a numeric index")});
-      const std::size_t k = std::stoul(seg);
+      // More digits than any list can have is out of range too (std::stoul would throw std::out_of_range).
+      const std::size_t k = seg.size() > 9 ? cur->items.size() : std::stoul(seg);
       if (k >= cur->items.size())
         throw ScenarioError({diagnostic(where, walked, "index out of range (the list has " +
                                                            std::to_string(cur->items.size()) + " items)")});
