@@ -82,7 +82,8 @@ Field buildSchema() {
   const Range angle_deg = between(-3600, 3600);
   return section("", "a ccsim scenario", {
     section("simulation", "time stepping and randomness", {
-      num("step_s", "plant integration step (s); the stiff contact needs about 1e-4", "1.0e-4",
+      num("step_s", "plant integration step (s); the stiff contact needs about 1e-4; duration_s must be a whole "
+          "number of steps, 1 to 1e10", "1.0e-4",
           Range{0.0, 0.01, true, false}),
       num("duration_s", "simulated time (s)", "", Range{0.0, 86400.0, true, false}),
       integer("seed", "seed of every random generator of the run", "1", between(0, 9.0e15)),
