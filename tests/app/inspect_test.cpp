@@ -205,3 +205,33 @@ TEST(Inspect, SpatialSevenJointJacobianMatchesTheReportedEePose) {
   for (int i = 0; i < 9; ++i)
     for (int k = 0; k < i; ++k) EXPECT_NEAR(Mbar[i][k], Mbar[k][i], 1e-10 * std::fabs(Mbar[i][i]));
 }
+
+// Issue 13, items 8 and 10: `--state /dev/zero` read for ever (2 GB after 15 s), and a state whose values overflow the
+// dynamics printed "-nan" into the JSON and exited 0. Only a regular file of at most 1 MiB is read, and a non-finite
+// result is an error naming the entry (exit 3, like any bad state file).
+TEST(Inspect, NonRegularStateFilesAndNonFiniteResultsAreRefused) {
+  const std::string scenario = "'" + sourcePath("scenarios/demo/approach_joint_pd.yaml") + "'";
+  const auto zero = runCcsim("inspect " + scenario + " --state /dev/zero");
+  EXPECT_EQ(zero.exit_code, 3);
+  EXPECT_NE(zero.err.find("/dev/zero: --state: a character device"), std::string::npos) << zero.err;
+  EXPECT_TRUE(zero.out.empty());
+  TempDir dir;
+  const auto folder = runCcsim("inspect " + scenario + " --state '" + dir.path().string() + "'");
+  EXPECT_EQ(folder.exit_code, 3);
+  EXPECT_NE(folder.err.find("a directory"), std::string::npos) << folder.err;
+  // Rates of 1e200 rad/s: the Coriolis terms are ~1e400, past double's range.
+  const auto huge = dir.path() / "huge.json";
+  {
+    std::FILE* f = std::fopen(huge.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("{\"base\": {\"position\": [0, 0], \"angle\": 0, \"velocity\": [0, 0], \"angular_velocity\": 1e200},"
+               " \"wheels\": {\"angle\": [0], \"rate\": [1e200]},"
+               " \"joints\": {\"angle\": [0.3, 0.1, 0], \"rate\": [1e200, 1e200, 1e200]}}\n",
+               f);
+    std::fclose(f);
+  }
+  const auto r = runCcsim("inspect " + scenario + " --state '" + huge.string() + "'");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("c_q[1] is not finite at this state"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+}

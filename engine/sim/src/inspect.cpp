@@ -1,6 +1,8 @@
 #include "ccsim/sim/inspect.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <cstdio>
 #include <sstream>
 
@@ -96,7 +98,49 @@ std::string names(const std::vector<std::string>& v) {
 
 }  // namespace
 
+// What kind of file a path is, for the message that refuses it.
+std::string kindOf(const std::filesystem::file_status& st) {
+  namespace fs = std::filesystem;
+  switch (st.type()) {
+    case fs::file_type::not_found: return "no such file";
+    case fs::file_type::directory: return "a directory";
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    default: return "not a regular file";
+  }
+}
+
+// The state file is read whole: only a regular file of at most kMaxStateBytes (a state is a few hundred bytes;
+// /dev/zero or a FIFO would otherwise be read for ever).
+constexpr std::uintmax_t kMaxStateBytes = 1 << 20;
+
+void checkStateFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() != fs::file_type::regular)
+    throw ScenarioError({path + ": --state: " + kindOf(st) + ", expected a regular JSON file"});
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec || size > kMaxStateBytes)
+    throw ScenarioError({path + ": --state: " + (ec ? ec.message() : std::to_string(size) + " bytes, more than the " +
+                                                                        std::to_string(kMaxStateBytes) + " a state may have")});
+}
+
+// Every number of the output must be finite (JSON has no NaN or infinity): a state whose values overflow the
+// dynamics is an error naming the entry, not "-nan" in the output.
+void checkFinite(const std::string& path, const char* name, const Eigen::MatrixXd& m) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r)
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
+      if (!std::isfinite(m(r, c)))  // 1-based, as in every message; a vector has one index
+        throw ScenarioError({path + ": " + name + "[" + std::to_string(r + 1) +
+                             (m.cols() > 1 ? "][" + std::to_string(c + 1) : std::string()) +
+                             "] is not finite at this state (its values overflow the dynamics)"});
+}
+
 std::string inspectState(const scenario::Scenario& s, const std::string& state_path) {
+  checkStateFile(state_path);
   const Node root = scenario::parseYamlFile(state_path);
   const model::Model m = model::Model::build(model::describe(s.system));
   const std::size_t nw = static_cast<std::size_t>(m.nWheels()), nj = static_cast<std::size_t>(m.nJoints());
@@ -149,6 +193,16 @@ std::string inspectState(const scenario::Scenario& s, const std::string& state_p
   else
     model::computeDynamics(m, d, st);
 
+  checkFinite(state_path, "ee_position", d.p_WE);
+  checkFinite(state_path, "M_q", d.M_q);
+  checkFinite(state_path, "c_q", d.c_q);
+  checkFinite(state_path, "J_e", d.J_e);
+  if (reduced) {
+    checkFinite(state_path, "M_bar_star", d.M_bar_star);
+    checkFinite(state_path, "c_bar_star", d.c_bar_star);
+    checkFinite(state_path, "Jc_bar_star_T", d.Jc_bar_star_T);
+    checkFinite(state_path, "Je_bar_star_T", d.Je_bar_star_T);
+  }
   std::vector<std::string> vq = {"v_b.x", "v_b.y", "omega_b.z"}, act, task = {"v_e.x", "v_e.y", "omega_e.z"};
   std::vector<std::string> vcont = {"theta_b_dot", "v_e.x", "v_e.y", "theta_e_dot"},
                            force = {"f.x", "f.y", "n.z"};
