@@ -2,14 +2,21 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 namespace ccsim::scenario {
 namespace fs = std::filesystem;
 
 namespace {
 
+// Each file composed once per composeScenario, by canonical path: a file extended from several places
+// (a diamond, or the same parent twice) is read once, not once per path to it. The composed tree
+// keeps the origins of the files it came from, so a cached copy reports errors where a fresh one would.
+using ComposeCache = std::map<fs::path, Node>;
+
 // Loads one file and everything it extends; `chain` holds the canonical paths being loaded.
-Node loadWithExtends(const fs::path& path, const Origin& named_at, std::vector<fs::path>& chain) {
+Node loadWithExtends(const fs::path& path, const Origin& named_at, std::vector<fs::path>& chain,
+                     ComposeCache& cache) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     if (chain.empty()) throw ScenarioError({Origin{path.string(), 0, 0}.str() + ": no such scenario file"});
@@ -22,6 +29,8 @@ Node loadWithExtends(const fs::path& path, const Origin& named_at, std::vector<f
     cycle += canonical.filename().string();
     throw ScenarioError({diagnostic(named_at, "extends", "include cycle: " + cycle)});
   }
+  // After the cycle check: a file on the chain is never in the cache (it is cached once composed).
+  if (const auto hit = cache.find(canonical); hit != cache.end()) return hit->second;
   chain.push_back(canonical);
   Node own = parseYamlFile(path.string());
   if (!own.isMap())
@@ -43,7 +52,7 @@ Node loadWithExtends(const fs::path& path, const Origin& named_at, std::vector<f
       if (!p->isScalar() || p->scalar.empty())
         throw ScenarioError({diagnostic(p->origin, "extends", "expected a file path")});
       fs::path parent_path = path.parent_path() / p->scalar;
-      Node parent = loadWithExtends(parent_path, p->origin, chain);
+      Node parent = loadWithExtends(parent_path, p->origin, chain, cache);
       mergeInto(result, parent);
     }
     own.erase("extends");
@@ -51,6 +60,7 @@ Node loadWithExtends(const fs::path& path, const Origin& named_at, std::vector<f
   mergeInto(result, own);
   result.origin = own.origin;
   chain.pop_back();
+  cache.emplace(canonical, result);
   return result;
 }
 
@@ -144,7 +154,8 @@ void applyOverride(Node& root, const Override& override_, int index) {
 
 Node composeScenario(const std::string& path, const std::vector<Override>& overrides) {
   std::vector<fs::path> chain;
-  Node root = loadWithExtends(fs::path(path), Origin{path, 0, 0}, chain);
+  ComposeCache cache;
+  Node root = loadWithExtends(fs::path(path), Origin{path, 0, 0}, chain, cache);
   int index = 1;
   for (const auto& o : overrides) applyOverride(root, o, index++);
   return root;

@@ -72,6 +72,12 @@ Field list(std::string key, std::string doc, int min_items, int max_items, std::
   return f;
 }
 
+// A Vector or NumberList whose elements are integers (pixel counts, ...).
+Field integers(Field f) {
+  f.integer_items = true;
+  return f;
+}
+
 // An optional key with no default: absent means "derived" (its doc says from what).
 Field optional(Field f) {
   f.required = false;
@@ -398,7 +404,7 @@ Field buildSchema() {
       numbers("fig8_times_s", "times of Fig. 8's three panels (s); empty: from the run's phases", "[]", 0, 3,
               nonNegative()),
       boolean("plots", "write plots/: force.png (Figs. 4/5), errors.png (Fig. 6), torques.png (Fig. 7)", "true"),
-      vec("plot_size_px", "width and height of each plots/ PNG (px)", 2, "[1600, 1000]", between(64, 8192)),
+      integers(vec("plot_size_px", "width and height of each plots/ PNG (px)", 2, "[1600, 1000]", between(64, 8192))),
     }),
   });
 }

@@ -1,9 +1,12 @@
 #include "ccsim/scenario/tree.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace ccsim::scenario {
 
@@ -62,47 +65,153 @@ Origin originOf(const YAML::Mark& mark, const std::string& file) {
   return Origin{file, mark.line + 1, mark.column + 1};
 }
 
-Node convert(const YAML::Node& y, const std::string& file, const std::string& path) {
-  Node n;
-  n.origin = originOf(y.Mark(), file);
-  switch (y.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null:
-      n.kind = Node::Kind::Null;
-      break;
-    case YAML::NodeType::Scalar:
-      n.kind = Node::Kind::Scalar;
-      n.scalar = y.Scalar();
-      n.quoted = (y.Tag() == "!");
-      break;
-    case YAML::NodeType::Sequence: {
-      n.kind = Node::Kind::Sequence;
-      int i = 0;
-      for (const auto& item : y) {
-        n.items.push_back(convert(item, file, path + "." + std::to_string(i)));
-        ++i;
-      }
-      break;
-    }
-    case YAML::NodeType::Map:
-      n.kind = Node::Kind::Map;
-      for (auto it = y.begin(); it != y.end(); ++it) {
-        Origin key_origin = originOf(it->first.Mark(), file);
-        if (!it->first.IsScalar())
-          throw ScenarioError({diagnostic(key_origin, path, "a key must be a plain name")});
-        std::string key = it->first.Scalar();
-        std::string child_path = path.empty() ? key : path + "." + key;
-        if (n.find(key) != nullptr)
-          throw ScenarioError({diagnostic(key_origin, child_path, "duplicate key")});
-        Node value = convert(it->second, file, child_path);
-        value.key_origin = key_origin;
-        if (value.origin.line == 0) value.origin = key_origin;
-        n.entries.emplace_back(key, std::move(value));
-      }
-      break;
+// Builds the Node tree straight from yaml-cpp's parser events, so that the limits are checked while
+// reading: aliases are expanded here (counted against kMaxNodes before they are copied), a list is
+// refused as soon as it passes kMaxListItems, and a second document is refused where it starts.
+class TreeBuilder : public YAML::EventHandler {
+ public:
+  explicit TreeBuilder(std::string file) : file_(std::move(file)) {}
+
+  bool hasRoot() const { return has_root_; }
+  Node takeRoot() { return std::move(root_); }
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ > 1)
+      throw ScenarioError({diagnostic(originAt(mark), "",
+                                      "a scenario file holds one YAML document: a second one starts here")});
   }
-  return n;
-}
+  void OnDocumentEnd() override {}
+
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    Node n;
+    n.kind = Node::Kind::Null;
+    n.origin = originAt(mark);
+    countNodes(1, mark);
+    complete(std::move(n), 1, anchor);
+  }
+
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const auto it = anchors_.find(anchor);
+    if (it == anchors_.end())  // yaml-cpp refuses unknown anchors itself; be safe anyway
+      throw ScenarioError({diagnostic(originAt(mark), currentPath(), "unknown alias")});
+    countNodes(it->second.second, mark);  // before copying: an alias bomb stops here
+    complete(Node(it->second.first), it->second.second, YAML::NullAnchor);
+  }
+
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& value) override {
+    Node n;
+    n.kind = Node::Kind::Scalar;
+    n.origin = originAt(mark);
+    n.scalar = value;
+    // "!" is yaml-cpp's tag for a quoted scalar; an explicit !!str makes a string just the same.
+    n.quoted = (tag == "!" || tag == "tag:yaml.org,2002:str");
+    countNodes(1, mark);
+    complete(std::move(n), 1, anchor);
+  }
+
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(Node::Kind::Sequence, mark, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(Node::Kind::Map, mark, anchor);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Frame {
+    Node node;
+    std::string path;  // key path of this container, for messages
+    YAML::anchor_t anchor = YAML::NullAnchor;
+    std::size_t size = 1;  // nodes in this subtree so far (itself included)
+    bool have_key = false;  // Map: the next completed node is the value of `key`
+    std::string key;
+    Origin key_origin;
+    std::unordered_set<std::string> keys;
+  };
+
+  std::string file_;
+  std::vector<Frame> stack_;
+  std::unordered_map<YAML::anchor_t, std::pair<Node, std::size_t>> anchors_;
+  Node root_;
+  bool has_root_ = false;
+  int documents_ = 0;
+  std::size_t nodes_ = 0;
+
+  Origin originAt(const YAML::Mark& mark) const { return originOf(mark, file_); }
+
+  // The key path of the node being read now (the next child of the innermost container).
+  std::string currentPath() const {
+    if (stack_.empty()) return "";
+    const Frame& f = stack_.back();
+    if (f.node.isSeq()) return f.path + "." + std::to_string(f.node.items.size());
+    if (f.have_key) return f.path.empty() ? f.key : f.path + "." + f.key;
+    return f.path;
+  }
+
+  void countNodes(std::size_t n, const YAML::Mark& mark) {
+    nodes_ += n;
+    if (nodes_ > kMaxNodes)
+      throw ScenarioError({diagnostic(originAt(mark), currentPath(),
+                                      "too many YAML nodes: more than " + std::to_string(kMaxNodes) +
+                                          " after expanding aliases (the limit)")});
+  }
+
+  void open(Node::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor) {
+    countNodes(1, mark);
+    Frame f;
+    f.path = currentPath();
+    f.node.kind = kind;
+    f.node.origin = originAt(mark);
+    f.anchor = anchor;
+    stack_.push_back(std::move(f));
+  }
+
+  void close() {
+    Frame f = std::move(stack_.back());
+    stack_.pop_back();
+    complete(std::move(f.node), f.size, f.anchor);
+  }
+
+  // A node is finished: remember it under its anchor, then hand it to its container.
+  void complete(Node n, std::size_t size, YAML::anchor_t anchor) {
+    if (anchor != YAML::NullAnchor) anchors_[anchor] = {n, size};
+    if (stack_.empty()) {
+      root_ = std::move(n);
+      has_root_ = true;
+      return;
+    }
+    Frame& parent = stack_.back();
+    parent.size += size;
+    if (parent.node.isSeq()) {
+      if (parent.node.items.size() >= kMaxListItems)
+        throw ScenarioError({diagnostic(parent.node.origin, parent.path,
+                                        "list too long: more than " + std::to_string(kMaxListItems) +
+                                            " items (the limit)")});
+      parent.node.items.push_back(std::move(n));
+      return;
+    }
+    if (!parent.have_key) {
+      if (!n.isScalar()) throw ScenarioError({diagnostic(n.origin, parent.path, "a key must be a plain name")});
+      const std::string child_path = parent.path.empty() ? n.scalar : parent.path + "." + n.scalar;
+      if (!parent.keys.insert(n.scalar).second)
+        throw ScenarioError({diagnostic(n.origin, child_path, "duplicate key")});
+      parent.key = std::move(n.scalar);
+      parent.key_origin = n.origin;
+      parent.have_key = true;
+      return;
+    }
+    n.key_origin = parent.key_origin;
+    if (n.origin.line == 0) n.origin = parent.key_origin;
+    parent.node.entries.emplace_back(std::move(parent.key), std::move(n));
+    parent.key.clear();
+    parent.have_key = false;
+  }
+};
 
 void emitNode(YAML::Emitter& out, const Node& n) {
   switch (n.kind) {
@@ -138,13 +247,21 @@ void emitNode(YAML::Emitter& out, const Node& n) {
 }  // namespace
 
 Node parseYaml(const std::string& text, const std::string& file) {
-  YAML::Node y;
+  if (text.size() > kMaxFileBytes)
+    throw ScenarioError({diagnostic(Origin{file, 1, 1}, "",
+                                    "too large: " + std::to_string(text.size()) + " bytes (the limit is " +
+                                        std::to_string(kMaxFileBytes) + " bytes, 16 MiB)")});
+  std::istringstream in(text);
+  TreeBuilder builder(file);
   try {
-    y = YAML::Load(text);
+    YAML::Parser parser(in);
+    while (parser.HandleNextDocument(builder)) {
+    }
   } catch (const YAML::ParserException& e) {
     throw ScenarioError({diagnostic(originOf(e.mark, file), "", "YAML syntax error: " + e.msg)});
   }
-  Node root = convert(y, file, "");
+  Node root;
+  if (builder.hasRoot()) root = builder.takeRoot();
   if (root.isNull()) {  // an empty file is an empty map
     root.kind = Node::Kind::Map;
     root.origin = Origin{file, 1, 1};
@@ -155,9 +272,18 @@ Node parseYaml(const std::string& text, const std::string& file) {
 Node parseYamlFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError({Origin{path, 0, 0}.str() + ": cannot read the file"});
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parseYaml(s.str(), path);
+  // Read at most one byte more than the limit: a huge (or endless) file is refused without reading it all.
+  std::string text;
+  char buf[1 << 16];
+  while (in && text.size() <= kMaxFileBytes) {
+    in.read(buf, sizeof buf);
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+  }
+  if (text.size() > kMaxFileBytes)
+    throw ScenarioError({diagnostic(Origin{path, 1, 1}, "",
+                                    "file too large: more than " + std::to_string(kMaxFileBytes) +
+                                        " bytes (the limit is 16 MiB)")});
+  return parseYaml(text, path);
 }
 
 void mergeInto(Node& base, const Node& overlay) {

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <sstream>
 
@@ -73,6 +74,14 @@ std::string rangeText(const Range& r) {
   std::string hi = r.max ? (r.max_exclusive ? "< " : "<= ") + formatNumber(*r.max) : "";
   if (!lo.empty() && !hi.empty()) return lo + " and " + hi;
   return lo + hi;
+}
+
+// [-+]?[0-9]+, the decimal integers of YAML's core schema.
+bool isIntegerLiteral(const std::string& text) {
+  const std::size_t start = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
+  if (start == text.size()) return false;
+  return std::all_of(text.begin() + static_cast<std::ptrdiff_t>(start), text.end(),
+                     [](char c) { return c >= '0' && c <= '9'; });
 }
 
 bool inRange(const Range& r, double v) {
@@ -185,7 +194,11 @@ class Validator {
   }
 
   void checkNumber(const Node& n, const Field& f, const std::string& path, bool want_integer) {
-    if (!n.isScalar() || n.quoted) {
+    if (n.isScalar() && n.quoted) {
+      fail(n.origin, path, "expected " + typeName(f) + ", got the string " + describe(n) + " (quoted or tagged !!str)");
+      return;
+    }
+    if (!n.isScalar()) {
       fail(n.origin, path, "expected " + typeName(f) + ", got " + describe(n));
       return;
     }
@@ -198,7 +211,8 @@ class Validator {
       fail(n.origin, path, "must be a finite number, got " + describe(n));
       return;
     }
-    if (want_integer && (p.value != std::floor(p.value) || std::fabs(p.value) > 9.0e15)) {
+    // An integer is written as one ("1.0", "1e3" are refused, not truncated or rounded).
+    if (want_integer && (!isIntegerLiteral(n.scalar) || std::fabs(p.value) > 9.0e15)) {
       fail(n.origin, path, "expected an integer, got " + describe(n));
       return;
     }
@@ -231,9 +245,9 @@ class Validator {
     }
     if (f.type == Type::NumberList) checkCount(n, f, path);
     Field element = f;
-    element.type = Type::Number;
+    element.type = f.integer_items ? Type::Integer : Type::Number;
     for (std::size_t i = 0; i < n.items.size(); ++i)
-      checkNumber(n.items[i], element, path + "." + std::to_string(i), false);
+      checkNumber(n.items[i], element, path + "." + std::to_string(i), f.integer_items);
   }
 
   void checkPath(Node& n, const std::string& path) {

@@ -220,10 +220,23 @@ struct Drawer {
     } else {
       times = fig8Times(store, s.simulation.duration_s);
     }
-    static constexpr std::array<const char*, 3> kLabels{"(a) initial position", "(b) free-space motion", "(c) contact"};
+    static constexpr std::array<const char*, 4> kLabels{"(a) initial position", "(b) free-space motion", "(c) contact",
+                                                        "(d) captured"};
+    std::vector<double> panel_t(times.t_s.begin(), times.t_s.end());
+    // A capture run adds (d): halfway from the grasp (the first telemetry row of phase 3, captured) to the run's end.
+    if (s.system.gripper.enabled) {
+      const auto* ph = store.column("phase");
+      const auto* t = store.column("t_s");
+      if (ph != nullptr && t != nullptr)
+        for (std::size_t i = 0; i < ph->size() && i < t->size(); ++i)
+          if ((*ph)[i] > 2.5f && (*ph)[i] < 3.5f) {
+            panel_t.push_back(0.5 * ((*t)[i] + s.simulation.duration_s));
+            break;
+          }
+    }
     std::vector<render::Image> parts;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const long k = std::clamp<long>(std::lround(times.t_s[i] * s.render.fps), 0, static_cast<long>(states.size()) - 1);
+    for (std::size_t i = 0; i < panel_t.size(); ++i) {
+      const long k = std::clamp<long>(std::lround(panel_t[i] * s.render.fps), 0, static_cast<long>(states.size()) - 1);
       const plant::PlantState& st = states[static_cast<std::size_t>(k)];
       render::SceneSnapshot scene = buildScene(s, st, {kLabels[i], fmtTime(st.t_s)});
       if (s.render.camera.keyframes.empty() && s.render.camera.preset != "custom") scene.camera = fig8Camera();

@@ -234,8 +234,8 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   if (s.system.dimension != "planar")
     throw std::runtime_error("system.dimension: " + s.system.dimension +
                              " systems are supported by `ccsim inspect` only: the plant is planar");
-  if (fs::exists(opt.out_dir) && !opt.force)
-    throw OutputDirError("output directory " + opt.out_dir.string() + " already exists (use --force to replace it)");
+  checkOutputPath(opt.out_dir, opt.force);  // what --out names, before anything is simulated (docs/outputs.md)
+  throwIfInterrupted(0.0);
   plant::Plant plant(s);
   sensors::Sensors sensors(s);
   auto controller = control::makeController(s);
@@ -288,6 +288,8 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   plant::PlantState previous;
   long tick = 0;
   for (long k = 0; k < n_steps; ++k) {
+    // SIGINT, SIGTERM, SIGHUP: the exception unwinds the frame sink (its threads stop) before the staging dir.
+    throwIfInterrupted(plant.time_s());
     // The whole state is read at control ticks and around frames only; every plant step checks the contact
     // (below) and its own divergence. Momentum and attitude metrics are sampled at the control rate.
     if (k % ctrl_every == 0) {
@@ -334,6 +336,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   }
   const plant::PlantState& final_state = plant.state();
   metrics.observe(final_state, std::remainder(final_state.base.angle_rad - attitude_ref, 2 * M_PI) * kRadToDeg);
+  throwIfInterrupted(plant.time_s());  // not worth finishing the video for
   progress.finish();
   csv.close();
   frames.finish();
@@ -388,6 +391,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   summary.set("render.frames", rendering ? next_frame : 0L);
   summary.set("render.video", rendering && s.outputs.video);
   writeText(out.staging() / "summary.json", summary.dump());
+  throwIfInterrupted(plant.time_s());  // from here on the run is complete: a later signal does not undo it
   out.commit();
   return RunResult{out.final(), n_steps, rendering ? next_frame : 0L, wall_s};
 }

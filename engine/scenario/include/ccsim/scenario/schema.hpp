@@ -30,6 +30,7 @@ struct Field {
   int min_items = 0;                  // List, NumberList
   int max_items = 1 << 20;
   bool even = false;                  // Integer: must be even (yuv420p sizes)
+  bool integer_items = false;         // Vector, NumberList: each element must be written as an integer
   std::vector<Field> children;        // Map: its keys; List: the keys of each item
 };
 

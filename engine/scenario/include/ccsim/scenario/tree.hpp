@@ -2,6 +2,7 @@
 // A YAML document as a plain tree that remembers where every key and value came from
 // (file, line, column), so that composed scenarios (extends, --set overrides, defaults)
 // still report errors at the place the user wrote them.
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,7 +55,13 @@ class ScenarioError : public std::exception {
 // Formats one diagnostic the way every ccsim tool prints it.
 std::string diagnostic(const Origin& where, const std::string& key_path, const std::string& message);
 
-// Parses YAML text into a Node tree. `file` is used for origins and messages.
+// Limits on what parseYaml accepts (documented in docs/scenarios.md, "Limits"); each is refused with a
+// diagnostic at file:line:col, while reading, before the input can use much time or memory.
+inline constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;  // 16 MiB of YAML text per file
+inline constexpr std::size_t kMaxNodes = 1000000;   // nodes per file, after expanding aliases
+inline constexpr std::size_t kMaxListItems = 100000;  // items in one list (above every schema max_items)
+
+// Parses YAML text into a Node tree (one document; a second one is an error). `file` is used for origins and messages.
 // Throws ScenarioError on a syntax error (with the line and column yaml-cpp reports).
 Node parseYaml(const std::string& text, const std::string& file);
 // Reads and parses a file; throws ScenarioError naming the file if it cannot be read.
