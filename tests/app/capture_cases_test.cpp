@@ -179,3 +179,25 @@ TEST(CaptureCases, WithoutTheEstimatorTheStackNeverComesToRest) {
   EXPECT_FALSE(std::isfinite(number(r.summary, "capture", "stabilised_time_s")));
   EXPECT_GT(number(r.summary, "capture", "final_relative_speed_mps"), 5e-3);
 }
+
+// Fig. 8 of a capture run has a fourth panel, (d) captured (docs/render.md): four frames side by side.
+TEST(CaptureCases, FigEightOfACaptureHasACapturedPanel) {
+  TempDir dir;
+  const auto out = dir.path() / "film";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/capture/robust_ideal.yaml") + "' --quiet --out '" +
+                          out.string() + "' --set render.width=320 --set render.height=180 --set render.fps=10 "
+                          "--set outputs.video=false --set outputs.plots=false --set outputs.snapshot_every_frames=0 "
+                          "--set 'outputs.snapshot_times_s=[]' --set 'render.panels=[]'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string png = readFile(out / "fig8.png");
+  ASSERT_GT(png.size(), 24u);
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(png[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(png[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(png[at + 3]));
+  };
+  EXPECT_GE(be32(16), 4u * 320u);  // IHDR width: four 320 px panels and their gutters
+  EXPECT_LT(be32(16), 5u * 320u);
+  EXPECT_EQ(be32(20), 180u);
+}
