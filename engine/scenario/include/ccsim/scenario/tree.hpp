@@ -58,7 +58,7 @@ std::string diagnostic(const Origin& where, const std::string& key_path, const s
 // Limits on what parseYaml accepts (documented in docs/scenarios.md, "Limits"); each is refused with a
 // diagnostic at file:line:col, while reading, before the input can use much time or memory.
 inline constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;  // 16 MiB of YAML text per file
-inline constexpr std::size_t kMaxNodes = 1000000;   // nodes per file, after expanding aliases
+inline constexpr std::size_t kMaxNodes = 250000;  // nodes per file, after expanding aliases (~70 MB)
 inline constexpr std::size_t kMaxListItems = 100000;  // items in one list (above every schema max_items)
 
 // Parses YAML text into a Node tree (one document; a second one is an error). `file` is used for origins and messages.
