@@ -83,7 +83,7 @@ TEST_F(Validation, NonFiniteValues) {
 
 TEST_F(Validation, OutOfRangeValues) {
   EXPECT_TRUE(hasError(loadErrors(dir, withLine(5, "    mass_kg: -19.7")), at(5, 14) + "system.base.mass_kg: ",
-                       "out of range: must be > 0, got '-19.7'"));
+                       "out of range: must be >= 1e-06 and <= 1e+09, got '-19.7'"));
   EXPECT_TRUE(hasError(loadErrors(dir, withLine(2, "  step_s: 0\n  duration_s: 1")), at(2, 11) + "simulation.step_s: ",
                        "out of range: must be > 0 and <= 0.01"));
   EXPECT_TRUE(hasError(loadErrors(dir, withExtra("render:\n  fps: 0\n")), at(20, 8) + "render.fps: ",
@@ -177,7 +177,11 @@ TEST_F(Validation, JointGoalIsRequiredOnlyByJointPd) {
   lines.pop_back();  // drop trajectory.joint_goal_deg (line 18)
   EXPECT_TRUE(hasError(loadErrors(dir, ccsim::test::joinLines(lines)), at(17, 3) + "trajectory.joint_goal_deg: ",
                        "missing required key"));
-  EXPECT_TRUE(loadErrors(dir, ccsim::test::joinLines(lines) + "controller:\n  law: ccc\n").empty());
+  // A task law needs no joint goal; on this one-link arm without wheels it needs more actuators (and says so), but
+  // not trajectory.joint_goal_deg.
+  const auto ccc = loadErrors(dir, ccsim::test::joinLines(lines) + "controller:\n  law: ccc\n");
+  ASSERT_EQ(ccc.size(), 1u);
+  EXPECT_NE(ccc[0].find("controller.law: ccc controls the attitude and the EE pose"), std::string::npos) << ccc[0];
 }
 
 TEST_F(Validation, ContactNormalMustBeUnit) {
@@ -201,4 +205,41 @@ TEST_F(Validation, StepCountMustBeWholeAndBounded) {
   EXPECT_TRUE(contains(between, file() + ":2:", "simulation.duration_s: must be a whole number of simulation.step_s"))
       << (between.empty() ? "" : between[0]);
   EXPECT_TRUE(loadErrors(dir, withLine(2, "  duration_s: 1.0001")).empty());  // 10001 steps
+}
+
+// Issue 13, items 13 (first half) and 14: what `run` used to fail on later, without file:line, is caught by
+// validation: a task law on an arm that cannot realise it, absurd masses, a camera with no view direction, a Fig. 8
+// time past the run, and (spatially) an inertia that is not positive definite or a joint axis of zero length.
+TEST_F(Validation, WhatTheRunCannotDoIsCaughtBeforeIt) {
+  auto contains = [](const std::vector<std::string>& errors, const std::string& where, const std::string& what) {
+    for (const auto& e : errors)
+      if (e.find(where) != std::string::npos && e.find(what) != std::string::npos) return true;
+    return false;
+  };
+  auto first = [](const std::vector<std::string>& e) { return e.empty() ? std::string("(no error)") : e[0]; };
+  // The minimal scenario has one link and no wheel: fine for joint_pd, not for a task law.
+  const auto law = loadErrors(dir, withExtra("controller:\n  law: ccc\n"));
+  EXPECT_TRUE(contains(law, file() + ":20:", "controller.law: ccc controls the attitude and the EE pose")) << first(law);
+  const auto heavy = loadErrors(dir, withLine(5, "    mass_kg: 1.0e30"));
+  EXPECT_TRUE(contains(heavy, file() + ":5:", "system.base.mass_kg")) << first(heavy);
+  const auto light = loadErrors(dir, withLine(13, "    mass_kg: 1.0e-300"));
+  EXPECT_TRUE(contains(light, file() + ":13:", "system.target.mass_kg")) << first(light);
+  const auto cam = loadErrors(dir, withExtra("render:\n  camera:\n    preset: custom\n    eye_m: [0, 0, 1]\n"
+                                             "    target_m: [0, 0, 1]\n"));
+  EXPECT_TRUE(contains(cam, file() + ":22:", "render.camera.eye_m: the camera's eye is the point it looks at"))
+      << first(cam);
+  const auto fig8 = loadErrors(dir, withExtra("outputs:\n  fig8_times_s: [0, 0.5, 1.0e300]\n"));
+  EXPECT_TRUE(contains(fig8, file() + ":20:", "outputs.fig8_times_s: a panel's time is past the end of the run"))
+      << first(fig8);
+  // Spatial: the 7-joint test system with one link's inertia made indefinite and another's axis zero.
+  const std::string spatial = std::string(CCSIM_SOURCE_DIR) + "/scenarios/tests/spatial_7joint.yaml";
+  std::vector<std::string> sp;
+  try {
+    ccsim::scenario::loadScenario(spatial, {{"system.spatial.links.0.inertia_kgm2=[1, 1, 1, 2, 0, 0]"},
+                                            {"system.spatial.links.1.axis=[0, 0, 0]"}});
+  } catch (const ccsim::scenario::ScenarioError& e) {
+    sp = e.messages();
+  }
+  EXPECT_TRUE(contains(sp, "system.spatial.links.1.inertia_kgm2", "must be positive definite")) << first(sp);
+  EXPECT_TRUE(contains(sp, "system.spatial.links.2.axis", "has no direction")) << first(sp);
 }

@@ -96,6 +96,35 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
     if (s.system.dimension == "spatial" && ss.links.empty())
       errors.push_back(diagnostic(at(sp, "links").origin, "system.spatial.links",
                                   "a spatial system needs at least one link"));
+    if (s.system.dimension == "spatial") {
+      // An inertia tensor [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] must be positive definite (Sylvester: leading minors > 0);
+      // an axis must have a direction.
+      auto positiveDefinite = [](const Vec6& I) {
+        const double m1 = I[0], m2 = I[0] * I[1] - I[3] * I[3];
+        const double m3 = I[0] * (I[1] * I[2] - I[5] * I[5]) - I[3] * (I[3] * I[2] - I[5] * I[4]) +
+                          I[4] * (I[3] * I[5] - I[1] * I[4]);
+        return m1 > 0 && m2 > 0 && m3 > 0;
+      };
+      auto norm = [](const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
+      if (!positiveDefinite(ss.base_inertia_kgm2))
+        errors.push_back(diagnostic(at(sp, "base_inertia_kgm2").origin, "system.spatial.base_inertia_kgm2",
+                                    "the inertia tensor must be positive definite"));
+      const auto& links = at(sp, "links").items;
+      for (std::size_t i = 0; i < links.size() && i < ss.links.size(); ++i) {
+        const std::string where = "system.spatial.links." + std::to_string(i + 1);
+        if (!positiveDefinite(ss.links[i].inertia_kgm2))
+          errors.push_back(diagnostic(at(links[i], "inertia_kgm2").origin, where + ".inertia_kgm2",
+                                      "the inertia tensor must be positive definite"));
+        if (!(norm(ss.links[i].axis) > 1e-12))
+          errors.push_back(diagnostic(at(links[i], "axis").origin, where + ".axis", "the joint axis has no direction"));
+      }
+      const auto& wheels = at(sp, "wheels").items;
+      for (std::size_t i = 0; i < wheels.size() && i < ss.wheels.size(); ++i)
+        if (!(norm(ss.wheels[i].axis) > 1e-12))
+          errors.push_back(diagnostic(at(wheels[i], "axis").origin,
+                                      "system.spatial.wheels." + std::to_string(i + 1) + ".axis",
+                                      "the spin axis has no direction"));
+    }
   }
   const Node& base = at(sys, "base");
   s.system.base = Base{number(base, "mass_kg"), number(base, "inertia_kgm2"), vec2(base, "size_m"),
@@ -153,6 +182,16 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
 
   const Node& ctl = at(root, "controller");
   s.controller.law = text(ctl, "law");
+  if (s.controller.law != "joint_pd" && s.system.dimension == "planar") {
+    // The task laws control [θ_b, x_e, y_e, θ_e] with [τ_rw, τ]: at least three joints for the EE rows and one
+    // actuator more for the attitude (eq. 51 needs as many actuators as controlled coordinates).
+    const std::size_t nj = s.system.arm.links.size(), nw = s.system.wheels.size();
+    if (nj < 3 || nw + nj < 4)
+      errors.push_back(diagnostic(at(ctl, "law").origin, "controller.law",
+                                  s.controller.law + " controls the attitude and the EE pose (4 coordinates) and needs "
+                                  "at least 3 joints and 4 actuators; the system has " + std::to_string(nj) +
+                                  " joint(s) and " + std::to_string(nw) + " wheel(s)"));
+  }
   s.controller.manipulator_rate_hz = number(ctl, "manipulator_rate_hz");
   s.controller.spacecraft_rate_hz = number(ctl, "spacecraft_rate_hz");
   auto spec = [&](const Node& n) {
@@ -273,8 +312,15 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   const Node& cam = at(render, "camera");
   s.render.camera = CameraSpec{text(cam, "preset"), vec3(cam, "eye_m"), vec3(cam, "target_m"), number(cam, "fov_y_deg"),
                                number(cam, "follow_height_m"), {}};
+  auto sameVec = [](const Vec3& a, const Vec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; };
+  if (s.render.camera.preset == "custom" && sameVec(s.render.camera.eye_m, s.render.camera.target_m))
+    errors.push_back(diagnostic(at(cam, "eye_m").origin, "render.camera.eye_m",
+                                "the camera's eye is the point it looks at: no view direction"));
   for (const auto& k : at(cam, "keyframes").items) {
     CameraKeyframe kf{number(k, "t_s"), vec3(k, "eye_m"), vec3(k, "target_m"), number(k, "fov_y_deg")};
+    if (sameVec(kf.eye_m, kf.target_m))
+      errors.push_back(diagnostic(at(k, "eye_m").origin, "render.camera.keyframes.eye_m",
+                                  "the camera's eye is the point it looks at: no view direction"));
     if (!s.render.camera.keyframes.empty() && !(kf.t_s > s.render.camera.keyframes.back().t_s))
       errors.push_back(diagnostic(at(k, "t_s").origin, "render.camera.keyframes.t_s",
                                   "keyframe times must increase, got " + at(k, "t_s").scalar + " after " +
@@ -302,6 +348,12 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.outputs.snapshot_times_s = numbers(out, "snapshot_times_s");
   s.outputs.fig8 = flag(out, "fig8");
   s.outputs.fig8_times_s = numbers(out, "fig8_times_s");
+  for (double t : s.outputs.fig8_times_s)
+    if (t > s.simulation.duration_s) {
+      errors.push_back(diagnostic(at(out, "fig8_times_s").origin, "outputs.fig8_times_s",
+                                  "a panel's time is past the end of the run (simulation.duration_s)"));
+      break;
+    }
   if (!s.outputs.fig8_times_s.empty() && s.outputs.fig8_times_s.size() != 3)
     errors.push_back(diagnostic(at(out, "fig8_times_s").origin, "outputs.fig8_times_s",
                                 "expected no times (automatic) or three, got " +

@@ -8,6 +8,10 @@ namespace {
 Range positive() { return Range{0.0, std::nullopt, true, false}; }
 Range nonNegative() { return Range{0.0, std::nullopt, false, false}; }
 Range between(double lo, double hi) { return Range{lo, hi, false, false}; }
+// Bodies of a space manipulator and its targets: 1 mg to a million tonnes, and inertias to match. Outside these the
+// double-precision dynamics lose their digits (1e30 kg against a 0.23 kg link) before anything is simulated.
+Range massRange() { return Range{1e-6, 1e9, false, false}; }
+Range inertiaRange() { return Range{1e-12, 1e12, false, false}; }
 
 Field num(std::string key, std::string doc, std::string def, Range r = {}) {
   Field f;
@@ -98,8 +102,8 @@ Field buildSchema() {
       choice("dimension", "motion model: planar (the x–y emulator plane), or spatial (system.spatial; `ccsim inspect` "
              "only — the plant is planar)", "planar", {"planar", "spatial"}),
       section("base", "the chaser spacecraft (body 0)", {
-        num("mass_kg", "mass (kg)", "", positive()),
-        num("inertia_kgm2", "moment of inertia about the CoM, z axis (kg m^2)", "", positive()),
+        num("mass_kg", "mass (kg)", "", massRange()),
+        num("inertia_kgm2", "moment of inertia about the CoM, z axis (kg m^2)", "", inertiaRange()),
         vec("size_m", "box extents for collision and drawing (m)", 2, "[0.5, 0.5]", positive()),
         vec("position_m", "initial CoM position, world (m)", 2, "[0, 0]"),
         num("angle_deg", "initial attitude (deg)", "0", angle_deg),
@@ -114,8 +118,8 @@ Field buildSchema() {
       section("arm", "the serial manipulator; q = 0 points the arm along the base's +y axis", {
         vec("mount_m", "joint 1 in the base frame, from the base CoM (m) (r0)", 2, ""),
         list("links", "links from the base outwards (Table I)", 1, 7, {
-          num("mass_kg", "mass (kg)", "", positive()),
-          num("inertia_kgm2", "inertia about the link CoM, z axis (kg m^2)", "", positive()),
+          num("mass_kg", "mass (kg)", "", massRange()),
+          num("inertia_kgm2", "inertia about the link CoM, z axis (kg m^2)", "", inertiaRange()),
           num("joint_to_com_m", "joint to CoM distance r_i (m)", "", nonNegative()),
           num("com_to_next_m", "CoM to next joint (or EE) distance l_i (m)", "", nonNegative()),
           num("width_m", "thickness for collision and drawing (m)", "0.04", positive()),
@@ -123,8 +127,8 @@ Field buildSchema() {
         numbers("initial_angles_deg", "initial relative joint angles (deg), one per link", "", 1, 7, angle_deg),
       }, true),
       section("target", "the free-floating target", {
-        num("mass_kg", "mass (kg)", "", positive()),
-        num("inertia_kgm2", "inertia about the CoM, z axis (kg m^2)", "", positive()),
+        num("mass_kg", "mass (kg)", "", massRange()),
+        num("inertia_kgm2", "inertia about the CoM, z axis (kg m^2)", "", inertiaRange()),
         vec("size_m", "box extents (m)", 2, "[0.3, 0.3]", positive()),
         vec("position_m", "initial CoM position, world (m)", 2, ""),
         num("angle_deg", "initial attitude (deg)", "0", angle_deg),
