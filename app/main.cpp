@@ -1,5 +1,7 @@
 // ccsim: command-line entry point. Thin: parses arguments, dispatches to subcommands, maps
 // failures to documented exit codes (README.md, docs/cli.md).
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -38,7 +40,8 @@ options:
   --version          print the version
 
 exit codes: 0 success, 1 runtime failure (diverged, render or I/O error), 2 bad command line,
-            3 invalid scenario, 4 output directory exists or cannot be written
+            3 invalid scenario, 4 output path refused (exists, not a ccsim output, bad name) or not writable,
+            130 / 143 / 129 interrupted by SIGINT / SIGTERM / SIGHUP (nothing is left on disk)
 )";
 
 constexpr const char* kRunHelp = R"(usage: ccsim run SCENARIO [--out DIR] [--set key.path=value]... [--no-render] [--force] [--quiet]
@@ -55,7 +58,8 @@ options:
   --out DIR          output directory
   --set K=V          override a scenario key (V is YAML: 2, true, [0, 1.5]); repeatable
   --no-render        simulate only: no frames, snapshots or video
-  --force            replace DIR if it exists
+  --force            replace DIR if it is an output directory of an earlier run (scenario.yaml and
+                     summary.json); anything else at DIR is refused (exit 4)
   --quiet            no progress on stderr
 )";
 
@@ -190,10 +194,16 @@ int cmdRun(int argc, char** argv) {
   opt.render = !a.no_render;
   opt.quiet = a.quiet;
   try {
+    ccsim::sim::installInterruptHandlers();
     const auto result = ccsim::sim::runScenario(loaded, opt);
     if (!a.quiet)
       std::fprintf(stderr, "ccsim: wrote %s (%ld steps, %ld frames, %.1f s)\n", result.out_dir.c_str(), result.steps,
                    result.frames, result.wall_s);
+  } catch (const ccsim::sim::Interrupted& e) {
+    // Everything the run wrote is gone by now (the staging directory, the parents it created).
+    std::fprintf(stderr, "%sccsim: interrupted at t = %.3f s\n", !a.quiet && ::isatty(STDERR_FILENO) ? "\n" : "",
+                 e.time_s());
+    return 128 + e.signal();
   } catch (const ccsim::sim::OutputDirError& e) {
     std::fprintf(stderr, "ccsim: %s\n", e.what());
     return kOutputDir;

@@ -1,3 +1,3 @@
 ccsim_add_test(sim_tests
-  SOURCES output_dir_test.cpp json_test.cpp render_outputs_test.cpp
+  SOURCES output_dir_test.cpp output_dir_failure_test.cpp json_test.cpp render_outputs_test.cpp
   LIBS ccsim_sim)

@@ -73,8 +73,9 @@ bool isCcsimOutput(const fs::path& p, const fs::file_status& st) {
 }
 
 // Why --force refuses what is at `p` (empty: it may be replaced).
-std::string forceRefusal(const fs::path& p, const fs::file_status& st) {
+std::string forceRefusal(const fs::path& p, const fs::file_status& st, Replace replace) {
   if (isCcsimOutput(p, st)) return {};
+  if (replace == Replace::kAnyDirectory && st.type() == fs::file_type::directory) return {};
   if (st.type() == fs::file_type::directory)
     return "output directory " + p.string() +
            " is a directory that no ccsim run wrote (it has no scenario.yaml and summary.json): --force replaces "
@@ -110,7 +111,7 @@ extern "C" void onInterrupt(int sig) {
 
 }  // namespace
 
-void checkOutputPath(const fs::path& final_dir_in, bool force) {
+void checkOutputPath(const fs::path& final_dir_in, bool force, Replace replace) {
   const fs::path final_dir = stripTrailingSeparators(final_dir_in);
   const std::string name = final_dir.filename().string();
   if (name.empty() || name == "." || name == "..")
@@ -140,7 +141,7 @@ void checkOutputPath(const fs::path& final_dir_in, bool force) {
     throw OutputDirError("output path " + final_dir.string() + " already exists and is " + describe(final_dir, st) +
                          " (--force replaces only a ccsim output directory)");
   }
-  if (std::string why = forceRefusal(final_dir, st); !why.empty()) throw OutputDirError(why);
+  if (std::string why = forceRefusal(final_dir, st, replace); !why.empty()) throw OutputDirError(why);
 }
 
 int removeStaleStaging(const fs::path& final_dir_in) {
@@ -176,9 +177,9 @@ int removeStaleStaging(const fs::path& final_dir_in) {
   return removed;
 }
 
-StagedOutputDir::StagedOutputDir(fs::path final_dir, bool force)
-    : final_(stripTrailingSeparators(std::move(final_dir))), force_(force) {
-  checkOutputPath(final_, force_);
+StagedOutputDir::StagedOutputDir(fs::path final_dir, bool force, Replace replace)
+    : final_(stripTrailingSeparators(std::move(final_dir))), force_(force), replace_(replace) {
+  checkOutputPath(final_, force_, replace_);
   std::error_code ec;
   const fs::path parent = parentOf(final_);
   // The missing parents, outermost last; created one by one so that only those this run made are removed again.
@@ -228,7 +229,7 @@ void StagedOutputDir::commit() {
   const fs::file_status st = fs::symlink_status(final_, ec);
   if (st.type() != fs::file_type::not_found) {
     if (!force_) throw OutputDirError("output directory " + final_.string() + " appeared during the run");
-    if (std::string why = forceRefusal(final_, st); !why.empty())
+    if (std::string why = forceRefusal(final_, st, replace_); !why.empty())
       throw OutputDirError(why + " (it changed during the run)");
     // One atomic step: the new directory takes the name, the old one the staging name; then the old one goes.
     if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, final_.c_str(), RENAME_EXCHANGE) == 0) {

@@ -234,7 +234,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   if (s.system.dimension != "planar")
     throw std::runtime_error("system.dimension: " + s.system.dimension +
                              " systems are supported by `ccsim inspect` only: the plant is planar");
-  checkOutputPath(opt.out_dir, opt.force);  // what --out names, before anything is simulated (docs/outputs.md)
+  checkOutputPath(opt.out_dir, opt.force, Replace::kCcsimOutput);  // what --out names, before anything is simulated (docs/outputs.md)
   throwIfInterrupted(0.0);
   plant::Plant plant(s);
   sensors::Sensors sensors(s);
@@ -258,7 +258,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   // directory is removed (it may be writing a snapshot into it).
   std::optional<StagedOutputDir> staged;
   FrameSink frames(s, columns, dataDir(), rendering);
-  StagedOutputDir& out = staged.emplace(opt.out_dir, opt.force);
+  StagedOutputDir& out = staged.emplace(opt.out_dir, opt.force, Replace::kCcsimOutput);
   frames.open(out.staging());
   writeText(out.staging() / "scenario.yaml",
             "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"

@@ -13,12 +13,15 @@ class OutputDirError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What --force may replace: any directory (never a file, a link or a device), or only one a ccsim run wrote.
+enum class Replace { kAnyDirectory, kCcsimOutput };
+
 // Checks, before anything is simulated or created, that a run may write `final_dir`: its name is a name
 // (not ".", "..", or the root), no component is over NAME_MAX (nor the staging directory's name), and whatever is
-// at the path (a symbolic link, even a dangling one, counts) is refused unless `force` and it is a directory a ccsim
-// run wrote (scenario.yaml and summary.json, both regular files). Throws OutputDirError naming the path and what
-// is there.
-void checkOutputPath(const std::filesystem::path& final_dir, bool force);
+// at the path (a symbolic link, even a dangling one, counts) is refused unless `force` and it is a directory (not a
+// link to one) that `replace` allows: kCcsimOutput, one a ccsim run wrote (scenario.yaml and summary.json, both
+// regular files). Throws OutputDirError naming the path and what is there.
+void checkOutputPath(const std::filesystem::path& final_dir, bool force, Replace replace = Replace::kCcsimOutput);
 
 // Removes the staging (".NAME.partial-PID") and set-aside (".NAME.old-PID") directories beside `final_dir` that
 // processes now dead left (SIGKILL, a crash): the PID is in the name, and one is dead when kill(pid, 0) fails with
@@ -28,8 +31,9 @@ int removeStaleStaging(const std::filesystem::path& final_dir);
 class StagedOutputDir {
  public:
   // Runs checkOutputPath() and removeStaleStaging(), creates the missing parent directories and the staging dir.
-  // Throws OutputDirError if `final_dir` is refused, or if the staging dir cannot be created.
-  StagedOutputDir(std::filesystem::path final_dir, bool force);
+  // Throws OutputDirError if `final_dir` is refused, or if the staging dir cannot be created. `ccsim run` asks
+  // for Replace::kCcsimOutput; forced, commit() checks that again.
+  StagedOutputDir(std::filesystem::path final_dir, bool force, Replace replace = Replace::kAnyDirectory);
   ~StagedOutputDir();
   StagedOutputDir(const StagedOutputDir&) = delete;
   StagedOutputDir& operator=(const StagedOutputDir&) = delete;
@@ -45,6 +49,7 @@ class StagedOutputDir {
   std::filesystem::path staging_;
   std::vector<std::filesystem::path> created_parents_;  // innermost first: removed again if never committed
   bool force_ = false;
+  Replace replace_ = Replace::kAnyDirectory;
   bool committed_ = false;
 };
 
