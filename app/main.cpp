@@ -204,6 +204,8 @@ int cmdRun(int argc, char** argv) {
     std::fprintf(stderr, "%sccsim: interrupted at t = %.3f s\n", !a.quiet && ::isatty(STDERR_FILENO) ? "\n" : "",
                  e.time_s());
     return 128 + e.signal();
+  } catch (const ccsim::scenario::ScenarioError& e) {  // what only the run can check (e.g. no frame to render)
+    return printScenarioErrors(e);
   } catch (const ccsim::sim::OutputDirError& e) {
     std::fprintf(stderr, "ccsim: %s\n", e.what());
     return kOutputDir;

@@ -168,3 +168,20 @@ TEST(Cli, HugeListIndexAndFullStdoutAreErrors) {
     EXPECT_NE(ccsim::test::readFile(err).find("cannot write to standard output"), std::string::npos);
   }
 }
+
+// Issue 13, item 13 (second half): a rendered run shorter than one frame wrote an MP4 with no stream and said
+// render.video: true. It is an invalid scenario for a rendered run (exit 3, nothing written); without rendering it runs.
+TEST(Cli, RenderedRunShorterThanOneFrameIsRefused) {
+  TempDir dir;
+  const auto out = dir.path() / "short";
+  const std::string base = "run '" + sourcePath("scenarios/paper/fig5a_ccc_ideal.yaml") +
+                           "' --quiet --set simulation.duration_s=0.02 --out '" + out.string() + "'";
+  const auto rendered = runCcsim(base);
+  EXPECT_EQ(rendered.exit_code, 3) << rendered.err;
+  EXPECT_NE(rendered.err.find("simulation.duration_s: a rendered run needs at least one frame"), std::string::npos)
+      << rendered.err;
+  EXPECT_FALSE(fs::exists(out));
+  const auto plain = runCcsim(base + " --no-render");
+  EXPECT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+}

@@ -234,6 +234,16 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   if (s.system.dimension != "planar")
     throw std::runtime_error("system.dimension: " + s.system.dimension +
                              " systems are supported by `ccsim inspect` only: the plant is planar");
+  // A rendered run has at least one frame (frame 0 at t = 0 needs a whole frame period after it): a shorter one wrote an
+  // MP4 with no stream and said render.video: true.
+  if (opt.render && s.render.enabled && std::floor(s.simulation.duration_s * s.render.fps + 1e-9) < 1) {
+    const scenario::Node* sim = loaded.effective.find("simulation");
+    const scenario::Node* d = sim ? sim->find("duration_s") : nullptr;
+    throw scenario::ScenarioError({scenario::diagnostic(d ? d->origin : loaded.effective.origin, "simulation.duration_s",
+                                                        "a rendered run needs at least one frame, 1 / render.fps = " +
+                                                            std::to_string(1.0 / s.render.fps) +
+                                                            " s (or run it with --no-render)")});
+  }
   checkOutputPath(opt.out_dir, opt.force, Replace::kCcsimOutput);  // what --out names, before anything is simulated (docs/outputs.md)
   throwIfInterrupted(0.0);
   plant::Plant plant(s);
