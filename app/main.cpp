@@ -184,7 +184,7 @@ int cmdRun(int argc, char** argv) {
   if (int rc = parse(argc, argv, 2, true, kRunHelp, a); rc >= 0) return rc;
   ccsim::scenario::LoadedScenario loaded;
   try {
-    loaded = ccsim::scenario::loadScenario(a.scenario, a.overrides);
+    loaded = ccsim::scenario::loadScenario(a.scenario, a.overrides, {.rendering = !a.no_render});
   } catch (const ccsim::scenario::ScenarioError& e) {
     return printScenarioErrors(e);
   }

@@ -185,3 +185,20 @@ TEST(Cli, RenderedRunShorterThanOneFrameIsRefused) {
   EXPECT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_TRUE(fs::exists(out / "summary.json"));
 }
+
+// Issue 13, item 15: the renderer's files are required only by a run that renders. A missing font fails validation
+// and a rendered run (exit 3, file:line of the key), and is no problem with --no-render or render.enabled: false.
+TEST(Cli, TheFontIsRequiredOnlyWhenRendering) {
+  TempDir dir;
+  const std::string scenario = "'" + sourcePath("scenarios/paper/fig5a_ccc_ideal.yaml") + "'";
+  const std::string font = " --set render.font=/nonexistent/ccsim-font.ttf --set simulation.duration_s=0.1";
+  const auto rendered = runCcsim("run " + scenario + font + " --quiet --out '" + (dir.path() / "a").string() + "'");
+  EXPECT_EQ(rendered.exit_code, 3) << rendered.err;
+  EXPECT_NE(rendered.err.find("render.font: no such file: /nonexistent/ccsim-font.ttf"), std::string::npos)
+      << rendered.err;
+  EXPECT_EQ(runCcsim("validate " + scenario + font).exit_code, 3);
+  EXPECT_EQ(runCcsim("validate " + scenario + font + " --set render.enabled=false").exit_code, 0);
+  const auto plain =
+      runCcsim("run " + scenario + font + " --quiet --no-render --out '" + (dir.path() / "b").string() + "'");
+  EXPECT_EQ(plain.exit_code, 0) << plain.err;
+}

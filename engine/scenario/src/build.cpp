@@ -366,9 +366,15 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   return s;
 }
 
-LoadedScenario loadScenario(const std::string& path, const std::vector<Override>& overrides) {
+LoadedScenario loadScenario(const std::string& path, const std::vector<Override>& overrides,
+                            const LoadOptions& options) {
   Node root = composeScenario(path, overrides);
-  auto errors = validateAndFillDefaults(root, path);
+  std::vector<std::string> render_files;
+  auto errors = validateAndFillDefaults(root, path, &render_files);
+  const Node* render = root.find("render");
+  const Node* enabled = render ? render->find("enabled") : nullptr;
+  const bool renders = options.rendering && !(enabled && enabled->isScalar() && parseBool(enabled->scalar) == false);
+  if (renders) errors.insert(errors.end(), render_files.begin(), render_files.end());
   if (!errors.empty()) throw ScenarioError(errors);
   LoadedScenario loaded;
   loaded.scenario = buildScenario(root, path);

@@ -94,6 +94,7 @@ class Validator {
  public:
   explicit Validator(std::string root_file) : root_file_(std::move(root_file)) {}
   std::vector<std::string> errors;
+  std::vector<std::string> render_file_errors;  // missing files under render.* (see checkPath)
 
   void check(Node& n, const Field& f, const std::string& path) {
     switch (f.type) {
@@ -263,6 +264,12 @@ class Validator {
     }
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) {
+      // The renderer's files (font, meshes) are needed only by a run that renders: the caller decides.
+      if (path.rfind("render.", 0) == 0) {
+        render_file_errors.push_back(diagnostic(n.origin, path, "no such file: " + p.lexically_normal().string()));
+        n.scalar = fs::absolute(p).lexically_normal().string();
+        return;
+      }
       fail(n.origin, path, "no such file: " + p.lexically_normal().string());
       return;
     }
@@ -326,10 +333,15 @@ void markdownSection(std::ostringstream& out, const Field& f, const std::string&
 
 }  // namespace
 
-std::vector<std::string> validateAndFillDefaults(Node& root, const std::string& root_file) {
+std::vector<std::string> validateAndFillDefaults(Node& root, const std::string& root_file,
+                                                 std::vector<std::string>* render_file_errors) {
   Validator v(root_file);
   if (root.origin.line == 0) root.origin = Origin{root_file, 1, 1};
   v.check(root, scenarioSchema(), "");
+  if (render_file_errors != nullptr)
+    *render_file_errors = v.render_file_errors;
+  else
+    v.errors.insert(v.errors.end(), v.render_file_errors.begin(), v.render_file_errors.end());
   return v.errors;
 }
 

@@ -9,7 +9,13 @@ namespace ccsim::scenario {
 
 // Composes (extends, overrides), validates against the schema, checks cross-key consistency,
 // and builds the structs. Throws ScenarioError listing every problem found; never partially succeeds.
-LoadedScenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {});
+// rendering: false when the caller will not render (`ccsim run --no-render`): the renderer's files (render.font,
+// render.meshes) need not exist then. They need not either when the scenario says render.enabled: false.
+struct LoadOptions {
+  bool rendering = true;
+};
+LoadedScenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {},
+                            const LoadOptions& options = {});
 
 // Builds the structs from an already validated tree (defaults filled in); also runs the cross-key
 // checks (list lengths that must agree, ...). Throws ScenarioError.

@@ -42,7 +42,10 @@ const Field& scenarioSchema();
 // out-of-range values, wrong vector lengths, missing referenced files.
 // Then fills in every default, so the tree becomes the effective scenario.
 // `root_file` is used as the location of problems with no better place (a missing top-level key).
-std::vector<std::string> validateAndFillDefaults(Node& root, const std::string& root_file);
+// With `render_file_errors`, missing files under render.* (the font, meshes) go there instead of into the result, for
+// the caller to count only when the run renders.
+std::vector<std::string> validateAndFillDefaults(Node& root, const std::string& root_file,
+                                                 std::vector<std::string>* render_file_errors = nullptr);
 
 // docs/scenarios.md's key reference, generated from the schema.
 std::string schemaMarkdown();
