@@ -101,8 +101,18 @@ int usage(const std::string& message, const char* help) {
 // Parses the options after the subcommand. Returns a non-negative exit code to stop with, or -1.
 int parse(int argc, char** argv, int first, bool allow_run_options, const char* help, Args& a,
           bool allow_state = false) {
+  bool positional_only = false;  // after `--`, every argument is the scenario, even one starting with '-'
   for (int i = first; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (!positional_only && arg == "--") {
+      positional_only = true;
+      continue;
+    }
+    if (positional_only) {
+      if (!a.scenario.empty()) return usage("unexpected argument '" + arg + "'", help);
+      a.scenario = arg;
+      continue;
+    }
     auto value = [&](const char* name) -> const char* {
       if (i + 1 >= argc) return nullptr;
       (void)name;

@@ -202,3 +202,18 @@ TEST(Cli, TheFontIsRequiredOnlyWhenRendering) {
       runCcsim("run " + scenario + font + " --quiet --no-render --out '" + (dir.path() / "b").string() + "'");
   EXPECT_EQ(plain.exit_code, 0) << plain.err;
 }
+
+// Issue 13, item 16: `--` ends the options, so a scenario whose name starts with '-' can be named.
+TEST(Cli, DoubleDashEndsTheOptions) {
+  TempDir dir;
+  const auto file = dir.path() / "-dash.yaml";
+  {
+    std::ofstream out(file);
+    out << "extends: '" << sourcePath("scenarios/paper/fig5a_ccc_ideal.yaml") << "'\n";
+  }
+  const std::string cd = "cd '" + dir.path().string() + "' && ";
+  EXPECT_EQ(runCcsim("validate -dash.yaml", cd).exit_code, 2);  // an unknown option
+  const auto r = runCcsim("validate -- -dash.yaml", cd);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("-dash.yaml: valid"), std::string::npos) << r.out;
+}

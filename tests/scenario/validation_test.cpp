@@ -240,6 +240,16 @@ TEST_F(Validation, WhatTheRunCannotDoIsCaughtBeforeIt) {
   } catch (const ccsim::scenario::ScenarioError& e) {
     sp = e.messages();
   }
-  EXPECT_TRUE(contains(sp, "system.spatial.links.1.inertia_kgm2", "must be positive definite")) << first(sp);
-  EXPECT_TRUE(contains(sp, "system.spatial.links.2.axis", "has no direction")) << first(sp);
+  EXPECT_TRUE(contains(sp, "system.spatial.links.0.inertia_kgm2", "must be positive definite")) << first(sp);
+  EXPECT_TRUE(contains(sp, "system.spatial.links.1.axis", "has no direction")) << first(sp);
+}
+
+// Issue 13, item 16: key paths keep their list index (0-based, as --set writes them).
+TEST_F(Validation, ListItemErrorsKeepTheirIndex) {
+  const auto errors = loadErrors(dir, withExtra("render:\n  panels:\n    - {plot: force}\n"
+                                                "    - {plot: force, rect: [0.8, 0.1, 0.5, 0.2]}\n"));
+  bool found = false;
+  for (const auto& e : errors)
+    found = found || (e.find(file() + ":22:") != std::string::npos && e.find("render.panels.1.rect: ") != std::string::npos);
+  EXPECT_TRUE(found) << (errors.empty() ? "(no error)" : errors[0]);
 }

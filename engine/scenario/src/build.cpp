@@ -111,7 +111,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
                                     "the inertia tensor must be positive definite"));
       const auto& links = at(sp, "links").items;
       for (std::size_t i = 0; i < links.size() && i < ss.links.size(); ++i) {
-        const std::string where = "system.spatial.links." + std::to_string(i + 1);
+        const std::string where = "system.spatial.links." + std::to_string(i);  // 0-based, as --set and the validator
         if (!positiveDefinite(ss.links[i].inertia_kgm2))
           errors.push_back(diagnostic(at(links[i], "inertia_kgm2").origin, where + ".inertia_kgm2",
                                       "the inertia tensor must be positive definite"));
@@ -122,7 +122,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
       for (std::size_t i = 0; i < wheels.size() && i < ss.wheels.size(); ++i)
         if (!(norm(ss.wheels[i].axis) > 1e-12))
           errors.push_back(diagnostic(at(wheels[i], "axis").origin,
-                                      "system.spatial.wheels." + std::to_string(i + 1) + ".axis",
+                                      "system.spatial.wheels." + std::to_string(i) + ".axis",
                                       "the spin axis has no direction"));
     }
   }
@@ -318,11 +318,13 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
                                 "the camera's eye is the point it looks at: no view direction"));
   for (const auto& k : at(cam, "keyframes").items) {
     CameraKeyframe kf{number(k, "t_s"), vec3(k, "eye_m"), vec3(k, "target_m"), number(k, "fov_y_deg")};
+    // Key paths keep the list index (0-based, as --set and the validator write them).
+    const std::string item = "render.camera.keyframes." + std::to_string(s.render.camera.keyframes.size());
     if (sameVec(kf.eye_m, kf.target_m))
-      errors.push_back(diagnostic(at(k, "eye_m").origin, "render.camera.keyframes.eye_m",
+      errors.push_back(diagnostic(at(k, "eye_m").origin, item + ".eye_m",
                                   "the camera's eye is the point it looks at: no view direction"));
     if (!s.render.camera.keyframes.empty() && !(kf.t_s > s.render.camera.keyframes.back().t_s))
-      errors.push_back(diagnostic(at(k, "t_s").origin, "render.camera.keyframes.t_s",
+      errors.push_back(diagnostic(at(k, "t_s").origin, item + ".t_s",
                                   "keyframe times must increase, got " + at(k, "t_s").scalar + " after " +
                                       std::to_string(s.render.camera.keyframes.back().t_s)));
     s.render.camera.keyframes.push_back(kf);
@@ -333,7 +335,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
     const auto r = numbers(p, "rect");
     s.render.panels.push_back(PlotPanelSpec{text(p, "plot"), {r.at(0), r.at(1), r.at(2), r.at(3)}, number(p, "window_s")});
     if (r[0] + r[2] > 1.0 + 1e-9 || r[1] + r[3] > 1.0 + 1e-9 || r[2] <= 0 || r[3] <= 0)
-      errors.push_back(diagnostic(at(p, "rect").origin, "render.panels.rect",
+      errors.push_back(diagnostic(at(p, "rect").origin, "render.panels." + std::to_string(s.render.panels.size() - 1) + ".rect",
                                   "the panel must have a positive size and lie inside the frame (left + width <= 1, "
                                   "top + height <= 1)"));
   }
