@@ -1,6 +1,8 @@
 // The ccsim command line: help, version, exit codes, and that failures create no output.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -216,4 +218,22 @@ TEST(Cli, DoubleDashEndsTheOptions) {
   const auto r = runCcsim("validate -- -dash.yaml", cd);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("-dash.yaml: valid"), std::string::npos) << r.out;
+}
+
+// Issue 13, item 16: a directory, FIFO or device where a file is expected is named as what it is, not "no such file".
+TEST(Cli, WhatIsThereInsteadOfAFileIsNamed) {
+  TempDir dir;
+  const auto d = runCcsim("validate '" + dir.path().string() + "'");
+  EXPECT_EQ(d.exit_code, 3);
+  EXPECT_NE(d.err.find("the scenario is a directory, not a file"), std::string::npos) << d.err;
+  const auto fifo = dir.path() / "fifo.yaml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto f = runCcsim("validate '" + fifo.string() + "'");
+  EXPECT_EQ(f.exit_code, 3);
+  EXPECT_NE(f.err.find("the scenario is a FIFO, not a regular file"), std::string::npos) << f.err;
+  const auto mesh = runCcsim("validate '" + sourcePath("scenarios/paper/fig5a_ccc_ideal.yaml") +
+                             "' --set render.meshes.target=/dev/null");
+  EXPECT_EQ(mesh.exit_code, 3);
+  EXPECT_NE(mesh.err.find("render.meshes.target: a character device, not a regular file: /dev/null"), std::string::npos)
+      << mesh.err;
 }

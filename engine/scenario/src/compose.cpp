@@ -1,4 +1,5 @@
 #include "ccsim/scenario/compose.hpp"
+#include "scalars.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -19,8 +20,11 @@ Node loadWithExtends(const fs::path& path, const Origin& named_at, std::vector<f
                      ComposeCache& cache) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
-    if (chain.empty()) throw ScenarioError({Origin{path.string(), 0, 0}.str() + ": no such scenario file"});
-    throw ScenarioError({diagnostic(named_at, "extends", "no such file: " + path.string())});
+    const std::string what = notARegularFile(path);
+    if (chain.empty())
+      throw ScenarioError({Origin{path.string(), 0, 0}.str() + (what == "no such file" ? ": no such scenario file"
+                                                                                     : ": the scenario is " + what)});
+    throw ScenarioError({diagnostic(named_at, "extends", what + ": " + path.string())});
   }
   fs::path canonical = fs::weakly_canonical(path);
   if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {

@@ -1,4 +1,6 @@
 #pragma once
+#include <filesystem>
+#include <string>
 // Scalar parsing shared by validation and struct building (YAML 1.2 core schema spellings).
 #include <charconv>
 #include <cmath>
@@ -44,6 +46,22 @@ inline std::optional<bool> parseBool(const std::string& text) {
   if (text == "true" || text == "True" || text == "TRUE") return true;
   if (text == "false" || text == "False" || text == "FALSE") return false;
   return std::nullopt;
+}
+
+// What is at a path that should be a regular file, for the message that refuses it: "no such file", "a directory",
+// "a FIFO", "a character device", ... (a directory, FIFO or device is not "no such file").
+inline std::string notARegularFile(const std::filesystem::path& p) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  switch (fs::status(p, ec).type()) {
+    case fs::file_type::not_found: return "no such file";
+    case fs::file_type::directory: return "a directory, not a file";
+    case fs::file_type::character: return "a character device, not a regular file";
+    case fs::file_type::block: return "a block device, not a regular file";
+    case fs::file_type::fifo: return "a FIFO, not a regular file";
+    case fs::file_type::socket: return "a socket, not a regular file";
+    default: return "not a regular file";
+  }
 }
 
 }  // namespace ccsim::scenario

@@ -265,12 +265,13 @@ class Validator {
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) {
       // The renderer's files (font, meshes) are needed only by a run that renders: the caller decides.
+      const std::string what = notARegularFile(p) + ": " + p.lexically_normal().string();
       if (path.rfind("render.", 0) == 0) {
-        render_file_errors.push_back(diagnostic(n.origin, path, "no such file: " + p.lexically_normal().string()));
+        render_file_errors.push_back(diagnostic(n.origin, path, what));
         n.scalar = fs::absolute(p).lexically_normal().string();
         return;
       }
-      fail(n.origin, path, "no such file: " + p.lexically_normal().string());
+      fail(n.origin, path, what);
       return;
     }
     n.scalar = fs::absolute(p).lexically_normal().string();
