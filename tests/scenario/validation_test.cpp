@@ -253,3 +253,18 @@ TEST_F(Validation, ListItemErrorsKeepTheirIndex) {
     found = found || (e.find(file() + ":22:") != std::string::npos && e.find("render.panels.1.rect: ") != std::string::npos);
   EXPECT_TRUE(found) << (errors.empty() ? "(no error)" : errors[0]);
 }
+
+// Issue 13, item 16: a value echoed in a message is escaped (control bytes and invalid UTF-8 as \xNN; valid UTF-8
+// kept) and cut after 80 characters with its length, so that binary bytes or a 20 MB value never reach the terminal.
+TEST_F(Validation, EchoedValuesAreEscapedAndCut) {
+  const auto bad = loadErrors(dir, withExtra("render:\n  fps: \"a\\x01\\xffé\"\n"));
+  ASSERT_FALSE(bad.empty());
+  EXPECT_NE(bad[0].find("render.fps: "), std::string::npos) << bad[0];
+  EXPECT_NE(bad[0].find("a\\x01"), std::string::npos) << bad[0];
+  EXPECT_EQ(bad[0].find('\x01'), std::string::npos) << bad[0];
+  EXPECT_NE(bad[0].find("é"), std::string::npos) << bad[0];  // valid UTF-8 passes through
+  const auto long_value = loadErrors(dir, withExtra("render:\n  antialiasing: " + std::string(100000, 'x') + "\n"));
+  ASSERT_FALSE(long_value.empty());
+  EXPECT_LT(long_value[0].size(), 400u) << long_value[0].substr(0, 400);
+  EXPECT_NE(long_value[0].find("... (100000 bytes)"), std::string::npos);
+}
