@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Fuzzes the scenario layer and `ccsim inspect --state` with libFuzzer (docs/architecture.md, "Fuzzing").
+#   scripts/fuzz.sh [SECONDS]    # each target runs SECONDS (default 300); both targets run side by side
+# Builds build-fuzz/ with clang (ASan + UBSan; -fsanitize=fuzzer on the two targets only), seeds the working
+# corpora (build-fuzz/corpus/<target>/) from scenarios/**/*.yaml and a few state files, and copies every new
+# crash / timeout / OOM reproducer to tests/fuzz/corpus/<target>/, which tests/fuzz/replay_test.cpp replays in
+# the normal build. Environment: FUZZ_BUILD_DIR (build-fuzz), FUZZ_TIMEOUT (5 s per input),
+# FUZZ_RSS_MB (2048), FUZZ_MAX_LEN (65536), FUZZ_TARGETS ("scenario inspect").
+set -euo pipefail
+
+cd "$(dirname "$0")/.."
+ROOT=$PWD
+SECS=${1:-300}
+BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
+TIMEOUT=${FUZZ_TIMEOUT:-5}
+RSS_MB=${FUZZ_RSS_MB:-2048}
+MAX_LEN=${FUZZ_MAX_LEN:-65536}
+TARGETS=${FUZZ_TARGETS:-scenario inspect}
+for t in $TARGETS; do
+  case $t in scenario | inspect) ;; *) echo "fuzz: unknown target '$t' (scenario, inspect)" >&2; exit 2 ;; esac
+done
+
+# clang 16 and libFuzzer's runtime (Debian 12: clang-16, libclang-rt-16-dev) are needed here only, never in CI.
+scripts/install-deps.sh
+need=()
+command -v clang++-16 >/dev/null || need+=(clang-16)
+[ -f /usr/lib/llvm-16/lib/clang/16/lib/linux/libclang_rt.fuzzer-x86_64.a ] || need+=(libclang-rt-16-dev)
+if [ ${#need[@]} -gt 0 ]; then
+  echo "fuzz: installing ${need[*]}" >&2
+  SUDO=""; if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}" >&2
+fi
+
+SAN="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang-16 -DCMAKE_CXX_COMPILER=clang++-16 \
+  -DCMAKE_C_FLAGS="$SAN" -DCMAKE_CXX_FLAGS="$SAN" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCCSIM_WERROR=OFF -DCCSIM_BUILD_BENCH=OFF -DCCSIM_BUILD_TESTS=ON -DCCSIM_FUZZ=ON >/dev/null
+cmake --build "$BUILD" --target scenario_fuzz inspect_fuzz
+
+# Seeds: every shipped scenario (also with a few --set lines), and planar and spatial states.
+seed() {
+  local t=$1 dir="$BUILD/corpus/$1"
+  mkdir -p "$dir" "$BUILD/artifacts/$t"
+  if [ "$t" = scenario ]; then
+    find scenarios -name '*.yaml' | while read -r f; do cp "$f" "$dir/seed-$(basename "$f")"; done
+    { cat scenarios/tests/smoke.yaml; printf '#set simulation.duration_s=2\n#set controller.type=impedance\n#set render.panels=[]\n'; } \
+      > "$dir/seed-smoke-set.yaml"
+    { printf 'extends: [common.yaml, system.yaml]\n#set system.joints=[1, 2]\n#set extends=x\n'; } > "$dir/seed-extends-set.yaml"
+  else
+    printf '%s\n' '{"base": {"position": [0.1, 0.2], "angle": 0.1, "velocity": [0.01, -0.02], "angular_velocity": 0.03},' \
+      ' "wheels": {"angle": [0.3], "rate": [2.0]},' ' "joints": {"angle": [0.3, -0.9, 0.5], "rate": [0.1, 0.2, -0.1]}}' \
+      > "$dir/seed-planar.json"
+    # A leading newline (an even first byte) selects the spatial scenario.
+    printf '\n%s\n' '{"base": {"position": [0.1, 0.2, 0], "quaternion": [0.99875026039496628, 0, 0, 0.049979169270678331],' \
+      ' "velocity": [0.01, -0.02, 0], "angular_velocity": [0, 0, 0.03]}, "wheels": {"angle": [0.3], "rate": [2.0]},' \
+      ' "joints": {"angle": [0.3, -0.9, 0.5], "rate": [0.1, 0.2, -0.1]}}' > "$dir/seed-spatial.json"
+    printf '{"base": {"position": [1e308, -1e308], "angle": 1e300, "velocity": [0, 0], "angular_velocity": 0}}\n' > "$dir/seed-huge.json"
+  fi
+  cp tests/fuzz/corpus/"$t"/* "$dir/" 2>/dev/null || true
+}
+
+# Runs one target for SECS seconds; restarts after a finding so that the rest of the time is still used.
+fuzz_one() {
+  local t=$1 end=$((SECONDS + SECS)) log="$BUILD/fuzz-$1.log"
+  : > "$log"
+  while [ $SECONDS -lt "$end" ]; do
+    "$BUILD/tests/fuzz/${t}_fuzz" "$BUILD/corpus/$t" -max_total_time=$((end - SECONDS)) -timeout="$TIMEOUT" \
+      -rss_limit_mb="$RSS_MB" -max_len="$MAX_LEN" -print_final_stats=1 \
+      -artifact_prefix="$BUILD/artifacts/$t/" >>"$log" 2>&1 || echo "fuzz: $t: finding (see $log)" >&2
+  done
+  mkdir -p "tests/fuzz/corpus/$t"
+  for a in "$BUILD/artifacts/$t"/*; do
+    [ -f "$a" ] || continue
+    [ -e "tests/fuzz/corpus/$t/$(basename "$a")" ] || { cp "$a" "tests/fuzz/corpus/$t/"; echo "fuzz: $t: kept $(basename "$a")" >&2; }
+  done
+  echo "fuzz: $t: $(grep -E '^#[0-9]+' "$log" | tail -1)" >&2
+  grep -E 'stat::number_of_executed_units' "$log" | awk -v t="$t" '{n += $2} END {print "fuzz: " t ": executions " n}' >&2
+}
+
+pids=()
+for t in $TARGETS; do seed "$t"; fuzz_one "$t" & pids+=($!); done
+rc=0
+for p in "${pids[@]}"; do wait "$p" || rc=1; done
+exit $rc

@@ -1,0 +1,47 @@
+// Replays every reproducer the fuzzer kept (tests/fuzz/corpus/scenario/*, tests/fuzz/corpus/inspect/*) through
+// the same paths as the fuzz targets: each must end in success or a ScenarioError, never another exception,
+// within a time bound. Built with the normal build; the fuzzer itself is scripts/fuzz.sh (clang only).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+
+#include "fuzz_paths.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kMaxSecondsPerInput = 10.0;
+
+template <class Run>
+void replayDir(const std::string& sub, Run run) {
+  const fs::path dir = fs::path(CCSIM_TEST_DATA_DIR) / "corpus" / sub;
+  ASSERT_TRUE(fs::is_directory(dir)) << dir;
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto t0 = std::chrono::steady_clock::now();
+    const ccsim::fuzz::Result r = run(bytes);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_NE(r.outcome, ccsim::fuzz::Outcome::Other) << e.path() << ": " << r.what;
+    EXPECT_LT(s, kMaxSecondsPerInput) << e.path();
+    ++n;
+  }
+  EXPECT_GT(n, 0) << dir;
+}
+
+TEST(FuzzReplay, ScenarioCorpus) {
+  replayDir("scenario", [](const std::string& b) { return ccsim::fuzz::runScenario(b, CCSIM_SOURCE_DIR); });
+}
+
+TEST(FuzzReplay, InspectCorpus) {
+  replayDir("inspect", [](const std::string& b) { return ccsim::fuzz::runInspect(b, CCSIM_SOURCE_DIR); });
+}
+
+}  // namespace
