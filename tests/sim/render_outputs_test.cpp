@@ -131,5 +131,32 @@ TEST(Fig8, TimesFromPhaseThenForceThenFallback) {
   EXPECT_EQ(r.t_s, (std::array<double, 3>{0, 6, 12}));
 }
 
+// Issue 13 (memory): the figures drew every telemetry row, so a run's peak memory grew with its duration (+15.7 MB for
+// 28 s more of fig5b). With max_points a series is cut to the lowest and highest row of each of max_points / 2 runs:
+// bounded, in time order, and the extrema kept (a 1-row spike survives).
+TEST(Plots, LongSeriesAreDecimatedKeepingTheirExtrema) {
+  const int rows = 100000;
+  const auto st = store({"t_s", "contact_force_N"}, rows, [](double t) {
+    const bool spike = std::fabs(t - 555.55) < 0.005;  // one row
+    return std::vector<double>{t, spike ? 50.0 : std::sin(t), };
+  });
+  PanelOptions o;
+  o.max_points = 400;
+  const auto p = makePanel("force", st, o);
+  ASSERT_FALSE(p.series.empty());
+  const auto& s = p.series[0];
+  EXPECT_LE(s.x.size(), 401u);  // two a run, and the newest row
+  EXPECT_GE(s.x.size(), 200u);
+  for (std::size_t i = 1; i < s.x.size(); ++i) EXPECT_LE(s.x[i - 1], s.x[i]) << i;
+  float hi = -1e9f, lo = 1e9f;
+  for (const float v : s.y) {
+    hi = std::max(hi, v);
+    lo = std::min(lo, v);
+  }
+  EXPECT_EQ(hi, 50.0f);                    // the spike
+  EXPECT_NEAR(lo, -1.0f, 1e-4f);           // the sine's minimum
+  EXPECT_EQ(makePanel("force", st, {}).series[0].x.size(), static_cast<std::size_t>(rows));  // off: every row
+}
+
 }  // namespace
 }  // namespace ccsim::sim

@@ -126,9 +126,30 @@ render::PlotPanel makePanel(const std::string& kind, const TelemetryStore& store
                                  : kPalette[static_cast<std::size_t>(sd.colour)];
     if (o.theme == render::PlotTheme::Dark && sd.colour == 0) s.color_rgba = kBrightBlue;
     s.width_px = o.theme == render::PlotTheme::Light ? 2.5f : 2.0f;
-    for (std::size_t i = begin; i < end; i += stride) {
-      s.x.push_back((*t)[i]);
-      s.y.push_back(static_cast<float>((*y)[i] * sd.scale));
+    const std::size_t n_rows = end > begin ? (end - begin + stride - 1) / stride : 0;
+    if (o.max_points >= 2 && n_rows > o.max_points) {
+      // Min/max decimation: the lowest and highest row of each run, in time order (the last row follows below).
+      const std::size_t runs = o.max_points / 2;
+      for (std::size_t r = 0; r < runs; ++r) {
+        const std::size_t from = begin + (n_rows * r / runs) * stride, to = begin + (n_rows * (r + 1) / runs) * stride;
+        std::size_t lo = from, hi = from;
+        for (std::size_t i = from; i < to && i < end; i += stride) {
+          if ((*y)[i] < (*y)[lo]) lo = i;
+          if ((*y)[i] > (*y)[hi]) hi = i;
+        }
+        const std::size_t first = std::min(lo, hi), second = std::max(lo, hi);
+        s.x.push_back((*t)[first]);
+        s.y.push_back(static_cast<float>((*y)[first] * sd.scale));
+        if (second != first) {
+          s.x.push_back((*t)[second]);
+          s.y.push_back(static_cast<float>((*y)[second] * sd.scale));
+        }
+      }
+    } else {
+      for (std::size_t i = begin; i < end; i += stride) {
+        s.x.push_back((*t)[i]);
+        s.y.push_back(static_cast<float>((*y)[i] * sd.scale));
+      }
     }
     // Always end at the newest row, so the live curve reaches "now".
     if (end > 0 && (end - 1) % stride != 0 && end - 1 >= begin) {
@@ -156,6 +177,7 @@ std::vector<Figure> paperFigures(const TelemetryStore& store, int width_px, int 
     for (std::size_t i = 0; i < kinds.size(); ++i) {
       PanelOptions o;
       o.theme = render::PlotTheme::Light;
+      o.max_points = 2 * static_cast<std::size_t>(std::ceil(cw));  // two a pixel column: a bounded draw, extrema kept
       if (kinds.size() > 1) o.title_prefix = std::string("(") + static_cast<char>('a' + i) + ") ";
       render::PlotPanel p = makePanel(kinds[i], store, o);
       const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;

@@ -33,6 +33,10 @@ struct PanelOptions {
   double t_end_s = 1e300;     // only rows with t <= t_end_s (the live panels: the frame's time)
   double window_s = 0;        // > 0: only the last window_s seconds, axis fixed to that span
   std::size_t stride = 1;     // use every stride-th row (rows are picked at fixed indices: no flicker)
+  // > 0: a series longer than this is cut to max_points by keeping the lowest and highest value of each of
+  // max_points / 2 runs of consecutive rows (in time order), so a curve's extrema survive and its size (what the
+  // renderer turns into vertices) is bounded however long the run. The figures set it from their width in pixels.
+  std::size_t max_points = 0;
   render::PlotTheme theme = render::PlotTheme::Dark;
   std::string title_prefix;   // e.g. "(a) "
 };
