@@ -3,7 +3,8 @@ add_library(ccsim_scenario STATIC
   src/compose.cpp
   src/schema_table.cpp
   src/validate.cpp
-  src/build.cpp)
+  src/build.cpp
+  src/files.cpp)
 target_include_directories(ccsim_scenario PUBLIC include PRIVATE src)
 target_link_libraries(ccsim_scenario PRIVATE PkgConfig::YAMLCPP)
 ccsim_warnings(ccsim_scenario)

@@ -93,15 +93,8 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
   out.joint_torque_Nm.resize(static_cast<std::size_t>(nj));
 
   // The model at the measured (estimated) state, as the CCC does (docs/control.md, point 9).
-  for (int j = 0; j < nj; ++j) {
-    state_.q[j] = r.joint_angle_rad[static_cast<std::size_t>(j)];
-    state_.qd[j] = r.joint_rate_radps[static_cast<std::size_t>(j)];
-  }
-  for (int w = 0; w < nw; ++w) state_.qd_rw[w] = r.wheel_rate_radps[static_cast<std::size_t>(w)];
-  state_.p_WB = Eigen::Vector3d(r.base_position_m[0], r.base_position_m[1], 0);
-  state_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(r.base_angle_rad, Eigen::Vector3d::UnitZ()));
-  state_.v_WB = Eigen::Vector3d(r.base_velocity_mps[0], r.base_velocity_mps[1], 0);
-  state_.omega_W = Eigen::Vector3d(0, 0, r.base_rate_radps);
+  state_.setPlanar(r.base_position_m[0], r.base_position_m[1], r.base_angle_rad, r.base_velocity_mps[0],
+                   r.base_velocity_mps[1], r.base_rate_radps, r.wheel_rate_radps, r.joint_angle_rad, r.joint_rate_radps);
   model::computeReduced(model_, data_, state_);
   if (!started_) {
     x_in_ = Eigen::Vector3d(r.ee_position_m[0], r.ee_position_m[1], r.ee_angle_rad);

@@ -36,15 +36,8 @@ void TaskSpaceController::update(const ports::SensorReadings& r, bool spacecraft
     throw std::invalid_argument(name_ + ": readings have the wrong number of joints or wheels");
 
   // The controller's estimate of the state, from sensors only (docs/control.md: sensor model per input).
-  for (int j = 0; j < nj; ++j) {
-    state_.q[j] = r.joint_angle_rad[j];
-    state_.qd[j] = r.joint_rate_radps[j];
-  }
-  for (int w = 0; w < nw; ++w) state_.qd_rw[w] = r.wheel_rate_radps[w];
-  state_.p_WB = Eigen::Vector3d(r.base_position_m[0], r.base_position_m[1], 0);
-  state_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(r.base_angle_rad, Eigen::Vector3d::UnitZ()));
-  state_.v_WB = Eigen::Vector3d(r.base_velocity_mps[0], r.base_velocity_mps[1], 0);
-  state_.omega_W = Eigen::Vector3d(0, 0, r.base_rate_radps);
+  state_.setPlanar(r.base_position_m[0], r.base_position_m[1], r.base_angle_rad, r.base_velocity_mps[0],
+                   r.base_velocity_mps[1], r.base_rate_radps, r.wheel_rate_radps, r.joint_angle_rad, r.joint_rate_radps);
   model::computeReduced(model_, data_, state_);
 
   // z = [θ_b, r_e, θ_e] (eq. 46): attitude sensor and camera; ż from the model (E* = 1 in the plane).

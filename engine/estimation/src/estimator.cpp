@@ -85,15 +85,8 @@ Estimator::Estimator(const scenario::Scenario& s)
 // M_q v̇_q = [0, τ_rw, τ] − c_q + J_eᵀ F_on_EE (F_on_EE = −F_ext, the measured force on the target), a_e = J_e v̇_q + J̇_e v_q.
 void Estimator::predictAccelerations(const ports::SensorReadings& r, const ports::ActuatorCommand& applied) {
   const int nw = model_.nWheels(), nj = model_.nJoints();
-  for (int j = 0; j < nj; ++j) {
-    state_.q[j] = r.joint_angle_rad[static_cast<std::size_t>(j)];
-    state_.qd[j] = r.joint_rate_radps[static_cast<std::size_t>(j)];
-  }
-  for (int w = 0; w < nw; ++w) state_.qd_rw[w] = r.wheel_rate_radps[static_cast<std::size_t>(w)];
-  state_.p_WB = Eigen::Vector3d(r.base_position_m[0], r.base_position_m[1], 0);
-  state_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(r.base_angle_rad, Eigen::Vector3d::UnitZ()));
-  state_.v_WB = Eigen::Vector3d(r.base_velocity_mps[0], r.base_velocity_mps[1], 0);
-  state_.omega_W = Eigen::Vector3d(0, 0, r.base_rate_radps);
+  state_.setPlanar(r.base_position_m[0], r.base_position_m[1], r.base_angle_rad, r.base_velocity_mps[0],
+                   r.base_velocity_mps[1], r.base_rate_radps, r.wheel_rate_radps, r.joint_angle_rad, r.joint_rate_radps);
   model::computeDynamics(model_, data_, state_);
   v_q_ << r.base_velocity_mps[0], r.base_velocity_mps[1], r.base_rate_radps, state_.qd_rw, state_.qd;
   rhs_.setZero();

@@ -203,6 +203,20 @@ State State::planar(double x, double y, double theta, double vx, double vy, doub
   return s;
 }
 
+void State::setPlanar(double x, double y, double theta, double vx, double vy, double omega,
+                      const std::vector<double>& wheel_rates, const std::vector<double>& joint_angles,
+                      const std::vector<double>& joint_rates) {
+  for (Eigen::Index j = 0; j < q.size(); ++j) {
+    q[j] = joint_angles[static_cast<std::size_t>(j)];
+    qd[j] = joint_rates[static_cast<std::size_t>(j)];
+  }
+  for (Eigen::Index w = 0; w < qd_rw.size(); ++w) qd_rw[w] = wheel_rates[static_cast<std::size_t>(w)];
+  p_WB = Vector3d(x, y, 0);
+  q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Vector3d::UnitZ()));
+  v_WB = Vector3d(vx, vy, 0);
+  omega_W = Vector3d(0, 0, omega);
+}
+
 VectorXd State::velocity(const Model& m) const {
   VectorXd v(m.nv());
   if (m.dimension() == Dimension::Planar) {

@@ -1,6 +1,8 @@
 #pragma once
 #include <filesystem>
 #include <string>
+
+#include "ccsim/scenario/files.hpp"
 // Scalar parsing shared by validation and struct building (YAML 1.2 core schema spellings).
 #include <charconv>
 #include <cmath>
@@ -48,20 +50,14 @@ inline std::optional<bool> parseBool(const std::string& text) {
   return std::nullopt;
 }
 
-// What is at a path that should be a regular file, for the message that refuses it: "no such file", "a directory",
-// "a FIFO", "a character device", ... (a directory, FIFO or device is not "no such file").
+// What is at a path that should be a regular file, for the message that refuses it: "no such file", "a directory, not
+// a file", "a FIFO, not a regular file", ... (a directory, FIFO or device is not "no such file").
 inline std::string notARegularFile(const std::filesystem::path& p) {
-  namespace fs = std::filesystem;
   std::error_code ec;
-  switch (fs::status(p, ec).type()) {
-    case fs::file_type::not_found: return "no such file";
-    case fs::file_type::directory: return "a directory, not a file";
-    case fs::file_type::character: return "a character device, not a regular file";
-    case fs::file_type::block: return "a block device, not a regular file";
-    case fs::file_type::fifo: return "a FIFO, not a regular file";
-    case fs::file_type::socket: return "a socket, not a regular file";
-    default: return "not a regular file";
-  }
+  const std::filesystem::file_status st = std::filesystem::status(p, ec);
+  const std::string what = describeFile(p, st);
+  if (st.type() == std::filesystem::file_type::not_found) return what;
+  return what + (st.type() == std::filesystem::file_type::directory ? ", not a file" : ", not a regular file");
 }
 
 }  // namespace ccsim::scenario

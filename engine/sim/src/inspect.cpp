@@ -8,6 +8,7 @@
 
 #include "ccsim/model/from_scenario.hpp"
 #include "ccsim/model/model.hpp"
+#include "ccsim/scenario/files.hpp"
 #include "ccsim/scenario/tree.hpp"
 
 namespace ccsim::sim {
@@ -98,20 +99,6 @@ std::string names(const std::vector<std::string>& v) {
 
 }  // namespace
 
-// What kind of file a path is, for the message that refuses it.
-std::string kindOf(const std::filesystem::file_status& st) {
-  namespace fs = std::filesystem;
-  switch (st.type()) {
-    case fs::file_type::not_found: return "no such file";
-    case fs::file_type::directory: return "a directory";
-    case fs::file_type::character: return "a character device";
-    case fs::file_type::block: return "a block device";
-    case fs::file_type::fifo: return "a FIFO";
-    case fs::file_type::socket: return "a socket";
-    default: return "not a regular file";
-  }
-}
-
 // The state file is read whole: only a regular file of at most kMaxStateBytes (a state is a few hundred bytes;
 // /dev/zero or a FIFO would otherwise be read for ever).
 constexpr std::uintmax_t kMaxStateBytes = 1 << 20;
@@ -121,7 +108,7 @@ void checkStateFile(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (st.type() != fs::file_type::regular)
-    throw ScenarioError({path + ": --state: " + kindOf(st) + ", expected a regular JSON file"});
+    throw ScenarioError({path + ": --state: " + scenario::describeFile(path, st) + ", expected a regular JSON file"});
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec || size > kMaxStateBytes)
     throw ScenarioError({path + ": --state: " + (ec ? ec.message() : std::to_string(size) + " bytes, more than the " +

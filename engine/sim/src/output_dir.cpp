@@ -1,5 +1,7 @@
 #include "ccsim/sim/output_dir.hpp"
 
+#include "ccsim/scenario/files.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
@@ -42,26 +44,6 @@ fs::path parentOf(const fs::path& final_dir) {
   return final_dir.parent_path().empty() ? fs::path(".") : final_dir.parent_path();
 }
 
-// What is at `p` (not following a symbolic link), in words.
-std::string describe(const fs::path& p, const fs::file_status& st) {
-  switch (st.type()) {
-    case fs::file_type::regular: return "a regular file";
-    case fs::file_type::directory: return "a directory";
-    case fs::file_type::symlink: {
-      std::error_code ec;
-      const fs::path target = fs::read_symlink(p, ec);
-      const bool dangling = !fs::exists(p, ec);
-      return std::string(dangling ? "a dangling symbolic link" : "a symbolic link") +
-             (target.empty() ? std::string() : " (to " + target.string() + ")");
-    }
-    case fs::file_type::block: return "a block device";
-    case fs::file_type::character: return "a character device";
-    case fs::file_type::fifo: return "a FIFO";
-    case fs::file_type::socket: return "a socket";
-    default: return "a file of unknown type";
-  }
-}
-
 bool isRegular(const fs::path& p) {
   std::error_code ec;
   return fs::symlink_status(p, ec).type() == fs::file_type::regular;
@@ -80,7 +62,7 @@ std::string forceRefusal(const fs::path& p, const fs::file_status& st, Replace r
     return "output directory " + p.string() +
            " is a directory that no ccsim run wrote (it has no scenario.yaml and summary.json): --force replaces "
            "only a ccsim output directory; refusing to replace it";
-  return "output path " + p.string() + " is " + describe(p, st) +
+  return "output path " + p.string() + " is " + scenario::describeFile(p, st) +
          ", not a ccsim output directory: --force replaces only a directory a ccsim run wrote; refusing to replace it";
 }
 
@@ -138,7 +120,8 @@ void checkOutputPath(const fs::path& final_dir_in, bool force, Replace replace) 
   if (!force) {
     if (st.type() == fs::file_type::directory)
       throw OutputDirError("output directory " + final_dir.string() + " already exists (use --force to replace it)");
-    throw OutputDirError("output path " + final_dir.string() + " already exists and is " + describe(final_dir, st) +
+    throw OutputDirError("output path " + final_dir.string() + " already exists and is " +
+                         scenario::describeFile(final_dir, st) +
                          " (--force replaces only a ccsim output directory)");
   }
   if (std::string why = forceRefusal(final_dir, st, replace); !why.empty()) throw OutputDirError(why);

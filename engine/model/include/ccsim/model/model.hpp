@@ -92,6 +92,12 @@ struct State {
   static State planar(double x, double y, double theta, double vx, double vy, double omega,
                       const Eigen::VectorXd& q_rw, const Eigen::VectorXd& qd_rw, const Eigen::VectorXd& q,
                       const Eigen::VectorXd& qd);
+  // In place, without allocating (the controllers' and the estimator's per-tick update from their readings): the
+  // planar base pose and rates, the wheel rates and the joint angles and rates; the wheel angles are left as they are.
+  // q_rw, qd_rw, q, qd must already have the sizes of the given vectors.
+  void setPlanar(double x, double y, double theta, double vx, double vy, double omega,
+                 const std::vector<double>& wheel_rates, const std::vector<double>& joint_angles,
+                 const std::vector<double>& joint_rates);
   Eigen::VectorXd velocity(const Model& m) const;           // v_q in the ordering above
   void setVelocity(const Model& m, const Eigen::VectorXd& v_q);
 };

@@ -1,0 +1,13 @@
+#pragma once
+// What is at a path, in words, for the messages that refuse it (a scenario, an extends, a render file, inspect's
+// --state, the output directory). One description everywhere: "a directory", "a FIFO", "a dangling symbolic link
+// (to …)", "no such file", …
+#include <filesystem>
+#include <string>
+
+namespace ccsim::scenario {
+
+// `st` as fs::status (following links) or fs::symlink_status (not following them) gave it for `p`.
+std::string describeFile(const std::filesystem::path& p, const std::filesystem::file_status& st);
+
+}  // namespace ccsim::scenario
