@@ -95,7 +95,10 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
   // The model at the measured (estimated) state, as the CCC does (docs/control.md, point 9).
   state_.setPlanar(r.base_position_m[0], r.base_position_m[1], r.base_angle_rad, r.base_velocity_mps[0],
                    r.base_velocity_mps[1], r.base_rate_radps, r.wheel_rate_radps, r.joint_angle_rad, r.joint_rate_radps);
-  model::computeReduced(model_, data_, state_);
+  // After the grasp the stack's model serves (stabilise); the arm's is evaluated up to the tick of the grasp, whose
+  // payload is placed with it (startStabilisation).
+  const bool stacked = phase_ == Captured || phase_ == Missed;
+  if (!stacked) model::computeReduced(model_, data_, state_);
   if (!started_) {
     x_in_ = Eigen::Vector3d(r.ee_position_m[0], r.ee_position_m[1], r.ee_angle_rad);
     theta_b_d_ = r.base_angle_rad;
@@ -104,7 +107,7 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
   z_ << r.base_angle_rad, r.ee_position_m[0], r.ee_position_m[1], r.ee_angle_rad;
   v_q_ << r.base_velocity_mps[0], r.base_velocity_mps[1], r.base_rate_radps, state_.qd_rw, state_.qd;
   z_dot_(0) = r.base_rate_radps;
-  z_dot_.tail(3).noalias() = data_.J_e * v_q_;
+  if (!stacked) z_dot_.tail(3).noalias() = data_.J_e * v_q_;
 
   // The gripper's switches end the contact phases.
   if ((phase_ == Grasping || phase_ == Contact) && r.gripper_holding) startStabilisation(r);
