@@ -14,18 +14,14 @@ add_dependencies(smoke_tests ccsim)
 add_test(NAME smoke COMMAND smoke_tests)
 set_tests_properties(smoke PROPERTIES LABELS fast TIMEOUT 300)
 
-# The paper's cases end to end: the slow suite (CI runs it too).
-add_executable(paper_cases_tests paper_cases_test.cpp)
-ccsim_warnings(paper_cases_tests)
-target_link_libraries(paper_cases_tests PRIVATE ccsim_scenario ccsim_test_support GTest::gtest_main)
-target_compile_definitions(paper_cases_tests PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}" CCSIM_EXE="$<TARGET_FILE:ccsim>")
-add_dependencies(paper_cases_tests ccsim)
-gtest_discover_tests(paper_cases_tests PROPERTIES LABELS slow TIMEOUT 600 DISCOVERY_TIMEOUT 60)
-
-# The capture cases end to end: the slow suite.
-add_executable(capture_cases_tests capture_cases_test.cpp)
-ccsim_warnings(capture_cases_tests)
-target_link_libraries(capture_cases_tests PRIVATE ccsim_scenario ccsim_test_support GTest::gtest_main)
-target_compile_definitions(capture_cases_tests PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}" CCSIM_EXE="$<TARGET_FILE:ccsim>")
-add_dependencies(capture_cases_tests ccsim)
-gtest_discover_tests(capture_cases_tests PROPERTIES LABELS slow TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+# Cases end to end through the real executable: the slow suite (CI runs it too).
+function(ccsim_add_case_test name source)
+  add_executable(${name} ${source})
+  ccsim_warnings(${name})
+  target_link_libraries(${name} PRIVATE ccsim_scenario ccsim_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}" CCSIM_EXE="$<TARGET_FILE:ccsim>")
+  add_dependencies(${name} ccsim)
+  gtest_discover_tests(${name} PROPERTIES LABELS slow TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+endfunction()
+ccsim_add_case_test(paper_cases_tests paper_cases_test.cpp)      # the paper's cases
+ccsim_add_case_test(capture_cases_tests capture_cases_test.cpp)  # the capture cases

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ccsim/scenario/tree.hpp"
+#include "case_run.hpp"
 #include "run_ccsim.hpp"
 #include "test_support.hpp"
 
@@ -17,57 +18,20 @@ using ccsim::test::TempDir;
 
 namespace {
 
-struct CaseRun {
-  int exit_code = -1;
-  std::string err;
-  ccsim::scenario::Node summary;
-  std::string telemetry;
-};
+using ccsim::test::CaseRun;
 
 CaseRun run(const TempDir& dir, const std::string& name, const std::string& extra = "") {
-  const auto out = dir.path() / (name + std::to_string(std::hash<std::string>{}(extra)));
-  const auto r = runCcsim("run '" + sourcePath("scenarios/capture/" + name + ".yaml") + "' --no-render --quiet --out '" +
-                          out.string() + "' " + extra);
-  CaseRun result;
-  result.exit_code = r.exit_code;
-  result.err = r.err;
-  if (r.exit_code == 0) {
-    result.summary = ccsim::scenario::parseYaml(readFile(out / "summary.json"), "summary.json");
-    result.telemetry = readFile(out / "telemetry.csv");
-  }
-  return result;
+  return ccsim::test::runCase(dir, "capture", name, extra);
 }
-
-const ccsim::scenario::Node* key(const ccsim::scenario::Node& root, const std::string& section, const std::string& k) {
-  const auto* s = root.find(section);
-  return s ? s->find(k) : nullptr;
-}
-// NaN for a missing key or a JSON null (which the YAML reader keeps as its own null scalar, not the text "null").
 double number(const ccsim::scenario::Node& root, const std::string& section, const std::string& k) {
-  const auto* v = key(root, section, k);
-  if (v == nullptr || v->scalar.empty() || v->scalar == "null" || v->scalar == "~") return std::nan("");
-  return std::stod(v->scalar);
+  return ccsim::test::summaryNumber(root, section, k);
 }
 bool flag(const ccsim::scenario::Node& root, const std::string& section, const std::string& k) {
-  const auto* v = key(root, section, k);
+  const auto* s = root.find(section);
+  const auto* v = s ? s->find(k) : nullptr;
   return v && v->scalar == "true";
 }
-
-// Every telemetry column by name.
-std::map<std::string, std::vector<double>> columns(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, cell;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::istringstream header(line);
-  while (std::getline(header, cell, ',')) names.push_back(cell);
-  std::map<std::string, std::vector<double>> out;
-  while (std::getline(in, line)) {
-    std::istringstream row(line);
-    for (std::size_t c = 0; std::getline(row, cell, ',') && c < names.size(); ++c) out[names[c]].push_back(std::stod(cell));
-  }
-  return out;
-}
+std::map<std::string, std::vector<double>> columns(const std::string& csv) { return ccsim::test::telemetryColumns(csv); }
 
 // The acceptance of issue 10 (docs/results.md "Capture"), for one run of a capture scenario. f_d = 1 N is the law's
 // steady force (K_p = 0 and the force integral: the wall force is f_d, docs/control.md); 0.82 deg is fig5b as written.

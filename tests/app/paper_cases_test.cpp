@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "ccsim/scenario/tree.hpp"
+#include "case_run.hpp"
 #include "run_ccsim.hpp"
 #include "test_support.hpp"
 
@@ -16,54 +17,19 @@ using ccsim::test::TempDir;
 
 namespace {
 
-struct CaseRun {
-  int exit_code = -1;
-  std::string err;
-  ccsim::scenario::Node summary;
-  std::string telemetry;
-};
+using ccsim::test::CaseRun;
 
 CaseRun run(const TempDir& dir, const std::string& name, const std::string& extra = "") {
-  std::string stem = name;  // "../variants/x" must stay inside the temporary directory
-  for (char& c : stem)
-    if (c == '/' || c == '.') c = '_';
-  const auto out = dir.path() / (stem + std::to_string(std::hash<std::string>{}(extra)));
-  const auto r = runCcsim("run '" + sourcePath("scenarios/paper/" + name + ".yaml") + "' --no-render --quiet --out '" +
-                          out.string() + "' " + extra);
-  CaseRun result;
-  result.exit_code = r.exit_code;
-  result.err = r.err;
-  if (r.exit_code == 0) {
-    result.summary = ccsim::scenario::parseYaml(readFile(out / "summary.json"), "summary.json");
-    result.telemetry = readFile(out / "telemetry.csv");
-  }
-  return result;
+  return ccsim::test::runCase(dir, "paper", name, extra);
 }
 
 double number(const ccsim::scenario::Node& root, const std::string& section, const std::string& key) {
-  const auto* s = root.find(section);
-  const auto* v = s ? s->find(key) : nullptr;
-  return v && v->scalar != "null" ? std::stod(v->scalar) : std::nan("");
+  return ccsim::test::summaryNumber(root, section, key);
 }
 
 // The values of one telemetry column.
 std::vector<double> column(const std::string& csv, const std::string& name) {
-  std::istringstream in(csv);
-  std::string line, cell;
-  std::getline(in, line);
-  std::istringstream header(line);
-  int index = -1, i = 0;
-  while (std::getline(header, cell, ',')) {
-    if (cell == name) index = i;
-    ++i;
-  }
-  std::vector<double> out;
-  while (index >= 0 && std::getline(in, line)) {
-    std::istringstream row(line);
-    for (int c = 0; std::getline(row, cell, ','); ++c)
-      if (c == index) out.push_back(std::stod(cell));
-  }
-  return out;
+  return ccsim::test::telemetryColumns(csv)[name];
 }
 
 }  // namespace
