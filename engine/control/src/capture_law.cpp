@@ -144,17 +144,10 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
 
   // The grasp condition, from the controller's own estimates: contact held without a break for the window, the
   // EE nearly at rest on the face (normal speed) and on the contact point (tangential offset).
-  if (phase_ == Contact && in_contact && r.t_s - streak_start_s_ >= capture_.window_s) {
-    const double theta_t = r.target_angle_rad;
-    const Eigen::Vector2d n = rotate(theta_t, contact_normal_T_);
-    const Eigen::Vector2d t(-n.y(), n.x());
-    const Eigen::Vector2d e_xy(e_(1), e_(2));
-    const Eigen::Vector2d edot_xy(z_dot_(1) - (r.target_velocity_mps[0] - r.target_rate_radps * rotate(theta_t, contact_point_T_).y()),
-                                  z_dot_(2) - (r.target_velocity_mps[1] + r.target_rate_radps * rotate(theta_t, contact_point_T_).x()));
-    if (std::fabs(edot_xy.dot(n)) < capture_.max_normal_speed_mps &&
-        std::fabs(e_xy.dot(t)) < capture_.max_tangential_offset_m)
-      phase_ = Grasping;
-  }
+  if (phase_ == Contact && in_contact && r.t_s - streak_start_s_ >= capture_.window_s &&
+      std::fabs(normal_speed_) < capture_.max_normal_speed_mps &&
+      std::fabs(tangential_offset_) < capture_.max_tangential_offset_m)
+    phase_ = Grasping;
   if (phase_ == Contact && !in_contact) phase_ = Free;  // lost: back to the final approach
   out.gripper_close = phase_ == Grasping;
 
@@ -224,6 +217,8 @@ void CaptureController::contactLaw(const ports::SensorReadings& r, bool touching
   e_(3) = std::remainder(e_(3), 2 * M_PI);
   const Eigen::Vector2d e_xy(e_(1), e_(2));
   const Eigen::Vector2d edot_xy = Eigen::Vector2d(z_dot_(1), z_dot_(2)) - v_c;
+  normal_speed_ = edot_xy.dot(n);  // the grasp condition's, by the cameras (update)
+  tangential_offset_ = e_xy.dot(t);
   const double edot_theta = z_dot_(3) - w_t;
   const Eigen::Vector2d F(force_(0), force_(1));
   // The relative normal speed: in contact, from the force, δ̇ = Ḟ_n / k_e (F = k_e δ + b_e δ̇; b_e/k_e = 1e-4 s), which

@@ -63,6 +63,7 @@ class CaptureController final : public Controller {
   double contact_angle_offset_;
   // Contact detection and the grasp condition.
   double last_touch_s_ = -1, streak_start_s_ = -1;
+  double normal_speed_ = 0, tangential_offset_ = 0;  // EE relative to the contact point, from the last contact law
   // Per tick.
   Eigen::VectorXd z_, z_dot_, v_q_, u_, q_contr_, q_c_, force_, held_tau_rw_, tau_sum_, tau_mean_, rhs_, tau_, x_d_;
   Eigen::VectorXd e_;
