@@ -2,6 +2,7 @@
 // and the automatic times of Fig. 8. GL-free: no renderer is started.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -129,6 +130,52 @@ TEST(Fig8, TimesFromPhaseThenForceThenFallback) {
   r = fig8Times(none, 12);
   EXPECT_EQ(r.source, "fallback");
   EXPECT_EQ(r.t_s, (std::array<double, 3>{0, 6, 12}));
+}
+
+// Issue 11: the live panels took every stride-th row, so fig5a's panel at 10.5 s was flat at zero although the run
+// had touched at 9.86 s with 0.56 N. Each bucket of `stride` rows now gives its lowest and highest row: a one-row spike
+// between the old sample rows is drawn, at every frame after it, and the points stay at fixed rows (no flicker).
+TEST(Plots, LivePanelsKeepAOneRowSpike) {
+  const int spike_row = 704;  // not a multiple of the stride
+  const auto st = store({"t_s", "contact_force_N"}, 3000, [](double t) {
+    return std::vector<double>{t, std::lround(t * 100) == spike_row ? 0.56 : 0.0};
+  });
+  PanelOptions o;
+  o.stride = 13;
+  std::vector<float> previous_x;
+  for (const double t_end : {7.10, 9.0, 12.0, 29.99}) {
+    o.t_end_s = t_end;
+    const auto p = makePanel("force", st, o);
+    ASSERT_EQ(p.series.size(), 1u);
+    const auto& s = p.series[0];
+    EXPECT_EQ(*std::max_element(s.y.begin(), s.y.end()), 0.56f) << "t_end " << t_end;
+    EXPECT_LE(s.x.size(), 2 * (static_cast<std::size_t>(t_end * 100) / 13 + 1) + 1);
+    for (std::size_t i = 1; i < s.x.size(); ++i) EXPECT_LT(s.x[i - 1], s.x[i]);
+    // The points of an earlier frame, but its newest bucket's, are the first points of a later frame's.
+    if (!previous_x.empty()) {
+      const std::size_t stable = previous_x.size() - 3;
+      EXPECT_TRUE(std::equal(previous_x.begin(), previous_x.begin() + static_cast<long>(stable), s.x.begin()));
+    }
+    previous_x = s.x;
+  }
+}
+
+// Issue 13 (memory): the store holds only the columns its plots read, so a long run holds 16 of fig5b's 53 columns.
+TEST(Plots, TheStoreKeepsOnlyThePlottedColumns) {
+  const std::vector<std::string> all{"t_s", "phase", "q1_rad", "contact_force_N", "tau1_Nm", "tau2_Nm", "tau_rw1_Nm",
+                                     "attitude_error_deg", "ee_x_m"};
+  EXPECT_EQ(plotColumns(all, {"joint_torques"}),
+            (std::vector<std::string>{"t_s", "phase", "contact_force_N", "tau1_Nm", "tau2_Nm"}));
+  const auto keep = plotColumns(all, figureKinds());
+  EXPECT_EQ(keep, (std::vector<std::string>{"t_s", "phase", "contact_force_N", "tau1_Nm", "tau2_Nm", "tau_rw1_Nm",
+                                            "attitude_error_deg"}));
+  TelemetryStore st(all, keep, 4);
+  st.add({1, 0, 9, 2, 3, 4, 5, 6, 7});
+  EXPECT_EQ(st.names(), keep);
+  EXPECT_EQ(st.column("q1_rad"), nullptr);
+  EXPECT_EQ(st.last("tau2_Nm", 0), 4.0);
+  EXPECT_EQ(st.last("attitude_error_deg", 0), 6.0);
+  EXPECT_EQ(makePanel("joint_torques", st, {}).series.size(), 2u);
 }
 
 // Issue 13 (memory): the figures drew every telemetry row, so a run's peak memory grew with its duration (+15.7 MB for

@@ -25,7 +25,7 @@ namespace {
 constexpr double kPathZ_m = 0.2;  // the EE path is drawn above every body (top-down views)
 constexpr std::array<float, 4> kPathRgba{1.0f, 0.85f, 0.25f, 0.95f};
 constexpr std::array<float, 3> kPaperRgb{1.0f, 1.0f, 1.0f};
-constexpr std::size_t kLivePanelPoints = 1000;  // at most this many points per live series over the run
+constexpr std::size_t kLivePanelPoints = 1000;  // at most this many buckets (two points each) per live series
 constexpr std::size_t kQueuedFrames = 2;        // scenes built ahead of the render thread
 
 // Horizontal concatenation with a `gap_px` white gutter (Fig. 8's three panels).
@@ -138,13 +138,27 @@ struct Drawer {
     }
   }
 
+  static double expectedRows(const scenario::Scenario& sc) {
+    const double row_period_s = sc.outputs.telemetry_every_ticks / sc.controller.manipulator_rate_hz;
+    return sc.simulation.duration_s / row_period_s;
+  }
+
+  // The columns the live panels, the figures, the caption and Fig. 8 read: the store keeps only these.
+  static std::vector<std::string> plotted(const scenario::Scenario& sc, const std::vector<std::string>& cols) {
+    std::vector<std::string> kinds = sc.outputs.plots ? figureKinds() : std::vector<std::string>{};
+    for (const auto& p : sc.render.panels) kinds.push_back(p.plot);
+    return plotColumns(cols, kinds);
+  }
+
   Drawer(const scenario::Scenario& sc, std::vector<std::string> cols, const fs::path& dd)
-      : s(sc), columns(std::move(cols)), data_dir(dd), store(columns) {
+      : s(sc),
+        columns(std::move(cols)),
+        data_dir(dd),
+        // Reserved up front (untouched pages cost no memory) up to 2^22 rows; a longer run grows the columns.
+        store(columns, plotted(sc, columns), static_cast<std::size_t>(std::min(std::ceil(expectedRows(sc)) + 1, 4194304.0))) {
     start(renderer, config(sc, data_dir, true), data_dir);
     for (double t : sc.outputs.snapshot_times_s) snapshot_frames.insert(std::lround(t * sc.render.fps));
-    const double row_period_s = sc.outputs.telemetry_every_ticks / sc.controller.manipulator_rate_hz;
-    const double expected_rows = sc.simulation.duration_s / row_period_s;
-    live_stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(expected_rows / kLivePanelPoints)));
+    live_stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(expectedRows(sc) / kLivePanelPoints)));
   }
 
   std::vector<render::PlotPanel> livePanels(double t_s) const {

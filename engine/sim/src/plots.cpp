@@ -70,14 +70,36 @@ PanelDef definition(const std::string& kind, const TelemetryStore& store) {
 
 }  // namespace
 
-TelemetryStore::TelemetryStore(std::vector<std::string> columns)
-    : names_(std::move(columns)), data_(names_.size()) {}
+TelemetryStore::TelemetryStore(std::vector<std::string> columns, const std::vector<std::string>& keep,
+                               std::size_t expected_rows) {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (!keep.empty() && std::find(keep.begin(), keep.end(), columns[i]) == keep.end()) continue;
+    names_.push_back(std::move(columns[i]));
+    source_.push_back(i);
+  }
+  data_.resize(names_.size());
+  for (auto& d : data_) d.reserve(expected_rows);
+}
 
 void TelemetryStore::add(const std::vector<double>& row) {
-  const std::size_t n = std::min(row.size(), data_.size());
-  for (std::size_t i = 0; i < n; ++i) data_[i].push_back(static_cast<float>(row[i]));
-  for (std::size_t i = n; i < data_.size(); ++i) data_[i].push_back(NAN);
+  for (std::size_t i = 0; i < data_.size(); ++i)
+    data_[i].push_back(source_[i] < row.size() ? static_cast<float>(row[source_[i]]) : NAN);
   ++rows_;
+}
+
+std::vector<std::string> figureKinds() {
+  return {"force", "ee_error_x", "ee_error_y", "ee_angle_error", "attitude_error", "wheel_torques", "joint_torques"};
+}
+
+std::vector<std::string> plotColumns(const std::vector<std::string>& columns, const std::vector<std::string>& kinds) {
+  const TelemetryStore names(columns, {}, 0);
+  std::vector<std::string> wanted{"t_s", "phase", "contact_force_N"};
+  for (const auto& k : kinds)
+    for (const auto& sd : definition(k, names).series) wanted.push_back(sd.column);
+  std::vector<std::string> out;
+  for (const auto& c : columns)
+    if (std::find(wanted.begin(), wanted.end(), c) != wanted.end()) out.push_back(c);
+  return out;
 }
 
 const std::vector<float>* TelemetryStore::column(const std::string& name) const {
@@ -126,33 +148,34 @@ render::PlotPanel makePanel(const std::string& kind, const TelemetryStore& store
                                  : kPalette[static_cast<std::size_t>(sd.colour)];
     if (o.theme == render::PlotTheme::Dark && sd.colour == 0) s.color_rgba = kBrightBlue;
     s.width_px = o.theme == render::PlotTheme::Light ? 2.5f : 2.0f;
+    // The lowest and highest of rows from, from + step, ... < to, in time order (one point if they are the same row).
+    auto extrema = [&](std::size_t from, std::size_t to, std::size_t step) {
+      std::size_t lo = from, hi = from;
+      for (std::size_t i = from; i < to; i += step) {
+        if ((*y)[i] < (*y)[lo]) lo = i;
+        if ((*y)[i] > (*y)[hi]) hi = i;
+      }
+      const std::size_t first = std::min(lo, hi), second = std::max(lo, hi);
+      s.x.push_back((*t)[first]);
+      s.y.push_back(static_cast<float>((*y)[first] * sd.scale));
+      if (second != first) {
+        s.x.push_back((*t)[second]);
+        s.y.push_back(static_cast<float>((*y)[second] * sd.scale));
+      }
+    };
     const std::size_t n_rows = end > begin ? (end - begin + stride - 1) / stride : 0;
     if (o.max_points >= 2 && n_rows > o.max_points) {
-      // Min/max decimation: the lowest and highest row of each run, in time order (the last row follows below).
+      // Min/max decimation: max_points / 2 runs of the strided rows (the last row follows below).
       const std::size_t runs = o.max_points / 2;
-      for (std::size_t r = 0; r < runs; ++r) {
-        const std::size_t from = begin + (n_rows * r / runs) * stride, to = begin + (n_rows * (r + 1) / runs) * stride;
-        std::size_t lo = from, hi = from;
-        for (std::size_t i = from; i < to && i < end; i += stride) {
-          if ((*y)[i] < (*y)[lo]) lo = i;
-          if ((*y)[i] > (*y)[hi]) hi = i;
-        }
-        const std::size_t first = std::min(lo, hi), second = std::max(lo, hi);
-        s.x.push_back((*t)[first]);
-        s.y.push_back(static_cast<float>((*y)[first] * sd.scale));
-        if (second != first) {
-          s.x.push_back((*t)[second]);
-          s.y.push_back(static_cast<float>((*y)[second] * sd.scale));
-        }
-      }
+      for (std::size_t r = 0; r < runs; ++r)
+        extrema(begin + (n_rows * r / runs) * stride, std::min(end, begin + (n_rows * (r + 1) / runs) * stride),
+                stride);
     } else {
-      for (std::size_t i = begin; i < end; i += stride) {
-        s.x.push_back((*t)[i]);
-        s.y.push_back(static_cast<float>((*y)[i] * sd.scale));
-      }
+      // Buckets of `stride` rows at fixed indices (every row when stride is 1); the newest bucket may be partial.
+      for (std::size_t from = begin; from < end; from += stride) extrema(from, std::min(end, from + stride), 1);
     }
     // Always end at the newest row, so the live curve reaches "now".
-    if (end > 0 && (end - 1) % stride != 0 && end - 1 >= begin) {
+    if (end > begin && (s.x.empty() || s.x.back() != (*t)[end - 1])) {
       s.x.push_back((*t)[end - 1]);
       s.y.push_back(static_cast<float>((*y)[end - 1] * sd.scale));
     }

@@ -11,18 +11,22 @@
 
 namespace ccsim::sim {
 
-// The telemetry rows, kept column by column (float) for plotting.
+// The telemetry rows, kept column by column (float) for plotting. `keep` (empty: every column) names the columns
+// held; the others of a row are dropped on add(), so what a long run holds is only what its plots draw (issue 13:
+// 16 of fig5b's 53 columns). `expected_rows` reserves that many rows up front (no doubling slack).
 class TelemetryStore {
  public:
-  explicit TelemetryStore(std::vector<std::string> columns);
-  void add(const std::vector<double>& row);      // row in column order; extra values are ignored
+  explicit TelemetryStore(std::vector<std::string> columns, const std::vector<std::string>& keep = {},
+                          std::size_t expected_rows = 0);
+  void add(const std::vector<double>& row);      // row in the constructor's column order; extra values are ignored
   const std::vector<float>* column(const std::string& name) const;  // nullptr: not logged
   double last(const std::string& name, double fallback) const;      // latest value, or fallback
   std::size_t rows() const { return rows_; }
   const std::vector<std::string>& names() const { return names_; }
 
  private:
-  std::vector<std::string> names_;
+  std::vector<std::string> names_;       // the kept columns, in the row's order
+  std::vector<std::size_t> source_;      // their index in a row
   std::vector<std::vector<float>> data_;
   std::size_t rows_ = 0;
 };
@@ -32,7 +36,10 @@ class TelemetryStore {
 struct PanelOptions {
   double t_end_s = 1e300;     // only rows with t <= t_end_s (the live panels: the frame's time)
   double window_s = 0;        // > 0: only the last window_s seconds, axis fixed to that span
-  std::size_t stride = 1;     // use every stride-th row (rows are picked at fixed indices: no flicker)
+  // > 1: rows are taken in buckets of `stride` at fixed row indices (0, stride, 2 stride, ...: the curve does not
+  // flicker as it grows), each bucket giving its lowest and highest row in time order, so a one-row spike is drawn
+  // (issue 11: the live force panel dropped fig5a's contact). The newest row is always last.
+  std::size_t stride = 1;
   // > 0: a series longer than this is cut to max_points by keeping the lowest and highest value of each of
   // max_points / 2 runs of consecutive rows (in time order), so a curve's extrema survive and its size (what the
   // renderer turns into vertices) is bounded however long the run. The figures set it from their width in pixels.
@@ -41,6 +48,12 @@ struct PanelOptions {
   std::string title_prefix;   // e.g. "(a) "
 };
 render::PlotPanel makePanel(const std::string& kind, const TelemetryStore& store, const PanelOptions& options);
+
+// The panel kinds of the standalone figures (paperFigures).
+std::vector<std::string> figureKinds();
+// Of `columns`, those that panels of `kinds` draw, with t_s, phase and contact_force_N (the caption's phase and
+// Fig. 8's times), in their order: what a TelemetryStore for those plots must keep.
+std::vector<std::string> plotColumns(const std::vector<std::string>& columns, const std::vector<std::string>& kinds);
 
 // A standalone figure: its file name under plots/ and its panels laid out in a width x height image.
 struct Figure {
