@@ -19,6 +19,7 @@
 #include "ccsim/sim/output_dir.hpp"
 #include "ccsim/sim/runner.hpp"
 #include "ccsim/version.hpp"
+#include "render_command.hpp"
 
 namespace {
 
@@ -34,6 +35,7 @@ commands:
   inspect SCENARIO --state STATE.json
                      print the controller model's M_q, c_q, J_e and reduced dynamics at a state (JSON)
   schema             print the reference of every scenario key (Markdown)
+  render RUN_DIR     film a finished run again from its log.h5 (other camera, window, slow motion)
 
 options:
   --help, -h         show help (also: ccsim <command> --help)
@@ -280,6 +282,7 @@ int dispatch(int argc, char** argv) {
   if (cmd == "run") return cmdRun(argc, argv);
   if (cmd == "validate") return cmdValidate(argc, argv);
   if (cmd == "inspect") return cmdInspect(argc, argv);
+  if (cmd == "render") return cmdRender(argc, argv);
   if (cmd == "schema") {
     if (argc > 2 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0)) {
       std::fputs(kSchemaHelp, stdout);

@@ -541,6 +541,8 @@ struct Plant::Impl {
     addMomentum(s, target->getBaseMass(), target->getBaseInertia().z(), pt, vt, s.target_rate_radps);
     s.contact_force_N = contact_force_N;
     s.contact_force_W_N = {-contact_force_on_ee.x(), -contact_force_on_ee.y()};  // EE on target
+    s.contact_point_W_m = contact_force_N > 0 ? std::array<double, 2>{contact_point_W.x(), contact_point_W.y()}
+                                              : std::array<double, 2>{NAN, NAN};
     if (gripper) gripper->read(s);
   }
 

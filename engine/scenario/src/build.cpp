@@ -349,6 +349,8 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.outputs.video_threads = integer(out, "video_threads");
   s.outputs.snapshot_times_s = numbers(out, "snapshot_times_s");
   s.outputs.fig8 = flag(out, "fig8");
+  s.outputs.log = flag(out, "log");
+  s.outputs.log_ticks = flag(out, "log_ticks");
   s.outputs.fig8_times_s = numbers(out, "fig8_times_s");
   for (double t : s.outputs.fig8_times_s)
     if (t > s.simulation.duration_s) {
@@ -368,9 +370,10 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   return s;
 }
 
-LoadedScenario loadScenario(const std::string& path, const std::vector<Override>& overrides,
-                            const LoadOptions& options) {
-  Node root = composeScenario(path, overrides);
+namespace {
+
+LoadedScenario finishLoading(Node root, const std::string& path, const LoadOptions& options,
+                             const std::string& source_path) {
   std::vector<std::string> render_files;
   auto errors = validateAndFillDefaults(root, path, &render_files);
   const Node* render = root.find("render");
@@ -379,9 +382,24 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<Override>
   if (renders) errors.insert(errors.end(), render_files.begin(), render_files.end());
   if (!errors.empty()) throw ScenarioError(errors);
   LoadedScenario loaded;
-  loaded.scenario = buildScenario(root, path);
+  loaded.scenario = buildScenario(root, source_path);
   loaded.effective = std::move(root);
   return loaded;
+}
+
+}  // namespace
+
+LoadedScenario loadScenario(const std::string& path, const std::vector<Override>& overrides,
+                            const LoadOptions& options) {
+  return finishLoading(composeScenario(path, overrides), path, options, path);
+}
+
+LoadedScenario loadScenarioText(const std::string& text, const std::string& label, const std::string& source_path,
+                                const std::vector<Override>& overrides, const LoadOptions& options) {
+  Node root = parseYaml(text, label);
+  int index = 1;
+  for (const auto& o : overrides) applyOverride(root, o, index++);
+  return finishLoading(std::move(root), label, options, source_path);
 }
 
 }  // namespace ccsim::scenario

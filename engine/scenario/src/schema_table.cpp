@@ -409,6 +409,9 @@ Field buildSchema() {
               nonNegative()),
       boolean("plots", "write plots/: force.png (Figs. 4/5), errors.png (Fig. 6), torques.png (Fig. 7)", "true"),
       integers(vec("plot_size_px", "width and height of each plots/ PNG (px)", 2, "[1600, 1000]", between(64, 8192))),
+      boolean("log", "write log.h5: the state at every frame time (render.fps, also with --no-render) and the "
+              "telemetry, for `ccsim render` and analysis (docs/outputs.md)", "true"),
+      boolean("log_ticks", "log.h5 also holds the state at every manipulator control tick (/ticks)", "false"),
     }),
   });
 }

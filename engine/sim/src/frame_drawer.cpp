@@ -45,9 +45,9 @@ render::Image hconcat(const std::vector<render::Image>& parts, int gap_px) {
   return out;
 }
 
-std::string fmtTime(double t) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "t = %6.2f s", t);
+std::string fmtTime(double t, int decimals = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "t = %*.*f s", decimals + 4, decimals, t);
   return buf;
 }
 
@@ -291,6 +291,7 @@ class DrawerBackend final : public FrameBackend {
   void open(const fs::path& dir) override;
   void record(const std::vector<double>& row) override;
   void frame(long k, const plant::PlantState& state, const FrameInfo& info) override;
+  void pass(const plant::PlantState& state) override;
   void finish() override;
 
  private:
@@ -328,7 +329,8 @@ void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& 
   if (s.outputs.fig8) m.states.push_back(st);
   std::vector<std::string> caption;
   if (s.render.caption)
-    caption = {std::string("ccsim ") + kVersion + "  |  " + s.name, fmtTime(st.t_s), "controller: " + info.controller,
+    caption = {std::string("ccsim ") + kVersion + "  |  " + s.name, fmtTime(st.t_s, info.time_decimals),
+               "controller: " + info.controller,
                "phase: " + m.phaseText(info)};
   render::SceneSnapshot scene = buildScene(s, st, std::move(caption));
   if (s.render.ee_path && m.ee_path.size() >= 2) {
@@ -341,6 +343,10 @@ void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& 
   scene.panels = m.livePanels(st.t_s);
   const bool every = s.outputs.snapshot_every_frames > 0 && k % s.outputs.snapshot_every_frames == 0;
   m.enqueue(FrameJob{k, std::move(scene), every || m.snapshot_frames.count(k) > 0});
+}
+
+void DrawerBackend::pass(const plant::PlantState& st) {
+  impl_->ee_path.push_back({st.ee.position_m[0], st.ee.position_m[1], kPathZ_m});
 }
 
 void DrawerBackend::finish() {

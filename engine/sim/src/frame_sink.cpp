@@ -51,6 +51,10 @@ void FrameSink::frame(long k, const plant::PlantState& state, const FrameInfo& i
   if (backend_) backend_->frame(k, state, info);
 }
 
+void FrameSink::pass(const plant::PlantState& state) {
+  if (backend_) backend_->pass(state);
+}
+
 void FrameSink::finish() {
   if (backend_) backend_->finish();
 }

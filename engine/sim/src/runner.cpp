@@ -11,6 +11,7 @@
 
 #include "ccsim/control/controller.hpp"
 #include "ccsim/estimation/estimator.hpp"
+#include "ccsim/log/run_log.hpp"
 #include "ccsim/plant/plant.hpp"
 #include "ccsim/sensors/sensors.hpp"
 #include "ccsim/sim/frame_sink.hpp"
@@ -270,9 +271,27 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   FrameSink frames(s, columns, dataDir(), rendering);
   StagedOutputDir& out = staged.emplace(opt.out_dir, opt.force, Replace::kCcsimOutput);
   frames.open(out.staging());
-  writeText(out.staging() / "scenario.yaml",
-            "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
-            "# Source: " + s.source_path + "\n" + scenario::emitYaml(loaded.effective));
+  const std::string scenario_text = "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
+                                    "# Source: " + s.source_path + "\n" + scenario::emitYaml(loaded.effective);
+  writeText(out.staging() / "scenario.yaml", scenario_text);
+  // log.h5 (docs/outputs.md): the state at every frame time, rendered or not, and the telemetry.
+  std::unique_ptr<log::LogWriter> state_log;
+  if (s.outputs.log) {
+    log::LogMeta meta;
+    meta.ccsim_version = kVersion;
+    meta.scenario_text = scenario_text;
+    meta.scenario_sha256 = log::sha256Hex(scenario_text);
+    meta.source_path = s.source_path;
+    meta.controller = controller->name();
+    meta.fps = s.render.fps;
+    meta.telemetry_columns = columns;
+    meta.joints = plant.state().joint_angle_rad.size();
+    meta.wheels = plant.state().wheel_angle_rad.size();
+    meta.panel_nodes = plant.state().panel_nodes_m.size();
+    meta.ticks = s.outputs.log_ticks;
+    state_log = log::openLogWriter(out.staging() / "log.h5", meta);
+  }
+  std::int64_t rows_logged = 0;  // telemetry rows so far: what each logged frame's live panels had seen
 
   const double dt = s.simulation.step_s;
   const long n_steps = std::lround(s.simulation.duration_s / dt);
@@ -294,7 +313,13 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   auto info = [&](double t) { return FrameInfo{law, phaseText(t, s.trajectory)}; };
   CaptureMetrics capture;
   bool held = false;  // the gripper holds the target (after the last plant step)
-  if (n_frames > 0) frames.frame(next_frame++, plant.state(), info(0.0));
+  // Frame j to the renderer and the log.
+  auto emitFrame = [&](const plant::PlantState& st, double t_frame) {
+    const FrameInfo fi = info(t_frame);
+    if (state_log) state_log->frame(next_frame, rows_logged, fi.phase, st);
+    frames.frame(next_frame++, st, fi);
+  };
+  if (n_frames > 0) emitFrame(plant.state(), 0.0);
   plant::PlantState previous;
   long tick = 0;
   for (long k = 0; k < n_steps; ++k) {
@@ -314,10 +339,13 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
       controller->update(seen, spacecraft_tick, command);
       plant.setCommand(command);
       if (s.system.gripper.enabled) capture.observe(st, s.controller.capture);
+      if (state_log && s.outputs.log_ticks) state_log->tick(st);
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
         fillRow(row, s, st, readings, seen, command, controller->targets(), task_law);
         csv.row(row.values());
         frames.record(row.values());
+        if (state_log) state_log->row(row.values());
+        ++rows_logged;
       }
       const auto& tg = controller->targets();
       if (task_law && contact.first_time_s < 0)
@@ -341,7 +369,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
       const double t_now = plant.time_s();
       if (t_frame > t_now + 1e-12) break;
       const double alpha = (t_frame - previous.t_s) / (t_now - previous.t_s);
-      frames.frame(next_frame++, interpolate(previous, plant.state(), std::clamp(alpha, 0.0, 1.0)), info(t_frame));
+      emitFrame(interpolate(previous, plant.state(), std::clamp(alpha, 0.0, 1.0)), t_frame);
     }
   }
   const plant::PlantState& final_state = plant.state();
@@ -350,6 +378,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   progress.finish();
   csv.close();
   frames.finish();
+  if (state_log) state_log->close();
 
   double final_joint_error_deg = 0;
   for (std::size_t j = 0; j < n_joints && !task_law; ++j)

@@ -2,6 +2,7 @@
 // The plant: a Bullet Featherstone multibody world (double precision) of the chaser (floating
 // base, reaction wheels, arm) and the free-floating target. Bullet stays behind this header.
 #include <array>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,7 @@ struct PlantState {
   double target_rate_radps = 0;
   double contact_force_N = 0;                  // true normal force, EE on target (>0 pressing)
   std::array<double, 2> contact_force_W_N{};   // the same force as a vector in W (EE on target)
+  std::array<double, 2> contact_point_W_m{NAN, NAN};  // where it acts (between the tip and the face), W; NaN: none
   // Flexible panel (system.panel.enabled; empty otherwise): truss node positions in W (x, y), two per
   // station from root (0) to tip (bays): [2i] on the chord at +d/2 along the panel normal (the axis turned
   // +90 deg), [2i+1] on the chord at -d/2. The root pair is anchored to the base.

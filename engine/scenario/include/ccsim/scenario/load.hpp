@@ -17,6 +17,11 @@ struct LoadOptions {
 LoadedScenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {},
                             const LoadOptions& options = {});
 
+// The same from a scenario's text (an effective scenario as a run wrote it: no `extends`), `label` naming it in
+// messages (e.g. "out/run/log.h5:/scenario"), `source_path` the file it came from (the scenario's name is its stem).
+LoadedScenario loadScenarioText(const std::string& text, const std::string& label, const std::string& source_path,
+                                const std::vector<Override>& overrides = {}, const LoadOptions& options = {});
+
 // Builds the structs from an already validated tree (defaults filled in); also runs the cross-key
 // checks (list lengths that must agree, ...). Throws ScenarioError.
 Scenario buildScenario(const Node& effective, const std::string& source_path);

@@ -14,6 +14,7 @@ namespace ccsim::sim {
 struct FrameInfo {
   std::string controller;  // law name
   std::string phase;       // "free space", "contact", ...
+  int time_decimals = 2;   // of the caption's time (a slow-motion replay needs more to tell frames apart)
 };
 
 class FrameBackend {
@@ -22,6 +23,8 @@ class FrameBackend {
   virtual void open(const std::filesystem::path& dir) = 0;
   virtual void record(const std::vector<double>& row) = 0;
   virtual void frame(long k, const plant::PlantState& state, const FrameInfo& info) = 0;
+  // A frame that is not drawn (before a replay's --from): only what later frames show of the past (the EE path).
+  virtual void pass(const plant::PlantState& state) = 0;
   virtual void finish() = 0;
 };
 

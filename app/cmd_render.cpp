@@ -1,0 +1,129 @@
+// `ccsim render RUN_DIR [--out DIR] [--set render.…|outputs.…=V]... [--from T0] [--to T1] [--speed S] [--force]
+// [--quiet]`: re-films a finished run from its log.h5 (engine/sim/src/replay.cpp, docs/outputs.md).
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "ccsim/log/run_log.hpp"
+#include "ccsim/render/renderer.hpp"
+#include "ccsim/scenario/scenario.hpp"
+#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/sim/replay.hpp"
+#include "render_command.hpp"
+
+namespace {
+
+constexpr const char* kRenderHelp = R"(usage: ccsim render RUN_DIR [--out DIR] [--set render.KEY=V | outputs.KEY=V]... [--from T0] [--to T1]
+                    [--speed S] [--force] [--quiet]
+
+Films a finished run again from RUN_DIR/log.h5, without simulating, into DIR (default: RUN_DIR-render beside it):
+snapshots/, video.mp4, fig8.png and plots/ as the scenario's outputs.* say, scenario.yaml (the effective scenario of
+the re-render) and summary.json (what was filmed). With the run's own settings every output is the run's, byte for
+byte. The directory is written under a temporary name and renamed when complete.
+
+options:
+  --out DIR          output directory
+  --set K=V          change a render.* or outputs.* key (camera, keyframes, width, height, fps, panels, caption,
+                     snapshots, video, plots...); keys that change the run itself are refused (exit 2)
+  --from T0          first frame at run time T0 (s; default 0)
+  --to T1            last frame at run time T1 at most (s; default the run's last frame)
+  --speed S          S run seconds per second of film (0.25: 4x slow motion, 4 times the frames of the same span);
+                     frames between logged states are interpolated (finer with outputs.log_ticks: true)
+  --force            replace DIR if it is an output directory of ccsim
+  --quiet            no messages on stderr but errors
+
+exit codes: 0 written, 1 runtime failure (render or I/O error), 2 bad command line or a key that cannot be
+            changed, 3 unreadable log (missing, truncated, foreign, newer version) or bad --set value,
+            4 output path refused, 130 / 143 / 129 interrupted (nothing is left on disk)
+)";
+
+int usage(const std::string& message) {
+  std::fprintf(stderr, "ccsim: %s\n\n%s", message.c_str(), kRenderHelp);
+  return 2;
+}
+
+bool number(const char* text, double& out) {
+  if (text == nullptr || *text == '\0') return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(text, &end);
+  return errno == 0 && *end == '\0' && std::isfinite(out);
+}
+
+}  // namespace
+
+int cmdRender(int argc, char** argv) {
+  ccsim::sim::ReplayOptions opt;
+  std::string run_dir;
+  bool positional_only = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (!positional_only && arg == "--") {
+      positional_only = true;
+    } else if (!positional_only && (arg == "--help" || arg == "-h")) {
+      std::fputs(kRenderHelp, stdout);
+      return 0;
+    } else if (!positional_only && arg == "--set") {
+      const char* v = value();
+      if (v == nullptr) return usage("--set needs key.path=value");
+      opt.overrides.push_back({v});
+    } else if (!positional_only && arg == "--out") {
+      const char* v = value();
+      if (v == nullptr || *v == '\0') return usage("--out needs a directory");
+      opt.out_dir = v;
+    } else if (!positional_only && (arg == "--from" || arg == "--to" || arg == "--speed")) {
+      double x = 0;
+      if (!number(value(), x)) return usage(arg + " needs a number");
+      (arg == "--from" ? opt.from_s : arg == "--to" ? opt.to_s : opt.speed) = x;
+    } else if (!positional_only && arg == "--force") {
+      opt.force = true;
+    } else if (!positional_only && arg == "--quiet") {
+      opt.quiet = true;
+    } else if (!positional_only && !arg.empty() && arg[0] == '-') {
+      return usage("unknown option '" + arg + "'");
+    } else if (run_dir.empty()) {
+      run_dir = arg;
+    } else {
+      return usage("unexpected argument '" + arg + "'");
+    }
+  }
+  if (run_dir.empty()) return usage("missing RUN_DIR");
+  opt.run_dir = run_dir;
+  try {
+    ccsim::sim::installInterruptHandlers();
+    const auto r = ccsim::sim::replayRun(opt);
+    if (!opt.quiet)
+      std::fprintf(stderr, "ccsim: wrote %s (%ld frames%s, %.1f s)\n", r.out_dir.c_str(), r.frames,
+                   r.exact ? "" : ", some interpolated", r.wall_s);
+  } catch (const ccsim::sim::Interrupted& e) {
+    std::fprintf(stderr, "%sccsim: interrupted at t = %.3f s\n", !opt.quiet && ::isatty(STDERR_FILENO) ? "\n" : "",
+                 e.time_s());
+    return 128 + e.signal();
+  } catch (const ccsim::sim::ReplayError& e) {
+    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
+    return 2;
+  } catch (const ccsim::log::LogError& e) {
+    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
+    return 3;
+  } catch (const ccsim::scenario::ScenarioError& e) {
+    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
+    std::fprintf(stderr, "ccsim: invalid scenario (%zu problem%s)\n", e.messages().size(),
+                 e.messages().size() == 1 ? "" : "s");
+    return 3;
+  } catch (const ccsim::sim::OutputDirError& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return 4;
+  } catch (const ccsim::render::RenderError& e) {
+    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,48 @@
+#pragma once
+// `ccsim render RUN_DIR`: films a finished run again from its log.h5, without simulating (docs/outputs.md
+// "Re-rendering a run"). With the run's own settings the frames, snapshots, video, Fig. 8 and plots are the run's,
+// byte for byte; --set may change render.* and outputs.* (camera, resolution, panels, overlays, which outputs),
+// --from/--to film a time window and --speed slows it down (or speeds it up).
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ccsim/scenario/compose.hpp"
+
+namespace ccsim::sim {
+
+// A request that cannot be filmed from the log: a key that would change the physics, a window outside the run.
+class ReplayError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct ReplayOptions {
+  std::filesystem::path run_dir;
+  std::filesystem::path out_dir;                    // empty: RUN_DIR-render beside it
+  std::vector<scenario::Override> overrides;        // render.* and outputs.* only
+  double from_s = 0;
+  double to_s = std::numeric_limits<double>::infinity();  // clipped to the run's last frame
+  double speed = 1;                                 // run seconds per film second; 0.25: 4x slow motion
+  bool force = false;
+  bool quiet = false;
+};
+
+struct ReplayResult {
+  std::filesystem::path out_dir;
+  long frames = 0;
+  double wall_s = 0;
+  bool exact = false;  // every frame is a logged state (no interpolation)
+};
+
+// The keys a replay may change (the others are the run's physics, controller or logging): render.*, outputs.* but
+// outputs.telemetry_every_ticks, outputs.log and outputs.log_ticks.
+bool replayMayChange(const std::string& key_path);
+
+// Throws log::LogError (unreadable log), ReplayError, scenario::ScenarioError (a bad --set value), OutputDirError,
+// render::RenderError, Interrupted; on any throw no output directory is left behind.
+ReplayResult replayRun(const ReplayOptions& options);
+
+}  // namespace ccsim::sim

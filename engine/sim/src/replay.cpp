@@ -1,0 +1,207 @@
+#include "ccsim/sim/replay.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+
+#include "ccsim/log/run_log.hpp"
+#include "ccsim/scenario/load.hpp"
+#include "ccsim/sim/frame_sink.hpp"
+#include "ccsim/sim/json.hpp"
+#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/sim/runner.hpp"
+#include "ccsim/sim/scene_builder.hpp"
+
+namespace ccsim::sim {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kTimeEps_s = 1e-9;
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string keyOf(const scenario::Override& o) {
+  const auto eq = o.assignment.find('=');
+  return eq == std::string::npos ? o.assignment : o.assignment.substr(0, eq);
+}
+
+// The state at time t from samples sorted by time: a sample at t itself when there is one (`exact`), else the
+// linear interpolation of the two around it (scene_builder's interpolate, as the run makes its frames between
+// plant steps).
+plant::PlantState stateAt(const std::vector<const plant::PlantState*>& samples, double t, bool& exact) {
+  const auto it = std::lower_bound(samples.begin(), samples.end(), t - kTimeEps_s,
+                                   [](const plant::PlantState* s, double v) { return s->t_s < v; });
+  if (it == samples.end()) {
+    exact = false;
+    return *samples.back();
+  }
+  if (std::fabs((*it)->t_s - t) <= kTimeEps_s) {
+    exact = true;
+    return **it;
+  }
+  exact = false;
+  if (it == samples.begin()) return **it;
+  const plant::PlantState& a = **(it - 1);
+  const plant::PlantState& b = **it;
+  return interpolate(a, b, (t - a.t_s) / (b.t_s - a.t_s));
+}
+
+}  // namespace
+
+bool replayMayChange(const std::string& key) {
+  if (key.rfind("render.", 0) == 0) return true;
+  if (key.rfind("outputs.", 0) != 0) return false;
+  for (const char* fixed : {"outputs.telemetry_every_ticks", "outputs.log", "outputs.log_ticks"})
+    if (key == fixed || key.rfind(std::string(fixed) + ".", 0) == 0) return false;
+  return true;
+}
+
+ReplayResult replayRun(const ReplayOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  std::vector<std::string> refused;
+  for (const auto& o : opt.overrides)
+    if (!replayMayChange(keyOf(o))) refused.push_back(keyOf(o));
+  if (!refused.empty()) {
+    std::string list;
+    for (const auto& k : refused) list += (list.empty() ? "" : ", ") + k;
+    throw ReplayError("--set " + list + ": a re-render may change render.* and outputs.* only (not "
+                      "outputs.telemetry_every_ticks or outputs.log*); other keys change the run itself: run it again "
+                      "with `ccsim run`");
+  }
+  if (!(opt.speed > 0) || opt.speed > 1000) throw ReplayError("--speed must be in (0, 1000]");
+  if (!(opt.from_s >= 0)) throw ReplayError("--from must be a time >= 0");
+
+  const fs::path log_path = opt.run_dir / "log.h5";
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(log_path, ec)))
+    throw log::LogError(log_path.string() + ": no such file (RUN_DIR must be the directory of a run with "
+                        "outputs.log: true)");
+  const log::RunLog run = log::readLog(log_path);
+  if (run.frames.empty()) throw ReplayError(log_path.string() + ": the log has no frames (a run shorter than a frame)");
+
+  scenario::LoadedScenario loaded = scenario::loadScenarioText(run.meta.scenario_text, log_path.string() + ":/scenario",
+                                                               run.meta.source_path, opt.overrides, {.rendering = true});
+  scenario::Scenario& s = loaded.scenario;
+  if (!s.render.enabled) throw ReplayError("render.enabled is false: nothing to film");
+
+  const double last_t = run.frames.back().state.t_s;
+  const double t0 = opt.from_s, t1 = std::min(opt.to_s, last_t);
+  if (t0 > t1 + kTimeEps_s)
+    throw ReplayError("--from " + std::to_string(t0) + " s is past " +
+                      (opt.to_s < last_t ? "--to" : "the run's last frame, " + std::to_string(last_t) + " s"));
+  const double fps = s.render.fps;
+  const bool whole = t0 <= kTimeEps_s && t1 >= last_t - kTimeEps_s;
+  const bool same_clock = opt.speed == 1 && std::fabs(fps - run.meta.fps) < 1e-12;
+  const bool as_run = whole && same_clock;  // the run's frames, one for one
+  // Frame times in run seconds: the film runs at fps, `speed` run seconds a film second.
+  const double step_s = opt.speed / fps;
+  const long n_out = as_run ? static_cast<long>(run.frames.size())
+                            : static_cast<long>(std::floor((t1 - t0) / step_s + kTimeEps_s)) + 1;
+  if (!as_run) {
+    // Fig. 8 is of the whole run at its own clock; snapshot times are run times, mapped onto the film's frames.
+    if (s.outputs.fig8 && !opt.quiet)
+      std::fprintf(stderr, "ccsim: render: fig8.png is of the whole run at its own frame rate: not written with "
+                           "--from, --to, --speed or another render.fps\n");
+    s.outputs.fig8 = false;
+    std::vector<double> mapped;
+    for (double t : s.outputs.snapshot_times_s)
+      if (t >= t0 - kTimeEps_s && t <= t1 + kTimeEps_s) mapped.push_back((t - t0) / opt.speed);
+    s.outputs.snapshot_times_s = mapped;
+  }
+  const int decimals = std::max(2, static_cast<int>(std::ceil(std::log10(1.0 / step_s) - 1e-9)));
+
+  // States by time: the control ticks when logged (finer), else the frames.
+  std::vector<const plant::PlantState*> samples;
+  if (!run.ticks.empty())
+    for (const auto& st : run.ticks) samples.push_back(&st);
+  else
+    for (const auto& f : run.frames) samples.push_back(&f.state);
+  std::vector<double> row_t;  // telemetry rows' times (column t_s)
+  const auto t_col = std::find(run.meta.telemetry_columns.begin(), run.meta.telemetry_columns.end(), "t_s");
+  if (t_col == run.meta.telemetry_columns.end()) throw log::LogError(log_path.string() + ": telemetry has no t_s");
+  for (const auto& r : run.telemetry) row_t.push_back(r[static_cast<std::size_t>(t_col - run.meta.telemetry_columns.begin())]);
+
+  fs::path out_dir = opt.out_dir;
+  if (out_dir.empty()) {
+    fs::path base = opt.run_dir.lexically_normal();
+    if (base.filename().empty()) base = base.parent_path();
+    out_dir = base.parent_path() / (base.filename().string() + "-render");
+  }
+  checkOutputPath(out_dir, opt.force, Replace::kCcsimOutput);
+  std::optional<StagedOutputDir> staged;
+  FrameSink frames(s, run.meta.telemetry_columns, dataDir(), true);
+  StagedOutputDir& out = staged.emplace(out_dir, opt.force, Replace::kCcsimOutput);
+  frames.open(out.staging());
+  writeText(out.staging() / "scenario.yaml",
+            "# Effective scenario of a re-render (`ccsim render`) of " + log_path.string() +
+                " (run scenario sha256 " + run.meta.scenario_sha256 + ").\n" + scenario::emitYaml(loaded.effective));
+
+  std::size_t fed = 0;  // telemetry rows handed to the frames so far
+  auto feed = [&](std::size_t rows) {
+    for (; fed < rows && fed < run.telemetry.size(); ++fed) frames.record(run.telemetry[fed]);
+  };
+  bool all_exact = true;
+  if (as_run) {
+    for (const auto& f : run.frames) {
+      throwIfInterrupted(f.state.t_s);
+      feed(static_cast<std::size_t>(f.telemetry_rows));
+      frames.frame(f.index, f.state, FrameInfo{run.meta.controller, f.phase, 2});
+    }
+  } else {
+    for (const auto& f : run.frames) {  // the path so far
+      if (f.state.t_s >= t0 - kTimeEps_s) break;
+      frames.pass(f.state);
+    }
+    for (long j = 0; j < n_out; ++j) {
+      const double t = t0 + static_cast<double>(j) * step_s;
+      throwIfInterrupted(t);
+      bool exact = false;
+      const plant::PlantState st = stateAt(samples, t, exact);
+      all_exact = all_exact && exact;
+      // Rows the run had logged before a frame at t (a row at t itself comes after it: rows are logged before the
+      // step, frames after); a logged frame at t says it exactly.
+      const auto fr = std::lower_bound(run.frames.begin(), run.frames.end(), t - kTimeEps_s,
+                                       [](const log::LoggedFrame& a, double v) { return a.state.t_s < v; });
+      std::size_t rows = static_cast<std::size_t>(std::lower_bound(row_t.begin(), row_t.end(), t - kTimeEps_s) - row_t.begin());
+      std::string phase = run.frames.front().phase;
+      if (fr != run.frames.end() && std::fabs(fr->state.t_s - t) <= kTimeEps_s) {
+        rows = static_cast<std::size_t>(fr->telemetry_rows);
+        phase = fr->phase;
+      } else if (fr != run.frames.begin()) {
+        phase = (fr - 1)->phase;
+      }
+      feed(rows);
+      frames.frame(j, st, FrameInfo{run.meta.controller, phase, decimals});
+    }
+  }
+  feed(run.telemetry.size());  // the figures are of the whole run
+  frames.finish();
+
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  JsonObject summary;
+  summary.set("scenario.name", s.name);
+  summary.set("controller.law", run.meta.controller);
+  summary.set("render.source_log", log_path.string());
+  summary.set("render.source_scenario_sha256", run.meta.scenario_sha256);
+  summary.set("render.from_s", as_run ? 0.0 : t0);
+  summary.set("render.to_s", as_run ? last_t : t0 + static_cast<double>(n_out - 1) * step_s);
+  summary.set("render.speed", opt.speed);
+  summary.set("render.frames", n_out);
+  summary.set("render.interpolated", !as_run && !all_exact);
+  summary.set("render.video", s.outputs.video);
+  summary.set("timing.wall_s", wall_s);
+  writeText(out.staging() / "summary.json", summary.dump());
+  throwIfInterrupted(t1);
+  out.commit();
+  return ReplayResult{out.final(), n_out, wall_s, as_run || all_exact};
+}
+
+}  // namespace ccsim::sim

@@ -1,0 +1,252 @@
+// log.h5 (engine/log): the SHA-256 against FIPS 180-4's examples, the state round trip bit for bit, determinism,
+// and the refusal of what is not a complete ccsim log of a version this ccsim reads.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "ccsim/log/run_log.hpp"
+#include "test_support.hpp"
+
+namespace ccsim::log {
+namespace {
+
+TEST(Sha256, MatchesThePublishedExamples) {
+  // FIPS 180-4 / NIST CSRC examples: one block, two blocks (the padding spills), a million a's.
+  EXPECT_EQ(sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(sha256Hex(std::string(1000000, 'a')), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+// A state whose every field has a distinct value (from `seed`), so that a field written to the wrong place shows.
+plant::PlantState makeState(double seed, std::size_t joints, std::size_t wheels, std::size_t nodes) {
+  double v = seed;
+  auto next = [&v] { return v += 0.0123456789; };
+  plant::PlantState s;
+  s.t_s = seed;
+  s.base = {{next(), next()}, next()};
+  s.base_velocity_mps = {next(), next()};
+  s.base_rate_radps = next();
+  for (std::size_t i = 0; i < wheels; ++i) {
+    s.wheel_angle_rad.push_back(next());
+    s.wheel_rate_radps.push_back(next());
+  }
+  for (std::size_t i = 0; i < joints; ++i) {
+    s.joint_angle_rad.push_back(next());
+    s.joint_rate_radps.push_back(next());
+    s.link_com.push_back({{next(), next()}, next()});
+  }
+  s.ee = {{next(), next()}, next()};
+  s.target = {{next(), next()}, next()};
+  s.target_velocity_mps = {next(), next()};
+  s.target_rate_radps = next();
+  s.contact_force_N = next();
+  s.contact_force_W_N = {next(), next()};
+  s.contact_point_W_m = seed > 1 ? std::array<double, 2>{next(), next()} : std::array<double, 2>{NAN, NAN};
+  for (std::size_t i = 0; i < nodes; ++i) s.panel_nodes_m.push_back({next(), next()});
+  s.panel_tip_deflection_m = next();
+  s.slosh_displacement_m = {next(), next()};
+  s.slosh_velocity_mps = {next(), next()};
+  s.gripper_state = static_cast<int>(seed) % 4;
+  s.gripper_closure = next();
+  s.grasp_time_s = next();
+  s.grasp_force_W_N = {next(), next()};
+  s.grasp_torque_Nm = next();
+  s.momentum_Ns = {next(), next()};
+  s.angular_momentum_z_Nms = next();
+  s.momentum_scale_Ns = next();
+  s.angular_momentum_scale_Nms = next();
+  return s;
+}
+
+bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }  // bit for bit (NaN included)
+
+void expectSameState(const plant::PlantState& a, const plant::PlantState& b) {
+  EXPECT_TRUE(same(a.t_s, b.t_s));
+  EXPECT_TRUE(same(a.base.position_m[1], b.base.position_m[1]));
+  EXPECT_TRUE(same(a.base.angle_rad, b.base.angle_rad));
+  EXPECT_TRUE(same(a.base_velocity_mps[1], b.base_velocity_mps[1]));
+  EXPECT_TRUE(same(a.base_rate_radps, b.base_rate_radps));
+  EXPECT_EQ(a.wheel_angle_rad, b.wheel_angle_rad);
+  EXPECT_EQ(a.wheel_rate_radps, b.wheel_rate_radps);
+  EXPECT_EQ(a.joint_angle_rad, b.joint_angle_rad);
+  EXPECT_EQ(a.joint_rate_radps, b.joint_rate_radps);
+  ASSERT_EQ(a.link_com.size(), b.link_com.size());
+  for (std::size_t i = 0; i < a.link_com.size(); ++i) {
+    EXPECT_TRUE(same(a.link_com[i].position_m[0], b.link_com[i].position_m[0]));
+    EXPECT_TRUE(same(a.link_com[i].angle_rad, b.link_com[i].angle_rad));
+  }
+  EXPECT_TRUE(same(a.ee.position_m[0], b.ee.position_m[0]));
+  EXPECT_TRUE(same(a.target.angle_rad, b.target.angle_rad));
+  EXPECT_TRUE(same(a.target_velocity_mps[0], b.target_velocity_mps[0]));
+  EXPECT_TRUE(same(a.target_rate_radps, b.target_rate_radps));
+  EXPECT_TRUE(same(a.contact_force_N, b.contact_force_N));
+  EXPECT_TRUE(same(a.contact_force_W_N[1], b.contact_force_W_N[1]));
+  EXPECT_TRUE(same(a.contact_point_W_m[0], b.contact_point_W_m[0]));
+  EXPECT_TRUE(same(a.contact_point_W_m[1], b.contact_point_W_m[1]));
+  EXPECT_EQ(a.panel_nodes_m, b.panel_nodes_m);
+  EXPECT_TRUE(same(a.panel_tip_deflection_m, b.panel_tip_deflection_m));
+  EXPECT_TRUE(same(a.slosh_displacement_m[1], b.slosh_displacement_m[1]));
+  EXPECT_TRUE(same(a.slosh_velocity_mps[0], b.slosh_velocity_mps[0]));
+  EXPECT_EQ(a.gripper_state, b.gripper_state);
+  EXPECT_TRUE(same(a.gripper_closure, b.gripper_closure));
+  EXPECT_TRUE(same(a.grasp_time_s, b.grasp_time_s));
+  EXPECT_TRUE(same(a.grasp_force_W_N[1], b.grasp_force_W_N[1]));
+  EXPECT_TRUE(same(a.grasp_torque_Nm, b.grasp_torque_Nm));
+  EXPECT_TRUE(same(a.momentum_Ns[1], b.momentum_Ns[1]));
+  EXPECT_TRUE(same(a.angular_momentum_z_Nms, b.angular_momentum_z_Nms));
+  EXPECT_TRUE(same(a.momentum_scale_Ns, b.momentum_scale_Ns));
+  EXPECT_TRUE(same(a.angular_momentum_scale_Nms, b.angular_momentum_scale_Nms));
+}
+
+LogMeta makeMeta(bool ticks) {
+  LogMeta m;
+  m.ccsim_version = "9.9.9";
+  m.scenario_text = "name: x\n# ünïcode\n";
+  m.scenario_sha256 = sha256Hex(m.scenario_text);
+  m.source_path = "scenarios/x.yaml";
+  m.controller = "ccc";
+  m.fps = 30;
+  m.telemetry_columns = {"t_s", "phase", "contact_force_N"};
+  m.joints = 3;
+  m.wheels = 1;
+  m.panel_nodes = 22;
+  m.ticks = ticks;
+  return m;
+}
+
+// Writes `frames` frames (more than a chunk when large), 3 telemetry rows a frame, and a tick a telemetry row.
+void writeLog(const std::filesystem::path& p, const LogMeta& m, int frames) {
+  auto w = openLogWriter(p, m);
+  for (int k = 0; k < frames; ++k) {
+    for (int r = 0; r < 3; ++r) {
+      w->row({k + r / 3.0, k % 2 == 0 ? 0.0 : 1.0, NAN});
+      w->tick(makeState(k + r / 3.0 + 0.5, m.joints, m.wheels, m.panel_nodes));
+    }
+    w->frame(k, 3 * k, k < frames / 2 ? "free-space motion" : "holding", makeState(k, m.joints, m.wheels, m.panel_nodes));
+  }
+  w->close();
+}
+
+TEST(Log, RoundTripsEveryFieldBitForBit) {
+  test::TempDir dir;
+  const auto p = dir.path() / "log.h5";
+  const LogMeta m = makeMeta(true);
+  const int frames = 600;  // over two chunks of 256
+  writeLog(p, m, frames);
+  const RunLog log = readLog(p);
+  EXPECT_EQ(log.meta.ccsim_version, m.ccsim_version);
+  EXPECT_EQ(log.meta.scenario_text, m.scenario_text);
+  EXPECT_EQ(log.meta.scenario_sha256, m.scenario_sha256);
+  EXPECT_EQ(log.meta.source_path, m.source_path);
+  EXPECT_EQ(log.meta.controller, "ccc");
+  EXPECT_EQ(log.meta.fps, 30.0);
+  EXPECT_EQ(log.meta.telemetry_columns, m.telemetry_columns);
+  EXPECT_EQ(log.meta.panel_nodes, 22u);
+  ASSERT_EQ(log.frames.size(), static_cast<std::size_t>(frames));
+  ASSERT_EQ(log.telemetry.size(), static_cast<std::size_t>(3 * frames));
+  ASSERT_EQ(log.ticks.size(), static_cast<std::size_t>(3 * frames));
+  for (int k : {0, 1, 255, 256, 299, 300, 599}) {
+    SCOPED_TRACE(k);
+    const auto& f = log.frames[static_cast<std::size_t>(k)];
+    EXPECT_EQ(f.index, k);
+    EXPECT_EQ(f.telemetry_rows, 3 * k);
+    EXPECT_EQ(f.phase, k < frames / 2 ? "free-space motion" : "holding");
+    expectSameState(f.state, makeState(k, 3, 1, 22));
+    expectSameState(log.ticks[static_cast<std::size_t>(3 * k + 2)], makeState(k + 2 / 3.0 + 0.5, 3, 1, 22));
+    EXPECT_TRUE(same(log.telemetry[static_cast<std::size_t>(3 * k + 1)][0], k + 1 / 3.0));
+    EXPECT_TRUE(std::isnan(log.telemetry[static_cast<std::size_t>(3 * k)][2]));
+  }
+}
+
+TEST(Log, TheSameLogIsTheSameBytes) {
+  test::TempDir dir;
+  writeLog(dir.path() / "a.h5", makeMeta(false), 40);
+  writeLog(dir.path() / "b.h5", makeMeta(false), 40);
+  EXPECT_EQ(test::readFile(dir.path() / "a.h5"), test::readFile(dir.path() / "b.h5"));
+}
+
+void expectRefused(const std::filesystem::path& p, const std::string& why) {
+  try {
+    readLog(p);
+    ADD_FAILURE() << "read " << p;
+  } catch (const LogError& e) {
+    EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+  }
+}
+
+// A file the HDF5 library writes directly: `version` < 0 writes no format attribute at all.
+void writeForeign(const std::filesystem::path& p, int version) {
+  const hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  if (version >= 0) {
+    const hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, 9);
+    const hid_t sp = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(f, "format", t, sp, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, t, "ccsim-log");
+    H5Aclose(a);
+    const hid_t v = H5Acreate2(f, "format_version", H5T_STD_I32LE, sp, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(v, H5T_NATIVE_INT, &version);
+    H5Aclose(v);
+    H5Sclose(sp);
+    H5Tclose(t);
+  }
+  H5Fclose(f);
+}
+
+TEST(Log, RefusesWhatIsNotACompleteLogItReads) {
+  test::TempDir dir;
+  const auto good = dir.path() / "good.h5";
+  writeLog(good, makeMeta(false), 300);
+  const std::string bytes = test::readFile(good);
+
+  expectRefused(dir.path() / "missing.h5", "no such file");
+  expectRefused(dir.path(), "not a regular file");
+  const auto text = dir.write("text.h5", "name: not a log\n");
+  expectRefused(text, "not an HDF5 file");
+  for (const std::size_t keep : {bytes.size() / 2, bytes.size() - 100, std::size_t{600}}) {
+    const auto cut = dir.path() / ("cut" + std::to_string(keep) + ".h5");
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, keep);
+    try {
+      readLog(cut);
+      ADD_FAILURE() << "read a truncated log of " << keep << " bytes";
+    } catch (const LogError& e) {
+      EXPECT_NE(std::string(e.what()).find(cut.string()), std::string::npos) << e.what();
+    }
+  }
+  const auto foreign = dir.path() / "foreign.h5";
+  writeForeign(foreign, -1);
+  expectRefused(foreign, "not a ccsim log");
+  const auto newer = dir.path() / "newer.h5";
+  writeForeign(newer, kFormatVersion + 1);
+  expectRefused(newer, "newer than this ccsim reads");
+  // A writer never closed (its run failed): no `complete` mark.
+  const auto open = dir.path() / "open.h5";
+  {
+    auto w = openLogWriter(open, makeMeta(false));
+    w->row({0, 0, 0});
+    w->frame(0, 0, "waiting", makeState(0, 3, 1, 22));
+  }
+  expectRefused(open, "incomplete log");
+  // An edited scenario: the hash says so.
+  LogMeta edited = makeMeta(false);
+  edited.scenario_sha256 = sha256Hex("something else");
+  writeLog(dir.path() / "edited.h5", edited, 2);
+  expectRefused(dir.path() / "edited.h5", "hash does not match");
+}
+
+TEST(Log, AWriterDoesNotReplaceAFile) {
+  test::TempDir dir;
+  const auto p = dir.write("log.h5", "precious");
+  EXPECT_THROW(openLogWriter(p, makeMeta(false)), LogError);
+  EXPECT_EQ(test::readFile(p), "precious");
+}
+
+}  // namespace
+}  // namespace ccsim::log
