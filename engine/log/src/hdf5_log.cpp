@@ -127,7 +127,11 @@ class Appender {
     H5Pset_chunk(dcpl.get(), rank, chunks);
     H5Pset_shuffle(dcpl.get());
     H5Pset_deflate(dcpl.get(), kDeflateLevel);
-    dset_ = Id(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
+    // No chunk cache: whole chunks are written at once from the buffer below (HDF5's default 1 MiB a dataset cost
+    // ~15 MB over a run's ~90 datasets).
+    const Id dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
+    H5Pset_chunk_cache(dapl.get(), 0, 0, 1.0);
+    dset_ = Id(H5Dcreate2(group, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), dapl.get()), H5Dclose);
     if (!dset_.ok()) fail(path, "cannot create dataset " + name);
     if (!unit.empty()) writeStringAttribute(dset_.get(), "unit", unit, path);
     buffer_.reserve(static_cast<std::size_t>(chunk * width) * elem);

@@ -1,0 +1,123 @@
+// `ccsim render` end to end (docs/outputs.md "Re-rendering a run"): the run's own outputs again byte for byte, also
+// from a --no-render run's log; a window; slow motion; the refusals.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "run_ccsim.hpp"
+#include "test_support.hpp"
+
+namespace ccsim::test {
+namespace {
+namespace fs = std::filesystem;
+
+// The smoke scenario (1.5 s at 10 fps: 15 frames, snapshots every 5, video, fig8, plots), rendered and not.
+class Render : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    const auto scenario = sourcePath("scenarios/tests/smoke.yaml");
+    ASSERT_EQ(runCcsim("run " + scenario + " --quiet --out " + (dir_->path() / "run").string()).exit_code, 0);
+    ASSERT_EQ(runCcsim("run " + scenario + " --quiet --no-render --out " + (dir_->path() / "bare").string()).exit_code, 0);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static fs::path path(const std::string& name) { return dir_->path() / name; }
+  static TempDir* dir_;
+};
+TempDir* Render::dir_ = nullptr;
+
+// Every file the frames wrote (snapshots, video, fig8, plots), relative to the run directory.
+std::vector<fs::path> filmed(const fs::path& run) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::recursive_directory_iterator(run)) {
+    if (!e.is_regular_file()) continue;
+    const auto rel = fs::relative(e.path(), run);
+    const auto name = rel.string();
+    if (name == "scenario.yaml" || name == "summary.json" || name == "telemetry.csv" || name == "log.h5") continue;
+    out.push_back(rel);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void expectSameFilm(const fs::path& expected, const fs::path& actual) {
+  const auto files = filmed(expected);
+  ASSERT_GE(files.size(), 7u);  // 3 snapshots, the video, fig8 and three plots
+  EXPECT_EQ(files, filmed(actual));
+  for (const auto& f : files) EXPECT_TRUE(readFile(expected / f) == readFile(actual / f)) << f;
+}
+
+TEST_F(Render, WithTheRunsSettingsItIsTheRunsFilmByteForByte) {
+  const auto r = runCcsim("render " + path("run").string() + " --quiet --out " + path("again").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expectSameFilm(path("run"), path("again"));
+  EXPECT_NE(readFile(path("again") / "summary.json").find("\"frames\": 15"), std::string::npos);
+}
+
+TEST_F(Render, ARunWithoutFramesCanBeFilmedLater) {
+  EXPECT_FALSE(fs::exists(path("bare") / "video.mp4"));
+  const auto r = runCcsim("render " + path("bare").string() + " --quiet --out " + path("later").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expectSameFilm(path("run"), path("later"));
+}
+
+TEST_F(Render, AWindowIsTheSameFramesAsTheWholeRun) {
+  const auto r = runCcsim("render " + path("run").string() + " --quiet --from 0.5 --to 1.0 --set outputs.snapshot_every_frames=1 --out " +
+                          path("window").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Frames 5..10 of the run: the window's 0..5. The run wrote frames 5 and 10.
+  EXPECT_TRUE(readFile(path("window") / "snapshots/frame_000000.png") == readFile(path("run") / "snapshots/frame_000005.png"));
+  EXPECT_TRUE(readFile(path("window") / "snapshots/frame_000005.png") == readFile(path("run") / "snapshots/frame_000010.png"));
+  EXPECT_FALSE(fs::exists(path("window") / "snapshots/frame_000006.png"));
+  EXPECT_FALSE(fs::exists(path("window") / "fig8.png"));  // of the whole run only
+}
+
+TEST_F(Render, SlowMotionHasFourTimesTheFrames) {
+  const auto r = runCcsim("render " + path("run").string() + " --from 0.5 --to 1.0 --speed 0.25 --out " +
+                          path("slow").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string summary = readFile(path("slow") / "summary.json");
+  // 0.5 s of run time at 10 fps, 0.25 run seconds a second: 20 frame steps, 21 frames.
+  EXPECT_NE(summary.find("\"frames\": 21"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"interpolated\": true"), std::string::npos) << summary;
+  EXPECT_TRUE(fs::exists(path("slow") / "video.mp4"));
+  EXPECT_NE(r.err.find("21 frames, some interpolated"), std::string::npos) << r.err;
+}
+
+TEST_F(Render, KeysThatChangeTheRunAreRefused) {
+  for (const std::string key : {"controller.contact.f_d=2", "simulation.step_s=0.002", "outputs.telemetry_every_ticks=1",
+                                "system.target.mass_kg=3"}) {
+    const auto out = path("refused");
+    const auto r = runCcsim("render " + path("run").string() + " --set " + key + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << key;
+    EXPECT_NE(r.err.find(key.substr(0, key.find('='))), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  // A bad value of a key it may change: the scenario's own message, exit 3.
+  const auto r = runCcsim("render " + path("run").string() + " --set render.width=7 --out " + path("refused").string());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("render.width"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("refused")));
+}
+
+TEST_F(Render, AnUnreadableLogIsRefused) {
+  EXPECT_EQ(runCcsim("render " + path("nothing").string()).exit_code, 3);
+  const fs::path cut = path("cut");
+  fs::create_directories(cut);
+  const std::string bytes = readFile(path("run") / "log.h5");
+  std::ofstream(cut / "log.h5", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  const auto r = runCcsim("render " + cut.string() + " --out " + path("cut-out").string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("log.h5"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("cut-out")));
+  EXPECT_EQ(runCcsim("render").exit_code, 2);
+  EXPECT_EQ(runCcsim("render " + path("run").string() + " --speed 0").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace ccsim::test
