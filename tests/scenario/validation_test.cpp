@@ -231,6 +231,11 @@ TEST_F(Validation, WhatTheRunCannotDoIsCaughtBeforeIt) {
   const auto fig8 = loadErrors(dir, withExtra("outputs:\n  fig8_times_s: [0, 0.5, 1.0e300]\n"));
   EXPECT_TRUE(contains(fig8, file() + ":20:", "outputs.fig8_times_s: a panel's time is past the end of the run"))
       << first(fig8);
+  // Issue 11: a snapshot past the last frame (1 s at 30 fps: frame 29, t = 0.967 s) was silently not written.
+  const auto snap = loadErrors(dir, withExtra("outputs:\n  snapshot_times_s: [0.5, 1.0]\n"));
+  EXPECT_TRUE(contains(snap, file() + ":20:", "outputs.snapshot_times_s.1: a snapshot's time is past the run's last frame"))
+      << first(snap);
+  EXPECT_TRUE(loadErrors(dir, withExtra("outputs:\n  snapshot_times_s: [0.5, 0.98]\n")).empty());  // frame 29
   // Spatial: the 7-joint test system with one link's inertia made indefinite and another's axis zero.
   const std::string spatial = std::string(CCSIM_SOURCE_DIR) + "/scenarios/tests/spatial_7joint.yaml";
   std::vector<std::string> sp;

@@ -348,6 +348,16 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.outputs.video_preset = text(out, "video_preset");
   s.outputs.video_threads = integer(out, "video_threads");
   s.outputs.snapshot_times_s = numbers(out, "snapshot_times_s");
+  // A snapshot past the last frame was silently not written (issue 11): the last frame is at floor(duration fps) - 1.
+  for (std::size_t i = 0; i < s.outputs.snapshot_times_s.size(); ++i) {
+    const double last_frame_s = (std::floor(s.simulation.duration_s * s.render.fps + 1e-9) - 1) / s.render.fps;
+    if (std::lround(s.outputs.snapshot_times_s[i] * s.render.fps) > std::lround(last_frame_s * s.render.fps)) {
+      errors.push_back(diagnostic(at(out, "snapshot_times_s").origin, "outputs.snapshot_times_s." + std::to_string(i),
+                                  "a snapshot's time is past the run's last frame, t = " + std::to_string(last_frame_s) +
+                                      " s (frame floor(duration fps) - 1)"));
+      break;
+    }
+  }
   s.outputs.fig8 = flag(out, "fig8");
   s.outputs.log = flag(out, "log");
   s.outputs.log_ticks = flag(out, "log_ticks");

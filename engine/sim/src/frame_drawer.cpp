@@ -252,7 +252,9 @@ struct Drawer {
     for (std::size_t i = 0; i < panel_t.size(); ++i) {
       const long k = std::clamp<long>(std::lround(panel_t[i] * s.render.fps), 0, static_cast<long>(states.size()) - 1);
       const plant::PlantState& st = states[static_cast<std::size_t>(k)];
-      render::SceneSnapshot scene = buildScene(s, st, {kLabels[i], fmtTime(st.t_s)});
+      // A run that never touched says so in (c) instead of calling its last frame "contact" (issue 11).
+      const char* label = i == 2 && times.source == "fallback" ? "(c) no contact" : kLabels[i];
+      render::SceneSnapshot scene = buildScene(s, st, {label, fmtTime(st.t_s)});
       if (s.render.camera.keyframes.empty() && s.render.camera.preset != "custom") scene.camera = fig8Camera();
       render::ScenePolyline whole;
       for (const auto& p : ee_path) whole.points_m.push_back(p);
