@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 
 #include "ccsim/log/run_log.hpp"
 #include "ccsim/render/renderer.hpp"
 #include "ccsim/scenario/scenario.hpp"
+#include "ccsim/sim/montage.hpp"
 #include "ccsim/sim/output_dir.hpp"
 #include "ccsim/sim/replay.hpp"
 #include "render_command.hpp"
@@ -41,9 +43,60 @@ exit codes: 0 written, 1 runtime failure (render or I/O error), 2 bad command li
             4 output path refused, 130 / 143 / 129 interrupted (nothing is left on disk)
 )";
 
-int usage(const std::string& message) {
-  std::fprintf(stderr, "ccsim: %s\n\n%s", message.c_str(), kRenderHelp);
+constexpr const char* kMontageHelp = R"(usage: ccsim montage RUN_A RUN_B [RUN...] [--layout CxR] [--labels A,B,...] [--out DIR]
+                     [--set render.KEY=V | outputs.KEY=V]... [--force] [--quiet]
+
+Films 2 to 6 finished runs side by side from their log.h5 files, on one clock (the first run's render.fps; a run
+that ends earlier holds its last frame, marked "ended"), each tile with its run's name, and draws their force and
+error figures on shared axes. Writes into DIR (default out/montage): video.mp4, snapshots/ (every
+outputs.snapshot_every_frames frames), plots/force.png and plots/errors.png with one curve a run, scenario.yaml (the
+film's settings: the first run's render.* and outputs.* with --set) and summary.json.
+
+options:
+  --layout CxR       tiles: columns x rows (default 2x1 for two runs, 3x1 for three, 2x2 for four, 3x2 beyond)
+  --labels A,B,...   the runs' names on their tiles and in the legends (default: each run directory's name)
+  --out DIR          output directory
+  --set K=V          a render.* or outputs.* key of the film (render.width/height are the whole film's size)
+  --force            replace DIR if it is an output directory of ccsim
+  --quiet            no messages on stderr but errors
+
+exit codes: as `ccsim render`.
+)";
+
+int usage(const std::string& message, const char* help = kRenderHelp) {
+  std::fprintf(stderr, "ccsim: %s\n\n%s", message.c_str(), help);
   return 2;
+}
+
+// The exit code for a failure of a re-render or a montage (docs: ccsim render --help).
+int failure(const std::exception_ptr& error, bool quiet) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const ccsim::sim::Interrupted& e) {
+    std::fprintf(stderr, "%sccsim: interrupted at t = %.3f s\n", !quiet && ::isatty(STDERR_FILENO) ? "\n" : "",
+                 e.time_s());
+    return 128 + e.signal();
+  } catch (const ccsim::sim::ReplayError& e) {
+    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
+    return 2;
+  } catch (const ccsim::log::LogError& e) {
+    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
+    return 3;
+  } catch (const ccsim::scenario::ScenarioError& e) {
+    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
+    std::fprintf(stderr, "ccsim: invalid scenario (%zu problem%s)\n", e.messages().size(),
+                 e.messages().size() == 1 ? "" : "s");
+    return 3;
+  } catch (const ccsim::sim::OutputDirError& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return 4;
+  } catch (const ccsim::render::RenderError& e) {
+    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return 1;
+  }
 }
 
 bool number(const char* text, double& out) {
@@ -100,30 +153,66 @@ int cmdRender(int argc, char** argv) {
     if (!opt.quiet)
       std::fprintf(stderr, "ccsim: wrote %s (%ld frames%s, %.1f s)\n", r.out_dir.c_str(), r.frames,
                    r.exact ? "" : ", some interpolated", r.wall_s);
-  } catch (const ccsim::sim::Interrupted& e) {
-    std::fprintf(stderr, "%sccsim: interrupted at t = %.3f s\n", !opt.quiet && ::isatty(STDERR_FILENO) ? "\n" : "",
-                 e.time_s());
-    return 128 + e.signal();
-  } catch (const ccsim::sim::ReplayError& e) {
-    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
-    return 2;
-  } catch (const ccsim::log::LogError& e) {
-    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
-    return 3;
-  } catch (const ccsim::scenario::ScenarioError& e) {
-    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
-    std::fprintf(stderr, "ccsim: invalid scenario (%zu problem%s)\n", e.messages().size(),
-                 e.messages().size() == 1 ? "" : "s");
-    return 3;
-  } catch (const ccsim::sim::OutputDirError& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return 4;
-  } catch (const ccsim::render::RenderError& e) {
-    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return 1;
+  } catch (...) {
+    return failure(std::current_exception(), opt.quiet);
+  }
+  return 0;
+}
+
+int cmdMontage(int argc, char** argv) {
+  ccsim::sim::MontageOptions opt;
+  bool positional_only = false;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (!positional_only && arg == "--") {
+      positional_only = true;
+    } else if (!positional_only && (arg == "--help" || arg == "-h")) {
+      std::fputs(kMontageHelp, stdout);
+      return 0;
+    } else if (!positional_only && arg == "--set") {
+      const char* v = value();
+      if (v == nullptr) return usage("--set needs key.path=value", kMontageHelp);
+      opt.overrides.push_back({v});
+    } else if (!positional_only && arg == "--out") {
+      const char* v = value();
+      if (v == nullptr || *v == '\0') return usage("--out needs a directory", kMontageHelp);
+      opt.out_dir = v;
+    } else if (!positional_only && arg == "--layout") {
+      const char* v = value();
+      if (v == nullptr) return usage("--layout needs COLUMNSxROWS", kMontageHelp);
+      opt.layout = v;
+    } else if (!positional_only && arg == "--labels") {
+      const char* v = value();
+      if (v == nullptr) return usage("--labels needs NAME,NAME,...", kMontageHelp);
+      std::string all = v, one;
+      for (const char c : all + ",") {
+        if (c != ',') {
+          one += c;
+          continue;
+        }
+        opt.labels.push_back(one);
+        one.clear();
+      }
+    } else if (!positional_only && arg == "--force") {
+      opt.force = true;
+    } else if (!positional_only && arg == "--quiet") {
+      opt.quiet = true;
+    } else if (!positional_only && !arg.empty() && arg[0] == '-') {
+      return usage("unknown option '" + arg + "'", kMontageHelp);
+    } else {
+      opt.runs.emplace_back(arg);
+    }
+  }
+  if (opt.runs.size() < 2) return usage("a montage needs two runs at least", kMontageHelp);
+  try {
+    ccsim::sim::installInterruptHandlers();
+    const auto r = ccsim::sim::montageRuns(opt);
+    if (!opt.quiet)
+      std::fprintf(stderr, "ccsim: wrote %s (%zu runs, %ld frames, %.1f s)\n", r.out_dir.c_str(), opt.runs.size(),
+                   r.frames, r.wall_s);
+  } catch (...) {
+    return failure(std::current_exception(), opt.quiet);
   }
   return 0;
 }

@@ -36,6 +36,8 @@ commands:
                      print the controller model's M_q, c_q, J_e and reduced dynamics at a state (JSON)
   schema             print the reference of every scenario key (Markdown)
   render RUN_DIR     film a finished run again from its log.h5 (other camera, window, slow motion)
+  montage RUN_A RUN_B...
+                     film several runs side by side on one clock, with their figures on shared axes
 
 options:
   --help, -h         show help (also: ccsim <command> --help)
@@ -283,6 +285,7 @@ int dispatch(int argc, char** argv) {
   if (cmd == "validate") return cmdValidate(argc, argv);
   if (cmd == "inspect") return cmdInspect(argc, argv);
   if (cmd == "render") return cmdRender(argc, argv);
+  if (cmd == "montage") return cmdMontage(argc, argv);
   if (cmd == "schema") {
     if (argc > 2 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0)) {
       std::fputs(kSchemaHelp, stdout);

@@ -23,6 +23,7 @@ add_library(ccsim_sim STATIC
   src/frame_sink.cpp
   src/runner.cpp
   src/replay.cpp
+  src/montage.cpp
   src/inspect.cpp)
 target_include_directories(ccsim_sim PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ccsim_sim PUBLIC ccsim_model ccsim_scenario ccsim_plant ccsim_sensors ccsim_estimation ccsim_control ccsim_scene ccsim_log

@@ -21,6 +21,10 @@ class Render : public ::testing::Test {
     const auto scenario = sourcePath("scenarios/tests/smoke.yaml");
     ASSERT_EQ(runCcsim("run " + scenario + " --quiet --out " + (dir_->path() / "run").string()).exit_code, 0);
     ASSERT_EQ(runCcsim("run " + scenario + " --quiet --no-render --out " + (dir_->path() / "bare").string()).exit_code, 0);
+    ASSERT_EQ(runCcsim("run " + scenario + " --quiet --no-render --set simulation.duration_s=1 --set trajectory.duration_s=1 --out " +
+                       (dir_->path() / "short").string())
+                  .exit_code,
+              0);
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -117,6 +121,37 @@ TEST_F(Render, AnUnreadableLogIsRefused) {
   EXPECT_FALSE(fs::exists(path("cut-out")));
   EXPECT_EQ(runCcsim("render").exit_code, 2);
   EXPECT_EQ(runCcsim("render " + path("run").string() + " --speed 0").exit_code, 2);
+}
+
+// Two runs side by side on one clock: the longer run's 15 frames, the shorter (1 s: 10 frames) holding its last one;
+// the figures with one curve a run.
+TEST_F(Render, AMontageFilmsRunsSideBySideOnOneClock) {
+  const auto out = path("montage");
+  const auto r = runCcsim("montage " + path("run").string() + " " + path("short").string() +
+                          " --labels long,short --set outputs.snapshot_every_frames=14 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string summary = readFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"frames\": 15"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"layout\": \"2x1\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"runs\": \"long, short\""), std::string::npos) << summary;
+  for (const char* f : {"video.mp4", "plots/force.png", "plots/errors.png", "snapshots/frame_000000.png",
+                        "snapshots/frame_000014.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  // The same runs the other way round: another film.
+  ASSERT_EQ(runCcsim("montage " + path("short").string() + " " + path("run").string() + " --quiet --set "
+                     "outputs.snapshot_every_frames=14 --out " + path("montage-swapped").string())
+                .exit_code,
+            0);
+  EXPECT_FALSE(readFile(out / "snapshots/frame_000014.png") == readFile(path("montage-swapped") / "snapshots/frame_000014.png"));
+  // Refused: one run, a layout with too few tiles, a key that changes a run, a missing log.
+  EXPECT_EQ(runCcsim("montage " + path("run").string()).exit_code, 2);
+  EXPECT_EQ(runCcsim("montage " + path("run").string() + " " + path("short").string() + " --layout 1x1 --out " +
+                     path("refused").string()).exit_code, 2);
+  EXPECT_EQ(runCcsim("montage " + path("run").string() + " " + path("short").string() +
+                     " --set controller.law=ccc --out " + path("refused").string()).exit_code, 2);
+  EXPECT_EQ(runCcsim("montage " + path("run").string() + " " + path("nothing").string() + " --out " +
+                     path("refused").string()).exit_code, 3);
+  EXPECT_FALSE(fs::exists(path("refused")));
 }
 
 }  // namespace

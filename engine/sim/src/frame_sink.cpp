@@ -32,6 +32,20 @@ MakeBackend makeBackend() {
 
 }  // namespace
 
+void drawMontage(const MontageJob& job) {
+  static const auto draw = [] {
+    makeBackend();  // loads the module, or throws
+    void* module = dlopen(CCSIM_FRAMES_MODULE, RTLD_NOW | RTLD_LOCAL | RTLD_NOLOAD);
+    void* symbol = module != nullptr ? dlsym(module, "ccsim_draw_montage") : nullptr;
+    if (symbol == nullptr)
+      throw std::runtime_error(std::string("the renderer module ") + CCSIM_FRAMES_MODULE + " has no ccsim_draw_montage");
+    void (*f)(const MontageJob&) = nullptr;
+    std::memcpy(&f, &symbol, sizeof f);
+    return f;
+  }();
+  draw(job);
+}
+
 FrameSink::FrameSink(const scenario::Scenario& s, std::vector<std::string> telemetry_columns, fs::path data_dir,
                      bool render) {
   if (render) backend_.reset(makeBackend()(s, std::move(telemetry_columns), data_dir));

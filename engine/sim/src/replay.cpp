@@ -33,10 +33,12 @@ std::string keyOf(const scenario::Override& o) {
   return eq == std::string::npos ? o.assignment : o.assignment.substr(0, eq);
 }
 
+}  // namespace
+
 // The state at time t from samples sorted by time: a sample at t itself when there is one (`exact`), else the
 // linear interpolation of the two around it (scene_builder's interpolate, as the run makes its frames between
 // plant steps).
-plant::PlantState stateAt(const std::vector<const plant::PlantState*>& samples, double t, bool& exact) {
+static plant::PlantState stateAt(const std::vector<const plant::PlantState*>& samples, double t, bool& exact) {
   const auto it = std::lower_bound(samples.begin(), samples.end(), t - kTimeEps_s,
                                    [](const plant::PlantState* s, double v) { return s->t_s < v; });
   if (it == samples.end()) {
@@ -54,7 +56,35 @@ plant::PlantState stateAt(const std::vector<const plant::PlantState*>& samples, 
   return interpolate(a, b, (t - a.t_s) / (b.t_s - a.t_s));
 }
 
-}  // namespace
+LogTimeline::LogTimeline(const log::RunLog& run) : run_(run) {
+  if (!run.ticks.empty())
+    for (const auto& st : run.ticks) samples_.push_back(&st);
+  else
+    for (const auto& f : run.frames) samples_.push_back(&f.state);
+  const auto& cols = run.meta.telemetry_columns;
+  const auto t_col = std::find(cols.begin(), cols.end(), "t_s");
+  if (t_col == cols.end()) throw log::LogError("the log's telemetry has no t_s column");
+  for (const auto& r : run.telemetry) row_t_.push_back(r[static_cast<std::size_t>(t_col - cols.begin())]);
+}
+
+LogTimeline::Frame LogTimeline::at(double t) const {
+  Frame f;
+  f.state = stateAt(samples_, t, f.exact);
+  // Rows the run had logged before a frame at t (a row at t itself comes after it: rows are logged before the
+  // step, frames after); a logged frame at t says it exactly.
+  const auto& frames = run_.frames;
+  const auto fr = std::lower_bound(frames.begin(), frames.end(), t - kTimeEps_s,
+                                   [](const log::LoggedFrame& a, double v) { return a.state.t_s < v; });
+  f.rows = static_cast<std::size_t>(std::lower_bound(row_t_.begin(), row_t_.end(), t - kTimeEps_s) - row_t_.begin());
+  f.phase = frames.front().phase;
+  if (fr != frames.end() && std::fabs(fr->state.t_s - t) <= kTimeEps_s) {
+    f.rows = static_cast<std::size_t>(fr->telemetry_rows);
+    f.phase = fr->phase;
+  } else if (fr != frames.begin()) {
+    f.phase = (fr - 1)->phase;
+  }
+  return f;
+}
 
 bool replayMayChange(const std::string& key) {
   if (key.rfind("render.", 0) == 0) return true;
@@ -118,16 +148,7 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   }
   const int decimals = std::max(2, static_cast<int>(std::ceil(std::log10(1.0 / step_s) - 1e-9)));
 
-  // States by time: the control ticks when logged (finer), else the frames.
-  std::vector<const plant::PlantState*> samples;
-  if (!run.ticks.empty())
-    for (const auto& st : run.ticks) samples.push_back(&st);
-  else
-    for (const auto& f : run.frames) samples.push_back(&f.state);
-  std::vector<double> row_t;  // telemetry rows' times (column t_s)
-  const auto t_col = std::find(run.meta.telemetry_columns.begin(), run.meta.telemetry_columns.end(), "t_s");
-  if (t_col == run.meta.telemetry_columns.end()) throw log::LogError(log_path.string() + ": telemetry has no t_s");
-  for (const auto& r : run.telemetry) row_t.push_back(r[static_cast<std::size_t>(t_col - run.meta.telemetry_columns.begin())]);
+  const LogTimeline timeline(run);
 
   fs::path out_dir = opt.out_dir;
   if (out_dir.empty()) {
@@ -163,23 +184,10 @@ ReplayResult replayRun(const ReplayOptions& opt) {
     for (long j = 0; j < n_out; ++j) {
       const double t = t0 + static_cast<double>(j) * step_s;
       throwIfInterrupted(t);
-      bool exact = false;
-      const plant::PlantState st = stateAt(samples, t, exact);
-      all_exact = all_exact && exact;
-      // Rows the run had logged before a frame at t (a row at t itself comes after it: rows are logged before the
-      // step, frames after); a logged frame at t says it exactly.
-      const auto fr = std::lower_bound(run.frames.begin(), run.frames.end(), t - kTimeEps_s,
-                                       [](const log::LoggedFrame& a, double v) { return a.state.t_s < v; });
-      std::size_t rows = static_cast<std::size_t>(std::lower_bound(row_t.begin(), row_t.end(), t - kTimeEps_s) - row_t.begin());
-      std::string phase = run.frames.front().phase;
-      if (fr != run.frames.end() && std::fabs(fr->state.t_s - t) <= kTimeEps_s) {
-        rows = static_cast<std::size_t>(fr->telemetry_rows);
-        phase = fr->phase;
-      } else if (fr != run.frames.begin()) {
-        phase = (fr - 1)->phase;
-      }
-      feed(rows);
-      frames.frame(j, st, FrameInfo{run.meta.controller, phase, decimals});
+      const LogTimeline::Frame f = timeline.at(t);
+      all_exact = all_exact && f.exact;
+      feed(f.rows);
+      frames.frame(j, f.state, FrameInfo{run.meta.controller, f.phase, decimals});
     }
   }
   feed(run.telemetry.size());  // the figures are of the whole run

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/scenario/scenario.hpp"
 
 namespace ccsim::sim {
 
@@ -26,6 +27,28 @@ class FrameBackend {
   // A frame that is not drawn (before a replay's --from): only what later frames show of the past (the EE path).
   virtual void pass(const plant::PlantState& state) = 0;
   virtual void finish() = 0;
+};
+
+// Several runs in one film (`ccsim montage`, engine/sim/src/montage.cpp builds the timeline, the module draws it):
+// tile i is drawn with its run's scenario at the tile's size, from states[j] at film frame j, with the telemetry rows
+// rows[j] its live panels have seen.
+struct MontageTile {
+  scenario::Scenario scenario;
+  std::string label;                         // the run's name on its tile and in the figures' legends
+  std::string controller;
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> telemetry;
+  std::vector<plant::PlantState> states;     // one a film frame
+  std::vector<std::size_t> rows;
+  std::vector<std::string> phases;
+  std::vector<bool> ended;                   // the run had ended at that frame: its last state, held
+};
+struct MontageJob {
+  scenario::Scenario film;   // the film's size, fps and outputs (video, snapshots, plots): the first run's, with --set
+  int cols = 1, rows = 1;
+  std::vector<MontageTile> tiles;
+  std::filesystem::path dir;
+  std::filesystem::path data_dir;
 };
 
 }  // namespace ccsim::sim

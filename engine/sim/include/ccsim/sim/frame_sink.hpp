@@ -40,4 +40,8 @@ class FrameSink {
   std::unique_ptr<FrameBackend> backend_;  // null without rendering
 };
 
+// Draws several runs into one film and its figures (the renderer module's ccsim_draw_montage; docs/outputs.md
+// "Several runs in one film"). Throws render::RenderError, render::OutputError, std::runtime_error.
+void drawMontage(const MontageJob& job);
+
 }  // namespace ccsim::sim

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ccsim/log/run_log.hpp"
 #include "ccsim/scenario/compose.hpp"
 
 namespace ccsim::sim {
@@ -40,6 +41,25 @@ struct ReplayResult {
 // The keys a replay may change (the others are the run's physics, controller or logging): render.*, outputs.* but
 // outputs.telemetry_every_ticks, outputs.log and outputs.log_ticks.
 bool replayMayChange(const std::string& key_path);
+
+// A logged run on a clock: what a frame at run time t shows (the ticks when logged, else the frames; interpolated
+// between samples; the telemetry rows and the phase a frame at t had). `run` must outlive it.
+class LogTimeline {
+ public:
+  explicit LogTimeline(const log::RunLog& run);  // throws log::LogError (no t_s column)
+  struct Frame {
+    plant::PlantState state;
+    std::size_t rows = 0;
+    std::string phase;
+    bool exact = false;  // a logged sample, not interpolated
+  };
+  Frame at(double t_s) const;
+
+ private:
+  const log::RunLog& run_;
+  std::vector<const plant::PlantState*> samples_;
+  std::vector<double> row_t_;
+};
 
 // Throws log::LogError (unreadable log), ReplayError, scenario::ScenarioError (a bad --set value), OutputDirError,
 // render::RenderError, Interrupted; on any throw no output directory is left behind.

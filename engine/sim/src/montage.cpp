@@ -1,0 +1,140 @@
+#include "ccsim/sim/montage.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+
+#include "ccsim/log/run_log.hpp"
+#include "ccsim/scenario/load.hpp"
+#include "ccsim/sim/frame_sink.hpp"
+#include "ccsim/sim/json.hpp"
+#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/sim/replay.hpp"
+#include "ccsim/sim/runner.hpp"
+
+namespace ccsim::sim {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kTimeEps_s = 1e-9;
+constexpr std::size_t kMaxRuns = 6;
+
+// "CxR": columns x rows.
+void parseLayout(const std::string& text, std::size_t runs, int& cols, int& rows) {
+  if (text.empty()) {
+    cols = runs <= 3 ? static_cast<int>(runs) : (runs == 4 ? 2 : 3);
+    rows = runs <= 3 ? 1 : 2;
+    return;
+  }
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &cols, &rows, &extra) != 2 || cols < 1 || rows < 1 || cols > 6 || rows > 6)
+    throw ReplayError("--layout " + text + ": expected COLUMNSxROWS, e.g. 1x2, 2x1 or 2x2");
+  (void)x;
+  if (static_cast<std::size_t>(cols * rows) < runs)
+    throw ReplayError("--layout " + text + " has " + std::to_string(cols * rows) + " tiles for " +
+                      std::to_string(runs) + " runs");
+}
+
+std::string keyOf(const scenario::Override& o) {
+  const auto eq = o.assignment.find('=');
+  return eq == std::string::npos ? o.assignment : o.assignment.substr(0, eq);
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+}  // namespace
+
+MontageResult montageRuns(const MontageOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (opt.runs.size() < 2 || opt.runs.size() > kMaxRuns)
+    throw ReplayError("a montage films 2 to " + std::to_string(kMaxRuns) + " runs, not " + std::to_string(opt.runs.size()));
+  if (!opt.labels.empty() && opt.labels.size() != opt.runs.size())
+    throw ReplayError("--labels names " + std::to_string(opt.labels.size()) + " runs of " + std::to_string(opt.runs.size()));
+  for (const auto& o : opt.overrides)
+    if (!replayMayChange(keyOf(o)))
+      throw ReplayError("--set " + keyOf(o) + ": a montage may change render.* and outputs.* only");
+  int cols = 1, rows = 1;
+  parseLayout(opt.layout, opt.runs.size(), cols, rows);
+
+  std::vector<log::RunLog> logs;
+  std::vector<scenario::LoadedScenario> scenarios;
+  for (const auto& dir : opt.runs) {
+    const fs::path p = dir / "log.h5";
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(p, ec)))
+      throw log::LogError(p.string() + ": no such file (each RUN must be the directory of a run with outputs.log: true)");
+    logs.push_back(log::readLog(p));
+    if (logs.back().frames.empty()) throw ReplayError(p.string() + ": the log has no frames");
+    scenarios.push_back(scenario::loadScenarioText(logs.back().meta.scenario_text, p.string() + ":/scenario",
+                                                   logs.back().meta.source_path, opt.overrides, {.rendering = true}));
+  }
+  MontageJob job;
+  job.film = scenarios.front().scenario;
+  job.cols = cols;
+  job.rows = rows;
+  job.data_dir = dataDir();
+  const double fps = job.film.render.fps;
+  if (job.film.render.width / cols < 64 || job.film.render.height / rows < 64)
+    throw ReplayError("render.width x render.height " + std::to_string(job.film.render.width) + "x" +
+                      std::to_string(job.film.render.height) + " is too small for " + std::to_string(cols) + "x" +
+                      std::to_string(rows) + " tiles (64 px at least each)");
+  // One clock: the film's fps over the longest run; a shorter run holds its last state, marked ended.
+  double t_end = 0;
+  for (const auto& l : logs) t_end = std::max(t_end, l.frames.back().state.t_s);
+  const long n = static_cast<long>(std::floor(t_end * fps + kTimeEps_s)) + 1;
+  for (std::size_t i = 0; i < logs.size(); ++i) {
+    MontageTile tile;
+    tile.scenario = scenarios[i].scenario;
+    tile.label = opt.labels.empty() ? fs::path(opt.runs[i]).lexically_normal().filename().string() : opt.labels[i];
+    if (tile.label.empty()) tile.label = fs::path(opt.runs[i]).lexically_normal().parent_path().filename().string();
+    tile.controller = logs[i].meta.controller;
+    tile.columns = logs[i].meta.telemetry_columns;
+    tile.telemetry = logs[i].telemetry;
+    const LogTimeline timeline(logs[i]);
+    const double last = logs[i].frames.back().state.t_s;
+    for (long j = 0; j < n; ++j) {
+      const double t = static_cast<double>(j) / fps;
+      const bool ended = t > last + kTimeEps_s;
+      LogTimeline::Frame f = timeline.at(std::min(t, last));
+      tile.states.push_back(std::move(f.state));
+      tile.rows.push_back(ended ? logs[i].telemetry.size() : f.rows);
+      tile.phases.push_back(f.phase);
+      tile.ended.push_back(ended);
+    }
+    job.tiles.push_back(std::move(tile));
+  }
+
+  const fs::path out_dir = opt.out_dir.empty() ? fs::path("out") / "montage" : opt.out_dir;
+  checkOutputPath(out_dir, opt.force, Replace::kCcsimOutput);
+  throwIfInterrupted(0);
+  StagedOutputDir out(out_dir, opt.force, Replace::kCcsimOutput);
+  job.dir = out.staging();
+  std::string runs;
+  for (const auto& r : opt.runs) runs += "#   " + r.string() + "\n";
+  writeText(out.staging() / "scenario.yaml", "# Effective scenario of a montage (`ccsim montage`): the film's render.* and "
+                                             "outputs.* are these, the first run's with --set, of the runs\n" +
+                                                 runs + scenario::emitYaml(scenarios.front().effective));
+  drawMontage(job);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  JsonObject summary;
+  std::string names;
+  for (const auto& t : job.tiles) names += (names.empty() ? "" : ", ") + t.label;
+  summary.set("montage.runs", names);
+  summary.set("montage.layout", std::to_string(cols) + "x" + std::to_string(rows));
+  summary.set("render.frames", n);
+  summary.set("render.video", job.film.outputs.video);
+  summary.set("timing.wall_s", wall_s);
+  writeText(out.staging() / "summary.json", summary.dump());
+  throwIfInterrupted(t_end);
+  out.commit();
+  return MontageResult{out.final(), n, wall_s};
+}
+
+}  // namespace ccsim::sim
