@@ -55,6 +55,7 @@ add_subdirectory(engine/control)
 add_subdirectory(engine/plant)
 add_subdirectory(engine/render)
 add_subdirectory(engine/log)
+add_subdirectory(engine/compare)
 add_subdirectory(engine/sim)
 add_subdirectory(app)
 

@@ -19,6 +19,7 @@
 #include "ccsim/sim/output_dir.hpp"
 #include "ccsim/sim/runner.hpp"
 #include "ccsim/version.hpp"
+#include "commands.hpp"
 #include "render_command.hpp"
 
 namespace {
@@ -38,6 +39,9 @@ commands:
   render RUN_DIR     film a finished run again from its log.h5 (other camera, window, slow motion)
   montage RUN_A RUN_B...
                      film several runs side by side on one clock, with their figures on shared axes
+  compare REF NEW    compare two run directories within tolerances (telemetry, summary, images, video)
+  imgdiff EXPECTED.png ACTUAL.png
+                     compare two images with the golden-image metric
 
 options:
   --help, -h         show help (also: ccsim <command> --help)
@@ -286,6 +290,8 @@ int dispatch(int argc, char** argv) {
   if (cmd == "inspect") return cmdInspect(argc, argv);
   if (cmd == "render") return cmdRender(argc, argv);
   if (cmd == "montage") return cmdMontage(argc, argv);
+  if (cmd == "compare") return cmdCompare(argc, argv);
+  if (cmd == "imgdiff") return cmdImgdiff(argc, argv);
   if (cmd == "schema") {
     if (argc > 2 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0)) {
       std::fputs(kSchemaHelp, stdout);

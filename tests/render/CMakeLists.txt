@@ -8,4 +8,4 @@ ccsim_add_test(render_tests
     video_writer_test.cpp
     plot_render_test.cpp
     render_test_support.cpp
-  LIBS ccsim_render)
+  LIBS ccsim_render ccsim_compare)

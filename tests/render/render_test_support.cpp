@@ -69,70 +69,6 @@ SceneSnapshot makeTestScene() {
   return scene;
 }
 
-double psnrRgb(const Image& a, const Image& b) {
-  if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size()) return 0.0;
-  double se = 0.0;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
-    if (i % 4 == 3) continue;
-    const double d = static_cast<double>(a.rgba[i]) - static_cast<double>(b.rgba[i]);
-    se += d * d;
-  }
-  const double mse = se / (static_cast<double>(a.rgba.size()) * 0.75);
-  if (mse == 0.0) return std::numeric_limits<double>::infinity();
-  return 10.0 * std::log10(255.0 * 255.0 / mse);
-}
-
-ImageDiff compareImages(const Image& actual, const Image& expected, int threshold) {
-  ImageDiff d;
-  d.same_size = actual.width == expected.width && actual.height == expected.height &&
-                actual.rgba.size() == expected.rgba.size();
-  if (!d.same_size) return d;
-  d.identical = actual.rgba == expected.rgba;
-  d.psnr_db = psnrRgb(actual, expected);
-  if (d.identical) return d;
-  for (int y = 0; y < actual.height; ++y) {
-    for (int x = 0; x < actual.width; ++x) {
-      const std::size_t o = (static_cast<std::size_t>(y) * static_cast<std::size_t>(actual.width) + x) * 4;
-      int worst = 0;
-      for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(actual.rgba[o + c] - expected.rgba[o + c]));
-      if (worst == 0) continue;
-      if (d.min_x < 0) {
-        d.min_x = d.max_x = x;
-        d.min_y = d.max_y = y;
-      }
-      d.min_x = std::min(d.min_x, x);
-      d.max_x = std::max(d.max_x, x);
-      d.min_y = std::min(d.min_y, y);
-      d.max_y = std::max(d.max_y, y);
-      if (worst > threshold) ++d.pixels_over;
-    }
-  }
-  d.fraction_over = static_cast<double>(d.pixels_over) / (static_cast<double>(actual.width) * actual.height);
-  return d;
-}
-
-std::string ImageDiff::describe() const {
-  std::ostringstream s;
-  if (!same_size) return "images differ in size";
-  if (identical) return "byte-identical";
-  s << pixels_over << " pixels over threshold (" << 100.0 * fraction_over << " %), PSNR " << psnr_db
-    << " dB, changes in x " << min_x << ".." << max_x << ", y " << min_y << ".." << max_y;
-  return s.str();
-}
-
-Image diffImage(const Image& actual, const Image& expected) {
-  Image d;
-  d.width = actual.width;
-  d.height = actual.height;
-  d.rgba.assign(actual.rgba.size(), 255);
-  if (actual.rgba.size() != expected.rgba.size()) return d;
-  for (std::size_t i = 0; i < actual.rgba.size(); ++i) {
-    if (i % 4 == 3) continue;
-    d.rgba[i] = static_cast<std::uint8_t>(std::min(255, 4 * std::abs(actual.rgba[i] - expected.rgba[i])));
-  }
-  return d;
-}
-
 bool isSingleColour(const Image& image) {
   for (std::size_t i = 4; i < image.rgba.size(); i += 4) {
     if (!std::equal(image.rgba.begin(), image.rgba.begin() + 4, image.rgba.begin() + static_cast<long>(i))) {
@@ -143,8 +79,7 @@ bool isSingleColour(const Image& image) {
 }
 
 void expectMatchesGolden(const Image& actual, const std::string& file_name) {
-  constexpr int kGoldenThreshold = 12;
-  constexpr double kGoldenMaxFraction = 1e-4;
+  const compare::ImageTolerance golden_tolerance;  // threshold 12, at most 1e-4 of the pixels over it
   const std::filesystem::path golden = std::filesystem::path(CCSIM_SOURCE_DIR) / "tests" / "golden" / file_name;
   if (const char* update = std::getenv("CCSIM_UPDATE_GOLDEN"); update != nullptr && std::string(update) == "1") {
     std::filesystem::create_directories(golden.parent_path());
@@ -154,11 +89,11 @@ void expectMatchesGolden(const Image& actual, const std::string& file_name) {
   ASSERT_TRUE(std::filesystem::exists(golden))
       << golden << " is missing; regenerate with CCSIM_UPDATE_GOLDEN=1 (docs/render.md)";
   const Image expected = readPng(golden.string());
-  const ImageDiff d = compareImages(actual, expected, kGoldenThreshold);
+  const ImageDiff d = compareImages(actual, expected, golden_tolerance.threshold);
   ASSERT_TRUE(d.same_size) << "golden is " << expected.width << "x" << expected.height;
   if (d.identical) return;
   std::cout << "golden " << golden << ": not byte-identical: " << d.describe() << "\n";
-  if (d.fraction_over > kGoldenMaxFraction) {
+  if (!compare::withinTolerance(d, golden_tolerance)) {
     const auto out_dir = std::filesystem::path(CCSIM_BINARY_DIR) / "render_golden";
     std::filesystem::create_directories(out_dir);
     const std::string stem = std::filesystem::path(file_name).stem().string();

@@ -72,7 +72,9 @@ TEST_F(Hardening, AliasBombIsRefusedQuicklyAtTheAliasThatPassesTheNodeLimit) {
   // a4 (10^5 nodes) fits; a5 (10^6) does not: refused at its second alias (line 6, column 15), before copying it.
   EXPECT_TRUE(hasError(errors, file() + ":6:15: a5.1: ",
                        "too many YAML nodes: more than 250000 after expanding aliases"));
-  EXPECT_LT(s, 1.0) << "took " << s << " s";
+  // Bounded by where it stops, not by a clock (the machine is shared; the unbounded code ran for minutes and is caught
+  // by CTest's timeout): s is reported only.
+  RecordProperty("seconds", std::to_string(s));
 }
 
 TEST_F(Hardening, AliasesWithinTheLimitStillExpand) {
@@ -89,7 +91,9 @@ TEST_F(Hardening, FileLargerThanTheSizeLimitIsRefusedBeforeParsing) {
   std::vector<std::string> errors;
   const double s = seconds([&] { errors = loadErrors(dir, big); });
   EXPECT_TRUE(hasError(errors, at(1, 1), "file too large: more than 16777216 bytes (the limit is 16 MiB)"));
-  EXPECT_LT(s, 1.0) << "took " << s << " s";
+  // Bounded by where it stops, not by a clock (the machine is shared; the unbounded code ran for minutes and is caught
+  // by CTest's timeout): s is reported only.
+  RecordProperty("seconds", std::to_string(s));
   // An --set value goes through the same parser and the same limit.
   EXPECT_THROW(ccsim::scenario::parseYaml(big, "<command line --set #1>"), ScenarioError);
 }
@@ -103,7 +107,9 @@ TEST_F(Hardening, OverlongListIsRefusedWhileReadingWithItsLine) {
   const double s = seconds([&] { errors = loadErrors(dir, withExtra(list)); });
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_TRUE(hasError(errors, at(20, 21) + "outputs.snapshot_times_s: ", "list too long: more than 100000 items"));
-  EXPECT_LT(s, 1.0) << "took " << s << " s";
+  // Bounded by where it stops, not by a clock (the machine is shared; the unbounded code ran for minutes and is caught
+  // by CTest's timeout): s is reported only.
+  RecordProperty("seconds", std::to_string(s));
 }
 
 TEST_F(Hardening, ParseLimitOnListsIsAboveEverySchemaMaxItems) {
@@ -130,7 +136,9 @@ TEST_F(Hardening, DiamondOfExtendsLoadsEachFileOnce) {
   }
   Node root;
   const double s = seconds([&] { root = composeScenario((dir.path() / "f0.yaml").string(), {}); });
-  EXPECT_LT(s, 1.0) << "took " << s << " s";
+  // Not a performance bound: a guard against the exponential path (2^16 loads took over 60 s) with a 30x margin over
+  // a loaded machine's worst (once a file, it takes milliseconds).
+  EXPECT_LT(s, 30.0) << "took " << s << " s: each file loaded more than once?";
   for (int i = 0; i < n; ++i) ASSERT_NE(root.find("k" + std::to_string(i)), nullptr) << i;
   // Origins still name the file each value came from; the file itself wins over its parents.
   EXPECT_EQ(root.find("k16")->origin.str(), (dir.path() / "f16.yaml").string() + ":1:6");

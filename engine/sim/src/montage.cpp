@@ -37,18 +37,6 @@ void parseLayout(const std::string& text, std::size_t runs, int& cols, int& rows
                       std::to_string(runs) + " runs");
 }
 
-std::string keyOf(const scenario::Override& o) {
-  const auto eq = o.assignment.find('=');
-  return eq == std::string::npos ? o.assignment : o.assignment.substr(0, eq);
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
 
 MontageResult montageRuns(const MontageOptions& opt) {
@@ -58,8 +46,8 @@ MontageResult montageRuns(const MontageOptions& opt) {
   if (!opt.labels.empty() && opt.labels.size() != opt.runs.size())
     throw ReplayError("--labels names " + std::to_string(opt.labels.size()) + " runs of " + std::to_string(opt.runs.size()));
   for (const auto& o : opt.overrides)
-    if (!replayMayChange(keyOf(o)))
-      throw ReplayError("--set " + keyOf(o) + ": a montage may change render.* and outputs.* only");
+    if (!replayMayChange(overrideKey(o)))
+      throw ReplayError("--set " + overrideKey(o) + ": a montage may change render.* and outputs.* only");
   int cols = 1, rows = 1;
   parseLayout(opt.layout, opt.runs.size(), cols, rows);
 
@@ -118,7 +106,7 @@ MontageResult montageRuns(const MontageOptions& opt) {
   job.dir = out.staging();
   std::string runs;
   for (const auto& r : opt.runs) runs += "#   " + r.string() + "\n";
-  writeText(out.staging() / "scenario.yaml", "# Effective scenario of a montage (`ccsim montage`): the film's render.* and "
+  writeTextFile(out.staging() / "scenario.yaml", "# Effective scenario of a montage (`ccsim montage`): the film's render.* and "
                                              "outputs.* are these, the first run's with --set, of the runs\n" +
                                                  runs + scenario::emitYaml(scenarios.front().effective));
   drawMontage(job);
@@ -131,7 +119,7 @@ MontageResult montageRuns(const MontageOptions& opt) {
   summary.set("render.frames", n);
   summary.set("render.video", job.film.outputs.video);
   summary.set("timing.wall_s", wall_s);
-  writeText(out.staging() / "summary.json", summary.dump());
+  writeTextFile(out.staging() / "summary.json", summary.dump());
   throwIfInterrupted(t_end);
   out.commit();
   return MontageResult{out.final(), n, wall_s};

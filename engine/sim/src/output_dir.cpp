@@ -2,6 +2,7 @@
 
 #include "ccsim/scenario/files.hpp"
 
+#include <fstream>
 #include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
@@ -270,6 +271,13 @@ int interruptSignal() { return g_signal.load(std::memory_order_relaxed); }
 
 void throwIfInterrupted(double t_s) {
   if (const int sig = interruptSignal(); sig != 0) throw Interrupted(sig, t_s);
+}
+
+void writeTextFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 }  // namespace ccsim::sim

@@ -21,18 +21,6 @@ namespace {
 
 constexpr double kTimeEps_s = 1e-9;
 
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-std::string keyOf(const scenario::Override& o) {
-  const auto eq = o.assignment.find('=');
-  return eq == std::string::npos ? o.assignment : o.assignment.substr(0, eq);
-}
-
 }  // namespace
 
 // The state at time t from samples sorted by time: a sample at t itself when there is one (`exact`), else the
@@ -86,6 +74,11 @@ LogTimeline::Frame LogTimeline::at(double t) const {
   return f;
 }
 
+std::string overrideKey(const scenario::Override& o) {
+  const auto eq = o.assignment.find('=');
+  return eq == std::string::npos ? o.assignment : o.assignment.substr(0, eq);
+}
+
 bool replayMayChange(const std::string& key) {
   if (key.rfind("render.", 0) == 0) return true;
   if (key.rfind("outputs.", 0) != 0) return false;
@@ -98,7 +91,7 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::vector<std::string> refused;
   for (const auto& o : opt.overrides)
-    if (!replayMayChange(keyOf(o))) refused.push_back(keyOf(o));
+    if (!replayMayChange(overrideKey(o))) refused.push_back(overrideKey(o));
   if (!refused.empty()) {
     std::string list;
     for (const auto& k : refused) list += (list.empty() ? "" : ", ") + k;
@@ -161,7 +154,7 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   FrameSink frames(s, run.meta.telemetry_columns, dataDir(), true);
   StagedOutputDir& out = staged.emplace(out_dir, opt.force, Replace::kCcsimOutput);
   frames.open(out.staging());
-  writeText(out.staging() / "scenario.yaml",
+  writeTextFile(out.staging() / "scenario.yaml",
             "# Effective scenario of a re-render (`ccsim render`) of " + log_path.string() +
                 " (run scenario sha256 " + run.meta.scenario_sha256 + ").\n" + scenario::emitYaml(loaded.effective));
 
@@ -206,7 +199,7 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   summary.set("render.interpolated", !as_run && !all_exact);
   summary.set("render.video", s.outputs.video);
   summary.set("timing.wall_s", wall_s);
-  writeText(out.staging() / "summary.json", summary.dump());
+  writeTextFile(out.staging() / "summary.json", summary.dump());
   throwIfInterrupted(t1);
   out.commit();
   return ReplayResult{out.final(), n_out, wall_s, as_run || all_exact};

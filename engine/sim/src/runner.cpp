@@ -213,13 +213,6 @@ struct CaptureMetrics {
   }
 };
 
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
 
 fs::path dataDir() {
@@ -273,7 +266,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   frames.open(out.staging());
   const std::string scenario_text = "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
                                     "# Source: " + s.source_path + "\n" + scenario::emitYaml(loaded.effective);
-  writeText(out.staging() / "scenario.yaml", scenario_text);
+  writeTextFile(out.staging() / "scenario.yaml", scenario_text);
   // log.h5 (docs/outputs.md): the state at every frame time, rendered or not, and the telemetry.
   std::unique_ptr<log::LogWriter> state_log;
   if (s.outputs.log) {
@@ -429,7 +422,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   }
   summary.set("render.frames", rendering ? next_frame : 0L);
   summary.set("render.video", rendering && s.outputs.video);
-  writeText(out.staging() / "summary.json", summary.dump());
+  writeTextFile(out.staging() / "summary.json", summary.dump());
   throwIfInterrupted(plant.time_s());  // from here on the run is complete: a later signal does not undo it
   out.commit();
   return RunResult{out.final(), n_steps, rendering ? next_frame : 0L, wall_s};

@@ -4,6 +4,7 @@
 // neither the staging directory nor the parent directories it created (docs/outputs.md, "Failure behaviour").
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace ccsim::sim {
@@ -52,6 +53,9 @@ class StagedOutputDir {
   Replace replace_ = Replace::kAnyDirectory;
   bool committed_ = false;
 };
+
+// Writes `text` to `path` (in a staging directory); throws std::runtime_error naming the path.
+void writeTextFile(const std::filesystem::path& path, const std::string& text);
 
 // Interruption by SIGINT, SIGTERM or SIGHUP. The handler only records the signal (async-signal-safe); a run polls
 // interruptSignal() every plant step and throws Interrupted, whose unwinding stops the render and encoder threads

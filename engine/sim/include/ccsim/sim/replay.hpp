@@ -41,6 +41,8 @@ struct ReplayResult {
 // The keys a replay may change (the others are the run's physics, controller or logging): render.*, outputs.* but
 // outputs.telemetry_every_ticks, outputs.log and outputs.log_ticks.
 bool replayMayChange(const std::string& key_path);
+// The key path of a `--set key.path=value`.
+std::string overrideKey(const scenario::Override& o);
 
 // A logged run on a clock: what a frame at run time t shows (the ticks when logged, else the frames; interpolated
 // between samples; the telemetry rows and the phase a frame at t had). `run` must outlive it.

@@ -1,0 +1,242 @@
+// ccsim compare and ccsim imgdiff end to end, through the real executable: runs of a real scenario compared
+// with themselves and with copies changed where the answer is known, and every exit code.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ccsim/render/image_io.hpp"
+#include "run_ccsim.hpp"
+#include "test_support.hpp"
+
+using ccsim::test::runCcsim;
+using ccsim::test::sourcePath;
+using ccsim::test::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+// stderr's lines.
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+bool hasLineStartingWith(const std::string& text, const std::string& prefix) {
+  for (const auto& l : lines(text)) {
+    if (l.rfind(prefix, 0) == 0) return true;
+  }
+  return false;
+}
+
+// The smallest run directory compare accepts, with the given telemetry.
+fs::path fakeRun(const TempDir& dir, const std::string& name, const std::string& telemetry = "t_s,q1_deg\n0,1\n") {
+  dir.write(name + "/scenario.yaml", "simulation: {duration_s: 1}\n");
+  dir.write(name + "/summary.json", "{\"timing\": {\"wall_s\": 1}}\n");
+  dir.write(name + "/telemetry.csv", telemetry);
+  return dir.path() / name;
+}
+
+// Replaces the n-th data row's value in `column` of a telemetry.csv (the text of every other field kept).
+void setTelemetryValue(const fs::path& csv, const std::string& column, int row, const std::string& value) {
+  std::vector<std::string> rows = lines(ccsim::test::readFile(csv));
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::stringstream s(l);
+    for (std::string x; std::getline(s, x, ',');) f.push_back(x);
+    return f;
+  };
+  const auto header = split(rows[0]);
+  const auto col = static_cast<std::size_t>(std::find(header.begin(), header.end(), column) - header.begin());
+  ASSERT_LT(col, header.size()) << column;
+  auto fields = split(rows[static_cast<std::size_t>(row)]);
+  fields[col] = value;
+  std::string joined;
+  for (std::size_t i = 0; i < fields.size(); ++i) joined += (i ? "," : "") + fields[i];
+  rows[static_cast<std::size_t>(row)] = joined;
+  std::ofstream out(csv, std::ios::binary | std::ios::trunc);
+  for (const auto& l : rows) out << l << "\n";
+}
+
+int python(const std::string& script, const fs::path& file) {
+  const int status = std::system(("python3 -c '" + script + "' " + q(file)).c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST(CompareCli, TwoRunsOfTheSameScenarioPassAndChangedCopiesFailNamingWhatChanged) {
+  TempDir dir;
+  const fs::path a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c";
+  const std::string smoke = q(sourcePath("scenarios/tests/smoke.yaml"));
+  ASSERT_EQ(runCcsim("run " + smoke + " --quiet --out " + q(a)).exit_code, 0);
+  ASSERT_EQ(runCcsim("run " + smoke + " --quiet --out " + q(b)).exit_code, 0);
+
+  // Two runs: byte-identical outputs but for the wall-clock timing keys, which are not compared.
+  const auto same = runCcsim("compare " + q(a) + " " + q(b) + " --report " + q(dir.path() / "same.xml"));
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_TRUE(hasLineStartingWith(same.err, "PASS telemetry.csv (33 columns, 150 rows; identical values)")) << same.err;
+  EXPECT_TRUE(hasLineStartingWith(same.err, "PASS summary.json (")) << same.err;
+  EXPECT_TRUE(hasLineStartingWith(same.err, "PASS video.mp4 (byte-identical)")) << same.err;
+  EXPECT_TRUE(hasLineStartingWith(same.err, "PASS snapshots/frame_000010.png (byte-identical)")) << same.err;
+  EXPECT_TRUE(hasLineStartingWith(same.err, "ccsim compare: PASS: 11 files")) << same.err;
+  EXPECT_EQ(python("import sys, xml.etree.ElementTree as E; s=E.parse(sys.argv[1]).getroot(); "
+                   "n=len(s.findall(\"testsuite/testcase\")); assert n==11 and s.get(\"failures\")==\"0\", n",
+                   dir.path() / "same.xml"),
+            0);
+
+  // A copy with one telemetry value, one summary value and one snapshot block changed.
+  fs::copy(b, c, fs::copy_options::recursive);
+  setTelemetryValue(c / "telemetry.csv", "q2_deg", 100, "-60");  // data row 100 is t = 0.99 s
+  {
+    std::string s = ccsim::test::readFile(c / "summary.json");
+    const std::size_t at = s.find("\"steps\": ");
+    ASSERT_NE(at, std::string::npos) << s;
+    s.replace(at, s.find(',', at) - at, "\"steps\": 1");
+    std::ofstream(c / "summary.json", std::ios::binary | std::ios::trunc) << s;
+  }
+  ccsim::render::Image snap = ccsim::render::readPng((c / "snapshots" / "frame_000005.png").string());
+  for (int y = 100; y < 110; ++y)
+    for (int x = 200; x < 210; ++x) snap.rgba[(static_cast<std::size_t>(y) * 320 + x) * 4] ^= 0x80;
+  ccsim::render::writePng((c / "snapshots" / "frame_000005.png").string(), snap);
+  const fs::path diffs = dir.path() / "diffs";
+  const auto changed = runCcsim("compare " + q(a) + " " + q(c) + " --diff-dir " + q(diffs) + " --report " +
+                                q(dir.path() / "changed.json"));
+  EXPECT_EQ(changed.exit_code, 1) << changed.err;
+  EXPECT_TRUE(hasLineStartingWith(changed.err, "FAIL telemetry.csv (33 columns, 150 rows; 1 of 33 columns outside "
+                                               "tolerance: q2_deg |Δ| "))
+      << changed.err;
+  EXPECT_NE(changed.err.find("q2_deg |Δ| "), std::string::npos);
+  EXPECT_NE(changed.err.find(" at t = 0.99 s (allowed "), std::string::npos) << changed.err;
+  EXPECT_NE(changed.err.find("timing.steps REF 15000, NEW 1"), std::string::npos) << changed.err;
+  EXPECT_TRUE(hasLineStartingWith(changed.err, "FAIL snapshots/frame_000005.png (320x240, 100 pixels over 12 "
+                                               "(0.13 %, allowed 0.01 %)"))
+      << changed.err;
+  EXPECT_NE(changed.err.find("box x 200..209, y 100..109"), std::string::npos) << changed.err;
+  EXPECT_TRUE(hasLineStartingWith(changed.err, "PASS video.mp4 (byte-identical)")) << changed.err;
+  EXPECT_TRUE(fs::exists(diffs / "snapshots" / "frame_000005.diff.png"));
+  EXPECT_TRUE(fs::exists(diffs / "snapshots" / "frame_000005.actual.png"));
+  EXPECT_TRUE(fs::exists(diffs / "snapshots" / "frame_000005.expected.png"));
+  EXPECT_EQ(python("import json,sys; r=json.load(open(sys.argv[1])); assert r[\"exit_code\"]==1; "
+                   "bad=sorted(f[\"file\"] for f in r[\"files\"] if f[\"verdict\"]==\"fail\"); "
+                   "assert bad==[\"snapshots/frame_000005.png\",\"summary.json\",\"telemetry.csv\"], bad",
+                   dir.path() / "changed.json"),
+            0);
+
+  // The same change passes with a tolerance file that allows it (per column) and ignores the rest.
+  const fs::path tol = dir.write("tol.yaml", "telemetry:\n  columns: {q2_deg: {abs: 100}}\nsummary:\n  ignore: "
+                                             "[timing.steps]\nignore: [snapshots/*]\n");
+  const auto allowed = runCcsim("compare " + q(a) + " " + q(c) + " --tolerances " + q(tol));
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.err;
+  EXPECT_TRUE(hasLineStartingWith(allowed.err, "SKIP snapshots/frame_000005.png (ignored by the tolerance file)"))
+      << allowed.err;
+}
+
+TEST(CompareCli, ABadToleranceFileExitsThreeWithFileLineCol) {
+  TempDir dir;
+  const fs::path a = fakeRun(dir, "a");
+  const fs::path tol = dir.write("tol.yaml", "telemetry:\n  default: {abs: 1e-3, rell: 1}\n");
+  const auto r = runCcsim("compare " + q(a) + " " + q(a) + " --tolerances " + q(tol));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find(tol.string() + ":2:24: telemetry.default.rell: unknown key (did you mean 'rel'?)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("ccsim: bad tolerance file " + tol.string() + " (1 problem)"), std::string::npos) << r.err;
+  EXPECT_EQ(runCcsim("compare " + q(a) + " " + q(a) + " --tolerances " + q(dir.path() / "none.yaml")).exit_code, 3);
+}
+
+TEST(CompareCli, MissingOrForeignRunDirectoriesExitThree) {
+  TempDir dir;
+  const fs::path a = fakeRun(dir, "a");
+  auto r = runCcsim("compare " + q(a) + " " + q(dir.path() / "missing"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("NEW " + (dir.path() / "missing").string() + ": not a run directory: no such file"),
+            std::string::npos)
+      << r.err;
+  dir.write("other/notes.txt", "x");
+  r = runCcsim("compare " + q(dir.path() / "other") + " " + q(a));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("not a ccsim run directory: scenario.yaml is"), std::string::npos) << r.err;
+  // A run whose telemetry cannot be read: its line says ERROR and where.
+  const fs::path bad = fakeRun(dir, "bad", "t_s,q1_deg\n0,one\n");
+  r = runCcsim("compare " + q(a) + " " + q(bad) + " --report " + q(dir.path() / "r.xml"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("ERROR telemetry.csv (" + (bad / "telemetry.csv").string() + ":2:3:"), std::string::npos)
+      << r.err;
+  EXPECT_NE(ccsim::test::readFile(dir.path() / "r.xml").find("<error type=\"unreadable\""), std::string::npos);
+}
+
+TEST(CompareCli, BadCommandLinesExitTwoAndUnwritableReportsFour) {
+  TempDir dir;
+  const fs::path a = fakeRun(dir, "a");
+  EXPECT_EQ(runCcsim("compare").exit_code, 2);
+  EXPECT_EQ(runCcsim("compare " + q(a)).exit_code, 2);
+  EXPECT_EQ(runCcsim("compare " + q(a) + " " + q(a) + " " + q(a)).exit_code, 2);
+  const auto unknown = runCcsim("compare " + q(a) + " " + q(a) + " --bogus");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown option '--bogus'"), std::string::npos);
+  const auto format = runCcsim("compare " + q(a) + " " + q(a) + " --report r.txt");
+  EXPECT_EQ(format.exit_code, 2);
+  EXPECT_NE(format.err.find("must end in .json (JSON) or .xml (JUnit XML)"), std::string::npos) << format.err;
+  EXPECT_EQ(runCcsim("compare " + q(a) + " " + q(a) + " --tolerances").exit_code, 2);
+  EXPECT_EQ(runCcsim("imgdiff a.png").exit_code, 2);
+  EXPECT_EQ(runCcsim("imgdiff a.png b.png --threshold 300").exit_code, 2);
+  EXPECT_EQ(runCcsim("imgdiff a.png b.png --max-fraction x").exit_code, 2);
+  for (const char* help : {"compare --help", "imgdiff --help"}) {
+    const auto h = runCcsim(help);
+    EXPECT_EQ(h.exit_code, 0);
+    EXPECT_NE(h.out.find("usage: ccsim"), std::string::npos) << help;
+  }
+  const auto unwritable = runCcsim("compare " + q(a) + " " + q(a) + " --report " + q(dir.path() / "no/such/r.json"));
+  EXPECT_EQ(unwritable.exit_code, 4) << unwritable.err;
+  EXPECT_NE(unwritable.err.find("cannot write the report"), std::string::npos) << unwritable.err;
+}
+
+TEST(Imgdiff, OnePixelIsWithinTheGoldenMetricAndABlockFailsWithDiffImages) {
+  TempDir dir;
+  ccsim::render::Image a;
+  a.width = 200;
+  a.height = 100;
+  a.rgba.assign(200u * 100u * 4u, 255);
+  for (std::size_t i = 0; i < a.rgba.size(); ++i)
+    if (i % 4 != 3) a.rgba[i] = static_cast<std::uint8_t>((i / 4) % 200);
+  ccsim::render::Image b = a;
+  b.rgba[(50 * 200 + 60) * 4] ^= 0xff;  // one pixel of 20000: 5e-5 of them, under 1e-4
+  const fs::path pa = dir.path() / "expected.png", pb = dir.path() / "actual.png", pc = dir.path() / "block.png";
+  ccsim::render::writePng(pa.string(), a);
+  ccsim::render::writePng(pb.string(), b);
+  auto r = runCcsim("imgdiff " + q(pa) + " " + q(pb));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(hasLineStartingWith(r.err, "PASS actual.png (200x100, 1 pixel over 12 (0.005 %, allowed 0.01 %)")) << r.err;
+  EXPECT_EQ(runCcsim("imgdiff " + q(pa) + " " + q(pb) + " --max-fraction 0").exit_code, 1);
+  for (int y = 10; y < 13; ++y)
+    for (int x = 10; x < 13; ++x) b.rgba[(static_cast<std::size_t>(y) * 200 + x) * 4 + 1] ^= 0xff;
+  ccsim::render::writePng(pc.string(), b);
+  r = runCcsim("imgdiff " + q(pa) + " " + q(pc) + " --diff-dir " + q(dir.path() / "d"));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(hasLineStartingWith(r.err, "FAIL block.png (200x100, 10 pixels over 12 (0.05 %, allowed 0.01 %)")) << r.err;
+  EXPECT_NE(r.err.find("box x 10..60, y 10..50"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir.path() / "d" / "block.diff.png"));
+  EXPECT_EQ(runCcsim("imgdiff " + q(pa) + " " + q(pc) + " --max-fraction 1e-3").exit_code, 0);
+  EXPECT_EQ(runCcsim("imgdiff " + q(pa) + " " + q(dir.path() / "none.png")).exit_code, 3);
+  const fs::path junk = dir.write("junk.png", "not a png");
+  EXPECT_EQ(runCcsim("imgdiff " + q(pa) + " " + q(junk)).exit_code, 3);
+}
+
+// docs/architecture.md: ccsim maps neither libpng nor FFmpeg (nor OSMesa); compare loads them from its module.
+TEST(CompareCli, TheExecutableLinksNoImageOrVideoLibrary) {
+  TempDir dir;
+  const auto out = dir.path() / "ldd.txt";
+  ASSERT_EQ(std::system(("ldd '" + std::string(CCSIM_EXE) + "' > " + q(out)).c_str()), 0);
+  const std::string ldd = ccsim::test::readFile(out);
+  for (const char* lib : {"libpng", "libavcodec", "libavformat", "libswscale", "libOSMesa", "libassimp"})
+    EXPECT_EQ(ldd.find(lib), std::string::npos) << lib << " in\n" << ldd;
+}
