@@ -2,7 +2,8 @@
 add_library(ccsim_scene STATIC
   src/scene_builder.cpp
   src/camera.cpp
-  src/plots.cpp)
+  src/plots.cpp
+  src/plot_svg.cpp)
 target_include_directories(ccsim_scene PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ccsim_scene PUBLIC ccsim_scenario ccsim_plant ccsim_render)
 ccsim_warnings(ccsim_scene)

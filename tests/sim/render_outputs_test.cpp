@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "ccsim/sim/camera.hpp"
+#include "ccsim/sim/plot_svg.hpp"
 #include "ccsim/sim/plots.hpp"
 
 namespace ccsim::sim {
@@ -158,6 +159,54 @@ TEST(Plots, LivePanelsKeepAOneRowSpike) {
     }
     previous_x = s.x;
   }
+}
+
+// Issue 11 §5: the figures as SVG, zoomed on a window, with plain titles. The SVG draws the panels' own series: the
+// points of a series inside the window, one polyline a finite run, labels escaped.
+TEST(Plots, FiguresAsSvgWithAWindowAndPlainTitles) {
+  const auto st = store({"t_s", "contact_force_N", "attitude_error_deg"}, 2000, [](double t) {
+    return std::vector<double>{t, (t > 9.5 && t < 9.6) ? 3.0 : 0.0, t < 5 ? NAN : 0.1 * t};
+  });
+  FigureOptions fo;
+  fo.window_s = {9.0, 11.0};
+  fo.paper_titles = false;
+  const auto figs = paperFigures(st, 1600, 1000, 24, fo);
+  EXPECT_EQ(figs[0].title.find("Fig"), std::string::npos) << figs[0].title;
+  const auto& force = figs[0].panels[0];
+  EXPECT_DOUBLE_EQ(force.x_min, 9.0);
+  EXPECT_DOUBLE_EQ(force.x_max, 11.0);
+  ASSERT_FALSE(force.series.empty());
+  for (const float x : force.series[0].x) {
+    EXPECT_GE(x, 9.0f - 1e-4f);
+    EXPECT_LE(x, 11.0f + 1e-4f);
+  }
+  EXPECT_EQ(*std::max_element(force.series[0].y.begin(), force.series[0].y.end()), 3.0f);
+  EXPECT_NE(paperFigures(st, 1600, 1000, 24)[0].title.find("Figs. 4/5"), std::string::npos);  // the default
+
+  render::PlotPanel p = force;
+  p.series[0].label = "a<b & c";
+  const std::string svg = plotsSvg({p}, 1600, 1000, 24, "Contact <force>");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("Contact &lt;force&gt;"), std::string::npos);
+  EXPECT_NE(svg.find("a&lt;b &amp; c"), std::string::npos);
+  EXPECT_NE(svg.find(">10.0<"), std::string::npos);  // an x tick inside the window
+  EXPECT_EQ(svg.find(">8.8<"), std::string::npos);   // none outside
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = svg.find(what); at != std::string::npos; at = svg.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<polyline"), p.series.size());
+  EXPECT_EQ(count("<svg"), count("</svg>"));
+  EXPECT_EQ(count("<g"), count("</g>"));
+  // A series broken by NaN (the attitude before 5 s) is one polyline a finite run.
+  render::PlotPanel att = paperFigures(st, 1600, 1000, 24)[1].panels[3];
+  ASSERT_EQ(att.series.size(), 1u);
+  att.series[0].y[att.series[0].y.size() / 2] = NAN;
+  const std::string svg2 = plotsSvg({att}, 800, 500, 16, "");
+  std::size_t lines = 0;
+  for (std::size_t at = svg2.find("<polyline"); at != std::string::npos; at = svg2.find("<polyline", at + 1)) ++lines;
+  EXPECT_EQ(lines, 2u);
 }
 
 // Issue 13 (memory): the store holds only the columns its plots read, so a long run holds 16 of fig5b's 53 columns.

@@ -359,6 +359,13 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
     }
   }
   s.outputs.fig8 = flag(out, "fig8");
+  s.outputs.plot_format = text(out, "plot_format");
+  s.outputs.plot_window_s = numbers(out, "plot_window_s");
+  if (!s.outputs.plot_window_s.empty() &&
+      (s.outputs.plot_window_s.size() != 2 || !(s.outputs.plot_window_s[0] < s.outputs.plot_window_s[1])))
+    errors.push_back(diagnostic(at(out, "plot_window_s").origin, "outputs.plot_window_s",
+                                "expected [t0, t1] with t0 < t1, or [] for the whole run"));
+  s.outputs.plot_paper_titles = text(out, "plot_titles") == "paper";
   s.outputs.log = flag(out, "log");
   s.outputs.log_ticks = flag(out, "log_ticks");
   s.outputs.fig8_times_s = numbers(out, "fig8_times_s");

@@ -409,6 +409,11 @@ Field buildSchema() {
               nonNegative()),
       boolean("plots", "write plots/: force.png (Figs. 4/5), errors.png (Fig. 6), torques.png (Fig. 7)", "true"),
       integers(vec("plot_size_px", "width and height of each plots/ PNG (px)", 2, "[1600, 1000]", between(64, 8192))),
+      choice("plot_format", "plots/ as PNG images, SVG vector files or both", "png", {"png", "svg", "both"}),
+      numbers("plot_window_s", "plots/ only from t0 to t1 (s): [t0, t1], e.g. the contact; empty: the whole run", "[]",
+              0, 2, nonNegative()),
+      choice("plot_titles", "the figures' titles: paper (\"Figs. 4/5: ...\", the paper's numbers) or plain", "paper",
+             {"paper", "plain"}),
       boolean("log", "write log.h5: the state at every frame time (render.fps, also with --no-render) and the "
               "telemetry, for `ccsim render` and analysis (docs/outputs.md)", "true"),
       boolean("log_ticks", "log.h5 also holds the state at every manipulator control tick (/ticks)", "false"),

@@ -17,6 +17,7 @@
 #include "ccsim/sim/plots.hpp"
 #include "ccsim/sim/scene_builder.hpp"
 #include "ccsim/version.hpp"
+#include "ccsim/sim/plot_svg.hpp"
 
 namespace ccsim::sim {
 namespace fs = std::filesystem;
@@ -51,6 +52,12 @@ std::array<float, 4> montagePalette(std::size_t i) {
                                                               {0.00f, 0.62f, 0.45f, 1}, {0.80f, 0.47f, 0.65f, 1},
                                                               {0.34f, 0.71f, 0.91f, 1}, {0.90f, 0.62f, 0.00f, 1}}};
   return kRuns[i % kRuns.size()];
+}
+
+void writeSvg(const fs::path& path, const std::string& text) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  const bool ok = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (f == nullptr || std::fclose(f) != 0 || !ok) throw render::OutputError("cannot write " + path.string());
 }
 
 std::string fmtTime(double t, int decimals = 2) {
@@ -289,12 +296,16 @@ struct Drawer {
     rc.width = w;
     rc.height = h;
     rc.font_size_px = std::clamp(std::round(static_cast<float>(std::min(w, static_cast<int>(h * 1.6))) / 64.0f), 11.0f, 48.0f);
-    std::optional<render::Renderer> plots;
-    start(plots, rc, data_dir);
-    for (const Figure& f : paperFigures(store, w, h, rc.font_size_px)) {
-      const render::Image& img = plots->renderPlots(f.panels, kPaperRgb, {f.title});
-      render::writePng((dir / "plots" / f.file).string(), img);
+    const FigureOptions fo{s.outputs.plot_window_s, s.outputs.plot_paper_titles};
+    const auto figures = paperFigures(store, w, h, rc.font_size_px, fo);
+    if (s.outputs.plot_format != "svg") {
+      std::optional<render::Renderer> plots;
+      start(plots, rc, data_dir);
+      for (const Figure& f : figures) render::writePng((dir / "plots" / f.file).string(), plots->renderPlots(f.panels, kPaperRgb, {f.title}));
     }
+    if (s.outputs.plot_format != "png")
+      for (const Figure& f : figures)
+        writeSvg(dir / "plots" / fs::path(f.file).replace_extension(".svg"), plotsSvg(f.panels, w, h, rc.font_size_px, f.title));
   }
 };
 

@@ -123,10 +123,13 @@ render::PlotPanel makePanel(const std::string& kind, const TelemetryStore& store
   std::size_t end = 0, begin = 0;
   if (t != nullptr) {
     end = static_cast<std::size_t>(std::upper_bound(t->begin(), t->end(), static_cast<float>(o.t_end_s)) - t->begin());
+    if (o.t_begin_s > -1e300)
+      begin = static_cast<std::size_t>(std::lower_bound(t->begin(), t->begin() + static_cast<long>(end),
+                                                        static_cast<float>(o.t_begin_s)) - t->begin());
     if (o.window_s > 0) {
       const float from = static_cast<float>(o.t_end_s - o.window_s);
-      begin = static_cast<std::size_t>(std::lower_bound(t->begin(), t->begin() + static_cast<long>(end), from) -
-                                       t->begin());
+      begin = std::max(begin, static_cast<std::size_t>(std::lower_bound(t->begin(), t->begin() + static_cast<long>(end), from) -
+                                                       t->begin()));
       p.x_min = std::max(0.0, o.t_end_s - o.window_s);  // the axis starts at 0 until the window is full
       p.x_max = p.x_min + o.window_s;
     }
@@ -189,7 +192,8 @@ render::PlotPanel makePanel(const std::string& kind, const TelemetryStore& store
   return p;
 }
 
-std::vector<Figure> paperFigures(const TelemetryStore& store, int width_px, int height_px, float font_px) {
+std::vector<Figure> paperFigures(const TelemetryStore& store, int width_px, int height_px, float font_px,
+                                 const FigureOptions& fo) {
   const float W = static_cast<float>(width_px), H = static_cast<float>(height_px);
   const float margin = std::round(font_px * 0.8f);
   const float header = std::round(font_px * 2.2f);
@@ -201,6 +205,10 @@ std::vector<Figure> paperFigures(const TelemetryStore& store, int width_px, int 
       PanelOptions o;
       o.theme = render::PlotTheme::Light;
       o.max_points = 2 * static_cast<std::size_t>(std::ceil(cw));  // two a pixel column: a bounded draw, extrema kept
+      if (fo.window_s.size() == 2) {
+        o.t_begin_s = fo.window_s[0];
+        o.t_end_s = fo.window_s[1];
+      }
       if (kinds.size() > 1) o.title_prefix = std::string("(") + static_cast<char>('a' + i) + ") ";
       render::PlotPanel p = makePanel(kinds[i], store, o);
       const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
@@ -208,18 +216,24 @@ std::vector<Figure> paperFigures(const TelemetryStore& store, int width_px, int 
       p.y_px = header + static_cast<float>(r) * (ch + margin);
       p.width_px = cw;
       p.height_px = ch;
+      if (fo.window_s.size() == 2) {
+        p.x_min = fo.window_s[0];
+        p.x_max = fo.window_s[1];
+      }
       f.panels.push_back(std::move(p));
     }
   };
   std::vector<Figure> figs(3);
   figs[0].file = "force.png";
-  figs[0].title = "Figs. 4/5: contact force (true, measured) and desired force f_d";
+  figs[0].title = fo.paper_titles ? "Figs. 4/5: contact force (true, measured) and desired force f_d"
+                                  : "Contact force (true, measured) and desired force f_d";
   layout(figs[0], {"force"}, 1);
   figs[1].file = "errors.png";
-  figs[1].title = "Fig. 6: end-effector pose errors (a-c) and spacecraft attitude error (d)";
+  figs[1].title = fo.paper_titles ? "Fig. 6: end-effector pose errors (a-c) and spacecraft attitude error (d)"
+                                  : "End-effector pose errors (a-c) and spacecraft attitude error (d)";
   layout(figs[1], {"ee_error_x", "ee_error_y", "ee_angle_error", "attitude_error"}, 2);
   figs[2].file = "torques.png";
-  figs[2].title = "Fig. 7: reaction-wheel and joint torques";
+  figs[2].title = fo.paper_titles ? "Fig. 7: reaction-wheel and joint torques" : "Reaction-wheel and joint torques";
   layout(figs[2], {"wheel_torques", "joint_torques"}, 1);
   return figs;
 }

@@ -35,6 +35,7 @@ class TelemetryStore {
 // ee_angle_error, attitude_error, joint_torques, wheel_torques. Throws std::invalid_argument otherwise.
 struct PanelOptions {
   double t_end_s = 1e300;     // only rows with t <= t_end_s (the live panels: the frame's time)
+  double t_begin_s = -1e300;  // only rows with t >= t_begin_s (a figure's time window)
   double window_s = 0;        // > 0: only the last window_s seconds, axis fixed to that span
   // > 1: rows are taken in buckets of `stride` at fixed row indices (0, stride, 2 stride, ...: the curve does not
   // flicker as it grows), each bucket giving its lowest and highest row in time order, so a one-row spike is drawn
@@ -61,7 +62,14 @@ struct Figure {
   std::string title;
   std::vector<render::PlotPanel> panels;
 };
-std::vector<Figure> paperFigures(const TelemetryStore& store, int width_px, int height_px, float font_px);
+// window_s: [] the whole run, or [t0, t1] (outputs.plot_window_s); paper_titles: "Figs. 4/5: ..." (the paper's
+// numbers) or plain titles (outputs.plot_titles).
+struct FigureOptions {
+  std::vector<double> window_s;
+  bool paper_titles = true;
+};
+std::vector<Figure> paperFigures(const TelemetryStore& store, int width_px, int height_px, float font_px,
+                                 const FigureOptions& options = {});
 
 // Times of Fig. 8's panels (a) initial position, (b) free-space motion, (c) contact:
 // from the `phase` column if logged (first contact at phase >= 0.5; (c) the middle of that first contact

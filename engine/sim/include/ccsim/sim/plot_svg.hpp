@@ -1,0 +1,15 @@
+#pragma once
+// The figures (plots/) as SVG: the same panels as the PNGs (render::PlotPanel, laid out by paperFigures), drawn
+// as vector paths for papers and slides (`outputs.plot_format: svg | both`). Part of the ccsim_frames module.
+#include <string>
+#include <vector>
+
+#include "ccsim/render/plot.hpp"
+
+namespace ccsim::sim {
+
+// A standalone SVG document of `panels` on a white page of width x height px, `title` at the top left.
+std::string plotsSvg(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
+                     const std::string& title);
+
+}  // namespace ccsim::sim
