@@ -82,8 +82,8 @@ TEST_F(Render, AWindowIsTheSameFramesAsTheWholeRun) {
 }
 
 TEST_F(Render, SlowMotionHasFourTimesTheFrames) {
-  const auto r = runCcsim("render " + path("run").string() + " --from 0.5 --to 1.0 --speed 0.25 --out " +
-                          path("slow").string());
+  const auto r = runCcsim("render " + path("run").string() + " --from 0.5 --to 1.0 --speed 0.25 --set "
+                          "outputs.snapshot_every_frames=10 --set outputs.snapshot_names=time --out " + path("slow").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string summary = readFile(path("slow") / "summary.json");
   // 0.5 s of run time at 10 fps, 0.25 run seconds a second: 20 frame steps, 21 frames.
@@ -91,6 +91,9 @@ TEST_F(Render, SlowMotionHasFourTimesTheFrames) {
   EXPECT_NE(summary.find("\"interpolated\": true"), std::string::npos) << summary;
   EXPECT_TRUE(fs::exists(path("slow") / "video.mp4"));
   EXPECT_NE(r.err.find("21 frames, some interpolated"), std::string::npos) << r.err;
+  // Snapshots named by their run time: every 10th film frame is every 0.25 run seconds.
+  for (const char* f : {"t_000.500s.png", "t_000.750s.png", "t_001.000s.png"})
+    EXPECT_TRUE(fs::exists(path("slow") / "snapshots" / f)) << f;
 }
 
 TEST_F(Render, KeysThatChangeTheRunAreRefused) {

@@ -359,6 +359,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
     }
   }
   s.outputs.fig8 = flag(out, "fig8");
+  s.outputs.snapshot_names = text(out, "snapshot_names");
   s.outputs.plot_format = text(out, "plot_format");
   s.outputs.plot_window_s = numbers(out, "plot_window_s");
   if (!s.outputs.plot_window_s.empty() &&

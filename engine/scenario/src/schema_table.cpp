@@ -409,6 +409,9 @@ Field buildSchema() {
               nonNegative()),
       boolean("plots", "write plots/: force.png (Figs. 4/5), errors.png (Fig. 6), torques.png (Fig. 7)", "true"),
       integers(vec("plot_size_px", "width and height of each plots/ PNG (px)", 2, "[1600, 1000]", between(64, 8192))),
+      choice("snapshot_names", "snapshot file names: frame (frame_NNNNNN.png, the frame number) or time "
+             "(t_SSS.sss.png, the frame's run time in seconds: names that survive another fps or a slow-motion "
+             "`ccsim render`)", "frame", {"frame", "time"}),
       choice("plot_format", "plots/ as PNG images, SVG vector files or both", "png", {"png", "svg", "both"}),
       numbers("plot_window_s", "plots/ only from t0 to t1 (s): [t0, t1], e.g. the contact; empty: the whole run", "[]",
               0, 2, nonNegative()),

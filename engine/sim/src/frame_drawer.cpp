@@ -60,6 +60,19 @@ void writeSvg(const fs::path& path, const std::string& text) {
   if (f == nullptr || std::fclose(f) != 0 || !ok) throw render::OutputError("cannot write " + path.string());
 }
 
+// snapshots/frame_NNNNNN.png (outputs.snapshot_names: frame), or t_SSS.sss.png with the frame's time, zero-padded to
+// three integer digits and with at least 3 decimals (time), so that names sort by time and tell frames apart.
+std::string snapshotName(const scenario::Scenario& s, long k, double t_s, int decimals) {
+  char name[64];
+  if (s.outputs.snapshot_names == "time") {
+    const int d = std::max(3, decimals);
+    std::snprintf(name, sizeof name, "t_%0*.*fs.png", d + 4, d, t_s);
+  } else {
+    std::snprintf(name, sizeof name, "frame_%06ld.png", k);
+  }
+  return name;
+}
+
 std::string fmtTime(double t, int decimals = 2) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "t = %*.*f s", decimals + 4, decimals, t);
@@ -78,6 +91,7 @@ struct FrameJob {
   long k = 0;
   render::SceneSnapshot scene;
   bool snapshot = false;
+  std::string snapshot_name;  // its file name under snapshots/
 };
 
 struct Drawer {
@@ -107,9 +121,7 @@ struct Drawer {
   void draw(const FrameJob& job) {
     const render::Image& img = renderer->render(job.scene);
     if (job.snapshot) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%06ld.png", job.k);
-      render::writePng((dir / "snapshots" / name).string(), img);
+      render::writePng((dir / "snapshots" / job.snapshot_name).string(), img);
     }
     if (video) video->addFrame(img);
   }
@@ -371,7 +383,8 @@ void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& 
   const auto& s = m.s;
   render::SceneSnapshot scene = m.scene(st, info);
   const bool every = s.outputs.snapshot_every_frames > 0 && k % s.outputs.snapshot_every_frames == 0;
-  m.enqueue(FrameJob{k, std::move(scene), every || m.snapshot_frames.count(k) > 0});
+  const bool snapshot = every || m.snapshot_frames.count(k) > 0;
+  m.enqueue(FrameJob{k, std::move(scene), snapshot, snapshot ? snapshotName(s, k, st.t_s, info.time_decimals) : ""});
 }
 
 void DrawerBackend::pass(const plant::PlantState& st) {
@@ -486,9 +499,8 @@ void drawMontage(const MontageJob& job) {
     }
     if (video) video->addFrame(canvas);
     if (film.outputs.snapshot_every_frames > 0 && j % static_cast<std::size_t>(film.outputs.snapshot_every_frames) == 0) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%06zu.png", j);
-      render::writePng((job.dir / "snapshots" / name).string(), canvas);
+      render::writePng((job.dir / "snapshots" / snapshotName(film, static_cast<long>(j), job.tiles.front().states[j].t_s, 2)).string(),
+                       canvas);
     }
   }
   if (video) video->finish();

@@ -275,6 +275,7 @@ struct Outputs {
   std::vector<double> fig8_times_s;       // empty or 3: the panels' times; empty: from the run's phases
   bool plots = true;
   std::array<int, 2> plot_size_px{1600, 1000};
+  std::string snapshot_names = "frame";  // frame: frame_NNNNNN.png; time: t_SSS.sss.png
   std::string plot_format = "png";  // png, svg, both
   std::vector<double> plot_window_s;  // [] or [t0, t1]
   bool plot_paper_titles = true;     // outputs.plot_titles: paper
