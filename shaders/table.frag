@@ -13,6 +13,7 @@ uniform vec3 u_lit_rgb;          // colour * (ambient + diffuse * light)
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;    // 1 / shadow map size
 uniform float u_grid_m;          // grid line spacing in the xy plane
+uniform float u_grid_strength;   // how much a grid line darkens the table (0: no grid)
 
 out vec4 frag_color;
 
@@ -35,6 +36,6 @@ void main() {
   // Anti-aliased lines one pixel wide: distance to the nearest grid line in screen-space units.
   vec2 cell = v_position_w.xy / u_grid_m;
   vec2 dist = abs(fract(cell - 0.5) - 0.5) / max(fwidth(cell), vec2(1e-6));
-  rgb *= 1.0 - 0.18 * (1.0 - clamp(min(dist.x, dist.y), 0.0, 1.0));
+  rgb *= 1.0 - u_grid_strength * (1.0 - clamp(min(dist.x, dist.y), 0.0, 1.0));
   frag_color = vec4(rgb, 1.0);
 }

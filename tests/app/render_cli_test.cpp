@@ -6,6 +6,7 @@
 #include <fstream>
 #include <regex>
 
+#include "ccsim/render/image_io.hpp"
 #include "run_ccsim.hpp"
 #include "test_support.hpp"
 
@@ -155,6 +156,21 @@ TEST_F(Render, AMontageFilmsRunsSideBySideOnOneClock) {
   EXPECT_EQ(runCcsim("montage " + path("run").string() + " " + path("nothing").string() + " --out " +
                      path("refused").string()).exit_code, 3);
   EXPECT_FALSE(fs::exists(path("refused")));
+}
+
+// render.theme: publication: a light table and page instead of the presentation's grey table on a dark background
+// (the frame's bottom-right corner, on the lit table away from bodies and captions: 0.90 reflectance against 0.50).
+TEST_F(Render, ThePublicationThemeIsLight) {
+  const auto r = runCcsim("render " + path("run").string() + " --quiet --set render.theme=publication --set "
+                          "outputs.video=false --set outputs.plots=false --set outputs.fig8=false --out " + path("pub").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto pub = render::readPng((path("pub") / "snapshots/frame_000005.png").string());
+  const auto dark = render::readPng((path("run") / "snapshots/frame_000005.png").string());
+  auto corner = [](const render::Image& im) {  // bottom-right pixel, red channel
+    return im.rgba[(static_cast<std::size_t>(im.height - 1) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(im.width - 1)) * 4];
+  };
+  EXPECT_GT(corner(pub), 200) << "publication";
+  EXPECT_LT(corner(dark), 140) << "presentation";
 }
 
 }  // namespace

@@ -29,7 +29,6 @@ constexpr double kTableGap_m = 0.002;  // table sits this far below the lowest b
 const Vec3 kToLight = detail::normalized({-0.45, 0.55, 1.0});  // key light from upper left, in front
 constexpr std::array<float, 3> kLightRgb{0.85f, 0.84f, 0.80f};
 constexpr std::array<float, 3> kAmbientRgb{0.30f, 0.31f, 0.34f};
-constexpr std::array<float, 4> kTableRgba{0.50f, 0.52f, 0.55f, 1.0f};
 constexpr float kTableGrid_m = 0.25f;
 
 std::string glString(GLenum name) {
@@ -94,7 +93,8 @@ struct Renderer::Impl {
         shininess, shadow_map, shadow_texel, shadow_offset;
   } su{};
   struct TableUniforms {
-    GLint model, normal_matrix, view_proj, light_view_proj, unlit_rgb, lit_rgb, shadow_map, shadow_texel, grid;
+    GLint model, normal_matrix, view_proj, light_view_proj, unlit_rgb, lit_rgb, shadow_map, shadow_texel, grid,
+        grid_strength;
   };
   std::array<TableUniforms, 2> tu{};
   GLint shadow_mvp = -1;
@@ -358,7 +358,8 @@ void Renderer::Impl::loadShaders() {
                                            i == 0 ? "#define SHADOW_TAPS 1\n" : "#define SHADOW_TAPS 4\n");
     tu[i] = {t.uniform("u_model"),     t.uniform("u_normal_matrix"), t.uniform("u_view_proj"),
              t.uniform("u_light_view_proj"), t.uniform("u_unlit_rgb"), t.uniform("u_lit_rgb"),
-             t.uniform("u_shadow_map"), t.uniform("u_shadow_texel"), t.uniform("u_grid_m")};
+             t.uniform("u_shadow_map"), t.uniform("u_shadow_texel"), t.uniform("u_grid_m"),
+             t.uniform("u_grid_strength")};
   }
   shadow_mvp = shadow_prog->uniform("u_light_mvp");
   line_view_proj = line_prog->uniform("u_view_proj");
@@ -596,8 +597,9 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
     const float diffuse = eye[2] >= table_z_m ? static_cast<float>(std::max(kToLight[2], 0.0)) : 0.0f;
     std::array<float, 3> unlit{}, lit{};
     for (int c = 0; c < 3; ++c) {
-      unlit[c] = kTableRgba[c] * kAmbientRgb[c];
-      lit[c] = kTableRgba[c] * (kAmbientRgb[c] + diffuse * kLightRgb[c]);
+      lit[c] = config.table_rgb[c] * (kAmbientRgb[c] + diffuse * kLightRgb[c]);
+      unlit[c] = config.table_rgb[c] * kAmbientRgb[c];
+      if (config.table_shadow_strength < 1.0f) unlit[c] = lit[c] + config.table_shadow_strength * (unlit[c] - lit[c]);
     }
     glUseProgram(table_progs[variant]->id());
     glUniformMatrix4fv(t.view_proj, 1, GL_FALSE, view_proj_f.data());
@@ -609,6 +611,7 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
     glUniform1i(t.shadow_map, 0);
     glUniform1f(t.shadow_texel, 1.0f / static_cast<float>(kShadowMapSize));
     glUniform1f(t.grid, kTableGrid_m);
+    glUniform1f(t.grid_strength, config.grid_strength);
     quad->draw();
     glUseProgram(scene_prog->id());
   }

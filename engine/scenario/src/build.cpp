@@ -330,6 +330,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
     s.render.camera.keyframes.push_back(kf);
   }
   s.render.caption = flag(render, "caption");
+  s.render.theme = text(render, "theme");
   s.render.ee_path = flag(render, "ee_path");
   for (const auto& p : at(render, "panels").items) {
     const auto r = numbers(p, "rect");

@@ -380,6 +380,9 @@ Field buildSchema() {
         optional(path("target", "the target's mesh; default: a box", "")),
       }),
       boolean("caption", "draw the caption (time, phase, controller) top-left", "true"),
+      choice("theme", "presentation: dark background, grid, full shadows, version in the caption; publication: light "
+             "background and panels, a faint grid, soft shadows, no version, text scaled with the frame height "
+             "(render.font_size_px at 720 px)", "presentation", {"presentation", "publication"}),
       boolean("ee_path", "draw the end effector's path so far in every frame", "true"),
       list("panels", "live plot panels drawn over the frames (none by default)", 0, 16, {
         choice("plot", "what the panel shows: force (true, measured, f_d; Fig. 4/5), ee_error (x and y; Fig. 6 a-b), "

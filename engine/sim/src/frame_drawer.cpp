@@ -149,6 +149,13 @@ struct Drawer {
     rc.mesh_dir = (data_dir / "assets" / "meshes").string();
     rc.font_path = sc.render.font_path;
     rc.font_size_px = static_cast<float>(sc.render.font_size_px);
+    if (sc.render.theme == "publication") {  // a frame that goes on a slide or into a paper as it is
+      rc.background_rgb = {0.97f, 0.97f, 0.98f};
+      rc.table_rgb = {0.90f, 0.91f, 0.92f};
+      rc.grid_strength = 0.05f;
+      rc.table_shadow_strength = 0.35f;
+      rc.font_size_px = std::max(10.0f, std::round(static_cast<float>(sc.render.font_size_px * sc.render.height / 720.0)));
+    }
     for (const auto* m : {&sc.render.base_mesh, &sc.render.target_mesh})
       if (frames && !m->path.empty()) rc.preload_meshes.emplace_back(m->where, m->path);
     return rc;
@@ -196,6 +203,7 @@ struct Drawer {
       o.t_end_s = t_s;
       o.window_s = spec.window_s;
       o.stride = live_stride;
+      if (s.render.theme == "publication") o.theme = render::PlotTheme::Light;
       render::PlotPanel p = makePanel(spec.plot, store, o);
       p.x_px = std::round(static_cast<float>(spec.rect[0]) * W);
       p.y_px = std::round(static_cast<float>(spec.rect[1]) * H);
@@ -364,13 +372,14 @@ render::SceneSnapshot Drawer::scene(const plant::PlantState& st, const FrameInfo
   if (s.outputs.fig8) states.push_back(st);
   std::vector<std::string> caption;
   if (s.render.caption)
-    caption = {title.empty() ? std::string("ccsim ") + kVersion + "  |  " + s.name : title,
+    caption = {!title.empty() ? title : s.render.theme == "publication" ? s.name : std::string("ccsim ") + kVersion + "  |  " + s.name,
                fmtTime(st.t_s, info.time_decimals), "controller: " + info.controller, "phase: " + phaseText(info)};
   render::SceneSnapshot scene = buildScene(s, st, std::move(caption));
   if (s.render.ee_path && ee_path.size() >= 2) {
     render::ScenePolyline path;
     path.points_m = ee_path;
-    path.color_rgba = kPathRgba;
+    // On the publication theme's light table the presentation's yellow is too faint: a dark amber.
+    path.color_rgba = s.render.theme == "publication" ? std::array<float, 4>{0.80f, 0.45f, 0.00f, 0.95f} : kPathRgba;
     path.width_px = 2.5f;
     scene.polylines.push_back(std::move(path));
   }

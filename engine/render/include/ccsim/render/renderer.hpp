@@ -33,6 +33,11 @@ struct RendererConfig {
   std::vector<std::pair<std::string, std::string>> preload_meshes;
   float font_size_px = 16.0f;
   std::array<float, 3> background_rgb{0.06f, 0.07f, 0.10f};
+  // The table under the bodies: its colour, how dark its grid lines are (0: none), and how dark a shadow on it is
+  // (1: the light fully blocked, lit by the ambient term only; less: softer).
+  std::array<float, 3> table_rgb{0.50f, 0.52f, 0.55f};
+  float grid_strength = 0.18f;
+  float table_shadow_strength = 1.0f;
   bool profile_stages = false;     // glFinish between stages so stageTimes() is meaningful (benchmarks only)
 };
 

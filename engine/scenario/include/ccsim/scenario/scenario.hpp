@@ -259,6 +259,7 @@ struct Render {
   double font_size_px = 18;
   CameraSpec camera;
   bool caption = true;
+  std::string theme = "presentation";  // presentation | publication
   bool ee_path = true;
   std::vector<PlotPanelSpec> panels;
 };
