@@ -57,6 +57,7 @@ add_subdirectory(engine/render)
 add_subdirectory(engine/log)
 add_subdirectory(engine/compare)
 add_subdirectory(engine/sim)
+add_subdirectory(engine/campaign)
 add_subdirectory(app)
 
 if(CCSIM_BUILD_TESTS)

@@ -21,6 +21,7 @@
 #include "ccsim/version.hpp"
 #include "commands.hpp"
 #include "render_command.hpp"
+#include "sweep_commands.hpp"
 
 namespace {
 
@@ -42,6 +43,9 @@ commands:
   compare REF NEW    compare two run directories within tolerances (telemetry, summary, images, video)
   imgdiff EXPECTED.png ACTUAL.png
                      compare two images with the golden-image metric
+  sweep CAMPAIGN     run a Monte-Carlo campaign of dispersed runs (docs/campaigns.md)
+  sweep-merge OUT DIR...
+                     merge the shard directories of a campaign
 
 options:
   --help, -h         show help (also: ccsim <command> --help)
@@ -292,6 +296,8 @@ int dispatch(int argc, char** argv) {
   if (cmd == "montage") return cmdMontage(argc, argv);
   if (cmd == "compare") return cmdCompare(argc, argv);
   if (cmd == "imgdiff") return cmdImgdiff(argc, argv);
+  if (cmd == "sweep") return cmdSweep(argc, argv);
+  if (cmd == "sweep-merge") return cmdSweepMerge(argc, argv);
   if (cmd == "schema") {
     if (argc > 2 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0)) {
       std::fputs(kSchemaHelp, stdout);

@@ -1,0 +1,55 @@
+#pragma once
+// A campaign file (docs/campaigns.md): a base scenario, a number of runs, a campaign seed, dispersions on scenario
+// keys and success criteria over summary.json. Loaded and validated like a scenario: every problem is reported as
+// file:line:col: key.path: what is wrong, and nothing is run or created when there is one.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ccsim/campaign/criteria.hpp"
+#include "ccsim/campaign/sampling.hpp"
+#include "ccsim/scenario/tree.hpp"
+
+namespace ccsim::campaign {
+
+struct Dispersion {
+  std::string key;            // scenario key path ("system.target.mass_kg", "system.arm.links.1.mass_kg")
+  Distribution dist;
+  scenario::Origin origin;    // where the dispersion is written
+  double base_value = 0;      // the base scenario's value (NaN when it is not a number)
+};
+
+struct Campaign {
+  std::string file;            // the campaign file, absolute
+  std::string name;            // its stem
+  std::string base_path;       // the base scenario, absolute
+  long runs = 0;
+  std::uint64_t seed = 0;
+  std::vector<Dispersion> dispersions;
+  std::vector<Criterion> criteria;
+  std::vector<scenario::Origin> criteria_origins;
+  int keep_worst = 3;                  // runs kept whole per criterion (docs/campaigns.md, "Outputs")
+  std::vector<std::string> plots;      // metrics with a histogram and a CDF
+  std::string composed;                // the campaign as composed: defaults filled in, base absolute (YAML)
+  std::string base_file_hash;          // FNV-1a 64 of the base scenario file's bytes
+  std::string base_effective_hash;     // FNV-1a 64 of the base's effective scenario (extends and defaults applied)
+  std::string base_effective_yaml;     // that effective scenario
+  scenario::Node base_effective;       // the base, validated, defaults filled in
+};
+
+// Reads and validates a campaign file, its base scenario and the reach of every dispersion (the key exists in the
+// schema and in the base, is numeric, the distribution's support is inside the key's range). Throws
+// scenario::ScenarioError with every problem.
+Campaign loadCampaign(const std::string& path);
+
+struct RunInputs {
+  std::vector<std::string> values;  // one per dispersion, as written into the scenario
+  std::string seed;                 // the run's simulation.seed
+  std::string yaml;                 // the run's effective scenario (what `ccsim run` reads)
+};
+
+// Run k's effective scenario: the base with every dispersed key set to its draw for (campaign seed, k), validated
+// again (schema and cross-key checks). Throws scenario::ScenarioError naming the run.
+RunInputs runInputs(const Campaign& c, long k);
+
+}  // namespace ccsim::campaign

@@ -1,0 +1,212 @@
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "ccsim/campaign/campaign.hpp"
+#include "ccsim/campaign/results.hpp"
+#include "ccsim/campaign/stats.hpp"
+#include "ccsim/campaign/sweep.hpp"
+#include "ccsim/sim/output_dir.hpp"
+
+namespace ccsim::campaign {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + p.string());
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void linkTree(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const auto& e : fs::directory_iterator(from)) {
+    if (!e.is_regular_file()) continue;
+    std::error_code ec;
+    fs::create_hard_link(e.path(), to / e.path().filename(), ec);
+    if (ec) fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
+  }
+}
+
+// A shell word in single quotes.
+std::string sh(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+int sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bool force, bool quiet) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (shards.empty()) {
+    std::fprintf(stderr, "ccsim: sweep-merge needs at least one shard directory\n");
+    return kUsage;
+  }
+  // Every shard: a complete campaign directory of the same campaign; together, every run exactly once.
+  std::string composed, file;
+  std::map<long, fs::path> owner;
+  double shard_wall = 0;
+  for (const auto& s : shards) {
+    if (!isCampaignDir(s) || !fs::is_regular_file(s / "campaign.json")) {
+      std::fprintf(stderr, "ccsim: %s is not a complete campaign directory (campaign.yaml, state.json, campaign.json)\n",
+                   s.c_str());
+      return kInvalid;
+    }
+    const Json state = parseJson(readText(s / "state.json"));
+    if (!state.find("complete") || !state.find("complete")->asBool()) {
+      std::fprintf(stderr, "ccsim: %s is an incomplete campaign (continue it with --resume first)\n", s.c_str());
+      return kInvalid;
+    }
+    const std::string text = readText(s / "campaign.yaml");
+    const Json cj = parseJson(readText(s / "campaign.json"));
+    if (composed.empty()) {
+      composed = text;
+      file = cj.find("campaign")->find("file")->asString();
+    } else if (text != composed) {
+      std::fprintf(stderr, "ccsim: %s is a shard of another campaign than %s (campaign.yaml differs)\n", s.c_str(),
+                   shards.front().c_str());
+      return kInvalid;
+    }
+    if (const Json* ex = cj.find("execution"); ex && ex->find("wall_s")) shard_wall += ex->find("wall_s")->asNumber();
+    for (const auto& e : fs::directory_iterator(s / "runs")) {
+      const std::string name = e.path().filename().string();
+      if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+      const long k = std::stol(name);
+      if (owner.count(k) != 0) {
+        std::fprintf(stderr, "ccsim: run %ld is in both %s and %s\n", k, owner[k].c_str(), s.c_str());
+        return kInvalid;
+      }
+      owner[k] = s;
+    }
+  }
+  Campaign c;
+  try {
+    c = loadCampaign(file);
+  } catch (const scenario::ScenarioError& e) {
+    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
+    std::fprintf(stderr, "ccsim: the shards' campaign file %s is not valid now\n", file.c_str());
+    return kInvalid;
+  }
+  if (c.composed != composed) {
+    std::fprintf(stderr, "ccsim: the campaign file %s changed since the shards ran (its composition differs)\n",
+                 file.c_str());
+    return kInvalid;
+  }
+  for (long k = 0; k < c.runs; ++k) {
+    if (owner.count(k) == 0) {
+      std::fprintf(stderr, "ccsim: no shard holds run %ld (of 0..%ld): a shard is missing\n", k, c.runs - 1);
+      return kInvalid;
+    }
+  }
+  try {
+    std::error_code ec;
+    if (fs::symlink_status(out_path, ec).type() != fs::file_type::not_found && force && !isCampaignDir(out_path))
+      throw sim::OutputDirError("output path " + out_path.string() +
+                                " is not a campaign directory: --force replaces only one a ccsim sweep wrote");
+    sim::StagedOutputDir out(out_path, force, sim::Replace::kAnyDirectory);
+    std::vector<RunRecord> recs;
+    for (const auto& [k, s] : owner) {
+      auto r = readRunRecord(c, s, k);
+      if (!r) throw std::runtime_error("run " + std::to_string(k) + " of " + s.string() + " has no run.json");
+      linkTree(runDir(s, k), runDir(out.staging(), k));
+      recs.push_back(*r);
+    }
+    fs::copy_file(shards.front() / "campaign.yaml", out.staging() / "campaign.yaml");
+    fs::copy_file(shards.front() / "base.yaml", out.staging() / "base.yaml");
+    Execution ex;
+    Json from = Json::array();
+    for (const auto& s : shards) from.push(Json::string(fs::absolute(s).lexically_normal().string()));
+    ex.info.set("merged_from", from);
+    ex.info.set("shards_wall_s_sum", Json::number(shard_wall));
+    ex.info.set("merge_wall_s",
+                Json::number(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
+    writeResults(c, out.staging(), recs, "all", ex);
+    Json state = Json::object();
+    state.set("campaign_fnv1a64", Json::string(hex64(fnv1a64(c.composed))));
+    state.set("selection", Json::string("all"));
+    state.set("complete", Json::boolean(true));
+    writeFileAtomic(out.staging() / "state.json", state.dump());
+    out.commit();
+    long passed = 0;
+    for (const auto& r : recs) passed += r.passed;
+    if (!quiet)
+      std::fprintf(stderr, "ccsim: merged %zu shards, %zu runs, %ld passed; wrote %s\n", shards.size(), recs.size(),
+                   passed, out_path.c_str());
+  } catch (const sim::OutputDirError& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kOutputDir;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kRuntime;
+  }
+  return kOk;
+}
+
+int emitSlurm(const SweepOptions& o, int shards) {
+  Campaign c;
+  try {
+    c = loadCampaign(o.campaign);
+  } catch (const scenario::ScenarioError& e) {
+    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
+    std::fprintf(stderr, "ccsim: invalid campaign (%zu problem%s)\n", e.messages().size(),
+                 e.messages().size() == 1 ? "" : "s");
+    return kInvalid;
+  }
+  const fs::path final_dir = o.out.empty() ? fs::path("out") / (c.name + "-slurm") : o.out;
+  const std::string root = fs::absolute(final_dir).lexically_normal().string();
+  std::error_code ec;
+  const std::string exe = fs::read_symlink(o.exe, ec).string();
+  const std::string ccsim = ec ? o.exe : exe;
+  const std::string camp = c.file;
+  const int jobs = std::max(1, o.jobs);
+  try {
+    sim::StagedOutputDir out(final_dir, o.force, sim::Replace::kAnyDirectory);
+    const std::string n = std::to_string(shards);
+    std::string a = "#!/bin/bash\n# ccsim sweep as a Slurm array job: one array task per shard (docs/campaigns.md, \"Slurm\").\n";
+    a += "#SBATCH --job-name=ccsim-" + c.name + "\n#SBATCH --array=0-" + std::to_string(shards - 1) + "\n";
+    a += "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=" + std::to_string(jobs) + "\n";
+    a += "#SBATCH --output=" + root + "/logs/shard-%a.log\n";
+    a += "set -euo pipefail\n";
+    a += "exec " + sh(ccsim) + " sweep " + sh(camp) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --jobs \"${SLURM_CPUS_PER_TASK:-" +
+         std::to_string(jobs) + "}\" --out " + sh(root + "/shards/") + "\"${SLURM_ARRAY_TASK_ID}\" --force --quiet\n";
+    std::string m = "#!/bin/bash\n# Merges the shards once every array task succeeded (submitted with --dependency=afterok).\n";
+    m += "#SBATCH --job-name=ccsim-" + c.name + "-merge\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n";
+    m += "#SBATCH --output=" + root + "/logs/merge.log\nset -euo pipefail\n";
+    m += "exec " + sh(ccsim) + " sweep-merge " + sh(root + "/merged") + " --force";
+    for (int i = 0; i < shards; ++i) m += " " + sh(root + "/shards/" + std::to_string(i));
+    m += "\n";
+    std::string s = "#!/bin/bash\n# Submits the array and the merge after it; prints both job ids.\nset -euo pipefail\n";
+    s += "cd " + sh(root) + "\nmkdir -p logs shards\n";
+    s += "array=$(sbatch --parsable sweep.sbatch)\narray=${array%%;*}\n";
+    s += "merge=$(sbatch --parsable --dependency=afterok:${array} merge.sbatch)\nmerge=${merge%%;*}\n";
+    s += "echo \"array job ${array}, merge job ${merge}; the result: " + root + "/merged\"\n";
+    writeFileAtomic(out.staging() / "sweep.sbatch", a);
+    writeFileAtomic(out.staging() / "merge.sbatch", m);
+    writeFileAtomic(out.staging() / "submit.sh", s);
+    for (const char* f : {"sweep.sbatch", "merge.sbatch", "submit.sh"})
+      ::chmod((out.staging() / f).c_str(), 0755);
+    fs::create_directories(out.staging() / "logs");
+    fs::create_directories(out.staging() / "shards");
+    out.commit();
+    if (!o.quiet)
+      std::fprintf(stderr, "ccsim: wrote %s/{sweep.sbatch,merge.sbatch,submit.sh}: %d shards of %ld runs; submit with %s/submit.sh\n",
+                   final_dir.c_str(), shards, c.runs, final_dir.c_str());
+  } catch (const sim::OutputDirError& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kOutputDir;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kRuntime;
+  }
+  return kOk;
+}
+
+}  // namespace ccsim::campaign

@@ -1,0 +1,287 @@
+#include "ccsim/campaign/sweep.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "ccsim/campaign/campaign.hpp"
+#include "ccsim/campaign/pool.hpp"
+#include "ccsim/campaign/results.hpp"
+#include "ccsim/campaign/stats.hpp"
+#include "ccsim/sim/output_dir.hpp"
+
+namespace ccsim::campaign {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string lastLine(const std::string& text) {
+  std::string line, last;
+  std::istringstream in(text);
+  while (std::getline(in, line)) {
+    if (const auto cr = line.rfind('\r'); cr != std::string::npos) line = line.substr(cr + 1);
+    if (line.find_first_not_of(" \t") != std::string::npos) last = line;
+  }
+  return last;
+}
+
+std::string duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  char buf[32];
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, t / 60 % 60);
+  else if (t >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", t);
+  return buf;
+}
+
+// Hard-links (or copies) the files of a recorded run into the staging directory.
+void carryRun(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const auto& e : fs::directory_iterator(from)) {
+    if (!e.is_regular_file()) continue;
+    std::error_code ec;
+    fs::create_hard_link(e.path(), to / e.path().filename(), ec);
+    if (ec) fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
+  }
+}
+
+std::string stateJson(const Campaign& c, const std::string& selection, bool complete) {
+  Json j = Json::object();
+  j.set("campaign_fnv1a64", Json::string(hex64(fnv1a64(c.composed))));
+  j.set("selection", Json::string(selection));
+  j.set("complete", Json::boolean(complete));
+  return j.dump();
+}
+
+}  // namespace
+
+bool isCampaignDir(const fs::path& dir) {
+  std::error_code ec;
+  return fs::symlink_status(dir, ec).type() == fs::file_type::directory &&
+         fs::is_regular_file(dir / "campaign.yaml", ec) && fs::is_regular_file(dir / "state.json", ec);
+}
+
+int sweep(const SweepOptions& o) {
+  Campaign c;
+  try {
+    c = loadCampaign(o.campaign);
+  } catch (const scenario::ScenarioError& e) {
+    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
+    std::fprintf(stderr, "ccsim: invalid campaign (%zu problem%s)\n", e.messages().size(),
+                 e.messages().size() == 1 ? "" : "s");
+    return kInvalid;
+  }
+  std::vector<long> selected;
+  std::string selection = "all";
+  if (o.only >= 0) {
+    if (o.only >= c.runs) {
+      std::fprintf(stderr, "ccsim: --only %ld: the campaign has runs 0 to %ld\n", o.only, c.runs - 1);
+      return kUsage;
+    }
+    selected.push_back(o.only);
+    selection = "only " + std::to_string(o.only);
+  } else {
+    for (long k = o.shard; k < c.runs; k += o.shards) selected.push_back(k);
+    if (o.shards > 1) selection = "shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards);
+  }
+  // Every run's scenario, checked before anything starts.
+  std::map<long, RunInputs> inputs;
+  try {
+    for (const long k : selected) inputs[k] = runInputs(c, k);
+  } catch (const scenario::ScenarioError& e) {
+    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
+    std::fprintf(stderr, "ccsim: invalid campaign: a run's scenario is invalid (%zu problem%s)\n", e.messages().size(),
+                 e.messages().size() == 1 ? "" : "s");
+    return kInvalid;
+  }
+  fs::path final_dir = o.out;
+  if (final_dir.empty()) {
+    std::string name = c.name;
+    if (o.only >= 0) name += "-run-" + std::to_string(o.only);
+    else if (o.shards > 1) name += "-shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards);
+    final_dir = fs::path("out") / name;
+  }
+  std::error_code ec;
+  const bool exists = fs::symlink_status(final_dir, ec).type() != fs::file_type::not_found;
+  std::map<long, RunRecord> records;
+  std::unique_ptr<sim::StagedOutputDir> out;
+  try {
+    if (o.resume) {
+      if (!isCampaignDir(final_dir))
+        throw sim::OutputDirError("--resume: " + final_dir.string() + " is not a campaign directory (campaign.yaml, state.json)");
+      if (readText(final_dir / "campaign.yaml") != c.composed)
+        throw sim::OutputDirError("--resume: " + final_dir.string() + " holds another campaign (its campaign.yaml differs from " +
+                                  o.campaign + " as composed now)");
+      const Json state = parseJson(readText(final_dir / "state.json"));
+      if (state.find("selection") == nullptr || state.find("selection")->asString() != selection)
+        throw sim::OutputDirError("--resume: " + final_dir.string() + " ran the selection '" +
+                                  (state.find("selection") ? state.find("selection")->asString() : "?") + "', not '" + selection + "'");
+      out = std::make_unique<sim::StagedOutputDir>(final_dir, true, sim::Replace::kAnyDirectory);
+      for (const long k : selected) {
+        if (auto r = readRunRecord(c, final_dir, k)) {
+          carryRun(runDir(final_dir, k), runDir(out->staging(), k));
+          records[k] = *r;
+        }
+      }
+    } else {
+      if (exists && o.force && !isCampaignDir(final_dir))
+        throw sim::OutputDirError("output path " + final_dir.string() +
+                                  " is not a campaign directory: --force replaces only one a ccsim sweep wrote");
+      out = std::make_unique<sim::StagedOutputDir>(final_dir, o.force, sim::Replace::kAnyDirectory);
+    }
+  } catch (const sim::OutputDirError& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kOutputDir;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kOutputDir;
+  }
+  const fs::path dir = out->staging();
+  writeFileAtomic(dir / "campaign.yaml", c.composed);
+  writeFileAtomic(dir / "base.yaml", c.base_effective_yaml);
+  writeFileAtomic(dir / "state.json", stateJson(c, selection, false));
+
+  sim::installInterruptHandlers();
+  const auto t0 = Clock::now();
+  std::vector<long> pending;
+  for (const long k : selected)
+    if (records.count(k) == 0) pending.push_back(k);
+  const std::size_t todo = pending.size();
+  std::size_t next = 0, done_now = 0;
+  long failures = 0;
+  for (const auto& [k, r] : records) failures += !r.passed;
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  auto last_print = Clock::now() - std::chrono::seconds(10);
+  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(todo, 1))));
+  ProcessPool pool(jobs);
+  auto progress = [&](bool final_line) {
+    if (o.quiet) return;
+    const auto now = Clock::now();
+    if (!final_line && !tty && now - last_print < std::chrono::seconds(5)) return;
+    last_print = now;
+    const double el = std::chrono::duration<double>(now - t0).count();
+    const double eta = done_now > 0 ? el / static_cast<double>(done_now) * static_cast<double>(todo - done_now) : NAN;
+    std::fprintf(stderr, "%ssweep: %zu/%zu done, %ld failed, %zu running, %s elapsed, ETA %s%s", tty ? "\r" : "",
+                 records.size(), selected.size(), failures, pool.running(), duration(el).c_str(),
+                 done_now > 0 ? duration(eta).c_str() : "?", tty && !final_line ? "   " : "\n");
+    std::fflush(stderr);
+  };
+  const std::string stem = fs::path(c.base_path).stem().string();
+  int stop_signal = 0;
+  double run_wall_sum = 0;
+  try {
+    for (;;) {
+      if (const int sig = sim::interruptSignal(); sig != 0 && stop_signal == 0) {
+        stop_signal = sig;
+        pool.signalAll(SIGTERM);  // each run removes its own staging directory and exits
+      }
+      if (pool.running() == 0 && (stop_signal != 0 || next >= pending.size())) break;
+      while (stop_signal == 0 && !pool.full() && next < pending.size()) {
+        const long k = pending[next++];
+        const fs::path rd = runDir(dir, k);
+        fs::remove_all(rd, ec);
+        fs::create_directories(rd);
+        writeFileAtomic(runScenarioPath(c, dir, k), inputs[k].yaml);
+        pool.start(k, {o.exe, "run", runScenarioPath(c, dir, k).string(), "--out", (rd / "sim").string(), "--no-render",
+                       "--quiet"},
+                   rd / "log.txt");
+      }
+      progress(false);
+      const auto end = pool.wait(std::chrono::milliseconds(200));
+      if (!end) continue;
+      const fs::path rd = runDir(dir, end->tag);
+      const bool interrupted_run = stop_signal != 0 && (end->exit_code == 130 || end->exit_code == 143 ||
+                                                        end->exit_code == 129 || end->signal != 0);
+      if (interrupted_run) {  // not an outcome: --resume runs it again
+        fs::remove_all(rd, ec);
+        continue;
+      }
+      RunRecord r;
+      r.index = end->tag;
+      r.values = inputs[end->tag].values;
+      r.seed = inputs[end->tag].seed;
+      r.exit_code = end->exit_code;
+      r.wall_s = end->wall_s;
+      const std::string log = readText(rd / "log.txt");
+      if (end->exit_code == 0) {
+        r.status = "ok";
+      } else {
+        r.message = lastLine(log);
+        r.status = end->signal != 0 ? "killed" : log.find("diverged") != std::string::npos ? "diverged" : "error";
+      }
+      for (const char* f : {"summary.json", "telemetry.csv"}) {
+        if (fs::exists(rd / "sim" / f, ec)) fs::rename(rd / "sim" / f, rd / f, ec);
+      }
+      fs::remove_all(rd / "sim", ec);
+      if (log.empty()) fs::remove(rd / "log.txt", ec);
+      if (fs::is_regular_file(rd / "summary.json", ec)) r.summary = flatten(parseJson(readText(rd / "summary.json")));
+      judge(c, r);
+      writeRunRecord(rd, r);
+      run_wall_sum += r.wall_s;
+      failures += !r.passed;
+      records[r.index] = r;
+      ++done_now;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nccsim: %s\n", e.what());
+    return kRuntime;  // the pool kills the runs; the staging directory goes
+  }
+  progress(true);
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  try {
+    if (stop_signal != 0) {
+      // Consistent and resumable: the recorded runs, the campaign, state.json saying it is not complete.
+      writeFileAtomic(dir / "state.json", stateJson(c, selection, false));
+      out->commit();
+      std::fprintf(stderr, "ccsim: interrupted: %zu of %zu runs recorded in %s; continue with: ccsim sweep %s --out %s --resume%s\n",
+                   records.size(), selected.size(), final_dir.c_str(), o.campaign.c_str(), final_dir.c_str(),
+                   o.shards > 1 ? (" --shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards)).c_str()
+                   : o.only >= 0 ? (" --only " + std::to_string(o.only)).c_str() : "");
+      return 128 + stop_signal;
+    }
+    std::vector<RunRecord> recs;
+    for (auto& [k, r] : records) recs.push_back(r);
+    Execution ex;
+    ex.info.set("wall_s", Json::number(wall));
+    ex.info.set("jobs", Json::number(jobs));
+    ex.info.set("runs_this_session", Json::number(static_cast<double>(done_now)));
+    ex.info.set("run_wall_s_sum", Json::number(run_wall_sum));
+    ex.info.set("runs_per_core_hour",
+                Json::number(wall > 0 ? static_cast<double>(done_now) / (wall * jobs / 3600.0) : 0.0));
+    ex.info.set("resumed", Json::boolean(o.resume));
+    writeResults(c, dir, recs, selection, ex);
+    writeFileAtomic(dir / "state.json", stateJson(c, selection, true));
+    out->commit();
+    long passed = 0;
+    for (const auto& r : recs) passed += r.passed;
+    const Interval w = wilson(passed, static_cast<long>(recs.size()));
+    if (!o.quiet)
+      std::fprintf(stderr, "ccsim: %zu runs, %ld passed (%.1f %%, Wilson 95 %% [%.1f, %.1f] %%) in %s; wrote %s\n",
+                   recs.size(), passed, recs.empty() ? 0.0 : 100.0 * static_cast<double>(passed) / static_cast<double>(recs.size()),
+                   100 * w.lo, 100 * w.hi, duration(wall).c_str(), final_dir.c_str());
+  } catch (const sim::OutputDirError& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kOutputDir;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kRuntime;
+  }
+  return kOk;
+}
+
+}  // namespace ccsim::campaign
