@@ -1,4 +1,5 @@
 #include "ccsim/campaign/campaign.hpp"
+#include "ccsim/log/run_log.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -391,8 +392,8 @@ Campaign loadCampaign(const std::string& path) {
         for (auto& m : problems) L.errors.push_back(m);
         c.base_effective = eff;
         c.base_effective_yaml = scenario::emitYaml(eff);
-        c.base_file_hash = hex64(fnv1a64(readText(c.base_path)));
-        c.base_effective_hash = hex64(fnv1a64(c.base_effective_yaml));
+        c.base_file_hash = log::sha256Hex(readText(c.base_path));
+        c.base_effective_hash = log::sha256Hex(c.base_effective_yaml);
       } catch (const scenario::ScenarioError& e) {
         for (const auto& m : e.messages()) L.errors.push_back(m);
       }

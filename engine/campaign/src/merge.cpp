@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ccsim/campaign/campaign.hpp"
+#include "ccsim/log/run_log.hpp"
 #include "ccsim/campaign/results.hpp"
 #include "ccsim/campaign/stats.hpp"
 #include "ccsim/campaign/sweep.hpp"
@@ -130,7 +131,7 @@ int sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bo
                 Json::number(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
     writeResults(c, out.staging(), recs, "all", ex);
     Json state = Json::object();
-    state.set("campaign_fnv1a64", Json::string(hex64(fnv1a64(c.composed))));
+    state.set("campaign_sha256", Json::string(log::sha256Hex(c.composed)));
     state.set("selection", Json::string("all"));
     state.set("complete", Json::boolean(true));
     writeFileAtomic(out.staging() / "state.json", state.dump());

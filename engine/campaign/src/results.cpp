@@ -1,4 +1,5 @@
 #include "ccsim/campaign/results.hpp"
+#include "ccsim/log/run_log.hpp"
 
 #include <unistd.h>
 
@@ -194,14 +195,14 @@ void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>
   Json camp = Json::object();
   camp.set("file", Json::string(c.file));
   camp.set("composed", Json::string(c.composed));
-  camp.set("composed_fnv1a64", Json::string(hex64(fnv1a64(c.composed))));
+  camp.set("composed_sha256", Json::string(log::sha256Hex(c.composed)));
   camp.set("runs", Json::number(static_cast<double>(c.runs)));
   camp.set("seed", Json::string(std::to_string(c.seed)));
   j.set("campaign", camp);
   Json base = Json::object();
   base.set("file", Json::string(c.base_path));
-  base.set("file_fnv1a64", Json::string(c.base_file_hash));
-  base.set("effective_fnv1a64", Json::string(c.base_effective_hash));
+  base.set("file_sha256", Json::string(c.base_file_hash));
+  base.set("effective_sha256", Json::string(c.base_effective_hash));
   j.set("base", base);
   j.set("selection", Json::string(selection));
   j.set("runs_recorded", Json::number(static_cast<double>(n)));

@@ -1,4 +1,5 @@
 #include "ccsim/campaign/sweep.hpp"
+#include "ccsim/log/run_log.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -62,7 +63,7 @@ void carryRun(const fs::path& from, const fs::path& to) {
 
 std::string stateJson(const Campaign& c, const std::string& selection, bool complete) {
   Json j = Json::object();
-  j.set("campaign_fnv1a64", Json::string(hex64(fnv1a64(c.composed))));
+  j.set("campaign_sha256", Json::string(log::sha256Hex(c.composed)));
   j.set("selection", Json::string(selection));
   j.set("complete", Json::boolean(complete));
   return j.dump();
