@@ -1,6 +1,7 @@
 // Campaign files: a valid one loads; bad ones are refused with file:line:col: key.path: what is wrong.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "ccsim/campaign/campaign.hpp"
@@ -130,3 +131,27 @@ TEST(CampaignFile, BadBaseIsRefused) {
   msgs = problems(dir, "base: bad.yaml\nruns: 2\n");
   EXPECT_TRUE(has(msgs, "bad.yaml:2:14: simulation.duration_z: unknown key")) << dump(msgs);
 }
+
+namespace {
+
+// Every shipped campaign loads and validates (base, dispersions' keys and ranges, criteria) without running: a
+// scenario change that breaks one fails here, not after an hour of runs.
+TEST(CampaignFile, EveryShippedCampaignIsValid) {
+  const std::filesystem::path dir = std::filesystem::path(CCSIM_SOURCE_DIR) / "scenarios" / "campaigns";
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".yaml") continue;
+    ++n;
+    try {
+      const cc::Campaign c = cc::loadCampaign(e.path().string());
+      EXPECT_GT(c.runs, 0) << e.path();
+      EXPECT_FALSE(c.dispersions.empty()) << e.path();
+      EXPECT_FALSE(c.criteria.empty()) << e.path();
+    } catch (const ccsim::scenario::ScenarioError& err) {
+      ADD_FAILURE() << e.path() << ": " << (err.messages().empty() ? "" : err.messages()[0]);
+    }
+  }
+  EXPECT_GE(n, 5);  // paper_fig5b, robust_nonideal, ccc_target_accel, approach_speed_{ccc,robust}
+}
+
+}  // namespace

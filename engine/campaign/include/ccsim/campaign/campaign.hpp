@@ -31,8 +31,8 @@ struct Campaign {
   int keep_worst = 3;                  // runs kept whole per criterion (docs/campaigns.md, "Outputs")
   std::vector<std::string> plots;      // metrics with a histogram and a CDF
   std::string composed;                // the campaign as composed: defaults filled in, base absolute (YAML)
-  std::string base_file_hash;          // FNV-1a 64 of the base scenario file's bytes
-  std::string base_effective_hash;     // FNV-1a 64 of the base's effective scenario (extends and defaults applied)
+  std::string base_file_hash;          // SHA-256 (hex) of the base scenario file's bytes
+  std::string base_effective_hash;     // SHA-256 (hex) of the base's effective scenario (extends and defaults applied)
   std::string base_effective_yaml;     // that effective scenario
   scenario::Node base_effective;       // the base, validated, defaults filled in
 };
