@@ -53,7 +53,8 @@ outputs.snapshot_every_frames frames), plots/force.png and plots/errors.png with
 film's settings: the first run's render.* and outputs.* with --set) and summary.json.
 
 options:
-  --layout CxR       tiles: columns x rows (default 2x1 for two runs, 3x1 for three, 2x2 for four, 3x2 beyond)
+  --layout CxR       tiles: columns x rows (default 2x1 for two runs, 3x1 for three, 2x2 for four, 3x2 beyond), or
+                     overlay: one picture, the first run as it is and the others' bodies and paths ghosted over it
   --labels A,B,...   the runs' names on their tiles and in the legends (default: each run directory's name)
   --out DIR          output directory
   --set K=V          a render.* or outputs.* key of the film (render.width/height are the whole film's size)

@@ -147,6 +147,18 @@ TEST_F(Render, AMontageFilmsRunsSideBySideOnOneClock) {
                 .exit_code,
             0);
   EXPECT_FALSE(readFile(out / "snapshots/frame_000014.png") == readFile(path("montage-swapped") / "snapshots/frame_000014.png"));
+  // Overlaid: one picture of the film's size, the second run ghosted over the first: not the first run's own frame.
+  const auto ov = path("montage-overlay");
+  ASSERT_EQ(runCcsim("montage " + path("run").string() + " " + path("short").string() + " --quiet --layout overlay --set "
+                     "outputs.snapshot_every_frames=5 --out " + ov.string())
+                .exit_code,
+            0);
+  EXPECT_NE(readFile(ov / "summary.json").find("\"layout\": \"overlay\""), std::string::npos);
+  const auto a = render::readPng((ov / "snapshots/frame_000005.png").string());
+  const auto own = render::readPng((path("run") / "snapshots/frame_000005.png").string());
+  EXPECT_EQ(a.width, own.width);
+  EXPECT_EQ(a.height, own.height);
+  EXPECT_FALSE(a.rgba == own.rgba);
   // Refused: one run, a layout with too few tiles, a key that changes a run, a missing log.
   EXPECT_EQ(runCcsim("montage " + path("run").string()).exit_code, 2);
   EXPECT_EQ(runCcsim("montage " + path("run").string() + " " + path("short").string() + " --layout 1x1 --out " +

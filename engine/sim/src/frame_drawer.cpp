@@ -454,7 +454,7 @@ std::vector<Figure> montageFigures(const std::vector<const TelemetryStore*>& sto
 void drawMontage(const MontageJob& job) {
   const scenario::Scenario& film = job.film;
   const int W = film.render.width, H = film.render.height;
-  const int tw = W / job.cols / 2 * 2, th = H / job.rows / 2 * 2;
+  const int tw = W / job.cols / 2 * 2, th = H / job.rows / 2 * 2;  // overlay: one tile, the whole film
   std::vector<scenario::Scenario> tile_scenarios(job.tiles.size());  // a Drawer holds a reference to its scenario
   std::vector<std::unique_ptr<Drawer>> tiles;
   for (std::size_t i = 0; i < job.tiles.size(); ++i) {
@@ -493,7 +493,41 @@ void drawMontage(const MontageJob& job) {
   for (std::size_t j = 0; j < n_frames; ++j) {
     canvas.rgba.assign(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 4, 0);
     for (std::size_t px = 3; px < canvas.rgba.size(); px += 4) canvas.rgba[px] = 255;  // opaque black gutters
-    for (std::size_t i = 0; i < job.tiles.size(); ++i) {
+    if (job.overlay) {
+      // The first run as it is (its caption, path and panels); every other run's bodies, panel and path ghosted
+      // over it in its own colour tint, and named in the caption.
+      render::SceneSnapshot scene;
+      for (std::size_t i = 0; i < job.tiles.size(); ++i) {
+        const MontageTile& t = job.tiles[i];
+        Drawer& d = *tiles[i];
+        for (; fed[i] < t.rows[j] && fed[i] < t.telemetry.size(); ++fed[i]) d.store.add(t.telemetry[fed[i]]);
+        const FrameInfo info{t.controller, t.ended[j] ? "ended" : t.phases[j], 2};
+        render::SceneSnapshot si = d.scene(t.states[j], info, t.label + (t.ended[j] ? "  (ended)" : ""));
+        if (i == 0) {
+          scene = std::move(si);
+          continue;
+        }
+        const auto tint = montagePalette(i);
+        for (auto& b : si.bodies) {
+          for (int c = 0; c < 3; ++c) b.color_rgba[c] = 0.5f * (b.color_rgba[c] + tint[c]);
+          b.color_rgba[3] = 0.35f;
+          scene.bodies.push_back(std::move(b));
+        }
+        for (auto& st : si.strips) {
+          st.color_rgba[3] = 0.35f;
+          scene.strips.push_back(std::move(st));
+        }
+        for (auto& pl : si.polylines) {
+          pl.color_rgba = {tint[0], tint[1], tint[2], 0.8f};
+          scene.polylines.push_back(std::move(pl));
+        }
+        if (!scene.caption_lines.empty())
+          scene.caption_lines.push_back("ghost: " + t.label + (t.ended[j] ? " (ended)" : "") + ", phase " + info.phase);
+      }
+      const render::Image& img = tiles[0]->renderer->render(scene);
+      canvas.rgba = img.rgba;
+    }
+    for (std::size_t i = 0; i < job.tiles.size() && !job.overlay; ++i) {
       const MontageTile& t = job.tiles[i];
       Drawer& d = *tiles[i];
       for (; fed[i] < t.rows[j] && fed[i] < t.telemetry.size(); ++fed[i]) d.store.add(t.telemetry[fed[i]]);

@@ -23,6 +23,10 @@ constexpr std::size_t kMaxRuns = 6;
 
 // "CxR": columns x rows.
 void parseLayout(const std::string& text, std::size_t runs, int& cols, int& rows) {
+  if (text == "overlay") {
+    cols = rows = 1;
+    return;
+  }
   if (text.empty()) {
     cols = runs <= 3 ? static_cast<int>(runs) : (runs == 4 ? 2 : 3);
     rows = runs <= 3 ? 1 : 2;
@@ -30,7 +34,7 @@ void parseLayout(const std::string& text, std::size_t runs, int& cols, int& rows
   }
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%dx%d%c", &cols, &rows, &extra) != 2 || cols < 1 || rows < 1 || cols > 6 || rows > 6)
-    throw ReplayError("--layout " + text + ": expected COLUMNSxROWS, e.g. 1x2, 2x1 or 2x2");
+    throw ReplayError("--layout " + text + ": expected COLUMNSxROWS (e.g. 1x2, 2x1, 2x2) or overlay");
   (void)x;
   if (static_cast<std::size_t>(cols * rows) < runs)
     throw ReplayError("--layout " + text + " has " + std::to_string(cols * rows) + " tiles for " +
@@ -67,6 +71,7 @@ MontageResult montageRuns(const MontageOptions& opt) {
   job.film = scenarios.front().scenario;
   job.cols = cols;
   job.rows = rows;
+  job.overlay = opt.layout == "overlay";
   job.data_dir = dataDir();
   const double fps = job.film.render.fps;
   if (job.film.render.width / cols < 64 || job.film.render.height / rows < 64)
@@ -115,7 +120,7 @@ MontageResult montageRuns(const MontageOptions& opt) {
   std::string names;
   for (const auto& t : job.tiles) names += (names.empty() ? "" : ", ") + t.label;
   summary.set("montage.runs", names);
-  summary.set("montage.layout", std::to_string(cols) + "x" + std::to_string(rows));
+  summary.set("montage.layout", job.overlay ? std::string("overlay") : std::to_string(cols) + "x" + std::to_string(rows));
   summary.set("render.frames", n);
   summary.set("render.video", job.film.outputs.video);
   summary.set("timing.wall_s", wall_s);

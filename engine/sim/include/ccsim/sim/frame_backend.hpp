@@ -46,6 +46,7 @@ struct MontageTile {
 struct MontageJob {
   scenario::Scenario film;   // the film's size, fps and outputs (video, snapshots, plots): the first run's, with --set
   int cols = 1, rows = 1;
+  bool overlay = false;      // one picture: the first run drawn as it is, the others' bodies and paths ghosted over it
   std::vector<MontageTile> tiles;
   std::filesystem::path dir;
   std::filesystem::path data_dir;
