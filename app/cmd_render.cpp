@@ -108,6 +108,38 @@ bool number(const char* text, double& out) {
   return errno == 0 && *end == '\0' && std::isfinite(out);
 }
 
+// The options `render` and `montage` share: --help, --set, --out, --force, --quiet. Returns -1 when argv[i] is none of
+// them (i unchanged), else the exit code to stop with (0 after --help, 2 for a missing value) or -2 to go on.
+struct SharedOptions {
+  std::vector<ccsim::scenario::Override>& overrides;
+  std::filesystem::path& out_dir;
+  bool& force;
+  bool& quiet;
+};
+int sharedOption(int argc, char** argv, int& i, const SharedOptions& o, const char* help) {
+  const std::string arg = argv[i];
+  if (arg == "--help" || arg == "-h") {
+    std::fputs(help, stdout);
+    return 0;
+  }
+  if (arg == "--set" || arg == "--out") {
+    const char* v = i + 1 < argc ? argv[++i] : nullptr;
+    if (arg == "--set") {
+      if (v == nullptr) return usage("--set needs key.path=value", help);
+      o.overrides.push_back({v});
+    } else {
+      if (v == nullptr || *v == '\0') return usage("--out needs a directory", help);
+      o.out_dir = v;
+    }
+    return -2;
+  }
+  if (arg == "--force" || arg == "--quiet") {
+    (arg == "--force" ? o.force : o.quiet) = true;
+    return -2;
+  }
+  return -1;
+}
+
 }  // namespace
 
 int cmdRender(int argc, char** argv) {
@@ -119,25 +151,17 @@ int cmdRender(int argc, char** argv) {
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
     if (!positional_only && arg == "--") {
       positional_only = true;
-    } else if (!positional_only && (arg == "--help" || arg == "-h")) {
-      std::fputs(kRenderHelp, stdout);
-      return 0;
-    } else if (!positional_only && arg == "--set") {
-      const char* v = value();
-      if (v == nullptr) return usage("--set needs key.path=value");
-      opt.overrides.push_back({v});
-    } else if (!positional_only && arg == "--out") {
-      const char* v = value();
-      if (v == nullptr || *v == '\0') return usage("--out needs a directory");
-      opt.out_dir = v;
-    } else if (!positional_only && (arg == "--from" || arg == "--to" || arg == "--speed")) {
+      continue;
+    }
+    if (!positional_only) {
+      const int rc = sharedOption(argc, argv, i, {opt.overrides, opt.out_dir, opt.force, opt.quiet}, kRenderHelp);
+      if (rc == -2) continue;
+      if (rc >= 0) return rc;
+    }
+    if (!positional_only && (arg == "--from" || arg == "--to" || arg == "--speed")) {
       double x = 0;
       if (!number(value(), x)) return usage(arg + " needs a number");
       (arg == "--from" ? opt.from_s : arg == "--to" ? opt.to_s : opt.speed) = x;
-    } else if (!positional_only && arg == "--force") {
-      opt.force = true;
-    } else if (!positional_only && arg == "--quiet") {
-      opt.quiet = true;
     } else if (!positional_only && !arg.empty() && arg[0] == '-') {
       return usage("unknown option '" + arg + "'");
     } else if (run_dir.empty()) {
@@ -168,18 +192,14 @@ int cmdMontage(int argc, char** argv) {
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
     if (!positional_only && arg == "--") {
       positional_only = true;
-    } else if (!positional_only && (arg == "--help" || arg == "-h")) {
-      std::fputs(kMontageHelp, stdout);
-      return 0;
-    } else if (!positional_only && arg == "--set") {
-      const char* v = value();
-      if (v == nullptr) return usage("--set needs key.path=value", kMontageHelp);
-      opt.overrides.push_back({v});
-    } else if (!positional_only && arg == "--out") {
-      const char* v = value();
-      if (v == nullptr || *v == '\0') return usage("--out needs a directory", kMontageHelp);
-      opt.out_dir = v;
-    } else if (!positional_only && arg == "--layout") {
+      continue;
+    }
+    if (!positional_only) {
+      const int rc = sharedOption(argc, argv, i, {opt.overrides, opt.out_dir, opt.force, opt.quiet}, kMontageHelp);
+      if (rc == -2) continue;
+      if (rc >= 0) return rc;
+    }
+    if (!positional_only && arg == "--layout") {
       const char* v = value();
       if (v == nullptr) return usage("--layout needs COLUMNSxROWS", kMontageHelp);
       opt.layout = v;
@@ -195,10 +215,6 @@ int cmdMontage(int argc, char** argv) {
         opt.labels.push_back(one);
         one.clear();
       }
-    } else if (!positional_only && arg == "--force") {
-      opt.force = true;
-    } else if (!positional_only && arg == "--quiet") {
-      opt.quiet = true;
     } else if (!positional_only && !arg.empty() && arg[0] == '-') {
       return usage("unknown option '" + arg + "'", kMontageHelp);
     } else {

@@ -18,14 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void linkTree(const fs::path& from, const fs::path& to) {
   fs::create_directories(to);
   for (const auto& e : fs::directory_iterator(from)) {
@@ -61,13 +53,13 @@ int sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bo
                    s.c_str());
       return kInvalid;
     }
-    const Json state = parseJson(readText(s / "state.json"));
+    const Json state = parseJson(sim::readTextFile(s / "state.json"));
     if (!state.find("complete") || !state.find("complete")->asBool()) {
       std::fprintf(stderr, "ccsim: %s is an incomplete campaign (continue it with --resume first)\n", s.c_str());
       return kInvalid;
     }
-    const std::string text = readText(s / "campaign.yaml");
-    const Json cj = parseJson(readText(s / "campaign.json"));
+    const std::string text = sim::readTextFile(s / "campaign.yaml");
+    const Json cj = parseJson(sim::readTextFile(s / "campaign.json"));
     if (composed.empty()) {
       composed = text;
       file = cj.find("campaign")->find("file")->asString();

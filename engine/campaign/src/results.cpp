@@ -11,20 +11,13 @@
 #include <stdexcept>
 
 #include "ccsim/campaign/stats.hpp"
+#include "ccsim/sim/output_dir.hpp"
 #include "ccsim/campaign/svg.hpp"
 #include "ccsim/version.hpp"
 
 namespace ccsim::campaign {
 namespace fs = std::filesystem;
 namespace {
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -130,7 +123,7 @@ std::optional<RunRecord> readRunRecord(const Campaign& c, const fs::path& campai
   if (!fs::is_regular_file(dir / "run.json", ec)) return std::nullopt;
   RunRecord r;
   try {
-    const Json j = parseJson(readText(dir / "run.json"));
+    const Json j = parseJson(sim::readTextFile(dir / "run.json"));
     r.index = k;
     for (const auto& v : j.find("values")->items()) r.values.push_back(v.asString());
     r.seed = j.find("seed")->asString();
@@ -140,7 +133,7 @@ std::optional<RunRecord> readRunRecord(const Campaign& c, const fs::path& campai
     r.message = j.find("message")->asString();
     if (static_cast<long>(j.find("index")->asNumber()) != k || r.values.size() != c.dispersions.size())
       throw std::runtime_error("it does not belong to this campaign");
-    if (fs::is_regular_file(dir / "summary.json", ec)) r.summary = flatten(parseJson(readText(dir / "summary.json")));
+    if (fs::is_regular_file(dir / "summary.json", ec)) r.summary = flatten(parseJson(sim::readTextFile(dir / "summary.json")));
   } catch (const std::exception& e) {
     throw std::runtime_error("malformed run record " + (dir / "run.json").string() + ": " + e.what());
   }

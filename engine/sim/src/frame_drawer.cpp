@@ -161,6 +161,16 @@ struct Drawer {
     return rc;
   }
 
+  // The standalone figures' renderer (plots/): outputs.plot_size_px, its font size from the image size.
+  static render::RendererConfig plotConfig(const scenario::Scenario& sc, const fs::path& data_dir) {
+    render::RendererConfig rc = config(sc, data_dir, false);
+    rc.width = sc.outputs.plot_size_px[0];
+    rc.height = sc.outputs.plot_size_px[1];
+    rc.font_size_px = std::clamp(std::round(static_cast<float>(std::min(rc.width, static_cast<int>(rc.height * 1.6))) / 64.0f),
+                                 11.0f, 48.0f);
+    return rc;
+  }
+
   // Start-up failures name the scenario key or data folder behind the resolved path in the message.
   static void start(std::optional<render::Renderer>& r, const render::RendererConfig& rc, const fs::path& data_dir) {
     try {
@@ -312,10 +322,7 @@ struct Drawer {
 
   void writePlots() {
     const int w = s.outputs.plot_size_px[0], h = s.outputs.plot_size_px[1];
-    render::RendererConfig rc = config(s, data_dir, false);
-    rc.width = w;
-    rc.height = h;
-    rc.font_size_px = std::clamp(std::round(static_cast<float>(std::min(w, static_cast<int>(h * 1.6))) / 64.0f), 11.0f, 48.0f);
+    const render::RendererConfig rc = plotConfig(s, data_dir);
     const FigureOptions fo{s.outputs.plot_window_s, s.outputs.plot_paper_titles};
     const auto figures = paperFigures(store, w, h, rc.font_size_px, fo);
     if (s.outputs.plot_format != "svg") {
@@ -493,52 +500,51 @@ void drawMontage(const MontageJob& job) {
   for (std::size_t j = 0; j < n_frames; ++j) {
     canvas.rgba.assign(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 4, 0);
     for (std::size_t px = 3; px < canvas.rgba.size(); px += 4) canvas.rgba[px] = 255;  // opaque black gutters
-    if (job.overlay) {
-      // The first run as it is (its caption, path and panels); every other run's bodies, panel and path ghosted
-      // over it in its own colour tint, and named in the caption.
-      render::SceneSnapshot scene;
-      for (std::size_t i = 0; i < job.tiles.size(); ++i) {
-        const MontageTile& t = job.tiles[i];
-        Drawer& d = *tiles[i];
-        for (; fed[i] < t.rows[j] && fed[i] < t.telemetry.size(); ++fed[i]) d.store.add(t.telemetry[fed[i]]);
-        const FrameInfo info{t.controller, t.ended[j] ? "ended" : t.phases[j], 2};
-        render::SceneSnapshot si = d.scene(t.states[j], info, t.label + (t.ended[j] ? "  (ended)" : ""));
-        if (i == 0) {
-          scene = std::move(si);
-          continue;
-        }
-        const auto tint = montagePalette(i);
-        for (auto& b : si.bodies) {
-          for (int c = 0; c < 3; ++c) b.color_rgba[c] = 0.5f * (b.color_rgba[c] + tint[c]);
-          b.color_rgba[3] = 0.35f;
-          scene.bodies.push_back(std::move(b));
-        }
-        for (auto& st : si.strips) {
-          st.color_rgba[3] = 0.35f;
-          scene.strips.push_back(std::move(st));
-        }
-        for (auto& pl : si.polylines) {
-          pl.color_rgba = {tint[0], tint[1], tint[2], 0.8f};
-          scene.polylines.push_back(std::move(pl));
-        }
-        if (!scene.caption_lines.empty())
-          scene.caption_lines.push_back("ghost: " + t.label + (t.ended[j] ? " (ended)" : "") + ", phase " + info.phase);
-      }
-      const render::Image& img = tiles[0]->renderer->render(scene);
-      canvas.rgba = img.rgba;
-    }
-    for (std::size_t i = 0; i < job.tiles.size() && !job.overlay; ++i) {
+    // Every run's scene at frame j (its live panels fed the rows it had logged by then).
+    std::vector<render::SceneSnapshot> scenes;
+    std::vector<std::string> phases;
+    for (std::size_t i = 0; i < job.tiles.size(); ++i) {
       const MontageTile& t = job.tiles[i];
       Drawer& d = *tiles[i];
       for (; fed[i] < t.rows[j] && fed[i] < t.telemetry.size(); ++fed[i]) d.store.add(t.telemetry[fed[i]]);
       const FrameInfo info{t.controller, t.ended[j] ? "ended" : t.phases[j], 2};
-      const render::Image& img = d.renderer->render(d.scene(t.states[j], info, t.label + (t.ended[j] ? "  (ended)" : "")));
-      const int x0 = static_cast<int>(i % static_cast<std::size_t>(job.cols)) * (W / job.cols) + (W / job.cols - tw) / 2;
-      const int y0 = static_cast<int>(i / static_cast<std::size_t>(job.cols)) * (H / job.rows) + (H / job.rows - th) / 2;
-      for (int y = 0; y < img.height; ++y)
-        std::memcpy(&canvas.rgba[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x0)) * 4],
-                    &img.rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) * 4],
-                    static_cast<std::size_t>(img.width) * 4);
+      scenes.push_back(d.scene(t.states[j], info, t.label + (t.ended[j] ? "  (ended)" : "")));
+      phases.push_back(info.phase);
+    }
+    if (job.overlay) {
+      // The first run as it is (its caption, path and panels); every other run's bodies, panel and path ghosted
+      // over it in its own colour tint, and named in the caption.
+      render::SceneSnapshot& scene = scenes.front();
+      for (std::size_t i = 1; i < scenes.size(); ++i) {
+        const auto tint = montagePalette(i);
+        for (auto& b : scenes[i].bodies) {
+          for (int c = 0; c < 3; ++c) b.color_rgba[c] = 0.5f * (b.color_rgba[c] + tint[c]);
+          b.color_rgba[3] = 0.35f;
+          scene.bodies.push_back(std::move(b));
+        }
+        for (auto& st : scenes[i].strips) {
+          st.color_rgba[3] = 0.35f;
+          scene.strips.push_back(std::move(st));
+        }
+        for (auto& pl : scenes[i].polylines) {
+          pl.color_rgba = {tint[0], tint[1], tint[2], 0.8f};
+          scene.polylines.push_back(std::move(pl));
+        }
+        if (!scene.caption_lines.empty())
+          scene.caption_lines.push_back("ghost: " + job.tiles[i].label + (job.tiles[i].ended[j] ? " (ended)" : "") +
+                                        ", phase " + phases[i]);
+      }
+      canvas.rgba = tiles[0]->renderer->render(scene).rgba;
+    } else {
+      for (std::size_t i = 0; i < scenes.size(); ++i) {
+        const render::Image& img = tiles[i]->renderer->render(scenes[i]);
+        const int x0 = static_cast<int>(i % static_cast<std::size_t>(job.cols)) * (W / job.cols) + (W / job.cols - tw) / 2;
+        const int y0 = static_cast<int>(i / static_cast<std::size_t>(job.cols)) * (H / job.rows) + (H / job.rows - th) / 2;
+        for (int y = 0; y < img.height; ++y)
+          std::memcpy(&canvas.rgba[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x0)) * 4],
+                      &img.rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) * 4],
+                      static_cast<std::size_t>(img.width) * 4);
+      }
     }
     if (video) video->addFrame(canvas);
     if (film.outputs.snapshot_every_frames > 0 && j % static_cast<std::size_t>(film.outputs.snapshot_every_frames) == 0) {
@@ -552,10 +558,7 @@ void drawMontage(const MontageJob& job) {
     for (std::size_t i = 0; i < job.tiles.size(); ++i)  // the rest of each run's rows
       for (; fed[i] < job.tiles[i].telemetry.size(); ++fed[i]) tiles[i]->store.add(job.tiles[i].telemetry[fed[i]]);
     const int w = film.outputs.plot_size_px[0], h = film.outputs.plot_size_px[1];
-    render::RendererConfig rc = Drawer::config(film, job.data_dir, false);
-    rc.width = w;
-    rc.height = h;
-    rc.font_size_px = std::clamp(std::round(static_cast<float>(std::min(w, static_cast<int>(h * 1.6))) / 64.0f), 11.0f, 48.0f);
+    const render::RendererConfig rc = Drawer::plotConfig(film, job.data_dir);
     std::optional<render::Renderer> plots;
     Drawer::start(plots, rc, job.data_dir);
     std::vector<const TelemetryStore*> stores;

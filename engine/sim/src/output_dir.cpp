@@ -3,6 +3,7 @@
 #include "ccsim/scenario/files.hpp"
 
 #include <fstream>
+#include <sstream>
 #include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
@@ -271,6 +272,14 @@ int interruptSignal() { return g_signal.load(std::memory_order_relaxed); }
 
 void throwIfInterrupted(double t_s) {
   if (const int sig = interruptSignal(); sig != 0) throw Interrupted(sig, t_s);
+}
+
+std::string readTextFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 void writeTextFile(const fs::path& path, const std::string& text) {

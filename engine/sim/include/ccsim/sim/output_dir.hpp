@@ -56,6 +56,8 @@ class StagedOutputDir {
 
 // Writes `text` to `path` (in a staging directory); throws std::runtime_error naming the path.
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
+// The whole of a file's bytes; throws std::runtime_error("cannot read PATH").
+std::string readTextFile(const std::filesystem::path& path);
 
 // Interruption by SIGINT, SIGTERM or SIGHUP. The handler only records the signal (async-signal-safe); a run polls
 // interruptSignal() every plant step and throws Interrupted, whose unwinding stops the render and encoder threads
