@@ -80,6 +80,19 @@ TEST(SummaryCompare, TimingWallClockKeysAreExcluded) {
   EXPECT_NE(r.message.find("timing.steps REF 1500, NEW 1501"), std::string::npos) << r.message;
 }
 
+// Provenance (the ccsim version, the effective scenario's hash) is never compared: a reference made by an older
+// ccsim, or from a scenario that differs only where the run did not look, compares by what the run did. Present in
+// one summary only, it is not a missing key either.
+TEST(SummaryCompare, ProvenanceIsNotCompared) {
+  Json ref = summary(), neu = summary();
+  ref.set("provenance", Json::object().set("ccsim_version", Json("0.1.0")).set("effective_scenario_sha256", Json("aa")));
+  neu.set("provenance", Json::object().set("ccsim_version", Json("0.2.0")).set("effective_scenario_sha256", Json("bb")));
+  const FileResult r = compareSummary(ref, neu, defaultTolerances().summary);
+  EXPECT_EQ(r.verdict, Verdict::Pass) << r.message;
+  EXPECT_NE(r.line().find("4 ignored"), std::string::npos) << r.line();
+  EXPECT_EQ(compareSummary(ref, summary(), defaultTolerances().summary).verdict, Verdict::Pass);
+}
+
 TEST(SummaryCompare, AChangedKeyFailsNamingItAndBothValues) {
   const FileResult r = compareSummary(summary(), with("contact.peak_force_N", 12.5), defaultTolerances().summary);
   EXPECT_EQ(r.verdict, Verdict::Fail);

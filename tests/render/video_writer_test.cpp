@@ -1,7 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "ccsim/render/image_io.hpp"
 #include "ccsim/render/renderer.hpp"
@@ -67,6 +73,45 @@ TEST(VideoWriter, EncodesTaggedH264WithExactFrameCountAndDuration) {
   const double psnr = test::psnrRgb(decoded, first_frame);
   EXPECT_GT(psnr, 30.0) << "first decoded frame vs first input frame";
   std::cout << "first frame PSNR " << psnr << " dB\n";
+}
+
+// The top-level ISO BMFF boxes of an mp4, in file order (ISO/IEC 14496-12 §4.2: 32-bit big-endian size, then the
+// four-character type; size 1 means a 64-bit size follows).
+std::vector<std::string> topLevelBoxes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<unsigned char> b{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::vector<std::string> boxes;
+  std::uint64_t at = 0;
+  while (at + 8 <= b.size()) {
+    std::uint64_t size = (std::uint64_t{b[at]} << 24) | (std::uint64_t{b[at + 1]} << 16) | (std::uint64_t{b[at + 2]} << 8) | b[at + 3];
+    boxes.emplace_back(reinterpret_cast<const char*>(&b[at + 4]), 4);
+    if (size == 1 && at + 16 <= b.size()) {
+      size = 0;
+      for (int i = 0; i < 8; ++i) size = (size << 8) | b[at + 8 + static_cast<std::uint64_t>(i)];
+    }
+    if (size < 8) break;
+    at += size;
+  }
+  EXPECT_EQ(at, b.size()) << "the boxes tile the file";
+  return boxes;
+}
+
+// MP4s are written with faststart (issue 11): the index (moov) precedes the media data (mdat), so a player or a
+// browser starts before it has the whole file.
+TEST(VideoWriter, WritesTheIndexBeforeTheMediaData) {
+  ccsim::test::TempDir dir;
+  const std::string path = (dir.path() / "clip.mp4").string();
+  Renderer renderer(test::makeConfig(kWidth, kHeight));
+  const SceneSnapshot scene = test::makeTestScene();
+  VideoWriter writer(path, videoConfig());
+  for (int k = 0; k < 3; ++k) writer.addFrame(renderer.render(scene));
+  writer.finish();
+  const auto boxes = topLevelBoxes(path);
+  const auto moov = std::find(boxes.begin(), boxes.end(), "moov"), mdat = std::find(boxes.begin(), boxes.end(), "mdat");
+  ASSERT_NE(moov, boxes.end());
+  ASSERT_NE(mdat, boxes.end());
+  EXPECT_LT(moov - boxes.begin(), mdat - boxes.begin());
+  EXPECT_EQ(probeVideo(path).frames, 3);
 }
 
 TEST(VideoWriter, DestroyedWithoutFinishLeavesNoFile) {

@@ -74,6 +74,29 @@ TEST(Compose, MissingExtendsFileNamesTheReferenceAndThePath) {
   EXPECT_TRUE(ccsim::test::hasError(errors, a.string(), "nothere.yaml"));
 }
 
+// A relative extends that is not beside the file is looked up in ccsim's data directory (CCSIM_DATA_DIR, else the
+// source tree): README's `extends: scenarios/paper/fig5b_ccc_nonideal.yaml` works from a file in any folder. A file
+// beside it wins.
+TEST(Compose, ExtendsFallsBackToTheShippedScenarios) {
+  TempDir dir;
+  const auto mine = dir.write("mine.yaml", "extends: scenarios/tests/smoke.yaml\nx: 1\n");
+  const Node root = composeScenario(mine.string(), {});
+  ASSERT_NE(root.find("simulation"), nullptr);
+  EXPECT_NE(root.find("simulation")->find("duration_s")->origin.file.find(std::string(CCSIM_SOURCE_DIR) +
+                                                                           "/scenarios/tests/smoke.yaml"),
+            std::string::npos);
+  dir.write("scenarios/tests/smoke.yaml", "local: true\n");
+  const Node local = composeScenario(mine.string(), {});
+  EXPECT_NE(local.find("local"), nullptr);
+  EXPECT_EQ(local.find("simulation"), nullptr);
+  // Absent in both places: the message names both.
+  const auto a = dir.write("a.yaml", "extends: scenarios/none.yaml\n");
+  const auto errors = composeErrors(a.string());
+  EXPECT_TRUE(ccsim::test::hasError(errors, a.string() + ":1:10: extends: ",
+                                    "nor " + std::string(CCSIM_SOURCE_DIR) + "/scenarios/none.yaml in ccsim's data directory"))
+      << errors.front();
+}
+
 TEST(Compose, MissingScenarioFile) {
   const auto errors = composeErrors("/nonexistent/dir/s.yaml");
   EXPECT_TRUE(ccsim::test::hasError(errors, "/nonexistent/dir/s.yaml:0:0: ", "no such scenario file"));

@@ -2,6 +2,7 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/dict.h>
 #include <libavutil/error.h>
 #include <libavutil/log.h>
 #include <libavutil/imgutils.h>
@@ -204,7 +205,15 @@ VideoWriter::VideoWriter(const std::string& path, const VideoConfig& config) : i
   setBt709(v.sws, true);
 
   if ((rc = avio_open(&v.format->pb, v.partial.c_str(), AVIO_FLAG_WRITE)) < 0) v.fail("cannot open " + v.partial, rc);
-  if ((rc = avformat_write_header(v.format, nullptr)) < 0) v.fail("cannot write the mp4 header", rc);
+  // faststart: the index (moov) goes before the frames when the file is finished, so that a browser or a slide
+  // starts playing before it has the whole file.
+  AVDictionary* muxer_options = nullptr;
+  av_dict_set(&muxer_options, "movflags", "+faststart", 0);
+  rc = avformat_write_header(v.format, &muxer_options);
+  const int unused_options = av_dict_count(muxer_options);
+  av_dict_free(&muxer_options);
+  if (rc < 0) v.fail("cannot write the mp4 header", rc);
+  if (unused_options != 0) v.fail("the mp4 muxer does not know movflags +faststart", AVERROR(EINVAL));
   v.header_written = true;
   v.encoder = std::make_unique<OrderedWorker<std::vector<std::uint8_t>>>(
       kQueuedFrames, [&v](std::vector<std::uint8_t>& rgba) { v.encode(rgba.data()); });

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -53,6 +55,19 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   Scenario s;
   s.source_path = source_path;
   s.name = std::filesystem::path(source_path).stem().string();
+  if (const Node* name = root.find("name")) {
+    const std::string& v = name->scalar;
+    const bool safe = !v.empty() && v.size() <= 100 && v != "." && v != ".." &&
+                      std::all_of(v.begin(), v.end(), [](char c) {
+                        return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+                      });
+    if (safe)
+      s.name = v;
+    else
+      errors.push_back(diagnostic(name->origin, "name",
+                                  "\"" + v + "\" is not a run name: 1 to 100 letters, digits, '.', '_' or '-' (it names "
+                                  "the output directory), not . or .."));
+  }
 
   const Node& sim = at(root, "simulation");
   s.simulation.step_s = number(sim, "step_s");
@@ -402,6 +417,15 @@ LoadedScenario finishLoading(Node root, const std::string& path, const LoadOptio
   if (!errors.empty()) throw ScenarioError(errors);
   LoadedScenario loaded;
   loaded.scenario = buildScenario(root, source_path);
+  // The effective scenario records the run's name first, so that re-running a run's scenario.yaml keeps it.
+  if (root.find("name") == nullptr) {
+    Node name;
+    name.kind = Node::Kind::Scalar;
+    name.scalar = loaded.scenario.name;
+    name.quoted = true;
+    name.origin = name.key_origin = root.origin;
+    root.entries.insert(root.entries.begin(), {"name", std::move(name)});
+  }
   loaded.effective = std::move(root);
   return loaded;
 }

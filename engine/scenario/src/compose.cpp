@@ -1,4 +1,5 @@
 #include "ccsim/scenario/compose.hpp"
+#include "ccsim/scenario/files.hpp"
 #include "scalars.hpp"
 
 #include <algorithm>
@@ -55,7 +56,17 @@ Node loadWithExtends(const fs::path& path, const Origin& named_at, std::vector<f
     for (const Node* p : parents) {
       if (!p->isScalar() || p->scalar.empty())
         throw ScenarioError({diagnostic(p->origin, "extends", "expected a file path")});
+      // Relative to the file that names it; a relative path that is not there is looked up in ccsim's data
+      // directory, so that `extends: scenarios/paper/fig5b_ccc_nonideal.yaml` works from any folder.
       fs::path parent_path = path.parent_path() / p->scalar;
+      if (fs::path(p->scalar).is_relative() && fs::symlink_status(parent_path, ec).type() == fs::file_type::not_found) {
+        const fs::path shipped = dataDir() / p->scalar;
+        if (!fs::is_regular_file(shipped, ec))
+          throw ScenarioError({diagnostic(p->origin, "extends", "no such file: " + parent_path.string() +
+                                                                    " (nor " + shipped.string() +
+                                                                    " in ccsim's data directory)")});
+        parent_path = shipped;
+      }
       Node parent = loadWithExtends(parent_path, p->origin, chain, cache);
       mergeInto(result, parent);
     }

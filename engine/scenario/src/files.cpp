@@ -1,5 +1,9 @@
 #include "ccsim/scenario/files.hpp"
 
+#include <cstdlib>
+
+#include "ccsim/version.hpp"
+
 namespace ccsim::scenario {
 
 std::string describeFile(const std::filesystem::path& p, const std::filesystem::file_status& st) {
@@ -21,6 +25,11 @@ std::string describeFile(const std::filesystem::path& p, const std::filesystem::
     case fs::file_type::socket: return "a socket";
     default: return "a file of unknown type";
   }
+}
+
+std::filesystem::path dataDir() {
+  if (const char* env = std::getenv("CCSIM_DATA_DIR"); env != nullptr && *env != '\0') return env;
+  return kSourceDir;
 }
 
 }  // namespace ccsim::scenario

@@ -58,6 +58,11 @@ Field path(std::string key, std::string doc, std::string def) {
   f.type = Type::Path;
   return f;
 }
+Field text(std::string key, std::string doc, std::string def) {
+  Field f = num(std::move(key), std::move(doc), std::move(def));
+  f.type = Type::String;
+  return f;
+}
 Field section(std::string key, std::string doc, std::vector<Field> children, bool required = false) {
   Field f;
   f.key = std::move(key);
@@ -91,6 +96,10 @@ Field optional(Field f) {
 Field buildSchema() {
   const Range angle_deg = between(-3600, 3600);
   return section("", "a ccsim scenario", {
+    optional(text("name", "the run's name: the caption, summary.json's scenario.name and `ccsim run`'s default output "
+                  "directory out/<name>; letters, digits, '.', '_' and '-', at most 100; absent: the scenario file's "
+                  "name without .yaml (a run's scenario.yaml records it, so re-running that file keeps the name)",
+                  "")),
     section("simulation", "time stepping and randomness", {
       num("step_s", "plant integration step (s); the stiff contact needs about 1e-4; duration_s must be a whole "
           "number of steps, 1 to 1e10", "1.0e-4",

@@ -337,6 +337,22 @@ class Validator {
   }
 };
 
+// The table of a section's leaf keys (numbers, names, paths, ...), if it has any.
+void leafTable(std::ostringstream& out, const Field& section) {
+  const bool has_leaves = std::any_of(section.children.begin(), section.children.end(),
+                                      [](const Field& g) { return g.type != Type::Map && g.type != Type::List; });
+  if (!has_leaves) return;
+  out << "| key | type | default | allowed | meaning |\n|---|---|---|---|---|\n";
+  for (const Field& g : section.children) {
+    if (g.type == Type::Map || g.type == Type::List) continue;
+    std::string allowed = g.type == Type::Enum ? choicesText(g) : rangeText(g.range);
+    if (g.even) allowed += allowed.empty() ? "even" : ", even";
+    out << "| `" << g.key << "` | " << typeName(g) << " | "
+        << (!g.default_yaml.empty() ? "`" + g.default_yaml + "`" : g.required ? "**required**" : "derived")
+        << " | " << allowed << " | " << g.doc << " |\n";
+  }
+}
+
 void markdownSection(std::ostringstream& out, const Field& f, const std::string& path) {
   for (const Field& c : f.children) {
     const std::string p = join(path, c.key);
@@ -345,20 +361,7 @@ void markdownSection(std::ostringstream& out, const Field& f, const std::string&
       if (c.type == Type::List)
         out << " (a list of " << c.min_items << " to " << c.max_items << " items, each with the keys below)";
       out << (c.required ? ". Required." : ".") << "\n\n";
-      bool has_leaves = std::any_of(c.children.begin(), c.children.end(),
-                                    [](const Field& g) { return g.type != Type::Map && g.type != Type::List; });
-      if (has_leaves) {
-        out << "| key | type | default | allowed | meaning |\n|---|---|---|---|---|\n";
-        for (const Field& g : c.children) {
-          if (g.type == Type::Map || g.type == Type::List) continue;
-          std::string allowed = g.type == Type::Enum ? choicesText(g) : rangeText(g.range);
-          if (g.even) allowed += allowed.empty() ? "even" : ", even";
-          out << "| `" << g.key << "` | " << typeName(g) << " | "
-              << (!g.default_yaml.empty() ? "`" + g.default_yaml + "`" : g.required ? "**required**" : "derived")
-              << " | " << allowed
-              << " | " << g.doc << " |\n";
-        }
-      }
+      leafTable(out, c);
       markdownSection(out, c, p);
     }
   }
@@ -380,6 +383,11 @@ std::vector<std::string> validateAndFillDefaults(Node& root, const std::string& 
 
 std::string schemaMarkdown() {
   std::ostringstream out;
+  out << "\n### Top level\n\nKeys beside the sections. `extends` (a path or a list of paths) is composed before "
+         "validation: each path is relative to the file that names it; a relative path that is not there is looked "
+         "up in ccsim's data directory (CCSIM_DATA_DIR, else the source tree ccsim was built from), so "
+         "`extends: scenarios/paper/fig5b_ccc_nonideal.yaml` works from any folder.\n\n";
+  leafTable(out, scenarioSchema());
   markdownSection(out, scenarioSchema(), "");
   return out.str();
 }

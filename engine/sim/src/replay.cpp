@@ -1,4 +1,5 @@
 #include "ccsim/sim/replay.hpp"
+#include "ccsim/version.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -189,6 +190,8 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   JsonObject summary;
   summary.set("scenario.name", s.name);
+  summary.set("provenance.ccsim_version", std::string(kVersion));  // the version that rendered; the log's is below
+  summary.set("provenance.run_ccsim_version", run.meta.ccsim_version);
   summary.set("controller.law", run.meta.controller);
   summary.set("render.source_log", log_path.string());
   summary.set("render.source_scenario_sha256", run.meta.scenario_sha256);

@@ -20,6 +20,7 @@
 #include "ccsim/sim/progress.hpp"
 #include "ccsim/sim/scene_builder.hpp"
 #include "ccsim/sim/telemetry.hpp"
+#include "ccsim/scenario/files.hpp"
 #include "ccsim/version.hpp"
 
 namespace ccsim::sim {
@@ -215,10 +216,7 @@ struct CaptureMetrics {
 
 }  // namespace
 
-fs::path dataDir() {
-  if (const char* env = std::getenv("CCSIM_DATA_DIR"); env != nullptr && *env != '\0') return fs::path(env);
-  return fs::path(kSourceDir);
-}
+fs::path dataDir() { return scenario::dataDir(); }
 
 RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& opt) {
   const scenario::Scenario& s = loaded.scenario;
@@ -264,8 +262,9 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   FrameSink frames(s, columns, dataDir(), rendering);
   StagedOutputDir& out = staged.emplace(opt.out_dir, opt.force, Replace::kCcsimOutput);
   frames.open(out.staging());
+  const std::string effective_yaml = scenario::emitYaml(loaded.effective);
   const std::string scenario_text = "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
-                                    "# Source: " + s.source_path + "\n" + scenario::emitYaml(loaded.effective);
+                                    "# Source: " + s.source_path + "\n" + effective_yaml;
   writeTextFile(out.staging() / "scenario.yaml", scenario_text);
   // log.h5 (docs/outputs.md): the state at every frame time, rendered or not, and the telemetry.
   std::unique_ptr<log::LogWriter> state_log;
@@ -382,6 +381,10 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   JsonObject summary;
   summary.set("scenario.name", s.name);
+  summary.set("provenance.ccsim_version", std::string(kVersion));
+  // Of the effective scenario without its two comment lines (the source's path): equal for equal scenarios wherever
+  // they came from; `tail -n +3 scenario.yaml | sha256sum` gives it.
+  summary.set("provenance.effective_scenario_sha256", log::sha256Hex(effective_yaml));
   summary.set("controller.law", law);
   summary.set("timing.sim_duration_s", static_cast<double>(n_steps) * dt);
   summary.set("timing.steps", n_steps);

@@ -50,8 +50,9 @@ struct ImageTolerances {
   ImageTolerance resolve(const std::string& file) const;
 };
 
-// Summary keys never compared: wall-clock time differs from run to run by nature (docs/outputs.md).
-inline const std::vector<std::string> kWallClockSummaryKeys = {"timing.wall_s", "timing.real_time_factor"};
+// Summary keys never compared: wall-clock time differs from run to run by nature, and provenance (the ccsim version,
+// the scenario's hash) says where a run came from, not what it did (docs/outputs.md).
+inline const std::vector<std::string> kWallClockSummaryKeys = {"timing.wall_s", "timing.real_time_factor", "provenance.*"};
 
 struct Tolerances {
   NumericTolerances telemetry;
