@@ -14,6 +14,7 @@ PACKAGES=(
   libyaml-cpp-dev libpng-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg fonts-dejavu-core python3 time
+  qpdf poppler-utils
 )
 
 missing=()

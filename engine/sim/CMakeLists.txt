@@ -1,9 +1,12 @@
 # What a frame shows, built from the state and the telemetry: scenes, cameras, plots (render types, no drawing).
 add_library(ccsim_scene STATIC
   src/scene_builder.cpp
+  src/fig8_layout.cpp
   src/camera.cpp
   src/plots.cpp
-  src/plot_svg.cpp)
+  src/vector_figure.cpp
+  src/plot_svg.cpp
+  src/plot_pdf.cpp)
 target_include_directories(ccsim_scene PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ccsim_scene PUBLIC ccsim_scenario ccsim_plant ccsim_render)
 ccsim_warnings(ccsim_scene)
@@ -11,7 +14,7 @@ ccsim_warnings(ccsim_scene)
 # The renderer side of a run's frames, loaded by FrameSink with dlopen when a run renders, so that runs without
 # frames and the other commands never load OSMesa (and its LLVM), FFmpeg or assimp: ~0.12 s and ~70 MiB a process
 # here (docs/render.md). Its static dependencies are compiled position-independent (top-level CMakeLists.txt).
-add_library(ccsim_frames MODULE src/frame_drawer.cpp)
+add_library(ccsim_frames MODULE src/frame_drawer.cpp src/drawer.cpp src/fig8.cpp src/montage_draw.cpp)
 target_link_libraries(ccsim_frames PRIVATE ccsim_scene)
 set_target_properties(ccsim_frames PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 ccsim_warnings(ccsim_frames)

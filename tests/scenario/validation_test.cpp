@@ -228,9 +228,26 @@ TEST_F(Validation, WhatTheRunCannotDoIsCaughtBeforeIt) {
                                              "    target_m: [0, 0, 1]\n"));
   EXPECT_TRUE(contains(cam, file() + ":22:", "render.camera.eye_m: the camera's eye is the point it looks at"))
       << first(cam);
-  const auto fig8 = loadErrors(dir, withExtra("outputs:\n  fig8_times_s: [0, 0.5, 1.0e300]\n"));
-  EXPECT_TRUE(contains(fig8, file() + ":20:", "outputs.fig8_times_s: a panel's time is past the end of the run"))
+  const auto fig8 = loadErrors(dir, withExtra("outputs:\n  fig8:\n    panel_times_s: [0, 0.5, 1.0e300]\n"));
+  EXPECT_TRUE(contains(fig8, file() + ":21:", "outputs.fig8.panel_times_s: a panel's time is past the end of the run"))
       << first(fig8);
+  // outputs.fig8's labels: one a panel (here 2 times, 3 labels), or 3 without times (no gripper here).
+  const auto labels = loadErrors(dir, withExtra("outputs:\n  fig8:\n    panel_times_s: [0, 0.5]\n"
+                                                "    labels: [a, b, c]\n"));
+  EXPECT_TRUE(contains(labels, file() + ":22:", "outputs.fig8.labels: one label a panel: 2 panel_times_s, 3 labels"))
+      << first(labels);
+  const auto four = loadErrors(dir, withExtra("outputs:\n  fig8: {labels: [a, b, c, d]}\n"));
+  EXPECT_TRUE(contains(four, file() + ":20:18:", "outputs.fig8.labels: without panel_times_s the figure has 3 panels, got 4"))
+      << first(four);
+  const auto narrow = loadErrors(dir, withExtra("outputs:\n  fig8: {width_px: 150}\n"));
+  EXPECT_TRUE(contains(narrow, file() + ":20:20:", "outputs.fig8.width_px: panels of 50 px (3 a row): at least 64 px each"))
+      << first(narrow);
+  const auto nested = loadErrors(dir, withExtra("outputs:\n  fig8: {labels: [[a], b, c]}\n"));
+  EXPECT_TRUE(contains(nested, file() + ":20:19:", "outputs.fig8.labels.0: expected a string")) << first(nested);
+  // `fig8: false` stands for `fig8: {enabled: false}`; another scalar is not a bool and not a map.
+  EXPECT_TRUE(loadErrors(dir, withExtra("outputs:\n  fig8: false\n")).empty());
+  const auto maybe = loadErrors(dir, withExtra("outputs:\n  fig8: maybe\n"));
+  EXPECT_TRUE(contains(maybe, file() + ":20:9:", "outputs.fig8: expected a map of keys")) << first(maybe);
   // Issue 11: a snapshot past the last frame (1 s at 30 fps: frame 29, t = 0.967 s) was silently not written.
   const auto snap = loadErrors(dir, withExtra("outputs:\n  snapshot_times_s: [0.5, 1.0]\n"));
   EXPECT_TRUE(contains(snap, file() + ":20:", "outputs.snapshot_times_s.1: a snapshot's time is past the run's last frame"))

@@ -374,7 +374,6 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
       break;
     }
   }
-  s.outputs.fig8 = flag(out, "fig8");
   s.outputs.snapshot_names = text(out, "snapshot_names");
   s.outputs.plot_format = text(out, "plot_format");
   s.outputs.plot_window_s = numbers(out, "plot_window_s");
@@ -385,17 +384,39 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   s.outputs.plot_paper_titles = text(out, "plot_titles") == "paper";
   s.outputs.log = flag(out, "log");
   s.outputs.log_ticks = flag(out, "log_ticks");
-  s.outputs.fig8_times_s = numbers(out, "fig8_times_s");
-  for (double t : s.outputs.fig8_times_s)
-    if (t > s.simulation.duration_s) {
-      errors.push_back(diagnostic(at(out, "fig8_times_s").origin, "outputs.fig8_times_s",
-                                  "a panel's time is past the end of the run (simulation.duration_s)"));
-      break;
-    }
-  if (!s.outputs.fig8_times_s.empty() && s.outputs.fig8_times_s.size() != 3)
-    errors.push_back(diagnostic(at(out, "fig8_times_s").origin, "outputs.fig8_times_s",
-                                "expected no times (automatic) or three, got " +
-                                    std::to_string(s.outputs.fig8_times_s.size())));
+  {  // outputs.fig8
+    const Node& f8 = at(out, "fig8");
+    auto& fig = s.outputs.fig8;
+    fig.enabled = flag(f8, "enabled");
+    fig.panel_times_s = numbers(f8, "panel_times_s");
+    for (const auto& label : at(f8, "labels").items) fig.labels.push_back(label.scalar);
+    fig.width_px = static_cast<int>(number(f8, "width_px"));
+    fig.columns = static_cast<int>(number(f8, "columns"));
+    fig.font_px = static_cast<int>(number(f8, "font_px"));
+    for (double t : fig.panel_times_s)
+      if (t > s.simulation.duration_s) {
+        errors.push_back(diagnostic(at(f8, "panel_times_s").origin, "outputs.fig8.panel_times_s",
+                                    "a panel's time is past the end of the run (simulation.duration_s)"));
+        break;
+      }
+    const bool gripper = s.system.gripper.enabled;
+    if (!fig.labels.empty() && !fig.panel_times_s.empty() && fig.labels.size() != fig.panel_times_s.size())
+      errors.push_back(diagnostic(at(f8, "labels").origin, "outputs.fig8.labels",
+                                  "one label a panel: " + std::to_string(fig.panel_times_s.size()) +
+                                      " panel_times_s, " + std::to_string(fig.labels.size()) + " labels"));
+    else if (!fig.labels.empty() && fig.panel_times_s.empty() && fig.labels.size() != 3 &&
+             !(gripper && fig.labels.size() == 4))
+      errors.push_back(diagnostic(at(f8, "labels").origin, "outputs.fig8.labels",
+                                  std::string("without panel_times_s the figure has 3 panels") +
+                                      (gripper ? " (4 when the gripper grasps)" : "") + ", got " +
+                                      std::to_string(fig.labels.size()) + " labels"));
+    const std::size_t panels = !fig.panel_times_s.empty() ? fig.panel_times_s.size() : gripper ? 4 : 3;
+    const int cols = fig.columns > 0 ? std::min<int>(fig.columns, static_cast<int>(panels)) : static_cast<int>(panels);
+    if (fig.width_px > 0 && fig.width_px / cols < 64)
+      errors.push_back(diagnostic(at(f8, "width_px").origin, "outputs.fig8.width_px",
+                                  "panels of " + std::to_string(fig.width_px / cols) + " px (" +
+                                      std::to_string(cols) + " a row): at least 64 px each"));
+  }
   s.outputs.plots = flag(out, "plots");
   const auto ps = numbers(out, "plot_size_px");
   s.outputs.plot_size_px = {static_cast<int>(ps.at(0)), static_cast<int>(ps.at(1))};

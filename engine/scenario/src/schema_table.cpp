@@ -63,6 +63,13 @@ Field text(std::string key, std::string doc, std::string def) {
   f.type = Type::String;
   return f;
 }
+Field strings(std::string key, std::string doc, std::string def, int min_items, int max_items) {
+  Field f = num(std::move(key), std::move(doc), std::move(def));
+  f.type = Type::StringList;
+  f.min_items = min_items;
+  f.max_items = max_items;
+  return f;
+}
 Field section(std::string key, std::string doc, std::vector<Field> children, bool required = false) {
   Field f;
   f.key = std::move(key);
@@ -78,6 +85,12 @@ Field list(std::string key, std::string doc, int min_items, int max_items, std::
   f.type = Type::List;
   f.min_items = min_items;
   f.max_items = max_items;
+  return f;
+}
+
+// A section that a bool alone may stand for: `key: false` is `key: {<bool_key>: false}`.
+Field shorthand(Field f, std::string bool_key) {
+  f.bool_shorthand = std::move(bool_key);
   return f;
 }
 
@@ -415,16 +428,29 @@ Field buildSchema() {
       integer("video_threads", "encoder threads (the file is bit-identical for a fixed count)", "1", between(1, 16)),
       numbers("snapshot_times_s", "also write snapshots/frame_NNNNNN.png at these times (s): the frame "
               "k = round(t fps)", "[]", 0, 10000, nonNegative()),
-      boolean("fig8", "write fig8.png: the paper's Fig. 8, (a) initial position, (b) free-space motion, (c) contact",
-              "true"),
-      numbers("fig8_times_s", "times of Fig. 8's three panels (s); empty: from the run's phases", "[]", 0, 3,
-              nonNegative()),
+      shorthand(section("fig8", "fig8.png, the paper's Fig. 8: the run at a few times, top-down, with the EE path "
+                        "(`fig8: true` or `false` alone sets `enabled`)", {
+        boolean("enabled", "write fig8.png", "true"),
+        numbers("panel_times_s", "the panels' times (s), 1 to 6; empty: (a) the start, (b) free-space motion, (c) the "
+                "first contact and, for a capture run that grasps, (d) captured, from the run's phases", "[]", 0, 6,
+                nonNegative()),
+        strings("labels", "the panels' captions, one a panel; empty: (a) initial position, (b) free-space motion, "
+                "(c) contact (no contact when the run never touched), (d) captured; without panel_times_s: 3, or 4 "
+                "for a gripper run", "[]", 0, 6),
+        integer("width_px", "the figure's width (px): its panels are drawn at their size in it (not scaled down) and "
+                "the captions' font follows font_px; 0: every panel at render.width x render.height", "0",
+                between(0, 16384)),
+        integer("columns", "panels a row (2 for a 2 x 2 figure of four); 0: one row", "0", between(0, 6)),
+        integer("font_px", "the captions' size (px); 0: render.font_size_px, or with width_px, width_px / 36 (7 pt "
+                "when the figure is printed one 3.5 in column wide)", "0", between(0, 400)),
+      }), "enabled"),
       boolean("plots", "write plots/: force.png (Figs. 4/5), errors.png (Fig. 6), torques.png (Fig. 7)", "true"),
       integers(vec("plot_size_px", "width and height of each plots/ PNG (px)", 2, "[1600, 1000]", between(64, 8192))),
       choice("snapshot_names", "snapshot file names: frame (frame_NNNNNN.png, the frame number) or time "
              "(t_SSS.sss.png, the frame's run time in seconds: names that survive another fps or a slow-motion "
              "`ccsim render`)", "frame", {"frame", "time"}),
-      choice("plot_format", "plots/ as PNG images, SVG vector files or both", "png", {"png", "svg", "both"}),
+      choice("plot_format", "plots/ as PNG images, SVG or PDF vector files: png, svg, pdf, both (png and svg) or "
+             "all (png, svg and pdf)", "png", {"png", "svg", "pdf", "both", "all"}),
       numbers("plot_window_s", "plots/ only from t0 to t1 (s): [t0, t1], e.g. the contact; empty: the whole run", "[]",
               0, 2, nonNegative()),
       choice("plot_titles", "the figures' titles: paper (\"Figs. 4/5: ...\", the paper's numbers) or plain", "paper",

@@ -42,6 +42,7 @@ std::string typeName(const Field& f) {
     case Type::Enum: return "one of the listed names";
     case Type::Vector: return "a list of " + std::to_string(f.length) + " numbers";
     case Type::NumberList: return "a list of numbers";
+    case Type::StringList: return "a list of strings";
     case Type::Path: return "a file path";
   }
   return "?";
@@ -144,6 +145,7 @@ class Validator {
       case Type::Enum: checkEnum(n, f, path); break;
       case Type::Vector:
       case Type::NumberList: checkNumbers(n, f, path); break;
+      case Type::StringList: checkStrings(n, f, path); break;
       case Type::Path: checkPath(n, path); break;
     }
   }
@@ -160,6 +162,15 @@ class Validator {
   void checkMap(Node& n, const Field& f, const std::string& path) {
     if (n.isNull()) {  // `section:` with nothing under it: an empty map
       n.kind = Node::Kind::Map;
+    }
+    if (!f.bool_shorthand.empty() && n.isScalar() && !n.quoted && parseBool(n.scalar).has_value()) {
+      Node value = n;  // `key: true` is `key: {enabled: true}`, at the same place
+      n = Node{};
+      n.kind = Node::Kind::Map;
+      n.origin = value.origin;
+      n.key_origin = value.key_origin;
+      value.key_origin = value.origin;
+      n.set(f.bool_shorthand, std::move(value));
     }
     if (!n.isMap()) {
       fail(n.origin, path, "expected a map of keys, got " + describe(n));
@@ -281,6 +292,19 @@ class Validator {
     element.type = f.integer_items ? Type::Integer : Type::Number;
     for (std::size_t i = 0; i < n.items.size(); ++i)
       checkNumber(n.items[i], element, path + "." + std::to_string(i), f.integer_items);
+  }
+
+  void checkStrings(const Node& n, const Field& f, const std::string& path) {
+    if (!n.isSeq()) {
+      fail(n.origin, path, "expected " + typeName(f) + ", got " + describe(n));
+      return;
+    }
+    checkCount(n, f, path);
+    for (std::size_t i = 0; i < n.items.size(); ++i)
+      if (!n.items[i].isScalar())
+        fail(n.items[i].origin, path + "." + std::to_string(i), "expected a string, got " + describe(n.items[i]));
+      else if (n.items[i].scalar.size() > 200)
+        fail(n.items[i].origin, path + "." + std::to_string(i), "longer than 200 characters");
   }
 
   void checkPath(Node& n, const std::string& path) {

@@ -131,10 +131,10 @@ ReplayResult replayRun(const ReplayOptions& opt) {
                             : static_cast<long>(std::floor((t1 - t0) / step_s + kTimeEps_s)) + 1;
   if (!as_run) {
     // Fig. 8 is of the whole run at its own clock; snapshot times are run times, mapped onto the film's frames.
-    if (s.outputs.fig8 && !opt.quiet)
+    if (s.outputs.fig8.enabled && !opt.quiet)
       std::fprintf(stderr, "ccsim: render: fig8.png is of the whole run at its own frame rate: not written with "
                            "--from, --to, --speed or another render.fps\n");
-    s.outputs.fig8 = false;
+    s.outputs.fig8.enabled = false;
     std::vector<double> mapped;
     for (double t : s.outputs.snapshot_times_s)
       if (t >= t0 - kTimeEps_s && t <= t1 + kTimeEps_s) mapped.push_back((t - t0) / opt.speed);

@@ -272,12 +272,19 @@ struct Outputs {
   std::string video_preset = "veryfast";
   int video_threads = 1;
   std::vector<double> snapshot_times_s;   // extra snapshots at these times (nearest frame)
-  bool fig8 = true;
-  std::vector<double> fig8_times_s;       // empty or 3: the panels' times; empty: from the run's phases
+  // fig8.png (outputs.fig8, docs/render.md).
+  struct Fig8 {
+    bool enabled = true;
+    std::vector<double> panel_times_s;  // empty: from the run's phases, (a)-(c) and a capture's (d); else 1 to 6
+    std::vector<std::string> labels;    // empty: "(a) initial position", ...; else one a panel
+    int width_px = 0;                   // 0: each panel at render.width x render.height
+    int columns = 0;                    // panels a row; 0: one row
+    int font_px = 0;                    // caption size; 0: render.font_size_px, or width_px / 36 with width_px
+  } fig8;
   bool plots = true;
   std::array<int, 2> plot_size_px{1600, 1000};
   std::string snapshot_names = "frame";  // frame: frame_NNNNNN.png; time: t_SSS.sss.png
-  std::string plot_format = "png";  // png, svg, both
+  std::string plot_format = "png";  // png, svg, pdf, both (png, svg), all (png, svg, pdf)
   std::vector<double> plot_window_s;  // [] or [t0, t1]
   bool plot_paper_titles = true;     // outputs.plot_titles: paper
   bool log = true;                 // log.h5

@@ -9,7 +9,7 @@
 
 namespace ccsim::scenario {
 
-enum class Type { Map, List, Number, Integer, Bool, String, Enum, Vector, NumberList, Path };
+enum class Type { Map, List, Number, Integer, Bool, String, Enum, Vector, NumberList, StringList, Path };
 
 struct Range {
   std::optional<double> min;
@@ -32,6 +32,8 @@ struct Field {
   bool even = false;                  // Integer: must be even (yuv420p sizes)
   bool integer_items = false;         // Vector, NumberList: each element must be written as an integer
   std::vector<Field> children;        // Map: its keys; List: the keys of each item
+  // Map: a bool written in its place stands for {bool_shorthand: value} (`fig8: false` = `fig8: {enabled: false}`).
+  std::string bool_shorthand;
 };
 
 // The whole schema (the root is a Map whose children are the top-level sections).

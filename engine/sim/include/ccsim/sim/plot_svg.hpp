@@ -1,6 +1,7 @@
 #pragma once
 // The figures (plots/) as SVG: the same panels as the PNGs (render::PlotPanel, laid out by paperFigures), drawn
-// as vector paths for papers and slides (`outputs.plot_format: svg | both`). Part of the ccsim_frames module.
+// as vector paths for papers and slides (`outputs.plot_format: svg | both | all`). The primitives come from
+// vector_figure.hpp's layout, shared with the PDF writer (plot_pdf.hpp). Part of ccsim_scene.
 #include <string>
 #include <vector>
 
