@@ -168,3 +168,53 @@ TEST(PlotRender, DenseSeriesKeepsItsSpike) {
 
 }  // namespace
 }  // namespace ccsim::render
+
+namespace ccsim::render {
+namespace {
+
+// The topmost row with a red pixel in columns [x0, x1) of `img`, or -1.
+int topRed(const Image& img, int x0, int x1) {
+  for (int y = 0; y < img.height; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const std::uint8_t* px = &img.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 4];
+      if (px[0] > 200 && px[1] < 120 && px[2] < 120) return y;
+    }
+  return -1;
+}
+
+// A one-sample spike is drawn to its value, not short of it: the figures are where a reader reads the peak force
+// (fig5b's 8.04 N touch was drawn to 6.9 N). Reference: the same value held over a plateau in a twin panel with the
+// same axes. The plateau's top edge is half the 2 px line above the value and the spike's strokes end at it, so the
+// tip must be within the line's width (2 px) of that edge; before the round turns it was 77 px short (row 166 for 89).
+TEST(PlotRender, AOneSampleSpikeReachesItsValue) {
+  auto panel = [](float x, int width_samples) {
+    PlotPanel p;
+    p.x_px = x;
+    p.y_px = 10;
+    p.width_px = 300;
+    p.height_px = 400;
+    p.theme = PlotTheme::Light;
+    p.y_min = 0;
+    p.y_max = 10;
+    p.x_min = 0;
+    p.x_max = 1400;
+    PlotSeries s;
+    s.color_rgba = {1, 0, 0, 1};
+    s.width_px = 2.0f;
+    for (int i = 0; i <= 1400; ++i) {
+      s.x.push_back(static_cast<float>(i));
+      s.y.push_back(i >= 700 && i < 700 + width_samples ? 8.0f : 0.0f);
+    }
+    p.series = {s};
+    return p;
+  };
+  Renderer renderer(test::makeConfig(640, 420));
+  const Image& img = renderer.renderPlots({panel(10, 1), panel(330, 60)}, {1, 1, 1});
+  const int spike = topRed(img, 10, 310), plateau = topRed(img, 330, 630);
+  ASSERT_GT(plateau, 0);
+  ASSERT_GT(spike, 0);
+  EXPECT_LE(std::abs(spike - plateau), 2) << "spike tip at row " << spike << ", the value's row " << plateau;
+}
+
+}  // namespace
+}  // namespace ccsim::render

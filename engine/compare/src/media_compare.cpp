@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <sstream>
 
 #include "ccsim/compare/media.hpp"
@@ -134,7 +135,7 @@ FileResult compareImageFiles(const std::string& expected_path, const std::string
     r.details.push_back(r.message);
     if (!diffs.dir.empty()) {
       Json written = writeDiffs(diffs, stemOf(file), actual, expected);
-      r.message += "; diff " + written.find("diff")->string;
+      r.message += "; diff " + written.find("diff")->asString();
       r.data.set("diff_images", std::move(written));
     }
   }
@@ -178,7 +179,17 @@ FileResult compareVideoFiles(const std::string& expected_path, const std::string
   Json failing = Json::array();
   try {
     for (long k = 0;; ++k) {
-      const bool got_ref = ref->next(b), got_new = actual->next(a);
+      // The two decoders are independent: REF's frame decodes on a second thread while NEW's decodes here (decoding
+      // is bit-exact, so this changes no result; it halves the wall time on two cores).
+      std::future<bool> next_ref = std::async(std::launch::async, [&] { return ref->next(b); });
+      bool got_new = false;
+      try {
+        got_new = actual->next(a);
+      } catch (...) {
+        next_ref.wait();
+        throw;
+      }
+      const bool got_ref = next_ref.get();
       frames_ref += got_ref ? 1 : 0;
       frames_new += got_new ? 1 : 0;
       if (!got_ref || !got_new) {  // one has ended: count what is left of the other
@@ -194,7 +205,7 @@ FileResult compareVideoFiles(const std::string& expected_path, const std::string
       }
       if (withinTolerance(d, t)) continue;
       bad.push_back(k);
-      if (failing.items.size() < 1000) failing.push(diffJson(d).set("frame", k));
+      if (failing.items().size() < 1000) failing.push(diffJson(d).set("frame", k));
       if (first_bad < 0) {
         first_bad = k;
         if (!diffs.dir.empty()) {
@@ -242,7 +253,7 @@ FileResult compareVideoFiles(const std::string& expected_path, const std::string
         std::snprintf(name, sizeof name, ".frame_%06ld", worst_k);
         written.set("worst", writeDiffs(diffs, stem + name, worst_a, worst_b));
       }
-      problems.back() += "; diff " + written.find("first")->find("diff")->string;
+      problems.back() += "; diff " + written.find("first")->find("diff")->asString();
       r.data.set("diff_images", std::move(written));
     }
   }

@@ -101,6 +101,23 @@ void dashedPolyline(ImDrawList& dl, const std::vector<ImVec2>& pts, ImU32 col, f
   }
 }
 
+// A polyline whose turns of more than 90 degrees are drawn as separate strokes joined by a round dot. ImGui joins
+// every vertex by its averaged normal (a miter capped at 10x): at a near reversal, a one-sample spike's two strokes
+// thin to a wedge whose upper part vanishes, and the spike is drawn short of its value (fig5b's 8.04 N touch showed
+// as 6.9 N). Flat ends and a dot of the line's width draw it to its vertex, like SVG's round joins.
+void strokeWithRoundTurns(ImDrawList& dl, const std::vector<ImVec2>& pts, ImU32 col, float width) {
+  std::size_t start = 0;
+  for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+    const float ax = pts[i].x - pts[i - 1].x, ay = pts[i].y - pts[i - 1].y;
+    const float bx = pts[i + 1].x - pts[i].x, by = pts[i + 1].y - pts[i].y;
+    if (ax * bx + ay * by >= 0.0f) continue;
+    dl.AddPolyline(&pts[start], static_cast<int>(i - start + 1), col, ImDrawFlags_None, width);
+    dl.AddCircleFilled(pts[i], 0.5f * width, col, 8);
+    start = i;
+  }
+  dl.AddPolyline(&pts[start], static_cast<int>(pts.size() - start), col, ImDrawFlags_None, width);
+}
+
 }  // namespace
 
 void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
@@ -236,7 +253,7 @@ void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
         if (s.dashed)
           dashedPolyline(dl, run, col, s.width_px, 9.0f, 6.0f);
         else
-          dl.AddPolyline(run.data(), static_cast<int>(run.size()), col, ImDrawFlags_None, s.width_px);
+          strokeWithRoundTurns(dl, run, col, s.width_px);
       } else if (run.size() == 1) {
         dl.AddCircleFilled(run[0], s.width_px, col);
       }
