@@ -47,6 +47,7 @@ set(CCSIM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ccsim/version.hpp @ONLY)
 
 add_subdirectory(engine/ports)
+add_subdirectory(engine/json)
 add_subdirectory(engine/scenario)
 add_subdirectory(engine/model)
 add_subdirectory(engine/sensors)

@@ -23,6 +23,7 @@ target_include_directories(ccsim_test_support PUBLIC support)
 target_link_libraries(ccsim_test_support PUBLIC GTest::gtest)
 ccsim_warnings(ccsim_test_support)
 
+add_subdirectory(json)
 add_subdirectory(scenario)
 add_subdirectory(model)
 add_subdirectory(control)

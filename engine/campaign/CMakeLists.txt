@@ -1,7 +1,6 @@
 # Monte-Carlo campaigns (`ccsim sweep`): campaign files, dispersion sampling, criteria, statistics, results, merge,
 # SVG plots and the process pool that runs the ccsim executable once per run (docs/campaigns.md).
 add_library(ccsim_campaign STATIC
-  src/json.cpp
   src/sampling.cpp
   src/criteria.cpp
   src/stats.cpp
@@ -12,5 +11,5 @@ add_library(ccsim_campaign STATIC
   src/sweep.cpp
   src/merge.cpp)
 target_include_directories(ccsim_campaign PUBLIC include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(ccsim_campaign PUBLIC ccsim_scenario ccsim_sim)
+target_link_libraries(ccsim_campaign PUBLIC ccsim_scenario ccsim_sim ccsim_json)
 ccsim_warnings(ccsim_campaign)

@@ -4,7 +4,6 @@
 # so that ccsim itself never maps libpng or FFmpeg (docs/architecture.md).
 add_library(ccsim_compare STATIC
   src/image_metric.cpp
-  src/json.cpp
   src/tolerances.cpp
   src/telemetry_compare.cpp
   src/summary_compare.cpp
@@ -14,13 +13,13 @@ add_library(ccsim_compare STATIC
   src/report.cpp)
 target_include_directories(ccsim_compare PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 # ccsim_render for its Image type only (header); ccsim_scenario for the YAML tree with file:line:col origins.
-target_link_libraries(ccsim_compare PUBLIC ccsim_render PRIVATE ccsim_scenario ${CMAKE_DL_LIBS})
+target_link_libraries(ccsim_compare PUBLIC ccsim_render ccsim_json PRIVATE ccsim_scenario ${CMAKE_DL_LIBS})
 ccsim_warnings(ccsim_compare)
 
 # PNG reading/writing (libpng, through ccsim_render) and video decoding (libavformat, libavcodec, libswscale).
 add_library(ccsim_compare_media MODULE src/media_module.cpp)
 target_include_directories(ccsim_compare_media PRIVATE include)
-target_link_libraries(ccsim_compare_media PRIVATE ccsim_render PkgConfig::LIBAV)
+target_link_libraries(ccsim_compare_media PRIVATE ccsim_render ccsim_json PkgConfig::LIBAV)
 set_target_properties(ccsim_compare_media PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 ccsim_warnings(ccsim_compare_media)
 add_dependencies(ccsim_compare ccsim_compare_media)

@@ -93,8 +93,8 @@ TEST_F(ImageFiles, ALargerChangeFailsWithItsBoxAndWritesTheDiffImages) {
   EXPECT_EQ(render::readPng(stem.string() + ".expected.png").rgba, a.rgba);
   EXPECT_EQ(render::readPng(stem.string() + ".diff.png").rgba, diffImage(b, a).rgba);
   const Json& box = *r.data.find("diff")->find("box");
-  EXPECT_EQ(box.find("min_x")->number, 50);
-  EXPECT_EQ(box.find("max_y")->number, 29);
+  EXPECT_EQ(box.find("min_x")->asNumber(), 50);
+  EXPECT_EQ(box.find("max_y")->asNumber(), 29);
 }
 
 TEST_F(ImageFiles, SizeMismatchFailsAndCorruptFilesAreErrors) {
@@ -124,13 +124,13 @@ TEST_F(ImageFiles, AVideoWithAChangedFrameFailsNamingTheFrame) {
   EXPECT_NE(r.message.find("10 frames 64x48; 1 frame outside tolerance (6), the first frame 6 (t = 0.6 s)"),
             std::string::npos)
       << r.message;
-  EXPECT_EQ(r.data.find("first_failing_frame")->number, 6);
-  EXPECT_EQ(r.data.find("frames_outside")->number, 1);
+  EXPECT_EQ(r.data.find("first_failing_frame")->asNumber(), 6);
+  EXPECT_EQ(r.data.find("frames_outside")->asNumber(), 1);
   EXPECT_TRUE(fs::exists(dir.path() / "diffs" / "video.frame_000006.diff.png"));
   // The changed block is 20 × 16 of 64 × 48 pixels; chroma subsampling spreads its edge by at most a pixel.
   const Json& box = *r.data.find("worst")->find("box");
-  EXPECT_GE(box.find("min_x")->number, 28);
-  EXPECT_LE(box.find("max_x")->number, 51);
+  EXPECT_GE(box.find("min_x")->asNumber(), 28);
+  EXPECT_LE(box.find("max_x")->asNumber(), 51);
 }
 
 TEST_F(ImageFiles, VideosOfTheSameFramesPassAndFrameCountsMustMatch) {

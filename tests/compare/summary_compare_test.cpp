@@ -35,7 +35,7 @@ Json with(const std::string& dotted, Json value) {
     const std::size_t dot = rest.find('.');
     const std::string key = rest.substr(0, dot);
     Json* next = nullptr;
-    for (auto& [k, v] : node->members) {
+    for (auto& [k, v] : node->members()) {
       if (k == key) next = &v;
     }
     if (next == nullptr) throw std::runtime_error("no key " + key);
@@ -53,8 +53,8 @@ TEST(SummaryJson, FlattensNestedObjectsToDottedKeys) {
   ASSERT_EQ(flat.size(), 8u);
   EXPECT_EQ(flat[0].first, "capture.grasped");
   EXPECT_EQ(flat[3].first, "contact.losses");
-  EXPECT_EQ(flat[3].second.number, 2.0);
-  EXPECT_EQ(flat[2].second.number, 12.345678901234567) << "17 digits read back to the same double";
+  EXPECT_EQ(flat[3].second.asNumber(), 2.0);
+  EXPECT_EQ(flat[2].second.asNumber(), 12.345678901234567) << "17 digits read back to the same double";
 }
 
 TEST(SummaryCompare, IdenticalSummariesPass) {
@@ -68,7 +68,7 @@ TEST(SummaryCompare, TimingWallClockKeysAreExcluded) {
   Json b = with("timing.wall_s", 99.0);
   b = [&] {
     Json c = b;
-    for (auto& [k, v] : c.members) {
+    for (auto& [k, v] : c.members()) {
       if (k == "timing") v.set("real_time_factor", 0.01);
     }
     return c;
@@ -125,7 +125,7 @@ TEST(SummaryCompare, NullEqualsNullButNotANumber) {
 
 TEST(SummaryCompare, KeysInOneRunOnlyFail) {
   Json b = summary();
-  b.members.erase(b.members.begin());  // capture.*
+  b.members().erase(b.members().begin());  // capture.*
   b.set("render", Json::object().set("frames", 15));
   const FileResult r = compareSummary(summary(), b, defaultTolerances().summary);
   EXPECT_EQ(r.verdict, Verdict::Fail);
@@ -138,8 +138,8 @@ TEST(Json, ParsesWhatItWritesAndRejectsMalformedText) {
   const Json again = parseJson(j.dump());
   EXPECT_EQ(again.dump(), j.dump());
   const Json s = parseJson(R"({"a": "x\"y\\z\u00e9\ud83d\ude00", "b": [1, -2.5e3, true, null], "c": {}})");
-  EXPECT_EQ(s.find("a")->string, "x\"y\\z\xc3\xa9\xf0\x9f\x98\x80");
-  EXPECT_EQ(s.find("b")->items[1].number, -2500.0);
+  EXPECT_EQ(s.find("a")->asString(), "x\"y\\z\xc3\xa9\xf0\x9f\x98\x80");
+  EXPECT_EQ(s.find("b")->items()[1].asNumber(), -2500.0);
   auto error = [](const std::string& text) {
     try {
       parseJson(text);
@@ -153,7 +153,7 @@ TEST(Json, ParsesWhatItWritesAndRejectsMalformedText) {
   EXPECT_EQ(error("{\"a\": 1} x"), "1:10: unexpected text after the JSON value");
   EXPECT_EQ(error("{\"a\": 1, \"a\": 2}"), "1:14: duplicate member \"a\"");
   EXPECT_EQ(error("[nan]"), "1:2: unexpected character 'n'");
-  EXPECT_EQ(error(std::string(300, '[')), "1:258: nested too deeply");
+  EXPECT_EQ(error(std::string(300, '[')), "1:65: nested too deeply");  // 64 levels at most
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ const char* kCsv =
 Table table(const std::string& text = kCsv) { return parseTelemetry(text, "telemetry.csv"); }
 
 const Json* column(const FileResult& r, const std::string& name) {
-  for (const Json& c : r.data.find("columns")->items) {
-    if (c.find("name")->string == name) return &c;
+  for (const Json& c : r.data.find("columns")->items()) {
+    if (c.find("name")->asString() == name) return &c;
   }
   return nullptr;
 }
@@ -78,11 +78,11 @@ TEST(TelemetryCompare, AValueBeyondToleranceFailsNamingColumnAndTime) {
       << r.message;
   const Json* c = column(r, "contact_force_N");
   ASSERT_NE(c, nullptr);
-  EXPECT_NEAR(c->find("max_abs_error")->number, 1e-3, 1e-15);  // one rounding of 12.751 - 12.75
-  EXPECT_EQ(c->find("max_abs_error_t_s")->number, 0.002);
-  EXPECT_EQ(c->find("rows_outside")->number, 1.0);
-  EXPECT_NEAR(c->find("max_rel_error")->number, 1e-3 / 12.751, 1e-15);
-  EXPECT_EQ(c->find("ref_at_max_abs_error")->number, 12.75);
+  EXPECT_NEAR(c->find("max_abs_error")->asNumber(), 1e-3, 1e-15);  // one rounding of 12.751 - 12.75
+  EXPECT_EQ(c->find("max_abs_error_t_s")->asNumber(), 0.002);
+  EXPECT_EQ(c->find("rows_outside")->asNumber(), 1.0);
+  EXPECT_NEAR(c->find("max_rel_error")->asNumber(), 1e-3 / 12.751, 1e-15);
+  EXPECT_EQ(c->find("ref_at_max_abs_error")->asNumber(), 12.75);
   ASSERT_EQ(r.details.size(), 1u);
   EXPECT_EQ(r.details[0].rfind("contact_force_N: 1 of 3 rows outside abs 1e-06, rel 1e-06 (default), the first at "
                                "t = 0.002 s", 0),
@@ -121,7 +121,7 @@ TEST(TelemetryCompare, PerColumnAndPerUnitTolerancesApply) {
   r = compareTelemetry(table(), b, t);
   EXPECT_EQ(r.verdict, Verdict::Fail);
   EXPECT_NE(r.message.find("q1_deg"), std::string::npos) << r.message;
-  EXPECT_EQ(column(r, "q1_deg")->find("tolerance")->find("from")->string, "abs columns.q1_deg, rel default");
+  EXPECT_EQ(column(r, "q1_deg")->find("tolerance")->find("from")->asString(), "abs columns.q1_deg, rel default");
 }
 
 TEST(TelemetryCompare, ColumnsInOneRunOnlyFailByName) {

@@ -126,7 +126,7 @@ int sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bo
     state.set("campaign_sha256", Json::string(log::sha256Hex(c.composed)));
     state.set("selection", Json::string("all"));
     state.set("complete", Json::boolean(true));
-    writeFileAtomic(out.staging() / "state.json", state.dump());
+    writeFileAtomic(out.staging() / "state.json", state.dump(kFileJson));
     out.commit();
     long passed = 0;
     for (const auto& r : recs) passed += r.passed;

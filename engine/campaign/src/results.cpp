@@ -32,7 +32,7 @@ std::string cell(const Json& j) {
     case Json::Kind::Bool: return j.asBool() ? "true" : "false";
     case Json::Kind::Number: return formatNumber(j.asNumber());
     case Json::Kind::String: return j.asString();
-    default: return j.dump(0).substr(0, j.dump(0).size() - 1);
+    default: return j.dump(kCellJson);
   }
 }
 
@@ -114,7 +114,7 @@ void writeRunRecord(const fs::path& dir, const RunRecord& rec) {
   j.set("exit_code", Json::number(rec.exit_code));
   j.set("wall_s", Json::number(rec.wall_s));
   j.set("message", Json::string(rec.message));
-  writeFileAtomic(dir / "run.json", j.dump());
+  writeFileAtomic(dir / "run.json", j.dump(kFileJson));
 }
 
 std::optional<RunRecord> readRunRecord(const Campaign& c, const fs::path& campaign_dir, long k) {
@@ -297,7 +297,7 @@ void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>
   for (const long k : whole) kept.push(Json::number(static_cast<double>(k)));
   j.set("kept_whole", kept);
   j.set("execution", execution.info);
-  writeFileAtomic(dir / "campaign.json", j.dump());
+  writeFileAtomic(dir / "campaign.json", j.dump(kFileJson));
 
   // Only the kept runs keep their telemetry (and log); every run keeps its scenario, summary and record.
   for (const auto& r : recs) {

@@ -66,7 +66,7 @@ std::string stateJson(const Campaign& c, const std::string& selection, bool comp
   j.set("campaign_sha256", Json::string(log::sha256Hex(c.composed)));
   j.set("selection", Json::string(selection));
   j.set("complete", Json::boolean(complete));
-  return j.dump();
+  return j.dump(kFileJson);
 }
 
 }  // namespace

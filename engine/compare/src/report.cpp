@@ -114,7 +114,7 @@ std::string jsonReport(const RunComparison& c, const Tolerances& t, const Report
       .set("new", c.actual.string()).set("verdict", verdictWord(c.verdict())).set("exit_code", exitCode(c.verdict()))
       .set("seconds", info.seconds).set("counts", std::move(counts_j)).set("tolerances", tolerancesJson(t))
       .set("files", std::move(files)).set("not_compared", std::move(not_compared));
-  return root.dump() + "\n";
+  return root.dump(kReportJson);
 }
 
 std::string junitReport(const RunComparison& c, const Tolerances& t, const ReportInfo& info) {

@@ -10,35 +10,36 @@ namespace ccsim::compare {
 namespace {
 
 void flattenInto(const Json& j, const std::string& prefix, FlatJson& out) {
-  if (j.type == Json::Type::Object && !j.members.empty()) {
-    for (const auto& [k, v] : j.members) flattenInto(v, prefix.empty() ? k : prefix + "." + k, out);
-  } else if (j.type == Json::Type::Array && !j.items.empty()) {
-    for (std::size_t i = 0; i < j.items.size(); ++i) flattenInto(j.items[i], prefix + "." + std::to_string(i + 1), out);
+  if (j.kind() == Json::Kind::Object && !j.members().empty()) {
+    for (const auto& [k, v] : j.members()) flattenInto(v, prefix.empty() ? k : prefix + "." + k, out);
+  } else if (j.kind() == Json::Kind::Array && !j.items().empty()) {
+    for (std::size_t i = 0; i < j.items().size(); ++i)
+      flattenInto(j.items()[i], prefix + "." + std::to_string(i + 1), out);
   } else {
     out.emplace_back(prefix, j);
   }
 }
 
 const char* typeName(const Json& j) {
-  switch (j.type) {
-    case Json::Type::Null: return "null";
-    case Json::Type::Bool: return "a boolean";
-    case Json::Type::Number: return "a number";
-    case Json::Type::String: return "a string";
-    case Json::Type::Array: return "an empty list";
-    case Json::Type::Object: return "an empty object";
+  switch (j.kind()) {
+    case Json::Kind::Null: return "null";
+    case Json::Kind::Bool: return "a boolean";
+    case Json::Kind::Number: return "a number";
+    case Json::Kind::String: return "a string";
+    case Json::Kind::Array: return "an empty list";
+    case Json::Kind::Object: return "an empty object";
   }
   return "?";
 }
 
 std::string text(const Json& j) {
-  switch (j.type) {
-    case Json::Type::Null: return "null";
-    case Json::Type::Bool: return j.boolean ? "true" : "false";
-    case Json::Type::Number: return fmtNumber(j.number);
-    case Json::Type::String: return jsonQuote(j.string);
-    case Json::Type::Array: return "[]";
-    case Json::Type::Object: return "{}";
+  switch (j.kind()) {
+    case Json::Kind::Null: return "null";
+    case Json::Kind::Bool: return j.asBool() ? "true" : "false";
+    case Json::Kind::Number: return fmtNumber(j.asNumber());
+    case Json::Kind::String: return jsonQuote(j.asString());
+    case Json::Kind::Array: return "[]";
+    case Json::Kind::Object: return "{}";
   }
   return "?";
 }
@@ -66,7 +67,7 @@ Json readSummary(const std::string& path) {
   if (in.bad()) throw UnreadableError(path + ": read error");
   try {
     Json j = parseJson(s.str());
-    if (j.type != Json::Type::Object) throw UnreadableError(path + ": not a JSON object");
+    if (j.kind() != Json::Kind::Object) throw UnreadableError(path + ": not a JSON object");
     return j;
   } catch (const JsonError& e) {
     throw UnreadableError(path + ":" + e.what());
@@ -99,13 +100,13 @@ FileResult compareSummary(const Json& ref_json, const Json& new_json, const Nume
     entry.set("key", key).set("ref", a).set("new", *b);
     bool pass = true;
     std::string why;
-    if (a.type != b->type) {
+    if (a.kind() != b->kind()) {
       pass = false;
       why = std::string("REF ") + typeName(a) + " " + text(a) + ", NEW " + typeName(*b) + " " + text(*b);
-    } else if (a.type == Json::Type::Number) {
+    } else if (a.kind() == Json::Kind::Number) {
       const Tolerance t = tol.resolve(key);
-      const double ratio = t.ratio(a.number, b->number);
-      const double d = std::fabs(a.number - b->number);
+      const double ratio = t.ratio(a.asNumber(), b->asNumber());
+      const double d = std::fabs(a.asNumber() - b->asNumber());
       entry.set("abs_error", d).set("tolerance", Json::object().set("abs", t.abs).set("rel", t.rel).set("from", t.source));
       if (ratio > worst_ratio) {
         worst_ratio = ratio;
@@ -114,10 +115,10 @@ FileResult compareSummary(const Json& ref_json, const Json& new_json, const Nume
       if (ratio > 1.0) {
         pass = false;
         why = "REF " + text(a) + ", NEW " + text(*b) + " (|Δ| " + fmtNumber(d) + ", allowed " +
-              fmtNumber(std::max(t.abs, t.rel * std::max(std::fabs(a.number), std::fabs(b->number)))) + ", " +
-              t.source + ")";
+              fmtNumber(std::max(t.abs, t.rel * std::max(std::fabs(a.asNumber()), std::fabs(b->asNumber())))) +
+              ", " + t.source + ")";
       }
-    } else if (a.type == Json::Type::Bool ? a.boolean != b->boolean : a.string != b->string) {
+    } else if (a.kind() == Json::Kind::Bool ? a.asBool() != b->asBool() : a.asString() != b->asString()) {
       pass = false;
       why = "REF " + text(a) + ", NEW " + text(*b);
     }

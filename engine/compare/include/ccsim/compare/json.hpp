@@ -1,50 +1,24 @@
 #pragma once
-// A small JSON value for what compare reads (summary.json) and writes (the JSON report): objects keep their
-// members in insertion order; numbers are doubles, written with 17 significant digits, non-finite ones as null.
-#include <stdexcept>
+// The JSON of what compare reads (summary.json) and writes (the JSON report): ccsim/json/json.hpp's value, whose
+// objects keep their members in insertion order; the report's numbers have 17 significant digits, non-finite ones
+// are null.
 #include <string>
-#include <utility>
-#include <vector>
+
+#include "ccsim/json/json.hpp"
 
 namespace ccsim::compare {
 
-class JsonError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using json::Json;
+using JsonError = json::ParseError;
 
-struct Json {
-  enum class Type { Null, Bool, Number, String, Array, Object };
-  Type type = Type::Null;
-  bool boolean = false;
-  double number = 0;
-  std::string string;
-  std::vector<Json> items;                           // Array
-  std::vector<std::pair<std::string, Json>> members;  // Object, in order
-
-  Json() = default;
-  Json(bool b) : type(Type::Bool), boolean(b) {}                     // NOLINT: implicit on purpose
-  Json(double d) : type(Type::Number), number(d) {}                  // NOLINT
-  Json(int i) : type(Type::Number), number(i) {}                     // NOLINT
-  Json(long i) : type(Type::Number), number(static_cast<double>(i)) {}  // NOLINT
-  Json(std::string s) : type(Type::String), string(std::move(s)) {}  // NOLINT
-  Json(const char* s) : type(Type::String), string(s) {}             // NOLINT
-  static Json object();
-  static Json array();
-
-  // Object: appends (or replaces) a member and returns *this for chaining.
-  Json& set(const std::string& key, Json value);
-  // Array: appends.
-  Json& push(Json value);
-  const Json* find(const std::string& key) const;  // Object member or nullptr
-
-  // Pretty-printed with two-space indentation (no trailing newline).
-  std::string dump() const;
-};
+// The JSON report's format.
+inline constexpr json::WriteOptions kReportJson{.numbers = json::NumberStyle::Digits17,
+                                                .exact_integers = false,
+                                                .escapes = json::Escapes::NewlineTab};
 
 // Parses one JSON text; throws JsonError "line:col: what" (1-based) on anything malformed.
-Json parseJson(const std::string& text);
-// A JSON string literal for `s` (quotes included).
-std::string jsonQuote(const std::string& s);
+inline Json parseJson(const std::string& text) { return json::parse(text); }
+// A JSON string literal for `s` (quotes included), as the report writes it.
+inline std::string jsonQuote(const std::string& s) { return json::quote(s, kReportJson.escapes); }
 
 }  // namespace ccsim::compare

@@ -1,9 +1,10 @@
 #pragma once
-// A minimal JSON object builder for summary.json: nested keys written as "a.b" become nested
-// objects; numbers are printed with 17 significant digits so the file is deterministic.
+// summary.json's builder: nested keys written as "a.b" become nested objects; numbers are printed with 17
+// significant digits so the file is deterministic (ccsim/json/json.hpp writes it).
 #include <map>
 #include <string>
-#include <variant>
+
+#include "ccsim/json/json.hpp"
 
 namespace ccsim::sim {
 
@@ -16,8 +17,7 @@ class JsonObject {
   std::string dump() const;  // pretty-printed, keys sorted, trailing newline
 
  private:
-  using Value = std::variant<double, long, std::string, bool>;
-  std::map<std::string, Value> values_;
+  std::map<std::string, json::Json> values_;
 };
 
 }  // namespace ccsim::sim
