@@ -2,7 +2,10 @@
 // readback, PNG writing, H.264 encoding), the encoder against the ffmpeg CLI on the same raw frames and
 // settings, `ccsim run scenarios/paper/fig5b_ccc_nonideal.yaml` end to end with its video, and peak memory of
 // `ccsim run` at 1280x720 for 30 s against 300 s of video.
-// Usage: ccsim_render_bench [--frames N] [--aa fxaa|msaa|none] [--skip-memory] [--skip-e2e]
+// Usage: ccsim_render_bench [--frames N] [--aa fxaa|msaa|none] [--look plain|realistic] [--scenario PATH]
+//                           [--skip-memory] [--skip-e2e]
+// (--scenario: a scenario file relative to the source tree, default scenarios/demo/approach_joint_pd.yaml;
+// --look: render.look, default the scenario's; --data: shaders/ and assets/meshes/ from DIR, not the source tree)
 // (prints Markdown; docs/benchmarks.md)
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -66,14 +69,19 @@ int main(int argc, char** argv) {
   int n_frames = 60;
   bool memory = true, e2e_runs = true;
   std::string aa = "fxaa";  // the scenario default (render.antialiasing)
+  std::string look, scenario_file = "scenarios/demo/approach_joint_pd.yaml", data_dir;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames" && i + 1 < argc) n_frames = std::max(2, std::atoi(argv[++i]));
     else if (a == "--aa" && i + 1 < argc) aa = argv[++i];
+    else if (a == "--look" && i + 1 < argc) look = argv[++i];
+    else if (a == "--scenario" && i + 1 < argc) scenario_file = argv[++i];
+    else if (a == "--data" && i + 1 < argc) data_dir = argv[++i];
     else if (a == "--skip-memory") memory = false;
     else if (a == "--skip-e2e") e2e_runs = false;
     else {
-      std::fprintf(stderr, "usage: ccsim_render_bench [--frames N] [--aa fxaa|msaa|none] [--skip-memory] [--skip-e2e]\n");
+      std::fprintf(stderr, "usage: ccsim_render_bench [--frames N] [--aa fxaa|msaa|none] [--look plain|realistic] "
+                           "[--scenario PATH] [--data DIR] [--skip-memory] [--skip-e2e]\n");
       return 2;
     }
   }
@@ -87,7 +95,9 @@ int main(int argc, char** argv) {
   fs::create_directories(tmp);
 
   // A real scene: the demo scenario's chaser and target, caption and three live plot panels.
-  const auto loaded = ccsim::scenario::loadScenario((src / "scenarios/demo/approach_joint_pd.yaml").string(), {});
+  std::vector<ccsim::scenario::Override> overrides;
+  if (!look.empty()) overrides.push_back({"render.look=" + look});
+  const auto loaded = ccsim::scenario::loadScenario((src / scenario_file).string(), overrides);
   const auto& sc = loaded.scenario;
   ccsim::plant::Plant plant(sc);
   ccsim::sim::TelemetryStore store({"t_s", "contact_force_N", "contact_force_desired_N", "attitude_error_deg",
@@ -103,8 +113,9 @@ int main(int argc, char** argv) {
   rc.msaa_samples = aa == "msaa" ? 4 : 0;
   rc.fxaa = aa == "fxaa";
   rc.fps = 30;
-  rc.shader_dir = (src / "shaders").string();
-  rc.mesh_dir = (src / "assets/meshes").string();
+  const fs::path data = data_dir.empty() ? src : fs::path(data_dir);  // shaders and meshes (A/B runs of shader edits)
+  rc.shader_dir = (data / "shaders").string();
+  rc.mesh_dir = (data / "assets/meshes").string();
   rc.font_path = sc.render.font_path;
   rc.font_size_px = 18;
   rc.profile_stages = true;

@@ -34,6 +34,7 @@ trajectory:
   capture_window_s: 0.5
 
 render:
+  look: realistic                  # the spacecraft meshes (docs/render.md); the paper's cases, extended here, are plain
   camera:
     # The whole system, then a close-up of the touch, the held contact, the grasp and the stack, then the whole again.
     keyframes:

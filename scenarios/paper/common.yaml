@@ -37,6 +37,7 @@ render:
   width: 1280
   height: 720
   fps: 30
+  look: plain                       # boxes and cylinders in one colour each, as the paper's Fig. 8
   camera: {preset: top_down}
   panels:
     - {plot: force, rect: [0.66, 0.03, 0.32, 0.30]}

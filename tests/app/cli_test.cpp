@@ -91,6 +91,28 @@ TEST(Cli, MissingShadersFailAtStartUpWithNoOutput) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The realistic look's generated meshes are loaded at the renderer's start-up: a data folder without them fails
+// before any output exists, naming the look and the missing file.
+TEST(Cli, MissingGeneratedMeshesFailAtStartUpWithNoOutput) {
+  TempDir dir;
+  const fs::path data = dir.path() / "data";
+  fs::create_directories(data / "assets" / "meshes");
+  fs::copy(sourcePath("shaders"), data / "shaders");
+  for (const char* unit : {"unit_box.obj", "unit_cylinder.obj"})
+    fs::copy_file(sourcePath(std::string("assets/meshes/") + unit), data / "assets" / "meshes" / unit);
+  const auto out = dir.path() / "out";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/tests/smoke.yaml") + "' --quiet --out '" + out.string() + "'",
+                          "CCSIM_DATA_DIR='" + data.string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("render.look: realistic"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find((data / "assets" / "meshes" / "chaser_bus.obj").string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // The plain look needs only the unit meshes.
+  EXPECT_EQ(runCcsim("run '" + sourcePath("scenarios/tests/smoke.yaml") + "' --quiet --out '" + out.string() +
+                         "' --set render.look=plain --set simulation.duration_s=0.3",
+                     "CCSIM_DATA_DIR='" + data.string() + "'").exit_code, 0);
+}
+
 // A corrupt mesh named in the scenario fails the renderer's start-up, naming the key (with file and line)
 // and the resolved path, before any output exists; a missing one is a validation error.
 TEST(Cli, CorruptMeshNamesTheScenarioKeyAndPathWithNoOutput) {

@@ -7,5 +7,6 @@ ccsim_add_test(render_tests
     image_io_test.cpp
     video_writer_test.cpp
     plot_render_test.cpp
+    mesh_materials_test.cpp
     render_test_support.cpp
   LIBS ccsim_render ccsim_compare)

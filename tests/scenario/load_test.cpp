@@ -59,6 +59,34 @@ TEST(Load, EffectiveScenarioReloadsToTheSameScenario) {
   EXPECT_EQ(second.scenario.system.arm.initial_angles_rad, first.scenario.system.arm.initial_angles_rad);
 }
 
+// A log's effective scenario from before outputs.fig8 became a section and before render.look is read as that run
+// was made: its fig8 flag and times moved into the section, the plain look it was drawn in. Today's effective
+// scenario is unchanged by the upgrade.
+TEST(Load, AnEarlierEffectiveScenarioIsReadAsItWasMade) {
+  const auto today = loadScenario(kDemo, {{"render.look=realistic"}});
+  Node old = today.effective;
+  Node* out = old.find("outputs");
+  Node* render = old.find("render");
+  ASSERT_NE(out, nullptr);
+  ASSERT_NE(render, nullptr);
+  Node flag;
+  flag.kind = Node::Kind::Scalar;
+  flag.scalar = "false";
+  Node times = parseYaml("[0, 0.5, 1.0]", "old");
+  out->set("fig8", flag);
+  out->set("fig8_times_s", times);
+  render->erase("look");
+  const auto loaded = loadScenarioText(emitYaml(old), "old.h5:/scenario", kDemo);
+  EXPECT_FALSE(loaded.scenario.outputs.fig8.enabled);
+  EXPECT_EQ(loaded.scenario.outputs.fig8.panel_times_s, (std::vector<double>{0, 0.5, 1.0}));
+  EXPECT_EQ(loaded.scenario.render.look, "plain");
+  EXPECT_EQ(loaded.effective.find("outputs")->find("fig8_times_s"), nullptr);
+  Node current = today.effective;
+  upgradeEffective(current);
+  EXPECT_EQ(emitYaml(current), emitYaml(today.effective));
+  EXPECT_EQ(loadScenarioText(emitYaml(today.effective), "new.h5:/scenario", kDemo).scenario.render.look, "realistic");
+}
+
 TEST(Load, OverridesReachTheStructs) {
   const auto loaded = loadScenario(kDemo, {{"trajectory.duration_s=3"}, {"system.arm.links.1.mass_kg=0.5"},
                                            {"outputs.video=false"}});

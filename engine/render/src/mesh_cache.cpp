@@ -1,5 +1,6 @@
 #include "mesh_cache.hpp"
 
+#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -10,14 +11,36 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <string_view>
 
 #include "ccsim/render/renderer.hpp"
 #include "shader.hpp"
 
 namespace ccsim::render::detail {
 
-GpuMesh::GpuMesh(const std::vector<MeshVertex>& vertices, const std::vector<GLuint>& indices)
-    : index_count_(static_cast<GLsizei>(indices.size())) {
+GpuMesh::GpuMesh(const std::vector<MeshVertex>& vertices, const std::vector<GLuint>& indices, bool materials)
+    : materials_(materials) {
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glGenBuffers(1, &ebo_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+  upload(vertices, indices, GL_STATIC_DRAW);
+  const auto attribute = [](GLuint location, GLint size, std::size_t offset) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<const void*>(offset));
+  };
+  attribute(0, 3, offsetof(MeshVertex, position));
+  attribute(1, 3, offsetof(MeshVertex, normal));
+  attribute(2, 4, offsetof(MeshVertex, color));
+  attribute(3, 4, offsetof(MeshVertex, specular));
+  attribute(4, 3, offsetof(MeshVertex, pattern));
+  glBindVertexArray(0);
+}
+
+void GpuMesh::upload(const std::vector<MeshVertex>& vertices, const std::vector<GLuint>& indices, GLenum usage) {
+  index_count_ = static_cast<GLsizei>(indices.size());
   bounds_min_ = {INFINITY, INFINITY, INFINITY};
   bounds_max_ = {-INFINITY, -INFINITY, -INFINITY};
   for (const auto& v : vertices) {
@@ -26,22 +49,15 @@ GpuMesh::GpuMesh(const std::vector<MeshVertex>& vertices, const std::vector<GLui
       bounds_max_[i] = std::max(bounds_max_[i], v.position[i]);
     }
   }
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &vbo_);
-  glGenBuffers(1, &ebo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(MeshVertex)), vertices.data(), usage);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(),
+               usage);
+}
+
+void GpuMesh::update(const std::vector<MeshVertex>& vertices, const std::vector<GLuint>& indices) {
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(MeshVertex)), vertices.data(),
-               GL_STATIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(),
-               GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
-                        reinterpret_cast<const void*>(offsetof(MeshVertex, position)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
-                        reinterpret_cast<const void*>(offsetof(MeshVertex, normal)));
+  upload(vertices, indices, GL_STREAM_DRAW);  // the element buffer is the VAO's
   glBindVertexArray(0);
 }
 
@@ -58,20 +74,67 @@ void GpuMesh::draw() const {
 
 namespace {
 
+// A material's colour and specular terms; `found` is false for assimp's default material (a file without any).
+struct Material {
+  bool found = false;
+  std::array<float, 4> color{1, 1, 1, 1};
+  std::array<float, 4> specular{0.3f, 0.3f, 0.3f, 40.0f};
+};
+
+Material readMaterial(const aiMaterial& m) {
+  Material out;
+  aiString name;
+  if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && std::string_view(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME)
+    return out;
+  out.found = true;
+  aiColor4D c;
+  if (m.Get(AI_MATKEY_BASE_COLOR, c) == AI_SUCCESS || m.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+    out.color = {c.r, c.g, c.b, 1.0f};
+  float opacity = 1.0f;
+  if (m.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS) out.color[3] = std::clamp(opacity, 0.0f, 1.0f);
+  aiColor3D ks;
+  float shininess = 0.0f, metallic = 0.0f, roughness = 0.0f;
+  if (m.Get(AI_MATKEY_COLOR_SPECULAR, ks) == AI_SUCCESS) {
+    out.specular = {ks.r, ks.g, ks.b, out.specular[3]};
+    if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && shininess > 0.0f)
+      out.specular[3] = std::clamp(shininess, 1.0f, 512.0f);
+  } else if (m.Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness) == AI_SUCCESS) {
+    // glTF's metallic-roughness: a metal's highlight takes its base colour; the exponent from the roughness.
+    if (m.Get(AI_MATKEY_METALLIC_FACTOR, metallic) != AI_SUCCESS) metallic = 1.0f;  // glTF's default
+    metallic = std::clamp(metallic, 0.0f, 1.0f);
+    for (int i = 0; i < 3; ++i)
+      out.specular[static_cast<std::size_t>(i)] = 0.04f + metallic * (out.color[static_cast<std::size_t>(i)] - 0.04f);
+    const float r2 = std::max(roughness * roughness, 0.03f);
+    out.specular[3] = std::clamp(2.0f / (r2 * r2) - 2.0f, 1.0f, 512.0f);
+  }
+  return out;
+}
+
 void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-                std::vector<MeshVertex>& vertices, std::vector<GLuint>& indices) {
+                std::vector<MeshVertex>& vertices, std::vector<GLuint>& indices, bool& materials) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
   aiMatrix3x3 normal_matrix(transform);
   normal_matrix.Inverse().Transpose();
   for (unsigned m = 0; m < node.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
     if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+    const Material material =
+        mesh.mMaterialIndex < scene.mNumMaterials ? readMaterial(*scene.mMaterials[mesh.mMaterialIndex]) : Material{};
+    const bool vertex_colors = mesh.HasVertexColors(0);
+    materials = materials || material.found || vertex_colors;
     const auto base = static_cast<GLuint>(vertices.size());
     for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
       const aiVector3D p = transform * mesh.mVertices[i];
       aiVector3D n = mesh.HasNormals() ? normal_matrix * mesh.mNormals[i] : aiVector3D(0, 0, 1);
       n.Normalize();
-      vertices.push_back({{p.x, p.y, p.z}, {n.x, n.y, n.z}});
+      MeshVertex v{{p.x, p.y, p.z}, {n.x, n.y, n.z}};
+      v.color = material.color;
+      v.specular = material.specular;
+      if (vertex_colors) {
+        const aiColor4D& c = mesh.mColors[0][i];
+        v.color = {v.color[0] * c.r, v.color[1] * c.g, v.color[2] * c.b, v.color[3] * c.a};
+      }
+      vertices.push_back(v);
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
@@ -79,14 +142,15 @@ void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
       for (unsigned k = 0; k < 3; ++k) indices.push_back(base + face.mIndices[k]);
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) appendNode(scene, *node.mChildren[c], transform, vertices, indices);
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    appendNode(scene, *node.mChildren[c], transform, vertices, indices, materials);
 }
 
 }  // namespace
 
 const GpuMesh& MeshCache::get(const std::string& path) {
   if (auto it = by_request_.find(path); it != by_request_.end()) return *it->second;
-  const std::string resolved = resolvePath("", path);
+  const std::string resolved = resolvePath(std::filesystem::path(path).is_absolute() ? "" : dir_, path);
   if (auto it = meshes_.find(resolved); it != meshes_.end()) {
     by_request_.emplace(path, &it->second);
     return it->second;
@@ -104,9 +168,10 @@ const GpuMesh& MeshCache::get(const std::string& path) {
   }
   std::vector<MeshVertex> vertices;
   std::vector<GLuint> indices;
-  appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), vertices, indices);
+  bool materials = false;
+  appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), vertices, indices, materials);
   if (indices.empty()) throw RenderError("mesh " + resolved + " contains no triangles");
-  auto [it, inserted] = meshes_.try_emplace(resolved, vertices, indices);
+  auto [it, inserted] = meshes_.try_emplace(resolved, vertices, indices, materials);
   by_request_.emplace(path, &it->second);
   return it->second;
 }

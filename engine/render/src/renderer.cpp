@@ -29,6 +29,11 @@ constexpr double kTableGap_m = 0.002;  // table sits this far below the lowest b
 const Vec3 kToLight = detail::normalized({-0.45, 0.55, 1.0});  // key light from upper left, in front
 constexpr std::array<float, 3> kLightRgb{0.85f, 0.84f, 0.80f};
 constexpr std::array<float, 3> kAmbientRgb{0.30f, 0.31f, 0.34f};
+// Studio lighting (the realistic look): the same key, a dimmer ambient and a cool fill from the lower right,
+// opposite the key, unshadowed, so that the faces away from the key keep their shape instead of a flat grey.
+const Vec3 kToFill = detail::normalized({0.65, -0.55, 0.55});
+constexpr std::array<float, 3> kStudioFillRgb{0.20f, 0.22f, 0.26f};
+constexpr std::array<float, 3> kStudioAmbientRgb{0.22f, 0.23f, 0.26f};
 constexpr float kTableGrid_m = 0.25f;
 
 std::string glString(GLenum name) {
@@ -66,6 +71,7 @@ struct DrawItem {
   std::array<float, 16> model{};
   std::array<float, 9> normal_matrix{};
   std::array<float, 4> color{};
+  std::array<float, 2> pattern_size_m{};  // a patterned surface's length and width (the solar array's ribbon)
   double view_depth_m = 0.0;  // for back-to-front sorting of transparent bodies
 };
 
@@ -85,13 +91,22 @@ struct Renderer::Impl {
   GLuint line_vao = 0, line_vbo = 0;
   GLsizeiptr line_vbo_bytes = 0;
 
+  // scene_prog: the plain program (bodies without materials in the key lighting); material_progs: the same files
+  // compiled with MATERIALS (meshes with materials, every body in the studio lighting), [1] also with SOLAR_CELLS
+  // (the solar array's ribbon: llvmpipe runs both sides of a branch, so the pattern is a variant of its own).
   std::optional<detail::ShaderProgram> scene_prog, shadow_prog, line_prog, fxaa_prog;
+  std::array<std::optional<detail::ShaderProgram>, 2> material_progs;
   GLint fxaa_scene = -1, fxaa_texel = -1;
   std::array<std::optional<detail::ShaderProgram>, 2> table_progs;  // SHADOW_TAPS 1 and 4
   struct {
     GLint model, normal_matrix, view_proj, light_view_proj, color, to_light, eye, light_rgb, ambient_rgb, specular,
         shininess, shadow_map, shadow_texel, shadow_offset;
   } su{};
+  struct MaterialUniforms {
+    decltype(su) body;
+    GLint fill_to_light, fill_rgb, pattern_size;
+  };
+  std::array<MaterialUniforms, 2> mus{};
   struct TableUniforms {
     GLint model, normal_matrix, view_proj, light_view_proj, unlit_rgb, lit_rgb, shadow_map, shadow_texel, grid,
         grid_strength;
@@ -101,6 +116,9 @@ struct Renderer::Impl {
   GLint line_view_proj = -1, line_viewport = -1, line_width = -1, line_color = -1;
 
   std::optional<detail::MeshCache> meshes;
+  std::vector<std::unique_ptr<detail::GpuMesh>> ribbons;  // one per SolarArray strip, rebuilt every frame
+  std::vector<detail::MeshVertex> ribbon_vertices;
+  std::vector<GLuint> ribbon_indices;
   const detail::GpuMesh* box = nullptr;
   const detail::GpuMesh* cylinder = nullptr;
   std::optional<detail::GpuMesh> sphere, quad;
@@ -177,6 +195,87 @@ void stripToBoxes(const SceneStrip& strip, std::vector<SceneBody>& out) {
   }
 }
 
+// A SolarArray strip as one ribbon through its nodes: at each node a cross-section `width_m` across (horizontal,
+// square to the mean direction of the neighbouring segments) and `thickness_m` high, so bends are smooth and the
+// ends lie exactly at the first and last node. The top face carries the solar-cell pattern with its coordinates
+// (u from the first node along the centreline, v across from it, metres); edges silver, the back grey. Returns
+// the ribbon's length; no geometry for fewer than two distinct nodes.
+double stripToRibbon(const SceneStrip& strip, std::vector<detail::MeshVertex>& vertices, std::vector<GLuint>& indices) {
+  vertices.clear();
+  indices.clear();
+  std::vector<Vec3> nodes;
+  for (const auto& p : strip.nodes_m) {
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
+    if (nodes.empty() || detail::norm(detail::sub(p, nodes.back())) > 1e-9) nodes.push_back(p);
+  }
+  if (nodes.size() < 2) return 0.0;
+  const std::size_t n = nodes.size();
+  std::vector<Vec3> tangent(n), across(n), up(n);
+  std::vector<double> u(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 d = detail::sub(nodes[std::min(i + 1, n - 1)], nodes[i == 0 ? 0 : i - 1]);
+    tangent[i] = detail::scale(d, 1.0 / detail::norm(d));
+    // Across: horizontal and square to the tangent (z x t); for a vertical tangent, world x.
+    Vec3 a{-tangent[i][1], tangent[i][0], 0.0};
+    const double a_len = detail::norm(a);
+    a = a_len > 1e-9 ? detail::scale(a, 1.0 / a_len) : Vec3{1, 0, 0};
+    across[i] = a;
+    up[i] = {tangent[i][1] * a[2] - tangent[i][2] * a[1], tangent[i][2] * a[0] - tangent[i][0] * a[2],
+             tangent[i][0] * a[1] - tangent[i][1] * a[0]};  // t x a: +z for a strip in the plane
+    if (i > 0) u[i] = u[i - 1] + detail::norm(detail::sub(nodes[i], nodes[i - 1]));
+  }
+  const double half_w = 0.5 * strip.width_m, half_t = 0.5 * strip.thickness_m;
+  const auto f3 = [](const Vec3& v) {
+    return std::array<float, 3>{static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+  };
+  const auto corner = [&](std::size_t i, double side, double height) {
+    return detail::add(nodes[i], detail::add(detail::scale(across[i], side * half_w), detail::scale(up[i], height * half_t)));
+  };
+  const std::array<float, 4> edge_rgba{0.72f, 0.73f, 0.76f, 1.0f}, back_rgba{0.52f, 0.53f, 0.56f, 1.0f};
+  const std::array<float, 4> edge_spec{0.60f, 0.60f, 0.62f, 40.0f}, back_spec{0.15f, 0.15f, 0.15f, 12.0f};
+  // A quad a-b-c-d, wound counter-clockwise seen along `outward`.
+  const auto quad = [&](const std::array<Vec3, 4>& p, const std::array<Vec3, 4>& normals, const Vec3& outward,
+                        const std::array<float, 4>& rgba, const std::array<float, 4>& spec,
+                        const std::array<std::array<float, 2>, 4>& uv, float pattern) {
+    const auto base = static_cast<GLuint>(vertices.size());
+    for (std::size_t k = 0; k < 4; ++k) {
+      detail::MeshVertex v{f3(p[k]), f3(normals[k])};
+      v.color = rgba;
+      v.specular = spec;
+      v.pattern = {uv[k][0], uv[k][1], pattern};
+      vertices.push_back(v);
+    }
+    const Vec3 e1 = detail::sub(p[1], p[0]), e2 = detail::sub(p[2], p[0]);
+    const Vec3 c{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    const bool ccw = c[0] * outward[0] + c[1] * outward[1] + c[2] * outward[2] >= 0;
+    if (ccw) indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    else indices.insert(indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
+  };
+  const auto neg = [](const Vec3& v) { return Vec3{-v[0], -v[1], -v[2]}; };
+  const float solar = static_cast<float>(detail::SurfacePattern::SolarCells);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const std::size_t j = i + 1;
+    const auto ui = static_cast<float>(u[i]), uj = static_cast<float>(u[j]);
+    const auto hw = static_cast<float>(half_w);
+    const Vec3 mid_up = detail::add(up[i], up[j]), mid_across = detail::add(across[i], across[j]);
+    quad({corner(i, -1, 1), corner(i, 1, 1), corner(j, 1, 1), corner(j, -1, 1)}, {up[i], up[i], up[j], up[j]}, mid_up,
+         {1, 1, 1, 1}, edge_spec, {{{ui, -hw}, {ui, hw}, {uj, hw}, {uj, -hw}}}, solar);
+    quad({corner(i, -1, -1), corner(i, 1, -1), corner(j, 1, -1), corner(j, -1, -1)},
+         {neg(up[i]), neg(up[i]), neg(up[j]), neg(up[j])}, neg(mid_up), back_rgba, back_spec, {}, 0.0f);
+    quad({corner(i, 1, -1), corner(i, 1, 1), corner(j, 1, 1), corner(j, 1, -1)}, {across[i], across[i], across[j], across[j]},
+         mid_across, edge_rgba, edge_spec, {}, 0.0f);
+    quad({corner(i, -1, -1), corner(i, -1, 1), corner(j, -1, 1), corner(j, -1, -1)},
+         {neg(across[i]), neg(across[i]), neg(across[j]), neg(across[j])}, neg(mid_across), edge_rgba, edge_spec, {},
+         0.0f);
+  }
+  for (const std::size_t i : {std::size_t{0}, n - 1}) {
+    const Vec3 out = i == 0 ? neg(tangent[0]) : tangent[n - 1];
+    quad({corner(i, -1, -1), corner(i, 1, -1), corner(i, 1, 1), corner(i, -1, 1)}, {out, out, out, out}, out, edge_rgba,
+         edge_spec, {}, 0.0f);
+  }
+  return u[n - 1];
+}
+
 }  // namespace
 
 Renderer::Impl::Impl(const RendererConfig& c) : config(c) {
@@ -217,7 +316,9 @@ Renderer::Impl::~Impl() {
   sphere.reset();
   quad.reset();
   meshes.reset();
+  ribbons.clear();
   scene_prog.reset();
+  for (auto& p : material_progs) p.reset();
   for (auto& p : table_progs) p.reset();
   shadow_prog.reset();
   line_prog.reset();
@@ -347,12 +448,20 @@ void Renderer::Impl::loadShaders() {
     fxaa_scene = fxaa_prog->uniform("u_scene");
     fxaa_texel = fxaa_prog->uniform("u_texel");
   }
-  const auto& s = *scene_prog;
-  su = {s.uniform("u_model"),      s.uniform("u_normal_matrix"), s.uniform("u_view_proj"),
-        s.uniform("u_light_view_proj"), s.uniform("u_color"),  s.uniform("u_to_light_w"),
-        s.uniform("u_eye_w"),      s.uniform("u_light_rgb"),     s.uniform("u_ambient_rgb"),
-        s.uniform("u_specular"),   s.uniform("u_shininess"),     s.uniform("u_shadow_map"),
-        s.uniform("u_shadow_texel"), s.uniform("u_shadow_offset_m")};
+  const auto bodyUniforms = [](const detail::ShaderProgram& s) {
+    return decltype(su){s.uniform("u_model"),      s.uniform("u_normal_matrix"), s.uniform("u_view_proj"),
+                        s.uniform("u_light_view_proj"), s.uniform("u_color"),  s.uniform("u_to_light_w"),
+                        s.uniform("u_eye_w"),      s.uniform("u_light_rgb"),     s.uniform("u_ambient_rgb"),
+                        s.uniform("u_specular"),   s.uniform("u_shininess"),     s.uniform("u_shadow_map"),
+                        s.uniform("u_shadow_texel"), s.uniform("u_shadow_offset_m")};
+  };
+  su = bodyUniforms(*scene_prog);
+  for (std::size_t i = 0; i < material_progs.size(); ++i) {
+    const auto& m = material_progs[i].emplace(path("scene.vert"), "", path("scene.frag"),
+                                              i == 0 ? "#define MATERIALS 1\n" : "#define MATERIALS 1\n#define SOLAR_CELLS 1\n",
+                                              "#define MATERIALS 1\n");
+    mus[i] = {bodyUniforms(m), m.uniform("u_fill_to_light_w"), m.uniform("u_fill_rgb"), m.uniform("u_pattern_size_m")};
+  }
   for (std::size_t i = 0; i < table_progs.size(); ++i) {
     const auto& t = table_progs[i].emplace(path("scene.vert"), "", path("table.frag"),
                                            i == 0 ? "#define SHADOW_TAPS 1\n" : "#define SHADOW_TAPS 4\n");
@@ -372,7 +481,7 @@ void Renderer::Impl::loadMeshes() {
   const std::string dir = config.mesh_dir.empty()
                               ? (std::filesystem::path(config.shader_dir) / ".." / "assets" / "meshes").string()
                               : config.mesh_dir;
-  meshes.emplace();
+  meshes.emplace(dir);
   box = &meshes->get(detail::resolvePath(dir, "unit_box.obj"));
   cylinder = &meshes->get(detail::resolvePath(dir, "unit_cylinder.obj"));
   for (const auto& [label, path] : config.preload_meshes) {
@@ -426,7 +535,8 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   transparent.clear();
   Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
   strip_bodies.clear();
-  for (const SceneStrip& strip : scene.strips) stripToBoxes(strip, strip_bodies);
+  for (const SceneStrip& strip : scene.strips)
+    if (strip.style == StripStyle::Boxes) stripToBoxes(strip, strip_bodies);
   auto addBody = [&](const SceneBody& body) {
     const detail::GpuMesh& mesh = meshFor(body);
     const Mat3 r = detail::rotationFromQuaternion(body.quaternion_wxyz);
@@ -477,7 +587,33 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   };
   for (const SceneBody& body : scene.bodies) addBody(body);
   for (const SceneBody& body : strip_bodies) addBody(body);
-  const bool has_bodies = !scene.bodies.empty() || !strip_bodies.empty();
+  bool has_ribbons = false;
+  std::size_t ribbon_count = 0;
+  for (const SceneStrip& strip : scene.strips) {
+    if (strip.style != StripStyle::SolarArray) continue;
+    const double length_m = stripToRibbon(strip, ribbon_vertices, ribbon_indices);
+    if (ribbon_indices.empty()) continue;
+    if (ribbons.size() <= ribbon_count)
+      ribbons.push_back(std::make_unique<detail::GpuMesh>(ribbon_vertices, ribbon_indices, true));
+    else
+      ribbons[ribbon_count]->update(ribbon_vertices, ribbon_indices);
+    const detail::GpuMesh& mesh = *ribbons[ribbon_count++];
+    for (std::size_t i = 0; i < 3; ++i) {  // world coordinates already
+      lo[i] = std::min(lo[i], static_cast<double>(mesh.boundsMin()[i]));
+      hi[i] = std::max(hi[i], static_cast<double>(mesh.boundsMax()[i]));
+    }
+    DrawItem item;
+    item.mesh = &mesh;
+    item.model = detail::toFloat(detail::identity4());
+    item.normal_matrix = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    item.color = strip.color_rgba;
+    item.pattern_size_m = {static_cast<float>(length_m), static_cast<float>(strip.width_m)};
+    const Vec3 centre = detail::scale(detail::add(strip.nodes_m.front(), strip.nodes_m.back()), 0.5);
+    item.view_depth_m = detail::norm(detail::sub(centre, eye));
+    (strip.color_rgba[3] < 1.0f ? transparent : opaque).push_back(item);
+    has_ribbons = true;
+  }
+  const bool has_bodies = !scene.bodies.empty() || !strip_bodies.empty() || has_ribbons;
   std::array<int, 4> aa_rect{0, 0, 0, 0};
   if (config.fxaa) {
     aa_rect = edgeRect(view_proj, lo, hi, scene.polylines);
@@ -570,10 +706,49 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   glBindTexture(GL_TEXTURE_2D, shadow_tex);
   glUniform1i(su.shadow_map, 0);
 
+  // The materials program draws meshes with materials (and everything in the studio lighting); it gets the
+  // frame's uniforms only when some item needs it, so a plain scene issues the same GL calls as before it existed.
+  const bool studio = scene.lighting == Lighting::Studio;
+  // 0: the plain program, 1: materials, 2: materials with the solar cells.
+  const auto programOf = [&](const DrawItem& item) {
+    if (item.pattern_size_m[0] > 0.0f) return 2;
+    return studio || item.mesh->hasMaterials() ? 1 : 0;
+  };
+  std::array<bool, 2> used{false, false};
+  for (const auto* list : {&opaque, &transparent})
+    for (const auto& item : *list)
+      if (const int p = programOf(item); p > 0) used[static_cast<std::size_t>(p - 1)] = true;
+  for (std::size_t i = 0; i < material_progs.size(); ++i) {
+    if (!used[i]) continue;
+    const std::array<float, 3> no_fill{0, 0, 0};
+    const auto fill_f = detail::toFloat(kToFill);
+    const MaterialUniforms& m = mus[i];
+    glUseProgram(material_progs[i]->id());
+    glUniformMatrix4fv(m.body.view_proj, 1, GL_FALSE, view_proj_f.data());
+    glUniformMatrix4fv(m.body.light_view_proj, 1, GL_FALSE, light_vp_f.data());
+    glUniform3fv(m.body.to_light, 1, to_light_f.data());
+    glUniform3fv(m.body.eye, 1, eye_f.data());
+    glUniform3fv(m.body.light_rgb, 1, kLightRgb.data());
+    glUniform3fv(m.body.ambient_rgb, 1, (studio ? kStudioAmbientRgb : kAmbientRgb).data());
+    glUniform3fv(m.fill_to_light, 1, fill_f.data());
+    glUniform3fv(m.fill_rgb, 1, (studio ? kStudioFillRgb : no_fill).data());
+    glUniform1f(m.body.shadow_texel, 1.0f / static_cast<float>(kShadowMapSize));
+    glUniform1f(m.body.shadow_offset, static_cast<float>(2.0 * shadow_texel_m));
+    glUniform1i(m.body.shadow_map, 0);
+    glUseProgram(scene_prog->id());
+  }
+  int bound = 0;  // which body program is in use
   auto drawItem = [&](const DrawItem& item) {
-    glUniformMatrix4fv(su.model, 1, GL_FALSE, item.model.data());
-    glUniformMatrix3fv(su.normal_matrix, 1, GL_FALSE, item.normal_matrix.data());
-    glUniform4fv(su.color, 1, item.color.data());
+    const int p = programOf(item);
+    if (p != bound) {
+      glUseProgram(p == 0 ? scene_prog->id() : material_progs[static_cast<std::size_t>(p - 1)]->id());
+      bound = p;
+    }
+    const auto& u = p == 0 ? su : mus[static_cast<std::size_t>(p - 1)].body;
+    glUniformMatrix4fv(u.model, 1, GL_FALSE, item.model.data());
+    glUniformMatrix3fv(u.normal_matrix, 1, GL_FALSE, item.normal_matrix.data());
+    glUniform4fv(u.color, 1, item.color.data());
+    if (p == 2) glUniform2fv(mus[1].pattern_size, 1, item.pattern_size_m.data());
     item.mesh->draw();
   };
 

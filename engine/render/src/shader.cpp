@@ -74,12 +74,13 @@ std::string resolvePath(const std::string& dir, const std::string& name) {
 }
 
 ShaderProgram::ShaderProgram(const std::string& vertex_path, const std::string& geometry_path,
-                             const std::string& fragment_path, const std::string& fragment_defines)
+                             const std::string& fragment_path, const std::string& fragment_defines,
+                             const std::string& vertex_defines)
     : label_(vertex_path + " + " + (geometry_path.empty() ? "" : geometry_path + " + ") + fragment_path +
              (fragment_defines.empty() ? "" : " with " + fragment_defines.substr(0, fragment_defines.find('\n')))) {
   std::vector<GLuint> shaders;
   try {
-    shaders.push_back(compile(GL_VERTEX_SHADER, vertex_path, ""));
+    shaders.push_back(compile(GL_VERTEX_SHADER, vertex_path, vertex_defines));
     if (!geometry_path.empty()) shaders.push_back(compile(GL_GEOMETRY_SHADER, geometry_path, ""));
     shaders.push_back(compile(GL_FRAGMENT_SHADER, fragment_path, fragment_defines));
   } catch (...) {

@@ -11,9 +11,10 @@ class ShaderProgram {
  public:
   ShaderProgram() = default;
   // The geometry path may be empty (no geometry stage); `fragment_defines` ("#define X 1\n" lines) are
-  // inserted after the fragment shader's #version line (compile-time variants). Throws RenderError.
+  // inserted after the fragment shader's #version line, `vertex_defines` after the vertex shader's
+  // (compile-time variants). Throws RenderError.
   ShaderProgram(const std::string& vertex_path, const std::string& geometry_path, const std::string& fragment_path,
-                const std::string& fragment_defines = "");
+                const std::string& fragment_defines = "", const std::string& vertex_defines = "");
   ~ShaderProgram();
   ShaderProgram(ShaderProgram&& other) noexcept;
   ShaderProgram& operator=(ShaderProgram&& other) noexcept;

@@ -346,6 +346,7 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   }
   s.render.caption = flag(render, "caption");
   s.render.theme = text(render, "theme");
+  s.render.look = text(render, "look");
   s.render.ee_path = flag(render, "ee_path");
   for (const auto& p : at(render, "panels").items) {
     const auto r = numbers(p, "rect");
@@ -458,9 +459,34 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<Override>
   return finishLoading(composeScenario(path, overrides), path, options, path);
 }
 
+void upgradeEffective(Node& effective) {
+  if (!effective.isMap()) return;
+  if (Node* out = effective.find("outputs"); out != nullptr && out->isMap()) {
+    Node* times = out->find("fig8_times_s");
+    Node* fig8 = out->find("fig8");
+    if (times != nullptr && (fig8 == nullptr || fig8->isScalar())) {
+      Node section;
+      section.kind = Node::Kind::Map;
+      section.origin = section.key_origin = fig8 != nullptr ? fig8->origin : times->origin;
+      if (fig8 != nullptr) section.set("enabled", *fig8);
+      section.set("panel_times_s", *times);
+      out->erase("fig8_times_s");
+      out->set("fig8", std::move(section));
+    }
+  }
+  if (Node* render = effective.find("render"); render != nullptr && render->isMap() && render->find("look") == nullptr) {
+    Node plain;
+    plain.kind = Node::Kind::Scalar;
+    plain.scalar = "plain";
+    plain.origin = plain.key_origin = render->origin;
+    render->set("look", std::move(plain));
+  }
+}
+
 LoadedScenario loadScenarioText(const std::string& text, const std::string& label, const std::string& source_path,
                                 const std::vector<Override>& overrides, const LoadOptions& options) {
   Node root = parseYaml(text, label);
+  upgradeEffective(root);
   int index = 1;
   for (const auto& o : overrides) applyOverride(root, o, index++);
   return finishLoading(std::move(root), label, options, source_path);

@@ -405,6 +405,12 @@ Field buildSchema() {
       choice("theme", "presentation: dark background, grid, full shadows, version in the caption; publication: light "
              "background and panels, a faint grid, soft shadows, no version, text scaled with the frame height "
              "(render.font_size_px at 720 px)", "presentation", {"presentation", "publication"}),
+      choice("look", "the bodies' models: realistic (the generated spacecraft meshes of assets/meshes/: a chaser bus in "
+             "gold MLI with a radiator deck, adapter ring, star tracker and antenna, a target bus in black MLI with a "
+             "grapple fixture on its contact point, the panel as a solar array, the EE as the plant's tip sphere, "
+             "studio lighting) or plain (unit boxes and cylinders in one colour each, as the paper's figures; the "
+             "paper's cases set it); render.meshes replaces a body's mesh in either", "realistic",
+             {"plain", "realistic"}),
       boolean("ee_path", "draw the end effector's path so far in every frame", "true"),
       list("panels", "live plot panels drawn over the frames (none by default)", 0, 16, {
         choice("plot", "what the panel shows: force (true, measured, f_d; Fig. 4/5), ee_error (x and y; Fig. 6 a-b), "

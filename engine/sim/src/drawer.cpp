@@ -95,6 +95,10 @@ render::RendererConfig Drawer::config(const scenario::Scenario& sc, const fs::pa
   }
   for (const auto* m : {&sc.render.base_mesh, &sc.render.target_mesh})
     if (frames && !m->path.empty()) rc.preload_meshes.emplace_back(m->where, m->path);
+  // The realistic look's generated meshes (assets/meshes/, relative to the mesh folder) fail at start-up too.
+  if (frames && sc.render.look == "realistic")
+    for (const GeneratedMesh* m : {&kChaserBusMesh, &kTargetBusMesh, &kGrappleFixtureMesh})
+      rc.preload_meshes.emplace_back("render.look: realistic (" + rc.mesh_dir + ")", m->file);
   return rc;
 }
 

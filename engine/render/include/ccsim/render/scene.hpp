@@ -16,7 +16,9 @@ enum class Shape : std::uint8_t { Box, Cylinder, Sphere, Mesh };
 struct SceneBody {
   std::string name;                         // for diagnostics only
   Shape shape = Shape::Box;
-  std::string mesh;                         // resolved path, only for Shape::Mesh
+  // Only for Shape::Mesh: an absolute path, or a file name in the renderer's mesh folder (RendererConfig::mesh_dir:
+  // assets/meshes/, the generated spacecraft meshes). A mesh's material colours multiply color_rgba.
+  std::string mesh;
   std::array<double, 3> position_m{};       // world position of the body's frame origin
   std::array<double, 4> quaternion_wxyz{1, 0, 0, 0};  // world orientation
   // Box: full extents; Cylinder: (diameter, diameter, height along local z); Sphere: diameter; Mesh: the
@@ -33,16 +35,28 @@ struct ScenePolyline {
   float width_px = 2.0f;
 };
 
-// A deformable strip (the soft-body panel): a chain of nodes drawn as boxes between neighbours,
-// `width_m` across (in the plane of motion) and `thickness_m` high, so it is lit and casts a shadow.
-// Redrawn from its nodes every frame.
+// How a strip is drawn: Boxes, one lit box per segment in `color_rgba` (overlapping at the nodes); SolarArray,
+// one continuous ribbon through the nodes from the first to the last (smooth at the nodes, ends square), its top
+// face a solar array (three panels in a silver frame, dark blue cells between lighter lines, drawn from the
+// ribbon's own coordinates), its edges and back silver and grey; color_rgba multiplies it.
+enum class StripStyle : std::uint8_t { Boxes, SolarArray };
+
+// A deformable strip (the soft-body panel): a chain of nodes drawn between neighbours, `width_m` across (in the
+// plane of motion) and `thickness_m` high, so it is lit and casts a shadow. Redrawn from its nodes every frame.
 struct SceneStrip {
   std::string name;
   std::vector<std::array<double, 3>> nodes_m;  // world positions, >= 2 to be drawn
   double width_m = 0.02;
   double thickness_m = 0.05;
   std::array<float, 4> color_rgba{0.85f, 0.80f, 0.35f, 1.0f};
+  StripStyle style = StripStyle::Boxes;
 };
+
+// The bodies' lighting. Key: the key light (shadowed) and an ambient term, one specular setting for all (the
+// plain look). Studio: the same key light and a dimmer ambient, a cool unshadowed fill light from the lower right
+// (opposite the key) and each mesh's own specular colour and exponent (foil against paint): the realistic look.
+// The table is lit the same in both.
+enum class Lighting : std::uint8_t { Key, Studio };
 
 struct Camera {
   std::array<double, 3> eye_m{0, 0.5, 6};
@@ -57,6 +71,7 @@ struct SceneSnapshot {
   std::vector<SceneBody> bodies;
   std::vector<ScenePolyline> polylines;
   std::vector<SceneStrip> strips;
+  Lighting lighting = Lighting::Key;
   std::vector<std::string> caption_lines;   // drawn by the ImGui overlay, top-left
   std::vector<PlotPanel> panels;            // live plots drawn by the overlay, in pixels of the frame
 };

@@ -19,8 +19,14 @@ LoadedScenario loadScenario(const std::string& path, const std::vector<Override>
 
 // The same from a scenario's text (an effective scenario as a run wrote it: no `extends`), `label` naming it in
 // messages (e.g. "out/run/log.h5:/scenario"), `source_path` the file it came from (the scenario's name is its stem).
+// An effective scenario written by an earlier ccsim is read as that run was made (upgradeEffective).
 LoadedScenario loadScenarioText(const std::string& text, const std::string& label, const std::string& source_path,
                                 const std::vector<Override>& overrides = {}, const LoadOptions& options = {});
+
+// An earlier ccsim's effective scenario in today's keys, meaning what it meant then: `outputs.fig8: bool` and
+// `outputs.fig8_times_s` become `outputs.fig8.{enabled, panel_times_s}`; a run without `render.look` was drawn before
+// the realistic look existed, so it gets `look: plain`. A current effective scenario has every key: unchanged.
+void upgradeEffective(Node& effective);
 
 // Builds the structs from an already validated tree (defaults filled in); also runs the cross-key
 // checks (list lengths that must agree, ...). Throws ScenarioError.

@@ -260,6 +260,7 @@ struct Render {
   CameraSpec camera;
   bool caption = true;
   std::string theme = "presentation";  // presentation | publication
+  std::string look = "realistic";      // plain (unit boxes, one colour each) | realistic (spacecraft meshes)
   bool ee_path = true;
   std::vector<PlotPanelSpec> panels;
 };
