@@ -101,21 +101,24 @@ void dashedPolyline(ImDrawList& dl, const std::vector<ImVec2>& pts, ImU32 col, f
   }
 }
 
-// A polyline whose turns of more than 90 degrees are drawn as separate strokes joined by a round dot. ImGui joins
-// every vertex by its averaged normal (a miter capped at 10x): at a near reversal, a one-sample spike's two strokes
-// thin to a wedge whose upper part vanishes, and the spike is drawn short of its value (fig5b's 8.04 N touch showed
-// as 6.9 N). Flat ends and a dot of the line's width draw it to its vertex, like SVG's round joins.
+// A polyline, with its tall reversals drawn to their tips. ImGui joins every vertex by its averaged normal, a miter
+// capped at 10x: at a near reversal (a turn of more than ~168 degrees, where the normals almost cancel) both edges of
+// the stroke close in on the tip, so a one-sample spike is drawn as a wedge whose upper part vanishes and the spike
+// stops short of its value (fig5b's 8.04 N touch showed as 6.9 N). There, the long segments beside the tip are drawn
+// again as plain lines and the tip as a dot of the line's width, like SVG's round joins. Everywhere else (smooth
+// curves, reversals a few pixels tall) the polyline is the same as before.
 void strokeWithRoundTurns(ImDrawList& dl, const std::vector<ImVec2>& pts, ImU32 col, float width) {
-  std::size_t start = 0;
+  dl.AddPolyline(pts.data(), static_cast<int>(pts.size()), col, ImDrawFlags_None, width);
+  const float tall = 3.0f * std::max(1.0f, width);
   for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
     const float ax = pts[i].x - pts[i - 1].x, ay = pts[i].y - pts[i - 1].y;
     const float bx = pts[i + 1].x - pts[i].x, by = pts[i + 1].y - pts[i].y;
-    if (ax * bx + ay * by >= 0.0f) continue;
-    dl.AddPolyline(&pts[start], static_cast<int>(i - start + 1), col, ImDrawFlags_None, width);
+    const float la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
+    if (!(la > 0 && lb > 0) || (ax * bx + ay * by) > -0.98f * la * lb || std::max(la, lb) < tall) continue;
+    if (la >= tall) dl.AddLine(pts[i - 1], pts[i], col, width);
+    if (lb >= tall) dl.AddLine(pts[i], pts[i + 1], col, width);
     dl.AddCircleFilled(pts[i], 0.5f * width, col, 8);
-    start = i;
   }
-  dl.AddPolyline(&pts[start], static_cast<int>(pts.size() - start), col, ImDrawFlags_None, width);
 }
 
 }  // namespace
