@@ -120,8 +120,8 @@ LogMeta makeMeta(bool ticks) {
 }
 
 // Writes `frames` frames (more than a chunk when large), 3 telemetry rows a frame, and a tick a telemetry row.
-void writeLog(const std::filesystem::path& p, const LogMeta& m, int frames) {
-  auto w = openLogWriter(p, m);
+void writeLog(const std::filesystem::path& p, const LogMeta& m, int frames, bool deferred = false) {
+  auto w = deferred ? openLogWriterAsync(p, m) : openLogWriter(p, m);
   for (int k = 0; k < frames; ++k) {
     for (int r = 0; r < 3; ++r) {
       w->row({k + r / 3.0, k % 2 == 0 ? 0.0 : 1.0, NAN});
@@ -136,7 +136,7 @@ TEST(Log, RoundTripsEveryFieldBitForBit) {
   test::TempDir dir;
   const auto p = dir.path() / "log.h5";
   const LogMeta m = makeMeta(true);
-  const int frames = 600;  // over two chunks of 256
+  const int frames = 600;  // over several chunks (64 samples; telemetry: 512 rows)
   writeLog(p, m, frames);
   const RunLog log = readLog(p);
   EXPECT_EQ(log.meta.ccsim_version, m.ccsim_version);
@@ -239,6 +239,38 @@ TEST(Log, RefusesWhatIsNotACompleteLogItReads) {
   edited.scenario_sha256 = sha256Hex("something else");
   writeLog(dir.path() / "edited.h5", edited, 2);
   expectRefused(dir.path() / "edited.h5", "hash does not match");
+}
+
+// The writer opened on a thread beside the run (what `ccsim run` uses) writes the same bytes as the direct one: the
+// calls made before it was open are written first, in order. (Not a timing test: the opening may finish before the
+// first call or after the last; both give these bytes.)
+TEST(Log, TheDeferredWriterWritesTheSameBytes) {
+  test::TempDir dir;
+  writeLog(dir.path() / "direct.h5", makeMeta(true), 300);
+  writeLog(dir.path() / "deferred.h5", makeMeta(true), 300, true);
+  EXPECT_EQ(test::readFile(dir.path() / "direct.h5"), test::readFile(dir.path() / "deferred.h5"));
+  // Closed at once, before the opening can have finished being waited for: still a complete, empty log.
+  {
+    auto w = openLogWriterAsync(dir.path() / "empty.h5", makeMeta(false));
+    w->close();
+  }
+  EXPECT_EQ(readLog(dir.path() / "empty.h5").frames.size(), 0u);
+}
+
+// An opening that fails on its thread is thrown as the LogError it is by a later call or by close(); the file that
+// was there is untouched.
+TEST(Log, TheDeferredWritersOpeningErrorIsThrown) {
+  test::TempDir dir;
+  const auto p = dir.write("log.h5", "precious");
+  auto w = openLogWriterAsync(p, makeMeta(false));
+  try {
+    w->row({0.0, 0.0, 0.0});  // may be queued (still opening) or throw (already failed)
+    w->close();
+    ADD_FAILURE() << "no error";
+  } catch (const LogError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(test::readFile(p), "precious");
 }
 
 TEST(Log, AWriterDoesNotReplaceAFile) {

@@ -65,6 +65,10 @@ class LogWriter {
 
 // Throws LogError (also when the module cannot be loaded). `meta` gives the dimensions of every state to come.
 std::unique_ptr<LogWriter> openLogWriter(const std::filesystem::path& path, const LogMeta& meta);
+// The same writer, opened on a thread of its own: loading the HDF5 module (~35 libraries) and creating the file
+// overlap the start of the run, whose calls wait in a list until then and are written directly afterwards, in order.
+// An error opening (the module missing, the file not creatable) is thrown by the first call after it, or by close().
+std::unique_ptr<LogWriter> openLogWriterAsync(const std::filesystem::path& path, const LogMeta& meta);
 // Reads a whole log; throws LogError naming the file and what is wrong with it.
 RunLog readLog(const std::filesystem::path& path);
 
