@@ -1,6 +1,5 @@
 // ccsim: command-line entry point. Thin: parses arguments, dispatches to subcommands, maps
 // failures to documented exit codes (README.md, docs/cli.md).
-#include <malloc.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -264,12 +263,6 @@ int dispatch(int argc, char** argv);
 
 // Every exception reaches a handler: no input, however bad, ends in an abort.
 int main(int argc, char** argv) {
-  // Keep freed memory instead of handing it back to the kernel at once. A run's log thread (zlib's deflate state,
-  // HDF5's chunk buffers) allocates and frees a few hundred kB a chunk; glibc returned each to the kernel, and every
-  // return flushed the TLB of the other core, where the simulation runs (fig5a with its log: 0.35 -> 0.33 s;
-  // docs/benchmarks.md). Peak memory is unchanged; what is kept is reused.
-  mallopt(M_TRIM_THRESHOLD, 64 << 20);
-  mallopt(M_MMAP_THRESHOLD, 8 << 20);
   try {
     return finishStdout(dispatch(argc, argv));
   } catch (const ccsim::scenario::ScenarioError& e) {

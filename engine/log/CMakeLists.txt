@@ -5,9 +5,19 @@ target_link_libraries(ccsim_log_hdf5 PRIVATE ccsim_plant PkgConfig::HDF5)
 set_target_properties(ccsim_log_hdf5 PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 ccsim_warnings(ccsim_log_hdf5)
 
-add_library(ccsim_log STATIC src/loader.cpp src/async_writer.cpp src/sha256.cpp)
+# The process that writes a run's log (writer_main.cpp), so that libhdf5 is mapped there and not in the run.
+add_executable(ccsim_log_writer src/writer_main.cpp src/loader.cpp src/sha256.cpp)
+set_target_properties(ccsim_log_writer PROPERTIES OUTPUT_NAME ccsim-log-writer)
+target_include_directories(ccsim_log_writer PRIVATE include)
+target_link_libraries(ccsim_log_writer PRIVATE ccsim_plant ${CMAKE_DL_LIBS})
+target_compile_definitions(ccsim_log_writer PRIVATE CCSIM_LOG_MODULE="$<TARGET_FILE:ccsim_log_hdf5>")
+add_dependencies(ccsim_log_writer ccsim_log_hdf5)
+ccsim_warnings(ccsim_log_writer)
+
+add_library(ccsim_log STATIC src/loader.cpp src/process_writer.cpp src/sha256.cpp)
 target_include_directories(ccsim_log PUBLIC include)
 target_link_libraries(ccsim_log PUBLIC ccsim_plant PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
-target_compile_definitions(ccsim_log PRIVATE CCSIM_LOG_MODULE="$<TARGET_FILE:ccsim_log_hdf5>")
-add_dependencies(ccsim_log ccsim_log_hdf5)
+target_compile_definitions(ccsim_log PRIVATE CCSIM_LOG_MODULE="$<TARGET_FILE:ccsim_log_hdf5>"
+                                            CCSIM_LOG_WRITER="$<TARGET_FILE:ccsim_log_writer>")
+add_dependencies(ccsim_log ccsim_log_hdf5 ccsim_log_writer)
 ccsim_warnings(ccsim_log)

@@ -120,8 +120,8 @@ LogMeta makeMeta(bool ticks) {
 }
 
 // Writes `frames` frames (more than a chunk when large), 3 telemetry rows a frame, and a tick a telemetry row.
-void writeLog(const std::filesystem::path& p, const LogMeta& m, int frames, bool deferred = false) {
-  auto w = deferred ? openLogWriterAsync(p, m) : openLogWriter(p, m);
+void writeLog(const std::filesystem::path& p, const LogMeta& m, int frames, bool process = false) {
+  auto w = process ? openLogWriterProcess(p, m) : openLogWriter(p, m);
   for (int k = 0; k < frames; ++k) {
     for (int r = 0; r < 3; ++r) {
       w->row({k + r / 3.0, k % 2 == 0 ? 0.0 : 1.0, NAN});
@@ -241,36 +241,40 @@ TEST(Log, RefusesWhatIsNotACompleteLogItReads) {
   expectRefused(dir.path() / "edited.h5", "hash does not match");
 }
 
-// The writer opened on a thread beside the run (what `ccsim run` uses) writes the same bytes as the direct one: the
-// calls made before it was open are written first, in order. (Not a timing test: the opening may finish before the
-// first call or after the last; both give these bytes.)
-TEST(Log, TheDeferredWriterWritesTheSameBytes) {
+// The writer in a process of its own (what `ccsim run` uses: the calls streamed through a socket to ccsim-log-writer)
+// writes the same bytes as the direct one.
+TEST(Log, TheWriterProcessWritesTheSameBytes) {
   test::TempDir dir;
   writeLog(dir.path() / "direct.h5", makeMeta(true), 300);
-  writeLog(dir.path() / "deferred.h5", makeMeta(true), 300, true);
-  EXPECT_EQ(test::readFile(dir.path() / "direct.h5"), test::readFile(dir.path() / "deferred.h5"));
-  // Closed at once, before the opening can have finished being waited for: still a complete, empty log.
+  writeLog(dir.path() / "process.h5", makeMeta(true), 300, true);
+  EXPECT_EQ(test::readFile(dir.path() / "direct.h5"), test::readFile(dir.path() / "process.h5"));
+  // Closed at once: still a complete, empty log.
   {
-    auto w = openLogWriterAsync(dir.path() / "empty.h5", makeMeta(false));
+    auto w = openLogWriterProcess(dir.path() / "empty.h5", makeMeta(false));
     w->close();
   }
   EXPECT_EQ(readLog(dir.path() / "empty.h5").frames.size(), 0u);
 }
 
-// An opening that fails on its thread is thrown as the LogError it is by a later call or by close(); the file that
-// was there is untouched.
-TEST(Log, TheDeferredWritersOpeningErrorIsThrown) {
+// An error in the writer process is thrown by close() as a LogError with its message; the file that was there is
+// untouched. Without close() (the run failed), the writer ends with its input and leaves no complete log.
+TEST(Log, TheWriterProcessesErrorIsThrownByClose) {
   test::TempDir dir;
   const auto p = dir.write("log.h5", "precious");
-  auto w = openLogWriterAsync(p, makeMeta(false));
+  auto w = openLogWriterProcess(p, makeMeta(false));
   try {
-    w->row({0.0, 0.0, 0.0});  // may be queued (still opening) or throw (already failed)
+    w->row({0.0, 0.0, 0.0});
     w->close();
     ADD_FAILURE() << "no error";
   } catch (const LogError& e) {
     EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
   }
   EXPECT_EQ(test::readFile(p), "precious");
+  {
+    auto unfinished = openLogWriterProcess(dir.path() / "unfinished.h5", makeMeta(false));
+    unfinished->row({1.0, 0.0, 0.0});
+  }
+  EXPECT_THROW(readLog(dir.path() / "unfinished.h5"), LogError);  // absent, or refused as incomplete
 }
 
 TEST(Log, AWriterDoesNotReplaceAFile) {

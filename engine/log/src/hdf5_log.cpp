@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 using detail::Dims;
 using detail::StateField;
 
-// Small chunks: the log is written on a thread beside the run (openLogWriterAsync), and chunks deflated as they fill
-// overlap the simulation where big ones were left to close() (fig5a: 0.35 -> 0.33 s; the file 1 % larger).
+// Small chunks: the log is written beside the run (openLogWriterProcess), and chunks deflated as they fill overlap
+// the simulation where big ones were left to close(), which the run waits for (the file 1 % larger).
 constexpr hsize_t kStateChunk = 64;        // samples per chunk of a state dataset
 constexpr hsize_t kTelemetryChunk = 512;   // rows per chunk of a telemetry column
 constexpr unsigned kDeflateLevel = 4;

@@ -281,7 +281,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
     meta.wheels = plant.state().wheel_angle_rad.size();
     meta.panel_nodes = plant.state().panel_nodes_m.size();
     meta.ticks = s.outputs.log_ticks;
-    state_log = log::openLogWriterAsync(out.staging() / "log.h5", meta);
+    state_log = log::openLogWriterProcess(out.staging() / "log.h5", meta);
   }
   std::int64_t rows_logged = 0;  // telemetry rows so far: what each logged frame's live panels had seen
 

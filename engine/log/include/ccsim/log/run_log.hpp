@@ -2,7 +2,8 @@
 // log.h5: the state log every run writes (docs/outputs.md "log.h5"), so that a finished run can be filmed again
 // (`ccsim render`) or analysed (h5py, MATLAB) without simulating. HDF5 itself lives in a module (ccsim_log_hdf5,
 // loaded with dlopen on first use, like the renderer's) so that commands that never touch a log do not map libhdf5
-// and its ~35 libraries (+13 ms and +5.5 MiB a process start here).
+// and its ~35 libraries (+13 ms and +5.5 MiB a process start here); a run writes its log through a process of its
+// own (openLogWriterProcess), so that not even a run maps them.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -65,10 +66,10 @@ class LogWriter {
 
 // Throws LogError (also when the module cannot be loaded). `meta` gives the dimensions of every state to come.
 std::unique_ptr<LogWriter> openLogWriter(const std::filesystem::path& path, const LogMeta& meta);
-// The same writer, opened on a thread of its own: loading the HDF5 module (~35 libraries) and creating the file
-// overlap the start of the run, whose calls wait in a list until then and are written directly afterwards, in order.
-// An error opening (the module missing, the file not creatable) is thrown by the first call after it, or by close().
-std::unique_ptr<LogWriter> openLogWriterAsync(const std::filesystem::path& path, const LogMeta& meta);
+// The same writer in a process of its own (ccsim-log-writer): libhdf5 and its ~35 libraries are mapped, and the
+// file deflated and written, there, beside the run, which only streams each call into a socket. An error (the module
+// missing, the file not creatable, a full disk) is thrown by close() as LogError with the writer's message.
+std::unique_ptr<LogWriter> openLogWriterProcess(const std::filesystem::path& path, const LogMeta& meta);
 // Reads a whole log; throws LogError naming the file and what is wrong with it.
 RunLog readLog(const std::filesystem::path& path);
 

@@ -1,0 +1,140 @@
+// The run's side of a log written by another process (openLogWriterProcess, run_log.hpp; writer_main.cpp).
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "wire.hpp"
+
+extern char** environ;
+
+namespace ccsim::log {
+namespace {
+
+class ProcessLogWriter final : public LogWriter {
+ public:
+  ProcessLogWriter(const std::filesystem::path& path, const LogMeta& meta)
+      : fields_(detail::stateFields(detail::Dims{meta.joints, meta.wheels, meta.panel_nodes})) {
+    int sock[2], out[2];
+    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sock) != 0) fail("cannot create the log's socket");
+    if (pipe2(out, O_CLOEXEC) != 0) {
+      ::close(sock[0]);
+      ::close(sock[1]);
+      fail("cannot create the log's pipe");
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, sock[1], 0);
+    posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+    char* const argv[] = {const_cast<char*>(CCSIM_LOG_WRITER), nullptr};
+    const int rc = posix_spawn(&pid_, CCSIM_LOG_WRITER, &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(sock[1]);
+    ::close(out[1]);
+    sock_ = sock[0];
+    status_ = out[0];
+    if (rc != 0) {
+      pid_ = -1;
+      fail(std::string("cannot start the log writer ") + CCSIM_LOG_WRITER + ": " + std::strerror(rc));
+    }
+    wire::putMeta(buffer_, path.string(), meta);
+  }
+
+  ~ProcessLogWriter() override {
+    // Without close(): the writer sees the end of its input and leaves the file incomplete (the run failed).
+    if (sock_ >= 0) ::close(sock_);
+    if (status_ >= 0) ::close(status_);
+    reap();
+  }
+
+  void frame(long index, std::int64_t telemetry_rows, const std::string& phase, const plant::PlantState& s) override {
+    buffer_ += wire::kFrame;
+    wire::putI64(buffer_, index);
+    wire::putI64(buffer_, telemetry_rows);
+    wire::putStr(buffer_, phase);
+    wire::putState(buffer_, fields_, s, scratch_);
+    maybeSend();
+  }
+  void tick(const plant::PlantState& s) override {
+    buffer_ += wire::kTick;
+    wire::putState(buffer_, fields_, s, scratch_);
+    maybeSend();
+  }
+  void row(const std::vector<double>& values) override {
+    buffer_ += wire::kRow;
+    wire::putU64(buffer_, values.size());
+    wire::put(buffer_, values.data(), values.size() * sizeof(double));
+    maybeSend();
+  }
+  void close() override {
+    buffer_ += wire::kClose;
+    send();
+    ::shutdown(sock_, SHUT_WR);
+    std::string message;
+    char chunk[4096];
+    for (;;) {
+      const ssize_t got = ::read(status_, chunk, sizeof chunk);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) break;
+      message.append(chunk, static_cast<std::size_t>(got));
+    }
+    const int status = reap();
+    if (!message.empty()) throw LogError(message);
+    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+      throw LogError(std::string("the log writer ") + CCSIM_LOG_WRITER + " failed (" +
+                     (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                                          : "exit " + std::to_string(WEXITSTATUS(status))) + ")");
+  }
+
+ private:
+  static constexpr std::size_t kSendAt = 16 * 1024;
+
+  [[noreturn]] static void fail(const std::string& what) { throw LogError(what + ": " + std::strerror(errno)); }
+
+  void maybeSend() {
+    if (buffer_.size() >= kSendAt) send();
+  }
+  // Sends what is buffered. A writer that has stopped reading (it failed) is not an error here: close() reports its
+  // message.
+  void send() {
+    std::size_t at = 0;
+    while (at < buffer_.size() && !broken_) {
+      const ssize_t sent = ::send(sock_, buffer_.data() + at, buffer_.size() - at, MSG_NOSIGNAL);
+      if (sent < 0 && errno == EINTR) continue;
+      if (sent < 0) {
+        broken_ = true;
+        break;
+      }
+      at += static_cast<std::size_t>(sent);
+    }
+    buffer_.clear();
+  }
+  int reap() {
+    int status = 0;
+    if (pid_ > 0) {
+      while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      }
+      pid_ = -1;
+    }
+    return status;
+  }
+
+  std::vector<detail::StateField> fields_;
+  std::string buffer_;
+  std::vector<double> scratch_;
+  pid_t pid_ = -1;
+  int sock_ = -1, status_ = -1;
+  bool broken_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<LogWriter> openLogWriterProcess(const std::filesystem::path& path, const LogMeta& meta) {
+  return std::make_unique<ProcessLogWriter>(path, meta);
+}
+
+}  // namespace ccsim::log

@@ -1,0 +1,98 @@
+#pragma once
+// The byte stream between a run and its log-writing process (process_writer.cpp, writer_main.cpp): the meta, then
+// one record a call. Both ends are this build on this machine: native byte order, no versioning.
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ccsim/log/run_log.hpp"
+#include "state_fields.hpp"
+
+namespace ccsim::log::wire {
+
+enum Record : char { kFrame = 'F', kTick = 'T', kRow = 'R', kClose = 'C' };
+
+inline void put(std::string& out, const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
+inline void putU64(std::string& out, std::uint64_t v) { put(out, &v, sizeof v); }
+inline void putI64(std::string& out, std::int64_t v) { put(out, &v, sizeof v); }
+inline void putF64(std::string& out, double v) { put(out, &v, sizeof v); }
+inline void putStr(std::string& out, const std::string& s) {
+  putU64(out, s.size());
+  out += s;
+}
+
+inline void putMeta(std::string& out, const std::string& path, const LogMeta& m) {
+  putStr(out, path);
+  putStr(out, m.ccsim_version);
+  putStr(out, m.scenario_text);
+  putStr(out, m.scenario_sha256);
+  putStr(out, m.source_path);
+  putStr(out, m.controller);
+  putF64(out, m.fps);
+  putU64(out, m.telemetry_columns.size());
+  for (const auto& c : m.telemetry_columns) putStr(out, c);
+  putU64(out, m.joints);
+  putU64(out, m.wheels);
+  putU64(out, m.panel_nodes);
+  out += m.ticks ? '\1' : '\0';
+}
+
+// The state as the log stores it: every field of stateFields, flattened (what the writer reads of a state).
+inline void putState(std::string& out, const std::vector<detail::StateField>& fields, const plant::PlantState& s,
+                     std::vector<double>& scratch) {
+  for (const auto& f : fields) {
+    scratch.resize(f.cols);
+    f.get(s, scratch.data());
+    put(out, scratch.data(), f.cols * sizeof(double));
+  }
+}
+
+// Reads what put* wrote from a byte source `next(void*, n)` that throws at the end of the stream.
+template <typename Next>
+class Reader {
+ public:
+  explicit Reader(Next next) : next_(std::move(next)) {}
+  void raw(void* p, std::size_t n) { next_(p, n); }
+  std::uint64_t u64() { std::uint64_t v; raw(&v, sizeof v); return v; }
+  std::int64_t i64() { std::int64_t v; raw(&v, sizeof v); return v; }
+  double f64() { double v; raw(&v, sizeof v); return v; }
+  char byte() { char c; raw(&c, 1); return c; }
+  std::string str() {
+    const std::uint64_t n = u64();
+    if (n > (std::uint64_t{1} << 32)) throw std::runtime_error("log stream: a string of " + std::to_string(n) + " bytes");
+    std::string s(n, '\0');
+    if (n > 0) raw(s.data(), n);
+    return s;
+  }
+  LogMeta meta(std::string& path) {
+    LogMeta m;
+    path = str();
+    m.ccsim_version = str();
+    m.scenario_text = str();
+    m.scenario_sha256 = str();
+    m.source_path = str();
+    m.controller = str();
+    m.fps = f64();
+    const std::uint64_t cols = u64();
+    for (std::uint64_t i = 0; i < cols; ++i) m.telemetry_columns.push_back(str());
+    m.joints = u64();
+    m.wheels = u64();
+    m.panel_nodes = u64();
+    m.ticks = byte() != 0;
+    return m;
+  }
+  void state(const std::vector<detail::StateField>& fields, plant::PlantState& s, std::vector<double>& scratch) {
+    for (const auto& f : fields) {
+      scratch.resize(f.cols);
+      raw(scratch.data(), f.cols * sizeof(double));
+      f.set(s, scratch.data());
+    }
+  }
+
+ private:
+  Next next_;
+};
+
+}  // namespace ccsim::log::wire

@@ -1,0 +1,101 @@
+// ccsim-log-writer: the process that writes a run's log.h5 (process_writer.cpp spawns it). It reads the meta and one
+// record a call from stdin and makes the same calls on the HDF5 writer, so that libhdf5 and its ~35 libraries are
+// mapped in this process, not in the run's. Exit 0 when the log was closed complete; otherwise the error on stdout
+// and exit 1. End of input without the close record: the file is left incomplete (the run failed), exit 2.
+#include <malloc.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "wire.hpp"
+
+namespace {
+
+struct EndOfInput {};
+
+// A buffered stdin: records are small, reads are a 64 kB at a time.
+class Input {
+ public:
+  void operator()(void* p, std::size_t n) {
+    auto* out = static_cast<char*>(p);
+    while (n > 0) {
+      if (at_ == len_) {
+        const ssize_t got = ::read(0, buf_, sizeof buf_);
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0) throw EndOfInput{};
+        at_ = 0;
+        len_ = static_cast<std::size_t>(got);
+      }
+      const std::size_t k = std::min(n, len_ - at_);
+      std::memcpy(out, buf_ + at_, k);
+      at_ += k;
+      out += k;
+      n -= k;
+    }
+  }
+
+ private:
+  char buf_[65536];
+  std::size_t at_ = 0, len_ = 0;
+};
+
+}  // namespace
+
+int main() {
+  // Keep freed memory: zlib's state and HDF5's chunk buffers come and go a chunk at a time (app/main.cpp says why).
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_MMAP_THRESHOLD, 8 << 20);
+  // The run decides about interruptions; this process ends when its input does.
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
+  std::signal(SIGHUP, SIG_IGN);
+  using namespace ccsim::log;
+  static Input input;
+  wire::Reader reader([](void* p, std::size_t n) { input(p, n); });
+  try {
+    std::string path;
+    const LogMeta meta = reader.meta(path);
+    const auto fields = detail::stateFields(detail::Dims{meta.joints, meta.wheels, meta.panel_nodes});
+    auto writer = openLogWriter(path, meta);
+    ccsim::plant::PlantState state;
+    std::vector<double> scratch, row;
+    for (;;) {
+      switch (reader.byte()) {
+        case wire::kFrame: {
+          const std::int64_t index = reader.i64(), rows = reader.i64();
+          const std::string phase = reader.str();
+          reader.state(fields, state, scratch);
+          writer->frame(static_cast<long>(index), rows, phase, state);
+          break;
+        }
+        case wire::kTick:
+          reader.state(fields, state, scratch);
+          writer->tick(state);
+          break;
+        case wire::kRow:
+          row.resize(reader.u64());
+          reader.raw(row.data(), row.size() * sizeof(double));
+          writer->row(row);
+          break;
+        case wire::kClose:
+          writer->close();
+          return 0;
+        default:
+          std::fputs("log stream: an unknown record", stdout);
+          return 1;
+      }
+    }
+  } catch (const EndOfInput&) {
+    return 2;
+  } catch (const std::exception& e) {
+    std::fputs(e.what(), stdout);
+    std::fflush(stdout);
+    return 1;
+  }
+}
