@@ -1,4 +1,5 @@
 #include "ccsim/campaign/campaign.hpp"
+#include "ccsim/sim/output_dir.hpp"
 #include "ccsim/log/run_log.hpp"
 
 #include <algorithm>
@@ -59,13 +60,6 @@ std::vector<std::string> split(const std::string& path) {
 
 bool isIndex(const std::string& s) {
   return !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // What the schema says of a key path: the field, and whether the path names one element of a Vector/NumberList.
@@ -392,7 +386,7 @@ Campaign loadCampaign(const std::string& path) {
         for (auto& m : problems) L.errors.push_back(m);
         c.base_effective = eff;
         c.base_effective_yaml = scenario::emitYaml(eff);
-        c.base_file_hash = log::sha256Hex(readText(c.base_path));
+        c.base_file_hash = log::sha256Hex(sim::readTextFile(c.base_path));
         c.base_effective_hash = log::sha256Hex(c.base_effective_yaml);
       } catch (const scenario::ScenarioError& e) {
         for (const auto& m : e.messages()) L.errors.push_back(m);

@@ -23,13 +23,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string lastLine(const std::string& text) {
   std::string line, last;
   std::istringstream in(text);
@@ -125,10 +118,10 @@ int sweep(const SweepOptions& o) {
     if (o.resume) {
       if (!isCampaignDir(final_dir))
         throw sim::OutputDirError("--resume: " + final_dir.string() + " is not a campaign directory (campaign.yaml, state.json)");
-      if (readText(final_dir / "campaign.yaml") != c.composed)
+      if (sim::readTextFile(final_dir / "campaign.yaml") != c.composed)
         throw sim::OutputDirError("--resume: " + final_dir.string() + " holds another campaign (its campaign.yaml differs from " +
                                   o.campaign + " as composed now)");
-      const Json state = parseJson(readText(final_dir / "state.json"));
+      const Json state = parseJson(sim::readTextFile(final_dir / "state.json"));
       if (state.find("selection") == nullptr || state.find("selection")->asString() != selection)
         throw sim::OutputDirError("--resume: " + final_dir.string() + " ran the selection '" +
                                   (state.find("selection") ? state.find("selection")->asString() : "?") + "', not '" + selection + "'");
@@ -218,7 +211,9 @@ int sweep(const SweepOptions& o) {
       r.seed = inputs[end->tag].seed;
       r.exit_code = end->exit_code;
       r.wall_s = end->wall_s;
-      const std::string log = readText(rd / "log.txt");
+      // The run's output; a run killed before it opened its log.txt has none (a log that is there but unreadable
+      // is an error).
+      const std::string log = fs::exists(fs::symlink_status(rd / "log.txt", ec)) ? sim::readTextFile(rd / "log.txt") : "";
       if (end->exit_code == 0) {
         r.status = "ok";
       } else {
@@ -230,7 +225,7 @@ int sweep(const SweepOptions& o) {
       }
       fs::remove_all(rd / "sim", ec);
       if (log.empty()) fs::remove(rd / "log.txt", ec);
-      if (fs::is_regular_file(rd / "summary.json", ec)) r.summary = flatten(parseJson(readText(rd / "summary.json")));
+      if (fs::is_regular_file(rd / "summary.json", ec)) r.summary = flatten(parseJson(sim::readTextFile(rd / "summary.json")));
       judge(c, r);
       writeRunRecord(rd, r);
       run_wall_sum += r.wall_s;
