@@ -27,6 +27,7 @@ CaptureController::CaptureController(const scenario::Scenario& s)
       data_(model_),
       full_alloc_(model_.nControlled(), model_.nActuators()),
       joint_alloc_(model_.nTask(), model_.nJoints()),
+      wheel_alloc_(model_.nControlled(), model_.nActuators()),
       rendezvous_(s.controller.rendezvous.enabled),
       rv_(s.controller.rendezvous),
       sv_(s.controller.supervisor),
@@ -73,7 +74,8 @@ CaptureController::CaptureController(const scenario::Scenario& s)
   goal_ = Eigen::Vector3d(s.trajectory.ee_goal_m[0], s.trajectory.ee_goal_m[1], s.trajectory.ee_goal_angle_rad);
 
   const int nz = model_.nControlled(), nt = model_.nTask(), nw = model_.nWheels(), nj = model_.nJoints();
-  for (Eigen::VectorXd* v : {&z_, &z_dot_, &u_, &q_contr_, &e_}) v->setZero(nz);
+  for (Eigen::VectorXd* v : {&z_, &z_dot_, &u_, &q_contr_, &e_, &wheel_rhs_}) v->setZero(nz);
+  wheel_x_.setZero(model_.nActuators());
   x_d_.setZero(nt);
   v_q_.setZero(model_.nv());
   q_c_.setZero(model_.nActuators());

@@ -110,12 +110,66 @@ bool CaptureController::reachableAhead(const ports::SensorReadings& r, CapturePh
   }
 }
 
-// The approach's duration: trajectory.duration_s, shortened in 0.5 s steps down to rendezvous.min_approach_s until
-// the fixture is in reach from the arrival on for reach_horizon_s; 0 when no such duration exists.
-double CaptureController::approachDuration(const ports::SensorReadings& r) const {
-  for (double T = path_.duration_s; T >= rv_.min_approach_s - 1e-9; T -= 0.5)
-    if (reachableOver(r, T, T + rv_.reach_horizon_s, kReachHysteresis_m)) return T;
+// The wheel's share of Q_contr = M̄* u + c̄* (eq. 51's allocation, A x = Q_contr) per unit EE acceleration: column k
+// of M̄* allocated, its wheel entry. Linear in u, so the attitude's hold (u_θb = 0) under an EE acceleration a asks
+// the wheel for s·a, plus the velocity terms (c̄*), small at the approach's speeds (the margin of wheel_authority).
+Eigen::Vector3d CaptureController::wheelSensitivity() const {
+  Eigen::Vector3d s;
+  for (int k = 0; k < 3; ++k) {
+    wheel_rhs_ = data_.M_bar_star.col(1 + k);
+    wheel_alloc_.solve(data_.Jc_bar_star_T, wheel_rhs_, wheel_x_);
+    s(k) = wheel_x_(0);
+  }
+  return s;
+}
+
+// The peak wheel torque along an approach over duration_s from the EE as measured to the stand-off: the blend's
+// acceleration (the goal's own plus the quintic offset's) sampled at 21 instants, through the sensitivity at the
+// state now (the arm's configuration changes along the approach; measured against the drives in the tests).
+double CaptureController::approachWheelTorque(const ports::SensorReadings& r, const Eigen::Vector3d& sensitivity,
+                                              double duration_s) const {
+  const PoseTrack goal = goalFor(CapturePhase::Approach, r);
+  MovingGoalBlend b;
+  b.start(r.t_s, measuredEe(), goal, duration_s);
+  constexpr int kSamples = 21;
+  double peak = 0;
+  for (int k = 0; k < kSamples; ++k) {
+    const PoseTrack ref = b.reference(r.t_s + duration_s * k / (kSamples - 1), goal);
+    peak = std::max(peak, std::fabs(sensitivity.dot(ref.a)));
+  }
+  return peak;
+}
+
+// The approach's duration: trajectory.duration_s, shortened in 0.5 s steps until the fixture is in reach from the
+// arrival on for reach_horizon_s; 0 when no such duration exists. Never below rendezvous.min_approach_s, and with the
+// actuator limits never so short that the attitude's hold would ask the wheel for more than wheel_authority of its
+// torque limit (the demand grows as 1/T²).
+double CaptureController::approachDuration(const ports::SensorReadings& r, double* wheel_torque_Nm) const {
+  const bool limited = believed_.actuators.limits && !believed_.wheels.empty();
+  const Eigen::Vector3d s = limited ? wheelSensitivity() : Eigen::Vector3d::Zero();
+  const double wheel_max = limited ? rob_authority_ * believed_.wheels.front().max_torque_Nm : 0;
+  for (double T = path_.duration_s; T >= rv_.min_approach_s - 1e-9; T -= 0.5) {
+    const double wheel = limited ? approachWheelTorque(r, s, T) : 0;
+    if (wheel > wheel_max) return 0;
+    if (reachableOver(r, T, T + rv_.reach_horizon_s, kReachHysteresis_m)) {
+      if (wheel_torque_Nm != nullptr) *wheel_torque_Nm = wheel;
+      return T;
+    }
+  }
   return 0;
+}
+
+// Starts the approach over the duration approachDuration sizes (fallback_s when none fits), and records the plan.
+void CaptureController::startApproach(const ports::SensorReadings& r, double fallback_s) {
+  double wheel = 0;
+  const double T = approachDuration(r, &wheel);
+  const double duration = T > 0 ? T : fallback_s;
+  blend_.start(r.t_s, measuredEe(), goalFor(CapturePhase::Approach, r), duration);
+  targets_.approach_duration_s = duration;
+  targets_.approach_wheel_torque_Nm =
+      T > 0 || !believed_.actuators.limits || believed_.wheels.empty()
+          ? wheel
+          : approachWheelTorque(r, wheelSensitivity(), duration);
 }
 
 bool CaptureController::settledOnStandOff(const ports::SensorReadings& r) const {
@@ -132,7 +186,7 @@ bool CaptureController::settledOnStandOff(const ports::SensorReadings& r) const 
 void CaptureController::enterPhase(CapturePhase phase, const ports::SensorReadings& r) {
   switch (phase) {
     case CapturePhase::Approach:  // from the park: as long as the fixture allows
-      blend_.start(r.t_s, measuredEe(), goalFor(phase, r), std::max(approachDuration(r), rv_.min_approach_s));
+      startApproach(r, rv_.min_approach_s);
       break;
     case CapturePhase::BackOff:  // a short way back from the face
       blend_.start(r.t_s, measuredEe(), goalFor(phase, r), rv_.replan_s);
@@ -246,15 +300,13 @@ void CaptureController::rendezvousTick(const ports::SensorReadings& r, bool spac
                                        ports::ActuatorCommand& out) {
   if (!blend_started_) {  // the first tick: the approach, as long as the fixture allows
     blend_started_ = true;
-    const double T = approachDuration(r);
-    blend_.start(r.t_s, measuredEe(), goalFor(CapturePhase::Approach, r), T > 0 ? T : path_.duration_s);
+    startApproach(r, path_.duration_s);
   }
   // The approach once more when the target's estimate has converged (five time constants of its 10 rad/s filters):
   // the first tick's plan used the target's rate before the filters had seen it move.
   if (!replanned_ && r.t_s >= path_.start_s + kEstimateSettle_s && sup_.phase() == CapturePhase::Approach) {
     replanned_ = true;
-    const double T = approachDuration(r);
-    if (T > 0) blend_.start(r.t_s, measuredEe(), goalFor(CapturePhase::Approach, r), T);
+    if (approachDuration(r) > 0) startApproach(r, path_.duration_s);
   }
   // Touch detection, as in the path mode, and a collision anywhere (a force held above the threshold).
   force_ << r.contact_force_W_N[0], r.contact_force_W_N[1], 0.0;

@@ -343,10 +343,12 @@ Field buildSchema() {
         boolean("enabled", "plan to the moving fixture, with the supervisor's fault responses", "false"),
         num("standoff_m", "the stand-off's distance before the fixture's face, along its normal (m)", "0.01",
             positive()),
-        num("min_approach_s", "the approach lasts trajectory.duration_s, shortened down to this when the fixture would "
-            "be out of reach on arrival (s); the arm's reaction on the base grows as 1/T², and the 10 s path asks the "
-            "wheel for 0.046 N m (robust_nonideal), so 7.5 s keeps it within 0.08 N m, wheel_authority of the "
-            "sourced 0.1 N m wheel", "7.5", positive()),
+        num("min_approach_s", "the approach lasts trajectory.duration_s, shortened in 0.5 s steps while the fixture "
+            "would be out of reach on arrival, never below this (s), and with system.actuators.limits never so short "
+            "that holding the attitude would ask the wheel for more than ccc_robust.wheel_authority of its torque "
+            "limit (the demand, ~1/T², predicted from the controller's model: summary.json "
+            "capture.approach_wheel_torque_Nm); at 5 s the EE's peak speed over robust_nonideal's 0.6 m is 0.23 m/s, "
+            "twice the paper's path", "5", positive()),
         num("replan_s", "duration of a back-off to the stand-off (s); the park and the abort's stow take "
             "trajectory.duration_s, the approach from the park is sized as the first", "4", positive()),
         num("settle_position_m", "on the stand-off: the EE's position error before the final approach (m)", "0.003",

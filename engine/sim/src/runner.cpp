@@ -64,6 +64,8 @@ void writeOutcome(JsonObject& summary, const control::Controller& controller) {
   }
   summary.set("capture.transitions", events);
   summary.set("capture.transition_count", static_cast<long>(sup->transitionCount()));
+  summary.set("capture.approach_duration_s", tg.approach_duration_s);
+  summary.set("capture.approach_wheel_torque_Nm", tg.approach_wheel_torque_Nm);
 }
 }  // namespace
 

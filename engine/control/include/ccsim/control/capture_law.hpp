@@ -51,7 +51,14 @@ class CaptureController final : public Controller {
   bool reachableOver(const ports::SensorReadings& r, double from_s, double to_s, double extra_margin_m = 0) const;
   bool reachableAhead(const ports::SensorReadings& r, CapturePhase phase) const;
   Eigen::Vector2d recoil(const Eigen::Vector2d& ee_p) const;  // the base's predicted displacement, EE at ee_p
-  double approachDuration(const ports::SensorReadings& r) const;
+  // wheel_torque_Nm: where given, the plan's predicted peak wheel torque (0 without the actuator limits).
+  double approachDuration(const ports::SensorReadings& r, double* wheel_torque_Nm = nullptr) const;
+  void startApproach(const ports::SensorReadings& r, double fallback_s);
+  // The wheel torque to hold the attitude per unit EE acceleration (x, y, θ) at the measured state, and the peak
+  // |τ_rw| an approach over duration_s from the EE as measured would ask for (the actuator limits' sizing).
+  Eigen::Vector3d wheelSensitivity() const;
+  double approachWheelTorque(const ports::SensorReadings& r, const Eigen::Vector3d& sensitivity,
+                             double duration_s) const;
   bool settledOnStandOff(const ports::SensorReadings& r) const;
   void trackLaw(const PoseTrack& ref);
   double authorityForce(const Eigen::Vector2d& p_c, const Eigen::Vector2d& n) const;
@@ -93,6 +100,8 @@ class CaptureController final : public Controller {
   Eigen::VectorXd e_;
   long hold_ticks_ = 0;
   Allocator full_alloc_, joint_alloc_;
+  mutable Allocator wheel_alloc_;                    // wheelSensitivity()'s solves, sized once
+  mutable Eigen::VectorXd wheel_rhs_, wheel_x_;
   // After the grasp: the stack's model (the target on the last link, as believed) and the EE pose relative to the
   // base to hold (from the grasp's to the hold pose's), tracked with the MBPD structure on the stack's dynamics.
   std::unique_ptr<model::Model> stack_;

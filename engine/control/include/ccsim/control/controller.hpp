@@ -26,6 +26,9 @@ struct ControlTargets {
   const char* outcome = "";
   const char* outcome_reason = "";
   int attempts = 0, faults = 0;
+  // ccc_robust with rendezvous: the last approach planned, its duration and the peak wheel torque it was predicted to
+  // ask for holding the attitude (0 without the actuator limits).
+  double approach_duration_s = 0, approach_wheel_torque_Nm = 0;
 };
 
 class CaptureSupervisor;

@@ -226,7 +226,7 @@ struct CaptureSpec {
 struct RendezvousSpec {
   bool enabled = false;
   double standoff_m = 0.01;             // the stand-off's distance before the face, along the normal
-  double min_approach_s = 7.5;          // the approach's duration: trajectory.duration_s, shortened down to this
+  double min_approach_s = 5.0;          // the approach's duration: trajectory.duration_s, shortened down to this
                                         // when the fixture would be out of reach on arrival
   double replan_s = 4;                  // a back-off to the stand-off
   double settle_position_m = 0.003;     // on the stand-off: pose error, and speed relative to it, within these
