@@ -22,7 +22,7 @@ namespace {
 namespace cmp = ccsim::compare;
 namespace fs = std::filesystem;
 
-enum Exit : int { kOk = 0, kOutside = 1, kUsage = 2, kUnreadable = 3, kNotWritable = 4 };
+enum CompareExit : int { kOk = 0, kOutside = 1, kUsage = 2, kUnreadable = 3, kNotWritable = 4 };
 
 constexpr const char* kCompareHelp = R"(usage: ccsim compare REF NEW [--tolerances FILE] [--report FILE.json|FILE.xml]... [--diff-dir DIR] [--verbose]
 

@@ -1,7 +1,5 @@
 // `ccsim render RUN_DIR [--out DIR] [--set render.…|outputs.…=V]... [--from T0] [--to T1] [--speed S] [--force]
 // [--quiet]`: re-films a finished run from its log.h5 (engine/sim/src/replay.cpp, docs/outputs.md).
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -10,11 +8,11 @@
 #include <string>
 
 #include "ccsim/log/run_log.hpp"
-#include "ccsim/render/renderer.hpp"
 #include "ccsim/scenario/scenario.hpp"
 #include "ccsim/sim/montage.hpp"
 #include "ccsim/sim/output_dir.hpp"
 #include "ccsim/sim/replay.hpp"
+#include "failure.hpp"
 #include "render_command.hpp"
 
 namespace {
@@ -66,37 +64,22 @@ exit codes: as `ccsim render`.
 
 int usage(const std::string& message, const char* help = kRenderHelp) {
   std::fprintf(stderr, "ccsim: %s\n\n%s", message.c_str(), help);
-  return 2;
+  return kUsage;
 }
 
-// The exit code for a failure of a re-render or a montage (docs: ccsim render --help).
-int failure(const std::exception_ptr& error, bool quiet) {
+// The exit code for a failure of a re-render or a montage (docs: ccsim render --help): a key that cannot be changed
+// is a bad command line, an unreadable log an invalid input; the rest as every command's (failure.hpp).
+int renderFailure(const std::exception_ptr& error, bool quiet) {
   try {
     std::rethrow_exception(error);
-  } catch (const ccsim::sim::Interrupted& e) {
-    std::fprintf(stderr, "%sccsim: interrupted at t = %.3f s\n", !quiet && ::isatty(STDERR_FILENO) ? "\n" : "",
-                 e.time_s());
-    return 128 + e.signal();
   } catch (const ccsim::sim::ReplayError& e) {
     std::fprintf(stderr, "ccsim: render: %s\n", e.what());
-    return 2;
+    return kUsage;
   } catch (const ccsim::log::LogError& e) {
     std::fprintf(stderr, "ccsim: render: %s\n", e.what());
-    return 3;
-  } catch (const ccsim::scenario::ScenarioError& e) {
-    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
-    std::fprintf(stderr, "ccsim: invalid scenario (%zu problem%s)\n", e.messages().size(),
-                 e.messages().size() == 1 ? "" : "s");
-    return 3;
-  } catch (const ccsim::sim::OutputDirError& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return 4;
-  } catch (const ccsim::render::RenderError& e) {
-    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return 1;
+    return kInvalid;
+  } catch (...) {
+    return failure(std::current_exception(), quiet);
   }
 }
 
@@ -120,7 +103,7 @@ int sharedOption(int argc, char** argv, int& i, const SharedOptions& o, const ch
   const std::string arg = argv[i];
   if (arg == "--help" || arg == "-h") {
     std::fputs(help, stdout);
-    return 0;
+    return kOk;
   }
   if (arg == "--set" || arg == "--out") {
     const char* v = i + 1 < argc ? argv[++i] : nullptr;
@@ -179,9 +162,9 @@ int cmdRender(int argc, char** argv) {
       std::fprintf(stderr, "ccsim: wrote %s (%ld frames%s, %.1f s)\n", r.out_dir.c_str(), r.frames,
                    r.exact ? "" : ", some interpolated", r.wall_s);
   } catch (...) {
-    return failure(std::current_exception(), opt.quiet);
+    return renderFailure(std::current_exception(), opt.quiet);
   }
-  return 0;
+  return kOk;
 }
 
 int cmdMontage(int argc, char** argv) {
@@ -229,7 +212,7 @@ int cmdMontage(int argc, char** argv) {
       std::fprintf(stderr, "ccsim: wrote %s (%zu runs, %ld frames, %.1f s)\n", r.out_dir.c_str(), opt.runs.size(),
                    r.frames, r.wall_s);
   } catch (...) {
-    return failure(std::current_exception(), opt.quiet);
+    return renderFailure(std::current_exception(), opt.quiet);
   }
-  return 0;
+  return kOk;
 }

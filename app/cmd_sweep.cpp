@@ -5,12 +5,10 @@
 #include <vector>
 
 #include "ccsim/campaign/sweep.hpp"
+#include "failure.hpp"
 #include "sweep_commands.hpp"
 
 namespace {
-
-using ccsim::campaign::kOk;
-using ccsim::campaign::kUsage;
 
 constexpr const char* kSweepHelp = R"(usage: ccsim sweep CAMPAIGN.yaml [--out DIR] [--jobs N] [--shard I/N] [--only K] [--resume] [--force] [--quiet]
        ccsim sweep CAMPAIGN.yaml --emit slurm [--shards N] [--jobs N] [--out DIR] [--force]
@@ -128,9 +126,27 @@ int cmdSweep(int argc, char** argv) {
   if (o.resume && o.force) return usage("--resume and --force exclude each other", kSweepHelp);
   if (!emit.empty()) {
     if (shard_given || o.only >= 0 || o.resume) return usage("--emit slurm takes --shards, not --shard/--only/--resume", kSweepHelp);
-    return ccsim::campaign::emitSlurm(o, static_cast<int>(shards_to_emit));
+    try {
+      const auto r = ccsim::campaign::emitSlurm(o, static_cast<int>(shards_to_emit));
+      if (!o.quiet)
+        std::fprintf(stderr, "ccsim: wrote %s/{sweep.sbatch,merge.sbatch,submit.sh}: %zu shards of %zu runs; submit with %s/submit.sh\n",
+                     r.dir.c_str(), r.shards, r.runs, r.dir.c_str());
+    } catch (...) {
+      return failure(std::current_exception(), o.quiet);
+    }
+    return kOk;
   }
-  return ccsim::campaign::sweep(o);
+  try {
+    const auto r = ccsim::campaign::sweep(o);
+    if (!o.quiet)
+      std::fprintf(stderr, "ccsim: %zu runs, %ld passed (%.1f %%, Wilson 95 %% [%.1f, %.1f] %%) in %s; wrote %s\n", r.runs,
+                   r.passed, r.runs == 0 ? 0.0 : 100.0 * static_cast<double>(r.passed) / static_cast<double>(r.runs),
+                   100 * r.wilson.lo, 100 * r.wilson.hi, ccsim::campaign::formatDuration(r.wall_s).c_str(),
+                   r.dir.c_str());
+  } catch (...) {
+    return failure(std::current_exception(), o.quiet);
+  }
+  return kOk;
 }
 
 int cmdSweepMerge(int argc, char** argv) {
@@ -156,5 +172,13 @@ int cmdSweepMerge(int argc, char** argv) {
   }
   if (out.empty()) return usage("missing OUT", kMergeHelp);
   if (dirs.empty()) return usage("missing the shard directories", kMergeHelp);
-  return ccsim::campaign::sweepMerge(out, dirs, force, quiet);
+  try {
+    const auto r = ccsim::campaign::sweepMerge(out, dirs, force);
+    if (!quiet)
+      std::fprintf(stderr, "ccsim: merged %zu shards, %zu runs, %ld passed; wrote %s\n", r.shards, r.runs, r.passed,
+                   r.dir.c_str());
+  } catch (...) {
+    return failure(std::current_exception(), quiet);
+  }
+  return kOk;
 }

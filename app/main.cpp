@@ -1,7 +1,5 @@
-// ccsim: command-line entry point. Thin: parses arguments, dispatches to subcommands, maps
-// failures to documented exit codes (README.md, docs/cli.md).
-#include <unistd.h>
-
+// ccsim: command-line entry point. Thin: parses arguments, dispatches to subcommands; failure.cpp maps failures to
+// the documented exit codes (README.md, docs/cli.md).
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -10,9 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "ccsim/plant/plant.hpp"
-#include "ccsim/render/image_io.hpp"
-#include "ccsim/render/renderer.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/scenario/schema.hpp"
 #include "ccsim/sim/inspect.hpp"
@@ -20,12 +15,11 @@
 #include "ccsim/sim/runner.hpp"
 #include "ccsim/version.hpp"
 #include "commands.hpp"
+#include "failure.hpp"
 #include "render_command.hpp"
 #include "sweep_commands.hpp"
 
 namespace {
-
-enum Exit : int { kOk = 0, kRuntime = 1, kUsage = 2, kInvalidScenario = 3, kOutputDir = 4 };
 
 constexpr const char* kMainHelp = R"(ccsim — simulate a space manipulator capturing a target, and film it, headlessly.
 
@@ -166,13 +160,6 @@ int parse(int argc, char** argv, int first, bool allow_run_options, const char* 
   return -1;
 }
 
-int printScenarioErrors(const ccsim::scenario::ScenarioError& e) {
-  for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
-  std::fprintf(stderr, "ccsim: invalid scenario (%zu problem%s)\n", e.messages().size(),
-               e.messages().size() == 1 ? "" : "s");
-  return kInvalidScenario;
-}
-
 int cmdValidate(int argc, char** argv) {
   Args a;
   if (int rc = parse(argc, argv, 2, false, kValidateHelp, a); rc >= 0) return rc;
@@ -192,11 +179,8 @@ int cmdInspect(int argc, char** argv) {
   try {
     const auto loaded = ccsim::scenario::loadScenario(a.scenario, a.overrides);
     std::fputs(ccsim::sim::inspectState(loaded.scenario, a.state).c_str(), stdout);
-  } catch (const ccsim::scenario::ScenarioError& e) {
-    return printScenarioErrors(e);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kRuntime;
+  } catch (...) {
+    return failure(std::current_exception(), a.quiet);
   }
   return kOk;
 }
@@ -221,28 +205,8 @@ int cmdRun(int argc, char** argv) {
     if (!a.quiet)
       std::fprintf(stderr, "ccsim: wrote %s (%ld steps, %ld frames, %.1f s)\n", result.out_dir.c_str(), result.steps,
                    result.frames, result.wall_s);
-  } catch (const ccsim::sim::Interrupted& e) {
-    // Everything the run wrote is gone by now (the staging directory, the parents it created).
-    std::fprintf(stderr, "%sccsim: interrupted at t = %.3f s\n", !a.quiet && ::isatty(STDERR_FILENO) ? "\n" : "",
-                 e.time_s());
-    return 128 + e.signal();
-  } catch (const ccsim::scenario::ScenarioError& e) {  // what only the run can check (e.g. no frame to render)
-    return printScenarioErrors(e);
-  } catch (const ccsim::sim::OutputDirError& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kOutputDir;
-  } catch (const ccsim::render::RenderError& e) {
-    std::fprintf(stderr, "ccsim: render: %s\n", e.what());
-    return kRuntime;
-  } catch (const ccsim::render::OutputError& e) {
-    std::fprintf(stderr, "ccsim: output: %s\n", e.what());
-    return kRuntime;
-  } catch (const ccsim::plant::DivergenceError& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kRuntime;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kRuntime;
+  } catch (...) {  // a ScenarioError here is what only the run can check (e.g. no frame to render)
+    return failure(std::current_exception(), a.quiet);
   }
   return kOk;
 }
@@ -265,14 +229,8 @@ int dispatch(int argc, char** argv);
 int main(int argc, char** argv) {
   try {
     return finishStdout(dispatch(argc, argv));
-  } catch (const ccsim::scenario::ScenarioError& e) {
-    return printScenarioErrors(e);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kRuntime;
   } catch (...) {
-    std::fprintf(stderr, "ccsim: unexpected error\n");
-    return kRuntime;
+    return failure(std::current_exception(), true);
   }
 }
 

@@ -37,46 +37,36 @@ std::string sh(const std::string& s) {
 
 }  // namespace
 
-int sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bool force, bool quiet) {
+SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bool force) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (shards.empty()) {
-    std::fprintf(stderr, "ccsim: sweep-merge needs at least one shard directory\n");
-    return kUsage;
-  }
+  if (shards.empty())
+    throw CampaignError(CampaignError::Kind::Usage, "sweep-merge needs at least one shard directory");
   // Every shard: a complete campaign directory of the same campaign; together, every run exactly once.
   std::string composed, file;
   std::map<long, fs::path> owner;
   double shard_wall = 0;
   for (const auto& s : shards) {
-    if (!isCampaignDir(s) || !fs::is_regular_file(s / "campaign.json")) {
-      std::fprintf(stderr, "ccsim: %s is not a complete campaign directory (campaign.yaml, state.json, campaign.json)\n",
-                   s.c_str());
-      return kInvalid;
-    }
+    if (!isCampaignDir(s) || !fs::is_regular_file(s / "campaign.json"))
+      throw CampaignError(CampaignError::Kind::Invalid, s.string() + " is not a complete campaign directory (campaign.yaml, state.json, campaign.json)");
     const Json state = parseJson(sim::readTextFile(s / "state.json"));
-    if (!state.find("complete") || !state.find("complete")->asBool()) {
-      std::fprintf(stderr, "ccsim: %s is an incomplete campaign (continue it with --resume first)\n", s.c_str());
-      return kInvalid;
-    }
+    if (!state.find("complete") || !state.find("complete")->asBool())
+      throw CampaignError(CampaignError::Kind::Invalid, s.string() + " is an incomplete campaign (continue it with --resume first)");
     const std::string text = sim::readTextFile(s / "campaign.yaml");
     const Json cj = parseJson(sim::readTextFile(s / "campaign.json"));
     if (composed.empty()) {
       composed = text;
       file = cj.find("campaign")->find("file")->asString();
     } else if (text != composed) {
-      std::fprintf(stderr, "ccsim: %s is a shard of another campaign than %s (campaign.yaml differs)\n", s.c_str(),
-                   shards.front().c_str());
-      return kInvalid;
+      throw CampaignError(CampaignError::Kind::Invalid, s.string() + " is a shard of another campaign than " + shards.front().string() +
+                                                            " (campaign.yaml differs)");
     }
     if (const Json* ex = cj.find("execution"); ex && ex->find("wall_s")) shard_wall += ex->find("wall_s")->asNumber();
     for (const auto& e : fs::directory_iterator(s / "runs")) {
       const std::string name = e.path().filename().string();
       if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
       const long k = std::stol(name);
-      if (owner.count(k) != 0) {
-        std::fprintf(stderr, "ccsim: run %ld is in both %s and %s\n", k, owner[k].c_str(), s.c_str());
-        return kInvalid;
-      }
+      if (owner.count(k) != 0)
+        throw CampaignError(CampaignError::Kind::Invalid, "run " + std::to_string(k) + " is in both " + owner[k].string() + " and " + s.string());
       owner[k] = s;
     }
   }
@@ -84,22 +74,17 @@ int sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bo
   try {
     c = loadCampaign(file);
   } catch (const scenario::ScenarioError& e) {
-    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
-    std::fprintf(stderr, "ccsim: the shards' campaign file %s is not valid now\n", file.c_str());
-    return kInvalid;
+    throw CampaignError(CampaignError::Kind::Invalid, "the shards' campaign file " + file + " is not valid now",
+                        e.messages());
   }
-  if (c.composed != composed) {
-    std::fprintf(stderr, "ccsim: the campaign file %s changed since the shards ran (its composition differs)\n",
-                 file.c_str());
-    return kInvalid;
-  }
+  if (c.composed != composed)
+    throw CampaignError(CampaignError::Kind::Invalid, "the campaign file " + file + " changed since the shards ran (its composition differs)");
   for (long k = 0; k < c.runs; ++k) {
-    if (owner.count(k) == 0) {
-      std::fprintf(stderr, "ccsim: no shard holds run %ld (of 0..%ld): a shard is missing\n", k, c.runs - 1);
-      return kInvalid;
-    }
+    if (owner.count(k) == 0)
+      throw CampaignError(CampaignError::Kind::Invalid, "no shard holds run " + std::to_string(k) + " (of 0.." + std::to_string(c.runs - 1) +
+                                                            "): a shard is missing");
   }
-  try {
+  {
     std::error_code ec;
     if (fs::symlink_status(out_path, ec).type() != fs::file_type::not_found && force && !isCampaignDir(out_path))
       throw sim::OutputDirError("output path " + out_path.string() +
@@ -128,30 +113,24 @@ int sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bo
     state.set("complete", Json::boolean(true));
     writeFileAtomic(out.staging() / "state.json", state.dump(kFileJson));
     out.commit();
-    long passed = 0;
-    for (const auto& r : recs) passed += r.passed;
-    if (!quiet)
-      std::fprintf(stderr, "ccsim: merged %zu shards, %zu runs, %ld passed; wrote %s\n", shards.size(), recs.size(),
-                   passed, out_path.c_str());
-  } catch (const sim::OutputDirError& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kOutputDir;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kRuntime;
+    SweepReport report;
+    report.dir = out_path;
+    report.runs = recs.size();
+    for (const auto& r : recs) report.passed += r.passed;
+    report.wilson = wilson(report.passed, static_cast<long>(recs.size()));
+    report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.shards = shards.size();
+    return report;
   }
-  return kOk;
 }
 
-int emitSlurm(const SweepOptions& o, int shards) {
+SweepReport emitSlurm(const SweepOptions& o, int shards) {
   Campaign c;
   try {
     c = loadCampaign(o.campaign);
   } catch (const scenario::ScenarioError& e) {
-    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
-    std::fprintf(stderr, "ccsim: invalid campaign (%zu problem%s)\n", e.messages().size(),
-                 e.messages().size() == 1 ? "" : "s");
-    return kInvalid;
+    throw CampaignError(CampaignError::Kind::Invalid, "invalid campaign (" + problems(e.messages().size()) + ")",
+                        e.messages());
   }
   const fs::path final_dir = o.out.empty() ? fs::path("out") / (c.name + "-slurm") : o.out;
   const std::string root = fs::absolute(final_dir).lexically_normal().string();
@@ -160,7 +139,7 @@ int emitSlurm(const SweepOptions& o, int shards) {
   const std::string ccsim = ec ? o.exe : exe;
   const std::string camp = c.file;
   const int jobs = std::max(1, o.jobs);
-  try {
+  {
     sim::StagedOutputDir out(final_dir, o.force, sim::Replace::kAnyDirectory);
     const std::string n = std::to_string(shards);
     std::string a = "#!/bin/bash\n# ccsim sweep as a Slurm array job: one array task per shard (docs/campaigns.md, \"Slurm\").\n";
@@ -189,17 +168,12 @@ int emitSlurm(const SweepOptions& o, int shards) {
     fs::create_directories(out.staging() / "logs");
     fs::create_directories(out.staging() / "shards");
     out.commit();
-    if (!o.quiet)
-      std::fprintf(stderr, "ccsim: wrote %s/{sweep.sbatch,merge.sbatch,submit.sh}: %d shards of %ld runs; submit with %s/submit.sh\n",
-                   final_dir.c_str(), shards, c.runs, final_dir.c_str());
-  } catch (const sim::OutputDirError& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kOutputDir;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kRuntime;
   }
-  return kOk;
+  SweepReport report;
+  report.dir = final_dir;
+  report.runs = static_cast<std::size_t>(c.runs);
+  report.shards = static_cast<std::size_t>(shards);
+  return report;
 }
 
 }  // namespace ccsim::campaign

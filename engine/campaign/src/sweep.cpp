@@ -33,7 +33,9 @@ std::string lastLine(const std::string& text) {
   return last;
 }
 
-std::string duration(double s) {
+}  // namespace
+
+std::string formatDuration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const long t = std::lround(s);
   char buf[32];
@@ -42,6 +44,8 @@ std::string duration(double s) {
   else std::snprintf(buf, sizeof buf, "%lds", t);
   return buf;
 }
+
+namespace {
 
 // Hard-links (or copies) the files of a recorded run into the staging directory.
 void carryRun(const fs::path& from, const fs::path& to) {
@@ -70,23 +74,20 @@ bool isCampaignDir(const fs::path& dir) {
          fs::is_regular_file(dir / "campaign.yaml", ec) && fs::is_regular_file(dir / "state.json", ec);
 }
 
-int sweep(const SweepOptions& o) {
+SweepReport sweep(const SweepOptions& o) {
   Campaign c;
   try {
     c = loadCampaign(o.campaign);
   } catch (const scenario::ScenarioError& e) {
-    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
-    std::fprintf(stderr, "ccsim: invalid campaign (%zu problem%s)\n", e.messages().size(),
-                 e.messages().size() == 1 ? "" : "s");
-    return kInvalid;
+    throw CampaignError(CampaignError::Kind::Invalid, "invalid campaign (" + problems(e.messages().size()) + ")",
+                        e.messages());
   }
   std::vector<long> selected;
   std::string selection = "all";
   if (o.only >= 0) {
-    if (o.only >= c.runs) {
-      std::fprintf(stderr, "ccsim: --only %ld: the campaign has runs 0 to %ld\n", o.only, c.runs - 1);
-      return kUsage;
-    }
+    if (o.only >= c.runs)
+      throw CampaignError(CampaignError::Kind::Usage, "--only " + std::to_string(o.only) + ": the campaign has runs 0 to " +
+                                                          std::to_string(c.runs - 1));
     selected.push_back(o.only);
     selection = "only " + std::to_string(o.only);
   } else {
@@ -98,10 +99,9 @@ int sweep(const SweepOptions& o) {
   try {
     for (const long k : selected) inputs[k] = runInputs(c, k);
   } catch (const scenario::ScenarioError& e) {
-    for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());
-    std::fprintf(stderr, "ccsim: invalid campaign: a run's scenario is invalid (%zu problem%s)\n", e.messages().size(),
-                 e.messages().size() == 1 ? "" : "s");
-    return kInvalid;
+    throw CampaignError(CampaignError::Kind::Invalid,
+                        "invalid campaign: a run's scenario is invalid (" + problems(e.messages().size()) + ")",
+                        e.messages());
   }
   fs::path final_dir = o.out;
   if (final_dir.empty()) {
@@ -138,12 +138,10 @@ int sweep(const SweepOptions& o) {
                                   " is not a campaign directory: --force replaces only one a ccsim sweep wrote");
       out = std::make_unique<sim::StagedOutputDir>(final_dir, o.force, sim::Replace::kAnyDirectory);
     }
-  } catch (const sim::OutputDirError& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kOutputDir;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kOutputDir;
+  } catch (const sim::OutputDirError&) {
+    throw;
+  } catch (const std::exception& e) {  // an unreadable campaign directory to resume, or one that cannot be made
+    throw sim::OutputDirError(e.what());
   }
   const fs::path dir = out->staging();
   writeFileAtomic(dir / "campaign.yaml", c.composed);
@@ -171,8 +169,8 @@ int sweep(const SweepOptions& o) {
     const double el = std::chrono::duration<double>(now - t0).count();
     const double eta = done_now > 0 ? el / static_cast<double>(done_now) * static_cast<double>(todo - done_now) : NAN;
     std::fprintf(stderr, "%ssweep: %zu/%zu done, %ld failed, %zu running, %s elapsed, ETA %s%s", tty ? "\r" : "",
-                 records.size(), selected.size(), failures, pool.running(), duration(el).c_str(),
-                 done_now > 0 ? duration(eta).c_str() : "?", tty && !final_line ? "   " : "\n");
+                 records.size(), selected.size(), failures, pool.running(), formatDuration(el).c_str(),
+                 done_now > 0 ? formatDuration(eta).c_str() : "?", tty && !final_line ? "   " : "\n");
     std::fflush(stderr);
   };
   const std::string stem = fs::path(c.base_path).stem().string();
@@ -233,51 +231,44 @@ int sweep(const SweepOptions& o) {
       records[r.index] = r;
       ++done_now;
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "\nccsim: %s\n", e.what());
-    return kRuntime;  // the pool kills the runs; the staging directory goes
+  } catch (const std::exception&) {  // the pool kills the runs; the staging directory goes
+    if (!o.quiet) std::fputc('\n', stderr);  // ends the progress line
+    throw;
   }
   progress(true);
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  try {
-    if (stop_signal != 0) {
-      // Consistent and resumable: the recorded runs, the campaign, state.json saying it is not complete.
-      writeFileAtomic(dir / "state.json", stateJson(c, selection, false));
-      out->commit();
-      std::fprintf(stderr, "ccsim: interrupted: %zu of %zu runs recorded in %s; continue with: ccsim sweep %s --out %s --resume%s\n",
-                   records.size(), selected.size(), final_dir.c_str(), o.campaign.c_str(), final_dir.c_str(),
-                   o.shards > 1 ? (" --shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards)).c_str()
-                   : o.only >= 0 ? (" --only " + std::to_string(o.only)).c_str() : "");
-      return 128 + stop_signal;
-    }
-    std::vector<RunRecord> recs;
-    for (auto& [k, r] : records) recs.push_back(r);
-    Execution ex;
-    ex.info.set("wall_s", Json::number(wall));
-    ex.info.set("jobs", Json::number(jobs));
-    ex.info.set("runs_this_session", Json::number(static_cast<double>(done_now)));
-    ex.info.set("run_wall_s_sum", Json::number(run_wall_sum));
-    ex.info.set("runs_per_core_hour",
-                Json::number(wall > 0 ? static_cast<double>(done_now) / (wall * jobs / 3600.0) : 0.0));
-    ex.info.set("resumed", Json::boolean(o.resume));
-    writeResults(c, dir, recs, selection, ex);
-    writeFileAtomic(dir / "state.json", stateJson(c, selection, true));
+  if (stop_signal != 0) {
+    // Consistent and resumable: the recorded runs, the campaign, state.json saying it is not complete.
+    writeFileAtomic(dir / "state.json", stateJson(c, selection, false));
     out->commit();
-    long passed = 0;
-    for (const auto& r : recs) passed += r.passed;
-    const Interval w = wilson(passed, static_cast<long>(recs.size()));
-    if (!o.quiet)
-      std::fprintf(stderr, "ccsim: %zu runs, %ld passed (%.1f %%, Wilson 95 %% [%.1f, %.1f] %%) in %s; wrote %s\n",
-                   recs.size(), passed, recs.empty() ? 0.0 : 100.0 * static_cast<double>(passed) / static_cast<double>(recs.size()),
-                   100 * w.lo, 100 * w.hi, duration(wall).c_str(), final_dir.c_str());
-  } catch (const sim::OutputDirError& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kOutputDir;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "ccsim: %s\n", e.what());
-    return kRuntime;
+    const std::string which = o.shards > 1 ? " --shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards)
+                              : o.only >= 0 ? " --only " + std::to_string(o.only)
+                                            : "";
+    throw SweepInterrupted(stop_signal, "interrupted: " + std::to_string(records.size()) + " of " +
+                                            std::to_string(selected.size()) + " runs recorded in " +
+                                            final_dir.string() + "; continue with: ccsim sweep " + o.campaign +
+                                            " --out " + final_dir.string() + " --resume" + which);
   }
-  return kOk;
+  std::vector<RunRecord> recs;
+  for (auto& [k, r] : records) recs.push_back(r);
+  Execution ex;
+  ex.info.set("wall_s", Json::number(wall));
+  ex.info.set("jobs", Json::number(jobs));
+  ex.info.set("runs_this_session", Json::number(static_cast<double>(done_now)));
+  ex.info.set("run_wall_s_sum", Json::number(run_wall_sum));
+  ex.info.set("runs_per_core_hour",
+              Json::number(wall > 0 ? static_cast<double>(done_now) / (wall * jobs / 3600.0) : 0.0));
+  ex.info.set("resumed", Json::boolean(o.resume));
+  writeResults(c, dir, recs, selection, ex);
+  writeFileAtomic(dir / "state.json", stateJson(c, selection, true));
+  out->commit();
+  SweepReport report;
+  report.dir = final_dir;
+  report.runs = recs.size();
+  for (const auto& r : recs) report.passed += r.passed;
+  report.wilson = wilson(report.passed, static_cast<long>(recs.size()));
+  report.wall_s = wall;
+  return report;
 }
 
 }  // namespace ccsim::campaign

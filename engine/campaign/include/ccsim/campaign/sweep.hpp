@@ -1,15 +1,16 @@
 #pragma once
 // `ccsim sweep` and `ccsim sweep-merge`: run a campaign's runs as child processes of the ccsim executable, record
-// them, aggregate; merge shard directories; emit a Slurm array job (docs/campaigns.md). Each function prints its
-// own messages and returns the exit code (0 done, 2 bad command line, 3 invalid campaign, 4 output path refused,
-// 1 an I/O failure, 128 + N interrupted by signal N).
+// them, aggregate; merge shard directories; emit a Slurm array job (docs/campaigns.md). Progress goes to stderr
+// (unless quiet); a failure throws: CampaignError, SweepInterrupted (errors.hpp), sim::OutputDirError for the output
+// directory, anything else an I/O failure.
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace ccsim::campaign {
+#include "ccsim/campaign/errors.hpp"
+#include "ccsim/campaign/stats.hpp"
 
-enum Exit : int { kOk = 0, kRuntime = 1, kUsage = 2, kInvalid = 3, kOutputDir = 4 };
+namespace ccsim::campaign {
 
 struct SweepOptions {
   std::string campaign;             // the campaign file
@@ -20,15 +21,27 @@ struct SweepOptions {
   bool resume = false, force = false, quiet = false;
   std::string exe = "/proc/self/exe";  // the ccsim executable the runs use
 };
-int sweep(const SweepOptions& o);
+// What a completed sweep or merge wrote.
+struct SweepReport {
+  std::filesystem::path dir;  // the campaign directory, in place
+  std::size_t runs = 0;       // runs recorded
+  long passed = 0;            // runs that met every criterion
+  Interval wilson;            // the success rate's Wilson 95 % interval
+  double wall_s = 0;          // this session's wall time
+  std::size_t shards = 0;     // sweepMerge: the shards merged; emitSlurm: the array's tasks
+};
+SweepReport sweep(const SweepOptions& o);
 
 // Merges shard directories (complete, of the same campaign, together every run once) into `out`.
-int sweepMerge(const std::filesystem::path& out, const std::vector<std::filesystem::path>& shards, bool force,
-               bool quiet);
+SweepReport sweepMerge(const std::filesystem::path& out, const std::vector<std::filesystem::path>& shards, bool force);
 
 // Writes a Slurm array job for the campaign into `out`: sweep.sbatch (one array task per shard), merge.sbatch and
-// submit.sh (submits both, the merge with --dependency=afterok on the array).
-int emitSlurm(const SweepOptions& o, int shards);
+// submit.sh (submits both, the merge with --dependency=afterok on the array). The report: the directory, the
+// campaign's runs and the shards.
+SweepReport emitSlurm(const SweepOptions& o, int shards);
+
+// A wall time for people: "42s", "3m05s", "1h02m" ("?" when not finite or negative).
+std::string formatDuration(double s);
 
 // The campaign output directory checks: `dir` holds campaign.yaml and state.json.
 bool isCampaignDir(const std::filesystem::path& dir);
