@@ -4,7 +4,8 @@ add_library(ccsim_scenario STATIC
   src/schema_table.cpp
   src/validate.cpp
   src/build.cpp
-  src/files.cpp)
+  src/files.cpp
+  src/names.cpp)
 target_include_directories(ccsim_scenario PUBLIC include PRIVATE src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ccsim_scenario PRIVATE PkgConfig::YAMLCPP)
 ccsim_warnings(ccsim_scenario)

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "ccsim/scenario/load.hpp"
+#include "ccsim/scenario/names.hpp"
 #include "ccsim/scenario/schema.hpp"
 #include "scenario_fixture.hpp"
 #include "test_support.hpp"

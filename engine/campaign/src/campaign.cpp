@@ -13,6 +13,7 @@
 #include "ccsim/campaign/json.hpp"
 #include "ccsim/scenario/compose.hpp"
 #include "ccsim/scenario/load.hpp"
+#include "ccsim/scenario/names.hpp"
 #include "ccsim/scenario/schema.hpp"
 
 namespace ccsim::campaign {
@@ -28,39 +29,6 @@ namespace {
 const std::vector<std::string> kTopKeys = {"base", "runs", "seed", "dispersions", "criteria", "keep_worst", "plots",
                                            "description"};
 const std::vector<std::string> kDefaultPlots = {"contact.peak_force_N", "contact.duration_s", "attitude.max_error_deg"};
-
-std::string closest(const std::string& word, const std::vector<std::string>& names) {
-  std::string best;
-  int best_d = 1 << 30;
-  for (const auto& n : names) {
-    const int d = scenario::editDistance(word, n);
-    if (d < best_d) {
-      best_d = d;
-      best = n;
-    }
-  }
-  return best_d <= std::max<int>(2, static_cast<int>(word.size()) / 3) ? " (did you mean '" + best + "'?)"
-                                                                         : std::string();
-}
-
-std::vector<std::string> split(const std::string& path) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (const char c : path) {
-    if (c == '.') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
-bool isIndex(const std::string& s) {
-  return !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
-}
 
 // What the schema says of a key path: the field, and whether the path names one element of a Vector/NumberList.
 struct KeyInfo {
@@ -79,7 +47,7 @@ KeyInfo schemaAt(const std::string& path, bool whole_vector = false) {
   const Field* f = &scenario::scenarioSchema();
   bool in_item = false;  // f is a List and the walk is inside one of its items
   std::string walked;
-  const auto segs = split(path);
+  const auto segs = scenario::splitKeyPath(path);
   for (std::size_t i = 0; i < segs.size(); ++i) {
     const std::string& seg = segs[i];
     walked += (walked.empty() ? "" : ".") + seg;
@@ -88,7 +56,7 @@ KeyInfo schemaAt(const std::string& path, bool whole_vector = false) {
       return info;
     }
     if (f->type == Type::List && !in_item) {
-      if (!isIndex(seg)) {
+      if (!scenario::isIndexSegment(seg)) {
         info.error = "'" + walked.substr(0, walked.size() - seg.size() - 1) + "' is a list: use a numeric index";
         return info;
       }
@@ -103,7 +71,7 @@ KeyInfo schemaAt(const std::string& path, bool whole_vector = false) {
         if (c.key == seg) next = &c;
       }
       if (next == nullptr) {
-        info.error = "unknown scenario key '" + walked + "'" + closest(seg, names) + " (ccsim schema lists them)";
+        info.error = "unknown scenario key '" + walked + "'" + scenario::didYouMean(seg, names) + " (ccsim schema lists them)";
         return info;
       }
       f = next;
@@ -111,7 +79,7 @@ KeyInfo schemaAt(const std::string& path, bool whole_vector = false) {
       continue;
     }
     if ((f->type == Type::Vector || f->type == Type::NumberList) && !info.element) {
-      if (!isIndex(seg)) {
+      if (!scenario::isIndexSegment(seg)) {
         info.error = "'" + walked + "': " + "a vector's element is named by its index";
         return info;
       }
@@ -160,11 +128,12 @@ KeyInfo schemaAt(const std::string& path, bool whole_vector = false) {
 // The node at a key path of a tree (nullptr when absent).
 Node* nodeAt(Node& root, const std::string& path) {
   Node* cur = &root;
-  for (const auto& seg : split(path)) {
+  for (const auto& seg : scenario::splitKeyPath(path)) {
     if (cur->isMap()) {
       cur = cur->find(seg);
-    } else if (cur->isSeq() && isIndex(seg) && std::stoul(seg) < cur->items.size()) {
-      cur = &cur->items[std::stoul(seg)];
+    } else if (cur->isSeq() && scenario::isIndexSegment(seg) &&
+               scenario::indexValue(seg, cur->items.size()) < cur->items.size()) {
+      cur = &cur->items[scenario::indexValue(seg, cur->items.size())];
     } else {
       return nullptr;
     }
@@ -221,7 +190,7 @@ class Loader {
   // Every key of the map `m` is one of `keys`.
   void known(const Node& m, const std::string& path, const std::vector<std::string>& keys) {
     for (const auto& [k, v] : m.entries)
-      if (std::find(keys.begin(), keys.end(), k) == keys.end()) fail(v.key_origin, path + "." + k, "unknown key" + closest(k, keys));
+      if (std::find(keys.begin(), keys.end(), k) == keys.end()) fail(v.key_origin, path + "." + k, "unknown key" + scenario::didYouMean(k, keys));
   }
 
   // parent.name: {min: A, max: B}, finite, A <= B.
@@ -258,7 +227,7 @@ class Loader {
       else if (k == "uniform" || k == "normal" || k == "choice")
         fail(v.key_origin, kp + "." + k, "expected exactly one of uniform, normal, choice, polar: '" + k + "' beside polar");
       else
-        fail(v.key_origin, kp + "." + k, "unknown key" + closest(k, {"polar", "relative"}));
+        fail(v.key_origin, kp + "." + k, "unknown key" + scenario::didYouMean(k, {"polar", "relative"}));
     }
     const Node& p = *spec.find("polar");
     if (!p.isMap()) {
@@ -282,7 +251,7 @@ class Loader {
         d.dist.radius_linear = true;
       } else {
         fail(law->origin, pp + ".radius_law",
-             "expected area or linear, got '" + law->scalar + "'" + closest(law->scalar, {"area", "linear"}));
+             "expected area or linear, got '" + law->scalar + "'" + scenario::didYouMean(law->scalar, {"area", "linear"}));
       }
     }
     if (errors.size() != before) return;
@@ -357,7 +326,7 @@ class Loader {
         if (!v.isScalar() || (v.scalar != "true" && v.scalar != "false")) fail(v.origin, kp + ".relative", "expected true or false");
         d.dist.relative = v.scalar == "true";
       } else {
-        fail(v.key_origin, kp + "." + k, "unknown key" + closest(k, {"uniform", "normal", "choice", "polar", "relative"}));
+        fail(v.key_origin, kp + "." + k, "unknown key" + scenario::didYouMean(k, {"uniform", "normal", "choice", "polar", "relative"}));
       }
     }
     if (kinds != 1) {
@@ -481,7 +450,7 @@ Campaign loadCampaign(const std::string& path) {
   if (!root.isMap()) throw scenario::ScenarioError({diagnostic(root.origin, "", "a campaign file is a map of keys")});
   for (const auto& [k, v] : root.entries)
     if (std::find(kTopKeys.begin(), kTopKeys.end(), k) == kTopKeys.end())
-      L.fail(v.key_origin, k, "unknown key" + closest(k, kTopKeys));
+      L.fail(v.key_origin, k, "unknown key" + scenario::didYouMean(k, kTopKeys));
 
   // base
   bool base_ok = false;
@@ -557,7 +526,7 @@ Campaign loadCampaign(const std::string& path) {
     for (std::size_t i = 0; pl->isSeq() && i < pl->items.size(); ++i) {
       const Node& item = pl->items[i];
       if (std::find(known.begin(), known.end(), item.scalar) == known.end())
-        L.fail(item.origin, "plots." + std::to_string(i), "unknown summary.json key '" + item.scalar + "'" + closest(item.scalar, known));
+        L.fail(item.origin, "plots." + std::to_string(i), "unknown summary.json key '" + item.scalar + "'" + scenario::didYouMean(item.scalar, known));
       else
         c.plots.push_back(item.scalar);
     }

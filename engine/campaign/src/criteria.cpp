@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ccsim/scenario/names.hpp"
 #include "ccsim/scenario/schema.hpp"
 
 namespace ccsim::campaign {
@@ -72,17 +73,7 @@ Criterion parseCriterion(const std::string& text_in) {
   if (value.empty()) throw std::invalid_argument("missing the value after '" + std::string(opText(c.op)) + "'");
   const auto& known = knownSummaryKeys();
   if (std::find(known.begin(), known.end(), c.key) == known.end()) {
-    std::string best;
-    int best_d = 1 << 30;
-    for (const auto& k : known) {
-      const int d = scenario::editDistance(c.key, k);
-      if (d < best_d) {
-        best_d = d;
-        best = k;
-      }
-    }
-    throw std::invalid_argument("unknown summary.json key '" + c.key + "'" +
-                                (best_d <= 4 ? " (did you mean '" + best + "'?)" : std::string()) +
+    throw std::invalid_argument("unknown summary.json key '" + c.key + "'" + scenario::didYouMean(c.key, known) +
                                 " (docs/outputs.md lists them)");
   }
   if (value == "true" || value == "false") {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ccsim/scenario/names.hpp"
 #include "ccsim/scenario/tree.hpp"
 
 namespace ccsim::compare {
@@ -16,22 +17,6 @@ std::string joinMessages(const std::vector<std::string>& messages) {
   std::string out;
   for (const auto& m : messages) out += (out.empty() ? "" : "\n") + m;
   return out;
-}
-
-// Levenshtein distance, for the did-you-mean of an unknown key.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 class Reader {
@@ -50,18 +35,8 @@ class Reader {
     }
     for (const auto& [key, value] : n.entries) {
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      std::string best;
-      std::size_t best_d = std::numeric_limits<std::size_t>::max();
-      for (const auto& a : allowed) {
-        const std::size_t d = editDistance(key, a);
-        if (d < best_d) {
-          best_d = d;
-          best = a;
-        }
-      }
-      const bool close = best_d <= std::max<std::size_t>(2, key.size() / 3);
-      fail(value.key_origin, join(path, key),
-           "unknown key" + (close ? " (did you mean '" + best + "'?)" : "; expected one of " + list(allowed)));
+      const std::string hint = scenario::didYouMean(key, allowed);
+      fail(value.key_origin, join(path, key), "unknown key" + (hint.empty() ? "; expected one of " + list(allowed) : hint));
     }
     return true;
   }

@@ -1,5 +1,6 @@
 #include "ccsim/scenario/compose.hpp"
 #include "ccsim/scenario/files.hpp"
+#include "ccsim/scenario/names.hpp"
 #include "scalars.hpp"
 
 #include <algorithm>
@@ -79,26 +80,6 @@ Node loadWithExtends(const fs::path& path, const Origin& named_at, std::vector<f
   return result;
 }
 
-// Splits "a.b.0.c" into segments; empty segments are an error.
-std::vector<std::string> splitPath(const std::string& path) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : path) {
-    if (c == '.') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
-bool isIndex(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
 }  // namespace
 
 void applyOverride(Node& root, const Override& override_, int index) {
@@ -108,7 +89,7 @@ void applyOverride(Node& root, const Override& override_, int index) {
     throw ScenarioError({diagnostic(where, "", "expected key.path=value, got '" + override_.assignment + "'")});
   const std::string key_path = override_.assignment.substr(0, eq);
   const std::string value_text = override_.assignment.substr(eq + 1);
-  const auto segments = splitPath(key_path);
+  const auto segments = splitKeyPath(key_path);
   if (std::any_of(segments.begin(), segments.end(), [](const std::string& s) { return s.empty(); }))
     throw ScenarioError({diagnostic(where, key_path, "empty segment in the key path")});
 
@@ -131,10 +112,9 @@ void applyOverride(Node& root, const Override& override_, int index) {
     walked += (walked.empty() ? "" : ".") + seg;
     const bool last = (i + 1 == segments.size());
     if (cur->isSeq()) {
-      if (!isIndex(seg))
+      if (!isIndexSegment(seg))
         throw ScenarioError({diagnostic(where, walked, "is a list: use a numeric index")});
-      // More digits than any list can have is out of range too (std::stoul would throw std::out_of_range).
-      const std::size_t k = seg.size() > 9 ? cur->items.size() : std::stoul(seg);
+      const std::size_t k = indexValue(seg, cur->items.size());
       if (k >= cur->items.size())
         throw ScenarioError({diagnostic(where, walked, "index out of range (the list has " +
                                                            std::to_string(cur->items.size()) + " items)")});

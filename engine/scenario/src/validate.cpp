@@ -5,25 +5,12 @@
 #include <filesystem>
 #include <sstream>
 
+#include "ccsim/scenario/names.hpp"
 #include "ccsim/scenario/schema.hpp"
 #include "scalars.hpp"
 
 namespace ccsim::scenario {
 namespace fs = std::filesystem;
-
-int editDistance(const std::string& a, const std::string& b) {
-  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = static_cast<int>(i);
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const int sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
 
 namespace {
 
@@ -273,7 +260,7 @@ class Validator {
       return;
     }
     if (std::find(f.choices.begin(), f.choices.end(), n.scalar) == f.choices.end())
-      fail(n.origin, path, "unknown value " + quoted(n.scalar) + closest(n.scalar, f.choices) + "; expected one of " +
+      fail(n.origin, path, "unknown value " + quoted(n.scalar) + didYouMean(n.scalar, f.choices) + "; expected one of " +
                                choicesText(f));
   }
 
@@ -339,25 +326,10 @@ class Validator {
     for (auto& i : n.items) stamp(i);
   }
 
-  static std::string closest(const std::string& word, const std::vector<std::string>& names) {
-    std::string best;
-    int best_d = 1 << 30;
-    for (const auto& name : names) {
-      const int d = editDistance(word, name);
-      if (d < best_d) {
-        best_d = d;
-        best = name;
-      }
-    }
-    const int allowed = std::max(2, static_cast<int>(word.size()) / 3);
-    if (best.empty() || best_d > allowed) return "";
-    return " (did you mean '" + best + "'?)";
-  }
-
   static std::string suggestion(const std::string& key, const Field& f) {
     std::vector<std::string> names;
     for (const auto& c : f.children) names.push_back(c.key);
-    return closest(key, names);
+    return didYouMean(key, names);
   }
 };
 

@@ -52,7 +52,4 @@ std::vector<std::string> validateAndFillDefaults(Node& root, const std::string& 
 // docs/scenarios.md's key reference, generated from the schema.
 std::string schemaMarkdown();
 
-// Levenshtein edit distance (used for did-you-mean suggestions).
-int editDistance(const std::string& a, const std::string& b);
-
 }  // namespace ccsim::scenario
