@@ -25,8 +25,7 @@ CaptureController::CaptureController(const scenario::Scenario& s)
       path_(s.trajectory),
       model_(model::Model::build(model::describe(believed_))),
       data_(model_),
-      full_alloc_(model_.nControlled(), model_.nActuators()),
-      joint_alloc_(model_.nTask(), model_.nJoints()),
+      alloc_(model_, {s.controller.ccc_robust.wheel_torque_hold == "average", true}),
       wheel_alloc_(model_.nControlled(), model_.nActuators()),
       rendezvous_(s.controller.rendezvous.enabled),
       rv_(s.controller.rendezvous),
@@ -67,7 +66,6 @@ CaptureController::CaptureController(const scenario::Scenario& s)
   force_rate_ = rob.normal_rate == "force";
   k_e_ = believed_.contact.stiffness_Npm;
   use_target_accel_ = rob.target_acceleration == "estimate";
-  average_hold_ = rob.wheel_torque_hold == "average";
   contact_point_T_ = Eigen::Vector2d(believed_.target.contact_point_m[0], believed_.target.contact_point_m[1]);
   contact_normal_T_ = Eigen::Vector2d(believed_.target.contact_normal[0], believed_.target.contact_normal[1]);
   contact_angle_offset_ = s.trajectory.ee_goal_angle_rad - s.system.target.angle_rad;
@@ -78,13 +76,7 @@ CaptureController::CaptureController(const scenario::Scenario& s)
   wheel_x_.setZero(model_.nActuators());
   x_d_.setZero(nt);
   v_q_.setZero(model_.nv());
-  q_c_.setZero(model_.nActuators());
   force_.setZero(nt);
-  held_tau_rw_.setZero(nw);
-  tau_sum_.setZero(nj);
-  tau_mean_.setZero(nj);
-  tau_.setZero(nj);
-  rhs_.setZero(nt);
   state_.q_rw.setZero(nw);
   state_.qd_rw.setZero(nw);
   state_.q.setZero(nj);
@@ -142,7 +134,7 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
   if (!path_aborted_ && phase_ != Captured && phase_ != Missed) {
     double max_rate = 0;
     for (double w : r.joint_rate_radps) max_rate = std::max(max_rate, std::fabs(w));
-    path_aborted_ = max_rate > sv_.max_joint_rate_radps || !q_c_.allFinite();
+    path_aborted_ = max_rate > sv_.max_joint_rate_radps || !alloc_.qC().allFinite();
   }
   if (path_aborted_) {
     safeHold(r, out);
@@ -206,8 +198,8 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
     targets_.outcome_reason = "a commanded torque or rate beyond its safety bound";
     return;
   }
-  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = q_c_[w];
-  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = q_c_[nw + j];
+  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = alloc_.qC()[w];
+  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = alloc_.qC()[nw + j];
   targets_.phase = phase_;
   targets_.base_angle_rad = theta_b_d_;
   for (int i = 0; i < 3; ++i) {
@@ -220,7 +212,7 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
 
 // A command the drives must not be given: not finite, or a torque beyond supervisor.max_command_Nm.
 bool CaptureController::commandUnsafe() const {
-  return !q_c_.allFinite() || q_c_.cwiseAbs().maxCoeff() > sv_.max_command_Nm;
+  return !alloc_.qC().allFinite() || alloc_.qC().cwiseAbs().maxCoeff() > sv_.max_command_Nm;
 }
 
 // The EE's distance before the target's face along its normal, by the cameras (negative: past the face).
@@ -319,28 +311,6 @@ void CaptureController::contactLaw(const ports::SensorReadings& r, bool touching
 // eq. 51 with the multi-rate hold (point 11). average: on spacecraft ticks the wheel torque solves the attitude row
 // against the joint torques' mean over the hold just ended (the arm's reaction it will most likely see next),
 // instead of this tick's joint torques, which carry the contact loop's fast terms into a torque held for 100 ms.
-void CaptureController::allocate(const model::Data& d, bool spacecraft_tick) {
-  const Eigen::MatrixXd& A = d.Jc_bar_star_T;
-  const int nw = model_.nWheels(), nt = model_.nTask(), nj = model_.nJoints(), na = model_.nAngular();
-  if (spacecraft_tick) {
-    if (average_hold_ && hold_ticks_ > 1 && nw == na) {  // one tick a hold (equal rates): allocate in full
-      tau_mean_ = tau_sum_ / static_cast<double>(hold_ticks_);
-      const double rhs = q_contr_(0) - A.row(0).tail(nj).dot(tau_mean_);
-      held_tau_rw_(0) = rhs / A(0, 0);
-    } else {
-      full_alloc_.solve(A, q_contr_, q_c_);
-      held_tau_rw_ = q_c_.head(nw);
-    }
-    tau_sum_.setZero();
-    hold_ticks_ = 0;
-  }
-  rhs_ = q_contr_.tail(nt);
-  rhs_.noalias() -= A.bottomLeftCorner(nt, nw) * held_tau_rw_;
-  joint_alloc_.solve(A.bottomRightCorner(nt, nj), rhs_, tau_);
-  q_c_ << held_tau_rw_, tau_;
-  tau_sum_ += tau_;
-  ++hold_ticks_;
-}
 
 namespace {
 // The EE pose in the base frame: position of the EE point from the base CoM, and the EE angle from the base's.
@@ -427,8 +397,8 @@ void CaptureController::stabilise(const ports::SensorReadings& r, bool spacecraf
   q_contr_.noalias() = d.M_bar_star * u_;
   q_contr_ += d.c_bar_star;
   allocate(d, spacecraft_tick);
-  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = q_c_[w];
-  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = q_c_[nw + j];
+  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = alloc_.qC()[w];
+  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = alloc_.qC()[nw + j];
   out.gripper_close = true;
   targets_.base_angle_rad = theta_b_d_;
   targets_.contact_weight = 0;

@@ -238,8 +238,8 @@ void CaptureController::writeCommand(const ports::SensorReadings& r, bool spacec
     safeHold(r, out);
     return;
   }
-  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = q_c_[w];
-  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = q_c_[nw + j];
+  for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = alloc_.qC()[w];
+  for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = alloc_.qC()[nw + j];
   targets_.base_angle_rad = theta_b_d_;
   for (int i = 0; i < 3; ++i) {
     targets_.ee_pose[static_cast<std::size_t>(i)] = x_d_(i);

@@ -1,25 +1,8 @@
 #include "ccsim/control/task_core.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 namespace ccsim::control {
-
-Allocator::Allocator(int rows, int cols) : lu_(rows), ldlt_(rows), AAt_(rows, rows), y_(rows) {
-  if (cols < rows) throw std::invalid_argument("allocation: fewer actuators than controlled coordinates");
-}
-
-void Allocator::solve(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
-  if (A.rows() == A.cols()) {
-    lu_.compute(A);
-    x.noalias() = lu_.solve(b);
-  } else {  // minimum norm: x = Aᵀ (A Aᵀ)⁻¹ b, i.e. J̄c* (J̄c*ᵀ J̄c*)⁻¹ Q_contr
-    AAt_.noalias() = A * A.transpose();
-    ldlt_.compute(AAt_);
-    y_.noalias() = ldlt_.solve(b);
-    x.noalias() = A.transpose() * y_;
-  }
-}
 
 void measuredTaskCoordinates(const model::Model& m, const model::Data& d, const Eigen::VectorXd& v_q,
                              Eigen::VectorXd& z, Eigen::VectorXd& z_dot) {
@@ -33,19 +16,8 @@ void measuredTaskCoordinates(const model::Model& m, const model::Data& d, const 
 }
 
 TaskCore::TaskCore(const model::Model& m)
-    : na_(m.nAngular()),
-      nl_(m.nLinear()),
-      nt_(m.nTask()),
-      nc_(m.nControlled()),
-      nw_(m.nWheels()),
-      nj_(m.nJoints()),
-      full_alloc_(m.nControlled(), m.nActuators()),
-      joint_alloc_(m.nTask(), m.nJoints()) {
+    : na_(m.nAngular()), nl_(m.nLinear()), nt_(m.nTask()), nc_(m.nControlled()), alloc_(m, {}) {
   for (Eigen::VectorXd* v : {&e_, &e_dot_, &u_, &q_contr_}) v->setZero(nc_);
-  q_c_.setZero(m.nActuators());
-  held_tau_rw_.setZero(nw_);
-  rhs_.setZero(nt_);
-  tau_.setZero(nj_);
 }
 
 void TaskCore::law(const model::Data& d, const Eigen::Ref<const Eigen::VectorXd>& z,
@@ -79,16 +51,7 @@ void TaskCore::law(const model::Data& d, const Eigen::Ref<const Eigen::VectorXd>
 }
 
 void TaskCore::allocate(const model::Data& d, bool spacecraft_tick) {
-  const Eigen::MatrixXd& A = d.Jc_bar_star_T;
-  if (spacecraft_tick) {
-    full_alloc_.solve(A, q_contr_, q_c_);
-    held_tau_rw_ = q_c_.head(nw_);
-  } else {
-    rhs_ = q_contr_.tail(nt_);
-    rhs_.noalias() -= A.bottomLeftCorner(nt_, nw_) * held_tau_rw_;
-    joint_alloc_.solve(A.bottomRightCorner(nt_, nj_), rhs_, tau_);
-    q_c_ << held_tau_rw_, tau_;
-  }
+  alloc_.solve(d.Jc_bar_star_T, q_contr_, spacecraft_tick);
 }
 
 }  // namespace ccsim::control

@@ -68,7 +68,7 @@ class CaptureController final : public Controller {
   bool commandUnsafe() const;
   void freeLaw(const ports::SensorReadings& r);
   double faceGap(const ports::SensorReadings& r) const;
-  void allocate(const model::Data& d, bool spacecraft_tick);
+  void allocate(const model::Data& d, bool spacecraft_tick) { alloc_.solve(d.Jc_bar_star_T, q_contr_, spacecraft_tick); }
   void startStabilisation(const ports::SensorReadings& r);
   void stabilise(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out);
 
@@ -88,7 +88,7 @@ class CaptureController final : public Controller {
   double ramp_s_ = 0, rob_authority_ = 0.8, f_ref_ = 0;
   Eigen::Vector2d z_base_ = Eigen::Vector2d::Zero();  // the base CoM, as measured this tick
   double f_d_, threshold_, latch_s_, v_app_, release_s_, gap_m_, k_i_, dt_s_, force_integral_ = 0, target_mass_kg_, target_inertia_kgm2_;
-  bool use_target_accel_, average_hold_, force_rate_, have_prev_force_ = false;
+  bool use_target_accel_, force_rate_, have_prev_force_ = false;
   double k_e_ = 0, prev_force_n_ = 0;
   Eigen::Vector2d contact_point_T_, contact_normal_T_;
   double contact_angle_offset_;
@@ -96,10 +96,9 @@ class CaptureController final : public Controller {
   double last_touch_s_ = -1, streak_start_s_ = -1;
   double normal_speed_ = 0, tangential_offset_ = 0;  // EE relative to the contact point, from the last contact law
   // Per tick.
-  Eigen::VectorXd z_, z_dot_, v_q_, u_, q_contr_, q_c_, force_, held_tau_rw_, tau_sum_, tau_mean_, rhs_, tau_, x_d_;
+  Eigen::VectorXd z_, z_dot_, v_q_, u_, q_contr_, force_, x_d_;
   Eigen::VectorXd e_;
-  long hold_ticks_ = 0;
-  Allocator full_alloc_, joint_alloc_;
+  HeldWheelAllocator alloc_;
   mutable Allocator wheel_alloc_;                    // wheelSensitivity()'s solves, sized once
   mutable Eigen::VectorXd wheel_rhs_, wheel_x_;
   // After the grasp: the stack's model (the target on the last link, as believed) and the EE pose relative to the

@@ -16,6 +16,7 @@
 // Everything is sized in the constructor: no heap allocation per call.
 #include <Eigen/Dense>
 
+#include "ccsim/control/allocation.hpp"
 #include "ccsim/control/gains.hpp"
 #include "ccsim/model/model.hpp"
 
@@ -25,21 +26,6 @@ namespace ccsim::control {
 // from the reduced dynamics as eq. 26 requires (the default). Literal: − J̄e*ᵀ F_ext as printed, which
 // with F_ext the force on the target counts the contact force twice. None: no feed-forward.
 enum class ForceCompensation { Cancel, Literal, None };
-
-// Solves A x = b with A = J̄c*ᵀ (rows: controlled coordinates, columns: actuators): the plain inverse
-// when square, the minimum-norm solution J̄c* (J̄c*ᵀ J̄c*)⁻¹ Q_contr when actuators outnumber the
-// controlled coordinates (eq. 51, paper-notes point 4). Workspace sized once: no allocation per solve.
-class Allocator {
- public:
-  Allocator(int rows, int cols);
-  void solve(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::VectorXd& b, Eigen::VectorXd& x);
-
- private:
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
-  Eigen::MatrixXd AAt_;
-  Eigen::VectorXd y_;
-};
 
 // The measured z and ż from a Data after computeReduced (or computeDynamics plus the Euler outputs) at the
 // measured state: θ_b = d.theta_b, r_e = d.p_WE (its first nLinear entries), θ_e = d.theta_e;
@@ -68,12 +54,12 @@ class TaskCore {
   const Eigen::VectorXd& eDot() const { return e_dot_; }
   const Eigen::VectorXd& u() const { return u_; }
   const Eigen::VectorXd& qContr() const { return q_contr_; }
-  const Eigen::VectorXd& qC() const { return q_c_; }
+  const Eigen::VectorXd& qC() const { return alloc_.qC(); }
 
  private:
-  int na_, nl_, nt_, nc_, nw_, nj_;
-  Eigen::VectorXd e_, e_dot_, u_, q_contr_, q_c_, held_tau_rw_, rhs_, tau_;
-  Allocator full_alloc_, joint_alloc_;
+  int na_, nl_, nt_, nc_;
+  Eigen::VectorXd e_, e_dot_, u_, q_contr_;
+  HeldWheelAllocator alloc_;
 };
 
 }  // namespace ccsim::control
