@@ -1,0 +1,60 @@
+// The state: its planar form and its velocity in the model coordinates.
+#include "detail.hpp"
+
+namespace ccsim::model {
+
+State State::planar(double x, double y, double theta, double vx, double vy, double omega, const VectorXd& q_rw,
+                    const VectorXd& qd_rw, const VectorXd& q, const VectorXd& qd) {
+  State s;
+  s.p_WB = Vector3d(x, y, 0);
+  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Vector3d::UnitZ()));
+  s.v_WB = Vector3d(vx, vy, 0);
+  s.omega_W = Vector3d(0, 0, omega);
+  s.q_rw = q_rw;
+  s.qd_rw = qd_rw;
+  s.q = q;
+  s.qd = qd;
+  return s;
+}
+
+void State::setPlanar(double x, double y, double theta, double vx, double vy, double omega,
+                      const std::vector<double>& wheel_rates, const std::vector<double>& joint_angles,
+                      const std::vector<double>& joint_rates) {
+  for (Eigen::Index j = 0; j < q.size(); ++j) {
+    q[j] = joint_angles[static_cast<std::size_t>(j)];
+    qd[j] = joint_rates[static_cast<std::size_t>(j)];
+  }
+  for (Eigen::Index w = 0; w < qd_rw.size(); ++w) qd_rw[w] = wheel_rates[static_cast<std::size_t>(w)];
+  p_WB = Vector3d(x, y, 0);
+  q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Vector3d::UnitZ()));
+  v_WB = Vector3d(vx, vy, 0);
+  omega_W = Vector3d(0, 0, omega);
+}
+
+VectorXd State::velocity(const Model& m) const {
+  VectorXd v(m.nv());
+  if (m.dimension() == Dimension::Planar) {
+    v.head<3>() << v_WB.x(), v_WB.y(), omega_W.z();
+  } else {
+    v.head<3>() = v_WB;
+    v.segment<3>(3) = omega_W;
+  }
+  v.segment(m.nBase(), m.nWheels()) = qd_rw;
+  v.tail(m.nJoints()) = qd;
+  return v;
+}
+
+void State::setVelocity(const Model& m, const VectorXd& v_q) {
+  if (v_q.size() != m.nv()) throw std::invalid_argument("State::setVelocity: v_q has the wrong size");
+  if (m.dimension() == Dimension::Planar) {
+    v_WB = Vector3d(v_q(0), v_q(1), 0);
+    omega_W = Vector3d(0, 0, v_q(2));
+  } else {
+    v_WB = v_q.head<3>();
+    omega_W = v_q.segment<3>(3);
+  }
+  qd_rw = v_q.segment(m.nBase(), m.nWheels());
+  qd = v_q.tail(m.nJoints());
+}
+
+}  // namespace ccsim::model
