@@ -4,7 +4,7 @@ add_library(ccsim_campaign STATIC
   src/sampling.cpp
   src/criteria.cpp
   src/stats.cpp
-  src/campaign.cpp
+  src/campaign.cpp src/campaign_keys.cpp src/campaign_reader.cpp
   src/pool.cpp
   src/results.cpp
   src/svg.cpp
