@@ -1,0 +1,167 @@
+// buildScenario's simulation and system sections (the spatial description, the planar bodies, the arm, the target,
+// the contact, the panel, the gripper, the drives, the slosh).
+#include <algorithm>
+#include <cstdio>
+
+#include "build_common.hpp"
+
+namespace ccsim::scenario::build {
+
+void checkRate(const Node& controller, const std::string& key, double step_s, Errors& errors) {
+  const double rate = number(controller, key);
+  const double steps = 1.0 / (rate * step_s);
+  if (steps < 1.0 - 1e-9 || std::fabs(steps - std::round(steps)) > 1e-6 * steps)
+    errors.push_back(diagnostic(at(controller, key).origin, "controller." + key,
+                                "the control period (1 / rate) must be a whole number of simulation.step_s steps; "
+                                "1 / (" + at(controller, key).scalar + " Hz * step) = " + std::to_string(steps)));
+}
+
+void onePerLink(const Scenario& s, const Node& parent, const std::string& key, const std::string& path, std::size_t got,
+                Errors& errors) {
+  const std::size_t n_links = s.system.arm.links.size();
+  if (got != n_links)
+    errors.push_back(diagnostic(at(parent, key).origin, path, "expected one angle per link (" +
+                                                                  std::to_string(n_links) + "), got " +
+                                                                  std::to_string(got)));
+}
+
+void buildSimulation(const Node& root, Scenario& s, Errors& errors) {
+  const Node& sim = at(root, "simulation");
+  s.simulation.step_s = number(sim, "step_s");
+  s.simulation.duration_s = number(sim, "duration_s");
+  s.simulation.seed = static_cast<std::uint64_t>(number(sim, "seed"));
+  {  // The run is a whole number of steps, at least one and at most 1e10 (a bound far above any run that finishes).
+    const double steps = s.simulation.duration_s / s.simulation.step_s;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", steps);
+    if (!(steps >= 1.0 - 1e-9) || steps > 1e10)
+      errors.push_back(diagnostic(at(sim, "step_s").origin, "simulation.step_s",
+                                  std::string("duration_s / step_s = ") + text + " steps: a run is 1 to 1e10 steps"));
+    else if (std::fabs(steps - std::round(steps)) > 1e-6 * steps)
+      errors.push_back(diagnostic(at(sim, "duration_s").origin, "simulation.duration_s",
+                                  std::string("must be a whole number of simulation.step_s steps (") + text +
+                                      " steps)"));
+  }
+}
+
+namespace {
+
+void buildSpatial(const Node& sys, Scenario& s, Errors& errors) {
+  const Node& sp = at(sys, "spatial");
+  auto v6 = [&](const Node& n, const std::string& key) {
+    auto v = numbers(n, key);
+    return Vec6{v.at(0), v.at(1), v.at(2), v.at(3), v.at(4), v.at(5)};
+  };
+  auto& ss = s.system.spatial;
+  ss.base_inertia_kgm2 = v6(sp, "base_inertia_kgm2");
+  for (const auto& w : at(sp, "wheels").items)
+    ss.wheels.push_back(SpatialWheel{vec3(w, "axis"), vec3(w, "position_m"), number(w, "mass_kg"),
+                                     number(w, "spin_inertia_kgm2"), number(w, "transverse_inertia_kgm2")});
+  for (const auto& l : at(sp, "links").items) {
+    const Vec3 rpy = vec3(l, "joint_rpy_deg");
+    ss.links.push_back(SpatialLink{vec3(l, "joint_position_m"),
+                                   {rpy[0] * kDegToRad, rpy[1] * kDegToRad, rpy[2] * kDegToRad},
+                                   vec3(l, "axis"), vec3(l, "com_m"), number(l, "mass_kg"), v6(l, "inertia_kgm2")});
+  }
+  ss.ee_position_m = vec3(sp, "ee_position_m");
+  const Vec3 ee_rpy = vec3(sp, "ee_rpy_deg");
+  ss.ee_rpy_rad = {ee_rpy[0] * kDegToRad, ee_rpy[1] * kDegToRad, ee_rpy[2] * kDegToRad};
+  if (s.system.dimension == "spatial" && ss.links.empty())
+    errors.push_back(diagnostic(at(sp, "links").origin, "system.spatial.links",
+                                "a spatial system needs at least one link"));
+  if (s.system.dimension == "spatial") {
+    // An inertia tensor [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] must be positive definite (Sylvester: leading minors > 0);
+    // an axis must have a direction.
+    auto positiveDefinite = [](const Vec6& I) {
+      const double m1 = I[0], m2 = I[0] * I[1] - I[3] * I[3];
+      const double m3 = I[0] * (I[1] * I[2] - I[5] * I[5]) - I[3] * (I[3] * I[2] - I[5] * I[4]) +
+                        I[4] * (I[3] * I[5] - I[1] * I[4]);
+      return m1 > 0 && m2 > 0 && m3 > 0;
+    };
+    auto norm = [](const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
+    if (!positiveDefinite(ss.base_inertia_kgm2))
+      errors.push_back(diagnostic(at(sp, "base_inertia_kgm2").origin, "system.spatial.base_inertia_kgm2",
+                                  "the inertia tensor must be positive definite"));
+    const auto& links = at(sp, "links").items;
+    for (std::size_t i = 0; i < links.size() && i < ss.links.size(); ++i) {
+      const std::string where = "system.spatial.links." + std::to_string(i);  // 0-based, as --set and the validator
+      if (!positiveDefinite(ss.links[i].inertia_kgm2))
+        errors.push_back(diagnostic(at(links[i], "inertia_kgm2").origin, where + ".inertia_kgm2",
+                                    "the inertia tensor must be positive definite"));
+      if (!(norm(ss.links[i].axis) > 1e-12))
+        errors.push_back(diagnostic(at(links[i], "axis").origin, where + ".axis", "the joint axis has no direction"));
+    }
+    const auto& wheels = at(sp, "wheels").items;
+    for (std::size_t i = 0; i < wheels.size() && i < ss.wheels.size(); ++i)
+      if (!(norm(ss.wheels[i].axis) > 1e-12))
+        errors.push_back(diagnostic(at(wheels[i], "axis").origin,
+                                    "system.spatial.wheels." + std::to_string(i) + ".axis",
+                                    "the spin axis has no direction"));
+  }
+}
+
+void buildArm(const Node& sys, Scenario& s, Errors& errors) {
+  const Node& arm = at(sys, "arm");
+  s.system.arm.mount_m = vec2(arm, "mount_m");
+  for (const auto& l : at(arm, "links").items)
+    s.system.arm.links.push_back(Link{number(l, "mass_kg"), number(l, "inertia_kgm2"), number(l, "joint_to_com_m"),
+                                      number(l, "com_to_next_m"), number(l, "width_m"), number(l, "max_torque_Nm")});
+  const Node& brakes = at(arm, "brakes");
+  s.system.arm.brakes = JointBrakes{flag(brakes, "enabled"), number(brakes, "holding_torque_Nm"),
+                                    number(brakes, "engage_time_s")};
+  s.system.arm.initial_angles_rad = numbers(arm, "initial_angles_deg", kDegToRad);
+  onePerLink(s, arm, "initial_angles_deg", "system.arm.initial_angles_deg", s.system.arm.initial_angles_rad.size(), errors);
+}
+
+void buildTarget(const Node& sys, Scenario& s, Errors& errors) {
+  const Node& target = at(sys, "target");
+  s.system.target = Target{number(target, "mass_kg"), number(target, "inertia_kgm2"), vec2(target, "size_m"),
+                           vec2(target, "position_m"), number(target, "angle_deg") * kDegToRad,
+                           vec2(target, "velocity_mps"), number(target, "angular_velocity_dps") * kDegToRad};
+  auto& tg = s.system.target;
+  tg.contact_point_m = target.find("contact_point_m") ? vec2(target, "contact_point_m") : Vec2{0, -tg.size_m[1] / 2};
+  tg.contact_normal = vec2(target, "contact_normal");
+  const double n_len = std::hypot(tg.contact_normal[0], tg.contact_normal[1]);
+  if (std::fabs(n_len - 1.0) > 1e-9)
+    errors.push_back(diagnostic(at(target, "contact_normal").origin, "system.target.contact_normal",
+                                "must be a unit vector, has length " + std::to_string(n_len)));
+  const Node& contact = at(sys, "contact");
+  s.system.contact = Contact{number(contact, "stiffness_Npm"), number(contact, "damping_Nspm")};
+  const Node& panel = at(sys, "panel");
+  s.system.panel = Panel{flag(panel, "enabled"), number(panel, "youngs_modulus_Pa"), number(panel, "density_kgpm3"),
+                         number(panel, "length_m"), number(panel, "thickness_m"), number(panel, "height_m"),
+                         integer(panel, "bays"), number(panel, "chord_spacing_m"), vec2(panel, "mount_m"),
+                         number(panel, "direction_deg") * kDegToRad, number(panel, "initial_tip_velocity_mps")};
+  const Node& grip = at(sys, "gripper");
+  s.system.gripper = Gripper{flag(grip, "enabled"), number(grip, "closing_time_s"), number(grip, "capture_radius_m"),
+                             number(grip, "capture_angle_deg") * kDegToRad};
+  s.system.actuators = Actuators{flag(at(sys, "actuators"), "limits")};
+  const Node& slosh = at(sys, "slosh");
+  s.system.slosh = Slosh{flag(slosh, "enabled"), number(slosh, "mass_kg"), number(slosh, "stiffness_Npm"),
+                         number(slosh, "damping_Nspm"), flag(slosh, "included_in_base_mass"),
+                         vec2(slosh, "initial_displacement_m")};
+  if (s.system.slosh.enabled && s.system.slosh.included_in_base_mass &&
+      !(s.system.slosh.mass_kg < s.system.base.mass_kg))
+    errors.push_back(diagnostic(at(slosh, "mass_kg").origin, "system.slosh.mass_kg",
+                                "must be less than system.base.mass_kg when included_in_base_mass is true"));
+}
+
+}  // namespace
+
+void buildSystem(const Node& root, Scenario& s, Errors& errors) {
+  const Node& sys = at(root, "system");
+  s.system.dimension = text(sys, "dimension");
+  buildSpatial(sys, s, errors);
+  const Node& base = at(sys, "base");
+  s.system.base = Base{number(base, "mass_kg"), number(base, "inertia_kgm2"), vec2(base, "size_m"),
+                       vec2(base, "position_m"), number(base, "angle_deg") * kDegToRad,
+                       vec2(base, "velocity_mps"), number(base, "angular_velocity_dps") * kDegToRad};
+  for (const auto& w : at(sys, "wheels").items)
+    s.system.wheels.push_back(
+        Wheel{number(w, "inertia_kgm2"), number(w, "mass_kg"), number(w, "initial_rate_dps") * kDegToRad,
+              number(w, "max_torque_Nm"), number(w, "max_momentum_Nms")});
+  buildArm(sys, s, errors);
+  buildTarget(sys, s, errors);
+}
+
+}  // namespace ccsim::scenario::build
