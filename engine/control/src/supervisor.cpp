@@ -2,23 +2,6 @@
 
 namespace ccsim::control {
 
-const char* phaseName(CapturePhase p) {
-  switch (p) {
-    case CapturePhase::Approach: return "approach";
-    case CapturePhase::Contact: return "contact";
-    case CapturePhase::Grasping: return "grasping";
-    case CapturePhase::Captured: return "captured";
-    case CapturePhase::Missed: return "missed";
-    case CapturePhase::StandOff: return "stand-off";
-    case CapturePhase::FinalApproach: return "final approach";
-    case CapturePhase::BackOff: return "back-off";
-    case CapturePhase::Waiting: return "waiting";
-    case CapturePhase::Aborted: return "aborted";
-    case CapturePhase::Rigidised: return "rigidised";
-  }
-  return "?";
-}
-
 const char* outcomeName(CaptureOutcome o) {
   switch (o) {
     case CaptureOutcome::Pending: return "pending";

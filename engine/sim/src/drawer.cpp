@@ -1,6 +1,8 @@
 // The Drawer (drawer.hpp): a run's scenes, live panels, renderers and plots/, in the ccsim_frames module.
 #include "drawer.hpp"
 
+#include "ccsim/ports/capture_phase.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -160,11 +162,11 @@ std::vector<render::PlotPanel> Drawer::livePanels(double t_s) const {
 std::string Drawer::phaseText(const FrameInfo& info) const {
   if (store.rows() == 0) return info.phase;
   const double phase = store.last("phase", NAN);
-  // 0 free space, 1 contact; ccc_robust also 2 grasping, 3 captured, 4 missed (docs/outputs.md).
+  // 0 free space, 1 contact; ccc_robust also 2 grasping, 3 captured, 4 missed, and with the rendezvous the
+  // supervisor's phases (docs/outputs.md).
   if (std::isfinite(phase)) {
-    static const char* const kNames[] = {"free space", "contact", "grasping", "captured", "missed"};
-    const long k = std::lround(phase);
-    return kNames[k < 0 ? 0 : (k > 4 ? 4 : k)];
+    const long k = std::clamp<long>(std::lround(phase), 0, ports::kLastCapturePhase);
+    return k == 0 ? "free space" : ports::phaseName(static_cast<ports::CapturePhase>(k));
   }
   if (store.last("contact_force_N", 0.0) > 0.0) return "contact";
   return info.phase;

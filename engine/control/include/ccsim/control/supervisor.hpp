@@ -7,24 +7,13 @@
 #include <array>
 #include <cstddef>
 
+#include "ccsim/ports/capture_phase.hpp"
+
 namespace ccsim::control {
 
-// Telemetry's `phase` codes (docs/outputs.md). 0–4 are the capture law's original phases, with the same meaning.
-enum class CapturePhase : int {
-  Approach = 0,       // free-space motion to the stand-off (the path)
-  Contact = 1,
-  Grasping = 2,       // the close command sent
-  Captured = 3,       // the gripper holds; stabilisation
-  Missed = 4,         // closed on nothing
-  StandOff = 5,       // on the stand-off, moving with the fixture, settling
-  FinalApproach = 6,  // closing along the fixture's normal
-  BackOff = 7,        // retreating to the stand-off after a fault
-  Waiting = 8,        // parked clear of the target until the fixture comes into reach
-  Aborted = 9,        // attitude held, arm clear: no further attempt
-  Rigidised = 10,     // captured, the arm's brakes engaged
-};
-
-const char* phaseName(CapturePhase p);
+// The phases are telemetry's `phase` codes (ports/capture_phase.hpp).
+using ports::CapturePhase;
+using ports::phaseName;
 
 enum class CaptureOutcome { Pending, Captured, Missed, Aborted };
 const char* outcomeName(CaptureOutcome o);
