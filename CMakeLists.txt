@@ -15,7 +15,7 @@ option(CCSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 # Bit-reproducibility: no FMA contraction, no fast-math (see docs/determinism.md).
 add_compile_options(-ffp-contract=off -fno-fast-math)
-# The renderer module (engine/sim: ccsim_frames) links the project's static libraries, so they are built
+# The renderer module (engine/frames: ccsim_frames) links the project's static libraries, so they are built
 # position-independent; no semantic interposition, so calls inside them still inline as in an executable.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-fno-semantic-interposition)
@@ -57,7 +57,13 @@ add_subdirectory(engine/plant)
 add_subdirectory(engine/render)
 add_subdirectory(engine/log)
 add_subdirectory(engine/compare)
+add_subdirectory(engine/outputs)
+add_subdirectory(engine/scene)
+add_subdirectory(engine/figures)
+add_subdirectory(engine/frames)
 add_subdirectory(engine/sim)
+add_subdirectory(engine/replay)
+add_subdirectory(engine/inspect)
 add_subdirectory(engine/campaign)
 add_subdirectory(app)
 

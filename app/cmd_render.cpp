@@ -9,9 +9,9 @@
 
 #include "ccsim/log/run_log.hpp"
 #include "ccsim/scenario/scenario.hpp"
-#include "ccsim/sim/montage.hpp"
-#include "ccsim/sim/output_dir.hpp"
-#include "ccsim/sim/replay.hpp"
+#include "ccsim/replay/montage.hpp"
+#include "ccsim/outputs/output_dir.hpp"
+#include "ccsim/replay/replay.hpp"
 #include "failure.hpp"
 #include "render_command.hpp"
 

@@ -7,7 +7,7 @@
 #include "ccsim/campaign/errors.hpp"
 #include "ccsim/render/image_io.hpp"
 #include "ccsim/render/renderer.hpp"
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 
 int printScenarioErrors(const ccsim::scenario::ScenarioError& e) {
   for (const auto& m : e.messages()) std::fprintf(stderr, "%s\n", m.c_str());

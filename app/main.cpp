@@ -10,8 +10,8 @@
 
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/scenario/schema.hpp"
-#include "ccsim/sim/inspect.hpp"
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/inspect/inspect.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/sim/runner.hpp"
 #include "ccsim/version.hpp"
 #include "commands.hpp"

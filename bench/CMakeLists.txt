@@ -6,7 +6,7 @@ ccsim_warnings(ccsim_bench)
 
 # Rendering benchmark (docs/benchmarks.md, "Rendering"): a plain executable that prints a table.
 add_executable(ccsim_render_bench render_bench.cpp)
-target_link_libraries(ccsim_render_bench PRIVATE ccsim_sim ccsim_render ccsim_scenario)
+target_link_libraries(ccsim_render_bench PRIVATE ccsim_sim ccsim_scene ccsim_figures ccsim_render ccsim_scenario)
 target_compile_definitions(ccsim_render_bench PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}"
   CCSIM_EXE="$<TARGET_FILE:ccsim>")
 add_dependencies(ccsim_render_bench ccsim)

@@ -25,8 +25,8 @@
 #include "ccsim/render/image_io.hpp"
 #include "ccsim/render/renderer.hpp"
 #include "ccsim/scenario/load.hpp"
-#include "ccsim/sim/plots.hpp"
-#include "ccsim/sim/scene_builder.hpp"
+#include "ccsim/figures/plots.hpp"
+#include "ccsim/scene/scene_builder.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

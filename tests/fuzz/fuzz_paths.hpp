@@ -15,7 +15,7 @@
 
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/scenario/tree.hpp"
-#include "ccsim/sim/inspect.hpp"
+#include "ccsim/inspect/inspect.hpp"
 
 namespace ccsim::fuzz {
 

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "ccsim/scenario/load.hpp"
-#include "ccsim/sim/fig8_layout.hpp"
+#include "ccsim/scene/fig8_layout.hpp"
 
 namespace ccsim::sim {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 #include "test_support.hpp"
 
 using ccsim::sim::checkOutputPath;

@@ -1,7 +1,7 @@
 // Staged output directories: nothing appears until commit; --force replaces; failures leave nothing.
 #include <gtest/gtest.h>
 
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 #include <unistd.h>
 
 #include <fstream>

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "ccsim/sim/plot_pdf.hpp"
-#include "ccsim/sim/plot_svg.hpp"
+#include "ccsim/figures/plot_pdf.hpp"
+#include "ccsim/figures/plot_svg.hpp"
 #include "test_support.hpp"
 
 namespace ccsim::sim {

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <functional>
 
-#include "ccsim/sim/camera.hpp"
-#include "ccsim/sim/plot_svg.hpp"
-#include "ccsim/sim/plots.hpp"
+#include "ccsim/scene/camera.hpp"
+#include "ccsim/figures/plot_svg.hpp"
+#include "ccsim/figures/plots.hpp"
 
 namespace ccsim::sim {
 namespace {

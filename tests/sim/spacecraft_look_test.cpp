@@ -17,7 +17,7 @@
 
 #include "ccsim/plant/plant.hpp"
 #include "ccsim/scenario/load.hpp"
-#include "ccsim/sim/scene_builder.hpp"
+#include "ccsim/scene/scene_builder.hpp"
 #include "test_support.hpp"
 
 namespace ccsim::sim {

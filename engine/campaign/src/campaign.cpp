@@ -1,6 +1,6 @@
 #include "ccsim/campaign/campaign.hpp"
 #include "campaign_reader.hpp"
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/log/run_log.hpp"
 
 #include <algorithm>

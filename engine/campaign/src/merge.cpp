@@ -11,7 +11,7 @@
 #include "ccsim/campaign/results.hpp"
 #include "ccsim/campaign/stats.hpp"
 #include "ccsim/campaign/sweep.hpp"
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 
 namespace ccsim::campaign {
 namespace fs = std::filesystem;

@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "ccsim/campaign/stats.hpp"
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/campaign/svg.hpp"
 #include "ccsim/version.hpp"
 

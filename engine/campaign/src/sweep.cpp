@@ -15,7 +15,7 @@
 #include "ccsim/campaign/pool.hpp"
 #include "ccsim/campaign/results.hpp"
 #include "ccsim/campaign/stats.hpp"
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 
 namespace ccsim::campaign {
 namespace fs = std::filesystem;

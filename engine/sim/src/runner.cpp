@@ -18,9 +18,8 @@
 #include "ccsim/sensors/sensors.hpp"
 #include "ccsim/sim/frame_sink.hpp"
 #include "ccsim/sim/json.hpp"
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/sim/progress.hpp"
-#include "ccsim/sim/scene_builder.hpp"
 #include "ccsim/sim/telemetry.hpp"
 #include "ccsim/scenario/files.hpp"
 #include "ccsim/version.hpp"
@@ -217,7 +216,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
       const double t_now = plant.time_s();
       if (t_frame > t_now + 1e-12) break;
       const double alpha = (t_frame - previous.t_s) / (t_now - previous.t_s);
-      emitFrame(interpolate(previous, plant.state(), std::clamp(alpha, 0.0, 1.0)), t_frame);
+      emitFrame(plant::interpolate(previous, plant.state(), std::clamp(alpha, 0.0, 1.0)), t_frame);
     }
   }
   const plant::PlantState& final_state = plant.state();

@@ -84,6 +84,10 @@ struct PlantOptions {
   bool step_through_world = false;
 };
 
+// The state at t = a.t_s + alpha (b.t_s − a.t_s): positions and angles linearly interpolated (angles the shorter way
+// round); the rest is b's. The frames are taken at t = k / fps exactly, between plant steps.
+PlantState interpolate(const PlantState& a, const PlantState& b, double alpha);
+
 // One thread at a time: state() fills a cache on first use after a step (the runner owns the plant on its thread;
 // frames get copies of the state).
 class Plant {

@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "ccsim/render/image_io.hpp"
-#include "ccsim/sim/fig8_layout.hpp"
-#include "ccsim/sim/scene_builder.hpp"
+#include "ccsim/scene/fig8_layout.hpp"
+#include "ccsim/scene/scene_builder.hpp"
 #include "drawer.hpp"
 
 namespace ccsim::sim::frames {

@@ -9,9 +9,9 @@
 #include <stdexcept>
 
 #include "ccsim/render/image_io.hpp"
-#include "ccsim/sim/plot_pdf.hpp"
-#include "ccsim/sim/plot_svg.hpp"
-#include "ccsim/sim/scene_builder.hpp"
+#include "ccsim/figures/plot_pdf.hpp"
+#include "ccsim/figures/plot_svg.hpp"
+#include "ccsim/scene/scene_builder.hpp"
 #include "ccsim/version.hpp"
 
 namespace ccsim::sim::frames {

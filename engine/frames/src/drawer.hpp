@@ -14,7 +14,7 @@
 #include "ccsim/render/ordered_worker.hpp"
 #include "ccsim/render/renderer.hpp"
 #include "ccsim/sim/frame_backend.hpp"
-#include "ccsim/sim/plots.hpp"
+#include "ccsim/figures/plots.hpp"
 
 namespace ccsim::sim::frames {
 

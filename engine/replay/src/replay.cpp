@@ -1,4 +1,4 @@
-#include "ccsim/sim/replay.hpp"
+#include "ccsim/replay/replay.hpp"
 #include "ccsim/version.hpp"
 
 #include <algorithm>
@@ -9,12 +9,12 @@
 #include <optional>
 
 #include "ccsim/log/run_log.hpp"
+#include "ccsim/scenario/files.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/sim/frame_sink.hpp"
 #include "ccsim/sim/json.hpp"
-#include "ccsim/sim/output_dir.hpp"
-#include "ccsim/sim/runner.hpp"
-#include "ccsim/sim/scene_builder.hpp"
+#include "ccsim/outputs/output_dir.hpp"
+#include "ccsim/scene/scene_builder.hpp"
 
 namespace ccsim::sim {
 namespace fs = std::filesystem;
@@ -25,7 +25,7 @@ constexpr double kTimeEps_s = 1e-9;
 }  // namespace
 
 // The state at time t from samples sorted by time: a sample at t itself when there is one (`exact`), else the
-// linear interpolation of the two around it (scene_builder's interpolate, as the run makes its frames between
+// linear interpolation of the two around it (the plant's interpolate, as the run makes its frames between
 // plant steps).
 static plant::PlantState stateAt(const std::vector<const plant::PlantState*>& samples, double t, bool& exact) {
   const auto it = std::lower_bound(samples.begin(), samples.end(), t - kTimeEps_s,
@@ -42,7 +42,7 @@ static plant::PlantState stateAt(const std::vector<const plant::PlantState*>& sa
   if (it == samples.begin()) return **it;
   const plant::PlantState& a = **(it - 1);
   const plant::PlantState& b = **it;
-  return interpolate(a, b, (t - a.t_s) / (b.t_s - a.t_s));
+  return plant::interpolate(a, b, (t - a.t_s) / (b.t_s - a.t_s));
 }
 
 LogTimeline::LogTimeline(const log::RunLog& run) : run_(run) {
@@ -152,7 +152,7 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   }
   checkOutputPath(out_dir, opt.force, Replace::kCcsimOutput);
   std::optional<StagedOutputDir> staged;
-  FrameSink frames(s, run.meta.telemetry_columns, dataDir(), true);
+  FrameSink frames(s, run.meta.telemetry_columns, scenario::dataDir(), true);
   StagedOutputDir& out = staged.emplace(out_dir, opt.force, Replace::kCcsimOutput);
   frames.open(out.staging());
   writeTextFile(out.staging() / "scenario.yaml",

@@ -1,9 +1,9 @@
-#include "ccsim/sim/camera.hpp"
+#include "ccsim/scene/camera.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "ccsim/sim/scene_builder.hpp"
+#include "ccsim/scene/scene_builder.hpp"
 
 namespace ccsim::sim {
 

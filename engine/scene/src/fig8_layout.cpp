@@ -1,4 +1,4 @@
-#include "ccsim/sim/fig8_layout.hpp"
+#include "ccsim/scene/fig8_layout.hpp"
 
 #include <algorithm>
 #include <array>

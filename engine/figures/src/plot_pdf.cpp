@@ -1,11 +1,11 @@
-#include "ccsim/sim/plot_pdf.hpp"
+#include "ccsim/figures/plot_pdf.hpp"
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <string_view>
 
-#include "ccsim/sim/vector_figure.hpp"
+#include "ccsim/figures/vector_figure.hpp"
 
 namespace ccsim::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "ccsim/sim/montage.hpp"
+#include "ccsim/replay/montage.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -7,12 +7,12 @@
 #include <optional>
 
 #include "ccsim/log/run_log.hpp"
+#include "ccsim/scenario/files.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/sim/frame_sink.hpp"
 #include "ccsim/sim/json.hpp"
-#include "ccsim/sim/output_dir.hpp"
-#include "ccsim/sim/replay.hpp"
-#include "ccsim/sim/runner.hpp"
+#include "ccsim/outputs/output_dir.hpp"
+#include "ccsim/replay/replay.hpp"
 
 namespace ccsim::sim {
 namespace fs = std::filesystem;
@@ -72,7 +72,7 @@ MontageResult montageRuns(const MontageOptions& opt) {
   job.cols = cols;
   job.rows = rows;
   job.overlay = opt.layout == "overlay";
-  job.data_dir = dataDir();
+  job.data_dir = scenario::dataDir();
   const double fps = job.film.render.fps;
   if (job.film.render.width / cols < 64 || job.film.render.height / rows < 64)
     throw ReplayError("render.width x render.height " + std::to_string(job.film.render.width) + "x" +

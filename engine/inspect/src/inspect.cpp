@@ -1,4 +1,4 @@
-#include "ccsim/sim/inspect.hpp"
+#include "ccsim/inspect/inspect.hpp"
 
 #include <cmath>
 #include <cstdint>

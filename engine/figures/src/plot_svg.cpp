@@ -1,9 +1,9 @@
-#include "ccsim/sim/plot_svg.hpp"
+#include "ccsim/figures/plot_svg.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "ccsim/sim/vector_figure.hpp"
+#include "ccsim/figures/vector_figure.hpp"
 
 namespace ccsim::sim {
 namespace {

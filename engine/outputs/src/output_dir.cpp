@@ -1,4 +1,4 @@
-#include "ccsim/sim/output_dir.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 
 #include "ccsim/scenario/files.hpp"
 

@@ -1,4 +1,4 @@
-#include "ccsim/sim/plots.hpp"
+#include "ccsim/figures/plots.hpp"
 
 #include <algorithm>
 #include <cmath>

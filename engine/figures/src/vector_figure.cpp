@@ -1,4 +1,4 @@
-#include "ccsim/sim/vector_figure.hpp"
+#include "ccsim/figures/vector_figure.hpp"
 
 #include <algorithm>
 #include <cmath>
