@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "sweep_helpers.hpp"
 
@@ -101,6 +102,69 @@ TEST(Sweep, EmitSlurmWritesAnArrayJobAndADependentMerge) {
   EXPECT_NE(s.find("--dependency=afterok:${array}"), std::string::npos) << s;
   EXPECT_NE(m.find("sweep-merge"), std::string::npos) << m;
   EXPECT_NE(m.find("/shards/3'"), std::string::npos) << m;
+}
+
+namespace {
+// A shell word, quoted whatever it holds (the test's own quoting: q() does not escape a quote).
+std::string shellWord(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+}  // namespace
+
+// Hostile output paths: quotes, $(), backticks, spaces, a component with a leading '-'. The emitted scripts quote
+// every path, so submit.sh, run against a stand-in sbatch on PATH that records its arguments, runs nothing injected
+// and hands sbatch the paths as they are. A control character (a newline would end the shell's line and Slurm's
+// directive) is refused: exit 4, nothing written.
+TEST(Sweep, EmitSlurmQuotesHostilePathsAndRefusesControlCharacters) {
+  TempDir dir;
+  const auto base = writeShortBase(dir);
+  const auto c = writeCampaign(dir, "c.yaml", base.string(), 4);
+  const auto out = dir.path() / "x" / "-q\"$(touch P1)\"`touch P2` 'sp ace' $HOME";
+  std::filesystem::create_directories(out.parent_path());
+  ASSERT_EQ(runCcsim("sweep " + q(c) + " --emit slurm --shards 2 --out " + shellWord(out.string()) + " --quiet").exit_code,
+            0);
+  for (const char* f : {"sweep.sbatch", "merge.sbatch", "submit.sh"})
+    EXPECT_EQ(std::system(("bash -n " + shellWord((out / f).string())).c_str()), 0) << f;
+  const auto bin = dir.path() / "bin";
+  std::filesystem::create_directories(bin);
+  dir.write("bin/sbatch", "#!/bin/sh\nfor a in \"$@\"; do printf '%s\\n' \"$a\"; done >> \"$SBATCH_LOG\"\necho 42\n");
+  std::filesystem::permissions(bin / "sbatch", std::filesystem::perms::owner_all);
+  const auto log = dir.path() / "sbatch.log", said = dir.path() / "said.txt";
+  const std::string cmd = "cd " + shellWord(dir.path().string()) + " && PATH=" + shellWord(bin.string()) +
+                          ":\"$PATH\" SBATCH_LOG=" + shellWord(log.string()) + " bash " +
+                          shellWord((out / "submit.sh").string()) + " > " + shellWord(said.string());
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path()))
+    EXPECT_TRUE(e.path().filename() != "P1" && e.path().filename() != "P2") << e.path();
+  const std::string args = readFile(log);
+  EXPECT_NE(args.find("--output=" + out.string() + "/logs/shard-%a.log\nsweep.sbatch\n"), std::string::npos) << args;
+  EXPECT_NE(args.find("--output=" + out.string() + "/logs/merge.log\n--dependency=afterok:42\nmerge.sbatch\n"),
+            std::string::npos)
+      << args;
+  EXPECT_NE(readFile(said).find("the result: " + out.string() + "/merged"), std::string::npos) << readFile(said);
+  EXPECT_NE(readFile(out / "sweep.sbatch").find(shellWord(c.string())), std::string::npos);
+
+  const auto newline = dir.path() / "a\nb";
+  EXPECT_EQ(runCcsim("sweep " + q(c) + " --emit slurm --out " + shellWord(newline.string()) + " --quiet").exit_code, 4);
+  EXPECT_FALSE(std::filesystem::exists(newline));
+}
+
+// --force replaces a directory an earlier --emit slurm wrote, and nothing else (a folder holding someone's work).
+TEST(Sweep, EmitSlurmForceReplacesOnlyADirectoryItWrote) {
+  TempDir dir;
+  const auto base = writeShortBase(dir);
+  const auto c = writeCampaign(dir, "c.yaml", base.string(), 4);
+  const auto thesis = dir.path() / "thesis";
+  dir.write("thesis/thesis.tex", "\\documentclass{article}\n");
+  EXPECT_EQ(runCcsim("sweep " + q(c) + " --emit slurm --out " + q(thesis) + " --force --quiet").exit_code, 4);
+  EXPECT_EQ(readFile(thesis / "thesis.tex"), "\\documentclass{article}\n");
+  const auto slurm = dir.path() / "slurm";
+  ASSERT_EQ(runCcsim("sweep " + q(c) + " --emit slurm --out " + q(slurm) + " --quiet").exit_code, 0);
+  EXPECT_EQ(runCcsim("sweep " + q(c) + " --emit slurm --out " + q(slurm) + " --quiet").exit_code, 4);
+  EXPECT_EQ(runCcsim("sweep " + q(c) + " --emit slurm --shards 2 --out " + q(slurm) + " --force --quiet").exit_code, 0);
+  EXPECT_NE(readFile(slurm / "sweep.sbatch").find("#SBATCH --array=0-1"), std::string::npos);
 }
 
 TEST(Sweep, APolarDispersionWritesBothElementsIntoEachRunsScenario) {

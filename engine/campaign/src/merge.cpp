@@ -1,5 +1,7 @@
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -33,6 +35,41 @@ std::string sh(const std::string& s) {
   std::string q = "'";
   for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
+}
+
+bool hasControlCharacter(const std::string& s) {
+  return std::any_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+}
+
+// A path for a message: control characters as \xNN.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// Slurm's job name: the campaign's name with anything but letters, digits, '.', '_' and '-' as '_'.
+std::string jobName(const std::string& name) {
+  std::string out;
+  for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' ? c : '_';
+  return out;
+}
+
+// A directory an earlier `--emit slurm` wrote: its three scripts, regular files.
+bool isSlurmDir(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::symlink_status(dir, ec).type() != fs::file_type::directory) return false;
+  for (const char* f : {"sweep.sbatch", "merge.sbatch", "submit.sh"})
+    if (fs::symlink_status(dir / f, ec).type() != fs::file_type::regular) return false;
+  return true;
 }
 
 }  // namespace
@@ -139,27 +176,45 @@ SweepReport emitSlurm(const SweepOptions& o, int shards) {
   const std::string ccsim = ec ? o.exe : exe;
   const std::string camp = c.file;
   const int jobs = std::max(1, o.jobs);
+  // Every path goes into the scripts single-quoted (sh), which no character but a control character (a newline ends
+  // the shell's line and Slurm's directive) can break out of: those are refused.
+  if (hasControlCharacter(root))
+    throw sim::OutputDirError("output path " + printable(root) +
+                              " holds a control character (a newline, a tab...): the Slurm scripts cannot quote it");
+  for (const std::string* p : {&ccsim, &camp})
+    if (hasControlCharacter(*p))
+      throw CampaignError(CampaignError::Kind::Invalid, printable(*p) +
+                                                            " holds a control character (a newline, a tab...): the "
+                                                            "Slurm scripts cannot quote it");
+  // --force replaces only a directory an earlier --emit slurm wrote (its three scripts), as sweep --force replaces
+  // only a campaign directory.
+  if (o.force && fs::symlink_status(final_dir, ec).type() != fs::file_type::not_found && !isSlurmDir(final_dir))
+    throw sim::OutputDirError("output path " + final_dir.string() +
+                              " is not a directory `ccsim sweep --emit slurm` wrote (sweep.sbatch, merge.sbatch, "
+                              "submit.sh): --force replaces only one");
+  const std::string job = jobName(c.name);
   {
     sim::StagedOutputDir out(final_dir, o.force, sim::Replace::kAnyDirectory);
     const std::string n = std::to_string(shards);
+    // The logs' paths go on sbatch's command line (submit.sh), quoted: an #SBATCH directive cannot quote one.
     std::string a = "#!/bin/bash\n# ccsim sweep as a Slurm array job: one array task per shard (docs/campaigns.md, \"Slurm\").\n";
-    a += "#SBATCH --job-name=ccsim-" + c.name + "\n#SBATCH --array=0-" + std::to_string(shards - 1) + "\n";
+    a += "#SBATCH --job-name=ccsim-" + job + "\n#SBATCH --array=0-" + std::to_string(shards - 1) + "\n";
     a += "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=" + std::to_string(jobs) + "\n";
-    a += "#SBATCH --output=" + root + "/logs/shard-%a.log\n";
     a += "set -euo pipefail\n";
     a += "exec " + sh(ccsim) + " sweep " + sh(camp) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + n + "\" --jobs \"${SLURM_CPUS_PER_TASK:-" +
          std::to_string(jobs) + "}\" --out " + sh(root + "/shards/") + "\"${SLURM_ARRAY_TASK_ID}\" --force --quiet\n";
     std::string m = "#!/bin/bash\n# Merges the shards once every array task succeeded (submitted with --dependency=afterok).\n";
-    m += "#SBATCH --job-name=ccsim-" + c.name + "-merge\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n";
-    m += "#SBATCH --output=" + root + "/logs/merge.log\nset -euo pipefail\n";
+    m += "#SBATCH --job-name=ccsim-" + job + "-merge\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n";
+    m += "set -euo pipefail\n";
     m += "exec " + sh(ccsim) + " sweep-merge " + sh(root + "/merged") + " --force";
     for (int i = 0; i < shards; ++i) m += " " + sh(root + "/shards/" + std::to_string(i));
     m += "\n";
     std::string s = "#!/bin/bash\n# Submits the array and the merge after it; prints both job ids.\nset -euo pipefail\n";
     s += "cd " + sh(root) + "\nmkdir -p logs shards\n";
-    s += "array=$(sbatch --parsable sweep.sbatch)\narray=${array%%;*}\n";
-    s += "merge=$(sbatch --parsable --dependency=afterok:${array} merge.sbatch)\nmerge=${merge%%;*}\n";
-    s += "echo \"array job ${array}, merge job ${merge}; the result: " + root + "/merged\"\n";
+    s += "array=$(sbatch --parsable --output=" + sh(root + "/logs/shard-%a.log") + " sweep.sbatch)\narray=${array%%;*}\n";
+    s += "merge=$(sbatch --parsable --output=" + sh(root + "/logs/merge.log") +
+         " --dependency=afterok:${array} merge.sbatch)\nmerge=${merge%%;*}\n";
+    s += "echo \"array job ${array}, merge job ${merge}; the result: \"" + sh(root + "/merged") + "\n";
     writeFileAtomic(out.staging() / "sweep.sbatch", a);
     writeFileAtomic(out.staging() / "merge.sbatch", m);
     writeFileAtomic(out.staging() / "submit.sh", s);
