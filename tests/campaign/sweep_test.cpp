@@ -167,6 +167,28 @@ TEST(Sweep, EmitSlurmForceReplacesOnlyADirectoryItWrote) {
   EXPECT_NE(readFile(slurm / "sweep.sbatch").find("#SBATCH --array=0-1"), std::string::npos);
 }
 
+// An edit of the base scenario between the shards (or before a --resume) would mix runs of two scenarios under one
+// campaign: the merge refuses shards whose base differs from the base as it is now (exit 3), and --resume refuses a
+// directory whose runs came from another base (exit 4).
+TEST(Sweep, ResumeAndMergeRefuseAChangedBaseScenario) {
+  TempDir dir;
+  const auto base = writeShortBase(dir, "0.3");
+  const auto c = writeCampaign(dir, "c.yaml", base.string(), 4);
+  const auto s0 = dir.path() / "s0", s1 = dir.path() / "s1";
+  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 0/2 --out " + q(s0) + " --quiet").exit_code, 0);
+  writeShortBase(dir, "0.4");
+  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 1/2 --out " + q(s1) + " --quiet").exit_code, 0);
+  const auto merged = runCcsim("sweep-merge " + q(dir.path() / "m") + " " + q(s0) + " " + q(s1));
+  EXPECT_EQ(merged.exit_code, 3) << merged.err;
+  EXPECT_NE(merged.err.find("changed since " + s0.string()), std::string::npos) << merged.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "m"));
+  const auto resumed = runCcsim("sweep " + q(c) + " --shard 0/2 --out " + q(s0) + " --resume --quiet");
+  EXPECT_EQ(resumed.exit_code, 4) << resumed.err;
+  EXPECT_NE(resumed.err.find("base scenario"), std::string::npos) << resumed.err;
+  // With the base as s1 ran it, s1 resumes (nothing left to run).
+  EXPECT_EQ(runCcsim("sweep " + q(c) + " --shard 1/2 --out " + q(s1) + " --resume --quiet").exit_code, 0);
+}
+
 TEST(Sweep, APolarDispersionWritesBothElementsIntoEachRunsScenario) {
   TempDir dir;
   const auto base = writeShortBase(dir);

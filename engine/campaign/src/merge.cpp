@@ -116,6 +116,14 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
   }
   if (c.composed != composed)
     throw CampaignError(CampaignError::Kind::Invalid, "the campaign file " + file + " changed since the shards ran (its composition differs)");
+  // Every shard drew its runs from the base scenario (and all it extends) as it is now.
+  for (const auto& s : shards) {
+    std::error_code ec;
+    if (!fs::is_regular_file(s / "base.yaml", ec) || sim::readTextFile(s / "base.yaml") != c.base_effective_yaml)
+      throw CampaignError(CampaignError::Kind::Invalid, "the base scenario " + c.base_path +
+                                                            " (or a file it extends) changed since " + s.string() +
+                                                            " ran (its base.yaml differs from the base as composed now)");
+  }
   for (long k = 0; k < c.runs; ++k) {
     if (owner.count(k) == 0)
       throw CampaignError(CampaignError::Kind::Invalid, "no shard holds run " + std::to_string(k) + " (of 0.." + std::to_string(c.runs - 1) +

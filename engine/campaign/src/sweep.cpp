@@ -121,6 +121,13 @@ SweepReport sweep(const SweepOptions& o) {
       if (sim::readTextFile(final_dir / "campaign.yaml") != c.composed)
         throw sim::OutputDirError("--resume: " + final_dir.string() + " holds another campaign (its campaign.yaml differs from " +
                                   o.campaign + " as composed now)");
+      // The base scenario (and all it extends) as it is now must be the one the recorded runs were drawn from.
+      std::error_code bec;
+      if (!fs::is_regular_file(final_dir / "base.yaml", bec) ||
+          sim::readTextFile(final_dir / "base.yaml") != c.base_effective_yaml)
+        throw sim::OutputDirError("--resume: the base scenario " + c.base_path +
+                                  " (or a file it extends) changed since " + final_dir.string() +
+                                  " ran (its base.yaml differs from the base as composed now)");
       const Json state = parseJson(sim::readTextFile(final_dir / "state.json"));
       if (state.find("selection") == nullptr || state.find("selection")->asString() != selection)
         throw sim::OutputDirError("--resume: " + final_dir.string() + " ran the selection '" +
