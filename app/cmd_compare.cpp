@@ -12,6 +12,7 @@
 
 #include "ccsim/compare/media.hpp"
 #include "ccsim/compare/report.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/compare/run_compare.hpp"
 #include "ccsim/compare/tolerances.hpp"
 #include "ccsim/scenario/files.hpp"
@@ -189,12 +190,26 @@ bool parseNumber(const std::string& text, double lo, double hi, double& out) {
   return r.ec == std::errc() && r.ptr == end && out >= lo && out <= hi;
 }
 
+// No report or diff image is written into (or over) one of the inputs: exit 4 naming it, -1 when none is.
+int refuseInputs(const Options& o) {
+  const std::vector<fs::path> inputs = {o.positional[0], o.positional[1]};
+  try {
+    for (const auto& r : o.reports) ccsim::sim::refuseInputAsOutput(r, inputs, "--report");
+    if (!o.diff_dir.empty()) ccsim::sim::refuseInputAsOutput(o.diff_dir, inputs, "--diff-dir");
+  } catch (const ccsim::sim::OutputDirError& e) {
+    std::fprintf(stderr, "ccsim: %s\n", e.what());
+    return kNotWritable;
+  }
+  return -1;
+}
+
 }  // namespace
 
 int cmdCompare(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   Options o;
   if (int rc = parse(argc, argv, kCompareHelp, false, o); rc >= 0) return rc;
+  if (int rc = refuseInputs(o); rc >= 0) return rc;
   cmp::Tolerances t;
   if (!loadTolerances(o.tolerances, t)) return kUnreadable;
   cmp::DiffOutput diffs{o.diff_dir};
@@ -220,6 +235,7 @@ int cmdImgdiff(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   Options o;
   if (int rc = parse(argc, argv, kImgdiffHelp, true, o); rc >= 0) return rc;
+  if (int rc = refuseInputs(o); rc >= 0) return rc;
   double value = 0;
   cmp::Tolerances t;
   cmp::ImageTolerance image;

@@ -200,6 +200,24 @@ TEST(CompareCli, BadCommandLinesExitTwoAndUnwritableReportsFour) {
   EXPECT_NE(unwritable.err.find("cannot write the report"), std::string::npos) << unwritable.err;
 }
 
+// Reports and diff images are never written into, or over, an input: --report REF/summary.json and --diff-dir REF
+// (or a directory inside NEW, or one holding REF) exit 4 and leave the runs as they were.
+TEST(CompareCli, ReportsAndDiffImagesNeverGoIntoAnInput) {
+  TempDir dir;
+  const fs::path a = fakeRun(dir, "a"), b = fakeRun(dir, "b");
+  const std::string summary = ccsim::test::readFile(a / "summary.json");
+  for (const std::string& opt : {"--report " + q(a / "summary.json"), "--report " + q(b / "r.json"),
+                                 "--diff-dir " + q(a), "--diff-dir " + q(b / "diffs"), "--diff-dir " + q(dir.path())}) {
+    const auto r = runCcsim("compare " + q(a) + " " + q(b) + " " + opt);
+    EXPECT_EQ(r.exit_code, 4) << opt << r.err;
+    EXPECT_NE(r.err.find("input"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(ccsim::test::readFile(a / "summary.json"), summary);
+  EXPECT_FALSE(fs::exists(b / "r.json"));
+  EXPECT_FALSE(fs::exists(b / "diffs"));
+  EXPECT_EQ(runCcsim("compare " + q(a) + " " + q(b) + " --report " + q(dir.path() / "r.json")).exit_code, 0);
+}
+
 TEST(Imgdiff, OnePixelIsWithinTheGoldenMetricAndABlockFailsWithDiffImages) {
   TempDir dir;
   ccsim::render::Image a;

@@ -172,6 +172,28 @@ TEST_F(Render, AMontageFilmsRunsSideBySideOnOneClock) {
 
 // render.theme: publication: a light table and page instead of the presentation's grey table on a dark background
 // (the frame's bottom-right corner, on the lit table away from bodies and captions: 0.90 reflectance against 0.50).
+// No re-render or montage replaces, or writes into, the run it films: --out RUN --force (and a directory inside RUN,
+// and one holding it) is refused with exit 4, and the run's log and outputs are untouched.
+TEST_F(Render, NeitherRenderNorMontageReplacesItsInput) {
+  TempDir copy;
+  const fs::path run = copy.path() / "run";
+  fs::copy(path("run"), run, fs::copy_options::recursive);
+  const std::string log = readFile(run / "log.h5"), summary = readFile(run / "summary.json");
+  for (const fs::path& out : {run, run / "inside", copy.path()}) {
+    const auto r = runCcsim("render '" + run.string() + "' --force --quiet --out '" + out.string() + "'");
+    EXPECT_EQ(r.exit_code, 4) << out << r.err;
+    if (out != copy.path()) {  // copy.path() is refused before: it is no run's output
+      EXPECT_NE(r.err.find("input"), std::string::npos) << r.err;
+    }
+    const auto m = runCcsim("montage '" + run.string() + "' '" + path("run").string() + "' --force --quiet --out '" +
+                            out.string() + "'");
+    EXPECT_EQ(m.exit_code, 4) << out << m.err;
+  }
+  EXPECT_TRUE(readFile(run / "log.h5") == log);
+  EXPECT_EQ(readFile(run / "summary.json"), summary);
+  EXPECT_FALSE(fs::exists(run / "inside"));
+}
+
 TEST_F(Render, ThePublicationThemeIsLight) {
   const auto r = runCcsim("render " + path("run").string() + " --quiet --set render.theme=publication --set "
                           "outputs.video=false --set outputs.plots=false --set outputs.fig8=false --out " + path("pub").string());

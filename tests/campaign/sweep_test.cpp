@@ -189,6 +189,26 @@ TEST(Sweep, ResumeAndMergeRefuseAChangedBaseScenario) {
   EXPECT_EQ(runCcsim("sweep " + q(c) + " --shard 1/2 --out " + q(s1) + " --resume --quiet").exit_code, 0);
 }
 
+// sweep-merge never takes one of its shards as OUT (with --force it would replace it), and a sweep never replaces
+// the directory that holds its own campaign file: exit 4, the inputs untouched.
+TEST(Sweep, NeitherTheMergeNorASweepReplacesItsInput) {
+  TempDir dir;
+  const auto base = writeShortBase(dir);
+  const auto c = writeCampaign(dir, "c.yaml", base.string(), 2);
+  const auto s0 = dir.path() / "s0", s1 = dir.path() / "s1";
+  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 0/2 --out " + q(s0) + " --quiet").exit_code, 0);
+  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 1/2 --out " + q(s1) + " --quiet").exit_code, 0);
+  const std::string results = readFile(s0 / "results.csv");
+  const auto merged = runCcsim("sweep-merge " + q(s0) + " " + q(s0) + " " + q(s1) + " --force");
+  EXPECT_EQ(merged.exit_code, 4) << merged.err;
+  EXPECT_EQ(readFile(s0 / "results.csv"), results);
+  const auto inner = dir.path() / "campaigns";
+  const auto c2 = writeCampaign(dir, "campaigns/c2.yaml", base.string(), 2);
+  const auto swept = runCcsim("sweep " + q(c2) + " --out " + q(inner) + " --force --quiet");
+  EXPECT_EQ(swept.exit_code, 4) << swept.err;
+  EXPECT_TRUE(fs::is_regular_file(c2));
+}
+
 TEST(Sweep, APolarDispersionWritesBothElementsIntoEachRunsScenario) {
   TempDir dir;
   const auto base = writeShortBase(dir);

@@ -130,6 +130,7 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
                                                             "): a shard is missing");
   }
   {
+    sim::refuseInputAsOutput(out_path, shards, "OUT");
     std::error_code ec;
     if (fs::symlink_status(out_path, ec).type() != fs::file_type::not_found && force && !isCampaignDir(out_path))
       throw sim::OutputDirError("output path " + out_path.string() +
@@ -194,6 +195,7 @@ SweepReport emitSlurm(const SweepOptions& o, int shards) {
       throw CampaignError(CampaignError::Kind::Invalid, printable(*p) +
                                                             " holds a control character (a newline, a tab...): the "
                                                             "Slurm scripts cannot quote it");
+  sim::refuseInputAsOutput(final_dir, {fs::path(o.campaign)}, "--out");
   // --force replaces only a directory an earlier --emit slurm wrote (its three scripts), as sweep --force replaces
   // only a campaign directory.
   if (o.force && fs::symlink_status(final_dir, ec).type() != fs::file_type::not_found && !isSlurmDir(final_dir))

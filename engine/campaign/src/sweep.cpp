@@ -115,6 +115,7 @@ SweepReport sweep(const SweepOptions& o) {
   std::map<long, RunRecord> records;
   std::unique_ptr<sim::StagedOutputDir> out;
   try {
+    sim::refuseInputAsOutput(final_dir, {fs::path(o.campaign), fs::path(c.base_path)}, "--out");
     if (o.resume) {
       if (!isCampaignDir(final_dir))
         throw sim::OutputDirError("--resume: " + final_dir.string() + " is not a campaign directory (campaign.yaml, state.json)");

@@ -95,6 +95,40 @@ extern "C" void onInterrupt(int sig) {
 
 }  // namespace
 
+namespace {
+
+// `inner` is `outer` or below it (both resolved).
+bool within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin(), o = outer.begin();
+  for (; o != outer.end(); ++o, ++i)
+    if (i == inner.end() || *i != *o) return false;
+  return true;
+}
+
+fs::path resolved(const fs::path& p) {
+  std::error_code ec;
+  fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+  if (ec) r = fs::absolute(p).lexically_normal();
+  // "dir/" and "dir" are one directory.
+  if (!r.has_filename() && r.has_parent_path()) r = r.parent_path();
+  return r;
+}
+
+}  // namespace
+
+void refuseInputAsOutput(const fs::path& output, const std::vector<fs::path>& inputs, const std::string& what) {
+  const fs::path out = resolved(output);
+  for (const auto& input : inputs) {
+    const fs::path in = resolved(input);
+    if (within(out, in))
+      throw OutputDirError(what + " " + output.string() + (out == in ? " is " : " is inside ") + "the input " +
+                           input.string() + ": a command never writes into one of its inputs");
+    if (within(in, out))
+      throw OutputDirError(what + " " + output.string() + " holds the input " + input.string() +
+                           ": replacing it would delete the input");
+  }
+}
+
 void checkOutputPath(const fs::path& final_dir_in, bool force, Replace replace) {
   const fs::path final_dir = stripTrailingSeparators(final_dir_in);
   const std::string name = final_dir.filename().string();

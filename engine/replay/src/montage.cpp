@@ -106,6 +106,7 @@ MontageResult montageRuns(const MontageOptions& opt) {
 
   const fs::path out_dir = opt.out_dir.empty() ? fs::path("out") / "montage" : opt.out_dir;
   checkOutputPath(out_dir, opt.force, Replace::kCcsimOutput);
+  refuseInputAsOutput(out_dir, opt.runs, "--out");
   throwIfInterrupted(0);
   StagedOutputDir out(out_dir, opt.force, Replace::kCcsimOutput);
   job.dir = out.staging();

@@ -151,6 +151,7 @@ ReplayResult replayRun(const ReplayOptions& opt) {
     out_dir = base.parent_path() / (base.filename().string() + "-render");
   }
   checkOutputPath(out_dir, opt.force, Replace::kCcsimOutput);
+  refuseInputAsOutput(out_dir, {opt.run_dir}, "--out");
   std::optional<StagedOutputDir> staged;
   FrameSink frames(s, run.meta.telemetry_columns, scenario::dataDir(), true);
   StagedOutputDir& out = staged.emplace(out_dir, opt.force, Replace::kCcsimOutput);

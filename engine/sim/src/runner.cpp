@@ -89,6 +89,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
                                                             " s (or run it with --no-render)")});
   }
   checkOutputPath(opt.out_dir, opt.force, Replace::kCcsimOutput);  // what --out names, before anything is simulated (docs/outputs.md)
+  if (!s.source_path.empty()) refuseInputAsOutput(opt.out_dir, {s.source_path}, "--out");  // a run's own scenario.yaml
   throwIfInterrupted(0.0);
   plant::Plant plant(s);
   sensors::Sensors sensors(s);

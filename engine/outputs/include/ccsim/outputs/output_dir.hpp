@@ -24,6 +24,12 @@ enum class Replace { kAnyDirectory, kCcsimOutput };
 // regular files). Throws OutputDirError naming the path and what is there.
 void checkOutputPath(const std::filesystem::path& final_dir, bool force, Replace replace = Replace::kCcsimOutput);
 
+// No command writes into, or replaces, one of its inputs: throws OutputDirError when `output` (a directory or a file
+// the command is to write) is one of `inputs`, lies inside one (writing into it), or holds one (replacing it would
+// delete it). Paths are compared resolved (symbolic links and "..", as far as they exist). `what` names the option.
+void refuseInputAsOutput(const std::filesystem::path& output, const std::vector<std::filesystem::path>& inputs,
+                         const std::string& what);
+
 // Removes the staging (".NAME.partial-PID") and set-aside (".NAME.old-PID") directories beside `final_dir` that
 // processes now dead left (SIGKILL, a crash): the PID is in the name, and one is dead when kill(pid, 0) fails with
 // ESRCH. Those of live processes (this one included) are left alone. Returns how many were removed.
