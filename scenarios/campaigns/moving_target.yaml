@@ -1,9 +1,9 @@
 # The capture of a moving target (scenarios/capture/moving_nonideal.yaml: fig5b's conditions, the rendezvous and the
 # supervisor, actuator limits and brakes) as a Monte-Carlo campaign (issue 18 §6): the target's drift 0-3 mm/s in any
 # direction (uniform over the disc), its rotation -3...+3 deg/s, its true mass ±10 %, the paper's ±10 % model errors
-# drawn uniformly, a noise seed per run. 150 s a run: a target the arm cannot meet on the fixture's first pass (above
-# ~2.6 deg/s with the 0.1 N m wheel, docs/control.md) is met on the next, ~120 s later. docs/results.md, "A moving
-# target".
+# drawn uniformly, a noise seed per run. 150 s a run: a target the arm cannot meet on the fixture's first pass (turning
+# above ~2.4 deg/s, the approach as short as the 0.1 N m wheel allows: docs/control.md) is met on the next, ~120 s
+# later, unless its drift has carried it out of reach. docs/results.md, "A moving target".
 base: ../capture/moving_nonideal.yaml
 runs: 100
 seed: 20261223
