@@ -30,7 +30,7 @@ options:
   --force            replace DIR if it is a campaign directory of an earlier sweep
   --quiet            no progress on stderr
   --emit slurm       write a Slurm array job (sweep.sbatch, merge.sbatch, submit.sh) into DIR instead of running
-  --shards N         with --emit slurm: the number of array tasks (default 4)
+  --shards N         with --emit slurm: the number of array tasks (default 4; at most the runs)
 
 exit codes: 0 the campaign completed (whatever its runs' outcomes: see campaign.json), 1 an I/O failure,
             2 bad command line, 3 invalid campaign file (or a run's scenario), 4 output path refused,
@@ -61,6 +61,7 @@ int cmdSweep(int argc, char** argv) {
   ccsim::campaign::SweepOptions o;
   std::string emit;
   long shards_to_emit = 4;
+  bool shards_given = false;
   bool shard_given = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -107,6 +108,7 @@ int cmdSweep(int argc, char** argv) {
     } else if (value("--shards", v)) {
       if (!parseInt(v, shards_to_emit) || shards_to_emit < 1 || shards_to_emit > 100000)
         return usage("--shards needs a number from 1 to 100000", kSweepHelp);
+      shards_given = true;
     } else if (arg == "--resume") {
       o.resume = true;
     } else if (arg == "--force") {
@@ -124,6 +126,8 @@ int cmdSweep(int argc, char** argv) {
   if (o.campaign.empty()) return usage("missing CAMPAIGN", kSweepHelp);
   if (o.only >= 0 && shard_given) return usage("--only and --shard exclude each other", kSweepHelp);
   if (o.resume && o.force) return usage("--resume and --force exclude each other", kSweepHelp);
+  if (shards_given && emit.empty())
+    return usage("--shards goes with --emit slurm (one machine's share is --shard I/N)", kSweepHelp);
   if (!emit.empty()) {
     if (shard_given || o.only >= 0 || o.resume) return usage("--emit slurm takes --shards, not --shard/--only/--resume", kSweepHelp);
     try {

@@ -151,6 +151,24 @@ TEST(Sweep, EmitSlurmQuotesHostilePathsAndRefusesControlCharacters) {
   EXPECT_FALSE(std::filesystem::exists(newline));
 }
 
+// --shards without --emit is a bad command line (it was silently ignored), and an array never has more tasks than
+// the campaign has runs: a campaign of 2 runs emitted with the default 4 shards gets 2, so that no shard is empty
+// and the merge finds every one.
+TEST(Sweep, ShardsGoWithEmitAndNeverOutnumberTheRuns) {
+  TempDir dir;
+  const auto base = writeShortBase(dir);
+  const auto c = writeCampaign(dir, "c.yaml", base.string(), 2);
+  const auto bare = runCcsim("sweep " + q(c) + " --shards 3 --out " + q(dir.path() / "x") + " --quiet");
+  EXPECT_EQ(bare.exit_code, 2) << bare.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "x"));
+  const auto slurm = dir.path() / "slurm";
+  ASSERT_EQ(runCcsim("sweep " + q(c) + " --emit slurm --out " + q(slurm) + " --quiet").exit_code, 0);
+  EXPECT_NE(readFile(slurm / "sweep.sbatch").find("#SBATCH --array=0-1\n"), std::string::npos);
+  const std::string m = readFile(slurm / "merge.sbatch");
+  EXPECT_NE(m.find("/shards/1'"), std::string::npos) << m;
+  EXPECT_EQ(m.find("/shards/2'"), std::string::npos) << m;
+}
+
 // --force replaces a directory an earlier --emit slurm wrote, and nothing else (a folder holding someone's work).
 TEST(Sweep, EmitSlurmForceReplacesOnlyADirectoryItWrote) {
   TempDir dir;

@@ -178,6 +178,8 @@ SweepReport emitSlurm(const SweepOptions& o, int shards) {
     throw CampaignError(CampaignError::Kind::Invalid, "invalid campaign (" + problems(e.messages().size()) + ")",
                         e.messages());
   }
+  // No more array tasks than runs: an empty shard would leave nothing to merge.
+  shards = static_cast<int>(std::min<long>(shards, std::max<long>(1, c.runs)));
   const fs::path final_dir = o.out.empty() ? fs::path("out") / (c.name + "-slurm") : o.out;
   const std::string root = fs::absolute(final_dir).lexically_normal().string();
   std::error_code ec;

@@ -36,8 +36,9 @@ SweepReport sweep(const SweepOptions& o);
 SweepReport sweepMerge(const std::filesystem::path& out, const std::vector<std::filesystem::path>& shards, bool force);
 
 // Writes a Slurm array job for the campaign into `out`: sweep.sbatch (one array task per shard), merge.sbatch and
-// submit.sh (submits both, the merge with --dependency=afterok on the array). The report: the directory, the
-// campaign's runs and the shards.
+// submit.sh (submits both, the merge with --dependency=afterok on the array), in at most as many shards as the
+// campaign has runs (an empty shard would leave nothing to merge). The report: the directory, the campaign's runs and
+// the shards written.
 SweepReport emitSlurm(const SweepOptions& o, int shards);
 
 // A wall time for people: "42s", "3m05s", "1h02m" ("?" when not finite or negative).
