@@ -32,7 +32,8 @@ options:
   --from T0          first frame at run time T0 (s; default 0)
   --to T1            last frame at run time T1 at most (s; default the run's last frame)
   --speed S          S run seconds per second of film (0.25: 4x slow motion, 4 times the frames of the same span);
-                     frames between logged states are interpolated (finer with outputs.log_ticks: true)
+                     frames between logged states are interpolated (finer with outputs.log_ticks: true);
+                     a film has at most 1,000,000 frames
   --force            replace DIR if it is an output directory of ccsim
   --quiet            no messages on stderr but errors
 

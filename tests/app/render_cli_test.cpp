@@ -194,6 +194,24 @@ TEST_F(Render, NeitherRenderNorMontageReplacesItsInput) {
   EXPECT_FALSE(fs::exists(run / "inside"));
 }
 
+// The film's frame count is checked before anything is drawn: --speed 1e-300 asked for 2^63 frames (and wrapped to a
+// negative count, exit 0), 1e-9 for 1.4e10. Both are a bad command line (exit 2) that names the limit, with nothing
+// written; --from far past the run names its time in a few digits.
+TEST_F(Render, AFilmOfMoreFramesThanTheLimitIsRefusedBeforeDrawing) {
+  TempDir out;
+  for (const char* speed : {"1e-300", "1e-9"}) {
+    const auto r = runCcsim("render '" + path("run").string() + "' --quiet --speed " + speed + " --out '" +
+                            (out.path() / "film").string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << speed << r.err;
+    EXPECT_NE(r.err.find("at most 1000000"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out.path() / "film"));
+  }
+  const auto far = runCcsim("render '" + path("run").string() + "' --quiet --from 1e308 --out '" +
+                            (out.path() / "film").string() + "'");
+  EXPECT_EQ(far.exit_code, 2) << far.err;
+  EXPECT_LT(far.err.size(), 200u) << far.err;
+}
+
 TEST_F(Render, ThePublicationThemeIsLight) {
   const auto r = runCcsim("render " + path("run").string() + " --quiet --set render.theme=publication --set "
                           "outputs.video=false --set outputs.plots=false --set outputs.fig8=false --out " + path("pub").string());

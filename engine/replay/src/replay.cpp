@@ -20,6 +20,16 @@ namespace ccsim::sim {
 namespace fs = std::filesystem;
 namespace {
 
+// A re-render writes at most this many frames: 9 h 15 min of film at 30 fps (ccsim render --help).
+constexpr long kMaxFilmFrames = 1000000;
+
+// A number for a message, in at most 6 significant digits ("1e+308", not 309 digits).
+std::string seconds(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 constexpr double kTimeEps_s = 1e-9;
 
 }  // namespace
@@ -116,19 +126,29 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   scenario::Scenario& s = loaded.scenario;
   if (!s.render.enabled) throw ReplayError("render.enabled is false: nothing to film");
 
+  for (const auto& f : run.frames)
+    if (!std::isfinite(f.state.t_s))
+      throw log::LogError(log_path.string() + ": a frame's time is not a finite number (a damaged or foreign log)");
   const double last_t = run.frames.back().state.t_s;
   const double t0 = opt.from_s, t1 = std::min(opt.to_s, last_t);
   if (t0 > t1 + kTimeEps_s)
-    throw ReplayError("--from " + std::to_string(t0) + " s is past " +
-                      (opt.to_s < last_t ? "--to" : "the run's last frame, " + std::to_string(last_t) + " s"));
+    throw ReplayError("--from " + seconds(t0) + " s is past " +
+                      (opt.to_s < last_t ? "--to" : "the run's last frame, " + seconds(last_t) + " s"));
   const double fps = s.render.fps;
   const bool whole = t0 <= kTimeEps_s && t1 >= last_t - kTimeEps_s;
   const bool same_clock = opt.speed == 1 && std::fabs(fps - run.meta.fps) < 1e-12;
   const bool as_run = whole && same_clock;  // the run's frames, one for one
   // Frame times in run seconds: the film runs at fps, `speed` run seconds a film second.
   const double step_s = opt.speed / fps;
-  const long n_out = as_run ? static_cast<long>(run.frames.size())
-                            : static_cast<long>(std::floor((t1 - t0) / step_s + kTimeEps_s)) + 1;
+  // The film's frame count, checked before anything is drawn: a tiny --speed (or a huge render.fps) asks for more
+  // frames than any film needs, and past 2^63 the count would wrap.
+  const double frames_wanted = as_run ? static_cast<double>(run.frames.size())
+                                      : std::floor((t1 - t0) / step_s + kTimeEps_s) + 1;
+  if (!(frames_wanted >= 1) || frames_wanted > kMaxFilmFrames)
+    throw ReplayError("the film would have " + seconds(frames_wanted) + " frames (" + seconds(t1 - t0) +
+                      " s of the run at --speed " + seconds(opt.speed) + ", " + seconds(fps) +
+                      " fps): at most " + std::to_string(kMaxFilmFrames) + "; raise --speed or narrow --from/--to");
+  const long n_out = static_cast<long>(frames_wanted);
   if (!as_run) {
     // Fig. 8 is of the whole run at its own clock; snapshot times are run times, mapped onto the film's frames.
     if (s.outputs.fig8.enabled && !opt.quiet)
