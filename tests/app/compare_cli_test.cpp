@@ -1,6 +1,7 @@
 // ccsim compare and ccsim imgdiff end to end, through the real executable: runs of a real scenario compared
 // with themselves and with copies changed where the answer is known, and every exit code.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <sys/wait.h>
 
@@ -198,6 +199,20 @@ TEST(CompareCli, BadCommandLinesExitTwoAndUnwritableReportsFour) {
   const auto unwritable = runCcsim("compare " + q(a) + " " + q(a) + " --report " + q(dir.path() / "no/such/r.json"));
   EXPECT_EQ(unwritable.exit_code, 4) << unwritable.err;
   EXPECT_NE(unwritable.err.find("cannot write the report"), std::string::npos) << unwritable.err;
+}
+
+// A tolerance file that is a directory was read as an empty file (the defaults), and a FIFO blocked forever: both are
+// named for what they are, exit 3.
+TEST(CompareCli, ATolerancePathThatIsNoRegularFileIsNamed) {
+  TempDir dir;
+  const fs::path a = fakeRun(dir, "a");
+  const fs::path fifo = dir.path() / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const auto& [path, what] : {std::pair{dir.path(), "a directory"}, std::pair{fifo, "a FIFO"}}) {
+    const auto r = runCcsim("compare " + q(a) + " " + q(a) + " --tolerances " + q(path));
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_NE(r.err.find(std::string("it is ") + what), std::string::npos) << r.err;
+  }
 }
 
 // Reports and diff images are never written into, or over, an input: --report REF/summary.json and --diff-dir REF

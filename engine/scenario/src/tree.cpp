@@ -1,5 +1,9 @@
 #include "ccsim/scenario/tree.hpp"
 
+#include <filesystem>
+
+#include "ccsim/scenario/files.hpp"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -270,6 +274,12 @@ Node parseYaml(const std::string& text, const std::string& file) {
 }
 
 Node parseYamlFile(const std::string& path) {
+  // Only a regular file (or a link to one) is read: a directory reads as an empty file, a FIFO blocks forever.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && !std::filesystem::is_regular_file(st))
+    throw ScenarioError({Origin{path, 0, 0}.str() + ": cannot read the file: it is " + describeFile(path, st) +
+                         ", not a regular file"});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError({Origin{path, 0, 0}.str() + ": cannot read the file"});
   // Read at most one byte more than the limit: a huge (or endless) file is refused without reading it all.
