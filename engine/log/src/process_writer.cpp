@@ -39,7 +39,7 @@ class ProcessLogWriter final : public LogWriter {
     status_ = out[0];
     if (rc != 0) {
       pid_ = -1;
-      fail(std::string("cannot start the log writer ") + CCSIM_LOG_WRITER + ": " + std::strerror(rc));
+      throw LogError(std::string("cannot start the log writer ") + CCSIM_LOG_WRITER + ": " + std::strerror(rc));
     }
     wire::putMeta(buffer_, path.string(), meta);
   }
