@@ -31,7 +31,7 @@ ccsim_add_case_test(touch_detection_tests touch_detection_test.cpp)  # the conta
 # `ccsim render` end to end: two 1.5 s runs shared by the tests and their re-renders, one CTest entry, one process.
 add_executable(render_cli_tests render_cli_test.cpp)
 ccsim_warnings(render_cli_tests)
-target_link_libraries(render_cli_tests PRIVATE ccsim_render ccsim_test_support GTest::gtest_main)
+target_link_libraries(render_cli_tests PRIVATE ccsim_render ccsim_test_support PkgConfig::HDF5 GTest::gtest_main)
 target_compile_definitions(render_cli_tests PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}" CCSIM_EXE="$<TARGET_FILE:ccsim>")
 add_dependencies(render_cli_tests ccsim)
 add_test(NAME render_cli COMMAND render_cli_tests)

@@ -2,6 +2,9 @@
 // from a --no-render run's log; a window; slow motion; the refusals.
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <hdf5.h>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -210,6 +213,35 @@ TEST_F(Render, AFilmOfMoreFramesThanTheLimitIsRefusedBeforeDrawing) {
                             (out.path() / "film").string() + "'");
   EXPECT_EQ(far.exit_code, 2) << far.err;
   EXPECT_LT(far.err.size(), 200u) << far.err;
+}
+
+// A log whose joints or wheels attribute disagrees with the scenario stored in it: `render` and `montage` died with
+// SIGSEGV building the scene (joints = 0), or, with the datasets trimmed to match, drew an arm with a link missing.
+// Both refuse it as a damaged log, exit 3, and leave no output (the reader's shape check catches the untrimmed 2 and 3;
+// the check against the scenario catches 0, which has no columns to disagree with).
+TEST_F(Render, ALogWhoseSizesDisagreeWithItsScenarioIsRefused) {
+  for (const auto& [attribute, value] : {std::pair{"joints", 0LL}, std::pair{"joints", 2LL}, std::pair{"wheels", 3LL}}) {
+    TempDir copy;
+    const fs::path run = copy.path() / "run";
+    fs::copy(path("run"), run, fs::copy_options::recursive);
+    const auto log = run / "log.h5";
+    const hid_t f = H5Fopen(log.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t a = H5Aopen(f, attribute, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_LLONG, &value);
+    H5Aclose(a);
+    H5Fclose(f);
+    const auto r = runCcsim("render '" + run.string() + "' --quiet --out '" + (copy.path() / "film").string() + "'");
+    EXPECT_EQ(r.exit_code, 3) << attribute << r.err;
+    if (value == 0) {  // the datasets then have no columns to disagree with: the scenario's arm catches it
+      EXPECT_NE(r.err.find(std::string("its ") + attribute + " attribute is 0"), std::string::npos) << r.err;
+    }
+    const auto m = runCcsim("montage '" + path("run").string() + "' '" + run.string() + "' --quiet --out '" +
+                            (copy.path() / "montage").string() + "'");
+    EXPECT_EQ(m.exit_code, 3) << m.err;
+    EXPECT_FALSE(fs::exists(copy.path() / "film"));
+    EXPECT_FALSE(fs::exists(copy.path() / "montage"));
+  }
 }
 
 TEST_F(Render, ThePublicationThemeIsLight) {

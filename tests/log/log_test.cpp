@@ -241,6 +241,84 @@ TEST(Log, RefusesWhatIsNotACompleteLogItReads) {
   expectRefused(dir.path() / "edited.h5", "hash does not match");
 }
 
+// Rewrites a numeric attribute of the file's root in place (as a crafted log would carry it).
+void setRootAttribute(const std::filesystem::path& p, const char* name, double value) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t a = H5Aopen(f, name, H5P_DEFAULT);
+  ASSERT_GE(a, 0);
+  const hid_t t = H5Aget_type(a);
+  if (H5Tget_class(t) == H5T_FLOAT) {
+    H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+  } else {
+    const long long v = static_cast<long long>(value);
+    H5Awrite(a, H5T_NATIVE_LLONG, &v);
+  }
+  H5Tclose(t);
+  H5Aclose(a);
+  H5Fclose(f);
+}
+
+// Every dataset of group `group` extended to `rows` samples, nothing written into the new rows.
+void extendGroup(const std::filesystem::path& p, const char* group, hsize_t rows) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t g = H5Gopen2(f, group, H5P_DEFAULT);
+  hsize_t n = 0;
+  H5Gget_num_objs(g, &n);
+  for (hsize_t i = 0; i < n; ++i) {
+    char name[256];
+    H5Gget_objname_by_idx(g, i, name, sizeof name);
+    const hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
+    const hid_t sp = H5Dget_space(d);
+    hsize_t dims[2] = {0, 0};
+    const int rank = H5Sget_simple_extent_dims(sp, dims, nullptr);
+    dims[0] = rows;
+    H5Dset_extent(d, dims);
+    (void)rank;
+    H5Sclose(sp);
+    H5Dclose(d);
+  }
+  H5Gclose(g);
+  H5Fclose(f);
+}
+
+// What a crafted log may declare is bounded before it is believed (issue 21): a frame rate of 0, NaN, −30 or inf, a
+// negative or repeated frame index, and frame datasets declaring 2^24 rows with nothing written (a 217 KB file that
+// grew the reader to 5.9 GB) are each refused with what is wrong; 2^30 declared rows are past the documented limit.
+TEST(Log, RefusesWhatACraftedLogDeclaresBeyondWhatItHolds) {
+  test::TempDir dir;
+  const auto good = dir.path() / "good.h5";
+  writeLog(good, makeMeta(false), 30);
+  ASSERT_NO_THROW(readLog(good));
+  int k = 0;
+  for (const double fps : {0.0, std::nan(""), -30.0, HUGE_VAL}) {
+    const auto p = dir.path() / ("fps" + std::to_string(k++) + ".h5");
+    std::filesystem::copy_file(good, p);
+    setRootAttribute(p, "fps", fps);
+    expectRefused(p, "attribute fps is not a frame rate");
+  }
+  {
+    const auto p = dir.path() / "index.h5";
+    std::filesystem::copy_file(good, p);
+    const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t d = H5Dopen2(f, "frames/frame", H5P_DEFAULT);
+    std::vector<long long> index(30);
+    H5Dread(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, index.data());
+    index[3] = -5;
+    H5Dwrite(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, index.data());
+    H5Dclose(d);
+    H5Fclose(f);
+    expectRefused(p, "frames/frame -5 is not an index");
+  }
+  for (const hsize_t rows : {hsize_t{1} << 24, hsize_t{1} << 30}) {
+    const auto p = dir.path() / ("rows" + std::to_string(rows) + ".h5");
+    std::filesystem::copy_file(good, p);
+    extendGroup(p, "frames", rows);
+    expectRefused(p, rows > (hsize_t{1} << 27) ? "more than a log holds" : "but the file stores");
+  }
+}
+
 // The writer in a process of its own (what `ccsim run` uses: the calls streamed through a socket to ccsim-log-writer)
 // writes the same bytes as the direct one.
 TEST(Log, TheWriterProcessWritesTheSameBytes) {

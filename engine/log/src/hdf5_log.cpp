@@ -30,6 +30,14 @@ using detail::StateField;
 // the simulation where big ones were left to close(), which the run waits for (the file 1 % larger).
 constexpr hsize_t kStateChunk = 64;        // samples per chunk of a state dataset
 constexpr hsize_t kTelemetryChunk = 512;   // rows per chunk of a telemetry column
+// The reader's bounds on what a log may declare (docs/outputs.md, "log.h5"): samples per dataset (2^27: a 37 h run
+// logged at every 1 ms tick), the frame rate, the frame index; and the most a stored byte may stand for (deflate's
+// limit is ~1032:1) with a slack for the smallest datasets.
+constexpr hsize_t kMaxSamples = hsize_t{1} << 27;
+constexpr double kMaxFps = 10000;
+constexpr std::int64_t kMaxFrameIndex = 1000000000;
+constexpr double kMaxCompression = 1100;
+constexpr double kStorageSlack_bytes = 65536;
 constexpr unsigned kDeflateLevel = 4;
 
 void quietErrors() {
@@ -345,6 +353,7 @@ class Reader {
     m.source_path = stringAttribute(f, "source_path", "source_path");
     m.controller = stringAttribute(f, "controller", "controller");
     m.fps = doubleAttribute(f, "fps");
+    if (!(m.fps > 0) || m.fps > kMaxFps) fail(path_, "attribute fps is not a frame rate in (0, 10000]");
     m.joints = dimension(f, "joints");
     m.wheels = dimension(f, "wheels");
     m.panel_nodes = dimension(f, "panel_nodes");
@@ -367,6 +376,9 @@ class Reader {
     }
     log.frames.resize(states.size());
     for (std::size_t i = 0; i < states.size(); ++i) {
+      // Frame indices name the snapshots (frame_00042.png): from 0, increasing, below a billion.
+      if (index[i] < 0 || index[i] >= kMaxFrameIndex || (i > 0 && index[i] <= index[i - 1]))
+        fail(path_, "frames/frame " + std::to_string(index[i]) + " is not an index a run writes (from 0, increasing)");
       if (phase[i] < 0 || static_cast<std::size_t>(phase[i]) >= labels.size())
         fail(path_, "frames/phase " + std::to_string(phase[i]) + " has no label");
       log.frames[i] = LoggedFrame{static_cast<long>(index[i]), rows[i], labels[static_cast<std::size_t>(phase[i])],
@@ -482,7 +494,17 @@ class Reader {
     if (expect != nullptr && dims[0] != *expect)
       fail(path_, where + name + " has " + std::to_string(dims[0]) + " samples where the others have " +
                       std::to_string(*expect));
-    if (dims[0] > (hsize_t{1} << 34) / width) fail(path_, where + name + " is too large");
+    // What a dataset declares is bounded before anything is allocated: at most kMaxSamples samples, and no more than
+    // the file stores (unwritten chunks read as fill values; deflate shrinks a sample at most ~1000-fold).
+    if (dims[0] > kMaxSamples)
+      fail(path_, where + name + " declares " + std::to_string(dims[0]) + " samples, more than a log holds (" +
+                      std::to_string(kMaxSamples) + ")");
+    const double declared = static_cast<double>(dims[0]) * static_cast<double>(width) * sizeof(T);
+    const double stored = static_cast<double>(H5Dget_storage_size(d.get()));
+    if (declared > kMaxCompression * stored + kStorageSlack_bytes)
+      fail(path_, where + name + " declares " + std::to_string(dims[0]) + " samples (" +
+                      std::to_string(static_cast<long long>(declared)) + " bytes) but the file stores " +
+                      std::to_string(static_cast<long long>(stored)) + " bytes of it: a damaged or crafted log");
     std::vector<T> out(static_cast<std::size_t>(dims[0]) * width);
     if (!out.empty())
       check(H5Dread(d.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), path_, "read " + where + name);

@@ -63,9 +63,10 @@ MontageResult montageRuns(const MontageOptions& opt) {
     if (!fs::exists(fs::symlink_status(p, ec)))
       throw log::LogError(p.string() + ": no such file (each RUN must be the directory of a run with outputs.log: true)");
     logs.push_back(log::readLog(p));
-    if (logs.back().frames.empty()) throw ReplayError(p.string() + ": the log has no frames");
+    if (logs.back().frames.empty()) throw log::LogError(p.string() + ": the log has no frames");
     scenarios.push_back(scenario::loadScenarioText(logs.back().meta.scenario_text, p.string() + ":/scenario",
                                                    logs.back().meta.source_path, opt.overrides, {.rendering = true}));
+    checkLogMatchesScenario(logs.back(), scenarios.back().scenario, p);
   }
   MontageJob job;
   job.film = scenarios.front().scenario;

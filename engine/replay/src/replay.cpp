@@ -98,6 +98,19 @@ bool replayMayChange(const std::string& key) {
   return true;
 }
 
+void checkLogMatchesScenario(const log::RunLog& run, const scenario::Scenario& s, const fs::path& log_path) {
+  const std::size_t joints = s.system.arm.links.size(), wheels = s.system.wheels.size();
+  const std::size_t nodes = s.system.panel.enabled ? 2 * (static_cast<std::size_t>(s.system.panel.bays) + 1) : 0;
+  auto mismatch = [&](const char* what, std::size_t logged, std::size_t expected) {
+    if (logged != expected)
+      throw log::LogError(log_path.string() + ": its " + what + " attribute is " + std::to_string(logged) +
+                          " where its scenario has " + std::to_string(expected) + ": a damaged or edited log");
+  };
+  mismatch("joints", run.meta.joints, joints);
+  mismatch("wheels", run.meta.wheels, wheels);
+  mismatch("panel_nodes", run.meta.panel_nodes, nodes);
+}
+
 ReplayResult replayRun(const ReplayOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::vector<std::string> refused;
@@ -119,11 +132,12 @@ ReplayResult replayRun(const ReplayOptions& opt) {
     throw log::LogError(log_path.string() + ": no such file (RUN_DIR must be the directory of a run with "
                         "outputs.log: true)");
   const log::RunLog run = log::readLog(log_path);
-  if (run.frames.empty()) throw ReplayError(log_path.string() + ": the log has no frames (a run shorter than a frame)");
+  if (run.frames.empty()) throw log::LogError(log_path.string() + ": the log has no frames (a run shorter than a frame)");
 
   scenario::LoadedScenario loaded = scenario::loadScenarioText(run.meta.scenario_text, log_path.string() + ":/scenario",
                                                                run.meta.source_path, opt.overrides, {.rendering = true});
   scenario::Scenario& s = loaded.scenario;
+  checkLogMatchesScenario(run, s, log_path);
   if (!s.render.enabled) throw ReplayError("render.enabled is false: nothing to film");
 
   for (const auto& f : run.frames)

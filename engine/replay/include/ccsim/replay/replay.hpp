@@ -44,6 +44,11 @@ bool replayMayChange(const std::string& key_path);
 // The key path of a `--set key.path=value`.
 std::string overrideKey(const scenario::Override& o);
 
+// A log's sizes against the scenario stored in it (the arm's joints, the wheels, the panel's nodes): a damaged or
+// crafted log whose attributes disagree would draw a body with a link missing or index past its states. Throws
+// log::LogError naming the file and the first mismatch.
+void checkLogMatchesScenario(const log::RunLog& run, const scenario::Scenario& s, const std::filesystem::path& log_path);
+
 // A logged run on a clock: what a frame at run time t shows (the ticks when logged, else the frames; interpolated
 // between samples; the telemetry rows and the phase a frame at t had). `run` must outlive it.
 class LogTimeline {
