@@ -16,7 +16,7 @@ ccsim_warnings(ccsim_log_writer)
 
 add_library(ccsim_log STATIC src/loader.cpp src/process_writer.cpp src/sha256.cpp)
 target_include_directories(ccsim_log PUBLIC include)
-target_link_libraries(ccsim_log PUBLIC ccsim_plant PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+target_link_libraries(ccsim_log PUBLIC ccsim_plant PRIVATE ccsim_outputs ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(ccsim_log PRIVATE CCSIM_LOG_MODULE="$<TARGET_FILE:ccsim_log_hdf5>"
                                             CCSIM_LOG_WRITER="$<TARGET_FILE:ccsim_log_writer>")
 add_dependencies(ccsim_log ccsim_log_hdf5 ccsim_log_writer)

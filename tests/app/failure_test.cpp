@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -137,6 +138,74 @@ TEST(Failure, SigtermStopsTheRunAndLeavesNothing) { expectInterruptLeavesNothing
 TEST(Failure, SighupStopsTheRunAndLeavesNothing) { expectInterruptLeavesNothing(SIGHUP, 129, false); }
 // Rendering: the render and encoder threads are writing snapshots and video into the staging directory.
 TEST(Failure, SigintStopsARenderedRunAndLeavesNothing) { expectInterruptLeavesNothing(SIGINT, 130, true); }
+
+// The run's log writer (a child process, ccsim-log-writer), found through /proc: the child of `parent` running it.
+pid_t logWriterOf(pid_t parent, double timeout_s) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+  while (Clock::now() < deadline) {
+    for (const auto& e : fs::directory_iterator("/proc")) {
+      const std::string name = e.path().filename().string();
+      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+      std::ifstream stat(e.path() / "stat");
+      std::string line;
+      if (!std::getline(stat, line)) continue;
+      const auto close = line.rfind(')');
+      if (close == std::string::npos || line.find("ccsim-log-writ") == std::string::npos) continue;
+      std::istringstream rest(line.substr(close + 2));
+      char state = 0;
+      long ppid = 0;
+      rest >> state >> ppid;
+      if (ppid == parent) return static_cast<pid_t>(std::stol(name));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return -1;
+}
+
+// A run that logs every tick (a writer that stops reading soon fills the socket).
+std::vector<std::string> loggedRun(const fs::path& out) {
+  auto args = longRun(out, false);
+  for (const char* s : {"outputs.log=true", "outputs.log_ticks=true"}) {
+    args.emplace_back("--set");
+    args.emplace_back(s);
+  }
+  return args;
+}
+
+// A stopped log writer (kill -STOP) held the run in a socket send, deaf to SIGTERM until the writer resumed. Now the
+// signal stops the run at once (exit 143), the writer is killed and nothing is left.
+TEST(Failure, AStoppedLogWriterDoesNotHoldTheRunPastASignal) {
+  TempDir capture, dir;
+  const fs::path out = dir.path() / "out";
+  const Child c = spawn(loggedRun(out), capture.path());
+  ASSERT_GT(c.pid, 0);
+  ASSERT_FALSE(waitForStaging(out, c.pid, 60).empty()) << readFile(c.err);
+  const pid_t writer = logWriterOf(c.pid, 10);
+  ASSERT_GT(writer, 0);
+  ::kill(writer, SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the socket fills
+  const auto sent = Clock::now();
+  ::kill(c.pid, SIGTERM);
+  EXPECT_EQ(waitExit(c.pid, 20), 143) << readFile(c.err);
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - sent).count(), 5.0);
+  ::kill(writer, SIGKILL);  // should it have survived
+  EXPECT_TRUE(fs::is_empty(dir.path())) << "something was left in " << dir.path();
+}
+
+// A writer that dies (kill -9) fails the run when it happens, not at the end: exit 1 naming the writer, nothing left.
+TEST(Failure, ALogWriterThatDiesFailsTheRunAtOnce) {
+  TempDir capture, dir;
+  const fs::path out = dir.path() / "out";
+  const Child c = spawn(loggedRun(out), capture.path());
+  ASSERT_GT(c.pid, 0);
+  ASSERT_FALSE(waitForStaging(out, c.pid, 60).empty()) << readFile(c.err);
+  const pid_t writer = logWriterOf(c.pid, 10);
+  ASSERT_GT(writer, 0);
+  ::kill(writer, SIGKILL);
+  EXPECT_EQ(waitExit(c.pid, 20), 1) << readFile(c.err);
+  EXPECT_NE(readFile(c.err).find("log writer"), std::string::npos) << readFile(c.err);
+  EXPECT_TRUE(fs::is_empty(dir.path())) << "something was left in " << dir.path();
+}
 
 // SIGKILL cannot be caught: the staging directory stays, and the next run into the same --out removes it (and
 // any other of a dead process), but not those of live processes.

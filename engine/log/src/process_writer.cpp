@@ -1,5 +1,7 @@
 // The run's side of a log written by another process (openLogWriterProcess, run_log.hpp; writer_main.cpp).
 #include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -7,7 +9,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
+#include "ccsim/outputs/output_dir.hpp"
 #include "wire.hpp"
 
 extern char** environ;
@@ -18,7 +22,7 @@ namespace {
 class ProcessLogWriter final : public LogWriter {
  public:
   ProcessLogWriter(const std::filesystem::path& path, const LogMeta& meta)
-      : fields_(detail::stateFields(detail::Dims{meta.joints, meta.wheels, meta.panel_nodes})) {
+      : fields_(detail::stateFields(detail::Dims{meta.joints, meta.wheels, meta.panel_nodes})), path_(path) {
     int sock[2], out[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sock) != 0) fail("cannot create the log's socket");
     if (pipe2(out, O_CLOEXEC) != 0) {
@@ -45,7 +49,9 @@ class ProcessLogWriter final : public LogWriter {
   }
 
   ~ProcessLogWriter() override {
-    // Without close(): the writer sees the end of its input and leaves the file incomplete (the run failed).
+    // Without close() the run failed or was interrupted, and its staging directory goes with the file: the writer is
+    // killed rather than waited for (a stopped or stalled writer would hold the run's exit forever).
+    if (pid_ > 0) ::kill(pid_, SIGKILL);
     if (sock_ >= 0) ::close(sock_);
     if (status_ >= 0) ::close(status_);
     reap();
@@ -73,6 +79,7 @@ class ProcessLogWriter final : public LogWriter {
   void close() override {
     buffer_ += wire::kClose;
     send();
+    if (broken_ && sim::interruptSignal() != 0) return;  // abandoned: the run's next check throws Interrupted
     ::shutdown(sock_, SHUT_WR);
     std::string message;
     char chunk[4096];
@@ -84,10 +91,12 @@ class ProcessLogWriter final : public LogWriter {
     }
     const int status = reap();
     if (!message.empty()) throw LogError(message);
-    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
-      throw LogError(std::string("the log writer ") + CCSIM_LOG_WRITER + " failed (" +
-                     (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
-                                          : "exit " + std::to_string(WEXITSTATUS(status))) + ")");
+    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throw LogError(failure(status));
+    // A writer that says it succeeded has written the file: one that exits 0 without it is a failure too.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path_, ec))
+      throw LogError(std::string("the log writer ") + CCSIM_LOG_WRITER + " exited 0 without writing " +
+                     path_.string());
   }
 
  private:
@@ -98,20 +107,51 @@ class ProcessLogWriter final : public LogWriter {
   void maybeSend() {
     if (buffer_.size() >= kSendAt) send();
   }
-  // Sends what is buffered. A writer that has stopped reading (it failed) is not an error here: close() reports its
-  // message.
+  // Sends what is buffered, never blocking past an interruption: while the writer does not read (stalled, stopped),
+  // the socket is polled and the run's interrupt flag checked, and once a signal came the log is abandoned so the
+  // run can stop at its next check (its staging directory goes, and the destructor kills the writer). A writer that
+  // has gone or stopped reading fails the run now, with what it said.
   void send() {
     std::size_t at = 0;
     while (at < buffer_.size() && !broken_) {
-      const ssize_t sent = ::send(sock_, buffer_.data() + at, buffer_.size() - at, MSG_NOSIGNAL);
-      if (sent < 0 && errno == EINTR) continue;
-      if (sent < 0) {
-        broken_ = true;
-        break;
+      const ssize_t sent = ::send(sock_, buffer_.data() + at, buffer_.size() - at, MSG_NOSIGNAL | MSG_DONTWAIT);
+      if (sent >= 0) {
+        at += static_cast<std::size_t>(sent);
+        continue;
       }
-      at += static_cast<std::size_t>(sent);
+      if (errno == EINTR) continue;
+      if (errno == EAGAIN || errno == EWOULDBLOCK) {
+        if (sim::interruptSignal() != 0) {
+          broken_ = true;
+          break;
+        }
+        pollfd p{sock_, POLLOUT, 0};
+        ::poll(&p, 1, 100);
+        continue;
+      }
+      broken_ = true;
+      writerGone();
     }
     buffer_.clear();
+  }
+  // The writer stopped reading: its message (it failed), or how it ended.
+  [[noreturn]] void writerGone() {
+    std::string message;
+    char chunk[4096];
+    for (;;) {
+      const ssize_t got = ::read(status_, chunk, sizeof chunk);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) break;
+      message.append(chunk, static_cast<std::size_t>(got));
+    }
+    const int status = reap();
+    throw LogError(!message.empty() ? message : failure(status));
+  }
+  static std::string failure(int status) {
+    return std::string("the log writer ") + CCSIM_LOG_WRITER + " failed (" +
+           (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                                : "exit " + std::to_string(WEXITSTATUS(status))) +
+           ")";
   }
   int reap() {
     int status = 0;
@@ -124,6 +164,7 @@ class ProcessLogWriter final : public LogWriter {
   }
 
   std::vector<detail::StateField> fields_;
+  std::filesystem::path path_;
   std::string buffer_;
   std::vector<double> scratch_;
   pid_t pid_ = -1;
