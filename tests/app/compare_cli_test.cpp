@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <cstdint>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -231,6 +233,40 @@ TEST(CompareCli, ReportsAndDiffImagesNeverGoIntoAnInput) {
   EXPECT_FALSE(fs::exists(b / "r.json"));
   EXPECT_FALSE(fs::exists(b / "diffs"));
   EXPECT_EQ(runCcsim("compare " + q(a) + " " + q(b) + " --report " + q(dir.path() / "r.json")).exit_code, 0);
+}
+
+namespace {
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t c = 0xffffffffu;
+  for (const unsigned char b : bytes) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xffffffffu;
+}
+std::string be32(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+std::string chunk(const std::string& type, const std::string& data) {
+  return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+}
+}  // namespace
+
+// A 71-byte PNG (and a sibling of another declared size) whose header declares 30000 x 30000 pixels (3.6 GB decoded) is refused from its header, at once, as
+// an unreadable input (exit 3), instead of being decoded.
+TEST(Imgdiff, APngDeclaringMorePixelsThanTheLimitIsRefusedFromItsHeader) {
+  TempDir dir;
+  const std::string ihdr = be32(30000) + be32(30000) + std::string("\x08\x06\x00\x00\x00", 5);
+  const std::string idat = chunk("IDAT", std::string("\x78\x9c", 2));
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + idat + chunk("IEND", "");
+  const auto bomb = dir.write("bomb.png", png);
+  const std::string ihdr2 = be32(30000) + be32(29999) + std::string("\x08\x06\x00\x00\x00", 5);
+  const auto other = dir.write("other.png", std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr2) + idat + chunk("IEND", ""));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = runCcsim("imgdiff " + q(bomb) + " " + q(other));  // byte-identical files pass unread
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("declares 30000 x 30000 pixels"), std::string::npos) << r.err;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
 TEST(Imgdiff, OnePixelIsWithinTheGoldenMetricAndABlockFailsWithDiffImages) {

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -90,11 +91,21 @@ void writePng(const std::string& path, const Image& image, int zlib_level) {
   }
 }
 
+// The most pixels a PNG may declare to be read (1 GiB decoded as RGBA): far beyond any frame or figure ccsim writes.
+constexpr std::uint64_t kMaxPngPixels = std::uint64_t{16384} * 16384;
+
 Image readPng(const std::string& path) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
   if (png_image_begin_read_from_file(&png, path.c_str()) == 0) {
     throw OutputError("cannot read PNG " + path + ": " + png.message);
+  }
+  // The header's size, before anything is allocated: a 69-byte file may declare 30000 x 30000 pixels (3.6 GB decoded).
+  if (static_cast<double>(png.width) * static_cast<double>(png.height) > static_cast<double>(kMaxPngPixels)) {
+    png_image_free(&png);
+    throw OutputError("cannot read PNG " + path + ": it declares " + std::to_string(png.width) + " x " +
+                      std::to_string(png.height) + " pixels, more than " + std::to_string(kMaxPngPixels) +
+                      " (16384 x 16384)");
   }
   png.format = PNG_FORMAT_RGBA;
   Image image;
