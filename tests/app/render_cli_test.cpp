@@ -244,6 +244,19 @@ TEST_F(Render, ALogWhoseSizesDisagreeWithItsScenarioIsRefused) {
   }
 }
 
+// The default output is named after the run directory as resolved, beside it: `cd RUN && ccsim render .` wrote
+// RUN/.-render inside the run.
+TEST_F(Render, TheDefaultOutputIsBesideTheRunWhateverItIsCalled) {
+  TempDir copy;
+  const fs::path run = copy.path() / "myrun";
+  fs::copy(path("run"), run, fs::copy_options::recursive);
+  const auto r = runCcsim("render . --quiet --set outputs.video=false --set outputs.snapshot_every_frames=0", "cd '" +
+                          run.string() + "' &&");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(copy.path() / "myrun-render" / "summary.json"));
+  EXPECT_FALSE(fs::exists(run / ".-render"));
+}
+
 TEST_F(Render, ThePublicationThemeIsLight) {
   const auto r = runCcsim("render " + path("run").string() + " --quiet --set render.theme=publication --set "
                           "outputs.video=false --set outputs.plots=false --set outputs.fig8=false --out " + path("pub").string());

@@ -180,7 +180,11 @@ ReplayResult replayRun(const ReplayOptions& opt) {
 
   fs::path out_dir = opt.out_dir;
   if (out_dir.empty()) {
-    fs::path base = opt.run_dir.lexically_normal();
+    // Beside the run, named after it as resolved: `render .` inside RUN writes RUN-render beside RUN (not RUN/.-render),
+    // `render ..` the parent's name with -render beside it.
+    std::error_code rec;
+    fs::path base = fs::weakly_canonical(fs::absolute(opt.run_dir), rec);
+    if (rec) base = fs::absolute(opt.run_dir).lexically_normal();
     if (base.filename().empty()) base = base.parent_path();
     out_dir = base.parent_path() / (base.filename().string() + "-render");
   }
