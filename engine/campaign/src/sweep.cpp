@@ -94,10 +94,26 @@ SweepReport sweep(const SweepOptions& o) {
     for (long k = o.shard; k < c.runs; k += o.shards) selected.push_back(k);
     if (o.shards > 1) selection = "shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards);
   }
-  // Every run's scenario, checked before anything starts.
+  // Every run's scenario, checked before anything starts. Only the drawn values are kept (a run's scenario text is
+  // made again when it starts: the draws are deterministic), so memory stays bounded for a large campaign; a long
+  // check says what it is doing.
   std::map<long, RunInputs> inputs;
   try {
-    for (const long k : selected) inputs[k] = runInputs(c, k);
+    const bool tty = ::isatty(STDERR_FILENO) != 0;
+    auto last = Clock::now();
+    std::size_t checked = 0;
+    for (const long k : selected) {
+      RunInputs in = runInputs(c, k);
+      std::string().swap(in.yaml);  // its memory too (assigning an empty string keeps the capacity)
+      inputs[k] = std::move(in);
+      ++checked;
+      if (!o.quiet && Clock::now() - last > std::chrono::seconds(2)) {
+        last = Clock::now();
+        std::fprintf(stderr, "%ssweep: checking the runs' scenarios: %zu/%zu%s", tty ? "\r" : "", checked,
+                     selected.size(), tty ? "   " : "\n");
+        std::fflush(stderr);
+      }
+    }
   } catch (const scenario::ScenarioError& e) {
     throw CampaignError(CampaignError::Kind::Invalid,
                         "invalid campaign: a run's scenario is invalid (" + problems(e.messages().size()) + ")",
@@ -196,7 +212,7 @@ SweepReport sweep(const SweepOptions& o) {
         const fs::path rd = runDir(dir, k);
         fs::remove_all(rd, ec);
         fs::create_directories(rd);
-        writeFileAtomic(runScenarioPath(c, dir, k), inputs[k].yaml);
+        writeFileAtomic(runScenarioPath(c, dir, k), runInputs(c, k).yaml);
         pool.start(k, {o.exe, "run", runScenarioPath(c, dir, k).string(), "--out", (rd / "sim").string(), "--no-render",
                        "--quiet"},
                    rd / "log.txt");
