@@ -10,7 +10,7 @@
 
 namespace {
 
-constexpr const char* kSweepHelp = R"(usage: ccsim sweep CAMPAIGN.yaml [--out DIR] [--jobs N] [--shard I/N] [--only K] [--resume] [--force] [--quiet]
+constexpr const char* kSweepHelp = R"(usage: ccsim sweep CAMPAIGN.yaml [--out DIR] [--jobs N] [--shard I/N] [--only K] [--resume] [--force] [--quiet] [--check]
        ccsim sweep CAMPAIGN.yaml --emit slurm [--shards N] [--jobs N] [--out DIR] [--force]
 
 Runs a Monte-Carlo campaign: the base scenario with its dispersed keys drawn for each run k from (campaign seed, k),
@@ -29,6 +29,8 @@ options:
   --resume           continue the interrupted (or complete) campaign in DIR: recorded runs are kept
   --force            replace DIR if it is a campaign directory of an earlier sweep
   --quiet            no progress on stderr
+  --check            check the campaign file and every selected run's scenario, run nothing, write nothing
+                     (exit 0 valid, 3 not; `ccsim validate CAMPAIGN.yaml` does the same)
   --emit slurm       write a Slurm array job (sweep.sbatch, merge.sbatch, submit.sh) into DIR instead of running
   --shards N         with --emit slurm: the number of array tasks (default 4; at most the runs)
 
@@ -109,6 +111,8 @@ int cmdSweep(int argc, char** argv) {
       if (!parseInt(v, shards_to_emit) || shards_to_emit < 1 || shards_to_emit > 100000)
         return usage("--shards needs a number from 1 to 100000", kSweepHelp);
       shards_given = true;
+    } else if (arg == "--check") {
+      o.check_only = true;
     } else if (arg == "--resume") {
       o.resume = true;
     } else if (arg == "--force") {
@@ -126,6 +130,8 @@ int cmdSweep(int argc, char** argv) {
   if (o.campaign.empty()) return usage("missing CAMPAIGN", kSweepHelp);
   if (o.only >= 0 && shard_given) return usage("--only and --shard exclude each other", kSweepHelp);
   if (o.resume && o.force) return usage("--resume and --force exclude each other", kSweepHelp);
+  if (o.check_only && (o.resume || o.force || !emit.empty()))
+    return usage("--check runs nothing: it takes no --resume, --force or --emit", kSweepHelp);
   if (shards_given && emit.empty())
     return usage("--shards goes with --emit slurm (one machine's share is --shard I/N)", kSweepHelp);
   if (!emit.empty()) {
@@ -142,6 +148,10 @@ int cmdSweep(int argc, char** argv) {
   }
   try {
     const auto r = ccsim::campaign::sweep(o);
+    if (o.check_only) {
+      std::printf("%s: valid campaign (%zu run%s checked)\n", o.campaign.c_str(), r.runs, r.runs == 1 ? "" : "s");
+      return kOk;
+    }
     if (!o.quiet)
       std::fprintf(stderr, "ccsim: %zu runs, %ld passed (%.1f %%, Wilson 95 %% [%.1f, %.1f] %%) in %s; wrote %s\n", r.runs,
                    r.passed, r.runs == 0 ? 0.0 : 100.0 * static_cast<double>(r.passed) / static_cast<double>(r.runs),

@@ -10,6 +10,7 @@
 
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/scenario/schema.hpp"
+#include "ccsim/campaign/sweep.hpp"
 #include "ccsim/inspect/inspect.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/sim/runner.hpp"
@@ -73,6 +74,8 @@ constexpr const char* kValidateHelp = R"(usage: ccsim validate SCENARIO [--set k
 
 Composes SCENARIO (extends, overrides), checks every key and prints every problem as
 file:line:col: key.path: what is wrong. Exit code 0 if valid, 3 if not. Creates nothing.
+A campaign file (base, runs, dispersions...) is checked as `ccsim sweep CAMPAIGN --check` does: the file and every
+run's scenario.
 )";
 
 constexpr const char* kInspectHelp = R"(usage: ccsim inspect SCENARIO --state STATE.json [--set key.path=value]...
@@ -163,6 +166,20 @@ int parse(int argc, char** argv, int first, bool allow_run_options, const char* 
 int cmdValidate(int argc, char** argv) {
   Args a;
   if (int rc = parse(argc, argv, 2, false, kValidateHelp, a); rc >= 0) return rc;
+  if (ccsim::campaign::looksLikeCampaign(a.scenario)) {  // a campaign file: checked as `sweep --check` does
+    if (!a.overrides.empty()) return usage("--set applies to a scenario, not to a campaign file", kValidateHelp);
+    ccsim::campaign::SweepOptions o;
+    o.campaign = a.scenario;
+    o.check_only = true;
+    o.quiet = true;
+    try {
+      const auto r = ccsim::campaign::sweep(o);
+      std::printf("%s: valid campaign (%zu run%s checked)\n", a.scenario.c_str(), r.runs, r.runs == 1 ? "" : "s");
+    } catch (...) {
+      return failure(std::current_exception(), true);
+    }
+    return kOk;
+  }
   try {
     ccsim::scenario::loadScenario(a.scenario, a.overrides);
   } catch (const ccsim::scenario::ScenarioError& e) {

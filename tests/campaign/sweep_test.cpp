@@ -169,6 +169,32 @@ TEST(Sweep, ShardsGoWithEmitAndNeverOutnumberTheRuns) {
   EXPECT_EQ(m.find("/shards/2'"), std::string::npos) << m;
 }
 
+// A campaign is checked without running it: `sweep --check` and `ccsim validate CAMPAIGN.yaml` (which reported
+// "base: unknown key") check the file and every run's scenario, print "valid campaign (N runs checked)", write nothing,
+// and exit 3 naming the problem of a bad one.
+TEST(Sweep, ACampaignIsCheckedWithoutRunningIt) {
+  TempDir dir;
+  const auto base = writeShortBase(dir);
+  const auto c = writeCampaign(dir, "c.yaml", base.string(), 5);
+  for (const std::string& cmd : {"sweep " + q(c) + " --check", "validate " + q(c)}) {
+    const auto r = runCcsim(cmd);
+    EXPECT_EQ(r.exit_code, 0) << cmd << r.err;
+    EXPECT_NE(r.out.find("valid campaign (5 runs checked)"), std::string::npos) << r.out;
+  }
+  EXPECT_FALSE(fs::exists("out/c"));
+  const auto bad = dir.write("bad.yaml", "base: " + base.string() +
+                                             "\nruns: 2\ndispersions:\n  system.base.mass_kg: {uniform: {min: -5, max: 1}}\n");
+  for (const std::string& cmd : {"sweep " + q(bad) + " --check", "validate " + q(bad)}) {
+    const auto r = runCcsim(cmd);
+    EXPECT_EQ(r.exit_code, 3) << cmd;
+    EXPECT_NE(r.err.find("dispersions.system.base.mass_kg"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(runCcsim("sweep " + q(c) + " --check --force").exit_code, 2);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
+  EXPECT_EQ(entries, 3);  // short.yaml, c.yaml, bad.yaml: nothing written
+}
+
 // --force replaces a directory an earlier --emit slurm wrote, and nothing else (a folder holding someone's work).
 TEST(Sweep, EmitSlurmForceReplacesOnlyADirectoryItWrote) {
   TempDir dir;

@@ -68,6 +68,15 @@ std::string stateJson(const Campaign& c, const std::string& selection, bool comp
 
 }  // namespace
 
+bool looksLikeCampaign(const std::string& path) {
+  try {
+    const scenario::Node root = scenario::parseYamlFile(path);
+    return root.isMap() && root.find("base") != nullptr && root.find("runs") != nullptr && root.find("system") == nullptr;
+  } catch (const std::exception&) {
+    return false;  // not readable as YAML: the scenario reader says why
+  }
+}
+
 bool isCampaignDir(const fs::path& dir) {
   std::error_code ec;
   return fs::symlink_status(dir, ec).type() == fs::file_type::directory &&
@@ -118,6 +127,11 @@ SweepReport sweep(const SweepOptions& o) {
     throw CampaignError(CampaignError::Kind::Invalid,
                         "invalid campaign: a run's scenario is invalid (" + problems(e.messages().size()) + ")",
                         e.messages());
+  }
+  if (o.check_only) {  // --check: nothing is written
+    SweepReport report;
+    report.runs = selected.size();
+    return report;
   }
   fs::path final_dir = o.out;
   if (final_dir.empty()) {

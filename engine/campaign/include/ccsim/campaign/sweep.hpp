@@ -19,6 +19,7 @@ struct SweepOptions {
   int shard = 0, shards = 1;        // run only k with k % shards == shard
   long only = -1;                   // run only this run
   bool resume = false, force = false, quiet = false;
+  bool check_only = false;          // --check: the campaign and every selected run's scenario checked, nothing written
   std::string exe = "/proc/self/exe";  // the ccsim executable the runs use
 };
 // What a completed sweep or merge wrote.
@@ -40,6 +41,9 @@ SweepReport sweepMerge(const std::filesystem::path& out, const std::vector<std::
 // campaign has runs (an empty shard would leave nothing to merge). The report: the directory, the campaign's runs and
 // the shards written.
 SweepReport emitSlurm(const SweepOptions& o, int shards);
+
+// A campaign file's shape (a map with `base` and `runs` and no `system`): what `ccsim validate` checks as a campaign.
+bool looksLikeCampaign(const std::string& path);
 
 // A wall time for people: "42s", "3m05s", "1h02m" ("?" when not finite or negative).
 std::string formatDuration(double s);
