@@ -39,7 +39,8 @@ exit codes: 0 the campaign completed (whatever its runs' outcomes: see campaign.
             130 / 143 / 129 interrupted (DIR is left resumable with --resume)
 )";
 
-constexpr const char* kMergeHelp = R"(usage: ccsim sweep-merge OUT DIR... [--force] [--quiet]
+constexpr const char* kMergeHelp = R"(usage: ccsim sweep-merge --out OUT DIR... [--force] [--quiet]
+       ccsim sweep-merge OUT DIR... [--force] [--quiet]
 
 Merges the shard directories DIR... (complete `ccsim sweep --shard I/N` outputs of one campaign that together hold
 every run once) into OUT: results.csv and campaign.json as one `ccsim sweep` of the whole campaign writes them
@@ -164,27 +165,37 @@ int cmdSweep(int argc, char** argv) {
 }
 
 int cmdSweepMerge(int argc, char** argv) {
-  std::vector<std::filesystem::path> dirs;
+  std::vector<std::filesystem::path> positional;
   std::filesystem::path out;
-  bool force = false, quiet = false;
+  bool force = false, quiet = false, out_given = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
       std::fputs(kMergeHelp, stdout);
       return kOk;
+    } else if (arg == "--out" || arg.rfind("--out=", 0) == 0) {
+      const std::string v = arg == "--out" ? (i + 1 < argc ? argv[++i] : "") : arg.substr(6);
+      if (v.empty()) return usage("--out needs a directory", kMergeHelp);
+      if (out_given) return usage("--out given twice", kMergeHelp);
+      out = v;
+      out_given = true;
     } else if (arg == "--force") {
       force = true;
     } else if (arg == "--quiet") {
       quiet = true;
     } else if (!arg.empty() && arg[0] == '-') {
       return usage("unknown option '" + arg + "'", kMergeHelp);
-    } else if (out.empty()) {
-      out = arg;
     } else {
-      dirs.push_back(arg);
+      positional.push_back(arg);
     }
   }
-  if (out.empty()) return usage("missing OUT", kMergeHelp);
+  // `--out OUT DIR...`, as every other command writes, or the positional `OUT DIR...`.
+  std::vector<std::filesystem::path> dirs = positional;
+  if (!out_given) {
+    if (positional.empty()) return usage("missing OUT", kMergeHelp);
+    out = positional.front();
+    dirs.erase(dirs.begin());
+  }
   if (dirs.empty()) return usage("missing the shard directories", kMergeHelp);
   try {
     const auto r = ccsim::campaign::sweepMerge(out, dirs, force);

@@ -233,6 +233,20 @@ TEST(Sweep, ResumeAndMergeRefuseAChangedBaseScenario) {
   EXPECT_EQ(runCcsim("sweep " + q(c) + " --shard 1/2 --out " + q(s1) + " --resume --quiet").exit_code, 0);
 }
 
+// sweep-merge takes --out as every other command does (the positional OUT still works): both give the same merge.
+TEST(Sweep, MergeTakesOutAsAnOption) {
+  TempDir dir;
+  const auto base = writeShortBase(dir);
+  const auto c = writeCampaign(dir, "c.yaml", base.string(), 2);
+  const auto s0 = dir.path() / "s0", s1 = dir.path() / "s1";
+  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 0/2 --out " + q(s0) + " --quiet").exit_code, 0);
+  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 1/2 --out " + q(s1) + " --quiet").exit_code, 0);
+  ASSERT_EQ(runCcsim("sweep-merge --out " + q(dir.path() / "a") + " " + q(s0) + " " + q(s1) + " --quiet").exit_code, 0);
+  ASSERT_EQ(runCcsim("sweep-merge " + q(dir.path() / "b") + " " + q(s0) + " " + q(s1) + " --quiet").exit_code, 0);
+  EXPECT_EQ(csvWithoutTiming(dir.path() / "a" / "results.csv"), csvWithoutTiming(dir.path() / "b" / "results.csv"));
+  EXPECT_EQ(runCcsim("sweep-merge --out " + q(dir.path() / "c") + " --quiet").exit_code, 2);  // no shard
+}
+
 // sweep-merge never takes one of its shards as OUT (with --force it would replace it), and a sweep never replaces
 // the directory that holds its own campaign file: exit 4, the inputs untouched.
 TEST(Sweep, NeitherTheMergeNorASweepReplacesItsInput) {
