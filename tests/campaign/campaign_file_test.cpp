@@ -113,6 +113,7 @@ dispersions:
   simulation.seed: {uniform: {min: 1, max: 2}}
   controller.joint_pd.damping_ratio: per_run
   system.arm.links.0.mass_kg: {normal: {mean: 1, std: 1, truncate: [100, 200]}}
+  system.base.mass_kg: {normal: {mean: 20, std: 1e-300}}
 criteria: ["capture.grasp == true"]
 )");
   EXPECT_TRUE(has(msgs, "c.yaml:4:3: dispersions.system.target.mass_kg: the draws reach [-1, 2], outside the key's range"))
@@ -122,7 +123,10 @@ criteria: ["capture.grasp == true"]
       << dump(msgs);
   EXPECT_TRUE(has(msgs, "per_run draws an integer seed")) << dump(msgs);
   EXPECT_TRUE(has(msgs, "keeps only")) << dump(msgs);
-  EXPECT_TRUE(has(msgs, "c.yaml:9:12: criteria.0: unknown summary.json key 'capture.grasp'")) << dump(msgs);
+  // An untruncated normal reaches the whole line: said as -inf and inf (it read "[null, null]").
+  EXPECT_TRUE(has(msgs, "dispersions.system.base.mass_kg: the draws reach [-inf, inf], outside the key's range"))
+      << dump(msgs);
+  EXPECT_TRUE(has(msgs, "c.yaml:10:12: criteria.0: unknown summary.json key 'capture.grasp'")) << dump(msgs);
 }
 
 TEST(CampaignFile, BadBaseIsRefused) {

@@ -9,6 +9,12 @@
 
 namespace ccsim::campaign::detail {
 using scenario::Node;
+
+namespace {
+// A bound of a draw's support for a message: an untruncated normal reaches "-inf" and "inf" (formatNumber writes
+// JSON's "null" for them).
+std::string bound(double v) { return std::isinf(v) ? (v < 0 ? "-inf" : "inf") : formatNumber(v); }
+}  // namespace
 using scenario::Origin;
 
 // parent.name, a finite number (false, with the problem recorded, otherwise).
@@ -201,7 +207,7 @@ void CampaignReader::dispersion(Campaign& c, const std::string& key, const Node&
   }
   const auto& r = info.field->range;
   if (!inRange(r, lo) || !inRange(r, hi))
-    fail(where, kp, "the draws reach [" + formatNumber(lo) + ", " + formatNumber(hi) + "], outside the key's range (" +
+    fail(where, kp, "the draws reach [" + bound(lo) + ", " + bound(hi) + "], outside the key's range (" +
                         rangeText(r) + ")" + (d.dist.kind == Distribution::Kind::Normal ? ": truncate the normal" : ""));
   c.dispersions.push_back(d);
 }
