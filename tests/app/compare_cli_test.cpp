@@ -217,6 +217,22 @@ TEST(CompareCli, ATolerancePathThatIsNoRegularFileIsNamed) {
   }
 }
 
+// A telemetry.csv of NUL bytes (a sparse file) was reported FAIL "0 columns" (exit 1) after gigabytes of memory, and
+// a 1 GiB one took 5 GB: one holding a NUL byte is unreadable (exit 3) as soon as it is seen, and one over the 1 GiB
+// bound is refused from its size (the file is sparse here: nothing is written to the disk).
+TEST(CompareCli, ATelemetryOfNulBytesOrOverTheBoundIsUnreadable) {
+  TempDir dir;
+  const fs::path a = fakeRun(dir, "a"), nul = fakeRun(dir, "nul"), big = fakeRun(dir, "big");
+  fs::resize_file(nul / "telemetry.csv", 1 << 20);
+  fs::resize_file(big / "telemetry.csv", (std::uintmax_t{1} << 30) + 1);
+  const auto r1 = runCcsim("compare " + q(a) + " " + q(nul));
+  EXPECT_EQ(r1.exit_code, 3) << r1.err;
+  EXPECT_NE(r1.err.find("holds NUL bytes"), std::string::npos) << r1.err;
+  const auto r2 = runCcsim("compare " + q(a) + " " + q(big));
+  EXPECT_EQ(r2.exit_code, 3) << r2.err;
+  EXPECT_NE(r2.err.find("more than the 1 GiB"), std::string::npos) << r2.err;
+}
+
 // Reports and diff images are never written into, or over, an input: --report REF/summary.json and --diff-dir REF
 // (or a directory inside NEW, or one holding REF) exit 4 and leave the runs as they were.
 TEST(CompareCli, ReportsAndDiffImagesNeverGoIntoAnInput) {

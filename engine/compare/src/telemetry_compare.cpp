@@ -2,6 +2,8 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <filesystem>
+#include <cstring>
 #include <sstream>
 
 #include "ccsim/compare/telemetry.hpp"
@@ -125,13 +127,31 @@ Table parseTelemetry(const std::string& text, const std::string& file) {
   return t;
 }
 
+// A telemetry.csv is read whole, so its size is bounded (docs/compare.md): 1 GiB, three times a 300 s run logged at
+// every 1 ms tick. It is text: a NUL byte (a sparse or binary file) makes it unreadable, not a table of 0 columns.
+constexpr std::uintmax_t kMaxTelemetryBytes = std::uintmax_t{1} << 30;
+
 Table readTelemetry(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxTelemetryBytes)
+    throw UnreadableError(path + ": " + std::to_string(size) + " bytes, more than the 1 GiB a telemetry.csv may be");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UnreadableError(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  if (!ec) text.reserve(static_cast<std::size_t>(size));
+  char chunk[1 << 16];
+  while (in) {
+    in.read(chunk, sizeof chunk);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (std::memchr(chunk, '\0', got) != nullptr)
+      throw UnreadableError(path + ": holds NUL bytes: not a text file (a telemetry.csv is CSV text)");
+    text.append(chunk, got);
+    if (text.size() > kMaxTelemetryBytes)
+      throw UnreadableError(path + ": more than the 1 GiB a telemetry.csv may be");
+  }
   if (in.bad()) throw UnreadableError(path + ": read error");
-  return parseTelemetry(text.str(), path);
+  return parseTelemetry(text, path);
 }
 
 FileResult compareTelemetry(const Table& ref, const Table& actual, const NumericTolerances& tol,
