@@ -3,9 +3,11 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "ccsim/log/run_log.hpp"
 #include "ccsim/scenario/scenario.hpp"
@@ -55,6 +57,7 @@ options:
   --layout CxR       tiles: columns x rows (default 2x1 for two runs, 3x1 for three, 2x2 for four, 3x2 beyond), or
                      overlay: one picture, the first run as it is and the others' bodies and paths ghosted over it
   --labels A,B,...   the runs' names on their tiles and in the legends (default: each run directory's name)
+  --label NAME       one run's name (repeatable, in the runs' order; a name may hold commas)
   --out DIR          output directory
   --set K=V          a render.* or outputs.* key of the film (render.width/height are the whole film's size)
   --force            replace DIR if it is an output directory of ccsim
@@ -82,6 +85,42 @@ int renderFailure(const std::exception_ptr& error, bool quiet) {
   } catch (...) {
     return failure(std::current_exception(), quiet);
   }
+}
+
+// UTF-8 as RFC 3629 has it (no overlong forms, no surrogates, nothing past U+10FFFF): labels go into summary.json.
+bool validUtf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t n = 0;
+    std::uint32_t cp = 0;
+    if ((c & 0xe0) == 0xc0) {
+      n = 1;
+      cp = c & 0x1fu;
+    } else if ((c & 0xf0) == 0xe0) {
+      n = 2;
+      cp = c & 0x0fu;
+    } else if ((c & 0xf8) == 0xf0) {
+      n = 3;
+      cp = c & 0x07u;
+    } else {
+      return false;
+    }
+    if (i + n >= s.size()) return false;  // truncated
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if ((b & 0xc0) != 0x80) return false;
+      cp = (cp << 6) | (b & 0x3fu);
+    }
+    const std::uint32_t least = n == 1 ? 0x80 : n == 2 ? 0x800 : 0x10000;
+    if (cp < least || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
+    i += n + 1;
+  }
+  return true;
 }
 
 bool number(const char* text, double& out) {
@@ -187,17 +226,27 @@ int cmdMontage(int argc, char** argv) {
       const char* v = value();
       if (v == nullptr) return usage("--layout needs COLUMNSxROWS", kMontageHelp);
       opt.layout = v;
-    } else if (!positional_only && arg == "--labels") {
+    } else if (!positional_only && (arg == "--labels" || arg == "--label")) {
       const char* v = value();
-      if (v == nullptr) return usage("--labels needs NAME,NAME,...", kMontageHelp);
-      std::string all = v, one;
-      for (const char c : all + ",") {
-        if (c != ',') {
-          one += c;
-          continue;
+      if (v == nullptr) return usage(arg + " needs " + (arg == "--label" ? "NAME" : "NAME,NAME,..."), kMontageHelp);
+      std::vector<std::string> names;
+      if (arg == "--label") {  // one label, commas and all
+        names.emplace_back(v);
+      } else {
+        std::string one;
+        for (const char c : std::string(v) + ",") {
+          if (c != ',') {
+            one += c;
+            continue;
+          }
+          names.push_back(one);
+          one.clear();
         }
-        opt.labels.push_back(one);
-        one.clear();
+      }
+      for (const auto& n : names) {
+        if (n.empty()) return usage(arg + ": an empty label (a tile's and a legend's name)", kMontageHelp);
+        if (!validUtf8(n)) return usage(arg + ": a label is not valid UTF-8 text", kMontageHelp);
+        opt.labels.push_back(n);
       }
     } else if (!positional_only && !arg.empty() && arg[0] == '-') {
       return usage("unknown option '" + arg + "'", kMontageHelp);

@@ -257,6 +257,25 @@ TEST_F(Render, TheDefaultOutputIsBesideTheRunWhateverItIsCalled) {
   EXPECT_FALSE(fs::exists(run / ".-render"));
 }
 
+// Montage labels: an empty one (`--labels ,` captioned both tiles with the parent's name) and one that is not UTF-8
+// (its bytes went raw into summary.json) are a bad command line; `--label` names one run, commas and all.
+TEST_F(Render, MontageLabelsAreNamesAndMayHoldCommas) {
+  TempDir out;
+  const std::string runs = "'" + path("run").string() + "' '" + path("short").string() + "'";
+  EXPECT_EQ(runCcsim("montage " + runs + " --quiet --labels , --out '" + (out.path() / "a").string() + "'").exit_code, 2);
+  EXPECT_EQ(runCcsim("montage " + runs + " --quiet --labels \"$(printf '\\377\\376'),b\" --out '" + (out.path() / "b").string() + "'")
+                .exit_code,
+            2);
+  const auto ok = runCcsim("montage " + runs + " --quiet --set outputs.video=false --label 'fig5b, as written' --label " +
+                           "'ccc, robust' --out '" + (out.path() / "c").string() + "'");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const std::string summary = readFile(out.path() / "c" / "summary.json");
+  EXPECT_NE(summary.find("fig5b, as written"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("ccc, robust"), std::string::npos) << summary;
+  EXPECT_FALSE(fs::exists(out.path() / "a"));
+  EXPECT_FALSE(fs::exists(out.path() / "b"));
+}
+
 TEST_F(Render, ThePublicationThemeIsLight) {
   const auto r = runCcsim("render " + path("run").string() + " --quiet --set render.theme=publication --set "
                           "outputs.video=false --set outputs.plots=false --set outputs.fig8=false --out " + path("pub").string());
