@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,10 +52,16 @@ bool sameCommand(const ports::ActuatorCommand& a, const ports::ActuatorCommand& 
          a.gripper_close == b.gripper_close && a.brake_joints == b.brake_joints;
 }
 
-const Recording& recording() {
-  static const std::unique_ptr<Recording> rec = [] {
+// The closed loop of moving_nonideal with `override` (a `--set`, or none), recorded once per override.
+const Recording& recording(const std::string& override) {
+  static std::map<std::string, std::unique_ptr<Recording>> cache;
+  auto& slot = cache[override];
+  if (slot) return *slot;
+  slot = [&] {
     auto r = std::make_unique<Recording>();
-    r->s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/capture/moving_nonideal.yaml").scenario;
+    std::vector<scenario::Override> o;
+    if (!override.empty()) o.push_back({override});
+    r->s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/capture/moving_nonideal.yaml", o).scenario;
     const scenario::Scenario& s = r->s;
     plant::Plant plant(s);
     sensors::Sensors sensors(s);
@@ -96,7 +103,7 @@ const Recording& recording() {
     r->sensor_allocs_per_tick = static_cast<double>(sensor_allocs) / static_cast<double>(counted > 0 ? counted : 1);
     return r;
   }();
-  return *rec;
+  return *slot;
 }
 
 // The first tick of `phase` at or after `from`; -1 if the recording never enters it.
@@ -107,10 +114,12 @@ long firstTickOf(const Recording& rec, int phase, long from) {
 }
 
 // phase: the supervisor's code (control::CapturePhase). from: skip the ticks before it (the approach begins at t = 0;
-// its first ticks start the filters and size the buffers).
-void BM_MovingCaptureTick(benchmark::State& state, control::CapturePhase phase, long from) {
+// its first ticks start the filters and size the buffers). override: the scenario's `--set` (the waiting phase needs
+// a target turning out of reach: 10 deg/s, where the law sizes an approach against the reach and the wheel every tick).
+void BM_MovingCaptureTick(benchmark::State& state, control::CapturePhase phase, long from,
+                          const std::string& override = "") {
   // Everything before the loop and after it is untimed (Google Benchmark times the loop only).
-  const Recording& rec = recording();
+  const Recording& rec = recording(override);
   const int code = static_cast<int>(phase);
   const long a = firstTickOf(rec, code, from), b = a + kWindowTicks;
   if (a < 0 || b > static_cast<long>(rec.phase.size())) {
@@ -163,5 +172,8 @@ BENCHMARK_CAPTURE(BM_MovingCaptureTick, stand_off, ccsim::control::CapturePhase:
 BENCHMARK_CAPTURE(BM_MovingCaptureTick, final_approach, ccsim::control::CapturePhase::FinalApproach, 0)
     ->Iterations(kWindowTicks);
 BENCHMARK_CAPTURE(BM_MovingCaptureTick, contact, ccsim::control::CapturePhase::Contact, 0)->Iterations(kWindowTicks);
+BENCHMARK_CAPTURE(BM_MovingCaptureTick, waiting, ccsim::control::CapturePhase::Waiting, 0,
+                  std::string("system.target.angular_velocity_dps=10"))
+    ->Iterations(kWindowTicks);
 
 }  // namespace

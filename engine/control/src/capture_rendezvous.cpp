@@ -146,15 +146,16 @@ double CaptureController::approachWheelTorque(const ports::SensorReadings& r, co
 // torque limit (the demand grows as 1/T²).
 double CaptureController::approachDuration(const ports::SensorReadings& r, double* wheel_torque_Nm) const {
   const bool limited = believed_.actuators.limits && !believed_.wheels.empty();
-  const Eigen::Vector3d s = limited ? wheelSensitivity() : Eigen::Vector3d::Zero();
   const double wheel_max = limited ? rob_authority_ * believed_.wheels.front().max_torque_Nm : 0;
   for (double T = path_.duration_s; T >= rv_.min_approach_s - 1e-9; T -= 0.5) {
-    const double wheel = limited ? approachWheelTorque(r, s, T) : 0;
+    if (!reachableOver(r, T, T + rv_.reach_horizon_s, kReachHysteresis_m)) continue;
+    // The longest duration in reach; the wheel's demand only grows as T shortens, so if this one asks too much, every
+    // shorter one does (and the reach is checked first: it is the cheaper test, and while the fixture is out of reach
+    // the park asks every tick).
+    const double wheel = limited ? approachWheelTorque(r, wheelSensitivity(), T) : 0;
     if (wheel > wheel_max) return 0;
-    if (reachableOver(r, T, T + rv_.reach_horizon_s, kReachHysteresis_m)) {
-      if (wheel_torque_Nm != nullptr) *wheel_torque_Nm = wheel;
-      return T;
-    }
+    if (wheel_torque_Nm != nullptr) *wheel_torque_Nm = wheel;
+    return T;
   }
   return 0;
 }
