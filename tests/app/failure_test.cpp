@@ -172,16 +172,22 @@ std::vector<std::string> loggedRun(const fs::path& out) {
   return args;
 }
 
+// A logged run started, once it is under way, and its writer.
+void startLoggedRun(const fs::path& out, const fs::path& capture, Child& c, pid_t& writer) {
+  c = spawn(loggedRun(out), capture);
+  ASSERT_GT(c.pid, 0);
+  ASSERT_FALSE(waitForStaging(out, c.pid, 60).empty()) << readFile(c.err);
+  writer = logWriterOf(c.pid, 10);
+  ASSERT_GT(writer, 0);
+}
+
 // A stopped log writer (kill -STOP) held the run in a socket send, deaf to SIGTERM until the writer resumed. Now the
 // signal stops the run at once (exit 143), the writer is killed and nothing is left.
 TEST(Failure, AStoppedLogWriterDoesNotHoldTheRunPastASignal) {
   TempDir capture, dir;
-  const fs::path out = dir.path() / "out";
-  const Child c = spawn(loggedRun(out), capture.path());
-  ASSERT_GT(c.pid, 0);
-  ASSERT_FALSE(waitForStaging(out, c.pid, 60).empty()) << readFile(c.err);
-  const pid_t writer = logWriterOf(c.pid, 10);
-  ASSERT_GT(writer, 0);
+  Child c;
+  pid_t writer = -1;
+  ASSERT_NO_FATAL_FAILURE(startLoggedRun(dir.path() / "out", capture.path(), c, writer));
   ::kill(writer, SIGSTOP);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the socket fills
   const auto sent = Clock::now();
@@ -195,12 +201,9 @@ TEST(Failure, AStoppedLogWriterDoesNotHoldTheRunPastASignal) {
 // A writer that dies (kill -9) fails the run when it happens, not at the end: exit 1 naming the writer, nothing left.
 TEST(Failure, ALogWriterThatDiesFailsTheRunAtOnce) {
   TempDir capture, dir;
-  const fs::path out = dir.path() / "out";
-  const Child c = spawn(loggedRun(out), capture.path());
-  ASSERT_GT(c.pid, 0);
-  ASSERT_FALSE(waitForStaging(out, c.pid, 60).empty()) << readFile(c.err);
-  const pid_t writer = logWriterOf(c.pid, 10);
-  ASSERT_GT(writer, 0);
+  Child c;
+  pid_t writer = -1;
+  ASSERT_NO_FATAL_FAILURE(startLoggedRun(dir.path() / "out", capture.path(), c, writer));
   ::kill(writer, SIGKILL);
   EXPECT_EQ(waitExit(c.pid, 20), 1) << readFile(c.err);
   EXPECT_NE(readFile(c.err).find("log writer"), std::string::npos) << readFile(c.err);

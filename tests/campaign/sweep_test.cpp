@@ -233,14 +233,21 @@ TEST(Sweep, ResumeAndMergeRefuseAChangedBaseScenario) {
   EXPECT_EQ(runCcsim("sweep " + q(c) + " --shard 1/2 --out " + q(s1) + " --resume --quiet").exit_code, 0);
 }
 
+namespace {
+// The campaign's two shards, into s0 and s1.
+void runTwoShards(const fs::path& campaign, const fs::path& s0, const fs::path& s1) {
+  ASSERT_EQ(runCcsim("sweep " + q(campaign) + " --shard 0/2 --out " + q(s0) + " --quiet").exit_code, 0);
+  ASSERT_EQ(runCcsim("sweep " + q(campaign) + " --shard 1/2 --out " + q(s1) + " --quiet").exit_code, 0);
+}
+}  // namespace
+
 // sweep-merge takes --out as every other command does (the positional OUT still works): both give the same merge.
 TEST(Sweep, MergeTakesOutAsAnOption) {
   TempDir dir;
   const auto base = writeShortBase(dir);
   const auto c = writeCampaign(dir, "c.yaml", base.string(), 2);
   const auto s0 = dir.path() / "s0", s1 = dir.path() / "s1";
-  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 0/2 --out " + q(s0) + " --quiet").exit_code, 0);
-  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 1/2 --out " + q(s1) + " --quiet").exit_code, 0);
+  ASSERT_NO_FATAL_FAILURE(runTwoShards(c, s0, s1));
   ASSERT_EQ(runCcsim("sweep-merge --out " + q(dir.path() / "a") + " " + q(s0) + " " + q(s1) + " --quiet").exit_code, 0);
   ASSERT_EQ(runCcsim("sweep-merge " + q(dir.path() / "b") + " " + q(s0) + " " + q(s1) + " --quiet").exit_code, 0);
   EXPECT_EQ(csvWithoutTiming(dir.path() / "a" / "results.csv"), csvWithoutTiming(dir.path() / "b" / "results.csv"));
@@ -254,8 +261,7 @@ TEST(Sweep, NeitherTheMergeNorASweepReplacesItsInput) {
   const auto base = writeShortBase(dir);
   const auto c = writeCampaign(dir, "c.yaml", base.string(), 2);
   const auto s0 = dir.path() / "s0", s1 = dir.path() / "s1";
-  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 0/2 --out " + q(s0) + " --quiet").exit_code, 0);
-  ASSERT_EQ(runCcsim("sweep " + q(c) + " --shard 1/2 --out " + q(s1) + " --quiet").exit_code, 0);
+  ASSERT_NO_FATAL_FAILURE(runTwoShards(c, s0, s1));
   const std::string results = readFile(s0 / "results.csv");
   const auto merged = runCcsim("sweep-merge " + q(s0) + " " + q(s0) + " " + q(s1) + " --force");
   EXPECT_EQ(merged.exit_code, 4) << merged.err;

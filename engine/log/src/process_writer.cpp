@@ -81,14 +81,7 @@ class ProcessLogWriter final : public LogWriter {
     send();
     if (broken_ && sim::interruptSignal() != 0) return;  // abandoned: the run's next check throws Interrupted
     ::shutdown(sock_, SHUT_WR);
-    std::string message;
-    char chunk[4096];
-    for (;;) {
-      const ssize_t got = ::read(status_, chunk, sizeof chunk);
-      if (got < 0 && errno == EINTR) continue;
-      if (got <= 0) break;
-      message.append(chunk, static_cast<std::size_t>(got));
-    }
+    const std::string message = statusMessage();
     const int status = reap();
     if (!message.empty()) throw LogError(message);
     if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) throw LogError(failure(status));
@@ -134,8 +127,8 @@ class ProcessLogWriter final : public LogWriter {
     }
     buffer_.clear();
   }
-  // The writer stopped reading: its message (it failed), or how it ended.
-  [[noreturn]] void writerGone() {
+  // What the writer said on its status pipe, to its end (empty when it succeeded).
+  std::string statusMessage() {
     std::string message;
     char chunk[4096];
     for (;;) {
@@ -144,6 +137,11 @@ class ProcessLogWriter final : public LogWriter {
       if (got <= 0) break;
       message.append(chunk, static_cast<std::size_t>(got));
     }
+    return message;
+  }
+  // The writer stopped reading: its message (it failed), or how it ended.
+  [[noreturn]] void writerGone() {
+    const std::string message = statusMessage();
     const int status = reap();
     throw LogError(!message.empty() ? message : failure(status));
   }
