@@ -25,7 +25,7 @@ add_library(ccsim_render STATIC
   src/mesh_cache.cpp
   src/overlay.cpp
   src/plot_draw.cpp
-  src/renderer.cpp
+  src/renderer.cpp src/frame.cpp src/post.cpp src/strip_geometry.cpp
   src/image_io.cpp
   src/video_writer.cpp
   $<TARGET_OBJECTS:ccsim_imgui_gl3>)
