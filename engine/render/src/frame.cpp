@@ -3,11 +3,10 @@
 
 namespace ccsim::render {
 
-void Renderer::Impl::render(const SceneSnapshot& scene) {
-  gl->makeCurrent();
-  stage_start = std::chrono::steady_clock::now();
-  while (glGetError() != GL_NO_ERROR) {
-  }  // report only this frame's errors
+// The frame's plan from the scene: the camera (checked), the draw lists (opaque, transparent: members, reused) with
+// their world bounds, the solar arrays' ribbons (uploaded), the anti-aliasing rectangle, the table's height, and the
+// light's orthographic frustum fitted to the bodies.
+Renderer::Impl::FramePlan Renderer::Impl::planFrame(const SceneSnapshot& scene) {
   const Camera& cam = scene.camera;
   const Vec3 eye = cam.eye_m;
   const Vec3 target = cam.target_m;
@@ -143,13 +142,29 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
                                                 lhi[1] + margin_m, -lhi[2] - margin_m, far_m),
                                   light_view);
   }
-  const auto light_vp_f = detail::toFloat(light_view_proj);
 
+  FramePlan planned;
+  planned.eye = eye;
+  planned.target = target;
+  planned.distance_m = distance_m;
+  planned.fov_y_deg = cam.fov_y_deg;
+  planned.view_proj = view_proj;
+  planned.light_view_proj = light_view_proj;
+  planned.table_z_m = table_z_m;
+  planned.shadow_texel_m = shadow_texel_m;
+  planned.has_bodies = has_bodies;
+  planned.aa_rect = aa_rect;
+  return planned;
+}
+
+// The shadow pass: the bodies' depth from the light (the table receives but never casts).
+void Renderer::Impl::shadowPass(const FramePlan& plan) {
+  const bool has_bodies = plan.has_bodies;
+  const Mat4& light_view_proj = plan.light_view_proj;
   glDisable(GL_CULL_FACE);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_STENCIL_TEST);
 
-  // Shadow pass (bodies only; the table receives but never casts).
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
   glViewport(0, 0, kShadowMapSize, kShadowMapSize);
   glDisable(GL_BLEND);
@@ -173,8 +188,18 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
     for (const auto& item : transparent) cast(item);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
+}
 
-  // Main pass.
+// The main pass: the frame's uniforms, the table, the opaque bodies, then the transparent ones back to front.
+void Renderer::Impl::mainPass(const FramePlan& plan, const SceneSnapshot& scene) {
+  const Camera& cam = scene.camera;
+  const Vec3 eye = plan.eye;
+  const Vec3 target = plan.target;
+  const double distance_m = plan.distance_m;
+  const Mat4& view_proj = plan.view_proj;
+  const auto light_vp_f = detail::toFloat(plan.light_view_proj);
+  const double shadow_texel_m = plan.shadow_texel_m;
+  const double table_z_m = plan.table_z_m;
   const bool msaa = config.msaa_samples > 1;
   glBindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa_fbo : resolve_fbo);
   glViewport(0, 0, config.width, config.height);
@@ -292,11 +317,14 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     for (const auto& item : transparent) drawItem(item);
   }
+}
 
-  // Polylines as screen-space quads (geometry shader).
-  if (!scene.polylines.empty()) {
+// Polylines as screen-space quads (geometry shader).
+void Renderer::Impl::linePass(const FramePlan& plan, const std::vector<ScenePolyline>& polylines) {
+  const auto view_proj_f = detail::toFloat(plan.view_proj);
+  if (!polylines.empty()) {
     line_points.clear();
-    for (const auto& line : scene.polylines) {
+    for (const auto& line : polylines) {
       for (const auto& p : line.points_m) {
         line_points.insert(line_points.end(),
                            {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
@@ -316,7 +344,7 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     GLint first = 0;
-    for (const auto& line : scene.polylines) {
+    for (const auto& line : polylines) {
       const auto count = static_cast<GLint>(line.points_m.size());
       if (count >= 2) {
         glUniform1f(line_width, std::max(line.width_px, 0.5f));
@@ -326,6 +354,18 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
       first += count;
     }
   }
+}
+
+// One frame: a list of stages, as the plan, the passes and the post-processing (post.cpp) are.
+void Renderer::Impl::render(const SceneSnapshot& scene) {
+  gl->makeCurrent();
+  stage_start = std::chrono::steady_clock::now();
+  while (glGetError() != GL_NO_ERROR) {
+  }  // report only this frame's errors
+  const FramePlan plan = planFrame(scene);
+  shadowPass(plan);
+  mainPass(plan, scene);
+  linePass(plan, scene.polylines);
   glBindVertexArray(0);
   glDisable(GL_BLEND);
 
@@ -334,7 +374,7 @@ void Renderer::Impl::render(const SceneSnapshot& scene) {
   // for three panels at 720p).
   glDisable(GL_DEPTH_TEST);
   times.scene_ms = lap();
-  resolve(aa_rect);
+  resolve(plan.aa_rect);
   overlay->draw(scene.caption_lines, scene.panels);
   times.overlay_ms = lap();
   read(scene.t_s);

@@ -162,7 +162,20 @@ struct Renderer::Impl {
   void loadShaders();
   void loadMeshes();
   const detail::GpuMesh& meshFor(const SceneBody& body);
+  // One frame of the scene (frame.cpp): its plan, then the passes, then the post-processing (post.cpp).
+  struct FramePlan {
+    Vec3 eye{}, target{};
+    double distance_m = 0, fov_y_deg = 0;
+    Mat4 view_proj{}, light_view_proj{};
+    double table_z_m = 0, shadow_texel_m = 0;  // the table's height; a shadow-map texel's world size
+    bool has_bodies = false;
+    std::array<int, 4> aa_rect{0, 0, 0, 0};  // edgeRect's rectangle for FXAA
+  };
   void render(const SceneSnapshot& scene);
+  FramePlan planFrame(const SceneSnapshot& scene);
+  void shadowPass(const FramePlan& plan);
+  void mainPass(const FramePlan& plan, const SceneSnapshot& scene);
+  void linePass(const FramePlan& plan, const std::vector<ScenePolyline>& polylines);
   void renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
                    const std::vector<std::string>& caption_lines);
   // The frame's rectangle that holds geometry edges (bodies and polylines, projected, with a margin); the
