@@ -3,6 +3,34 @@
 
 namespace ccsim::render {
 
+namespace {
+
+// The light's orthographic view-projection fitted to the bounds [lo, hi] extended down to the table, and the world size
+// of one shadow-map texel.
+void fitLight(const Vec3& lo, const Vec3& hi, double table_z_m, Mat4& light_view_proj, double& shadow_texel_m) {
+  const Vec3 centre = detail::scale(detail::add(lo, Vec3{hi[0], hi[1], table_z_m}), 0.5);
+  const Vec3 light_eye = detail::add(centre, kToLight);
+  const Mat4 light_view = detail::lookAt(light_eye, centre, {0, 1, 0});
+  Vec3 llo{INFINITY, INFINITY, INFINITY}, lhi{-INFINITY, -INFINITY, -INFINITY};
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 w{(corner & 1) ? hi[0] : lo[0], (corner & 2) ? hi[1] : lo[1], (corner & 4) ? hi[2] : table_z_m};
+    const Vec3 l = detail::transformPoint(light_view, w);
+    for (int i = 0; i < 3; ++i) {
+      llo[i] = std::min(llo[i], l[i]);
+      lhi[i] = std::max(lhi[i], l[i]);
+    }
+  }
+  const double margin_m = 0.02 + 0.02 * detail::norm(detail::sub(hi, lo));
+  // Light looks down -z in its view space: near/far are negated z.
+  const double far_m = -llo[2] + margin_m + detail::norm(detail::sub(hi, lo));
+  shadow_texel_m = (std::max(lhi[0] - llo[0], lhi[1] - llo[1]) + 2 * margin_m) / kShadowMapSize;
+  light_view_proj = detail::mul(detail::ortho(llo[0] - margin_m, lhi[0] + margin_m, llo[1] - margin_m,
+                                              lhi[1] + margin_m, -lhi[2] - margin_m, far_m),
+                                light_view);
+}
+
+}  // namespace
+
 // The frame's plan from the scene: the camera (checked), the draw lists (opaque, transparent: members, reused) with
 // their world bounds, the solar arrays' ribbons (uploaded), the anti-aliasing rectangle, the table's height, and the
 // light's orthographic frustum fitted to the bodies.
@@ -121,27 +149,7 @@ Renderer::Impl::FramePlan Renderer::Impl::planFrame(const SceneSnapshot& scene) 
   // Light: orthographic, fitted to the bodies' bounds extended down to the table.
   Mat4 light_view_proj = detail::identity4();
   double shadow_texel_m = 0.0;  // world size of one shadow-map texel
-  if (has_bodies) {
-    const Vec3 centre = detail::scale(detail::add(lo, Vec3{hi[0], hi[1], table_z_m}), 0.5);
-    const Vec3 light_eye = detail::add(centre, kToLight);
-    const Mat4 light_view = detail::lookAt(light_eye, centre, {0, 1, 0});
-    Vec3 llo{INFINITY, INFINITY, INFINITY}, lhi{-INFINITY, -INFINITY, -INFINITY};
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec3 w{(corner & 1) ? hi[0] : lo[0], (corner & 2) ? hi[1] : lo[1], (corner & 4) ? hi[2] : table_z_m};
-      const Vec3 l = detail::transformPoint(light_view, w);
-      for (int i = 0; i < 3; ++i) {
-        llo[i] = std::min(llo[i], l[i]);
-        lhi[i] = std::max(lhi[i], l[i]);
-      }
-    }
-    const double margin_m = 0.02 + 0.02 * detail::norm(detail::sub(hi, lo));
-    // Light looks down -z in its view space: near/far are negated z.
-    const double far_m = -llo[2] + margin_m + detail::norm(detail::sub(hi, lo));
-    shadow_texel_m = (std::max(lhi[0] - llo[0], lhi[1] - llo[1]) + 2 * margin_m) / kShadowMapSize;
-    light_view_proj = detail::mul(detail::ortho(llo[0] - margin_m, lhi[0] + margin_m, llo[1] - margin_m,
-                                                lhi[1] + margin_m, -lhi[2] - margin_m, far_m),
-                                  light_view);
-  }
+  if (has_bodies) fitLight(lo, hi, table_z_m, light_view_proj, shadow_texel_m);
 
   FramePlan planned;
   planned.eye = eye;
@@ -190,16 +198,57 @@ void Renderer::Impl::shadowPass(const FramePlan& plan) {
   }
 }
 
-// The main pass: the frame's uniforms, the table, the opaque bodies, then the transparent ones back to front.
-void Renderer::Impl::mainPass(const FramePlan& plan, const SceneSnapshot& scene) {
-  const Camera& cam = scene.camera;
+// Table: a large quad centred under the camera target, with a faint grid for scale and motion; its own
+// program (shaders/table.frag). One shadow tap where a shadow-map texel is no larger than a pixel at the
+// camera's target distance, four where it is larger (close-up cameras).
+void Renderer::Impl::drawTable(const FramePlan& plan, const Camera& cam, const std::array<float, 16>& view_proj_f,
+                               const std::array<float, 16>& light_vp_f) {
   const Vec3 eye = plan.eye;
   const Vec3 target = plan.target;
   const double distance_m = plan.distance_m;
+  const double shadow_texel_m = plan.shadow_texel_m;
+  const double table_z_m = plan.table_z_m;
+  const double pixel_m = 2.0 * distance_m * std::tan(cam.fov_y_deg * std::numbers::pi / 360.0) / config.height;
+  const std::size_t variant = shadow_texel_m <= pixel_m ? 0 : 1;
+  const TableUniforms& t = tu[variant];
+  const double side_m = distance_m * 40.0;
+  Mat4 model = detail::identity4();
+  model[0] = side_m;
+  model[5] = side_m;
+  model[12] = target[0];
+  model[13] = target[1];
+  model[14] = table_z_m;
+  const auto model_f = detail::toFloat(model);
+  const std::array<float, 9> normal_f{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  // Matte: ambient + Lambert with the fixed normal (seen from below, the lit side faces away).
+  const float diffuse = eye[2] >= table_z_m ? static_cast<float>(std::max(kToLight[2], 0.0)) : 0.0f;
+  std::array<float, 3> unlit{}, lit{};
+  for (int c = 0; c < 3; ++c) {
+    lit[c] = config.table_rgb[c] * (kAmbientRgb[c] + diffuse * kLightRgb[c]);
+    unlit[c] = config.table_rgb[c] * kAmbientRgb[c];
+    if (config.table_shadow_strength < 1.0f) unlit[c] = lit[c] + config.table_shadow_strength * (unlit[c] - lit[c]);
+  }
+  glUseProgram(table_progs[variant]->id());
+  glUniformMatrix4fv(t.view_proj, 1, GL_FALSE, view_proj_f.data());
+  glUniformMatrix4fv(t.light_view_proj, 1, GL_FALSE, light_vp_f.data());
+  glUniformMatrix4fv(t.model, 1, GL_FALSE, model_f.data());
+  glUniformMatrix3fv(t.normal_matrix, 1, GL_FALSE, normal_f.data());
+  glUniform3fv(t.unlit_rgb, 1, unlit.data());
+  glUniform3fv(t.lit_rgb, 1, lit.data());
+  glUniform1i(t.shadow_map, 0);
+  glUniform1f(t.shadow_texel, 1.0f / static_cast<float>(kShadowMapSize));
+  glUniform1f(t.grid, kTableGrid_m);
+  glUniform1f(t.grid_strength, config.grid_strength);
+  quad->draw();
+  glUseProgram(scene_prog->id());
+}
+
+// The main pass: the frame's uniforms, the table, the opaque bodies, then the transparent ones back to front.
+void Renderer::Impl::mainPass(const FramePlan& plan, const SceneSnapshot& scene) {
+  const Vec3 eye = plan.eye;
   const Mat4& view_proj = plan.view_proj;
   const auto light_vp_f = detail::toFloat(plan.light_view_proj);
   const double shadow_texel_m = plan.shadow_texel_m;
-  const double table_z_m = plan.table_z_m;
   const bool msaa = config.msaa_samples > 1;
   glBindFramebuffer(GL_FRAMEBUFFER, msaa ? msaa_fbo : resolve_fbo);
   glViewport(0, 0, config.width, config.height);
@@ -269,44 +318,7 @@ void Renderer::Impl::mainPass(const FramePlan& plan, const SceneSnapshot& scene)
     item.mesh->draw();
   };
 
-  // Table: a large quad centred under the camera target, with a faint grid for scale and motion; its own
-  // program (shaders/table.frag). One shadow tap where a shadow-map texel is no larger than a pixel at the
-  // camera's target distance, four where it is larger (close-up cameras).
-  {
-    const double pixel_m = 2.0 * distance_m * std::tan(cam.fov_y_deg * std::numbers::pi / 360.0) / config.height;
-    const std::size_t variant = shadow_texel_m <= pixel_m ? 0 : 1;
-    const TableUniforms& t = tu[variant];
-    const double side_m = distance_m * 40.0;
-    Mat4 model = detail::identity4();
-    model[0] = side_m;
-    model[5] = side_m;
-    model[12] = target[0];
-    model[13] = target[1];
-    model[14] = table_z_m;
-    const auto model_f = detail::toFloat(model);
-    const std::array<float, 9> normal_f{1, 0, 0, 0, 1, 0, 0, 0, 1};
-    // Matte: ambient + Lambert with the fixed normal (seen from below, the lit side faces away).
-    const float diffuse = eye[2] >= table_z_m ? static_cast<float>(std::max(kToLight[2], 0.0)) : 0.0f;
-    std::array<float, 3> unlit{}, lit{};
-    for (int c = 0; c < 3; ++c) {
-      lit[c] = config.table_rgb[c] * (kAmbientRgb[c] + diffuse * kLightRgb[c]);
-      unlit[c] = config.table_rgb[c] * kAmbientRgb[c];
-      if (config.table_shadow_strength < 1.0f) unlit[c] = lit[c] + config.table_shadow_strength * (unlit[c] - lit[c]);
-    }
-    glUseProgram(table_progs[variant]->id());
-    glUniformMatrix4fv(t.view_proj, 1, GL_FALSE, view_proj_f.data());
-    glUniformMatrix4fv(t.light_view_proj, 1, GL_FALSE, light_vp_f.data());
-    glUniformMatrix4fv(t.model, 1, GL_FALSE, model_f.data());
-    glUniformMatrix3fv(t.normal_matrix, 1, GL_FALSE, normal_f.data());
-    glUniform3fv(t.unlit_rgb, 1, unlit.data());
-    glUniform3fv(t.lit_rgb, 1, lit.data());
-    glUniform1i(t.shadow_map, 0);
-    glUniform1f(t.shadow_texel, 1.0f / static_cast<float>(kShadowMapSize));
-    glUniform1f(t.grid, kTableGrid_m);
-    glUniform1f(t.grid_strength, config.grid_strength);
-    quad->draw();
-    glUseProgram(scene_prog->id());
-  }
+  drawTable(plan, scene.camera, view_proj_f, light_vp_f);
   glUniform1f(su.specular, 0.30f);
   glUniform1f(su.shininess, 40.0f);
   for (const auto& item : opaque) drawItem(item);

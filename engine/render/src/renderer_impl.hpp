@@ -175,6 +175,8 @@ struct Renderer::Impl {
   FramePlan planFrame(const SceneSnapshot& scene);
   void shadowPass(const FramePlan& plan);
   void mainPass(const FramePlan& plan, const SceneSnapshot& scene);
+  void drawTable(const FramePlan& plan, const Camera& cam, const std::array<float, 16>& view_proj_f,
+                 const std::array<float, 16>& light_vp_f);
   void linePass(const FramePlan& plan, const std::vector<ScenePolyline>& polylines);
   void renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
                    const std::vector<std::string>& caption_lines);
