@@ -31,6 +31,57 @@ void fitLight(const Vec3& lo, const Vec3& hi, double table_z_m, Mat4& light_view
 
 }  // namespace
 
+// A body into the draw list (opaque or transparent by its alpha): model = T * R * S, a mesh scaled by its footprint
+// and placed by the centre of its bounds; its world bounds widen [lo, hi].
+void Renderer::Impl::addBody(const SceneBody& body, const Vec3& eye, Vec3& lo, Vec3& hi) {
+  const detail::GpuMesh& mesh = meshFor(body);
+  const Mat3 r = detail::rotationFromQuaternion(body.quaternion_wxyz);
+  Vec3 s = body.shape == Shape::Sphere ? Vec3{body.size_m[0], body.size_m[0], body.size_m[0]} : body.size_m;
+  Vec3 centre{0, 0, 0};  // of the mesh's bounds, in its own frame
+  if (body.shape == Shape::Mesh) {
+    double k = INFINITY;
+    for (int c = 0; c < 3; ++c) {
+      const double extent = mesh.boundsMax()[c] - mesh.boundsMin()[c];
+      centre[c] = 0.5 * (mesh.boundsMax()[c] + mesh.boundsMin()[c]);
+      if (c < 2 && extent > 1e-12) k = std::min(k, body.size_m[c] / extent);  // the footprint decides
+    }
+    if (!std::isfinite(k)) throw RenderError("mesh " + body.mesh + " of body '" + body.name + "' has no extent");
+    s = {k, k, k};
+  }
+  Mat4 model = detail::identity4();
+  Mat3 normal{};
+  for (int c = 0; c < 3; ++c) {
+    const double inv = std::abs(s[c]) > 1e-12 ? 1.0 / s[c] : 0.0;
+    for (int row = 0; row < 3; ++row) {
+      model[c * 4 + row] = r[c * 3 + row] * s[c];
+      normal[c * 3 + row] = r[c * 3 + row] * inv;
+    }
+  }
+  // Origin: the body's position, less the rotated, scaled centre of a mesh's bounds.
+  for (int row = 0; row < 3; ++row) {
+    double offset = 0;
+    for (int c = 0; c < 3; ++c) offset += model[c * 4 + row] * centre[c];
+    model[12 + row] = body.position_m[static_cast<std::size_t>(row)] - offset;
+  }
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 local{(corner & 1) ? mesh.boundsMax()[0] : mesh.boundsMin()[0],
+                     (corner & 2) ? mesh.boundsMax()[1] : mesh.boundsMin()[1],
+                     (corner & 4) ? mesh.boundsMax()[2] : mesh.boundsMin()[2]};
+    const Vec3 w = detail::transformPoint(model, local);
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], w[i]);
+      hi[i] = std::max(hi[i], w[i]);
+    }
+  }
+  DrawItem item;
+  item.mesh = &mesh;
+  item.model = detail::toFloat(model);
+  item.normal_matrix = detail::toFloat(normal);
+  item.color = body.color_rgba;
+  item.view_depth_m = detail::norm(detail::sub(body.position_m, eye));
+  (body.color_rgba[3] < 1.0f ? transparent : opaque).push_back(item);
+}
+
 // The frame's plan from the scene: the camera (checked), the draw lists (opaque, transparent: members, reused) with
 // their world bounds, the solar arrays' ribbons (uploaded), the anti-aliasing rectangle, the table's height, and the
 // light's orthographic frustum fitted to the bodies.
@@ -56,56 +107,8 @@ Renderer::Impl::FramePlan Renderer::Impl::planFrame(const SceneSnapshot& scene) 
   strip_bodies.clear();
   for (const SceneStrip& strip : scene.strips)
     if (strip.style == StripStyle::Boxes) stripToBoxes(strip, strip_bodies);
-  auto addBody = [&](const SceneBody& body) {
-    const detail::GpuMesh& mesh = meshFor(body);
-    const Mat3 r = detail::rotationFromQuaternion(body.quaternion_wxyz);
-    Vec3 s = body.shape == Shape::Sphere ? Vec3{body.size_m[0], body.size_m[0], body.size_m[0]} : body.size_m;
-    Vec3 centre{0, 0, 0};  // of the mesh's bounds, in its own frame
-    if (body.shape == Shape::Mesh) {
-      double k = INFINITY;
-      for (int c = 0; c < 3; ++c) {
-        const double extent = mesh.boundsMax()[c] - mesh.boundsMin()[c];
-        centre[c] = 0.5 * (mesh.boundsMax()[c] + mesh.boundsMin()[c]);
-        if (c < 2 && extent > 1e-12) k = std::min(k, body.size_m[c] / extent);  // the footprint decides
-      }
-      if (!std::isfinite(k)) throw RenderError("mesh " + body.mesh + " of body '" + body.name + "' has no extent");
-      s = {k, k, k};
-    }
-    Mat4 model = detail::identity4();
-    Mat3 normal{};
-    for (int c = 0; c < 3; ++c) {
-      const double inv = std::abs(s[c]) > 1e-12 ? 1.0 / s[c] : 0.0;
-      for (int row = 0; row < 3; ++row) {
-        model[c * 4 + row] = r[c * 3 + row] * s[c];
-        normal[c * 3 + row] = r[c * 3 + row] * inv;
-      }
-    }
-    // Origin: the body's position, less the rotated, scaled centre of a mesh's bounds.
-    for (int row = 0; row < 3; ++row) {
-      double offset = 0;
-      for (int c = 0; c < 3; ++c) offset += model[c * 4 + row] * centre[c];
-      model[12 + row] = body.position_m[static_cast<std::size_t>(row)] - offset;
-    }
-    for (int corner = 0; corner < 8; ++corner) {
-      const Vec3 local{(corner & 1) ? mesh.boundsMax()[0] : mesh.boundsMin()[0],
-                       (corner & 2) ? mesh.boundsMax()[1] : mesh.boundsMin()[1],
-                       (corner & 4) ? mesh.boundsMax()[2] : mesh.boundsMin()[2]};
-      const Vec3 w = detail::transformPoint(model, local);
-      for (int i = 0; i < 3; ++i) {
-        lo[i] = std::min(lo[i], w[i]);
-        hi[i] = std::max(hi[i], w[i]);
-      }
-    }
-    DrawItem item;
-    item.mesh = &mesh;
-    item.model = detail::toFloat(model);
-    item.normal_matrix = detail::toFloat(normal);
-    item.color = body.color_rgba;
-    item.view_depth_m = detail::norm(detail::sub(body.position_m, eye));
-    (body.color_rgba[3] < 1.0f ? transparent : opaque).push_back(item);
-  };
-  for (const SceneBody& body : scene.bodies) addBody(body);
-  for (const SceneBody& body : strip_bodies) addBody(body);
+  for (const SceneBody& body : scene.bodies) addBody(body, eye, lo, hi);
+  for (const SceneBody& body : strip_bodies) addBody(body, eye, lo, hi);
   bool has_ribbons = false;
   std::size_t ribbon_count = 0;
   for (const SceneStrip& strip : scene.strips) {

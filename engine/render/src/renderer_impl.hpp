@@ -173,6 +173,7 @@ struct Renderer::Impl {
   };
   void render(const SceneSnapshot& scene);
   FramePlan planFrame(const SceneSnapshot& scene);
+  void addBody(const SceneBody& body, const Vec3& eye, Vec3& lo, Vec3& hi);
   void shadowPass(const FramePlan& plan);
   void mainPass(const FramePlan& plan, const SceneSnapshot& scene);
   void drawTable(const FramePlan& plan, const Camera& cam, const std::array<float, 16>& view_proj_f,
