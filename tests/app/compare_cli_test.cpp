@@ -1,6 +1,7 @@
 // ccsim compare and ccsim imgdiff end to end, through the real executable: runs of a real scenario compared
 // with themselves and with copies changed where the answer is known, and every exit code.
 #include <gtest/gtest.h>
+#include <png.h>
 #include <sys/stat.h>
 
 #include <sys/wait.h>
@@ -283,6 +284,53 @@ TEST(Imgdiff, APngDeclaringMorePixelsThanTheLimitIsRefusedFromItsHeader) {
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("declares 30000 x 30000 pixels"), std::string::npos) << r.err;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+}
+
+namespace {
+// `image` as a 16-bit RGBA PNG (each 8-bit sample v stored as v * 257, exactly the same value), written with libpng.
+void write16BitPng(const fs::path& path, const ccsim::render::Image& image) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, f);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 16,
+               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  std::vector<std::uint8_t> row(static_cast<std::size_t>(image.width) * 8);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width * 4; ++x) {
+      const unsigned v = image.rgba[static_cast<std::size_t>(y * image.width * 4 + x)] * 257u;
+      row[static_cast<std::size_t>(2 * x)] = static_cast<std::uint8_t>(v >> 8);  // big-endian, as PNG stores it
+      row[static_cast<std::size_t>(2 * x + 1)] = static_cast<std::uint8_t>(v & 0xff);
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(f);
+}
+}  // namespace
+
+// A 16-bit copy of an image (the same pixels) failed as 98.9 % different: the simplified libpng read took 16-bit
+// samples for linear light. Read as stored, scaled to 8 bits, it is the same image.
+TEST(Imgdiff, ASixteenBitCopyOfAnImageIsTheSameImage) {
+  TempDir dir;
+  ccsim::render::Image a;
+  a.width = 64;
+  a.height = 32;
+  a.rgba.assign(64u * 32u * 4u, 255);
+  for (std::size_t i = 0; i < a.rgba.size(); ++i)
+    if (i % 4 != 3) a.rgba[i] = static_cast<std::uint8_t>((i * 37) % 256);
+  const fs::path p8 = dir.path() / "image.png", p16 = dir.path() / "image16.png";
+  ccsim::render::writePng(p8.string(), a);
+  ASSERT_NO_FATAL_FAILURE(write16BitPng(p16, a));
+  const ccsim::render::Image b = ccsim::render::readPng(p16.string());
+  EXPECT_EQ(b.width, 64);
+  EXPECT_TRUE(b.rgba == a.rgba);
+  const auto r = runCcsim("imgdiff " + q(p8) + " " + q(p16));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("pixel-identical"), std::string::npos) << r.err;
 }
 
 TEST(Imgdiff, OnePixelIsWithinTheGoldenMetricAndABlockFailsWithDiffImages) {
