@@ -160,10 +160,12 @@ double CaptureController::approachDuration(const ports::SensorReadings& r, doubl
   return 0;
 }
 
-// Starts the approach over the duration approachDuration sizes (fallback_s when none fits), and records the plan.
+// Starts the approach over the duration approachDuration sizes (fallback_s when none fits; with fallback_s = 0 the
+// current plan is kept), and records the plan.
 void CaptureController::startApproach(const ports::SensorReadings& r, double fallback_s) {
   double wheel = 0;
   const double T = approachDuration(r, &wheel);
+  if (T <= 0 && fallback_s <= 0) return;
   const double duration = T > 0 ? T : fallback_s;
   blend_.start(r.t_s, measuredEe(), goalFor(CapturePhase::Approach, r), duration);
   targets_.approach_duration_s = duration;
@@ -307,7 +309,7 @@ void CaptureController::rendezvousTick(const ports::SensorReadings& r, bool spac
   // the first tick's plan used the target's rate before the filters had seen it move.
   if (!replanned_ && r.t_s >= path_.start_s + kEstimateSettle_s && sup_.phase() == CapturePhase::Approach) {
     replanned_ = true;
-    if (approachDuration(r) > 0) startApproach(r, path_.duration_s);
+    startApproach(r, 0);  // only where a duration fits now; else the first tick's plan goes on
   }
   // Touch detection, as in the path mode, and a collision anywhere (a force held above the threshold).
   force_ << r.contact_force_W_N[0], r.contact_force_W_N[1], 0.0;

@@ -53,7 +53,7 @@ class CaptureController final : public Controller {
   Eigen::Vector2d recoil(const Eigen::Vector2d& ee_p) const;  // the base's predicted displacement, EE at ee_p
   // wheel_torque_Nm: where given, the plan's predicted peak wheel torque (0 without the actuator limits).
   double approachDuration(const ports::SensorReadings& r, double* wheel_torque_Nm = nullptr) const;
-  void startApproach(const ports::SensorReadings& r, double fallback_s);
+  void startApproach(const ports::SensorReadings& r, double fallback_s);  // fallback_s 0: keep the plan if none fits
   // The wheel torque to hold the attitude per unit EE acceleration (x, y, θ) at the measured state, and the peak
   // |τ_rw| an approach over duration_s from the EE as measured would ask for (the actuator limits' sizing).
   Eigen::Vector3d wheelSensitivity() const;
