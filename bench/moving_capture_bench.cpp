@@ -25,6 +25,7 @@
 #include "ccsim/control/supervisor.hpp"
 #include "ccsim/estimation/estimator.hpp"
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/sensors/sensors.hpp"
 
@@ -63,7 +64,7 @@ const Recording& recording(const std::string& override) {
     if (!override.empty()) o.push_back({override});
     r->s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/capture/moving_nonideal.yaml", o).scenario;
     const scenario::Scenario& s = r->s;
-    plant::Plant plant(s);
+    plant::Plant plant(plant::describe(s));
     sensors::Sensors sensors(s);
     auto controller = control::makeController(s);
     auto estimator = estimation::makeEstimator(s);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 
 namespace {
@@ -35,7 +36,7 @@ const ccsim::scenario::Scenario& panel20System() {
 // `through_world`: step the rigid plant with btMultiBodyDynamicsWorld::stepSimulation (the bare Bullet world)
 // instead of the Featherstone routines directly (bit-identical; tests/plant/plant_test.cpp).
 void stepLoop(benchmark::State& state, const ccsim::scenario::Scenario& sc, bool full_state, bool through_world = false) {
-  ccsim::plant::Plant plant(sc, ccsim::plant::PlantOptions{.step_through_world = through_world});
+  ccsim::plant::Plant plant(ccsim::plant::describe(sc), ccsim::plant::PlantOptions{.step_through_world = through_world});
   ccsim::ports::ActuatorCommand cmd;
   cmd.wheel_torque_Nm.assign(sc.system.wheels.size(), 0.001);
   cmd.joint_torque_Nm.assign(sc.system.arm.links.size(), 0.0);
@@ -66,11 +67,11 @@ void BM_PlantStepPanelSloshHolding(benchmark::State& state) {
   scenario::Scenario sc = load("scenarios/capture/robust_nonideal.yaml");
   sc.system.arm.initial_angles_rad = {39.588 * M_PI / 180, -95.12 * M_PI / 180, 55.532 * M_PI / 180};
   {
-    const plant::Plant probe(sc);
+    const plant::Plant probe(plant::describe(sc));
     const auto& ee = probe.state().ee.position_m;
     sc.system.target.position_m = {ee[0] - sc.system.target.contact_point_m[0], ee[1] - sc.system.target.contact_point_m[1]};
   }
-  plant::Plant plant(sc);
+  plant::Plant plant(plant::describe(sc));
   ports::ActuatorCommand cmd;
   cmd.wheel_torque_Nm.assign(sc.system.wheels.size(), 0.001);
   cmd.joint_torque_Nm.assign(sc.system.arm.links.size(), 0.0);

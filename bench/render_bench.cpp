@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/render/image_io.hpp"
 #include "ccsim/render/renderer.hpp"
 #include "ccsim/scenario/load.hpp"
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
   if (!look.empty()) overrides.push_back({"render.look=" + look});
   const auto loaded = ccsim::scenario::loadScenario((src / scenario_file).string(), overrides);
   const auto& sc = loaded.scenario;
-  ccsim::plant::Plant plant(sc);
+  ccsim::plant::Plant plant(ccsim::plant::describe(sc));
   ccsim::sim::TelemetryStore store({"t_s", "contact_force_N", "contact_force_desired_N", "attitude_error_deg",
                                     "tau1_Nm", "tau2_Nm", "tau3_Nm"});
   for (int i = 0; i < 1200; ++i) {

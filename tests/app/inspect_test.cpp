@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/scenario/tree.hpp"
 #include "run_ccsim.hpp"
@@ -75,7 +76,7 @@ TEST(Inspect, MassMatrixEqualsBulletsAndJacobianEqualsFiniteDifferences) {
                 kQ[1] * 180 / M_PI, kQ[2] * 180 / M_PI);
   const auto s = scenario::loadScenario(scenario_path, {{set[0]}, {set[1]}, {set[2]}, {"system.target.position_m=[50, 50]"}})
                      .scenario;
-  plant::Plant plant(s);
+  plant::Plant plant(plant::describe(s));
   const std::vector<double> m_bullet = plant.massMatrix();
   const auto M = matrix(*out.find("M_q"));
   ASSERT_EQ(M.size(), 7u);

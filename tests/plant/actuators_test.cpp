@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 
 using namespace ccsim;
@@ -37,7 +38,7 @@ Eigen::VectorXd velocities(const plant::PlantState& st) {
 // below 1e-9 of the largest velocity.
 void expectOneStepFromRest(const scenario::Scenario& s, const ports::ActuatorCommand& cmd,
                            const Eigen::VectorXd& tau_expected) {
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   const auto m = p.massMatrix();
   const Eigen::MatrixXd M = Eigen::Map<const Eigen::Matrix<double, 7, 7, Eigen::RowMajor>>(m.data());
   const Eigen::VectorXd expected = s.simulation.step_s * M.ldlt().solve(tau_expected);
@@ -56,7 +57,7 @@ TEST(ActuatorLimits, JointTorqueAboveItsLimitGivesExactlyTheLimitsAcceleration) 
   tau(5) = -0.5;  // joint 2 at -max
   tau(4) = 0.2;   // joint 1 within its 3 N m
   expectOneStepFromRest(s, ports::ActuatorCommand{{0.0}, {0.2, -5.0, 0.0}}, tau);
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.2, -5.0, 0.0}});
   p.step();
   const auto& st = p.state();
@@ -70,7 +71,7 @@ TEST(ActuatorLimits, WheelTorqueAboveItsLimitGivesExactlyTheLimitsAcceleration) 
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
   tau(3) = 0.05;
   expectOneStepFromRest(s, ports::ActuatorCommand{{2.0}, {0.0, 0.0, 0.0}}, tau);
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{2.0}, {0.0, 0.0, 0.0}});
   p.step();
   EXPECT_EQ(p.state().wheel_torque_applied_Nm, (std::vector<double>{0.05}));
@@ -81,7 +82,7 @@ TEST(ActuatorLimits, WheelTorqueAboveItsLimitGivesExactlyTheLimitsAcceleration) 
 TEST(ActuatorLimits, WithoutLimitsTheCommandIsApplied) {
   auto s = limited({});
   s.system.actuators.limits = false;
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{50.0}, {40.0, -30.0, 20.0}});
   p.step();
   EXPECT_EQ(p.state().wheel_torque_applied_Nm, (std::vector<double>{50.0}));
@@ -101,7 +102,7 @@ TEST(ActuatorLimits, WheelStopsAtItsSpeedLimitAndMomentumIsConserved) {
   const auto s = limited(o);
   const double dt = s.simulation.step_s, tau = 0.1, limit = 5.0;
   const double increment = dt * tau * (1 / s.system.wheels[0].inertia_kgm2 + 1 / s.system.base.inertia_kgm2);
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   const double l0 = p.state().angular_momentum_z_Nms;
   p.setCommand(ports::ActuatorCommand{{tau}, {0.0, 0.0, 0.0}});
   long first_at_limit = -1, speed_flags = 0, torque_flags = 0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 
 using namespace ccsim;
@@ -40,7 +41,7 @@ TEST(JointBrakes, EngageAfterTheirDelayToTheStep) {
   const auto s = braked({{"system.arm.brakes.engage_time_s=0.03"}});
   const double dt = s.simulation.step_s;
   const long delay = std::lround(0.03 / dt);
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   for (int k = 0; k < 10; ++k) p.step();  // commanded at step 10, t = 1 ms
   EXPECT_EQ(p.state().brake_state, 0);
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}, false, true});
@@ -66,7 +67,7 @@ Drift brakeAfterSwing(bool brakes) {
   auto s = braked({});
   s.system.arm.brakes.enabled = brakes;
   const double dt = s.simulation.step_s;
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   swing(p, dt);
   Drift d;
   d.rate_before = maxAbs(p.state().joint_rate_radps);
@@ -111,7 +112,7 @@ TEST(JointBrakes, SlipWhenTheLoadExceedsTheHoldingTorque) {
   const double dt = s.simulation.step_s;
   // Below the holding torque the joint stays held; above it, it turns.
   for (const double load : {0.01, 0.05}) {
-    plant::Plant p(s);
+    plant::Plant p(plant::describe(s));
     p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}, false, true});
     for (int k = 0; k < 5; ++k) p.step();
     ASSERT_EQ(p.state().brake_state, 2);

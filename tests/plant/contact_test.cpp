@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 
 using namespace ccsim;
@@ -34,7 +35,7 @@ struct Impact {
 };
 
 Impact simulate(const scenario::Scenario& s) {
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}});
   Impact out;
   double t_start = -1;
@@ -100,7 +101,7 @@ TEST(Contact, ForcesAreEqualAndOppositeSoMomentumIsConservedThroughTheImpact) {
 TEST(Contact, NoForceWithoutPenetration) {
   auto s = impactScenario(1e-4);
   s.system.target.velocity_mps = {0, 0};  // parked 1 mm above the tip
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   for (int k = 0; k < 1000; ++k) p.step();
   EXPECT_EQ(p.state().contact_force_N, 0.0);
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 
 using namespace ccsim;
@@ -44,7 +45,7 @@ scenario::Scenario graspScenario(const GraspSetup& g) {
     o.push_back({"system.panel.initial_tip_velocity_mps=0.02"});  // swinging when the grasp comes
   }
   auto s = demo(o);
-  const auto tip = plant::Plant(s).state().ee.position_m;
+  const auto tip = plant::Plant(plant::describe(s)).state().ee.position_m;
   const double a = g.target_angle_deg * kDegToRad, c = std::cos(a), sn = std::sin(a);
   const auto& cp = s.system.target.contact_point_m;  // default: (0, -size/2), target frame
   const double cx = tip[0] + g.contact_from_tip_m[0], cy = tip[1] + g.contact_from_tip_m[1];
@@ -99,7 +100,7 @@ struct Grasp {
 Grasp runGrasp(const GraspSetup& g, double hold_s) {
   const auto s = graspScenario(g);
   const double dt = s.simulation.step_s, m = s.system.target.mass_kg;
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}, true});
   const long n_close = std::lround(s.system.gripper.closing_time_s / dt);
   const long n = n_close + std::lround(hold_s / dt);
@@ -191,7 +192,7 @@ TEST(Gripper, ClosesOverClosingTimeInPlantStepsThenHolds) {
   auto s = graspScenario(g);
   s.system.gripper.closing_time_s = 0.05;  // 500 steps of 1e-4 s
   const long n_close = 500, k0 = 100;
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   EXPECT_EQ(p.state().gripper_state, 0);
   EXPECT_EQ(p.state().gripper_closure, 0.0);
   EXPECT_EQ(p.state().grasp_time_s, -1.0);
@@ -269,7 +270,7 @@ TEST(Gripper, GraspMomentIsEulersOnTheTargetWithoutContact) {
   g.target_velocity_mps = {0.002, -0.003};
   g.target_rate_dps = 2;
   const auto s = graspScenario(g);
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}, true});
   const long n_close = std::lround(s.system.gripper.closing_time_s / s.simulation.step_s);
   for (long k = 0; k < n_close; ++k) p.step();
@@ -311,7 +312,7 @@ struct Twins {
 Twins stepTwins(const scenario::Scenario& s, bool close, int steps) {
   auto off = s;
   off.system.gripper.enabled = false;
-  plant::Plant a(s), b(off);
+  plant::Plant a(plant::describe(s)), b(plant::describe(off));
   Twins out;
   for (int k = 0; k < steps; ++k) {
     auto cmd = torques(static_cast<double>(k) * s.simulation.step_s);

@@ -8,6 +8,7 @@
 #include "ccsim/model/from_scenario.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 
 using namespace ccsim;
@@ -27,7 +28,7 @@ TEST(MassMatrix, BulletMatchesTheEigenModelAtRandomStates) {
     const auto s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/demo/approach_joint_pd.yaml",
                                           {{buf[0]}, {buf[1]}, {buf[2]}, {"system.target.position_m=[50, 50]"}})
                        .scenario;
-    plant::Plant p(s);
+    plant::Plant p(plant::describe(s));
     const std::vector<double> m_bullet = p.massMatrix();
 
     const auto model = model::Model::build(model::describe(s.system));
@@ -57,6 +58,6 @@ TEST(MassMatrix, RefusedWithSloshOrPanel) {
   const auto s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/demo/approach_joint_pd.yaml",
                                         {{"system.slosh.enabled=true"}})
                      .scenario;
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   EXPECT_THROW(p.massMatrix(), std::logic_error);
 }

@@ -27,7 +27,7 @@ TEST(PanelSlow, FloatingBaseMomentumIsConstantOverThirtySeconds) {
   // jump of L of 1.1e-7 N m s (O(dt)) in the first periods. Out of plane the totals drifted by 1.9e-4 N s (1.8e-2).
   const auto s = plant::test::panelScenario({{"system.panel.youngs_modulus_Pa=15.0e8"}, {"system.panel.bays=20"}},
                                             false, 0.02);
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}});
   p.step();
   const auto p1 = p.state().momentum_Ns;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "oscillation.hpp"
 
@@ -35,7 +36,7 @@ inline double eulerBernoulliF1(const scenario::Panel& p) {
 }
 
 inline Oscillation measurePanel(const scenario::Scenario& s, double duration_s) {
-  Plant p(s);
+  Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}});
   std::vector<double> tip;
   const long n = std::lround(duration_s / s.simulation.step_s);

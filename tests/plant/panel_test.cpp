@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "oscillation.hpp"
 #include "panel_support.hpp"
@@ -29,7 +30,7 @@ TEST(Panel, StiffCantileverFrequencyMatchesEulerBernoulli) {
 
 TEST(Panel, StartsAtItsRestShapeAndStaysThereWithoutExcitation) {
   const auto s = panelScenario({}, true, 0.0);
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   const auto& pn = s.system.panel;
   ASSERT_EQ(p.state().panel_nodes_m.size(), static_cast<std::size_t>(2 * (pn.bays + 1)));
   // Geometry: the tip pair L from the mount along the panel axis (180 deg: along -x), d apart.
@@ -43,7 +44,7 @@ TEST(Panel, StartsAtItsRestShapeAndStaysThereWithoutExcitation) {
 TEST(Panel, MomentumOfFloatingBasePlusPanelIsConstantAfterTheAnchorStep) {
   // Table I base floating, the panel's tip moving: the base reacts; the totals include every panel node.
   const auto s = panelScenario({{"system.base.velocity_mps=[0.01, 0]"}}, false, 0.02);
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}});
   p.step();  // the anchors make the root nodes follow the base: a one-step jump of the totals
   const auto p1 = p.state().momentum_Ns;
@@ -67,7 +68,7 @@ TEST(Panel, MomentumOfFloatingBasePlusPanelIsConstantAfterTheAnchorStep) {
 TEST(Panel, SameInputsGiveBitIdenticalStatesWithPanelAndSlosh) {
   const auto s = panelScenario({{"system.slosh.enabled=true"}, {"system.slosh.initial_displacement_m=[0.01, 0.02]"}},
                                false, 0.01);
-  plant::Plant a(s), b(s);
+  plant::Plant a(plant::describe(s)), b(plant::describe(s));
   plant::test::stepTwins(a, b, 3000);
   EXPECT_EQ(a.state().panel_nodes_m, b.state().panel_nodes_m);
   EXPECT_EQ(a.state().slosh_displacement_m, b.state().slosh_displacement_m);

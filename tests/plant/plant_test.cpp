@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "panel_support.hpp"
 
@@ -39,7 +40,7 @@ std::array<double, 3> forwardKinematics(const scenario::Scenario& s, const plant
 
 TEST(Plant, InitialStateFollowsTheScenario) {
   const auto s = demo();
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   const auto& st = p.state();
   EXPECT_EQ(st.t_s, 0.0);
   ASSERT_EQ(st.joint_angle_rad.size(), 3u);
@@ -52,7 +53,7 @@ TEST(Plant, InitialStateFollowsTheScenario) {
 
 TEST(Plant, EndEffectorMatchesForwardKinematicsWhileMoving) {
   const auto s = demo();
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   ports::ActuatorCommand cmd{{0.02}, {0.05, -0.03, 0.01}};
   p.setCommand(cmd);
   for (int k = 0; k < 5000; ++k) p.step();
@@ -67,7 +68,7 @@ TEST(Plant, EndEffectorMatchesForwardKinematicsWhileMoving) {
 
 TEST(Plant, FreeTargetMovesUniformly) {
   const auto s = demo({{"system.target.velocity_mps=[0.01, -0.02]"}, {"system.target.angular_velocity_dps=3"}});
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   const int n = 20000;  // 2 s
   for (int k = 0; k < n; ++k) p.step();
   const double t = n * s.simulation.step_s;
@@ -89,7 +90,7 @@ Drift momentumDrift(double step_s) {
   const auto s = demo({{"simulation.step_s=" + std::to_string(step_s)}, {"controller.manipulator_rate_hz=10"},
                        {"controller.spacecraft_rate_hz=10"}, {"system.base.velocity_mps=[0.01, 0.005]"},
                        {"system.base.angular_velocity_dps=1"}});
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   const auto p0 = p.state().momentum_Ns;
   const double l0 = p.state().angular_momentum_z_Nms;
   double max_dp = 0, max_dl = 0, scale_p = 0, scale_l = 0;
@@ -123,7 +124,7 @@ TEST(Plant, MomentumDriftUnderInternalTorquesVanishesWithTheStep) {
 
 TEST(Plant, SameInputsGiveBitIdenticalStates) {
   const auto s = demo();
-  plant::Plant a(s), b(s);
+  plant::Plant a(plant::describe(s)), b(plant::describe(s));
   plant::test::stepTwins(a, b, 3000);
   EXPECT_EQ(a.state().ee.position_m, b.state().ee.position_m);
   EXPECT_EQ(a.state().joint_angle_rad, b.state().joint_angle_rad);
@@ -131,7 +132,7 @@ TEST(Plant, SameInputsGiveBitIdenticalStates) {
 }
 
 TEST(Plant, NonFiniteCommandIsRejectedBeforeItReachesThePlant) {
-  plant::Plant p(demo());
+  plant::Plant p(plant::describe(demo()));
   try {
     p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, std::nan(""), 0.0}});
     FAIL() << "expected DivergenceError";
@@ -142,7 +143,7 @@ TEST(Plant, NonFiniteCommandIsRejectedBeforeItReachesThePlant) {
 }
 
 TEST(Plant, AbsurdStateStopsWithTimeBodyAndCoordinate) {
-  plant::Plant p(demo());
+  plant::Plant p(plant::describe(demo()));
   p.setCommand(ports::ActuatorCommand{{0.0}, {1e9, 0.0, 0.0}});  // an absurd torque on a 0.23 kg link
   try {
     for (int k = 0; k < 100; ++k) p.step();
@@ -188,7 +189,7 @@ TEST(Plant, DirectSteppingEqualsBulletsWorldStepBitForBit) {
                        {"system.target.velocity_mps=[0, -0.05]"},
                        {"system.target.angular_velocity_dps=5"}});
   ASSERT_EQ(s.system.wheels.size(), 2u);
-  plant::Plant direct(s), world(s, plant::PlantOptions{.step_through_world = true});
+  plant::Plant direct(plant::describe(s)), world(plant::describe(s), plant::PlantOptions{.step_through_world = true});
   int contact_steps = 0;
   for (int k = 0; k < 20000; ++k) {
     const double t = k * s.simulation.step_s;

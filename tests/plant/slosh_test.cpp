@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "oscillation.hpp"
 
@@ -37,7 +38,7 @@ TEST(Slosh, FrequencyAndDampingRatioMatchTheAnalyticTwoBodyOscillator) {
   const double omega_n = std::sqrt(sl.stiffness_Npm / mu);
   const double zeta = sl.damping_Nspm / (2 * std::sqrt(sl.stiffness_Npm * mu));
   const double period = 2 * M_PI / (omega_n * std::sqrt(1 - zeta * zeta));
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}});
   std::vector<double> x;
   const int n = static_cast<int>(std::lround(4.2 * period / s.simulation.step_s));
@@ -61,7 +62,7 @@ TEST(Slosh, MomentumOfBasePlusSloshIsConserved) {
   const auto s = demo({{"system.slosh.enabled=true"}, {"system.slosh.initial_displacement_m=[0.05, -0.03]"},
                        {"system.base.velocity_mps=[0.01, 0.02]"}, {"system.base.angular_velocity_dps=2"},
                        {"system.slosh.stiffness_Npm=41"}});  // 100x stiffer: many periods in 5 s
-  plant::Plant p(s);
+  plant::Plant p(plant::describe(s));
   p.setCommand(ports::ActuatorCommand{{0.0}, {0.0, 0.0, 0.0}});
   const auto p0 = p.state().momentum_Ns;
   const double l0 = p.state().angular_momentum_z_Nms;
@@ -87,14 +88,14 @@ TEST(Slosh, IncludedInBaseMassKeepsTheChaserTotalAsTableOne) {
   for (const bool included : {true, false}) {
     const auto s = demo({{"system.slosh.enabled=true"}, {"system.base.velocity_mps=[0.1, 0]"},
                          {"system.slosh.included_in_base_mass=" + std::string(included ? "true" : "false")}});
-    plant::Plant p(s);
+    plant::Plant p(plant::describe(s));
     const double expected = chaserRigidMass(s.system) + (included ? 0.0 : s.system.slosh.mass_kg);
     EXPECT_NEAR(p.state().momentum_Ns[0] / 0.1, expected, 1e-12) << "included = " << included;
   }
 }
 
 TEST(Slosh, OffByDefaultAndStateIsZero) {
-  plant::Plant p(demo({}));
+  plant::Plant p(plant::describe(demo({})));
   p.step();
   EXPECT_EQ(p.state().slosh_displacement_m, (std::array<double, 2>{0, 0}));
   EXPECT_TRUE(p.state().panel_nodes_m.empty());

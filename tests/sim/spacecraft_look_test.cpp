@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/scene/scene_builder.hpp"
 #include "test_support.hpp"
@@ -237,7 +238,7 @@ TEST(RealisticLook, GrappleFixturesTipLiesOnTheContactPointAtTheEesHeight) {
     SCOPED_TRACE(c.label);
     const auto s = scenario::loadScenario(path, c.overrides).scenario;
     ASSERT_EQ(s.render.look, "realistic");
-    plant::Plant plant(s);
+    plant::Plant plant(plant::describe(s));
     plant::PlantState st = plant.state();
     if (c.target_angle_rad != 0.0) {
       st.target.angle_rad = c.target_angle_rad;
@@ -263,7 +264,7 @@ TEST(RealisticLook, GrappleFixturesTipLiesOnTheContactPointAtTheEesHeight) {
 
 TEST(RealisticLook, EeIsThePlantsTipSphereTouchingTheEePoint) {
   const auto s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/capture/robust_nonideal.yaml").scenario;
-  plant::Plant plant(s);
+  plant::Plant plant(plant::describe(s));
   const plant::PlantState st = plant.state();
   const auto& ee = named(buildScene(s, st, {}), "ee");
   const double r = ee.size_m[0] / 2;
@@ -275,7 +276,7 @@ TEST(RealisticLook, EeIsThePlantsTipSphereTouchingTheEePoint) {
 
 TEST(RealisticLook, BusesStandOnTheTableInTheBodiesFootprints) {
   const auto s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/capture/robust_nonideal.yaml").scenario;
-  plant::Plant plant(s);
+  plant::Plant plant(plant::describe(s));
   const plant::PlantState st = plant.state();
   const auto scene = buildScene(s, st, {});
   for (const auto& [name, mesh, pose, size] :
@@ -307,7 +308,7 @@ TEST(RealisticLook, ThePapersCasesArePlainAndTheCaptureFilmsRealistic) {
     SCOPED_TRACE(name);
     const auto s = scenario::loadScenario(dir + name).scenario;
     EXPECT_EQ(s.render.look, "plain");
-    plant::Plant plant(s);
+    plant::Plant plant(plant::describe(s));
     const auto scene = buildScene(s, plant.state(), {});
     EXPECT_EQ(scene.lighting, render::Lighting::Key);
     for (const auto& b : scene.bodies) EXPECT_NE(b.shape, render::Shape::Mesh) << b.name;

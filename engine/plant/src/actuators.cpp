@@ -14,11 +14,11 @@ double clampTorque(double command_Nm, double max_Nm, bool& saturated) {
 
 }  // namespace
 
-Actuators::Actuators(const scenario::System& system) : limits_(system.actuators.limits) {
-  for (const auto& l : system.arm.links) joint_max_Nm_.push_back(l.max_torque_Nm);
-  for (const auto& w : system.wheels) {
+Actuators::Actuators(const Description& description) : limits_(description.drive_limits) {
+  for (const auto& l : description.arm.links) joint_max_Nm_.push_back(l.max_torque_Nm);
+  for (const auto& w : description.wheels) {
     wheel_max_Nm_.push_back(w.max_torque_Nm);
-    wheel_max_rate_radps_.push_back(w.max_momentum_Nms / w.inertia_kgm2);  // h = I_w w
+    wheel_max_rate_radps_.push_back(w.max_momentum_Nms / w.spin_inertia_kgm2);  // h = I_w w
   }
   joint_applied_Nm_.assign(joint_max_Nm_.size(), 0.0);
   wheel_applied_Nm_.assign(wheel_max_Nm_.size(), 0.0);

@@ -9,14 +9,14 @@
 
 #include "ccsim/plant/plant.hpp"
 #include "ccsim/ports/ports.hpp"
-#include "ccsim/scenario/scenario.hpp"
+#include "ccsim/plant/description.hpp"
 
 namespace ccsim::plant {
 
 class Actuators {
  public:
   // Wheels are the chaser's links 0..n_wheels-1, joints the links n_wheels.. (plant.cpp's layout).
-  explicit Actuators(const scenario::System& system);
+  explicit Actuators(const Description& description);
 
   // Before a step: the torques the drives deliver for `command` at the chaser's current wheel rates, added to it.
   void apply(const ports::ActuatorCommand& command, btMultiBody& chaser);

@@ -11,7 +11,7 @@ constexpr double kColliderRadius_m = 0.01;
 
 }  // namespace
 
-JointBrakes::JointBrakes(const scenario::JointBrakes& cfg, double step_s, btMultiBodyDynamicsWorld& world,
+JointBrakes::JointBrakes(const BrakesDescription& cfg, double step_s, btMultiBodyDynamicsWorld& world,
                          btMultiBody& chaser, int first_link, int n_joints)
     : cfg_(cfg),
       step_s_(step_s),

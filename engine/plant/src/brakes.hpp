@@ -1,5 +1,5 @@
 #pragma once
-// Joint brakes (system.arm.brakes; docs/plant.md "Joint brakes"): a latched engage command, engaged engage_time_s
+// Joint brakes (Description::brakes; docs/plant.md "Joint brakes"): a latched engage command, engaged engage_time_s
 // later (in whole plant steps), then one Bullet multibody joint motor per arm joint with zero target velocity and its
 // impulse bounded by holding_torque_Nm * dt: a friction brake that holds the joint up to its holding torque and slips
 // above it. The motors act between a link and its parent, so they are internal: the total momentum is unchanged.
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
-#include "ccsim/scenario/scenario.hpp"
+#include "ccsim/plant/description.hpp"
 
 namespace ccsim::plant {
 
@@ -24,7 +24,7 @@ class JointBrakes {
 
   // The arm's joints are the chaser's links first_link .. first_link + n_joints - 1. The world and the chaser
   // outlive the brakes (declared after them in the plant).
-  JointBrakes(const scenario::JointBrakes& cfg, double step_s, btMultiBodyDynamicsWorld& world, btMultiBody& chaser,
+  JointBrakes(const BrakesDescription& cfg, double step_s, btMultiBodyDynamicsWorld& world, btMultiBody& chaser,
               int first_link, int n_joints);
   ~JointBrakes();
   JointBrakes(const JointBrakes&) = delete;
@@ -45,7 +45,7 @@ class JointBrakes {
  private:
   void engage();
 
-  scenario::JointBrakes cfg_;
+  BrakesDescription cfg_;
   double step_s_;
   long engage_steps_;  // engage_time_s in whole plant steps (at least 1)
   btMultiBodyDynamicsWorld& world_;

@@ -12,7 +12,7 @@ btVector3 Plant::Impl::eeAxis() const {
 
 btVector3 Plant::Impl::eePoint() const {
   const int link = n_wheels + n_joints - 1;
-  return local_origin[link + 1] + btScalar(sc.system.arm.links.back().com_to_next_m) * eeAxis();
+  return local_origin[link + 1] + btScalar(desc.arm.links.back().com_to_next_m) * eeAxis();
 }
 
 // The EE pose; its angle is the link axis from world x.
@@ -58,7 +58,7 @@ void Plant::Impl::computeContact() {
   const btVector3 v_t = target->getBaseVel() + target->getBaseOmega().cross(p - target->getBasePos());
   const double depth = -hit.distance;
   const double depth_rate = -(v_ee - v_t).dot(n);
-  const auto& c = sc.system.contact;
+  const auto& c = desc.contact;
   const double f = std::max(0.0, c.stiffness_Npm * depth + c.damping_Nspm * depth_rate);
   if (f <= 0) return;
   in_contact = true;

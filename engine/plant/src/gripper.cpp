@@ -9,17 +9,17 @@ namespace {
 // The colliders only carry island tags (see gripper.hpp); their shape only gives the broadphase an AABB.
 constexpr double kColliderRadius_m = 0.01;
 
-btVector3 vec(const scenario::Vec2& v) { return btVector3(btScalar(v[0]), btScalar(v[1]), 0); }
+btVector3 vec(const Vec2& v) { return btVector3(btScalar(v[0]), btScalar(v[1]), 0); }
 
 }  // namespace
 
-Gripper::Gripper(const scenario::System& system, double step_s, btMultiBodyDynamicsWorld& world, btMultiBody& chaser,
-                 int link, btMultiBody& target)
-    : cfg_(system.gripper),
-      contact_point_T_(vec(system.target.contact_point_m)),
-      contact_normal_T_(vec(system.target.contact_normal)),
+Gripper::Gripper(const GripperDescription& cfg, const TargetDescription& fixture, double step_s,
+                 btMultiBodyDynamicsWorld& world, btMultiBody& chaser, int link, btMultiBody& target)
+    : cfg_(cfg),
+      contact_point_T_(vec(fixture.fixture_point_m)),
+      contact_normal_T_(vec(fixture.fixture_normal)),
       step_s_(step_s),
-      closing_steps_(std::max(1L, std::lround(system.gripper.closing_time_s / step_s))),
+      closing_steps_(std::max(1L, std::lround(cfg.closing_time_s / step_s))),
       world_(world),
       chaser_(chaser),
       link_(link),

@@ -1,5 +1,5 @@
 #pragma once
-// The gripper at the EE (system.gripper; docs/plant.md "Gripper"): latched close command, linear closure over
+// The gripper at the EE (Description::gripper; docs/plant.md "Gripper"): latched close command, linear closure over
 // closing_time_s, the capture-envelope test at closure, and the grasp as a Bullet multibody fixed constraint
 // between the chaser's last arm link and the target's base, with its force and moment on the target read back
 // from the solver's applied impulses. Internal to engine/plant (Bullet stays behind plant.hpp).
@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "ccsim/plant/plant.hpp"
-#include "ccsim/scenario/scenario.hpp"
+#include "ccsim/plant/description.hpp"
 
 namespace ccsim::plant {
 
@@ -22,8 +22,8 @@ class Gripper {
 
   // The chaser's `link` is the last arm link (the EE's); the target is the free target multibody. Both outlive the
   // gripper, and so does the world (the plant's members are declared in that order).
-  Gripper(const scenario::System& system, double step_s, btMultiBodyDynamicsWorld& world, btMultiBody& chaser,
-          int link, btMultiBody& target);
+  Gripper(const GripperDescription& cfg, const TargetDescription& fixture, double step_s,
+          btMultiBodyDynamicsWorld& world, btMultiBody& chaser, int link, btMultiBody& target);
   ~Gripper();
   Gripper(const Gripper&) = delete;
   Gripper& operator=(const Gripper&) = delete;
@@ -48,7 +48,7 @@ class Gripper {
  private:
   void attach(const btVector3& tip_W, const btQuaternion& link_world_to_local, const btVector3& link_origin_W);
 
-  scenario::Gripper cfg_;
+  GripperDescription cfg_;
   btVector3 contact_point_T_, contact_normal_T_;  // target frame
   double step_s_;
   long closing_steps_;  // closing_time_s in whole plant steps (at least 1)

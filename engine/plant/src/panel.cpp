@@ -7,8 +7,8 @@ namespace ccsim::plant {
 // axial stiffness 2EI/d² (so the pair bends like EI), stiff verticals and diagonals, node masses lumped
 // per bay (summing to ρLWH), root pair anchored to the base's collider.
 void Plant::Impl::buildPanel() {
-  const auto& pn = sc.system.panel;
-  const auto& b = sc.system.base;
+  const auto& pn = *desc.panel;
+  const auto& b = desc.base;
   const int n = pn.bays;
   const double d_m = pn.chord_spacing_m;
   const double bay_m = pn.length_m / n;
@@ -92,7 +92,7 @@ void Plant::Impl::keepPanelInPlane() {
 
 // Panel nodes (positions, momentum as point masses) and the tip deflection in the base frame.
 void Plant::Impl::readPanel(PlantState& s, const btVector3& pb, double base_angle_rad) const {
-  const auto& pn = sc.system.panel;
+  const auto& pn = *desc.panel;
   const int n_nodes = panel->m_nodes.size();
   s.panel_nodes_m.resize(static_cast<std::size_t>(n_nodes));
   for (int k = 0; k < n_nodes; ++k) {

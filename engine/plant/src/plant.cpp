@@ -3,12 +3,12 @@
 
 namespace ccsim::plant {
 
-Plant::Impl::Impl(const scenario::Scenario& s, const PlantOptions& options) : sc(s) {
+Plant::Impl::Impl(const Description& d, const PlantOptions& options) : desc(d) {
   // Bullet's built-in profiler (BT_PROFILE zones in every step) records into a global tree nobody reads
   // here: about 2.5 % of a step, measured. Process-wide; ccsim never reads Bullet's profile.
   btSetCustomEnterProfileZoneFunc([](const char*) {});
   btSetCustomLeaveProfileZoneFunc([] {});
-  if (sc.system.panel.enabled) {
+  if (desc.panel) {
     deformable_constraint_solver.setDeformableSolver(&deformable_solver);
     auto w = std::make_unique<btDeformableMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &deformable_constraint_solver,
                                                                  &collision_config, &deformable_solver);
@@ -19,20 +19,19 @@ Plant::Impl::Impl(const scenario::Scenario& s, const PlantOptions& options) : sc
     world = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &rigid_solver, &collision_config);
   }
   world->setGravity(btVector3(0, 0, 0));
-  slosh_on = sc.system.slosh.enabled;
-  step_directly = !sc.system.panel.enabled && !options.step_through_world;
+  slosh_on = desc.slosh.has_value();
+  step_directly = !desc.panel && !options.step_through_world;
   buildChaser();
-  if (sc.system.panel.enabled) buildPanel();
+  if (desc.panel) buildPanel();
   buildTarget();
   if (step_directly) checkDirectSteppingApplies();
-  if (sc.system.gripper.enabled)
-    gripper = std::make_unique<Gripper>(sc.system, sc.simulation.step_s, *world, *chaser, n_wheels + n_joints - 1,
-                                        *target);
-  if (sc.system.arm.brakes.enabled)
-    brakes = std::make_unique<JointBrakes>(sc.system.arm.brakes, sc.simulation.step_s, *world, *chaser, n_wheels,
-                                           n_joints);
+  if (desc.gripper)
+    gripper = std::make_unique<Gripper>(*desc.gripper, desc.target, desc.step_s, *world, *chaser,
+                                        n_wheels + n_joints - 1, *target);
+  if (desc.brakes)
+    brakes = std::make_unique<JointBrakes>(*desc.brakes, desc.step_s, *world, *chaser, n_wheels, n_joints);
   tip_object.setCollisionShape(&tip_shape);
-  const auto& ts = sc.system.target.size_m;
+  const auto& ts = desc.target.body.size_m;
   target_shape = std::make_unique<btBoxShape>(btVector3(btScalar(ts[0] / 2), btScalar(ts[1] / 2), btScalar(0.1)));
   target_object.setCollisionShape(target_shape.get());
   target_half_extents_m = target_shape->getHalfExtentsWithMargin();
@@ -51,8 +50,8 @@ Plant::Impl::~Impl() {
 }
 
 
-Plant::Plant(const scenario::Scenario& scenario, const PlantOptions& options)
-    : impl_(std::make_unique<Impl>(scenario, options)) {
+Plant::Plant(const Description& description, const PlantOptions& options)
+    : impl_(std::make_unique<Impl>(description, options)) {
   impl_->kinematicsAndContact();
 }
 
@@ -64,7 +63,7 @@ const PlantState& Plant::state() const {
   return state_;
 }
 
-double Plant::time_s() const { return static_cast<double>(impl_->steps) * impl_->sc.simulation.step_s; }
+double Plant::time_s() const { return static_cast<double>(impl_->steps) * impl_->desc.step_s; }
 
 double Plant::contactForce_N() const { return impl_->contact_force_N; }
 
@@ -94,7 +93,7 @@ void Plant::setCommand(const ports::ActuatorCommand& command) {
 void Plant::step() {
   impl_->applyCommand();
   if (impl_->gripper) impl_->gripper->beforeStep();
-  const btScalar dt = btScalar(impl_->sc.simulation.step_s);
+  const btScalar dt = btScalar(impl_->desc.step_s);
   if (impl_->step_directly)
     impl_->stepMultiBodies(dt);
   else

@@ -103,7 +103,7 @@ struct DeepestPoint : btCollisionWorld::ContactResultCallback {
 };
 
 struct Plant::Impl {
-  const scenario::Scenario& sc;
+  const Description desc;  // what was built (the plant keeps its own copy)
   // Without a panel the multibodies are stepped directly with Bullet's Featherstone routines (the same calls, in
   // the same order, as btMultiBodyDynamicsWorld::stepSimulation makes for them; bit-identical, tested) instead of
   // through the world, whose collision, island and constraint passes have nothing to do in this plant.
@@ -152,16 +152,16 @@ struct Plant::Impl {
   btAlignedObjectArray<btScalar> aba_r;
   btAlignedObjectArray<btVector3> aba_v;
   btAlignedObjectArray<btMatrix3x3> aba_m;
-  // The gripper (system.gripper.enabled; null otherwise). Declared after the world and the multibodies, so it is
+  // The gripper (desc.gripper; null without one). Declared after the world and the multibodies, so it is
   // destroyed before them (it removes its constraint and colliders from the world).
   std::unique_ptr<Gripper> gripper;
-  // The drives (torque and wheel-speed limits) and the joint brakes (system.arm.brakes.enabled; null otherwise), declared
+  // The drives (torque and wheel-speed limits) and the joint brakes (desc.brakes; null without them), declared
   // after the gripper: the brakes go first (they remove their motors and the collider they may have added).
-  Actuators actuators{sc.system};
+  Actuators actuators{desc};
   std::unique_ptr<JointBrakes> brakes;
 
   // plant.cpp: the worlds and the bodies, built; removed from the world in reverse.
-  Impl(const scenario::Scenario& s, const PlantOptions& options);
+  Impl(const Description& d, const PlantOptions& options);
   ~Impl();
   // plant_build.cpp
   void buildChaser();

@@ -26,7 +26,7 @@ void Plant::Impl::linkVelocities() const {
 
 // On demand (Plant::state()): everything else of the true state, from the kinematics of this step.
 void Plant::Impl::readState(PlantState& s) const {
-  s.t_s = static_cast<double>(steps) * sc.simulation.step_s;
+  s.t_s = static_cast<double>(steps) * desc.step_s;
   const btVector3 pb = chaser->getBasePos();
   s.base.position_m = {pb.x(), pb.y()};
   s.base.angle_rad = planarAngle(chaser->getWorldToBaseRot());

@@ -6,7 +6,7 @@ namespace ccsim::plant {
 void Plant::Impl::applyCommand() {
   actuators.apply(command, *chaser);
   if (slosh_on) {  // spring-damper on the relative displacement (a force on a prismatic joint)
-    const auto& sl = sc.system.slosh;
+    const auto& sl = *desc.slosh;
     for (int a = 0; a < 2; ++a)
       chaser->addJointTorque(slosh_x + a, btScalar(-sl.stiffness_Npm * chaser->getJointPos(slosh_x + a) -
                                                    sl.damping_Nspm * chaser->getJointVel(slosh_x + a)));
@@ -50,7 +50,7 @@ void Plant::Impl::updateGripper() {
 // finite or absurd (far outside any emulator table, or spinning faster than any real hardware) stops the run.
 void Plant::Impl::checkFinite() const {
   constexpr double kMaxPos_m = 1e3, kMaxVel_mps = 1e3, kMaxRate_radps = 1e5;
-  const double t_s = static_cast<double>(steps) * sc.simulation.step_s;
+  const double t_s = static_cast<double>(steps) * desc.step_s;
   auto check = [&](const char* body, int index, const char* coord, double v, double limit) {
     if (std::isfinite(v) && std::fabs(v) <= limit) return;
     std::ostringstream msg;

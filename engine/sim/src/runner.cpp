@@ -15,6 +15,7 @@
 #include "ccsim/estimation/estimator.hpp"
 #include "ccsim/log/run_log.hpp"
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/sensors/sensors.hpp"
 #include "ccsim/sim/frame_sink.hpp"
 #include "ccsim/sim/json.hpp"
@@ -91,7 +92,7 @@ RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& 
   checkOutputPath(opt.out_dir, opt.force, Replace::kCcsimOutput);  // what --out names, before anything is simulated (docs/outputs.md)
   if (!s.source_path.empty()) refuseInputAsOutput(opt.out_dir, {s.source_path}, "--out");  // a run's own scenario.yaml
   throwIfInterrupted(0.0);
-  plant::Plant plant(s);
+  plant::Plant plant(plant::describe(s));
   sensors::Sensors sensors(s);
   auto controller = control::makeController(s);
   auto estimator = estimation::makeEstimator(s);  // nullptr: the law sees the readings

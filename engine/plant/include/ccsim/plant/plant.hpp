@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "ccsim/plant/description.hpp"
 #include "ccsim/ports/ports.hpp"
-#include "ccsim/scenario/scenario.hpp"
 
 namespace ccsim::plant {
 
@@ -92,7 +92,7 @@ PlantState interpolate(const PlantState& a, const PlantState& b, double alpha);
 // frames get copies of the state).
 class Plant {
  public:
-  explicit Plant(const scenario::Scenario& scenario, const PlantOptions& options = {});
+  explicit Plant(const Description& description, const PlantOptions& options = {});
   ~Plant();
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
@@ -100,7 +100,7 @@ class Plant {
   // Holds the command until the next call; applied before every step (Bullet clears applied
   // torques at each step). Sizes must match the wheels and joints.
   void setCommand(const ports::ActuatorCommand& command);
-  // Advances one fixed step of the scenario's simulation.step_s. Throws DivergenceError.
+  // Advances one fixed step of the description's step_s. Throws DivergenceError.
   void step();
   // The whole true state after the last step, computed on the first call after it (a step computes only
   // what it needs itself: the link kinematics and the contact).

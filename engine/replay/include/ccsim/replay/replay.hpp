@@ -11,6 +11,7 @@
 
 #include "ccsim/log/run_log.hpp"
 #include "ccsim/scenario/compose.hpp"
+#include "ccsim/scenario/scenario.hpp"
 
 namespace ccsim::sim {
 

@@ -1,0 +1,45 @@
+#include "ccsim/plant/from_scenario.hpp"
+
+namespace ccsim::plant {
+namespace {
+
+BodyDescription body(double mass_kg, double inertia_kgm2, const Vec2& size_m, const Vec2& position_m,
+                     double angle_rad, const Vec2& velocity_mps, double rate_radps) {
+  return {mass_kg, inertia_kgm2, size_m, position_m, angle_rad, velocity_mps, rate_radps};
+}
+
+}  // namespace
+
+Description describe(const scenario::Scenario& scenario) {
+  const auto& sys = scenario.system;
+  Description d;
+  d.step_s = scenario.simulation.step_s;
+  const auto& b = sys.base;
+  d.base = body(b.mass_kg, b.inertia_kgm2, b.size_m, b.position_m, b.angle_rad, b.velocity_mps,
+                b.angular_velocity_radps);
+  for (const auto& w : sys.wheels)
+    d.wheels.push_back({w.inertia_kgm2, w.mass_kg, w.initial_rate_radps, w.max_torque_Nm, w.max_momentum_Nms});
+  d.arm.mount_m = sys.arm.mount_m;
+  for (const auto& l : sys.arm.links)
+    d.arm.links.push_back({l.mass_kg, l.inertia_kgm2, l.joint_to_com_m, l.com_to_next_m, l.max_torque_Nm});
+  d.arm.initial_angles_rad = sys.arm.initial_angles_rad;
+  const auto& t = sys.target;
+  d.target.body = body(t.mass_kg, t.inertia_kgm2, t.size_m, t.position_m, t.angle_rad, t.velocity_mps,
+                       t.angular_velocity_radps);
+  d.target.fixture_point_m = t.contact_point_m;
+  d.target.fixture_normal = t.contact_normal;
+  d.contact = {sys.contact.stiffness_Npm, sys.contact.damping_Nspm};
+  if (const auto& p = sys.panel; p.enabled)
+    d.panel = PanelDescription{p.youngs_modulus_Pa, p.density_kgpm3, p.length_m, p.thickness_m, p.height_m, p.bays,
+                               p.chord_spacing_m, p.mount_m, p.direction_rad, p.initial_tip_velocity_mps};
+  if (const auto& s = sys.slosh; s.enabled)
+    d.slosh = SloshDescription{s.mass_kg, s.stiffness_Npm, s.damping_Nspm, s.included_in_base_mass,
+                               s.initial_displacement_m};
+  if (const auto& g = sys.gripper; g.enabled)
+    d.gripper = GripperDescription{g.closing_time_s, g.capture_radius_m, g.capture_angle_rad};
+  if (const auto& br = sys.arm.brakes; br.enabled) d.brakes = BrakesDescription{br.holding_torque_Nm, br.engage_time_s};
+  d.drive_limits = sys.actuators.limits;
+  return d;
+}
+
+}  // namespace ccsim::plant
