@@ -19,7 +19,7 @@ grapple_fixture.obj: the grapple fixture the end effector approaches: a post (2.
                      +y (into the target), a reception cone and flange at its root and a standoff down to
                      the target's deck 4.5 cm below the post's axis.
 Every part of a spacecraft mesh is closed (each edge shared by two triangles, one each way) with
-counter-clockwise faces seen from outside (checked here before writing). tests/sim/spacecraft_look_test.cpp
+counter-clockwise faces seen from outside (checked here before writing). tests/scene/spacecraft_look_test.cpp
 checks it again, the bounds and where the fixture's tip lies against the scene builder's constants
 (engine/sim/include/ccsim/sim/scene_builder.hpp: kChaserBusMesh, ...), and that the files are this script's
 output byte for byte.

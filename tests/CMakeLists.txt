@@ -18,10 +18,8 @@ function(ccsim_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_library(ccsim_test_support STATIC support/test_support.cpp)
-target_include_directories(ccsim_test_support PUBLIC support)
-target_link_libraries(ccsim_test_support PUBLIC GTest::gtest)
-ccsim_warnings(ccsim_test_support)
+# ccsim_test_support and ccsim_allocation_counter: tests/support (added by the top-level CMakeLists.txt, the
+# benchmarks use the counter too).
 
 add_subdirectory(json)
 add_subdirectory(scenario)
@@ -29,6 +27,9 @@ add_subdirectory(model)
 add_subdirectory(control)
 add_subdirectory(plant)
 add_subdirectory(sensors)
+add_subdirectory(outputs)
+add_subdirectory(scene)
+add_subdirectory(figures)
 add_subdirectory(estimation)
 add_subdirectory(render)
 add_subdirectory(log)

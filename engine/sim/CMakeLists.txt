@@ -2,7 +2,7 @@
 # metrics and summary.json, progress, and the frames handed to the renderer module (engine/frames) through FrameSink.
 add_library(ccsim_sim STATIC
   src/telemetry.cpp
-  src/json.cpp
+  src/summary_json.cpp
   src/progress.cpp
   src/frame_sink.cpp
   src/runner.cpp

@@ -36,3 +36,17 @@ target_compile_definitions(render_cli_tests PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SO
 add_dependencies(render_cli_tests ccsim)
 add_test(NAME render_cli COMMAND render_cli_tests)
 set_tests_properties(render_cli PROPERTIES LABELS fast TIMEOUT 300)
+
+# `ccsim sweep` end to end with a few very short runs (sweep_tests: fast; sweep_campaign_tests: shards and SIGINT,
+# slow). They read the campaign's files with engine/campaign's JSON.
+ccsim_add_test(sweep_tests
+  SOURCES sweep_test.cpp
+  LIBS ccsim_campaign)
+add_dependencies(sweep_tests ccsim)
+target_compile_definitions(sweep_tests PRIVATE CCSIM_EXE="$<TARGET_FILE:ccsim>")
+ccsim_add_test(sweep_campaign_tests
+  SOURCES sweep_campaign_test.cpp
+  LIBS ccsim_campaign
+  LABELS slow)
+add_dependencies(sweep_campaign_tests ccsim)
+target_compile_definitions(sweep_campaign_tests PRIVATE CCSIM_EXE="$<TARGET_FILE:ccsim>")

@@ -14,6 +14,7 @@
 #include "ccsim/model/from_scenario.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/scenario/scenario.hpp"
+#include "model_readings.hpp"
 
 namespace ccsim::modelplant {
 
@@ -169,13 +170,7 @@ class ModelPlant {
     r.t_s = t;
     r.base_position_m = {s.p_WB.x(), s.p_WB.y()};
     r.base_angle_rad = 2 * std::atan2(s.q_WB.z(), s.q_WB.w());
-    r.base_velocity_mps = {s.v_WB.x(), s.v_WB.y()};
-    r.base_rate_radps = s.omega_W.z();
-    r.wheel_rate_radps.assign(s.qd_rw.data(), s.qd_rw.data() + s.qd_rw.size());
-    r.joint_angle_rad.assign(s.q.data(), s.q.data() + s.q.size());
-    r.joint_rate_radps.assign(s.qd.data(), s.qd.data() + s.qd.size());
-    r.ee_position_m = {data_.p_WE.x(), data_.p_WE.y()};
-    r.ee_angle_rad = data_.ee_angle_rad;
+    ccsim::test::readChaser(s, data_, r);
     r.target_position_m = {p_t_.x(), y_t};
     r.target_angle_rad = 0;
     r.target_velocity_mps = {0.0, v_t};

@@ -3,5 +3,5 @@ ccsim_add_test(estimation_tests
   LIBS ccsim_estimation ccsim_model ccsim_scenario)
 # Its own executable: it replaces the global operator new (tests/support/allocation_counter.cpp).
 ccsim_add_test(estimation_allocation_tests
-  SOURCES allocation_test.cpp ../support/allocation_counter.cpp
-  LIBS ccsim_estimation ccsim_model ccsim_scenario)
+  SOURCES allocation_test.cpp
+  LIBS ccsim_estimation ccsim_model ccsim_scenario ccsim_allocation_counter)

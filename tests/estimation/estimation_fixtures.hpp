@@ -12,6 +12,7 @@
 #include "ccsim/model/model.hpp"
 #include "ccsim/ports/ports.hpp"
 #include "ccsim/scenario/load.hpp"
+#include "model_readings.hpp"
 
 namespace ccsim::estimation::test {
 
@@ -169,13 +170,7 @@ class ModelTruth {
     r.t_s = t;
     r.base_position_m = {y_(0), y_(1)};
     r.base_angle_rad = y_(2);
-    r.base_velocity_mps = {s.v_WB.x(), s.v_WB.y()};
-    r.base_rate_radps = s.omega_W.z();
-    r.wheel_rate_radps.assign(s.qd_rw.data(), s.qd_rw.data() + s.qd_rw.size());
-    r.joint_angle_rad.assign(s.q.data(), s.q.data() + s.q.size());
-    r.joint_rate_radps.assign(s.qd.data(), s.qd.data() + s.qd.size());
-    r.ee_position_m = {data_.p_WE.x(), data_.p_WE.y()};
-    r.ee_angle_rad = data_.ee_angle_rad;
+    ccsim::test::readChaser(s, data_, r);
     r.target_position_m = {y_(t0), y_(t0 + 1)};
     r.target_angle_rad = y_(t0 + 2);
     r.target_velocity_mps = {y_(t0 + 3), y_(t0 + 4)};

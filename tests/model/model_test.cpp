@@ -164,7 +164,7 @@ TEST(ModelFromScenario, TableOneKinematicsMatchClosedForm) {
   EXPECT_NEAR(d.p_WE.x(), 0, 1e-15);
   EXPECT_NEAR(d.p_WE.y(), 0.16 + 0.37 + 0.286 + 0.273, 1e-14);
   EXPECT_NEAR(d.ee_angle_rad, M_PI / 2, 1e-15);
-  // Random configurations against the plant test's closed form (tests/sim/plant_test.cpp).
+  // Random configurations against the plant test's closed form (tests/plant/plant_test.cpp).
   std::mt19937 rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     const State s = randomState(m, rng);

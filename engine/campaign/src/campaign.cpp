@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "ccsim/campaign/json.hpp"
+#include "ccsim/campaign/file_json.hpp"
 #include "ccsim/scenario/compose.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/scenario/names.hpp"

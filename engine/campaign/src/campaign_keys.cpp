@@ -4,7 +4,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "ccsim/campaign/json.hpp"
+#include "ccsim/campaign/file_json.hpp"
 #include "ccsim/scenario/names.hpp"
 
 namespace ccsim::campaign::detail {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ccsim/campaign/json.hpp"
+#include "ccsim/campaign/file_json.hpp"
 #include "ccsim/campaign/sampling.hpp"
 #include "ccsim/scenario/names.hpp"
 

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "ccsim/campaign/json.hpp"
+#include "ccsim/campaign/file_json.hpp"
 
 namespace ccsim::campaign {
 namespace {

@@ -10,7 +10,7 @@
 #include "ccsim/scenario/files.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/sim/frame_sink.hpp"
-#include "ccsim/sim/json.hpp"
+#include "ccsim/sim/summary_json.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/replay/replay.hpp"
 

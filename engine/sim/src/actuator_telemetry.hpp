@@ -8,7 +8,7 @@
 
 #include "ccsim/plant/plant.hpp"
 #include "ccsim/scenario/scenario.hpp"
-#include "ccsim/sim/json.hpp"
+#include "ccsim/sim/summary_json.hpp"
 
 namespace ccsim::sim {
 

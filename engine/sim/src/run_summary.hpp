@@ -4,7 +4,7 @@
 
 #include "ccsim/plant/plant.hpp"
 #include "ccsim/scenario/scenario.hpp"
-#include "ccsim/sim/json.hpp"
+#include "ccsim/sim/summary_json.hpp"
 #include "run_metrics.hpp"
 
 namespace ccsim::sim {

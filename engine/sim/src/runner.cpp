@@ -18,7 +18,7 @@
 #include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/sensors/sensors.hpp"
 #include "ccsim/sim/frame_sink.hpp"
-#include "ccsim/sim/json.hpp"
+#include "ccsim/sim/summary_json.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/sim/progress.hpp"
 #include "ccsim/sim/telemetry.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ccsim/campaign/json.hpp"
+#include "ccsim/campaign/file_json.hpp"
 
 namespace ccsim::campaign {
 

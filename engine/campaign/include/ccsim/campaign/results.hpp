@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "ccsim/campaign/campaign.hpp"
-#include "ccsim/campaign/json.hpp"
+#include "ccsim/campaign/file_json.hpp"
 
 namespace ccsim::campaign {
 

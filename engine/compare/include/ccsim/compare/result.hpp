@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "ccsim/compare/json.hpp"
+#include "ccsim/compare/report_json.hpp"
 
 namespace ccsim::compare {
 

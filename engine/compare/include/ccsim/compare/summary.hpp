@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "ccsim/compare/json.hpp"
+#include "ccsim/compare/report_json.hpp"
 #include "ccsim/compare/result.hpp"
 #include "ccsim/compare/tolerances.hpp"
 

@@ -22,7 +22,7 @@ render::SceneSnapshot buildScene(const scenario::Scenario& s, const plant::Plant
 
 // The generated meshes of the realistic look (scripts/gen_meshes.py, assets/meshes/): the file and its bounds in
 // its own frame (m). Modelled at the paper's sizes; a body of another size gets the mesh scaled uniformly by the
-// smaller ratio of its footprint (as every Shape::Mesh). tests/sim/spacecraft_look_test.cpp checks them.
+// smaller ratio of its footprint (as every Shape::Mesh). tests/scene/spacecraft_look_test.cpp checks them.
 struct GeneratedMesh {
   const char* file;
   std::array<double, 3> lo_m, hi_m;

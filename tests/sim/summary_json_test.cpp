@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "ccsim/sim/json.hpp"
+#include "ccsim/sim/summary_json.hpp"
 
 TEST(Json, NestsDottedKeysAndSortsThem) {
   ccsim::sim::JsonObject j;

@@ -1,4 +1,4 @@
-#include "ccsim/sim/json.hpp"
+#include "ccsim/sim/summary_json.hpp"
 
 namespace ccsim::sim {
 

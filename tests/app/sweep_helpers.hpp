@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
-#include "../app/run_ccsim.hpp"
-#include "ccsim/campaign/json.hpp"
+#include "run_ccsim.hpp"
+#include "ccsim/campaign/file_json.hpp"
 #include "test_support.hpp"
 
 namespace ccsim::test {

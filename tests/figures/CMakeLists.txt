@@ -1,0 +1,4 @@
+# The plots' data (telemetry store, panels, Fig. 8's times) and the vector figures (SVG, PDF).
+ccsim_add_test(figures_tests
+  SOURCES plots_test.cpp plot_vector_test.cpp
+  LIBS ccsim_figures)
