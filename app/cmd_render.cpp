@@ -11,6 +11,7 @@
 
 #include "ccsim/log/run_log.hpp"
 #include "ccsim/scenario/scenario.hpp"
+#include "ccsim/scenario/text.hpp"
 #include "ccsim/replay/montage.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/replay/replay.hpp"
@@ -85,42 +86,6 @@ int renderFailure(const std::exception_ptr& error, bool quiet) {
   } catch (...) {
     return failure(std::current_exception(), quiet);
   }
-}
-
-// UTF-8 as RFC 3629 has it (no overlong forms, no surrogates, nothing past U+10FFFF): labels go into summary.json.
-bool validUtf8(const std::string& s) {
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    std::size_t n = 0;
-    std::uint32_t cp = 0;
-    if ((c & 0xe0) == 0xc0) {
-      n = 1;
-      cp = c & 0x1fu;
-    } else if ((c & 0xf0) == 0xe0) {
-      n = 2;
-      cp = c & 0x0fu;
-    } else if ((c & 0xf8) == 0xf0) {
-      n = 3;
-      cp = c & 0x07u;
-    } else {
-      return false;
-    }
-    if (i + n >= s.size()) return false;  // truncated
-    for (std::size_t k = 1; k <= n; ++k) {
-      const auto b = static_cast<unsigned char>(s[i + k]);
-      if ((b & 0xc0) != 0x80) return false;
-      cp = (cp << 6) | (b & 0x3fu);
-    }
-    const std::uint32_t least = n == 1 ? 0x80 : n == 2 ? 0x800 : 0x10000;
-    if (cp < least || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
-    i += n + 1;
-  }
-  return true;
 }
 
 bool number(const char* text, double& out) {
@@ -245,7 +210,7 @@ int cmdMontage(int argc, char** argv) {
       }
       for (const auto& n : names) {
         if (n.empty()) return usage(arg + ": an empty label (a tile's and a legend's name)", kMontageHelp);
-        if (!validUtf8(n)) return usage(arg + ": a label is not valid UTF-8 text", kMontageHelp);
+        if (!ccsim::scenario::validUtf8(n)) return usage(arg + ": a label is not valid UTF-8 text", kMontageHelp);
         opt.labels.push_back(n);
       }
     } else if (!positional_only && !arg.empty() && arg[0] == '-') {

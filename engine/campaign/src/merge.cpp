@@ -14,21 +14,12 @@
 #include "ccsim/campaign/stats.hpp"
 #include "ccsim/campaign/sweep.hpp"
 #include "ccsim/outputs/output_dir.hpp"
+#include "ccsim/scenario/text.hpp"
 
 namespace ccsim::campaign {
 namespace fs = std::filesystem;
 
 namespace {
-
-void linkTree(const fs::path& from, const fs::path& to) {
-  fs::create_directories(to);
-  for (const auto& e : fs::directory_iterator(from)) {
-    if (!e.is_regular_file()) continue;
-    std::error_code ec;
-    fs::create_hard_link(e.path(), to / e.path().filename(), ec);
-    if (ec) fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
-  }
-}
 
 // A shell word in single quotes.
 std::string sh(const std::string& s) {
@@ -39,21 +30,6 @@ std::string sh(const std::string& s) {
 
 bool hasControlCharacter(const std::string& s) {
   return std::any_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
-}
-
-// A path for a message: control characters as \xNN.
-std::string printable(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out;
 }
 
 // Slurm's job name: the campaign's name with anything but letters, digits, '.', '_' and '-' as '_'.
@@ -140,7 +116,7 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
     for (const auto& [k, s] : owner) {
       auto r = readRunRecord(c, s, k);
       if (!r) throw std::runtime_error("run " + std::to_string(k) + " of " + s.string() + " has no run.json");
-      linkTree(runDir(s, k), runDir(out.staging(), k));
+      sim::linkOrCopyFiles(runDir(s, k), runDir(out.staging(), k));
       recs.push_back(*r);
     }
     fs::copy_file(shards.front() / "campaign.yaml", out.staging() / "campaign.yaml");
@@ -190,11 +166,11 @@ SweepReport emitSlurm(const SweepOptions& o, int shards) {
   // Every path goes into the scripts single-quoted (sh), which no character but a control character (a newline ends
   // the shell's line and Slurm's directive) can break out of: those are refused.
   if (hasControlCharacter(root))
-    throw sim::OutputDirError("output path " + printable(root) +
+    throw sim::OutputDirError("output path " + scenario::printable(root) +
                               " holds a control character (a newline, a tab...): the Slurm scripts cannot quote it");
   for (const std::string* p : {&ccsim, &camp})
     if (hasControlCharacter(*p))
-      throw CampaignError(CampaignError::Kind::Invalid, printable(*p) +
+      throw CampaignError(CampaignError::Kind::Invalid, scenario::printable(*p) +
                                                             " holds a control character (a newline, a tab...): the "
                                                             "Slurm scripts cannot quote it");
   sim::refuseInputAsOutput(final_dir, {fs::path(o.campaign)}, "--out");

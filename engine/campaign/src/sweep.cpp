@@ -47,17 +47,6 @@ std::string formatDuration(double s) {
 
 namespace {
 
-// Hard-links (or copies) the files of a recorded run into the staging directory.
-void carryRun(const fs::path& from, const fs::path& to) {
-  fs::create_directories(to);
-  for (const auto& e : fs::directory_iterator(from)) {
-    if (!e.is_regular_file()) continue;
-    std::error_code ec;
-    fs::create_hard_link(e.path(), to / e.path().filename(), ec);
-    if (ec) fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
-  }
-}
-
 std::string stateJson(const Campaign& c, const std::string& selection, bool complete) {
   Json j = Json::object();
   j.set("campaign_sha256", Json::string(log::sha256Hex(c.composed)));
@@ -166,7 +155,7 @@ SweepReport sweep(const SweepOptions& o) {
       out = std::make_unique<sim::StagedOutputDir>(final_dir, true, sim::Replace::kAnyDirectory);
       for (const long k : selected) {
         if (auto r = readRunRecord(c, final_dir, k)) {
-          carryRun(runDir(final_dir, k), runDir(out->staging(), k));
+          sim::linkOrCopyFiles(runDir(final_dir, k), runDir(out->staging(), k));
           records[k] = *r;
         }
       }

@@ -308,6 +308,16 @@ void throwIfInterrupted(double t_s) {
   if (const int sig = interruptSignal(); sig != 0) throw Interrupted(sig, t_s);
 }
 
+void linkOrCopyFiles(const fs::path& from, const fs::path& to) {
+  fs::create_directories(to);
+  for (const auto& e : fs::directory_iterator(from)) {
+    if (!e.is_regular_file()) continue;
+    std::error_code ec;
+    fs::create_hard_link(e.path(), to / e.path().filename(), ec);
+    if (ec) fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
+  }
+}
+
 std::string readTextFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path.string());

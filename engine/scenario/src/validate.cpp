@@ -7,6 +7,7 @@
 
 #include "ccsim/scenario/names.hpp"
 #include "ccsim/scenario/schema.hpp"
+#include "ccsim/scenario/text.hpp"
 #include "scalars.hpp"
 
 namespace ccsim::scenario {
@@ -39,38 +40,6 @@ std::string choicesText(const Field& f) {
   std::string s;
   for (const auto& c : f.choices) s += (s.empty() ? "" : ", ") + c;
   return s;
-}
-
-// A value as a message may echo it: control characters and invalid UTF-8 as \xNN, and cut after 80 characters
-// with the value's length (a 20 MB value or binary bytes are not copied to the terminal).
-std::string quoted(const std::string& v) {
-  constexpr std::size_t kMaxShown = 80;
-  std::string out = "'";
-  std::size_t shown = 0, i = 0;
-  auto hex = [&](unsigned char c) {
-    static const char* const digits = "0123456789abcdef";
-    out += "\\x";
-    out += digits[c >> 4];
-    out += digits[c & 15];
-  };
-  while (i < v.size() && shown < kMaxShown) {
-    const auto c = static_cast<unsigned char>(v[i]);
-    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
-    bool valid = len > 0 && i + len <= v.size();
-    for (std::size_t k = 1; valid && k < len; ++k) valid = (static_cast<unsigned char>(v[i + k]) >> 6) == 0x2;
-    if (len == 1 && (c < 0x20 || c == 0x7f)) valid = false;
-    if (valid) {
-      out.append(v, i, len);
-      i += len;
-    } else {
-      hex(c);
-      ++i;
-    }
-    ++shown;
-  }
-  out += "'";
-  if (i < v.size()) out += "... (" + std::to_string(v.size()) + " bytes)";
-  return out;
 }
 
 std::string describe(const Node& n) {

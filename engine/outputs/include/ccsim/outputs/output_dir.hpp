@@ -64,6 +64,9 @@ class StagedOutputDir {
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
 // The whole of a file's bytes; throws std::runtime_error("cannot read PATH").
 std::string readTextFile(const std::filesystem::path& path);
+// Every regular file directly in `from`, hard-linked into `to` (created), or copied where a link cannot be made (another
+// file system): a recorded run carried into a staging directory without copying its bytes.
+void linkOrCopyFiles(const std::filesystem::path& from, const std::filesystem::path& to);
 
 // Interruption by SIGINT, SIGTERM or SIGHUP. The handler only records the signal (async-signal-safe); a run polls
 // interruptSignal() every plant step and throws Interrupted, whose unwinding stops the render and encoder threads
