@@ -128,36 +128,77 @@ int sharedOption(int argc, char** argv, int& i, const SharedOptions& o, const ch
   return -1;
 }
 
-}  // namespace
-
-int cmdRender(int argc, char** argv) {
-  ccsim::sim::ReplayOptions opt;
-  std::string run_dir;
+// argv[2..] of `render` or `montage`: "--" ends the options, the shared ones are taken here, and `own(arg, option,
+// value)` takes the rest (option: arg may be an option, not after "--"; value(): the next argument, nullptr at the end).
+// `own` and this return -1 to go on, else the exit code to stop with.
+template <class Own>
+int parseCommandLine(int argc, char** argv, const SharedOptions& shared, const char* help, Own own) {
   bool positional_only = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
     if (!positional_only && arg == "--") {
       positional_only = true;
       continue;
     }
     if (!positional_only) {
-      const int rc = sharedOption(argc, argv, i, {opt.overrides, opt.out_dir, opt.force, opt.quiet}, kRenderHelp);
+      const int rc = sharedOption(argc, argv, i, shared, help);
       if (rc == -2) continue;
       if (rc >= 0) return rc;
     }
-    if (!positional_only && (arg == "--from" || arg == "--to" || arg == "--speed")) {
-      double x = 0;
-      if (!number(value(), x)) return usage(arg + " needs a number");
-      (arg == "--from" ? opt.from_s : arg == "--to" ? opt.to_s : opt.speed) = x;
-    } else if (!positional_only && !arg.empty() && arg[0] == '-') {
-      return usage("unknown option '" + arg + "'");
-    } else if (run_dir.empty()) {
-      run_dir = arg;
-    } else {
-      return usage("unexpected argument '" + arg + "'");
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    const int rc = own(arg, !positional_only, value);
+    if (rc >= 0) return rc;
+  }
+  return -1;
+}
+
+// --label NAME (one label, commas and all) or --labels NAME,NAME,... of `montage`.
+int montageLabels(ccsim::sim::MontageOptions& opt, const std::string& arg, const char* v) {
+  if (v == nullptr) return usage(arg + " needs " + (arg == "--label" ? "NAME" : "NAME,NAME,..."), kMontageHelp);
+  std::vector<std::string> names;
+  if (arg == "--label") {
+    names.emplace_back(v);
+  } else {
+    std::string one;
+    for (const char c : std::string(v) + ",") {
+      if (c != ',') {
+        one += c;
+        continue;
+      }
+      names.push_back(one);
+      one.clear();
     }
   }
+  for (const auto& n : names) {
+    if (n.empty()) return usage(arg + ": an empty label (a tile's and a legend's name)", kMontageHelp);
+    if (!ccsim::scenario::validUtf8(n)) return usage(arg + ": a label is not valid UTF-8 text", kMontageHelp);
+    opt.labels.push_back(n);
+  }
+  return -1;
+}
+
+}  // namespace
+
+int cmdRender(int argc, char** argv) {
+  ccsim::sim::ReplayOptions opt;
+  std::string run_dir;
+  const int rc = parseCommandLine(
+      argc, argv, {opt.overrides, opt.out_dir, opt.force, opt.quiet}, kRenderHelp,
+      [&](const std::string& arg, bool option, auto&& value) -> int {
+        if (option && (arg == "--from" || arg == "--to" || arg == "--speed")) {
+          double x = 0;
+          if (!number(value(), x)) return usage(arg + " needs a number");
+          (arg == "--from" ? opt.from_s : arg == "--to" ? opt.to_s : opt.speed) = x;
+        } else if (option && !arg.empty() && arg[0] == '-') {
+          return usage("unknown option '" + arg + "'");
+        } else if (run_dir.empty()) {
+          run_dir = arg;
+        } else {
+          return usage("unexpected argument '" + arg + "'");
+        }
+        return -1;
+      });
+  if (rc >= 0) return rc;
   if (run_dir.empty()) return usage("missing RUN_DIR");
   opt.run_dir = run_dir;
   try {
@@ -174,51 +215,23 @@ int cmdRender(int argc, char** argv) {
 
 int cmdMontage(int argc, char** argv) {
   ccsim::sim::MontageOptions opt;
-  bool positional_only = false;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (!positional_only && arg == "--") {
-      positional_only = true;
-      continue;
-    }
-    if (!positional_only) {
-      const int rc = sharedOption(argc, argv, i, {opt.overrides, opt.out_dir, opt.force, opt.quiet}, kMontageHelp);
-      if (rc == -2) continue;
-      if (rc >= 0) return rc;
-    }
-    if (!positional_only && arg == "--layout") {
-      const char* v = value();
-      if (v == nullptr) return usage("--layout needs COLUMNSxROWS", kMontageHelp);
-      opt.layout = v;
-    } else if (!positional_only && (arg == "--labels" || arg == "--label")) {
-      const char* v = value();
-      if (v == nullptr) return usage(arg + " needs " + (arg == "--label" ? "NAME" : "NAME,NAME,..."), kMontageHelp);
-      std::vector<std::string> names;
-      if (arg == "--label") {  // one label, commas and all
-        names.emplace_back(v);
-      } else {
-        std::string one;
-        for (const char c : std::string(v) + ",") {
-          if (c != ',') {
-            one += c;
-            continue;
-          }
-          names.push_back(one);
-          one.clear();
+  const int rc = parseCommandLine(
+      argc, argv, {opt.overrides, opt.out_dir, opt.force, opt.quiet}, kMontageHelp,
+      [&](const std::string& arg, bool option, auto&& value) -> int {
+        if (option && arg == "--layout") {
+          const char* v = value();
+          if (v == nullptr) return usage("--layout needs COLUMNSxROWS", kMontageHelp);
+          opt.layout = v;
+        } else if (option && (arg == "--labels" || arg == "--label")) {
+          return montageLabels(opt, arg, value());
+        } else if (option && !arg.empty() && arg[0] == '-') {
+          return usage("unknown option '" + arg + "'", kMontageHelp);
+        } else {
+          opt.runs.emplace_back(arg);
         }
-      }
-      for (const auto& n : names) {
-        if (n.empty()) return usage(arg + ": an empty label (a tile's and a legend's name)", kMontageHelp);
-        if (!ccsim::scenario::validUtf8(n)) return usage(arg + ": a label is not valid UTF-8 text", kMontageHelp);
-        opt.labels.push_back(n);
-      }
-    } else if (!positional_only && !arg.empty() && arg[0] == '-') {
-      return usage("unknown option '" + arg + "'", kMontageHelp);
-    } else {
-      opt.runs.emplace_back(arg);
-    }
-  }
+        return -1;
+      });
+  if (rc >= 0) return rc;
   if (opt.runs.size() < 2) return usage("a montage needs two runs at least", kMontageHelp);
   try {
     ccsim::sim::installInterruptHandlers();

@@ -1,4 +1,5 @@
 #include "ccsim/campaign/campaign.hpp"
+#include "ccsim/campaign/errors.hpp"
 #include "campaign_reader.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/log/run_log.hpp"
@@ -157,6 +158,15 @@ Campaign loadCampaign(const std::string& path) {
   // Every run of the campaign must be a valid scenario (a normal draw outside a key's range, a cross-key check):
   // checked by the caller for the runs it will run (runInputs), before any run starts.
   return c;
+}
+
+Campaign loadCampaignOrThrow(const std::string& path) {
+  try {
+    return loadCampaign(path);
+  } catch (const scenario::ScenarioError& e) {
+    throw CampaignError(CampaignError::Kind::Invalid, "invalid campaign (" + problems(e.messages().size()) + ")",
+                        e.messages());
+  }
 }
 
 std::vector<ValueColumn> valueColumns(const Campaign& c) {

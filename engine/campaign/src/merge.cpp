@@ -147,13 +147,7 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
 }
 
 SweepReport emitSlurm(const SweepOptions& o, int shards) {
-  Campaign c;
-  try {
-    c = loadCampaign(o.campaign);
-  } catch (const scenario::ScenarioError& e) {
-    throw CampaignError(CampaignError::Kind::Invalid, "invalid campaign (" + problems(e.messages().size()) + ")",
-                        e.messages());
-  }
+  const Campaign c = loadCampaignOrThrow(o.campaign);
   // No more array tasks than runs: an empty shard would leave nothing to merge.
   shards = static_cast<int>(std::min<long>(shards, std::max<long>(1, c.runs)));
   const fs::path final_dir = o.out.empty() ? fs::path("out") / (c.name + "-slurm") : o.out;

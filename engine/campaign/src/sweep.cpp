@@ -73,13 +73,7 @@ bool isCampaignDir(const fs::path& dir) {
 }
 
 SweepReport sweep(const SweepOptions& o) {
-  Campaign c;
-  try {
-    c = loadCampaign(o.campaign);
-  } catch (const scenario::ScenarioError& e) {
-    throw CampaignError(CampaignError::Kind::Invalid, "invalid campaign (" + problems(e.messages().size()) + ")",
-                        e.messages());
-  }
+  const Campaign c = loadCampaignOrThrow(o.campaign);
   std::vector<long> selected;
   std::string selection = "all";
   if (o.only >= 0) {

@@ -42,6 +42,8 @@ struct Campaign {
 // schema and in the base, is numeric, the distribution's support is inside the key's range). Throws
 // scenario::ScenarioError with every problem.
 Campaign loadCampaign(const std::string& path);
+// loadCampaign for a command: its problems thrown as CampaignError (invalid), "invalid campaign (N problems)".
+Campaign loadCampaignOrThrow(const std::string& path);
 
 // The value columns of a campaign (results.csv, run.json's "values"), in order: one per dispersion (its key), four
 // for a polar one (KEY.0, KEY.1, KEY.radius, KEY.angle_deg).
