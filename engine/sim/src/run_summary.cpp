@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "ccsim/control/supervisor.hpp"
 #include "ccsim/log/run_log.hpp"
 #include "ccsim/version.hpp"
 #include "telemetry_row.hpp"
@@ -101,6 +103,33 @@ JsonObject summarise(const RunRecord& run) {
   addContact(summary, run);
   if (run.scenario.system.gripper.enabled) addCapture(summary, run);
   return summary;
+}
+
+// capture.outcome, .reason, .attempts, .faults and the supervisor's transitions (docs/outputs.md): the controller's
+// own decisions; a capture still pending when the run ends is `missed`, with what it was doing as the reason.
+void writeOutcome(JsonObject& summary, const control::Controller& controller) {
+  const control::ControlTargets& tg = controller.targets();
+  if (*tg.outcome == '\0') return;
+  const control::CaptureSupervisor* sup = controller.supervisor();
+  const bool pending = std::string(tg.outcome) == "pending";
+  summary.set("capture.outcome", pending ? std::string("missed") : std::string(tg.outcome));
+  summary.set("capture.reason", std::string(pending ? (sup ? sup->finalReason() : "the run ended before the grasp")
+                                                    : tg.outcome_reason));
+  summary.set("capture.attempts", static_cast<long>(tg.attempts));
+  summary.set("capture.faults", static_cast<long>(tg.faults));
+  if (sup == nullptr) return;
+  std::string events;
+  for (std::size_t i = 0; i < std::min(sup->transitionCount(), control::CaptureSupervisor::kMaxTransitions); ++i) {
+    const control::Transition& e = sup->transition(i);
+    char t[32];
+    std::snprintf(t, sizeof t, "%.3f", e.t_s);
+    if (!events.empty()) events += "; ";
+    events += std::string(t) + " s " + control::phaseName(e.to) + " (" + e.reason + ")";
+  }
+  summary.set("capture.transitions", events);
+  summary.set("capture.transition_count", static_cast<long>(sup->transitionCount()));
+  summary.set("capture.approach_duration_s", tg.approach_duration_s);
+  summary.set("capture.approach_wheel_torque_Nm", tg.approach_wheel_torque_Nm);
 }
 
 }  // namespace ccsim::sim

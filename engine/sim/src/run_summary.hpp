@@ -2,6 +2,7 @@
 // summary.json of a finished run (docs/outputs.md): the metrics the run observed, under their stable names.
 #include <string>
 
+#include "ccsim/control/controller.hpp"
 #include "ccsim/plant/plant.hpp"
 #include "ccsim/scenario/scenario.hpp"
 #include "ccsim/sim/summary_json.hpp"
@@ -27,5 +28,9 @@ struct RunRecord {
 };
 
 JsonObject summarise(const RunRecord& run);
+
+// capture.outcome, .reason, .attempts, .faults and the supervisor's transitions (docs/outputs.md): the controller's
+// own decisions; a capture still pending when the run ends is `missed`, with what it was doing as the reason.
+void writeOutcome(JsonObject& summary, const control::Controller& controller);
 
 }  // namespace ccsim::sim
