@@ -72,23 +72,33 @@ bool isCampaignDir(const fs::path& dir) {
          fs::is_regular_file(dir / "campaign.yaml", ec) && fs::is_regular_file(dir / "state.json", ec);
 }
 
-SweepReport sweep(const SweepOptions& o) {
-  const Campaign c = loadCampaignOrThrow(o.campaign);
-  std::vector<long> selected;
-  std::string selection = "all";
+namespace {
+
+// The runs a sweep makes (--only, --shard or all) and how state.json names that selection.
+struct Selection {
+  std::vector<long> runs;
+  std::string name = "all";
+};
+
+Selection select(const Campaign& c, const SweepOptions& o) {
+  Selection sel;
   if (o.only >= 0) {
     if (o.only >= c.runs)
       throw CampaignError(CampaignError::Kind::Usage, "--only " + std::to_string(o.only) + ": the campaign has runs 0 to " +
                                                           std::to_string(c.runs - 1));
-    selected.push_back(o.only);
-    selection = "only " + std::to_string(o.only);
+    sel.runs.push_back(o.only);
+    sel.name = "only " + std::to_string(o.only);
   } else {
-    for (long k = o.shard; k < c.runs; k += o.shards) selected.push_back(k);
-    if (o.shards > 1) selection = "shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards);
+    for (long k = o.shard; k < c.runs; k += o.shards) sel.runs.push_back(k);
+    if (o.shards > 1) sel.name = "shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards);
   }
-  // Every run's scenario, checked before anything starts. Only the drawn values are kept (a run's scenario text is
-  // made again when it starts: the draws are deterministic), so memory stays bounded for a large campaign; a long
-  // check says what it is doing.
+  return sel;
+}
+
+// Every run's scenario, checked before anything starts. Only the drawn values are kept (a run's scenario text is made
+// again when it starts: the draws are deterministic), so memory stays bounded for a large campaign; a long check says
+// what it is doing.
+std::map<long, RunInputs> checkRuns(const Campaign& c, const std::vector<long>& selected, bool quiet) {
   std::map<long, RunInputs> inputs;
   try {
     const bool tty = ::isatty(STDERR_FILENO) != 0;
@@ -99,7 +109,7 @@ SweepReport sweep(const SweepOptions& o) {
       std::string().swap(in.yaml);  // its memory too (assigning an empty string keeps the capacity)
       inputs[k] = std::move(in);
       ++checked;
-      if (!o.quiet && Clock::now() - last > std::chrono::seconds(2)) {
+      if (!quiet && Clock::now() - last > std::chrono::seconds(2)) {
         last = Clock::now();
         std::fprintf(stderr, "%ssweep: checking the runs' scenarios: %zu/%zu%s", tty ? "\r" : "", checked,
                      selected.size(), tty ? "   " : "\n");
@@ -111,43 +121,51 @@ SweepReport sweep(const SweepOptions& o) {
                         "invalid campaign: a run's scenario is invalid (" + problems(e.messages().size()) + ")",
                         e.messages());
   }
-  if (o.check_only) {  // --check: nothing is written
-    SweepReport report;
-    report.runs = selected.size();
-    return report;
-  }
-  fs::path final_dir = o.out;
-  if (final_dir.empty()) {
-    std::string name = c.name;
-    if (o.only >= 0) name += "-run-" + std::to_string(o.only);
-    else if (o.shards > 1) name += "-shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards);
-    final_dir = fs::path("out") / name;
-  }
+  return inputs;
+}
+
+fs::path outDir(const Campaign& c, const SweepOptions& o) {
+  if (!o.out.empty()) return o.out;
+  std::string name = c.name;
+  if (o.only >= 0) name += "-run-" + std::to_string(o.only);
+  else if (o.shards > 1) name += "-shard-" + std::to_string(o.shard) + "-of-" + std::to_string(o.shards);
+  return fs::path("out") / name;
+}
+
+// --resume: the directory must hold this campaign, drawn from this base, for this selection.
+void checkResumable(const Campaign& c, const SweepOptions& o, const fs::path& final_dir, const std::string& selection) {
+  if (!isCampaignDir(final_dir))
+    throw sim::OutputDirError("--resume: " + final_dir.string() + " is not a campaign directory (campaign.yaml, state.json)");
+  if (sim::readTextFile(final_dir / "campaign.yaml") != c.composed)
+    throw sim::OutputDirError("--resume: " + final_dir.string() + " holds another campaign (its campaign.yaml differs from " +
+                              o.campaign + " as composed now)");
+  // The base scenario (and all it extends) as it is now must be the one the recorded runs were drawn from.
+  std::error_code bec;
+  if (!fs::is_regular_file(final_dir / "base.yaml", bec) ||
+      sim::readTextFile(final_dir / "base.yaml") != c.base_effective_yaml)
+    throw sim::OutputDirError("--resume: the base scenario " + c.base_path +
+                              " (or a file it extends) changed since " + final_dir.string() +
+                              " ran (its base.yaml differs from the base as composed now)");
+  const Json state = parseJson(sim::readTextFile(final_dir / "state.json"));
+  if (state.find("selection") == nullptr || state.find("selection")->asString() != selection)
+    throw sim::OutputDirError("--resume: " + final_dir.string() + " ran the selection '" +
+                              (state.find("selection") ? state.find("selection")->asString() : "?") + "', not '" +
+                              selection + "'");
+}
+
+// The campaign's staging directory: a fresh one, or with --resume one that carries the runs already recorded (their
+// records into `records`).
+std::unique_ptr<sim::StagedOutputDir> openCampaignDir(const Campaign& c, const SweepOptions& o, const fs::path& final_dir,
+                                                      const Selection& sel, std::map<long, RunRecord>& records) {
   std::error_code ec;
   const bool exists = fs::symlink_status(final_dir, ec).type() != fs::file_type::not_found;
-  std::map<long, RunRecord> records;
   std::unique_ptr<sim::StagedOutputDir> out;
   try {
     sim::refuseInputAsOutput(final_dir, {fs::path(o.campaign), fs::path(c.base_path)}, "--out");
     if (o.resume) {
-      if (!isCampaignDir(final_dir))
-        throw sim::OutputDirError("--resume: " + final_dir.string() + " is not a campaign directory (campaign.yaml, state.json)");
-      if (sim::readTextFile(final_dir / "campaign.yaml") != c.composed)
-        throw sim::OutputDirError("--resume: " + final_dir.string() + " holds another campaign (its campaign.yaml differs from " +
-                                  o.campaign + " as composed now)");
-      // The base scenario (and all it extends) as it is now must be the one the recorded runs were drawn from.
-      std::error_code bec;
-      if (!fs::is_regular_file(final_dir / "base.yaml", bec) ||
-          sim::readTextFile(final_dir / "base.yaml") != c.base_effective_yaml)
-        throw sim::OutputDirError("--resume: the base scenario " + c.base_path +
-                                  " (or a file it extends) changed since " + final_dir.string() +
-                                  " ran (its base.yaml differs from the base as composed now)");
-      const Json state = parseJson(sim::readTextFile(final_dir / "state.json"));
-      if (state.find("selection") == nullptr || state.find("selection")->asString() != selection)
-        throw sim::OutputDirError("--resume: " + final_dir.string() + " ran the selection '" +
-                                  (state.find("selection") ? state.find("selection")->asString() : "?") + "', not '" + selection + "'");
+      checkResumable(c, o, final_dir, sel.name);
       out = std::make_unique<sim::StagedOutputDir>(final_dir, true, sim::Replace::kAnyDirectory);
-      for (const long k : selected) {
+      for (const long k : sel.runs) {
         if (auto r = readRunRecord(c, final_dir, k)) {
           sim::linkOrCopyFiles(runDir(final_dir, k), runDir(out->staging(), k));
           records[k] = *r;
@@ -164,124 +182,189 @@ SweepReport sweep(const SweepOptions& o) {
   } catch (const std::exception& e) {  // an unreadable campaign directory to resume, or one that cannot be made
     throw sim::OutputDirError(e.what());
   }
+  return out;
+}
+
+// A finished `ccsim run` child: its record from its exit, its log and its summary.json, judged; its files moved from
+// the run's sim/ into its directory.
+RunRecord recordRun(const Campaign& c, const fs::path& rd, const ChildEnd& end, const RunInputs& in) {
+  std::error_code ec;
+  RunRecord r;
+  r.index = end.tag;
+  r.values = in.values;
+  r.seed = in.seed;
+  r.exit_code = end.exit_code;
+  r.wall_s = end.wall_s;
+  // The run's output; a run killed before it opened its log.txt has none (a log that is there but unreadable is an
+  // error).
+  const std::string log = fs::exists(fs::symlink_status(rd / "log.txt", ec)) ? sim::readTextFile(rd / "log.txt") : "";
+  if (end.exit_code == 0) {
+    r.status = "ok";
+  } else {
+    r.message = lastLine(log);
+    r.status = end.signal != 0 ? "killed" : log.find("diverged") != std::string::npos ? "diverged" : "error";
+  }
+  for (const char* f : {"summary.json", "telemetry.csv"}) {
+    if (fs::exists(rd / "sim" / f, ec)) fs::rename(rd / "sim" / f, rd / f, ec);
+  }
+  fs::remove_all(rd / "sim", ec);
+  if (log.empty()) fs::remove(rd / "log.txt", ec);
+  if (fs::is_regular_file(rd / "summary.json", ec)) r.summary = flatten(parseJson(sim::readTextFile(rd / "summary.json")));
+  judge(c, r);
+  writeRunRecord(rd, r);
+  return r;
+}
+
+// The pending runs through a pool of `ccsim run` children, each recorded as it ends, with a progress line; a signal
+// stops the pool (each child removes its own staging directory) and is what it returns (0: every run ended).
+class SweepPass {
+ public:
+  SweepPass(const Campaign& c, const SweepOptions& o, const fs::path& dir, const Selection& sel,
+            const std::map<long, RunInputs>& inputs, std::map<long, RunRecord>& records)
+      : c_(c), o_(o), dir_(dir), sel_(sel), inputs_(inputs), records_(records) {
+    for (const long k : sel.runs)
+      if (records.count(k) == 0) pending_.push_back(k);
+    for (const auto& [k, r] : records) failures_ += !r.passed;
+    jobs_ = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(pending_.size(), 1))));
+  }
+
+  int run() {
+    ProcessPool pool(jobs_);
+    try {
+      for (;;) {
+        if (const int sig = sim::interruptSignal(); sig != 0 && stop_signal_ == 0) {
+          stop_signal_ = sig;
+          pool.signalAll(SIGTERM);  // each run removes its own staging directory and exits
+        }
+        if (pool.running() == 0 && (stop_signal_ != 0 || next_ >= pending_.size())) break;
+        while (stop_signal_ == 0 && !pool.full() && next_ < pending_.size()) start(pool, pending_[next_++]);
+        progress(pool, false);
+        const auto end = pool.wait(std::chrono::milliseconds(200));
+        if (end) ended(*end);
+      }
+    } catch (const std::exception&) {  // the pool kills the runs; the staging directory goes
+      if (!o_.quiet) std::fputc('\n', stderr);  // ends the progress line
+      throw;
+    }
+    progress(pool, true);
+    return stop_signal_;
+  }
+
+  int jobs() const { return jobs_; }
+  std::size_t doneNow() const { return done_now_; }
+  double runWallSum() const { return run_wall_sum_; }
+  double wall_s() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+ private:
+  void start(ProcessPool& pool, long k) {
+    std::error_code ec;
+    const fs::path rd = runDir(dir_, k);
+    fs::remove_all(rd, ec);
+    fs::create_directories(rd);
+    writeFileAtomic(runScenarioPath(c_, dir_, k), runInputs(c_, k).yaml);
+    pool.start(k, {o_.exe, "run", runScenarioPath(c_, dir_, k).string(), "--out", (rd / "sim").string(), "--no-render",
+                   "--quiet"},
+               rd / "log.txt");
+  }
+
+  void ended(const ChildEnd& end) {
+    const fs::path rd = runDir(dir_, end.tag);
+    const bool interrupted_run = stop_signal_ != 0 && (end.exit_code == 130 || end.exit_code == 143 ||
+                                                       end.exit_code == 129 || end.signal != 0);
+    if (interrupted_run) {  // not an outcome: --resume runs it again
+      std::error_code ec;
+      fs::remove_all(rd, ec);
+      return;
+    }
+    const RunRecord r = recordRun(c_, rd, end, inputs_.at(end.tag));
+    run_wall_sum_ += r.wall_s;
+    failures_ += !r.passed;
+    records_[r.index] = r;
+    ++done_now_;
+  }
+
+  void progress(const ProcessPool& pool, bool final_line) {
+    if (o_.quiet) return;
+    const auto now = Clock::now();
+    if (!final_line && !tty_ && now - last_print_ < std::chrono::seconds(5)) return;
+    last_print_ = now;
+    const std::size_t todo = pending_.size();
+    const double el = std::chrono::duration<double>(now - t0_).count();
+    const double eta = done_now_ > 0 ? el / static_cast<double>(done_now_) * static_cast<double>(todo - done_now_) : NAN;
+    std::fprintf(stderr, "%ssweep: %zu/%zu done, %ld failed, %zu running, %s elapsed, ETA %s%s", tty_ ? "\r" : "",
+                 records_.size(), sel_.runs.size(), failures_, pool.running(), formatDuration(el).c_str(),
+                 done_now_ > 0 ? formatDuration(eta).c_str() : "?", tty_ && !final_line ? "   " : "\n");
+    std::fflush(stderr);
+  }
+
+  const Campaign& c_;
+  const SweepOptions& o_;
+  const fs::path dir_;
+  const Selection& sel_;
+  const std::map<long, RunInputs>& inputs_;
+  std::map<long, RunRecord>& records_;
+  std::vector<long> pending_;
+  std::size_t next_ = 0, done_now_ = 0;
+  long failures_ = 0;
+  int jobs_ = 1;
+  int stop_signal_ = 0;
+  double run_wall_sum_ = 0;
+  const Clock::time_point t0_ = Clock::now();
+  const bool tty_ = ::isatty(STDERR_FILENO) != 0;
+  Clock::time_point last_print_ = Clock::now() - std::chrono::seconds(10);
+};
+
+// Stopped by a signal: consistent and resumable (the recorded runs, the campaign, state.json saying it is not
+// complete); the message says how to go on.
+SweepInterrupted interrupted(const Campaign& c, const SweepOptions& o, const fs::path& final_dir, const Selection& sel,
+                             std::size_t recorded, int signal, sim::StagedOutputDir& out) {
+  writeFileAtomic(out.staging() / "state.json", stateJson(c, sel.name, false));
+  out.commit();
+  const std::string which = o.shards > 1 ? " --shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards)
+                            : o.only >= 0 ? " --only " + std::to_string(o.only)
+                                          : "";
+  return SweepInterrupted(signal, "interrupted: " + std::to_string(recorded) + " of " +
+                                      std::to_string(sel.runs.size()) + " runs recorded in " + final_dir.string() +
+                                      "; continue with: ccsim sweep " + o.campaign + " --out " + final_dir.string() +
+                                      " --resume" + which);
+}
+
+}  // namespace
+
+SweepReport sweep(const SweepOptions& o) {
+  const Campaign c = loadCampaignOrThrow(o.campaign);
+  const Selection sel = select(c, o);
+  const std::map<long, RunInputs> inputs = checkRuns(c, sel.runs, o.quiet);
+  if (o.check_only) {  // --check: nothing is written
+    SweepReport report;
+    report.runs = sel.runs.size();
+    return report;
+  }
+  const fs::path final_dir = outDir(c, o);
+  std::map<long, RunRecord> records;
+  const std::unique_ptr<sim::StagedOutputDir> out = openCampaignDir(c, o, final_dir, sel, records);
   const fs::path dir = out->staging();
   writeFileAtomic(dir / "campaign.yaml", c.composed);
   writeFileAtomic(dir / "base.yaml", c.base_effective_yaml);
-  writeFileAtomic(dir / "state.json", stateJson(c, selection, false));
+  writeFileAtomic(dir / "state.json", stateJson(c, sel.name, false));
 
   sim::installInterruptHandlers();
-  const auto t0 = Clock::now();
-  std::vector<long> pending;
-  for (const long k : selected)
-    if (records.count(k) == 0) pending.push_back(k);
-  const std::size_t todo = pending.size();
-  std::size_t next = 0, done_now = 0;
-  long failures = 0;
-  for (const auto& [k, r] : records) failures += !r.passed;
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  auto last_print = Clock::now() - std::chrono::seconds(10);
-  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(std::max<std::size_t>(todo, 1))));
-  ProcessPool pool(jobs);
-  auto progress = [&](bool final_line) {
-    if (o.quiet) return;
-    const auto now = Clock::now();
-    if (!final_line && !tty && now - last_print < std::chrono::seconds(5)) return;
-    last_print = now;
-    const double el = std::chrono::duration<double>(now - t0).count();
-    const double eta = done_now > 0 ? el / static_cast<double>(done_now) * static_cast<double>(todo - done_now) : NAN;
-    std::fprintf(stderr, "%ssweep: %zu/%zu done, %ld failed, %zu running, %s elapsed, ETA %s%s", tty ? "\r" : "",
-                 records.size(), selected.size(), failures, pool.running(), formatDuration(el).c_str(),
-                 done_now > 0 ? formatDuration(eta).c_str() : "?", tty && !final_line ? "   " : "\n");
-    std::fflush(stderr);
-  };
-  const std::string stem = fs::path(c.base_path).stem().string();
-  int stop_signal = 0;
-  double run_wall_sum = 0;
-  try {
-    for (;;) {
-      if (const int sig = sim::interruptSignal(); sig != 0 && stop_signal == 0) {
-        stop_signal = sig;
-        pool.signalAll(SIGTERM);  // each run removes its own staging directory and exits
-      }
-      if (pool.running() == 0 && (stop_signal != 0 || next >= pending.size())) break;
-      while (stop_signal == 0 && !pool.full() && next < pending.size()) {
-        const long k = pending[next++];
-        const fs::path rd = runDir(dir, k);
-        fs::remove_all(rd, ec);
-        fs::create_directories(rd);
-        writeFileAtomic(runScenarioPath(c, dir, k), runInputs(c, k).yaml);
-        pool.start(k, {o.exe, "run", runScenarioPath(c, dir, k).string(), "--out", (rd / "sim").string(), "--no-render",
-                       "--quiet"},
-                   rd / "log.txt");
-      }
-      progress(false);
-      const auto end = pool.wait(std::chrono::milliseconds(200));
-      if (!end) continue;
-      const fs::path rd = runDir(dir, end->tag);
-      const bool interrupted_run = stop_signal != 0 && (end->exit_code == 130 || end->exit_code == 143 ||
-                                                        end->exit_code == 129 || end->signal != 0);
-      if (interrupted_run) {  // not an outcome: --resume runs it again
-        fs::remove_all(rd, ec);
-        continue;
-      }
-      RunRecord r;
-      r.index = end->tag;
-      r.values = inputs[end->tag].values;
-      r.seed = inputs[end->tag].seed;
-      r.exit_code = end->exit_code;
-      r.wall_s = end->wall_s;
-      // The run's output; a run killed before it opened its log.txt has none (a log that is there but unreadable
-      // is an error).
-      const std::string log = fs::exists(fs::symlink_status(rd / "log.txt", ec)) ? sim::readTextFile(rd / "log.txt") : "";
-      if (end->exit_code == 0) {
-        r.status = "ok";
-      } else {
-        r.message = lastLine(log);
-        r.status = end->signal != 0 ? "killed" : log.find("diverged") != std::string::npos ? "diverged" : "error";
-      }
-      for (const char* f : {"summary.json", "telemetry.csv"}) {
-        if (fs::exists(rd / "sim" / f, ec)) fs::rename(rd / "sim" / f, rd / f, ec);
-      }
-      fs::remove_all(rd / "sim", ec);
-      if (log.empty()) fs::remove(rd / "log.txt", ec);
-      if (fs::is_regular_file(rd / "summary.json", ec)) r.summary = flatten(parseJson(sim::readTextFile(rd / "summary.json")));
-      judge(c, r);
-      writeRunRecord(rd, r);
-      run_wall_sum += r.wall_s;
-      failures += !r.passed;
-      records[r.index] = r;
-      ++done_now;
-    }
-  } catch (const std::exception&) {  // the pool kills the runs; the staging directory goes
-    if (!o.quiet) std::fputc('\n', stderr);  // ends the progress line
-    throw;
-  }
-  progress(true);
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (stop_signal != 0) {
-    // Consistent and resumable: the recorded runs, the campaign, state.json saying it is not complete.
-    writeFileAtomic(dir / "state.json", stateJson(c, selection, false));
-    out->commit();
-    const std::string which = o.shards > 1 ? " --shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards)
-                              : o.only >= 0 ? " --only " + std::to_string(o.only)
-                                            : "";
-    throw SweepInterrupted(stop_signal, "interrupted: " + std::to_string(records.size()) + " of " +
-                                            std::to_string(selected.size()) + " runs recorded in " +
-                                            final_dir.string() + "; continue with: ccsim sweep " + o.campaign +
-                                            " --out " + final_dir.string() + " --resume" + which);
-  }
+  SweepPass pass(c, o, dir, sel, inputs, records);
+  const int stop_signal = pass.run();
+  const double wall = pass.wall_s();
+  if (stop_signal != 0) throw interrupted(c, o, final_dir, sel, records.size(), stop_signal, *out);
   std::vector<RunRecord> recs;
   for (auto& [k, r] : records) recs.push_back(r);
   Execution ex;
   ex.info.set("wall_s", Json::number(wall));
-  ex.info.set("jobs", Json::number(jobs));
-  ex.info.set("runs_this_session", Json::number(static_cast<double>(done_now)));
-  ex.info.set("run_wall_s_sum", Json::number(run_wall_sum));
+  ex.info.set("jobs", Json::number(pass.jobs()));
+  ex.info.set("runs_this_session", Json::number(static_cast<double>(pass.doneNow())));
+  ex.info.set("run_wall_s_sum", Json::number(pass.runWallSum()));
   ex.info.set("runs_per_core_hour",
-              Json::number(wall > 0 ? static_cast<double>(done_now) / (wall * jobs / 3600.0) : 0.0));
+              Json::number(wall > 0 ? static_cast<double>(pass.doneNow()) / (wall * pass.jobs() / 3600.0) : 0.0));
   ex.info.set("resumed", Json::boolean(o.resume));
-  writeResults(c, dir, recs, selection, ex);
-  writeFileAtomic(dir / "state.json", stateJson(c, selection, true));
+  writeResults(c, dir, recs, sel.name, ex);
+  writeFileAtomic(dir / "state.json", stateJson(c, sel.name, true));
   out->commit();
   SweepReport report;
   report.dir = final_dir;
