@@ -141,21 +141,12 @@ std::optional<RunRecord> readRunRecord(const Campaign& c, const fs::path& campai
   return r;
 }
 
-void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>& recs, const std::string& selection,
-                  const Execution& execution) {
-  std::sort(recs.begin(), recs.end(), [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
-  // Every summary key of every run; the wall-clock ones last.
-  std::set<std::string> keys;
-  for (const auto& r : recs)
-    for (const auto& [k, v] : r.summary) keys.insert(k);
-  std::vector<std::string> metrics;
-  for (const auto& k : keys)
-    if (!isTiming(k)) metrics.push_back(k);
+namespace {
 
-  // results.csv
+// results.csv: a row a run; its drawn values, outcome, criteria, every summary key of any run, the timing last.
+std::string resultsCsv(const Campaign& c, const std::vector<RunRecord>& recs, const std::vector<std::string>& metrics) {
   std::string csv = "index,seed";
-  const std::vector<ValueColumn> columns = valueColumns(c);
-  for (const auto& col : columns) csv += "," + csvField(col.name);
+  for (const auto& col : valueColumns(c)) csv += "," + csvField(col.name);
   csv += ",status,exit_code,passed";
   for (const auto& cr : c.criteria) csv += "," + csvField("ok: " + cr.text);
   for (const auto& m : metrics) csv += "," + csvField(m);
@@ -180,26 +171,12 @@ void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>
     }
     csv += "\n";
   }
-  writeFileAtomic(dir / "results.csv", csv);
+  return csv;
+}
 
-  // campaign.json
+// campaign.json's "success" (passed, rate, Wilson interval) and "outcomes" (runs per status).
+void addSuccess(Json& j, const std::vector<RunRecord>& recs) {
   const auto n = static_cast<long>(recs.size());
-  Json j = Json::object();
-  j.set("ccsim_version", Json::string(kVersion));
-  Json camp = Json::object();
-  camp.set("file", Json::string(c.file));
-  camp.set("composed", Json::string(c.composed));
-  camp.set("composed_sha256", Json::string(log::sha256Hex(c.composed)));
-  camp.set("runs", Json::number(static_cast<double>(c.runs)));
-  camp.set("seed", Json::string(std::to_string(c.seed)));
-  j.set("campaign", camp);
-  Json base = Json::object();
-  base.set("file", Json::string(c.base_path));
-  base.set("file_sha256", Json::string(c.base_file_hash));
-  base.set("effective_sha256", Json::string(c.base_effective_hash));
-  j.set("base", base);
-  j.set("selection", Json::string(selection));
-  j.set("runs_recorded", Json::number(static_cast<double>(n)));
   long passed = 0;
   std::map<std::string, long> outcomes;
   for (const auto& r : recs) {
@@ -215,6 +192,10 @@ void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>
   Json out = Json::object();
   for (const auto& [s, count] : outcomes) out.set(s, Json::number(static_cast<double>(count)));
   j.set("outcomes", out);
+}
+
+Json criteriaJson(const Campaign& c, const std::vector<RunRecord>& recs) {
+  const auto n = static_cast<long>(recs.size());
   Json crit = Json::array();
   for (std::size_t i = 0; i < c.criteria.size(); ++i) {
     long ok = 0;
@@ -226,59 +207,61 @@ void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>
     e.set("wilson95", interval(wilson(ok, n)));
     crit.push(e);
   }
-  j.set("criteria", crit);
-  const auto keep = static_cast<std::size_t>(c.keep_worst);
-  Json mets = Json::object();
-  for (const auto& m : metrics) {
-    std::vector<double> v;
-    long trues = 0, bools = 0;
-    for (const auto& r : recs) {
-      const auto it = r.summary.find(m);
-      if (it == r.summary.end()) continue;
-      if (it->second.isNumber()) v.push_back(it->second.asNumber());
-      if (it->second.isBool()) {
-        ++bools;
-        trues += it->second.asBool();
-      }
-    }
-    Json e = Json::object();
-    if (bools > 0) {
-      e.set("n", Json::number(static_cast<double>(bools)));
-      e.set("true", Json::number(static_cast<double>(trues)));
-      e.set("true_fraction", Json::number(static_cast<double>(trues) / static_cast<double>(bools)));
-      mets.set(m, e);
-      continue;
-    }
-    if (v.empty()) continue;
-    const Summary s = summarize(v);
-    e.set("n", Json::number(static_cast<double>(s.n)));
-    e.set("mean", Json::number(s.mean));
-    e.set("std", Json::number(s.std));
-    e.set("min", Json::number(s.min));
-    e.set("max", Json::number(s.max));
-    Json pct = Json::object();
-    pct.set("p01", Json::number(s.p1));
-    pct.set("p05", Json::number(s.p5));
-    pct.set("p50", Json::number(s.p50));
-    pct.set("p95", Json::number(s.p95));
-    pct.set("p99", Json::number(s.p99));
-    e.set("percentiles", pct);
-    for (const int dirn : {1, -1}) {
-      Json w = Json::array();
-      for (const RunRecord* r : extremes(recs, m, dirn, keep)) {
-        Json x = Json::object();
-        x.set("index", Json::number(static_cast<double>(r->index)));
-        x.set("value", Json::number(metric(*r, m)));
-        w.push(x);
-      }
-      e.set(dirn > 0 ? "highest" : "lowest", w);
-    }
-    mets.set(m, e);
-  }
-  j.set("metrics", mets);
+  return crit;
+}
 
-  // The runs kept whole: per criterion the worst (by its direction) or the first failing; the highest of each
-  // plotted metric; the first that did not finish.
+// One summary key over the runs: a boolean's true fraction, or a number's statistics and its `keep` highest and
+// lowest runs; null when no run has it as either.
+Json metricJson(const std::vector<RunRecord>& recs, const std::string& m, std::size_t keep) {
+  std::vector<double> v;
+  long trues = 0, bools = 0;
+  for (const auto& r : recs) {
+    const auto it = r.summary.find(m);
+    if (it == r.summary.end()) continue;
+    if (it->second.isNumber()) v.push_back(it->second.asNumber());
+    if (it->second.isBool()) {
+      ++bools;
+      trues += it->second.asBool();
+    }
+  }
+  Json e = Json::object();
+  if (bools > 0) {
+    e.set("n", Json::number(static_cast<double>(bools)));
+    e.set("true", Json::number(static_cast<double>(trues)));
+    e.set("true_fraction", Json::number(static_cast<double>(trues) / static_cast<double>(bools)));
+    return e;
+  }
+  if (v.empty()) return Json();
+  const Summary s = summarize(v);
+  e.set("n", Json::number(static_cast<double>(s.n)));
+  e.set("mean", Json::number(s.mean));
+  e.set("std", Json::number(s.std));
+  e.set("min", Json::number(s.min));
+  e.set("max", Json::number(s.max));
+  Json pct = Json::object();
+  pct.set("p01", Json::number(s.p1));
+  pct.set("p05", Json::number(s.p5));
+  pct.set("p50", Json::number(s.p50));
+  pct.set("p95", Json::number(s.p95));
+  pct.set("p99", Json::number(s.p99));
+  e.set("percentiles", pct);
+  for (const int dirn : {1, -1}) {
+    Json w = Json::array();
+    for (const RunRecord* r : extremes(recs, m, dirn, keep)) {
+      Json x = Json::object();
+      x.set("index", Json::number(static_cast<double>(r->index)));
+      x.set("value", Json::number(metric(*r, m)));
+      w.push(x);
+    }
+    e.set(dirn > 0 ? "highest" : "lowest", w);
+  }
+  return e;
+}
+
+// The runs kept whole: per criterion the worst (by its direction) or the first failing; the highest of each plotted
+// metric; the first that did not finish.
+std::set<long> keptWhole(const Campaign& c, const std::vector<RunRecord>& recs) {
+  const auto keep = static_cast<std::size_t>(c.keep_worst);
   std::set<long> whole;
   for (std::size_t i = 0; i < c.criteria.size(); ++i) {
     const int dirn = worseDirection(c.criteria[i]);
@@ -294,22 +277,43 @@ void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>
   std::size_t unfinished = 0;
   for (const auto& r : recs)
     if (r.status != "ok" && unfinished++ < keep) whole.insert(r.index);
+  return whole;
+}
+
+std::string campaignJson(const Campaign& c, const std::vector<RunRecord>& recs, const std::vector<std::string>& metrics,
+                         const std::string& selection, const Execution& execution, const std::set<long>& whole) {
+  Json j = Json::object();
+  j.set("ccsim_version", Json::string(kVersion));
+  Json camp = Json::object();
+  camp.set("file", Json::string(c.file));
+  camp.set("composed", Json::string(c.composed));
+  camp.set("composed_sha256", Json::string(log::sha256Hex(c.composed)));
+  camp.set("runs", Json::number(static_cast<double>(c.runs)));
+  camp.set("seed", Json::string(std::to_string(c.seed)));
+  j.set("campaign", camp);
+  Json base = Json::object();
+  base.set("file", Json::string(c.base_path));
+  base.set("file_sha256", Json::string(c.base_file_hash));
+  base.set("effective_sha256", Json::string(c.base_effective_hash));
+  j.set("base", base);
+  j.set("selection", Json::string(selection));
+  j.set("runs_recorded", Json::number(static_cast<double>(recs.size())));
+  addSuccess(j, recs);
+  j.set("criteria", criteriaJson(c, recs));
+  Json mets = Json::object();
+  for (const auto& m : metrics)
+    if (Json e = metricJson(recs, m, static_cast<std::size_t>(c.keep_worst)); !e.isNull()) mets.set(m, e);
+  j.set("metrics", mets);
   Json kept = Json::array();
   for (const long k : whole) kept.push(Json::number(static_cast<double>(k)));
   j.set("kept_whole", kept);
   j.set("execution", execution.info);
-  writeFileAtomic(dir / "campaign.json", j.dump(kFileJson));
+  return j.dump(kFileJson);
+}
 
-  // Only the kept runs keep their telemetry (and log); every run keeps its scenario, summary and record.
-  for (const auto& r : recs) {
-    if (whole.count(r.index) != 0) continue;
-    std::error_code ec;
-    const fs::path rd = runDir(dir, r.index);
-    fs::remove(rd / "telemetry.csv", ec);
-    if (r.status == "ok") fs::remove(rd / "log.txt", ec);
-  }
-
-  // plots/
+// plots/: each plotted metric's histogram and CDF, and the pass/fail scatter over the two numeric value columns most
+// correlated with failure (a polar dispersion offers its radius and its angle, not its two elements).
+void writePlots(const Campaign& c, const fs::path& dir, const std::vector<RunRecord>& recs) {
   std::error_code ec;
   fs::create_directories(dir / "plots", ec);
   for (const auto& m : c.plots) {
@@ -319,8 +323,7 @@ void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>
     writeFileAtomic(dir / "plots" / (m + ".hist.svg"), histogramSvg(c.name + ": " + m, m, v));
     writeFileAtomic(dir / "plots" / (m + ".cdf.svg"), cdfSvg(c.name + ": " + m, m, v));
   }
-  // The pass/fail scatter over the two numeric value columns most correlated with failure (a polar dispersion offers
-  // its radius and its angle, not its two elements).
+  const std::vector<ValueColumn> columns = valueColumns(c);
   std::vector<std::pair<double, std::size_t>> corr;
   std::vector<double> failed;
   for (const auto& r : recs) failed.push_back(r.passed ? 0.0 : 1.0);
@@ -331,20 +334,45 @@ void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>
     corr.push_back({std::fabs(correlation(x, failed)), d});
   }
   std::stable_sort(corr.begin(), corr.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  if (!corr.empty()) {
-    std::vector<double> xs, ys;
-    std::vector<bool> ok;
-    const std::size_t dx = corr[0].second;
-    const bool two = corr.size() > 1;
-    for (const auto& r : recs) {
-      xs.push_back(std::strtod(r.values[dx].c_str(), nullptr));
-      ys.push_back(two ? std::strtod(r.values[corr[1].second].c_str(), nullptr) : static_cast<double>(r.index));
-      ok.push_back(r.passed);
-    }
-    writeFileAtomic(dir / "plots" / "pass_fail_scatter.svg",
-                    scatterSvg(c.name + ": pass (o) / fail (x)", columns[dx].name,
-                               two ? columns[corr[1].second].name : "run index", xs, ys, ok));
+  if (corr.empty()) return;
+  std::vector<double> xs, ys;
+  std::vector<bool> ok;
+  const std::size_t dx = corr[0].second;
+  const bool two = corr.size() > 1;
+  for (const auto& r : recs) {
+    xs.push_back(std::strtod(r.values[dx].c_str(), nullptr));
+    ys.push_back(two ? std::strtod(r.values[corr[1].second].c_str(), nullptr) : static_cast<double>(r.index));
+    ok.push_back(r.passed);
   }
+  writeFileAtomic(dir / "plots" / "pass_fail_scatter.svg",
+                  scatterSvg(c.name + ": pass (o) / fail (x)", columns[dx].name,
+                             two ? columns[corr[1].second].name : "run index", xs, ys, ok));
+}
+
+}  // namespace
+
+void writeResults(const Campaign& c, const fs::path& dir, std::vector<RunRecord>& recs, const std::string& selection,
+                  const Execution& execution) {
+  std::sort(recs.begin(), recs.end(), [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  // Every summary key of every run; the wall-clock ones last.
+  std::set<std::string> keys;
+  for (const auto& r : recs)
+    for (const auto& [k, v] : r.summary) keys.insert(k);
+  std::vector<std::string> metrics;
+  for (const auto& k : keys)
+    if (!isTiming(k)) metrics.push_back(k);
+  writeFileAtomic(dir / "results.csv", resultsCsv(c, recs, metrics));
+  const std::set<long> whole = keptWhole(c, recs);
+  writeFileAtomic(dir / "campaign.json", campaignJson(c, recs, metrics, selection, execution, whole));
+  // Only the kept runs keep their telemetry (and log); every run keeps its scenario, summary and record.
+  for (const auto& r : recs) {
+    if (whole.count(r.index) != 0) continue;
+    std::error_code ec;
+    const fs::path rd = runDir(dir, r.index);
+    fs::remove(rd / "telemetry.csv", ec);
+    if (r.status == "ok") fs::remove(rd / "log.txt", ec);
+  }
+  writePlots(c, dir, recs);
 }
 
 }  // namespace ccsim::campaign
