@@ -111,8 +111,9 @@ void checkLogMatchesScenario(const log::RunLog& run, const scenario::Scenario& s
   mismatch("panel_nodes", run.meta.panel_nodes, nodes);
 }
 
-ReplayResult replayRun(const ReplayOptions& opt) {
-  const auto wall_start = std::chrono::steady_clock::now();
+namespace {
+
+void checkOptions(const ReplayOptions& opt) {
   std::vector<std::string> refused;
   for (const auto& o : opt.overrides)
     if (!replayMayChange(overrideKey(o))) refused.push_back(overrideKey(o));
@@ -125,85 +126,92 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   }
   if (!(opt.speed > 0) || opt.speed > 1000) throw ReplayError("--speed must be in (0, 1000]");
   if (!(opt.from_s >= 0)) throw ReplayError("--from must be a time >= 0");
+}
 
-  const fs::path log_path = opt.run_dir / "log.h5";
+// The run's log, with at least one frame and every frame's time a finite number.
+log::RunLog readRunLog(const fs::path& log_path) {
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(log_path, ec)))
     throw log::LogError(log_path.string() + ": no such file (RUN_DIR must be the directory of a run with "
                         "outputs.log: true)");
-  const log::RunLog run = log::readLog(log_path);
+  log::RunLog run = log::readLog(log_path);
   if (run.frames.empty()) throw log::LogError(log_path.string() + ": the log has no frames (a run shorter than a frame)");
-
-  scenario::LoadedScenario loaded = scenario::loadScenarioText(run.meta.scenario_text, log_path.string() + ":/scenario",
-                                                               run.meta.source_path, opt.overrides, {.rendering = true});
-  scenario::Scenario& s = loaded.scenario;
-  checkLogMatchesScenario(run, s, log_path);
-  if (!s.render.enabled) throw ReplayError("render.enabled is false: nothing to film");
-
   for (const auto& f : run.frames)
     if (!std::isfinite(f.state.t_s))
       throw log::LogError(log_path.string() + ": a frame's time is not a finite number (a damaged or foreign log)");
-  const double last_t = run.frames.back().state.t_s;
-  const double t0 = opt.from_s, t1 = std::min(opt.to_s, last_t);
-  if (t0 > t1 + kTimeEps_s)
-    throw ReplayError("--from " + seconds(t0) + " s is past " +
-                      (opt.to_s < last_t ? "--to" : "the run's last frame, " + seconds(last_t) + " s"));
+  return run;
+}
+
+// The film: which stretch of the run, at what clock, in how many frames.
+struct FilmPlan {
+  double t0 = 0, t1 = 0, last_t = 0;  // run seconds: the stretch filmed, the run's last frame
+  bool as_run = false;                // the run's frames, one for one
+  double step_s = 0;                  // run seconds a film frame
+  long frames = 0;
+  int decimals = 2;                   // the caption's time digits
+};
+
+FilmPlan planFilm(const log::RunLog& run, const scenario::Scenario& s, const ReplayOptions& opt) {
+  FilmPlan p;
+  p.last_t = run.frames.back().state.t_s;
+  p.t0 = opt.from_s;
+  p.t1 = std::min(opt.to_s, p.last_t);
+  if (p.t0 > p.t1 + kTimeEps_s)
+    throw ReplayError("--from " + seconds(p.t0) + " s is past " +
+                      (opt.to_s < p.last_t ? "--to" : "the run's last frame, " + seconds(p.last_t) + " s"));
   const double fps = s.render.fps;
-  const bool whole = t0 <= kTimeEps_s && t1 >= last_t - kTimeEps_s;
+  const bool whole = p.t0 <= kTimeEps_s && p.t1 >= p.last_t - kTimeEps_s;
   const bool same_clock = opt.speed == 1 && std::fabs(fps - run.meta.fps) < 1e-12;
-  const bool as_run = whole && same_clock;  // the run's frames, one for one
+  p.as_run = whole && same_clock;
   // Frame times in run seconds: the film runs at fps, `speed` run seconds a film second.
-  const double step_s = opt.speed / fps;
+  p.step_s = opt.speed / fps;
   // The film's frame count, checked before anything is drawn: a tiny --speed (or a huge render.fps) asks for more
   // frames than any film needs, and past 2^63 the count would wrap.
-  const double frames_wanted = as_run ? static_cast<double>(run.frames.size())
-                                      : std::floor((t1 - t0) / step_s + kTimeEps_s) + 1;
+  const double frames_wanted = p.as_run ? static_cast<double>(run.frames.size())
+                                        : std::floor((p.t1 - p.t0) / p.step_s + kTimeEps_s) + 1;
   if (!(frames_wanted >= 1) || frames_wanted > kMaxFilmFrames)
-    throw ReplayError("the film would have " + seconds(frames_wanted) + " frames (" + seconds(t1 - t0) +
+    throw ReplayError("the film would have " + seconds(frames_wanted) + " frames (" + seconds(p.t1 - p.t0) +
                       " s of the run at --speed " + seconds(opt.speed) + ", " + seconds(fps) +
                       " fps): at most " + std::to_string(kMaxFilmFrames) + "; raise --speed or narrow --from/--to");
-  const long n_out = static_cast<long>(frames_wanted);
-  if (!as_run) {
-    // Fig. 8 is of the whole run at its own clock; snapshot times are run times, mapped onto the film's frames.
-    if (s.outputs.fig8.enabled && !opt.quiet)
-      std::fprintf(stderr, "ccsim: render: fig8.png is of the whole run at its own frame rate: not written with "
-                           "--from, --to, --speed or another render.fps\n");
-    s.outputs.fig8.enabled = false;
-    std::vector<double> mapped;
-    for (double t : s.outputs.snapshot_times_s)
-      if (t >= t0 - kTimeEps_s && t <= t1 + kTimeEps_s) mapped.push_back((t - t0) / opt.speed);
-    s.outputs.snapshot_times_s = mapped;
-  }
-  const int decimals = std::max(2, static_cast<int>(std::ceil(std::log10(1.0 / step_s) - 1e-9)));
+  p.frames = static_cast<long>(frames_wanted);
+  p.decimals = std::max(2, static_cast<int>(std::ceil(std::log10(1.0 / p.step_s) - 1e-9)));
+  return p;
+}
 
-  const LogTimeline timeline(run);
+// A film other than the run's own: Fig. 8 is of the whole run at its own clock (not written); snapshot times are run
+// times, mapped onto the film's frames.
+void retimeOutputs(scenario::Scenario& s, const FilmPlan& p, const ReplayOptions& opt) {
+  if (p.as_run) return;
+  if (s.outputs.fig8.enabled && !opt.quiet)
+    std::fprintf(stderr, "ccsim: render: fig8.png is of the whole run at its own frame rate: not written with "
+                         "--from, --to, --speed or another render.fps\n");
+  s.outputs.fig8.enabled = false;
+  std::vector<double> mapped;
+  for (double t : s.outputs.snapshot_times_s)
+    if (t >= p.t0 - kTimeEps_s && t <= p.t1 + kTimeEps_s) mapped.push_back((t - p.t0) / opt.speed);
+  s.outputs.snapshot_times_s = mapped;
+}
 
-  fs::path out_dir = opt.out_dir;
-  if (out_dir.empty()) {
-    // Beside the run, named after it as resolved: `render .` inside RUN writes RUN-render beside RUN (not RUN/.-render),
-    // `render ..` the parent's name with -render beside it.
-    std::error_code rec;
-    fs::path base = fs::weakly_canonical(fs::absolute(opt.run_dir), rec);
-    if (rec) base = fs::absolute(opt.run_dir).lexically_normal();
-    if (base.filename().empty()) base = base.parent_path();
-    out_dir = base.parent_path() / (base.filename().string() + "-render");
-  }
-  checkOutputPath(out_dir, opt.force, Replace::kCcsimOutput);
-  refuseInputAsOutput(out_dir, {opt.run_dir}, "--out");
-  std::optional<StagedOutputDir> staged;
-  FrameSink frames(s, run.meta.telemetry_columns, scenario::dataDir(), true);
-  StagedOutputDir& out = staged.emplace(out_dir, opt.force, Replace::kCcsimOutput);
-  frames.open(out.staging());
-  writeTextFile(out.staging() / "scenario.yaml",
-            "# Effective scenario of a re-render (`ccsim render`) of " + log_path.string() +
-                " (run scenario sha256 " + run.meta.scenario_sha256 + ").\n" + scenario::emitYaml(loaded.effective));
+// --out, or beside the run, named after it as resolved: `render .` inside RUN writes RUN-render beside RUN (not
+// RUN/.-render), `render ..` the parent's name with -render beside it.
+fs::path replayOutDir(const ReplayOptions& opt) {
+  if (!opt.out_dir.empty()) return opt.out_dir;
+  std::error_code rec;
+  fs::path base = fs::weakly_canonical(fs::absolute(opt.run_dir), rec);
+  if (rec) base = fs::absolute(opt.run_dir).lexically_normal();
+  if (base.filename().empty()) base = base.parent_path();
+  return base.parent_path() / (base.filename().string() + "-render");
+}
 
+// Every film frame to the sink, with the telemetry rows each had seen, then the rest of the telemetry (the figures
+// are of the whole run). Returns whether every frame was a logged one (none interpolated).
+bool drawFilm(const log::RunLog& run, const LogTimeline& timeline, const FilmPlan& p, FrameSink& frames) {
   std::size_t fed = 0;  // telemetry rows handed to the frames so far
   auto feed = [&](std::size_t rows) {
     for (; fed < rows && fed < run.telemetry.size(); ++fed) frames.record(run.telemetry[fed]);
   };
   bool all_exact = true;
-  if (as_run) {
+  if (p.as_run) {
     for (const auto& f : run.frames) {
       throwIfInterrupted(f.state.t_s);
       feed(static_cast<std::size_t>(f.telemetry_rows));
@@ -211,22 +219,24 @@ ReplayResult replayRun(const ReplayOptions& opt) {
     }
   } else {
     for (const auto& f : run.frames) {  // the path so far
-      if (f.state.t_s >= t0 - kTimeEps_s) break;
+      if (f.state.t_s >= p.t0 - kTimeEps_s) break;
       frames.pass(f.state);
     }
-    for (long j = 0; j < n_out; ++j) {
-      const double t = t0 + static_cast<double>(j) * step_s;
+    for (long j = 0; j < p.frames; ++j) {
+      const double t = p.t0 + static_cast<double>(j) * p.step_s;
       throwIfInterrupted(t);
       const LogTimeline::Frame f = timeline.at(t);
       all_exact = all_exact && f.exact;
       feed(f.rows);
-      frames.frame(j, f.state, FrameInfo{run.meta.controller, f.phase, decimals});
+      frames.frame(j, f.state, FrameInfo{run.meta.controller, f.phase, p.decimals});
     }
   }
-  feed(run.telemetry.size());  // the figures are of the whole run
-  frames.finish();
+  feed(run.telemetry.size());
+  return all_exact;
+}
 
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+std::string replaySummary(const log::RunLog& run, const scenario::Scenario& s, const fs::path& log_path,
+                          const FilmPlan& p, const ReplayOptions& opt, bool all_exact, double wall_s) {
   JsonObject summary;
   summary.set("scenario.name", s.name);
   summary.set("provenance.ccsim_version", std::string(kVersion));  // the version that rendered; the log's is below
@@ -234,17 +244,50 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   summary.set("controller.law", run.meta.controller);
   summary.set("render.source_log", log_path.string());
   summary.set("render.source_scenario_sha256", run.meta.scenario_sha256);
-  summary.set("render.from_s", as_run ? 0.0 : t0);
-  summary.set("render.to_s", as_run ? last_t : t0 + static_cast<double>(n_out - 1) * step_s);
+  summary.set("render.from_s", p.as_run ? 0.0 : p.t0);
+  summary.set("render.to_s", p.as_run ? p.last_t : p.t0 + static_cast<double>(p.frames - 1) * p.step_s);
   summary.set("render.speed", opt.speed);
-  summary.set("render.frames", n_out);
-  summary.set("render.interpolated", !as_run && !all_exact);
+  summary.set("render.frames", p.frames);
+  summary.set("render.interpolated", !p.as_run && !all_exact);
   summary.set("render.video", s.outputs.video);
   summary.set("timing.wall_s", wall_s);
-  writeTextFile(out.staging() / "summary.json", summary.dump());
-  throwIfInterrupted(t1);
+  return summary.dump();
+}
+
+}  // namespace
+
+ReplayResult replayRun(const ReplayOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  checkOptions(opt);
+  const fs::path log_path = opt.run_dir / "log.h5";
+  const log::RunLog run = readRunLog(log_path);
+  scenario::LoadedScenario loaded = scenario::loadScenarioText(run.meta.scenario_text, log_path.string() + ":/scenario",
+                                                               run.meta.source_path, opt.overrides, {.rendering = true});
+  scenario::Scenario& s = loaded.scenario;
+  checkLogMatchesScenario(run, s, log_path);
+  if (!s.render.enabled) throw ReplayError("render.enabled is false: nothing to film");
+  const FilmPlan plan = planFilm(run, s, opt);
+  retimeOutputs(s, plan, opt);
+  const LogTimeline timeline(run);
+
+  const fs::path out_dir = replayOutDir(opt);
+  checkOutputPath(out_dir, opt.force, Replace::kCcsimOutput);
+  refuseInputAsOutput(out_dir, {opt.run_dir}, "--out");
+  std::optional<StagedOutputDir> staged;  // outlives the sink (its render thread may be writing into it)
+  FrameSink frames(s, run.meta.telemetry_columns, scenario::dataDir(), true);
+  StagedOutputDir& out = staged.emplace(out_dir, opt.force, Replace::kCcsimOutput);
+  frames.open(out.staging());
+  writeTextFile(out.staging() / "scenario.yaml",
+                "# Effective scenario of a re-render (`ccsim render`) of " + log_path.string() +
+                    " (run scenario sha256 " + run.meta.scenario_sha256 + ").\n" + scenario::emitYaml(loaded.effective));
+  const bool all_exact = drawFilm(run, timeline, plan, frames);
+  frames.finish();
+
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  writeTextFile(out.staging() / "summary.json", replaySummary(run, s, log_path, plan, opt, all_exact, wall_s));
+  throwIfInterrupted(plan.t1);
   out.commit();
-  return ReplayResult{out.final(), n_out, wall_s, as_run || all_exact};
+  return ReplayResult{out.final(), plan.frames, wall_s, plan.as_run || all_exact};
 }
 
 }  // namespace ccsim::sim
