@@ -48,6 +48,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ccsim/
 
 add_subdirectory(engine/ports)
 add_subdirectory(engine/json)
+add_subdirectory(engine/modules)
 add_subdirectory(engine/scenario)
 add_subdirectory(engine/model)
 add_subdirectory(engine/sensors)

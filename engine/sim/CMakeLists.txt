@@ -12,7 +12,7 @@ add_library(ccsim_sim STATIC
   src/settling.cpp)
 target_include_directories(ccsim_sim PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ccsim_sim PUBLIC ccsim_model ccsim_scenario ccsim_plant ccsim_sensors ccsim_estimation ccsim_control
-                      ccsim_log ccsim_json ccsim_outputs PRIVATE ${CMAKE_DL_LIBS})
+                      ccsim_log ccsim_json ccsim_outputs PRIVATE ccsim_modules)
 ccsim_warnings(ccsim_sim)
 # Whatever links ccsim_sim may render: the module is built first, and FrameSink finds it at its build-tree path.
 add_dependencies(ccsim_sim ccsim_frames)

@@ -1,9 +1,7 @@
-#include <dlfcn.h>
-
-#include <cstring>
 #include <stdexcept>
 
 #include "ccsim/compare/media.hpp"
+#include "ccsim/modules/module.hpp"
 
 namespace ccsim::compare {
 
@@ -11,19 +9,9 @@ namespace ccsim::compare {
 // build tree), loaded once per process and never unloaded, as FrameSink loads ccsim_frames.
 const MediaBackend& mediaBackend() {
   using Entry = const MediaBackend* (*)();
-  static const MediaBackend* backend = [] {
-    void* module = dlopen(CCSIM_COMPARE_MEDIA_MODULE, RTLD_NOW | RTLD_LOCAL);
-    if (module == nullptr)
-      throw std::runtime_error(std::string("cannot load the image module ") + CCSIM_COMPARE_MEDIA_MODULE + ": " +
-                               dlerror());
-    void* symbol = dlsym(module, "ccsim_compare_media_backend");
-    if (symbol == nullptr)
-      throw std::runtime_error(std::string("the image module ") + CCSIM_COMPARE_MEDIA_MODULE +
-                               " has no ccsim_compare_media_backend: " + dlerror());
-    Entry entry = nullptr;
-    std::memcpy(&entry, &symbol, sizeof entry);  // POSIX: a data pointer from dlsym holds the function's address
-    return entry();
-  }();
+  static const MediaBackend* backend =
+      modules::Module<std::runtime_error>(CCSIM_COMPARE_MEDIA_MODULE, "image module")
+          .entry<Entry>("ccsim_compare_media_backend")();
   return *backend;
 }
 

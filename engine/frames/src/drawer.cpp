@@ -54,9 +54,9 @@ Drawer::Drawer(const scenario::Scenario& sc, std::vector<std::string> cols, cons
   live_stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(expectedRows(sc) / kLivePanelPoints)));
 }
 
-void Drawer::startDrawer() {
+void Drawer::startRenderThread() {
   renderer->release();  // bound next on the render thread; released there again at its end, for the figures
-  drawer = std::make_unique<render::OrderedWorker<FrameJob>>(
+  render_thread = std::make_unique<render::OrderedWorker<FrameJob>>(
       kQueuedFrames, [this](FrameJob& job) { draw(job); }, [this] { renderer->release(); });
 }
 
@@ -70,7 +70,7 @@ void Drawer::draw(const FrameJob& job) {
 
 void Drawer::enqueue(FrameJob job) {
   try {
-    drawer->push(std::move(job));
+    render_thread->push(std::move(job));
   } catch (const std::logic_error&) {
     throw render::RenderError("frame after the frame sink finished");
   }

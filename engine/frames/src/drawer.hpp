@@ -60,11 +60,11 @@ struct Drawer {
 
   // The render thread, from open() on. The last member, so destroyed first: without finish() (the run failed), what
   // is queued is dropped and the frame being drawn completes before anything it uses goes.
-  std::unique_ptr<render::OrderedWorker<FrameJob>> drawer;
+  std::unique_ptr<render::OrderedWorker<FrameJob>> render_thread;
 
   Drawer(const scenario::Scenario& sc, std::vector<std::string> cols, const std::filesystem::path& dd);
 
-  void startDrawer();
+  void startRenderThread();
   void draw(const FrameJob& job);
   void enqueue(FrameJob job);
 

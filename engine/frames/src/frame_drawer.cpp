@@ -19,7 +19,7 @@ using frames::kPathZ_m;
 class DrawerBackend final : public FrameBackend {
  public:
   DrawerBackend(const scenario::Scenario& s, std::vector<std::string> columns, const fs::path& data_dir)
-      : impl_(std::make_unique<Drawer>(s, std::move(columns), data_dir)) {}
+      : drawer_(std::make_unique<Drawer>(s, std::move(columns), data_dir)) {}
   void open(const fs::path& dir) override;
   void record(const std::vector<double>& row) override;
   void frame(long k, const plant::PlantState& state, const FrameInfo& info) override;
@@ -27,12 +27,12 @@ class DrawerBackend final : public FrameBackend {
   void finish() override;
 
  private:
-  std::unique_ptr<Drawer> impl_;
+  std::unique_ptr<Drawer> drawer_;
 };
 
 void DrawerBackend::open(const fs::path& dir) {
-  impl_->dir = dir;
-  const auto& s = impl_->s;
+  drawer_->dir = dir;
+  const auto& s = drawer_->s;
   if (s.outputs.snapshot_every_frames > 0 || !s.outputs.snapshot_times_s.empty())
     fs::create_directories(dir / "snapshots");
   if (s.outputs.plots) fs::create_directories(dir / "plots");
@@ -44,18 +44,18 @@ void DrawerBackend::open(const fs::path& dir) {
     vc.crf = s.outputs.video_crf;
     vc.preset = s.outputs.video_preset;
     vc.threads = s.outputs.video_threads;
-    impl_->video = std::make_unique<render::VideoWriter>((dir / "video.mp4").string(), vc);
+    drawer_->video = std::make_unique<render::VideoWriter>((dir / "video.mp4").string(), vc);
   }
-  impl_->startDrawer();
+  drawer_->startRenderThread();
 }
 
 void DrawerBackend::record(const std::vector<double>& row) {
-  impl_->store.add(row);
+  drawer_->store.add(row);
 }
 
 
 void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& info) {
-  auto& m = *impl_;
+  auto& m = *drawer_;
   const auto& s = m.s;
   render::SceneSnapshot scene = m.scene(st, info);
   const bool every = s.outputs.snapshot_every_frames > 0 && k % s.outputs.snapshot_every_frames == 0;
@@ -64,12 +64,12 @@ void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& 
 }
 
 void DrawerBackend::pass(const plant::PlantState& st) {
-  impl_->ee_path.push_back({st.ee.position_m[0], st.ee.position_m[1], kPathZ_m});
+  drawer_->ee_path.push_back({st.ee.position_m[0], st.ee.position_m[1], kPathZ_m});
 }
 
 void DrawerBackend::finish() {
-  auto& m = *impl_;
-  if (m.drawer) m.drawer->finish();  // draws what is queued; rethrows a drawing failure
+  auto& m = *drawer_;
+  if (m.render_thread) m.render_thread->finish();  // draws what is queued; rethrows a drawing failure
   if (m.video) m.video->finish();
   if (m.s.outputs.fig8.enabled) m.writeFig8();
   if (m.s.outputs.plots) m.writePlots();

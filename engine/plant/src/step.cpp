@@ -50,6 +50,9 @@ void Plant::Impl::updateGripper() {
 // finite or absurd (far outside any emulator table, or spinning faster than any real hardware) stops the run.
 void Plant::Impl::checkFinite() const {
   constexpr double kMaxPos_m = 1e3, kMaxVel_mps = 1e3, kMaxRate_radps = 1e5;
+  // A joint's relative angle: ~16 000 turns. Far past any hardware (cable wraps allow a few turns) and any rate
+  // limit above integrated over a run; it only catches an angle that has run away.
+  constexpr double kMaxJointAngle_rad = 1e5;
   const double t_s = static_cast<double>(steps) * desc.step_s;
   auto check = [&](const char* body, int index, const char* coord, double v, double limit) {
     if (std::isfinite(v) && std::fabs(v) <= limit) return;
@@ -67,7 +70,7 @@ void Plant::Impl::checkFinite() const {
   check("base", -1, "rate_radps", chaser->getBaseOmega().z(), kMaxRate_radps);
   for (int w = 0; w < n_wheels; ++w) check("wheel", w, "rate_radps", chaser->getJointVel(w), kMaxRate_radps);
   for (int j = 0; j < n_joints; ++j) {
-    check("joint", j + 1, "angle_rad", chaser->getJointPos(n_wheels + j), kMaxRate_radps);
+    check("joint", j + 1, "angle_rad", chaser->getJointPos(n_wheels + j), kMaxJointAngle_rad);
     check("joint", j + 1, "rate_radps", chaser->getJointVel(n_wheels + j), kMaxRate_radps);
   }
   if (panel) {

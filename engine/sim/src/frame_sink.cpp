@@ -1,8 +1,7 @@
 #include "ccsim/sim/frame_sink.hpp"
 
-#include <dlfcn.h>
+#include "ccsim/modules/module.hpp"
 
-#include <cstring>
 #include <stdexcept>
 #include <utility>
 
@@ -14,35 +13,21 @@ using MakeBackend = FrameBackend* (*)(const scenario::Scenario&, std::vector<std
 
 // The renderer module (ccsim_frames, built next to this library: CCSIM_FRAMES_MODULE is its path in the build tree),
 // loaded once per process and never unloaded (OSMesa's teardown is left to process exit: docs/render.md).
+const modules::Module<std::runtime_error>& framesModule() {
+  static const modules::Module<std::runtime_error> m(CCSIM_FRAMES_MODULE, "renderer module");
+  return m;
+}
+
 MakeBackend makeBackend() {
-  static const MakeBackend make = [] {
-    void* module = dlopen(CCSIM_FRAMES_MODULE, RTLD_NOW | RTLD_LOCAL);
-    if (module == nullptr)
-      throw std::runtime_error(std::string("cannot load the renderer module ") + CCSIM_FRAMES_MODULE + ": " + dlerror());
-    void* symbol = dlsym(module, "ccsim_make_frame_backend");
-    if (symbol == nullptr)
-      throw std::runtime_error(std::string("the renderer module ") + CCSIM_FRAMES_MODULE +
-                               " has no ccsim_make_frame_backend: " + dlerror());
-    MakeBackend f = nullptr;
-    std::memcpy(&f, &symbol, sizeof f);  // POSIX: a data pointer from dlsym holds the function's address
-    return f;
-  }();
+  static const MakeBackend make = framesModule().entry<MakeBackend>("ccsim_make_frame_backend");
   return make;
 }
 
 }  // namespace
 
 void drawMontage(const MontageJob& job) {
-  static const auto draw = [] {
-    makeBackend();  // loads the module, or throws
-    void* module = dlopen(CCSIM_FRAMES_MODULE, RTLD_NOW | RTLD_LOCAL | RTLD_NOLOAD);
-    void* symbol = module != nullptr ? dlsym(module, "ccsim_draw_montage") : nullptr;
-    if (symbol == nullptr)
-      throw std::runtime_error(std::string("the renderer module ") + CCSIM_FRAMES_MODULE + " has no ccsim_draw_montage");
-    void (*f)(const MontageJob&) = nullptr;
-    std::memcpy(&f, &symbol, sizeof f);
-    return f;
-  }();
+  using Draw = void (*)(const MontageJob&);
+  static const Draw draw = framesModule().entry<Draw>("ccsim_draw_montage");
   draw(job);
 }
 

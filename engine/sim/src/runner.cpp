@@ -127,7 +127,7 @@ class RunLoop {
       throwIfInterrupted(plant_.time_s());
       // The whole state is read at control ticks and around frames only; every plant step checks the contact
       // (below) and its own divergence. Momentum and attitude metrics are sampled at the control rate.
-      if (k % ctrl_every_ == 0) controlTick(k % sc_every_ == 0);
+      if (k % control_every_ == 0) controlTick(k % spacecraft_every_ == 0);
       plantStep(k);
     }
   }
@@ -244,8 +244,8 @@ class RunLoop {
   std::unique_ptr<log::LogWriter> state_log_;
   std::int64_t rows_logged_ = 0;  // telemetry rows so far: what each logged frame's live panels had seen
   const long n_steps_ = std::lround(s_.simulation.duration_s / s_.simulation.step_s);
-  const long ctrl_every_ = std::lround(1.0 / (s_.controller.manipulator_rate_hz * s_.simulation.step_s));
-  const long sc_every_ = std::lround(1.0 / (s_.controller.spacecraft_rate_hz * s_.simulation.step_s));
+  const long control_every_ = std::lround(1.0 / (s_.controller.manipulator_rate_hz * s_.simulation.step_s));
+  const long spacecraft_every_ = std::lround(1.0 / (s_.controller.spacecraft_rate_hz * s_.simulation.step_s));
   const long n_frames_ = static_cast<long>(std::floor(s_.simulation.duration_s * s_.render.fps + 1e-9));
   std::optional<CsvWriter> csv_;
   Metrics metrics_;
