@@ -50,7 +50,7 @@ BENCHMARK_CAPTURE(BM_ControlTick, ccc_planar, "ccc");
 
 // One ccc_robust tick under fig5b's sensors: the estimator (model dynamics, nine filters, the joint rates) and the
 // law in contact (reduced dynamics, the contact law, the allocation with the averaged wheel hold). part: "estimator",
-// "law" or "both" (the control tick issue 10's benchmark is about).
+// "law" or "both" (the control tick docs/benchmarks.md measures against its target).
 void BM_CaptureTick(benchmark::State& state, const char* part) {
   using namespace ccsim;
   const auto s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/capture/robust_nonideal.yaml").scenario;

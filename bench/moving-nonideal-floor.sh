@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Issue 18's whole-run benchmark: `ccsim run scenarios/capture/moving_nonideal.yaml --no-render` against its plant
-# floor, the plant's own stepping cost for the same simulated time, measured as docs/benchmarks.md measures
-# robust_nonideal's (issue 10): the steps before the grasp at fig5b's panel-and-slosh step (BM_PlantStepPanelSlosh),
+# The moving_nonideal whole-run benchmark: `ccsim run scenarios/capture/moving_nonideal.yaml --no-render` against its
+# plant floor, the plant's own stepping cost for the same simulated time, measured as docs/benchmarks.md measures
+# robust_nonideal's: the steps before the grasp at fig5b's panel-and-slosh step (BM_PlantStepPanelSlosh),
 # the steps from the grasp on at the holding step (BM_PlantStepPanelSloshHolding: the grasp constraint through the
 # deformable world), both from build/bench/ccsim_bench. This machine's speed swings by tens of percent over seconds,
 # so floors and runs alternate: ROUNDS rounds (default 5), each the two floors then one run; a run's ratio is taken

@@ -1,6 +1,6 @@
 // One control tick of ccc_robust with the rendezvous and the supervisor, with the estimator, on a moving target
 // (scenarios/capture/moving_nonideal.yaml: fig5b's conditions, 2 mm/s towards the chaser, 2 deg/s), in each of the
-// supervisor's phases (issue 18's benchmark). Part of ccsim_control_bench (tests/support/allocation_counter.cpp
+// supervisor's phases. Part of ccsim_control_bench (tests/support/allocation_counter.cpp
 // replaces operator new in this program).
 //
 // The readings that put the controller in a phase are the real ones: the scenario is run once, closed loop, through

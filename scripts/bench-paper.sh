@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 4's benchmark: simulated seconds per wall second of each paper case without rendering, against
+# The paper cases' benchmark: simulated seconds per wall second of each paper case without rendering, against
 # the floors (the plant stepped through Bullet's world of the same model, and the plant's own step; build/bench/ccsim_bench), in turns;
 # and peak memory for a short and a ten-times-longer run. Prints a Markdown table (docs/benchmarks.md).
 set -euo pipefail

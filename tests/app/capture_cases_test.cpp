@@ -33,7 +33,7 @@ bool flag(const ccsim::scenario::Node& root, const std::string& section, const s
 }
 std::map<std::string, std::vector<double>> columns(const std::string& csv) { return ccsim::test::telemetryColumns(csv); }
 
-// The acceptance of issue 10 (docs/results.md "Capture"), for one run of a capture scenario. f_d = 1 N is the law's
+// The capture acceptance (docs/results.md "Capture"), for one run of a capture scenario. f_d = 1 N is the law's
 // steady force (K_p = 0 and the force integral: the wall force is f_d, docs/control.md); 0.82 deg is fig5b as written.
 void expectCapture(const CaseRun& r, double max_attitude_deg) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -75,9 +75,9 @@ CaseRun* RobustNonideal::run_ = nullptr;
 TEST_F(RobustNonideal, CapturesWithoutALossAndStabilisesTheStack) { expectCapture(*run_, 0.82); }
 
 // The estimator's joint rates against the plant's truth, and eq. 77's rates (the fig5b sensors' noise model) against
-// the same truth, over the run up to the grasp (free space, approach, contact): issue 10 asks for >= 10x lower rms.
-// Measured (docs/estimation.md): 62x, 36x, 17x for joints 1-3 over that window (69x, 56x, 18x in free space, 33x,
-// 11x, 17x in contact).
+// the same truth, over the run up to the grasp (free space, approach, contact): the estimator's rms error must be
+// >= 10x lower. Measured (docs/estimation.md): 62x, 36x, 17x for joints 1-3 over that window (69x, 56x, 18x in free
+// space, 33x, 11x, 17x in contact).
 TEST_F(RobustNonideal, EstimatedJointRatesAreTenTimesCloserToTheTruthThanEq77) {
   ASSERT_EQ(run_->exit_code, 0) << run_->err;
   auto c = columns(run_->telemetry);
@@ -114,7 +114,7 @@ TEST(CaptureCases, RobustIdealCapturesWithoutALoss) {
   EXPECT_LT(number(r.summary, "momentum", "max_rel_drift"), 1e-4);
 }
 
-// Settling times do not depend on the run's length (issue 18): robust_nonideal run for 20, 30 and 40 s has the same
+// Settling times do not depend on the run's length: robust_nonideal run for 20, 30 and 40 s has the same
 // settling times within one control tick (1 ms), or none in a shorter run only where the hold (metrics.capture.hold_s)
 // that a longer run found did not fit before the shorter one's end. The runs are identical up to the shorter one's
 // end (same seed, same steps), so any other difference is the metric's. Measured (docs/results.md):

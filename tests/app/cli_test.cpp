@@ -176,7 +176,7 @@ TEST(Cli, SpatialSystemsAreForInspectOnly) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// Issue 13, items 5 and 12: an index past any list in a --set path is an invalid scenario (exit 3), not an uncaught
+// An index past any list in a --set path is an invalid scenario (exit 3), not an uncaught
 // std::out_of_range (exit 134); a write error on standard output is a failure (exit 1), not exit 0.
 TEST(Cli, HugeListIndexAndFullStdoutAreErrors) {
   const auto r = runCcsim("validate '" + sourcePath("scenarios/paper/fig5a_ccc_ideal.yaml") +
@@ -193,8 +193,8 @@ TEST(Cli, HugeListIndexAndFullStdoutAreErrors) {
   }
 }
 
-// Issue 13, item 13 (second half): a rendered run shorter than one frame wrote an MP4 with no stream and said
-// render.video: true. It is an invalid scenario for a rendered run (exit 3, nothing written); without rendering it runs.
+// A rendered run shorter than one frame would write an MP4 with no stream and report render.video: true, so it is an
+// invalid scenario for a rendered run (exit 3, nothing written); without rendering it runs.
 TEST(Cli, RenderedRunShorterThanOneFrameIsRefused) {
   TempDir dir;
   const auto out = dir.path() / "short";
@@ -210,7 +210,7 @@ TEST(Cli, RenderedRunShorterThanOneFrameIsRefused) {
   EXPECT_TRUE(fs::exists(out / "summary.json"));
 }
 
-// Issue 13, item 15: the renderer's files are required only by a run that renders. A missing font fails validation
+// The renderer's files are required only by a run that renders. A missing font fails validation
 // and a rendered run (exit 3, file:line of the key), and is no problem with --no-render or render.enabled: false.
 TEST(Cli, TheFontIsRequiredOnlyWhenRendering) {
   TempDir dir;
@@ -227,7 +227,7 @@ TEST(Cli, TheFontIsRequiredOnlyWhenRendering) {
   EXPECT_EQ(plain.exit_code, 0) << plain.err;
 }
 
-// Issue 13, item 16: `--` ends the options, so a scenario whose name starts with '-' can be named.
+// `--` ends the options, so a scenario whose name starts with '-' can be named.
 TEST(Cli, DoubleDashEndsTheOptions) {
   TempDir dir;
   const auto file = dir.path() / "-dash.yaml";
@@ -242,7 +242,7 @@ TEST(Cli, DoubleDashEndsTheOptions) {
   EXPECT_NE(r.out.find("-dash.yaml: valid"), std::string::npos) << r.out;
 }
 
-// Issue 13, item 16: a directory, FIFO or device where a file is expected is named as what it is, not "no such file".
+// A directory, FIFO or device where a file is expected is named as what it is, not "no such file".
 TEST(Cli, WhatIsThereInsteadOfAFileIsNamed) {
   TempDir dir;
   const auto d = runCcsim("validate '" + dir.path().string() + "'");

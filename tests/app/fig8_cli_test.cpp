@@ -1,4 +1,4 @@
-// Fig. 8's size and layout keys end to end (outputs.fig8, issue 11): the smoke scenario (320 x 240 frames, three
+// Fig. 8's size and layout keys end to end (outputs.fig8): the smoke scenario (320 x 240 frames, three
 // panels, no gripper) rendered with only fig8 on.
 #include <gtest/gtest.h>
 

@@ -207,9 +207,9 @@ TEST(Inspect, SpatialSevenJointJacobianMatchesTheReportedEePose) {
     for (int k = 0; k < i; ++k) EXPECT_NEAR(Mbar[i][k], Mbar[k][i], 1e-10 * std::fabs(Mbar[i][i]));
 }
 
-// Issue 13, items 8 and 10: `--state /dev/zero` read for ever (2 GB after 15 s), and a state whose values overflow the
-// dynamics printed "-nan" into the JSON and exited 0. Only a regular file of at most 1 MiB is read, and a non-finite
-// result is an error naming the entry (exit 3, like any bad state file).
+// `--state /dev/zero` must not be read for ever (an unbounded read holds 2 GB after 15 s), and a state whose values
+// overflow the dynamics must not print "-nan" into the JSON and exit 0. Only a regular file of at most 1 MiB is read,
+// and a non-finite result is an error naming the entry (exit 3, like any bad state file).
 TEST(Inspect, NonRegularStateFilesAndNonFiniteResultsAreRefused) {
   const std::string scenario = "'" + sourcePath("scenarios/demo/approach_joint_pd.yaml") + "'";
   const auto zero = runCcsim("inspect " + scenario + " --state /dev/zero");

@@ -21,10 +21,10 @@ std::string text(const ccsim::scenario::Node& root, const std::string& section, 
 
 }  // namespace
 
-// The acceptance of issue 18 for its named run: no loss before the grasp, the peak within 3 f_d (f_d = 1 N), the grasp
-// 0.7 s after the touch (the 0.5 s window and the 0.2 s closing), in one attempt with no fault, the attitude error
-// within fig5b's 0.82 deg; after the grasp the target settles on the EE, the brakes engage and the locked stack's
-// attitude rate settles, each within the run (their times are not null).
+// The acceptance of moving_nonideal (docs/results.md, "A moving target"): no loss before the grasp, the peak within
+// 3 f_d (f_d = 1 N), the grasp 0.7 s after the touch (the 0.5 s window and the 0.2 s closing), in one attempt with no
+// fault, the attitude error within fig5b's 0.82 deg; after the grasp the target settles on the EE, the brakes engage
+// and the locked stack's attitude rate settles, each within the run (their times are not null).
 TEST(MovingCapture, MovingNonidealIsCapturedThroughTheStandOffWithoutALoss) {
   TempDir dir;
   const auto r = ccsim::test::runCase(dir, "capture", "moving_nonideal");

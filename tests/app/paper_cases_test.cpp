@@ -82,7 +82,7 @@ TEST(PaperCases, NonIdealTargetAccelerationIsBrokenByTheRateNoiseNotTheQuantisat
   EXPECT_NE(fine_angles.err.find("simulation diverged at t = 10.0"), std::string::npos) << fine_angles.err;
 }
 
-// Issue 4's conservation check: over a 30 s ideal run (approach, the touch, the rebound, 20 s of drift) the total
+// The plant's conservation check: over a 30 s ideal run (approach, the touch, the rebound, 20 s of drift) the total
 // momentum of chaser and target (their only external forces are none) stays within 1e-4 of its scale. Measured
 // 2.5e-5: Bullet's generalized-coordinate integration under internal torques drifts O(dt) (docs/plant.md).
 TEST(PaperCases, IdealThirtySecondRunConservesMomentum) {

@@ -1,4 +1,4 @@
-// The run's name (the scenario key `name`) and the provenance summary.json records (issue 11's small items).
+// The run's name (the scenario key `name`) and the provenance summary.json records.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

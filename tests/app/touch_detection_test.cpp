@@ -1,9 +1,9 @@
-// Touch detection from the sensor model end to end (slow suite; issue 18, §5): ccc_robust's contact threshold
+// Touch detection from the sensor model end to end (slow suite): ccc_robust's contact threshold
 // defaults to controller.ccc_robust.contact_threshold_sigmas (5) × sensors.force_sigma_N (docs/control.md,
 // "Supervisor"), so a noisier F/T sensor raises it. robust_nonideal with the F/T noise five times Table III's
-// (σ_F = 0.0385 N, the threshold then 0.1925 N) must still capture under issue 10's contact acceptance: no contact
+// (σ_F = 0.0385 N, the threshold then 0.1925 N) must still capture under the capture acceptance: no contact
 // loss from the first touch to the grasp and the peak force within 3 f_d (f_d = 1 N: the law's steady force,
-// docs/control.md). The same run with the threshold pinned at the old fixed 0.0385 N (1σ of this noise) is the
+// docs/control.md). The same run with the threshold pinned at a fixed 0.0385 N (1σ of this noise) is the
 // contrast: there the noise alone is read as contact.
 #include <gtest/gtest.h>
 

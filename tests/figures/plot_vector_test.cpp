@@ -105,8 +105,9 @@ std::filesystem::path golden(std::size_t i) {
   return std::filesystem::path(CCSIM_SOURCE_DIR) / "tests" / "golden" / ("plot_svg_" + std::to_string(i) + ".svg");
 }
 
-// The SVG writer's output, byte for byte, as it was before the layout moved to vector_figure.cpp (and as the
-// figures in papers were made). Regenerate with CCSIM_UPDATE_GOLDEN=1 only for an intended change.
+// The SVG writer's output, byte for byte, against golden files (what the figures in papers are made from), so a
+// change to the layout (vector_figure.cpp) cannot alter it unnoticed. Regenerate with CCSIM_UPDATE_GOLDEN=1 only for
+// an intended change.
 TEST(PlotSvg, OutputIsPinnedByteForByte) {
   const auto cs = cases();
   for (std::size_t i = 0; i < cs.size(); ++i) {

@@ -90,9 +90,9 @@ TEST(Fig8, TimesFromPhaseThenForceThenFallback) {
   EXPECT_EQ(r.t_s, (std::array<double, 3>{0, 6, 12}));
 }
 
-// Issue 11: the live panels took every stride-th row, so fig5a's panel at 10.5 s was flat at zero although the run
-// had touched at 9.86 s with 0.56 N. Each bucket of `stride` rows now gives its lowest and highest row: a one-row spike
-// between the old sample rows is drawn, at every frame after it, and the points stay at fixed rows (no flicker).
+// Taking every stride-th row would leave fig5a's live panel at 10.5 s flat at zero although the run touched at
+// 9.86 s with 0.56 N. Each bucket of `stride` rows gives its lowest and highest row: a one-row spike between the
+// sample rows is drawn, at every frame after it, and the points stay at fixed rows (no flicker).
 TEST(Plots, LivePanelsKeepAOneRowSpike) {
   const int spike_row = 704;  // not a multiple of the stride
   const auto st = store({"t_s", "contact_force_N"}, 3000, [](double t) {
@@ -118,7 +118,7 @@ TEST(Plots, LivePanelsKeepAOneRowSpike) {
   }
 }
 
-// Issue 11 §5: the figures as SVG, zoomed on a window, with plain titles. The SVG draws the panels' own series: the
+// The figures as SVG, zoomed on a window, with plain titles. The SVG draws the panels' own series: the
 // points of a series inside the window, one polyline a finite run, labels escaped.
 TEST(Plots, FiguresAsSvgWithAWindowAndPlainTitles) {
   const auto st = store({"t_s", "contact_force_N", "attitude_error_deg"}, 2000, [](double t) {
@@ -166,7 +166,7 @@ TEST(Plots, FiguresAsSvgWithAWindowAndPlainTitles) {
   EXPECT_EQ(lines, 2u);
 }
 
-// Issue 13 (memory): the store holds only the columns its plots read, so a long run holds 16 of fig5b's 53 columns.
+// Memory: the store holds only the columns its plots read, so a long run holds 16 of fig5b's 53 columns.
 TEST(Plots, TheStoreKeepsOnlyThePlottedColumns) {
   const std::vector<std::string> all{"t_s", "phase", "q1_rad", "contact_force_N", "tau1_Nm", "tau2_Nm", "tau_rw1_Nm",
                                      "attitude_error_deg", "ee_x_m"};
@@ -184,8 +184,8 @@ TEST(Plots, TheStoreKeepsOnlyThePlottedColumns) {
   EXPECT_EQ(makePanel("joint_torques", st, {}).series.size(), 2u);
 }
 
-// Issue 13 (memory): the figures drew every telemetry row, so a run's peak memory grew with its duration (+15.7 MB for
-// 28 s more of fig5b). With max_points a series is cut to the lowest and highest row of each of max_points / 2 runs:
+// Memory: drawing every telemetry row would make a run's peak memory grow with its duration (+15.7 MB for 28 s more
+// of fig5b). With max_points a series is cut to the lowest and highest row of each of max_points / 2 runs:
 // bounded, in time order, and the extrema kept (a 1-row spike survives).
 TEST(Plots, LongSeriesAreDecimatedKeepingTheirExtrema) {
   const int rows = 100000;

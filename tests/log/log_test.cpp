@@ -283,9 +283,9 @@ void extendGroup(const std::filesystem::path& p, const char* group, hsize_t rows
   H5Fclose(f);
 }
 
-// What a crafted log may declare is bounded before it is believed (issue 21): a frame rate of 0, NaN, −30 or inf, a
-// negative or repeated frame index, and frame datasets declaring 2^24 rows with nothing written (a 217 KB file that
-// grew the reader to 5.9 GB) are each refused with what is wrong; 2^30 declared rows are past the documented limit.
+// What a crafted log may declare is bounded before it is believed: a frame rate of 0, NaN, −30 or inf, a negative
+// or repeated frame index, and frame datasets declaring 2^24 rows with nothing written (a 217 KB file that would grow
+// an unchecked reader to 5.9 GB) are each refused with what is wrong; 2^30 declared rows are past the documented limit.
 TEST(Log, RefusesWhatACraftedLogDeclaresBeyondWhatItHolds) {
   test::TempDir dir;
   const auto good = dir.path() / "good.h5";

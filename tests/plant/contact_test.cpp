@@ -84,7 +84,7 @@ TEST(Contact, ImpactMatchesTheAnalyticTwoBodySpringDamper) {
   const Impact truth = analytic(m_c * m_t / (m_c + m_t));
   const Impact sim = simulate(impactScenario(1e-4));
   ASSERT_GT(sim.duration_s, 0) << "no contact, or it never ended";
-  // Issue 4's acceptance: within 2 % of the analytic peak force and contact duration at the plant step.
+  // The contact model's acceptance: within 2 % of the analytic peak force and contact duration at the plant step.
   EXPECT_NEAR(sim.peak_N, truth.peak_N, 0.02 * truth.peak_N);
   EXPECT_NEAR(sim.duration_s, truth.duration_s, 0.02 * truth.duration_s);
   RecordProperty("peak_N", std::to_string(sim.peak_N) + " vs analytic " + std::to_string(truth.peak_N));

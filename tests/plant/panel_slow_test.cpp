@@ -1,7 +1,7 @@
 // Slow (label "slow"): the paper's panel itself (Table II, f1 ≈ 0.0428 Hz, a 23 s period) cantilevered
 // on a very heavy base, against Euler–Bernoulli over 3.2 periods (75 s simulated per case), and a 30 s run of the
 // stiff panel on the floating base for the momentum totals. Both run well past the few seconds after which the
-// truss used to buckle out of its plane and drift (docs/plant.md).
+// truss, without the in-plane projection, buckles out of its plane and drifts (docs/plant.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,11 +20,11 @@ TEST(PanelSlow, PaperPanelFrequencyMatchesEulerBernoulli) {
 }
 
 TEST(PanelSlow, FloatingBaseMomentumIsConstantOverThirtySeconds) {
-  // Table I base floating and at rest, the stiff panel (E x 100, N = 20: it used to leave its plane after ~5 s)
+  // Table I base floating and at rest, the stiff panel (E x 100, N = 20: unprojected, it leaves its plane after ~5 s)
   // swinging with 2 cm/s at the tip, so the panel's own momentum sets the scale (~1e-2 N s). The totals after the
   // one-step anchor jump stay within 1e-3 of that scale: what remains is a steady O(dt²) drift of the anchor
   // coupling, 1.4e-7 N s per second at dt = 1e-4 (x3.7 per doubling of dt), 4.2e-6 N s (4e-4) after 30 s, and a
-  // jump of L of 1.1e-7 N m s (O(dt)) in the first periods. Out of plane the totals drifted by 1.9e-4 N s (1.8e-2).
+  // jump of L of 1.1e-7 N m s (O(dt)) in the first periods. Out of plane the totals would drift by 1.9e-4 N s (1.8e-2).
   const auto s = plant::test::panelScenario({{"system.panel.youngs_modulus_Pa=15.0e8"}, {"system.panel.bays=20"}},
                                             false, 0.02);
   plant::Plant p(plant::describe(s));

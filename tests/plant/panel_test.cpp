@@ -19,7 +19,8 @@ using plant::test::panelScenario;
 TEST(Panel, StiffCantileverFrequencyMatchesEulerBernoulli) {
   // E x 100: f1 x 10 (0.428 Hz); the truss discretisation error does not depend on E (same geometry), so this
   // checks the mapping the slow test checks on the paper panel. 3.2 periods (7.5 s): past the 4.7 s where the
-  // N = 20 truss used to buckle out of plane and drift (docs/plant.md), so the oscillation must stay clean.
+  // N = 20 truss, without the in-plane projection, buckles out of plane and drifts (docs/plant.md), so the
+  // oscillation must stay clean.
   for (const int bays : {10, 20}) {
     const auto s = panelScenario({{"system.panel.youngs_modulus_Pa=15.0e8"},
                                   {"system.panel.bays=" + std::to_string(bays)}}, true);

@@ -183,9 +183,10 @@ int topRed(const Image& img, int x0, int x1) {
 }
 
 // A one-sample spike is drawn to its value, not short of it: the figures are where a reader reads the peak force
-// (fig5b's 8.04 N touch was drawn to 6.9 N). Reference: the same value held over a plateau in a twin panel with the
-// same axes. The plateau's top edge is half the 2 px line above the value and the spike's strokes end at it, so the
-// tip must be within the line's width (2 px) of that edge; before the round turns it was 77 px short (row 166 for 89).
+// (ImGui's joins alone draw fig5b's 8.04 N touch to 6.9 N). Reference: the same value held over a plateau in a twin
+// panel with the same axes. The plateau's top edge is half the 2 px line above the value and the spike's strokes end
+// at it, so the tip must be within the line's width (2 px) of that edge; without the round turns it is 77 px short
+// (row 166 for 89).
 TEST(PlotRender, AOneSampleSpikeReachesItsValue) {
   auto panel = [](float x, int width_samples) {
     PlotPanel p;

@@ -96,7 +96,7 @@ std::vector<std::string> topLevelBoxes(const std::string& path) {
   return boxes;
 }
 
-// MP4s are written with faststart (issue 11): the index (moov) precedes the media data (mdat), so a player or a
+// MP4s are written with faststart: the index (moov) precedes the media data (mdat), so a player or a
 // browser starts before it has the whole file.
 TEST(VideoWriter, WritesTheIndexBeforeTheMediaData) {
   ccsim::test::TempDir dir;

@@ -203,8 +203,8 @@ TEST_F(Validation, ContactNormalMustBeUnit) {
                        at(16, 21) + "system.target.contact_normal: ", "must be a unit vector"));
 }
 
-// Issue 13, item 9: a run is a whole number of steps, at least one and at most 1e10; a step of 1e-300 s overflowed the
-// step count (a run of -9.2e18 steps that wrote an empty telemetry and exited 0) and a duration between two steps was
+// A run is a whole number of steps, at least one and at most 1e10: a step of 1e-300 s would overflow the step count
+// (a run of -9.2e18 steps that writes an empty telemetry and exits 0), and a duration between two steps must not be
 // silently rounded.
 TEST_F(Validation, StepCountMustBeWholeAndBounded) {
   auto contains = [](const std::vector<std::string>& errors, const std::string& where, const std::string& what) {
@@ -221,9 +221,9 @@ TEST_F(Validation, StepCountMustBeWholeAndBounded) {
   EXPECT_TRUE(loadErrors(dir, withLine(2, "  duration_s: 1.0001")).empty());  // 10001 steps
 }
 
-// Issue 13, items 13 (first half) and 14: what `run` used to fail on later, without file:line, is caught by
-// validation: a task law on an arm that cannot realise it, absurd masses, a camera with no view direction, a Fig. 8
-// time past the run, and (spatially) an inertia that is not positive definite or a joint axis of zero length.
+// What `run` would otherwise fail on later, without file:line, is caught by validation: a task law on an arm that
+// cannot realise it, absurd masses, a camera with no view direction, a Fig. 8 time past the run, and (spatially) an
+// inertia that is not positive definite or a joint axis of zero length.
 TEST_F(Validation, WhatTheRunCannotDoIsCaughtBeforeIt) {
   auto contains = [](const std::vector<std::string>& errors, const std::string& where, const std::string& what) {
     for (const auto& e : errors)
@@ -262,7 +262,7 @@ TEST_F(Validation, WhatTheRunCannotDoIsCaughtBeforeIt) {
   EXPECT_TRUE(loadErrors(dir, withExtra("outputs:\n  fig8: false\n")).empty());
   const auto maybe = loadErrors(dir, withExtra("outputs:\n  fig8: maybe\n"));
   EXPECT_TRUE(contains(maybe, file() + ":20:9:", "outputs.fig8: expected a map of keys")) << first(maybe);
-  // Issue 11: a snapshot past the last frame (1 s at 30 fps: frame 29, t = 0.967 s) was silently not written.
+  // A snapshot past the last frame (1 s at 30 fps: frame 29, t = 0.967 s) is refused, not silently skipped.
   const auto snap = loadErrors(dir, withExtra("outputs:\n  snapshot_times_s: [0.5, 1.0]\n"));
   EXPECT_TRUE(contains(snap, file() + ":20:", "outputs.snapshot_times_s.1: a snapshot's time is past the run's last frame"))
       << first(snap);
@@ -280,7 +280,7 @@ TEST_F(Validation, WhatTheRunCannotDoIsCaughtBeforeIt) {
   EXPECT_TRUE(contains(sp, "system.spatial.links.1.axis", "has no direction")) << first(sp);
 }
 
-// Issue 13, item 16: key paths keep their list index (0-based, as --set writes them).
+// Key paths keep their list index (0-based, as --set writes them).
 TEST_F(Validation, ListItemErrorsKeepTheirIndex) {
   const auto errors = loadErrors(dir, withExtra("render:\n  panels:\n    - {plot: force}\n"
                                                 "    - {plot: force, rect: [0.8, 0.1, 0.5, 0.2]}\n"));
@@ -290,7 +290,7 @@ TEST_F(Validation, ListItemErrorsKeepTheirIndex) {
   EXPECT_TRUE(found) << (errors.empty() ? "(no error)" : errors[0]);
 }
 
-// Issue 13, item 16: a value echoed in a message is escaped (control bytes and invalid UTF-8 as \xNN; valid UTF-8
+// A value echoed in a message is escaped (control bytes and invalid UTF-8 as \xNN; valid UTF-8
 // kept) and cut after 80 characters with its length, so that binary bytes or a 20 MB value never reach the terminal.
 TEST_F(Validation, EchoedValuesAreEscapedAndCut) {
   const auto bad = loadErrors(dir, withExtra("render:\n  fps: \"a\\x01\\xffé\"\n"));

@@ -1,4 +1,4 @@
-// Fig. 8's layout keys (outputs.fig8, issue 11): the geometry and captions the module draws, from the scenario.
+// Fig. 8's layout keys (outputs.fig8): the geometry and captions the module draws, from the scenario.
 #include <gtest/gtest.h>
 
 #include "ccsim/scenario/load.hpp"

@@ -36,8 +36,8 @@ void Plant::Impl::computeContact() {
   contact_force_on_ee = btVector3(0, 0, 0);
   // The tip sphere clear of the target's box (its sharp corners: Bullet's box with its margin lies inside
   // them): no penetration is possible, and the narrow phase would report none. The 1 µm allowance is far above
-  // GJK's distance error at these sizes (it was 1 mm: the four paper cases' telemetry is byte-identical, and the
-  // ideal cases, whose held tip stays within a millimetre of the receding target for seconds, ran GJK at every
+  // GJK's distance error at these sizes, and small enough that the ideal cases' held tip, which stays within a
+  // millimetre of the receding target for seconds, skips the narrow phase there (a 1 mm allowance runs GJK at each
   // such step: 8 % of fig5a's plant time). Most steps of a run are approach or separation steps.
   const btVector3 local = target_object.getWorldTransform().invXform(tip_object.getWorldTransform().getOrigin());
   const btVector3& half = target_half_extents_m;

@@ -276,7 +276,7 @@ void Renderer::Impl::mainPass(const FramePlan& plan, const SceneSnapshot& scene)
   glUniform1i(su.shadow_map, 0);
 
   // The materials program draws meshes with materials (and everything in the studio lighting); it gets the
-  // frame's uniforms only when some item needs it, so a plain scene issues the same GL calls as before it existed.
+  // frame's uniforms only when some item needs it, so a plain scene issues no GL calls for it.
   const bool studio = scene.lighting == Lighting::Studio;
   // 0: the plain program, 1: materials, 2: materials with the solar cells.
   const auto programOf = [&](const DrawItem& item) {

@@ -17,7 +17,7 @@ struct MeshVertex {
   std::array<float, 3> position;
   std::array<float, 3> normal;
   // Read only by the materials program (GpuMesh::hasMaterials, or the studio lighting); the plain program reads
-  // position and normal alone, so a mesh without materials draws exactly as before these existed.
+  // position and normal alone, so these fields do not change how a mesh without materials draws.
   std::array<float, 4> color{1, 1, 1, 1};           // material diffuse x vertex colour; multiplies the body colour
   std::array<float, 4> specular{0.3f, 0.3f, 0.3f, 40.0f};  // specular colour (rgb) and Blinn-Phong exponent
   std::array<float, 3> pattern{0, 0, 0};            // surface coordinates u, v (m) and the SurfacePattern

@@ -104,9 +104,9 @@ void dashedPolyline(ImDrawList& dl, const std::vector<ImVec2>& pts, ImU32 col, f
 // A polyline, with its tall reversals drawn to their tips. ImGui joins every vertex by its averaged normal, a miter
 // capped at 10x: at a near reversal (a turn of more than ~168 degrees, where the normals almost cancel) both edges of
 // the stroke close in on the tip, so a one-sample spike is drawn as a wedge whose upper part vanishes and the spike
-// stops short of its value (fig5b's 8.04 N touch showed as 6.9 N). There, the long segments beside the tip are drawn
-// again as plain lines and the tip as a dot of the line's width, like SVG's round joins. Everywhere else (smooth
-// curves, reversals a few pixels tall) the polyline is the same as before.
+// stops short of its value (fig5b's 8.04 N touch would show as 6.9 N). There, the long segments beside the tip are
+// drawn again as plain lines and the tip as a dot of the line's width, like SVG's round joins. Everywhere else
+// (smooth curves, reversals a few pixels tall) the polyline is ImGui's stroke alone.
 void strokeWithRoundTurns(ImDrawList& dl, const std::vector<ImVec2>& pts, ImU32 col, float width) {
   dl.AddPolyline(pts.data(), static_cast<int>(pts.size()), col, ImDrawFlags_None, width);
   const float tall = 3.0f * std::max(1.0f, width);

@@ -39,7 +39,7 @@ std::string fig8Label(const scenario::Scenario& s, std::size_t i, bool never_tou
   if (i < labels.size()) return labels[i];
   static constexpr std::array<const char*, 6> kDefaults{"(a) initial position", "(b) free-space motion", "(c) contact",
                                                         "(d) captured", "(e)", "(f)"};
-  // A run that never touched says so in (c) instead of calling its last frame "contact" (issue 11).
+  // A run that never touched says so in (c) instead of calling its last frame "contact".
   if (i == 2 && never_touched) return "(c) no contact";
   return i < kDefaults.size() ? kDefaults[i] : "";
 }

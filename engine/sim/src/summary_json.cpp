@@ -8,7 +8,7 @@ void JsonObject::set(const std::string& k, const std::string& v) { values_[k] = 
 void JsonObject::set(const std::string& k, bool v) { values_[k] = v; }
 
 std::string JsonObject::dump() const {
-  if (values_.empty()) return "{\n}\n";  // as summary.json has always been written: never "{}"
+  if (values_.empty()) return "{\n}\n";  // summary.json's layout, braces on their own lines: never "{}"
   // In the order of the whole dotted keys, each object where its first key is ("a.b" before "a_c", but "a-c"
   // before both); the members of one object are adjacent, so a key goes into the last member when that is its
   // object (a leaf "a" and keys "a.*" give two members "a").

@@ -12,8 +12,8 @@
 namespace ccsim::sim {
 
 // The telemetry rows, kept column by column (float) for plotting. `keep` (empty: every column) names the columns
-// held; the others of a row are dropped on add(), so what a long run holds is only what its plots draw (issue 13:
-// 16 of fig5b's 53 columns). `expected_rows` reserves that many rows up front (no doubling slack).
+// held; the others of a row are dropped on add(), so what a long run holds is only what its plots draw (for
+// fig5b: 16 of its 53 columns). `expected_rows` reserves that many rows up front (no doubling slack).
 class TelemetryStore {
  public:
   explicit TelemetryStore(std::vector<std::string> columns, const std::vector<std::string>& keep = {},
@@ -39,7 +39,7 @@ struct PanelOptions {
   double window_s = 0;        // > 0: only the last window_s seconds, axis fixed to that span
   // > 1: rows are taken in buckets of `stride` at fixed row indices (0, stride, 2 stride, ...: the curve does not
   // flicker as it grows), each bucket giving its lowest and highest row in time order, so a one-row spike is drawn
-  // (issue 11: the live force panel dropped fig5a's contact). The newest row is always last.
+  // (fig5a's contact in the live force panel falls between sample rows). The newest row is always last.
   std::size_t stride = 1;
   // > 0: a series longer than this is cut to max_points by keeping the lowest and highest value of each of
   // max_points / 2 runs of consecutive rows (in time order), so a curve's extrema survive and its size (what the
