@@ -19,7 +19,7 @@ ccsim_warnings(ccsim_compare)
 # PNG reading/writing (libpng, through ccsim_render) and video decoding (libavformat, libavcodec, libswscale).
 add_library(ccsim_compare_media MODULE src/media_module.cpp)
 target_include_directories(ccsim_compare_media PRIVATE include)
-target_link_libraries(ccsim_compare_media PRIVATE ccsim_render ccsim_json PkgConfig::LIBAV)
+target_link_libraries(ccsim_compare_media PRIVATE ccsim_render ccsim_json)
 set_target_properties(ccsim_compare_media PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 ccsim_warnings(ccsim_compare_media)
 add_dependencies(ccsim_compare ccsim_compare_media)

@@ -27,7 +27,7 @@ add_library(ccsim_render STATIC
   src/plot_draw.cpp
   src/renderer.cpp src/frame.cpp src/post.cpp src/strip_geometry.cpp
   src/image_io.cpp
-  src/video_writer.cpp
+  src/video_writer.cpp src/video_reader.cpp
   $<TARGET_OBJECTS:ccsim_imgui_gl3>)
 add_library(ccsim::render ALIAS ccsim_render)
 target_include_directories(ccsim_render

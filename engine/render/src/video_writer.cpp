@@ -1,4 +1,4 @@
-// H.264/MP4 encoding (libx264 through libavcodec), probing and first-frame decoding.
+// H.264/MP4 encoding (libx264 through libavcodec); reading back is video_reader.cpp.
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -17,39 +17,12 @@ extern "C" {
 #include <stdexcept>
 #include <vector>
 
+#include "av_input.hpp"
 #include "ccsim/render/image_io.hpp"
 #include "ccsim/render/ordered_worker.hpp"
 
 namespace ccsim::render {
 namespace {
-
-std::string avError(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
-
-// RAII holders for the FFmpeg objects used by probing and decoding.
-struct InputFile {
-  AVFormatContext* format = nullptr;
-  ~InputFile() { avformat_close_input(&format); }
-};
-struct CodecContext {
-  AVCodecContext* ctx = nullptr;
-  ~CodecContext() { avcodec_free_context(&ctx); }
-};
-struct Frame {
-  AVFrame* frame = av_frame_alloc();
-  ~Frame() { av_frame_free(&frame); }
-};
-struct Packet {
-  AVPacket* packet = av_packet_alloc();
-  ~Packet() { av_packet_free(&packet); }
-};
-struct Scaler {
-  SwsContext* sws = nullptr;
-  ~Scaler() { sws_freeContext(sws); }
-};
 
 // swscale's colorspace tables: BT.709 matrix, full-range RGB on one side, MPEG-range YUV on the other.
 void setBt709(SwsContext* sws, bool rgb_to_yuv) {
@@ -57,15 +30,6 @@ void setBt709(SwsContext* sws, bool rgb_to_yuv) {
   // sws_setColorspaceDetails(ctx, inv_table, src_range, table, dst_range, brightness, contrast, saturation)
   sws_setColorspaceDetails(sws, coefficients, rgb_to_yuv ? 1 : 0, coefficients, rgb_to_yuv ? 0 : 1, 0, 1 << 16,
                            1 << 16);
-}
-
-void openInput(InputFile& in, const std::string& path, int& stream_index) {
-  int rc = avformat_open_input(&in.format, path.c_str(), nullptr, nullptr);
-  if (rc < 0) throw OutputError("cannot open video " + path + ": " + avError(rc));
-  rc = avformat_find_stream_info(in.format, nullptr);
-  if (rc < 0) throw OutputError("cannot read stream info of " + path + ": " + avError(rc));
-  stream_index = av_find_best_stream(in.format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  if (stream_index < 0) throw OutputError("no video stream in " + path);
 }
 
 }  // namespace
@@ -256,98 +220,5 @@ void VideoWriter::finish() {
 }
 
 long VideoWriter::framesWritten() const { return impl_->frames; }
-
-VideoProbe probeVideo(const std::string& path) {
-  InputFile in;
-  int index = -1;
-  openInput(in, path, index);
-  const AVStream* stream = in.format->streams[index];
-  VideoProbe probe;
-  probe.codec = avcodec_get_name(stream->codecpar->codec_id);
-  probe.width = stream->codecpar->width;
-  probe.height = stream->codecpar->height;
-  const char* primaries = av_color_primaries_name(stream->codecpar->color_primaries);
-  probe.color_primaries = primaries != nullptr ? primaries : "unknown";
-  if (in.format->duration != AV_NOPTS_VALUE) {
-    probe.duration_s = static_cast<double>(in.format->duration) / AV_TIME_BASE;
-  }
-  const AVRational rate = stream->avg_frame_rate.num > 0 ? stream->avg_frame_rate : stream->r_frame_rate;
-  probe.fps = rate.den != 0 ? av_q2d(rate) : 0.0;
-  Packet packet;
-  if (packet.packet == nullptr) throw OutputError("out of memory probing " + path);
-  for (;;) {
-    const int rc = av_read_frame(in.format, packet.packet);
-    if (rc == AVERROR_EOF) break;
-    if (rc < 0) throw OutputError("cannot read packets of " + path + ": " + avError(rc));
-    if (packet.packet->stream_index == index) ++probe.frames;
-    av_packet_unref(packet.packet);
-  }
-  return probe;
-}
-
-Image decodeFirstFrame(const std::string& path) {
-  InputFile in;
-  int index = -1;
-  openInput(in, path, index);
-  const AVStream* stream = in.format->streams[index];
-  const AVCodec* decoder = avcodec_find_decoder(stream->codecpar->codec_id);
-  if (decoder == nullptr) throw OutputError("no decoder for the video stream of " + path);
-  CodecContext dec;
-  dec.ctx = avcodec_alloc_context3(decoder);
-  if (dec.ctx == nullptr) throw OutputError("out of memory decoding " + path);
-  int rc = avcodec_parameters_to_context(dec.ctx, stream->codecpar);
-  if (rc < 0) throw OutputError("bad codec parameters in " + path + ": " + avError(rc));
-  dec.ctx->thread_count = 1;
-  if ((rc = avcodec_open2(dec.ctx, decoder, nullptr)) < 0) {
-    throw OutputError("cannot open the decoder for " + path + ": " + avError(rc));
-  }
-  Packet packet;
-  Frame frame;
-  if (packet.packet == nullptr || frame.frame == nullptr) throw OutputError("out of memory decoding " + path);
-  bool got = false;
-  bool flushed = false;
-  while (!got) {
-    if (!flushed) {
-      rc = av_read_frame(in.format, packet.packet);
-      if (rc == AVERROR_EOF) {
-        avcodec_send_packet(dec.ctx, nullptr);
-        flushed = true;
-      } else if (rc < 0) {
-        throw OutputError("cannot read " + path + ": " + avError(rc));
-      } else {
-        if (packet.packet->stream_index == index) rc = avcodec_send_packet(dec.ctx, packet.packet);
-        av_packet_unref(packet.packet);
-        if (rc < 0) throw OutputError("cannot decode " + path + ": " + avError(rc));
-      }
-    }
-    rc = avcodec_receive_frame(dec.ctx, frame.frame);
-    if (rc == 0) {
-      got = true;
-    } else if (rc == AVERROR_EOF || (flushed && rc == AVERROR(EAGAIN))) {
-      throw OutputError("no decodable frame in " + path);
-    } else if (rc != AVERROR(EAGAIN)) {
-      throw OutputError("cannot decode " + path + ": " + avError(rc));
-    }
-  }
-  const AVFrame* f = frame.frame;
-  Scaler scaler;
-  scaler.sws = sws_getContext(f->width, f->height, static_cast<AVPixelFormat>(f->format), f->width, f->height,
-                              AV_PIX_FMT_RGBA, SWS_BILINEAR, nullptr, nullptr, nullptr);
-  if (scaler.sws == nullptr) throw OutputError("cannot convert the first frame of " + path + " to RGBA");
-  const bool bt709 = f->colorspace == AVCOL_SPC_BT709 || f->colorspace == AVCOL_SPC_UNSPECIFIED;
-  if (bt709) {
-    const int* coefficients = sws_getCoefficients(SWS_CS_ITU709);
-    sws_setColorspaceDetails(scaler.sws, coefficients, f->color_range == AVCOL_RANGE_JPEG ? 1 : 0, coefficients, 1, 0,
-                             1 << 16, 1 << 16);
-  }
-  Image image;
-  image.width = f->width;
-  image.height = f->height;
-  image.rgba.resize(static_cast<std::size_t>(f->width) * static_cast<std::size_t>(f->height) * 4);
-  std::uint8_t* dst[1] = {image.rgba.data()};
-  const int dst_stride[1] = {4 * f->width};
-  sws_scale(scaler.sws, f->data, f->linesize, 0, f->height, dst, dst_stride);
-  return image;
-}
 
 }  // namespace ccsim::render
