@@ -24,7 +24,7 @@ add_library(ccsim_render STATIC
   src/shader.cpp
   src/mesh_cache.cpp
   src/overlay.cpp
-  src/plot_draw.cpp
+  src/plot_draw.cpp src/ticks.cpp
   src/renderer.cpp src/frame.cpp src/post.cpp src/strip_geometry.cpp
   src/image_io.cpp
   src/video_writer.cpp src/video_reader.cpp

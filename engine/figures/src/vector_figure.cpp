@@ -23,29 +23,11 @@ void widen(double& lo, double& hi) {
   hi += pad;
 }
 
-// Nice ticks (1, 2, 5 x 10^k), as the renderer's niceTicks (which lives beside ImGui code the module links anyway,
-// but this file stays GL-free to be testable alone).
 std::vector<double> ticks(double lo, double hi, int target, double& step) {
-  std::vector<double> t;
-  step = 0;
-  if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo)) return t;
-  const double raw = (hi - lo) / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double f = raw / mag;
-  step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
-  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + step * 1e-9 && t.size() < 100; k += 1.0)
-    t.push_back(std::fabs(k * step) < step * 1e-9 ? 0.0 : k * step);
-  return t;
+  return render::niceTicks(lo, hi, target, &step);
 }
 
-std::string label(double v, double step) {
-  const int decimals = step > 0 ? std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 9) : 0;
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  std::string s(b);
-  if (s.find_first_not_of("-0.") == std::string::npos) s = "0";
-  return s;
-}
+std::string label(double v, double step) { return render::tickLabel(v, step); }
 
 Text text(double x, double y, double size, Anchor anchor, Rgb fill, std::string s) {
   return {x, y, size, anchor, fill, std::move(s)};
