@@ -13,7 +13,7 @@ add_library(ccsim_compare STATIC
   src/report.cpp)
 target_include_directories(ccsim_compare PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 # ccsim_render for its Image type only (header); ccsim_scenario for the YAML tree with file:line:col origins.
-target_link_libraries(ccsim_compare PUBLIC ccsim_render ccsim_json PRIVATE ccsim_scenario ccsim_modules)
+target_link_libraries(ccsim_compare PUBLIC ccsim_render ccsim_json PRIVATE ccsim_scenario ccsim_outputs ccsim_modules)
 ccsim_warnings(ccsim_compare)
 
 # PNG reading/writing (libpng, through ccsim_render) and video decoding (libavformat, libavcodec, libswscale).

@@ -80,19 +80,6 @@ const std::vector<std::string>& timingColumns() {
   return cols;
 }
 
-void writeFileAtomic(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
-}
-
 void judge(const Campaign& c, RunRecord& rec) {
   rec.criteria.clear();
   rec.passed = rec.exit_code == 0 && rec.status == "ok";

@@ -10,6 +10,7 @@
 
 #include "ccsim/compare/summary.hpp"
 #include "ccsim/compare/telemetry.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/scenario/files.hpp"
 
 namespace ccsim::compare {
@@ -59,13 +60,6 @@ namespace {
 
 constexpr const char* kRequired[] = {"scenario.yaml", "summary.json", "telemetry.csv"};
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The run's regular files, relative, '/'-separated; `skip` (the diff directory) left out.
 std::set<std::string> listFiles(const fs::path& root, const fs::path& skip) {
   std::set<std::string> out;
@@ -102,7 +96,15 @@ FileResult scenarioNote(const fs::path& ref, const fs::path& actual) {
   FileResult r;
   r.file = "scenario.yaml";
   r.kind = "scenario";
-  const std::string a = readText(ref), b = readText(actual);
+  std::string a, b;
+  try {
+    a = sim::readTextFile(ref);
+    b = sim::readTextFile(actual);
+  } catch (const std::exception& e) {
+    r.verdict = Verdict::Error;
+    r.message = e.what();
+    return r;
+  }
   if (a == b) {
     r.message = "identical";
     return r;

@@ -9,8 +9,11 @@
 
 #include "ccsim/campaign/campaign.hpp"
 #include "ccsim/campaign/file_json.hpp"
+#include "ccsim/outputs/output_dir.hpp"
 
 namespace ccsim::campaign {
+
+using sim::writeFileAtomic;  // the campaign's files are replaced whole, never seen half written
 
 struct RunRecord {
   long index = 0;
@@ -49,8 +52,5 @@ struct Execution {
 // telemetry of the runs not kept whole. `selection` is "all", "shard I/N" or "only K".
 void writeResults(const Campaign& c, const std::filesystem::path& dir, std::vector<RunRecord>& records,
                   const std::string& selection, const Execution& execution);
-
-// Writes `text` to `path` through a temporary file and a rename. Throws std::runtime_error.
-void writeFileAtomic(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace ccsim::campaign

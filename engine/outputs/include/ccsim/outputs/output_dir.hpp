@@ -62,6 +62,9 @@ class StagedOutputDir {
 
 // Writes `text` to `path` (in a staging directory); throws std::runtime_error naming the path.
 void writeTextFile(const std::filesystem::path& path, const std::string& text);
+// Replaces `path` whole: written to a hidden temporary beside it, then renamed over it, so that no reader (and no
+// interruption) ever sees it half written. Throws std::runtime_error naming the path.
+void writeFileAtomic(const std::filesystem::path& path, const std::string& text);
 // The whole of a file's bytes; throws std::runtime_error("cannot read PATH").
 std::string readTextFile(const std::filesystem::path& path);
 // Every regular file directly in `from`, hard-linked into `to` (created), or copied where a link cannot be made (another
