@@ -3,7 +3,7 @@ add_library(ccsim_scenario STATIC
   src/compose.cpp
   src/schema_table.cpp
   src/validate.cpp
-  src/build.cpp src/build_system.cpp src/build_controller.cpp src/build_outputs.cpp src/load.cpp src/upgrade.cpp
+  src/build.cpp src/build_system.cpp src/build_controller.cpp src/build_outputs.cpp src/build_checks.cpp src/load.cpp src/upgrade.cpp
   src/files.cpp
   src/names.cpp src/text.cpp)
 target_include_directories(ccsim_scenario PUBLIC include PRIVATE src ${CMAKE_BINARY_DIR}/generated)

@@ -28,12 +28,13 @@ Scenario buildScenario(const Node& root, const std::string& source_path) {
   }
   build::buildSimulation(root, s, errors);
   build::buildSystem(root, s, errors);
-  build::buildController(root, s, errors);
+  build::buildController(root, s);
   build::buildSensorsAndConditions(root, s);
-  build::buildTrajectory(root, s, errors);
+  build::buildTrajectory(root, s);
   build::buildRender(root, s, errors);
   build::buildMetrics(root, s);
   build::buildOutputs(root, s, errors);
+  build::checkAcrossSections(root, s, errors);
   if (!errors.empty()) throw ScenarioError(errors);
   return s;
 }

@@ -40,8 +40,6 @@ inline Vec3 vec3(const Node& n, const std::string& key) {
   return {v.at(0), v.at(1), v.at(2)};
 }
 
-// The control periods must be whole numbers of plant steps, so the loops stay in phase.
-void checkRate(const Node& controller, const std::string& key, double step_s, Errors& errors);
 // A list under parent.key (at path) that must hold one entry per link of s.system.arm.
 void onePerLink(const Scenario& s, const Node& parent, const std::string& key, const std::string& path, std::size_t got,
                 Errors& errors);
@@ -49,11 +47,13 @@ void onePerLink(const Scenario& s, const Node& parent, const std::string& key, c
 // The section builders, in buildScenario's order (each records its problems, in its keys' order).
 void buildSimulation(const Node& root, Scenario& s, Errors& errors);
 void buildSystem(const Node& root, Scenario& s, Errors& errors);
-void buildController(const Node& root, Scenario& s, Errors& errors);
+void buildController(const Node& root, Scenario& s);
 void buildSensorsAndConditions(const Node& root, Scenario& s);
-void buildTrajectory(const Node& root, Scenario& s, Errors& errors);
+void buildTrajectory(const Node& root, Scenario& s);
 void buildRender(const Node& root, Scenario& s, Errors& errors);
 void buildMetrics(const Node& root, Scenario& s);
 void buildOutputs(const Node& root, Scenario& s, Errors& errors);
+// What a key must agree with in another section (build_checks.cpp), once every section is built.
+void checkAcrossSections(const Node& root, const Scenario& s, Errors& errors);
 
 }  // namespace ccsim::scenario::build

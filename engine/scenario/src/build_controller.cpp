@@ -4,19 +4,9 @@
 
 namespace ccsim::scenario::build {
 
-void buildController(const Node& root, Scenario& s, Errors& errors) {
+void buildController(const Node& root, Scenario& s) {
   const Node& ctl = at(root, "controller");
   s.controller.law = text(ctl, "law");
-  if (s.controller.law != "joint_pd" && s.system.dimension == "planar") {
-    // The task laws control [θ_b, x_e, y_e, θ_e] with [τ_rw, τ]: at least three joints for the EE rows and one
-    // actuator more for the attitude (eq. 51 needs as many actuators as controlled coordinates).
-    const std::size_t nj = s.system.arm.links.size(), nw = s.system.wheels.size();
-    if (nj < 3 || nw + nj < 4)
-      errors.push_back(diagnostic(at(ctl, "law").origin, "controller.law",
-                                  s.controller.law + " controls the attitude and the EE pose (4 coordinates) and needs "
-                                  "at least 3 joints and 4 actuators; the system has " + std::to_string(nj) +
-                                  " joint(s) and " + std::to_string(nw) + " wheel(s)"));
-  }
   s.controller.manipulator_rate_hz = number(ctl, "manipulator_rate_hz");
   s.controller.spacecraft_rate_hz = number(ctl, "spacecraft_rate_hz");
   auto spec = [&](const Node& n) {
@@ -44,10 +34,6 @@ void buildController(const Node& root, Scenario& s, Errors& errors) {
   s.controller.estimator = EstimatorSpec{text(est, "type"), number(est, "base_bandwidth_radps"),
                                          number(est, "ee_bandwidth_radps"), number(est, "target_bandwidth_radps"),
                                          number(est, "wheel_bandwidth_radps"), number(est, "bias_bandwidth_radps")};
-  if (s.controller.estimator.type == "kalman" && s.system.dimension == "planar" && s.system.arm.links.size() != 3)
-    errors.push_back(diagnostic(at(est, "type").origin, "controller.estimator.type",
-                                "kalman needs as many joints as planar task coordinates (3), got " +
-                                    std::to_string(s.system.arm.links.size())));
   const Node& rob = at(ctl, "ccc_robust");
   s.controller.ccc_robust = CccRobustSpec{number(rob, "contact_mass_ratio"), number(rob, "contact_damping_ratio"),
                                           number(rob, "desired_force_N"),
@@ -81,17 +67,9 @@ void buildController(const Node& root, Scenario& s, Errors& errors) {
   cs.max_normal_speed_mps = number(cap, "max_normal_speed_mps");
   cs.max_tangential_offset_m = number(cap, "max_tangential_offset_m");
   cs.stabilise = spec(at(cap, "stabilise"));
-  if (cap.find("hold_joint_angles_deg") != nullptr) {
-    cs.hold_joint_angles_rad = numbers(cap, "hold_joint_angles_deg", kDegToRad);
-    onePerLink(s, cap, "hold_joint_angles_deg", "controller.capture.hold_joint_angles_deg", cs.hold_joint_angles_rad.size(), errors);
-  }
+  if (cap.find("hold_joint_angles_deg") != nullptr) cs.hold_joint_angles_rad = numbers(cap, "hold_joint_angles_deg", kDegToRad);
   cs.hold_motion_s = number(cap, "hold_motion_s");
   cs.detumble_s = number(cap, "detumble_s");
-  checkRate(ctl, "manipulator_rate_hz", s.simulation.step_s, errors);
-  checkRate(ctl, "spacecraft_rate_hz", s.simulation.step_s, errors);
-  if (s.controller.spacecraft_rate_hz > s.controller.manipulator_rate_hz)
-    errors.push_back(diagnostic(at(ctl, "spacecraft_rate_hz").origin, "controller.spacecraft_rate_hz",
-                                "must not exceed controller.manipulator_rate_hz"));
 }
 
 void buildSensorsAndConditions(const Node& root, Scenario& s) {

@@ -6,17 +6,12 @@
 
 namespace ccsim::scenario::build {
 
-void buildTrajectory(const Node& root, Scenario& s, Errors& errors) {
+void buildTrajectory(const Node& root, Scenario& s) {
   const Node& traj = at(root, "trajectory");
   s.trajectory.start_s = number(traj, "start_s");
   s.trajectory.duration_s = number(traj, "duration_s");
   s.trajectory.capture_window_s = number(traj, "capture_window_s");
-  if (traj.find("joint_goal_deg") != nullptr) {
-    s.trajectory.joint_goal_rad = numbers(traj, "joint_goal_deg", kDegToRad);
-    onePerLink(s, traj, "joint_goal_deg", "trajectory.joint_goal_deg", s.trajectory.joint_goal_rad.size(), errors);
-  } else if (s.controller.law == "joint_pd") {
-    errors.push_back(diagnostic(traj.origin, "trajectory.joint_goal_deg", "missing required key (joint_pd needs it)"));
-  }
+  if (traj.find("joint_goal_deg") != nullptr) s.trajectory.joint_goal_rad = numbers(traj, "joint_goal_deg", kDegToRad);
   const Target& tg = s.system.target;
   // Task laws: the path ends at the target's contact point, the EE along the contact normal, unless given.
   const double ct = std::cos(tg.angle_rad), st = std::sin(tg.angle_rad);
@@ -96,16 +91,6 @@ void buildOutputs(const Node& root, Scenario& s, Errors& errors) {
   s.outputs.video_preset = text(out, "video_preset");
   s.outputs.video_threads = integer(out, "video_threads");
   s.outputs.snapshot_times_s = numbers(out, "snapshot_times_s");
-  // A snapshot past the last frame would not be written: the last frame is at floor(duration fps) - 1.
-  for (std::size_t i = 0; i < s.outputs.snapshot_times_s.size(); ++i) {
-    const double last_frame_s = (std::floor(s.simulation.duration_s * s.render.fps + 1e-9) - 1) / s.render.fps;
-    if (std::lround(s.outputs.snapshot_times_s[i] * s.render.fps) > std::lround(last_frame_s * s.render.fps)) {
-      errors.push_back(diagnostic(at(out, "snapshot_times_s").origin, "outputs.snapshot_times_s." + std::to_string(i),
-                                  "a snapshot's time is past the run's last frame, t = " + std::to_string(last_frame_s) +
-                                      " s (frame floor(duration fps) - 1)"));
-      break;
-    }
-  }
   s.outputs.snapshot_names = text(out, "snapshot_names");
   s.outputs.plot_format = text(out, "plot_format");
   s.outputs.plot_window_s = numbers(out, "plot_window_s");

@@ -7,24 +7,6 @@
 
 namespace ccsim::scenario::build {
 
-void checkRate(const Node& controller, const std::string& key, double step_s, Errors& errors) {
-  const double rate = number(controller, key);
-  const double steps = 1.0 / (rate * step_s);
-  if (steps < 1.0 - 1e-9 || std::fabs(steps - std::round(steps)) > 1e-6 * steps)
-    errors.push_back(diagnostic(at(controller, key).origin, "controller." + key,
-                                "the control period (1 / rate) must be a whole number of simulation.step_s steps; "
-                                "1 / (" + at(controller, key).scalar + " Hz * step) = " + std::to_string(steps)));
-}
-
-void onePerLink(const Scenario& s, const Node& parent, const std::string& key, const std::string& path, std::size_t got,
-                Errors& errors) {
-  const std::size_t n_links = s.system.arm.links.size();
-  if (got != n_links)
-    errors.push_back(diagnostic(at(parent, key).origin, path, "expected one angle per link (" +
-                                                                  std::to_string(n_links) + "), got " +
-                                                                  std::to_string(got)));
-}
-
 void buildSimulation(const Node& root, Scenario& s, Errors& errors) {
   const Node& sim = at(root, "simulation");
   s.simulation.step_s = number(sim, "step_s");

@@ -1,0 +1,84 @@
+// buildScenario's checks across sections: what a key must agree with in another section (the arm's links, the plant
+// step, the run's frames), made once every section is built. The checks within one section stay in its builder.
+#include "build_common.hpp"
+
+namespace ccsim::scenario::build {
+namespace {
+
+// The control periods must be whole numbers of plant steps, so the loops stay in phase.
+void checkRate(const Node& controller, const std::string& key, double step_s, Errors& errors) {
+  const double rate = number(controller, key);
+  const double steps = 1.0 / (rate * step_s);
+  if (steps < 1.0 - 1e-9 || std::fabs(steps - std::round(steps)) > 1e-6 * steps)
+    errors.push_back(diagnostic(at(controller, key).origin, "controller." + key,
+                                "the control period (1 / rate) must be a whole number of simulation.step_s steps; "
+                                "1 / (" + at(controller, key).scalar + " Hz * step) = " + std::to_string(steps)));
+}
+
+void checkController(const Node& root, const Scenario& s, Errors& errors) {
+  const Node& ctl = at(root, "controller");
+  if (s.controller.law != "joint_pd" && s.system.dimension == "planar") {
+    // The task laws control [θ_b, x_e, y_e, θ_e] with [τ_rw, τ]: at least three joints for the EE rows and one
+    // actuator more for the attitude (eq. 51 needs as many actuators as controlled coordinates).
+    const std::size_t nj = s.system.arm.links.size(), nw = s.system.wheels.size();
+    if (nj < 3 || nw + nj < 4)
+      errors.push_back(diagnostic(at(ctl, "law").origin, "controller.law",
+                                  s.controller.law + " controls the attitude and the EE pose (4 coordinates) and needs "
+                                  "at least 3 joints and 4 actuators; the system has " + std::to_string(nj) +
+                                  " joint(s) and " + std::to_string(nw) + " wheel(s)"));
+  }
+  if (s.controller.estimator.type == "kalman" && s.system.dimension == "planar" && s.system.arm.links.size() != 3)
+    errors.push_back(diagnostic(at(at(ctl, "estimator"), "type").origin, "controller.estimator.type",
+                                "kalman needs as many joints as planar task coordinates (3), got " +
+                                    std::to_string(s.system.arm.links.size())));
+  const Node& cap = at(ctl, "capture");
+  if (cap.find("hold_joint_angles_deg") != nullptr)
+    onePerLink(s, cap, "hold_joint_angles_deg", "controller.capture.hold_joint_angles_deg",
+               s.controller.capture.hold_joint_angles_rad.size(), errors);
+  checkRate(ctl, "manipulator_rate_hz", s.simulation.step_s, errors);
+  checkRate(ctl, "spacecraft_rate_hz", s.simulation.step_s, errors);
+  if (s.controller.spacecraft_rate_hz > s.controller.manipulator_rate_hz)
+    errors.push_back(diagnostic(at(ctl, "spacecraft_rate_hz").origin, "controller.spacecraft_rate_hz",
+                                "must not exceed controller.manipulator_rate_hz"));
+}
+
+void checkTrajectory(const Node& root, const Scenario& s, Errors& errors) {
+  const Node& traj = at(root, "trajectory");
+  if (traj.find("joint_goal_deg") != nullptr)
+    onePerLink(s, traj, "joint_goal_deg", "trajectory.joint_goal_deg", s.trajectory.joint_goal_rad.size(), errors);
+  else if (s.controller.law == "joint_pd")
+    errors.push_back(diagnostic(traj.origin, "trajectory.joint_goal_deg", "missing required key (joint_pd needs it)"));
+}
+
+// A snapshot past the last frame would not be written: the last frame is at floor(duration fps) - 1.
+void checkSnapshots(const Node& root, const Scenario& s, Errors& errors) {
+  const Node& out = at(root, "outputs");
+  for (std::size_t i = 0; i < s.outputs.snapshot_times_s.size(); ++i) {
+    const double last_frame_s = (std::floor(s.simulation.duration_s * s.render.fps + 1e-9) - 1) / s.render.fps;
+    if (std::lround(s.outputs.snapshot_times_s[i] * s.render.fps) > std::lround(last_frame_s * s.render.fps)) {
+      errors.push_back(diagnostic(at(out, "snapshot_times_s").origin, "outputs.snapshot_times_s." + std::to_string(i),
+                                  "a snapshot's time is past the run's last frame, t = " + std::to_string(last_frame_s) +
+                                      " s (frame floor(duration fps) - 1)"));
+      break;
+    }
+  }
+}
+
+}  // namespace
+
+void onePerLink(const Scenario& s, const Node& parent, const std::string& key, const std::string& path, std::size_t got,
+                Errors& errors) {
+  const std::size_t n_links = s.system.arm.links.size();
+  if (got != n_links)
+    errors.push_back(diagnostic(at(parent, key).origin, path, "expected one angle per link (" +
+                                                                  std::to_string(n_links) + "), got " +
+                                                                  std::to_string(got)));
+}
+
+void checkAcrossSections(const Node& root, const Scenario& s, Errors& errors) {
+  checkController(root, s, errors);
+  checkTrajectory(root, s, errors);
+  checkSnapshots(root, s, errors);
+}
+
+}  // namespace ccsim::scenario::build
