@@ -6,10 +6,6 @@
 #include <cmath>
 #include <cstdio>
 
-namespace ccsim::render {
-
-}  // namespace ccsim::render
-
 namespace ccsim::render::detail {
 namespace {
 
@@ -98,30 +94,31 @@ void strokeWithRoundTurns(ImDrawList& dl, const std::vector<ImVec2>& pts, ImU32 
 
 }  // namespace
 
-void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
-  const Theme th = themeFor(p.theme);
-  const float fs = font_px * p.font_scale;      // text size
-  const float small = fs * 0.86f;               // tick labels
-  const float pad = std::round(fs * 0.55f);
-  const ImVec2 p0(p.x_px, p.y_px), p1(p.x_px + p.width_px, p.y_px + p.height_px);
-  dl.AddRectFilled(p0, p1, th.background, 6.0f);
-  dl.AddRect(p0, p1, th.border, 6.0f);
-  dl.PushClipRect(p0, p1, true);
+namespace {
 
-  auto textSize = [&](float size, const std::string& s) {
+// One panel's drawing: its list, font, theme and text sizes, and the text it draws.
+struct Painter {
+  ImDrawList& dl;
+  ImFont* font;
+  const PlotPanel& p;
+  Theme th;
+  float fs, small, pad;  // text size, tick labels, inner margin
+  ImVec2 p0, p1;         // the panel's corners
+
+  ImVec2 textSize(float size, const std::string& s) const {
     return font->CalcTextSizeA(size, 1e9f, 0.0f, s.c_str(), s.c_str() + s.size());
-  };
-  auto text = [&](float size, ImVec2 at, ImU32 col, const std::string& s) {
-    dl.AddText(font, size, ImVec2(std::round(at.x), std::round(at.y)), col, s.c_str(), s.c_str() + s.size());
-  };
-
-  // Title row, then the legend (wrapping), then the plot area with the y label above its axis.
-  float y = p0.y + pad;
-  if (!p.title.empty()) {
-    text(fs, ImVec2(p0.x + pad, y), th.text, p.title);
-    y += fs * 1.2f;
   }
-  {
+  void text(float size, ImVec2 at, ImU32 col, const std::string& s) const {
+    dl.AddText(font, size, ImVec2(std::round(at.x), std::round(at.y)), col, s.c_str(), s.c_str() + s.size());
+  }
+
+  // The title row, then the legend (wrapping), then the y label; returns the height below them.
+  float header() const {
+    float y = p0.y + pad;
+    if (!p.title.empty()) {
+      text(fs, ImVec2(p0.x + pad, y), th.text, p.title);
+      y += fs * 1.2f;
+    }
     const float swatch = fs * 1.4f;
     float x = p0.x + pad;
     bool any = false;
@@ -142,146 +139,189 @@ void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
       any = true;
     }
     if (any) y += small * 1.35f;
+    if (!p.y_label.empty()) {
+      text(small, ImVec2(p0.x + pad, y), th.dim, p.y_label);
+      y += small * 1.3f;
+    }
+    return y;
   }
-  if (!p.y_label.empty()) {
-    text(small, ImVec2(p0.x + pad, y), th.dim, p.y_label);
-    y += small * 1.3f;
-  }
+};
 
-  double x0, x1, y0, y1;
-  const bool has_data = dataRange(p, x0, x1, y0, y1);
-  if (!has_data) {
-    x0 = 0;
-    x1 = 1;
-    y0 = 0;
-    y1 = 1;
+// The data's window: the series' range padded by 8 % in y, or the panel's limits where set; [0, 1]² without data.
+struct Window {
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  bool has_data = false;
+};
+
+Window dataWindow(const PlotPanel& p) {
+  Window w;
+  w.has_data = dataRange(p, w.x0, w.x1, w.y0, w.y1);
+  if (!w.has_data) {
+    w.x0 = 0;
+    w.x1 = 1;
+    w.y0 = 0;
+    w.y1 = 1;
   } else {
-    const double pad_y = 0.08 * (y1 - y0);
-    y0 -= pad_y;
-    y1 += pad_y;
+    const double pad_y = 0.08 * (w.y1 - w.y0);
+    w.y0 -= pad_y;
+    w.y1 += pad_y;
   }
-  if (std::isfinite(p.x_min)) x0 = p.x_min;
-  if (std::isfinite(p.x_max)) x1 = p.x_max;
-  if (std::isfinite(p.y_min)) y0 = p.y_min;
-  if (std::isfinite(p.y_max)) y1 = p.y_max;
-  widen(x0, x1);
-  widen(y0, y1);
+  if (std::isfinite(p.x_min)) w.x0 = p.x_min;
+  if (std::isfinite(p.x_max)) w.x1 = p.x_max;
+  if (std::isfinite(p.y_min)) w.y0 = p.y_min;
+  if (std::isfinite(p.y_max)) w.y1 = p.y_max;
+  widen(w.x0, w.x1);
+  widen(w.y0, w.y1);
+  return w;
+}
+
+// The plot area in pixels and the data window it maps.
+struct Area {
+  float left, right, top, bottom;
+  Window w;
+  float sx(double v) const { return static_cast<float>(left + (v - w.x0) / (w.x1 - w.x0) * (right - left)); }
+  float sy(double v) const { return static_cast<float>(bottom - (v - w.y0) / (w.y1 - w.y0) * (bottom - top)); }
+};
+
+// The grid, the tick labels, the zero line, the axes and the x label.
+void drawAxes(const Painter& pt, const Area& a, const std::vector<double>& yt, double y_step,
+              const std::vector<double>& xt, double x_step) {
+  const Theme& th = pt.th;
+  ImDrawList& dl = pt.dl;
+  for (double v : yt) {
+    const float py = std::round(a.sy(v)) + 0.5f;
+    dl.AddLine(ImVec2(a.left, py), ImVec2(a.right, py), th.grid, 1.0f);
+    const std::string s = tickLabel(v, y_step);
+    pt.text(pt.small, ImVec2(a.left - pt.fs * 0.3f - pt.textSize(pt.small, s).x, py - pt.small * 0.5f), th.dim, s);
+  }
+  for (double v : xt) {
+    const float px = std::round(a.sx(v)) + 0.5f;
+    dl.AddLine(ImVec2(px, a.top), ImVec2(px, a.bottom), th.grid, 1.0f);
+    dl.AddLine(ImVec2(px, a.bottom), ImVec2(px, a.bottom + pt.fs * 0.25f), th.axis, 1.0f);
+    const std::string s = tickLabel(v, x_step);
+    pt.text(pt.small, ImVec2(px - pt.textSize(pt.small, s).x * 0.5f, a.bottom + pt.fs * 0.3f), th.dim, s);
+  }
+  if (a.w.y0 < 0 && a.w.y1 > 0) {  // the zero line, a little stronger than the grid
+    const float py = std::round(a.sy(0.0)) + 0.5f;
+    dl.AddLine(ImVec2(a.left, py), ImVec2(a.right, py), th.grid, 1.5f);
+  }
+  dl.AddLine(ImVec2(a.left, a.bottom), ImVec2(a.right, a.bottom), th.axis, 1.0f);
+  dl.AddLine(ImVec2(a.left, a.top), ImVec2(a.left, a.bottom), th.axis, 1.0f);
+  if (!pt.p.x_label.empty()) {
+    const float w = pt.textSize(pt.small, pt.p.x_label).x;
+    pt.text(pt.small, ImVec2((a.left + a.right) * 0.5f - w * 0.5f, pt.p1.y - pt.pad - pt.small * 1.05f), th.dim,
+            pt.p.x_label);
+  }
+}
+
+// One series as polylines broken at its non-finite points. A dense series keeps per pixel column its first, lowest,
+// highest and last point (the envelope stays, spikes too).
+void drawSeries(ImDrawList& dl, const PlotSeries& s, const Area& a, std::vector<ImVec2>& run) {
+  const std::size_t n = std::min(s.x.size(), s.y.size());
+  const ImU32 col = rgba(s.color_rgba);
+  auto flush = [&] {
+    if (run.size() >= 2) {
+      if (s.dashed)
+        dashedPolyline(dl, run, col, s.width_px, 9.0f, 6.0f);
+      else
+        strokeWithRoundTurns(dl, run, col, s.width_px);
+    } else if (run.size() == 1) {
+      dl.AddCircleFilled(run[0], s.width_px, col);
+    }
+    run.clear();
+  };
+  int column = -1 << 30;
+  float cmin = 0, cmax = 0, cfirst = 0, clast = 0;
+  std::size_t in_column = 0;
+  auto emitColumn = [&] {
+    if (in_column == 0) return;
+    const float cx = static_cast<float>(column) + 0.5f;
+    run.emplace_back(cx, cfirst);
+    if (in_column > 1) {
+      const bool rising = clast < cfirst;  // screen y grows downwards
+      run.emplace_back(cx, rising ? cmax : cmin);
+      run.emplace_back(cx, rising ? cmin : cmax);
+      run.emplace_back(cx, clast);
+    }
+    in_column = 0;
+  };
+  const bool dense = n > static_cast<std::size_t>(2 * (a.right - a.left));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+      emitColumn();
+      flush();
+      continue;
+    }
+    const float px = a.sx(s.x[i]), py = a.sy(s.y[i]);
+    if (!dense) {
+      run.emplace_back(px, py);
+      continue;
+    }
+    const int c = static_cast<int>(std::floor(px));
+    if (c != column) {
+      emitColumn();
+      column = c;
+      cfirst = cmin = cmax = py;
+    }
+    cmin = std::min(cmin, py);
+    cmax = std::max(cmax, py);
+    clast = py;
+    ++in_column;
+  }
+  emitColumn();
+  flush();
+}
+
+}  // namespace
+
+void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
+  const float fs = font_px * p.font_scale;
+  const Painter pt{dl, font, p, themeFor(p.theme), fs, fs * 0.86f, std::round(fs * 0.55f),
+                   ImVec2(p.x_px, p.y_px), ImVec2(p.x_px + p.width_px, p.y_px + p.height_px)};
+  const float small = pt.small, pad = pt.pad;
+  dl.AddRectFilled(pt.p0, pt.p1, pt.th.background, 6.0f);
+  dl.AddRect(pt.p0, pt.p1, pt.th.border, 6.0f);
+  dl.PushClipRect(pt.p0, pt.p1, true);
+  const float y = pt.header();
+  const Window w = dataWindow(p);
 
   // Plot area: left margin fits the widest y tick label.
   const float x_label_h = p.x_label.empty() ? 0.0f : small * 1.2f;
-  const float bottom = p1.y - pad - x_label_h - small * 1.25f;
+  const float bottom = pt.p1.y - pad - x_label_h - small * 1.25f;
   const float top = y + small * 0.3f;
   const float avail_h = bottom - top;
   const int y_target = std::clamp(static_cast<int>(avail_h / (small * 2.6f)), 2, 8);
-  const auto yt = niceTicks(y0, y1, y_target);
-  const double y_step = yt.size() >= 2 ? yt[1] - yt[0] : (y1 - y0);
+  const auto yt = niceTicks(w.y0, w.y1, y_target);
+  const double y_step = yt.size() >= 2 ? yt[1] - yt[0] : (w.y1 - w.y0);
   float label_w = 0.0f;
-  for (double v : yt) label_w = std::max(label_w, textSize(small, tickLabel(v, y_step)).x);
-  const float left = p0.x + pad + label_w + fs * 0.4f;
-  const float right = p1.x - pad - fs * 0.6f;
+  for (double v : yt) label_w = std::max(label_w, pt.textSize(small, tickLabel(v, y_step)).x);
+  const float left = pt.p0.x + pad + label_w + fs * 0.4f;
+  const float right = pt.p1.x - pad - fs * 0.6f;
   if (!(right - left > 8.0f) || !(avail_h > 8.0f)) {
     dl.PopClipRect();
     return;
   }
-  const int x_target = std::clamp(static_cast<int>((right - left) / (small * 5.5f)), 2, 10);
-  const auto xt = niceTicks(x0, x1, x_target);
-  const double x_step = xt.size() >= 2 ? xt[1] - xt[0] : (x1 - x0);
-  auto sx = [&](double v) { return static_cast<float>(left + (v - x0) / (x1 - x0) * (right - left)); };
-  auto sy = [&](double v) { return static_cast<float>(bottom - (v - y0) / (y1 - y0) * (bottom - top)); };
-
-  if (!has_data) {  // no ticks for an empty panel: only the frame and the message
-    dl.AddLine(ImVec2(left, bottom), ImVec2(right, bottom), th.axis, 1.0f);
-    dl.AddLine(ImVec2(left, top), ImVec2(left, bottom), th.axis, 1.0f);
-    const float w = textSize(fs, p.no_data_text).x;
-    text(fs, ImVec2((left + right) * 0.5f - w * 0.5f, (top + bottom) * 0.5f - fs * 0.5f), th.dim, p.no_data_text);
+  const Area area{left, right, top, bottom, w};
+  if (!w.has_data) {  // no ticks for an empty panel: only the frame and the message
+    dl.AddLine(ImVec2(left, bottom), ImVec2(right, bottom), pt.th.axis, 1.0f);
+    dl.AddLine(ImVec2(left, top), ImVec2(left, bottom), pt.th.axis, 1.0f);
+    const float tw = pt.textSize(fs, p.no_data_text).x;
+    pt.text(fs, ImVec2((left + right) * 0.5f - tw * 0.5f, (top + bottom) * 0.5f - fs * 0.5f), pt.th.dim,
+            p.no_data_text);
     dl.PopClipRect();
     return;
   }
-  for (double v : yt) {
-    const float py = std::round(sy(v)) + 0.5f;
-    dl.AddLine(ImVec2(left, py), ImVec2(right, py), th.grid, 1.0f);
-    const std::string s = tickLabel(v, y_step);
-    text(small, ImVec2(left - fs * 0.3f - textSize(small, s).x, py - small * 0.5f), th.dim, s);
-  }
-  for (double v : xt) {
-    const float px = std::round(sx(v)) + 0.5f;
-    dl.AddLine(ImVec2(px, top), ImVec2(px, bottom), th.grid, 1.0f);
-    dl.AddLine(ImVec2(px, bottom), ImVec2(px, bottom + fs * 0.25f), th.axis, 1.0f);
-    const std::string s = tickLabel(v, x_step);
-    text(small, ImVec2(px - textSize(small, s).x * 0.5f, bottom + fs * 0.3f), th.dim, s);
-  }
-  if (y0 < 0 && y1 > 0) {  // the zero line, a little stronger than the grid
-    const float py = std::round(sy(0.0)) + 0.5f;
-    dl.AddLine(ImVec2(left, py), ImVec2(right, py), th.grid, 1.5f);
-  }
-  dl.AddLine(ImVec2(left, bottom), ImVec2(right, bottom), th.axis, 1.0f);
-  dl.AddLine(ImVec2(left, top), ImVec2(left, bottom), th.axis, 1.0f);
-  if (!p.x_label.empty()) {
-    const float w = textSize(small, p.x_label).x;
-    text(small, ImVec2((left + right) * 0.5f - w * 0.5f, p1.y - pad - small * 1.05f), th.dim, p.x_label);
-  }
+  const int x_target = std::clamp(static_cast<int>((right - left) / (small * 5.5f)), 2, 10);
+  const auto xt = niceTicks(w.x0, w.x1, x_target);
+  const double x_step = xt.size() >= 2 ? xt[1] - xt[0] : (w.x1 - w.x0);
+  drawAxes(pt, area, yt, y_step, xt, x_step);
 
   dl.PushClipRect(ImVec2(left, top - 1), ImVec2(right + 1, bottom + 1), true);
   std::vector<ImVec2> run;
-  for (const auto& s : p.series) {
-    const std::size_t n = std::min(s.x.size(), s.y.size());
-    const ImU32 col = rgba(s.color_rgba);
-    auto flush = [&] {
-      if (run.size() >= 2) {
-        if (s.dashed)
-          dashedPolyline(dl, run, col, s.width_px, 9.0f, 6.0f);
-        else
-          strokeWithRoundTurns(dl, run, col, s.width_px);
-      } else if (run.size() == 1) {
-        dl.AddCircleFilled(run[0], s.width_px, col);
-      }
-      run.clear();
-    };
-    // Dense series: per pixel column keep the first, min, max and last point (the envelope stays, spikes too).
-    int column = -1 << 30;
-    float cmin = 0, cmax = 0, cfirst = 0, clast = 0;
-    std::size_t in_column = 0;
-    auto emitColumn = [&] {
-      if (in_column == 0) return;
-      const float cx = static_cast<float>(column) + 0.5f;
-      run.emplace_back(cx, cfirst);
-      if (in_column > 1) {
-        const bool rising = clast < cfirst;  // screen y grows downwards
-        run.emplace_back(cx, rising ? cmax : cmin);
-        run.emplace_back(cx, rising ? cmin : cmax);
-        run.emplace_back(cx, clast);
-      }
-      in_column = 0;
-    };
-    const bool dense = n > static_cast<std::size_t>(2 * (right - left));
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-        emitColumn();
-        flush();
-        continue;
-      }
-      const float px = sx(s.x[i]), py = sy(s.y[i]);
-      if (!dense) {
-        run.emplace_back(px, py);
-        continue;
-      }
-      const int c = static_cast<int>(std::floor(px));
-      if (c != column) {
-        emitColumn();
-        column = c;
-        cfirst = cmin = cmax = py;
-      }
-      cmin = std::min(cmin, py);
-      cmax = std::max(cmax, py);
-      clast = py;
-      ++in_column;
-    }
-    emitColumn();
-    flush();
-  }
-  if (std::isfinite(p.cursor_x) && p.cursor_x >= x0 && p.cursor_x <= x1) {
-    const float px = std::round(sx(p.cursor_x)) + 0.5f;
-    dl.AddLine(ImVec2(px, top), ImVec2(px, bottom), th.axis, 1.0f);
+  for (const auto& s : p.series) drawSeries(dl, s, area, run);
+  if (std::isfinite(p.cursor_x) && p.cursor_x >= w.x0 && p.cursor_x <= w.x1) {
+    const float px = std::round(area.sx(p.cursor_x)) + 0.5f;
+    dl.AddLine(ImVec2(px, top), ImVec2(px, bottom), pt.th.axis, 1.0f);
   }
   dl.PopClipRect();
   dl.PopClipRect();
