@@ -142,6 +142,83 @@ FileResult compareImageFiles(const std::string& expected_path, const std::string
   return r;
 }
 
+namespace {
+
+// Both videos decoded frame by frame and compared: the frame counts, the frames outside the tolerance (the first
+// 1000 as JSON), the first and the worst of them (their images kept for the diff files) and the worst of all.
+struct FrameScan {
+  long frames_ref = 0, frames_new = 0, first_bad = -1, worst_k = -1, worst_any_k = -1;
+  ImageDiff worst, worst_any;
+  std::vector<long> bad;
+  Json failing = Json::array();
+  Image first_a, first_b, worst_a, worst_b;
+};
+
+FrameScan scanFrames(VideoFrames& ref, VideoFrames& actual, const ImageTolerance& t, bool keep_images) {
+  FrameScan sc;
+  Image a, b;
+  for (long k = 0;; ++k) {
+    // The two decoders are independent: REF's frame decodes on a second thread while NEW's decodes here (decoding
+    // is bit-exact, so this changes no result; it halves the wall time on two cores).
+    std::future<bool> next_ref = std::async(std::launch::async, [&] { return ref.next(b); });
+    bool got_new = false;
+    try {
+      got_new = actual.next(a);
+    } catch (...) {
+      next_ref.wait();
+      throw;
+    }
+    const bool got_ref = next_ref.get();
+    sc.frames_ref += got_ref ? 1 : 0;
+    sc.frames_new += got_new ? 1 : 0;
+    if (!got_ref || !got_new) {  // one has ended: count what is left of the other
+      while (got_ref && ref.next(b)) ++sc.frames_ref;
+      while (got_new && actual.next(a)) ++sc.frames_new;
+      return sc;
+    }
+    const ImageDiff d = compareImages(a, b, t.threshold);
+    if (!d.identical && (sc.worst_any_k < 0 || d.fraction_over > sc.worst_any.fraction_over ||
+                         (d.fraction_over == sc.worst_any.fraction_over && d.psnr_db < sc.worst_any.psnr_db))) {
+      sc.worst_any = d;
+      sc.worst_any_k = k;
+    }
+    if (withinTolerance(d, t)) continue;
+    sc.bad.push_back(k);
+    if (sc.failing.items().size() < 1000) sc.failing.push(diffJson(d).set("frame", k));
+    if (sc.first_bad < 0) {
+      sc.first_bad = k;
+      if (keep_images) {
+        sc.first_a = a;
+        sc.first_b = b;
+      }
+    }
+    if (sc.worst_k < 0 || d.fraction_over > sc.worst.fraction_over) {
+      sc.worst = d;
+      sc.worst_k = k;
+      if (keep_images) {
+        sc.worst_a = a;
+        sc.worst_b = b;
+      }
+    }
+  }
+}
+
+// The diff images of the first and the worst failing frame, as FILE.frame_NNNNNN.*.
+Json writeFrameDiffs(const DiffOutput& diffs, const std::string& file, const FrameScan& sc) {
+  const std::string stem = stemOf(file);
+  Json written = Json::object();
+  char name[32];
+  std::snprintf(name, sizeof name, ".frame_%06ld", sc.first_bad);
+  written.set("first", writeDiffs(diffs, stem + name, sc.first_a, sc.first_b));
+  if (sc.worst_k != sc.first_bad) {
+    std::snprintf(name, sizeof name, ".frame_%06ld", sc.worst_k);
+    written.set("worst", writeDiffs(diffs, stem + name, sc.worst_a, sc.worst_b));
+  }
+  return written;
+}
+
+}  // namespace
+
 FileResult compareVideoFiles(const std::string& expected_path, const std::string& actual_path, const std::string& file,
                              const ImageTolerance& t, const DiffOutput& diffs) {
   FileResult r = start(file, "video", t);
@@ -171,95 +248,40 @@ FileResult compareVideoFiles(const std::string& expected_path, const std::string
     return "frame " + std::to_string(k) +
            (ri.fps > 0 ? " (t = " + fmtNumber(static_cast<double>(k) / ri.fps) + " s)" : std::string());
   };
-  Image a, b, first_a, first_b, worst_a, worst_b;
-  long frames_ref = 0, frames_new = 0, first_bad = -1, worst_k = -1;
-  ImageDiff worst, worst_any;
-  long worst_any_k = -1;
-  std::vector<long> bad;
-  Json failing = Json::array();
+  FrameScan sc;
   try {
-    for (long k = 0;; ++k) {
-      // The two decoders are independent: REF's frame decodes on a second thread while NEW's decodes here (decoding
-      // is bit-exact, so this changes no result; it halves the wall time on two cores).
-      std::future<bool> next_ref = std::async(std::launch::async, [&] { return ref->next(b); });
-      bool got_new = false;
-      try {
-        got_new = actual->next(a);
-      } catch (...) {
-        next_ref.wait();
-        throw;
-      }
-      const bool got_ref = next_ref.get();
-      frames_ref += got_ref ? 1 : 0;
-      frames_new += got_new ? 1 : 0;
-      if (!got_ref || !got_new) {  // one has ended: count what is left of the other
-        while (got_ref && ref->next(b)) ++frames_ref;
-        while (got_new && actual->next(a)) ++frames_new;
-        break;
-      }
-      const ImageDiff d = compareImages(a, b, t.threshold);
-      if (!d.identical && (worst_any_k < 0 || d.fraction_over > worst_any.fraction_over ||
-                           (d.fraction_over == worst_any.fraction_over && d.psnr_db < worst_any.psnr_db))) {
-        worst_any = d;
-        worst_any_k = k;
-      }
-      if (withinTolerance(d, t)) continue;
-      bad.push_back(k);
-      if (failing.items().size() < 1000) failing.push(diffJson(d).set("frame", k));
-      if (first_bad < 0) {
-        first_bad = k;
-        if (!diffs.dir.empty()) {
-          first_a = a;
-          first_b = b;
-        }
-      }
-      if (worst_k < 0 || d.fraction_over > worst.fraction_over) {
-        worst = d;
-        worst_k = k;
-        if (!diffs.dir.empty()) {
-          worst_a = a;
-          worst_b = b;
-        }
-      }
-    }
+    sc = scanFrames(*ref, *actual, t, !diffs.dir.empty());
   } catch (const std::exception& e) {
     return error(std::move(r), e.what());
   }
-  r.data.set("frames_ref", frames_ref).set("frames_new", frames_new).set("frames_outside", static_cast<long>(bad.size()))
-      .set("failing_frames", std::move(failing));
-  std::string head = plural(frames_ref, "frame", "frames") + " " + size(ri.width, ri.height);
+  r.data.set("frames_ref", sc.frames_ref).set("frames_new", sc.frames_new)
+      .set("frames_outside", static_cast<long>(sc.bad.size())).set("failing_frames", std::move(sc.failing));
+  std::string head = plural(sc.frames_ref, "frame", "frames") + " " + size(ri.width, ri.height);
   std::vector<std::string> problems;
-  if (frames_ref != frames_new) {
-    problems.push_back("REF has " + std::to_string(frames_ref) + " frames, NEW " + std::to_string(frames_new));
-    r.details.push_back("frame counts differ: REF " + std::to_string(frames_ref) + ", NEW " +
-                        std::to_string(frames_new));
+  if (sc.frames_ref != sc.frames_new) {
+    problems.push_back("REF has " + std::to_string(sc.frames_ref) + " frames, NEW " + std::to_string(sc.frames_new));
+    r.details.push_back("frame counts differ: REF " + std::to_string(sc.frames_ref) + ", NEW " +
+                        std::to_string(sc.frames_new));
   }
-  if (!bad.empty()) {
+  if (!sc.bad.empty()) {
     std::string list;
-    for (std::size_t i = 0; i < bad.size() && i < 8; ++i) list += (i == 0 ? "" : ", ") + std::to_string(bad[i]);
-    if (bad.size() > 8) list += ", ...";
-    problems.push_back(plural(static_cast<long>(bad.size()), "frame", "frames") + " outside tolerance (" + list +
-                       "), the first " +
-                       when(first_bad) + "; worst " + when(worst_k) + ": " + summary(worst, t));
+    for (std::size_t i = 0; i < sc.bad.size() && i < 8; ++i) list += (i == 0 ? "" : ", ") + std::to_string(sc.bad[i]);
+    if (sc.bad.size() > 8) list += ", ...";
+    problems.push_back(plural(static_cast<long>(sc.bad.size()), "frame", "frames") + " outside tolerance (" + list +
+                       "), the first " + when(sc.first_bad) + "; worst " + when(sc.worst_k) + ": " +
+                       summary(sc.worst, t));
     r.details.push_back("frames outside tolerance: " + list);
-    r.data.set("first_failing_frame", first_bad).set("worst_frame", worst_k).set("worst", diffJson(worst));
+    r.data.set("first_failing_frame", sc.first_bad).set("worst_frame", sc.worst_k).set("worst", diffJson(sc.worst));
     if (!diffs.dir.empty()) {
-      const std::string stem = stemOf(file);
-      Json written = Json::object();
-      char name[32];
-      std::snprintf(name, sizeof name, ".frame_%06ld", first_bad);
-      written.set("first", writeDiffs(diffs, stem + name, first_a, first_b));
-      if (worst_k != first_bad) {
-        std::snprintf(name, sizeof name, ".frame_%06ld", worst_k);
-        written.set("worst", writeDiffs(diffs, stem + name, worst_a, worst_b));
-      }
+      Json written = writeFrameDiffs(diffs, file, sc);
       problems.back() += "; diff " + written.find("first")->find("diff")->asString();
       r.data.set("diff_images", std::move(written));
     }
   }
   if (problems.empty()) {
     r.verdict = Verdict::Pass;
-    r.message = head + (worst_any_k < 0 ? ", pixel-identical" : "; worst " + when(worst_any_k) + ": " + summary(worst_any, t));
+    r.message = head + (sc.worst_any_k < 0 ? ", pixel-identical"
+                                           : "; worst " + when(sc.worst_any_k) + ": " + summary(sc.worst_any, t));
   } else {
     r.verdict = Verdict::Fail;
     r.message = head;
