@@ -35,48 +35,43 @@ const std::vector<std::string> kDefaultPlots = {"contact.peak_force_N", "contact
 
 }  // namespace
 
-Campaign loadCampaign(const std::string& path) {
-  Campaign c;
-  c.file = fs::absolute(path).lexically_normal().string();
-  c.name = fs::path(path).stem().string();
-  Node root = scenario::parseYamlFile(path);
-  detail::CampaignReader L;
-  const Origin file_origin{path, 1, 1};
-  if (!root.isMap()) throw scenario::ScenarioError({diagnostic(root.origin, "", "a campaign file is a map of keys")});
-  for (const auto& [k, v] : root.entries)
-    if (std::find(kTopKeys.begin(), kTopKeys.end(), k) == kTopKeys.end())
-      L.fail(v.key_origin, k, "unknown key" + scenario::didYouMean(k, kTopKeys));
+namespace {
 
-  // base
-  bool base_ok = false;
+// base: the scenario file, composed, validated and built as a run would be; its texts and hashes. Returns whether
+// it is a valid scenario (the dispersions' reach is checked against it).
+bool readBase(const Node& root, const Origin& file_origin, Campaign& c, detail::CampaignReader& L) {
   const Node* base = root.find("base");
   if (base == nullptr || !base->isScalar() || base->scalar.empty()) {
     L.fail(base ? base->origin : file_origin, "base", base ? "expected the base scenario's path" : "missing (the base scenario's path)");
-  } else {
-    fs::path p(base->scalar);
-    if (p.is_relative()) p = fs::path(c.file).parent_path() / p;
-    c.base_path = p.lexically_normal().string();
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) {
-      L.fail(base->origin, "base", "no such scenario file: " + c.base_path);
-    } else {
-      try {
-        Node eff = scenario::composeScenario(c.base_path, {});
-        std::vector<std::string> render_errors;  // the runs do not render
-        auto problems = scenario::validateAndFillDefaults(eff, c.base_path, &render_errors);
-        if (problems.empty()) scenario::buildScenario(eff, c.base_path);
-        base_ok = problems.empty();
-        for (auto& m : problems) L.errors.push_back(m);
-        c.base_effective = eff;
-        c.base_effective_yaml = scenario::emitYaml(eff);
-        c.base_file_hash = log::sha256Hex(sim::readTextFile(c.base_path));
-        c.base_effective_hash = log::sha256Hex(c.base_effective_yaml);
-      } catch (const scenario::ScenarioError& e) {
-        for (const auto& m : e.messages()) L.errors.push_back(m);
-      }
-    }
+    return false;
   }
-  // runs, seed, keep_worst
+  fs::path p(base->scalar);
+  if (p.is_relative()) p = fs::path(c.file).parent_path() / p;
+  c.base_path = p.lexically_normal().string();
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) {
+    L.fail(base->origin, "base", "no such scenario file: " + c.base_path);
+    return false;
+  }
+  try {
+    Node eff = scenario::composeScenario(c.base_path, {});
+    std::vector<std::string> render_errors;  // the runs do not render
+    auto problems = scenario::validateAndFillDefaults(eff, c.base_path, &render_errors);
+    if (problems.empty()) scenario::buildScenario(eff, c.base_path);
+    for (auto& m : problems) L.errors.push_back(m);
+    c.base_effective = eff;
+    c.base_effective_yaml = scenario::emitYaml(eff);
+    c.base_file_hash = log::sha256Hex(sim::readTextFile(c.base_path));
+    c.base_effective_hash = log::sha256Hex(c.base_effective_yaml);
+    return problems.empty();
+  } catch (const scenario::ScenarioError& e) {
+    for (const auto& m : e.messages()) L.errors.push_back(m);
+    return false;
+  }
+}
+
+// runs, seed (default 1), keep_worst.
+void readCounts(const Node& root, const Origin& file_origin, Campaign& c, detail::CampaignReader& L) {
   long long v = 0;
   if (const Node* r = root.find("runs"); r == nullptr) {
     L.fail(file_origin, "runs", "missing (the number of runs)");
@@ -98,53 +93,59 @@ Campaign loadCampaign(const std::string& path) {
     if (!scalarInteger(*k, 0, 1000, v)) L.fail(k->origin, "keep_worst", "expected an integer from 0 to 1000");
     c.keep_worst = static_cast<int>(v);
   }
-  // criteria
-  if (const Node* cr = root.find("criteria")) {
-    if (!cr->isSeq() && !cr->isNull()) L.fail(cr->origin, "criteria", "expected a list of 'KEY OP VALUE' strings");
-    for (std::size_t i = 0; cr->isSeq() && i < cr->items.size(); ++i) {
-      const Node& item = cr->items[i];
-      try {
-        if (!item.isScalar()) throw std::invalid_argument("expected a string 'KEY OP VALUE'");
-        c.criteria.push_back(parseCriterion(item.scalar));
-        c.criteria_origins.push_back(item.origin);
-      } catch (const std::invalid_argument& e) {
-        L.fail(item.origin, "criteria." + std::to_string(i), e.what());
-      }
+}
+
+void readCriteria(const Node& root, Campaign& c, detail::CampaignReader& L) {
+  const Node* cr = root.find("criteria");
+  if (cr == nullptr) return;
+  if (!cr->isSeq() && !cr->isNull()) L.fail(cr->origin, "criteria", "expected a list of 'KEY OP VALUE' strings");
+  for (std::size_t i = 0; cr->isSeq() && i < cr->items.size(); ++i) {
+    const Node& item = cr->items[i];
+    try {
+      if (!item.isScalar()) throw std::invalid_argument("expected a string 'KEY OP VALUE'");
+      c.criteria.push_back(parseCriterion(item.scalar));
+      c.criteria_origins.push_back(item.origin);
+    } catch (const std::invalid_argument& e) {
+      L.fail(item.origin, "criteria." + std::to_string(i), e.what());
     }
   }
-  // plots
+}
+
+void readPlots(const Node& root, Campaign& c, detail::CampaignReader& L) {
   c.plots = kDefaultPlots;
-  if (const Node* pl = root.find("plots")) {
-    c.plots.clear();
-    if (!pl->isSeq()) L.fail(pl->origin, "plots", "expected a list of summary.json keys");
-    const auto& known = knownSummaryKeys();
-    for (std::size_t i = 0; pl->isSeq() && i < pl->items.size(); ++i) {
-      const Node& item = pl->items[i];
-      if (std::find(known.begin(), known.end(), item.scalar) == known.end())
-        L.fail(item.origin, "plots." + std::to_string(i), "unknown summary.json key '" + item.scalar + "'" + scenario::didYouMean(item.scalar, known));
-      else
-        c.plots.push_back(item.scalar);
-    }
+  const Node* pl = root.find("plots");
+  if (pl == nullptr) return;
+  c.plots.clear();
+  if (!pl->isSeq()) L.fail(pl->origin, "plots", "expected a list of summary.json keys");
+  const auto& known = knownSummaryKeys();
+  for (std::size_t i = 0; pl->isSeq() && i < pl->items.size(); ++i) {
+    const Node& item = pl->items[i];
+    if (std::find(known.begin(), known.end(), item.scalar) == known.end())
+      L.fail(item.origin, "plots." + std::to_string(i), "unknown summary.json key '" + item.scalar + "'" + scenario::didYouMean(item.scalar, known));
+    else
+      c.plots.push_back(item.scalar);
   }
-  // dispersions (only with a valid base: their reach is checked against it)
+}
+
+// dispersions (only with a valid base: their reach is checked against it).
+void readDispersions(const Node& root, bool base_ok, Campaign& c, detail::CampaignReader& L) {
   const Node* ds = root.find("dispersions");
   if (ds != nullptr && !ds->isMap() && !ds->isNull()) L.fail(ds->origin, "dispersions", "expected a map of scenario keys");
-  if (ds != nullptr && ds->isMap() && base_ok) {
-    for (const auto& [k, spec] : ds->entries) L.dispersion(c, k, spec, spec.key_origin);
-    // A polar dispersion sets its vector whole: no other dispersion may set one of its elements.
-    for (const auto& p : c.dispersions) {
-      if (p.dist.kind != Distribution::Kind::Polar) continue;
-      for (const auto& e : c.dispersions)
-        if (e.key.rfind(p.key + ".", 0) == 0)
-          L.fail(e.origin, "dispersions." + e.key,
-                 "'" + p.key + "' is set whole by its polar dispersion (" + p.origin.str() +
-                     "): disperse either the vector or its elements");
-    }
+  if (ds == nullptr || !ds->isMap() || !base_ok) return;
+  for (const auto& [k, spec] : ds->entries) L.dispersion(c, k, spec, spec.key_origin);
+  // A polar dispersion sets its vector whole: no other dispersion may set one of its elements.
+  for (const auto& p : c.dispersions) {
+    if (p.dist.kind != Distribution::Kind::Polar) continue;
+    for (const auto& e : c.dispersions)
+      if (e.key.rfind(p.key + ".", 0) == 0)
+        L.fail(e.origin, "dispersions." + e.key,
+               "'" + p.key + "' is set whole by its polar dispersion (" + p.origin.str() +
+                   "): disperse either the vector or its elements");
   }
-  if (!L.errors.empty()) throw scenario::ScenarioError(L.errors);
+}
 
-  // The campaign as composed: the file's tree with the base made absolute and the defaults filled in.
-  Node composed = root;
+// The campaign as composed: the file's tree with the base made absolute and the defaults filled in.
+std::string composedText(Node composed, const Campaign& c) {
   composed.find("base")->scalar = c.base_path;
   if (composed.find("seed") == nullptr) composed.set("seed", scenario::parseYaml(std::to_string(c.seed), "<default>"));
   if (composed.find("keep_worst") == nullptr)
@@ -154,7 +155,29 @@ Campaign loadCampaign(const std::string& path) {
   std::string plots = "[";
   for (std::size_t i = 0; i < c.plots.size(); ++i) plots += (i ? ", " : "") + c.plots[i];
   composed.set("plots", scenario::parseYaml(plots + "]", "<default>"));
-  c.composed = scenario::emitYaml(composed);
+  return scenario::emitYaml(composed);
+}
+
+}  // namespace
+
+Campaign loadCampaign(const std::string& path) {
+  Campaign c;
+  c.file = fs::absolute(path).lexically_normal().string();
+  c.name = fs::path(path).stem().string();
+  Node root = scenario::parseYamlFile(path);
+  detail::CampaignReader L;
+  const Origin file_origin{path, 1, 1};
+  if (!root.isMap()) throw scenario::ScenarioError({diagnostic(root.origin, "", "a campaign file is a map of keys")});
+  for (const auto& [k, v] : root.entries)
+    if (std::find(kTopKeys.begin(), kTopKeys.end(), k) == kTopKeys.end())
+      L.fail(v.key_origin, k, "unknown key" + scenario::didYouMean(k, kTopKeys));
+  const bool base_ok = readBase(root, file_origin, c, L);
+  readCounts(root, file_origin, c, L);
+  readCriteria(root, c, L);
+  readPlots(root, c, L);
+  readDispersions(root, base_ok, c, L);
+  if (!L.errors.empty()) throw scenario::ScenarioError(L.errors);
+  c.composed = composedText(root, c);
   // Every run of the campaign must be a valid scenario (a normal draw outside a key's range, a cross-key check):
   // checked by the caller for the runs it will run (runInputs), before any run starts.
   return c;
