@@ -126,13 +126,14 @@ void checkFinite(const std::string& path, const char* name, const Eigen::MatrixX
                              "] is not finite at this state (its values overflow the dynamics)"});
 }
 
-std::string inspectState(const scenario::Scenario& s, const std::string& state_path) {
-  checkStateFile(state_path);
-  const Node root = scenario::parseYamlFile(state_path);
-  const model::Model m = model::Model::build(model::describe(s.system));
+namespace {
+
+// The state file's values for the model's coordinates, checked (every problem, then one ScenarioError).
+model::State readState(const std::string& state_path, const model::Model& m) {
   const std::size_t nw = static_cast<std::size_t>(m.nWheels()), nj = static_cast<std::size_t>(m.nJoints());
-  StateReader r(root);
   const bool spatial = m.dimension() == model::Dimension::Spatial;
+  const Node root = scenario::parseYamlFile(state_path);
+  StateReader r(root);
   const auto n_lin = static_cast<std::size_t>(m.nLinear()), n_ang = static_cast<std::size_t>(m.nAngular());
   const Node* base = r.section("base");
   const Node* wheels = nw > 0 ? r.section("wheels") : nullptr;
@@ -171,6 +172,47 @@ std::string inspectState(const scenario::Scenario& s, const std::string& state_p
   } else {
     st = model::State::planar(p[0], p[1], orient[0], v[0], v[1], w[0], vec(q_rw), vec(qd_rw), vec(q), vec(qd));
   }
+  return st;
+}
+
+// The names of the coordinates each vector and matrix is ordered by.
+struct Ordering {
+  std::vector<std::string> vq, act, task, vcont, force;
+};
+
+Ordering ordering(const model::Model& m) {
+  const std::size_t nw = static_cast<std::size_t>(m.nWheels()), nj = static_cast<std::size_t>(m.nJoints());
+  const bool spatial = m.dimension() == model::Dimension::Spatial;
+  Ordering n;
+  n.vq = {"v_b.x", "v_b.y", "omega_b.z"};
+  n.task = {"v_e.x", "v_e.y", "omega_e.z"};
+  n.vcont = {"theta_b_dot", "v_e.x", "v_e.y", "theta_e_dot"};
+  n.force = {"f.x", "f.y", "n.z"};
+  if (spatial) {
+    n.vq = {"v_b.x", "v_b.y", "v_b.z", "omega_b.x", "omega_b.y", "omega_b.z"};
+    n.task = {"v_e.x", "v_e.y", "v_e.z", "omega_e.x", "omega_e.y", "omega_e.z"};
+    // ZYX Euler angles ordered [phi (x), theta (y), psi (z)] (docs/model.md).
+    n.vcont = {"phi_b_dot", "theta_b_dot", "psi_b_dot", "v_e.x", "v_e.y", "v_e.z", "phi_e_dot", "theta_e_dot", "psi_e_dot"};
+    n.force = {"f.x", "f.y", "f.z", "n.x", "n.y", "n.z"};
+  }
+  for (std::size_t i = 1; i <= nw; ++i) {
+    n.vq.push_back("q_rw" + std::to_string(i) + "_dot");
+    n.act.push_back("tau_rw" + std::to_string(i));
+  }
+  for (std::size_t i = 1; i <= nj; ++i) {
+    n.vq.push_back("q" + std::to_string(i) + "_dot");
+    n.act.push_back("tau" + std::to_string(i));
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string inspectState(const scenario::Scenario& s, const std::string& state_path) {
+  checkStateFile(state_path);
+  const model::Model m = model::Model::build(model::describe(s.system));
+  const bool spatial = m.dimension() == model::Dimension::Spatial;
+  const model::State st = readState(state_path, m);
   model::Data d(m);
   // The reduced form needs at least as many joints as EE task coordinates (6 in space): a 3-joint arm
   // described spatially has joint-space dynamics only.
@@ -190,30 +232,13 @@ std::string inspectState(const scenario::Scenario& s, const std::string& state_p
     checkFinite(state_path, "Jc_bar_star_T", d.Jc_bar_star_T);
     checkFinite(state_path, "Je_bar_star_T", d.Je_bar_star_T);
   }
-  std::vector<std::string> vq = {"v_b.x", "v_b.y", "omega_b.z"}, act, task = {"v_e.x", "v_e.y", "omega_e.z"};
-  std::vector<std::string> vcont = {"theta_b_dot", "v_e.x", "v_e.y", "theta_e_dot"},
-                           force = {"f.x", "f.y", "n.z"};
-  if (spatial) {
-    vq = {"v_b.x", "v_b.y", "v_b.z", "omega_b.x", "omega_b.y", "omega_b.z"};
-    task = {"v_e.x", "v_e.y", "v_e.z", "omega_e.x", "omega_e.y", "omega_e.z"};
-    // ZYX Euler angles ordered [phi (x), theta (y), psi (z)] (docs/model.md).
-    vcont = {"phi_b_dot", "theta_b_dot", "psi_b_dot", "v_e.x", "v_e.y", "v_e.z", "phi_e_dot", "theta_e_dot", "psi_e_dot"};
-    force = {"f.x", "f.y", "f.z", "n.x", "n.y", "n.z"};
-  }
-  for (std::size_t i = 1; i <= nw; ++i) {
-    vq.push_back("q_rw" + std::to_string(i) + "_dot");
-    act.push_back("tau_rw" + std::to_string(i));
-  }
-  for (std::size_t i = 1; i <= nj; ++i) {
-    vq.push_back("q" + std::to_string(i) + "_dot");
-    act.push_back("tau" + std::to_string(i));
-  }
+  const Ordering n = ordering(m);
   std::ostringstream o;
   o << "{\n";
   o << "  \"system\": \"" << (spatial ? "spatial" : "planar") << "\",\n";
   o << "  \"units\": \"SI: m, kg, s, rad; world frame; base velocity of the CoM; joint rates relative\",\n";
-  o << "  \"ordering\": {\n    \"v_q\": " << names(vq) << ",\n    \"v_bar_cont\": " << names(vcont)
-    << ",\n    \"Q_c\": " << names(act) << ",\n    \"F_ext\": " << names(force) << ",\n    \"task\": " << names(task)
+  o << "  \"ordering\": {\n    \"v_q\": " << names(n.vq) << ",\n    \"v_bar_cont\": " << names(n.vcont)
+    << ",\n    \"Q_c\": " << names(n.act) << ",\n    \"F_ext\": " << names(n.force) << ",\n    \"task\": " << names(n.task)
     << "\n  },\n";
   o << "  \"F_ext_convention\": \"force and moment applied ON the end effector, world frame (eq. 6)\",\n";
   o << "  \"ee_position\": ";
