@@ -62,18 +62,19 @@ std::vector<Figure> montageFigures(const std::vector<const TelemetryStore*>& sto
 
 }  // namespace
 
-void drawMontage(const MontageJob& job) {
-  const scenario::Scenario& film = job.film;
-  const int W = film.render.width, H = film.render.height;
-  const int tw = W / job.cols / 2 * 2, th = H / job.rows / 2 * 2;  // overlay: one tile, the whole film
-  std::vector<scenario::Scenario> tile_scenarios(job.tiles.size());  // a Drawer holds a reference to its scenario
+namespace {
+
+// Each run's own Drawer, for a tile of tw x th: its text scaled with the tile (so that the live panels keep room for
+// their curves), none of its own files. `tile_scenarios` outlives them (a Drawer holds a reference to its scenario).
+std::vector<std::unique_ptr<Drawer>> tileDrawers(const MontageJob& job, int tw, int th,
+                                                 std::vector<scenario::Scenario>& tile_scenarios) {
+  tile_scenarios.resize(job.tiles.size());
   std::vector<std::unique_ptr<Drawer>> tiles;
   for (std::size_t i = 0; i < job.tiles.size(); ++i) {
     const MontageTile& t = job.tiles[i];
     scenario::Scenario& ts = tile_scenarios[i] = t.scenario;
     ts.render.width = tw;
     ts.render.height = th;
-    // Text scaled with the tile, so that the live panels keep room for their curves.
     const double scale = std::min(static_cast<double>(tw) / t.scenario.render.width,
                                   static_cast<double>(th) / t.scenario.render.height);
     ts.render.font_size_px = std::max(10, static_cast<int>(std::lround(t.scenario.render.font_size_px * std::min(1.0, scale))));
@@ -84,17 +85,90 @@ void drawMontage(const MontageJob& job) {
     ts.outputs.snapshot_times_s.clear();
     tiles.push_back(std::make_unique<Drawer>(ts, t.columns, job.data_dir));
   }
-  std::unique_ptr<render::VideoWriter> video;
-  if (film.outputs.video) {
-    render::VideoConfig vc;
-    vc.width = W;
-    vc.height = H;
-    vc.fps = film.render.fps;
-    vc.crf = film.outputs.video_crf;
-    vc.preset = film.outputs.video_preset;
-    vc.threads = film.outputs.video_threads;
-    video = std::make_unique<render::VideoWriter>((job.dir / "video.mp4").string(), vc);
+  return tiles;
+}
+
+std::unique_ptr<render::VideoWriter> montageVideo(const MontageJob& job) {
+  const scenario::Scenario& film = job.film;
+  if (!film.outputs.video) return nullptr;
+  render::VideoConfig vc;
+  vc.width = film.render.width;
+  vc.height = film.render.height;
+  vc.fps = film.render.fps;
+  vc.crf = film.outputs.video_crf;
+  vc.preset = film.outputs.video_preset;
+  vc.threads = film.outputs.video_threads;
+  return std::make_unique<render::VideoWriter>((job.dir / "video.mp4").string(), vc);
+}
+
+// The overlay: the first run as it is (its caption, path and panels); every other run's bodies, panel and path
+// ghosted over it in its own colour tint, and named in the caption.
+void ghostOver(const MontageJob& job, std::size_t j, std::vector<render::SceneSnapshot>& scenes,
+               const std::vector<std::string>& phases) {
+  render::SceneSnapshot& scene = scenes.front();
+  for (std::size_t i = 1; i < scenes.size(); ++i) {
+    const auto tint = montagePalette(i);
+    for (auto& b : scenes[i].bodies) {
+      for (int c = 0; c < 3; ++c) b.color_rgba[c] = 0.5f * (b.color_rgba[c] + tint[c]);
+      b.color_rgba[3] = 0.35f;
+      scene.bodies.push_back(std::move(b));
+    }
+    for (auto& st : scenes[i].strips) {
+      st.color_rgba[3] = 0.35f;
+      scene.strips.push_back(std::move(st));
+    }
+    for (auto& pl : scenes[i].polylines) {
+      pl.color_rgba = {tint[0], tint[1], tint[2], 0.8f};
+      scene.polylines.push_back(std::move(pl));
+    }
+    if (!scene.caption_lines.empty())
+      scene.caption_lines.push_back("ghost: " + job.tiles[i].label + (job.tiles[i].ended[j] ? " (ended)" : "") +
+                                    ", phase " + phases[i]);
   }
+}
+
+// The grid: each run's frame centred in its cell of the canvas.
+void tileInto(const MontageJob& job, const std::vector<std::unique_ptr<Drawer>>& tiles,
+              const std::vector<render::SceneSnapshot>& scenes, int tw, int th, render::Image& canvas) {
+  const int W = canvas.width, H = canvas.height;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const render::Image& img = tiles[i]->renderer->render(scenes[i]);
+    const int x0 = static_cast<int>(i % static_cast<std::size_t>(job.cols)) * (W / job.cols) + (W / job.cols - tw) / 2;
+    const int y0 = static_cast<int>(i / static_cast<std::size_t>(job.cols)) * (H / job.rows) + (H / job.rows - th) / 2;
+    for (int y = 0; y < img.height; ++y)
+      std::memcpy(&canvas.rgba[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x0)) * 4],
+                  &img.rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) * 4],
+                  static_cast<std::size_t>(img.width) * 4);
+  }
+}
+
+// plots/: every run's curves on one figure each, after the rest of each run's rows.
+void montagePlots(const MontageJob& job, const std::vector<std::unique_ptr<Drawer>>& tiles,
+                  std::vector<std::size_t>& fed) {
+  const scenario::Scenario& film = job.film;
+  fs::create_directories(job.dir / "plots");
+  for (std::size_t i = 0; i < job.tiles.size(); ++i)
+    for (; fed[i] < job.tiles[i].telemetry.size(); ++fed[i]) tiles[i]->store.add(job.tiles[i].telemetry[fed[i]]);
+  const int w = film.outputs.plot_size_px[0], h = film.outputs.plot_size_px[1];
+  std::vector<const TelemetryStore*> stores;
+  std::vector<std::string> labels;
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    stores.push_back(&tiles[i]->store);
+    labels.push_back(job.tiles[i].label);
+  }
+  writeFigures(job.dir / "plots", montageFigures(stores, labels, w, h, Drawer::plotConfig(film, job.data_dir).font_size_px),
+               film, job.data_dir);
+}
+
+}  // namespace
+
+void drawMontage(const MontageJob& job) {
+  const scenario::Scenario& film = job.film;
+  const int W = film.render.width, H = film.render.height;
+  const int tw = W / job.cols / 2 * 2, th = H / job.rows / 2 * 2;  // overlay: one tile, the whole film
+  std::vector<scenario::Scenario> tile_scenarios;
+  const std::vector<std::unique_ptr<Drawer>> tiles = tileDrawers(job, tw, th, tile_scenarios);
+  const std::unique_ptr<render::VideoWriter> video = montageVideo(job);
   if (film.outputs.snapshot_every_frames > 0) fs::create_directories(job.dir / "snapshots");
   render::Image canvas;
   canvas.width = W;
@@ -116,39 +190,10 @@ void drawMontage(const MontageJob& job) {
       phases.push_back(info.phase);
     }
     if (job.overlay) {
-      // The first run as it is (its caption, path and panels); every other run's bodies, panel and path ghosted
-      // over it in its own colour tint, and named in the caption.
-      render::SceneSnapshot& scene = scenes.front();
-      for (std::size_t i = 1; i < scenes.size(); ++i) {
-        const auto tint = montagePalette(i);
-        for (auto& b : scenes[i].bodies) {
-          for (int c = 0; c < 3; ++c) b.color_rgba[c] = 0.5f * (b.color_rgba[c] + tint[c]);
-          b.color_rgba[3] = 0.35f;
-          scene.bodies.push_back(std::move(b));
-        }
-        for (auto& st : scenes[i].strips) {
-          st.color_rgba[3] = 0.35f;
-          scene.strips.push_back(std::move(st));
-        }
-        for (auto& pl : scenes[i].polylines) {
-          pl.color_rgba = {tint[0], tint[1], tint[2], 0.8f};
-          scene.polylines.push_back(std::move(pl));
-        }
-        if (!scene.caption_lines.empty())
-          scene.caption_lines.push_back("ghost: " + job.tiles[i].label + (job.tiles[i].ended[j] ? " (ended)" : "") +
-                                        ", phase " + phases[i]);
-      }
-      canvas.rgba = tiles[0]->renderer->render(scene).rgba;
+      ghostOver(job, j, scenes, phases);
+      canvas.rgba = tiles[0]->renderer->render(scenes.front()).rgba;
     } else {
-      for (std::size_t i = 0; i < scenes.size(); ++i) {
-        const render::Image& img = tiles[i]->renderer->render(scenes[i]);
-        const int x0 = static_cast<int>(i % static_cast<std::size_t>(job.cols)) * (W / job.cols) + (W / job.cols - tw) / 2;
-        const int y0 = static_cast<int>(i / static_cast<std::size_t>(job.cols)) * (H / job.rows) + (H / job.rows - th) / 2;
-        for (int y = 0; y < img.height; ++y)
-          std::memcpy(&canvas.rgba[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x0)) * 4],
-                      &img.rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) * 4],
-                      static_cast<std::size_t>(img.width) * 4);
-      }
+      tileInto(job, tiles, scenes, tw, th, canvas);
     }
     if (video) video->addFrame(canvas);
     if (film.outputs.snapshot_every_frames > 0 && j % static_cast<std::size_t>(film.outputs.snapshot_every_frames) == 0) {
@@ -157,20 +202,7 @@ void drawMontage(const MontageJob& job) {
     }
   }
   if (video) video->finish();
-  if (film.outputs.plots) {
-    fs::create_directories(job.dir / "plots");
-    for (std::size_t i = 0; i < job.tiles.size(); ++i)  // the rest of each run's rows
-      for (; fed[i] < job.tiles[i].telemetry.size(); ++fed[i]) tiles[i]->store.add(job.tiles[i].telemetry[fed[i]]);
-    const int w = film.outputs.plot_size_px[0], h = film.outputs.plot_size_px[1];
-    std::vector<const TelemetryStore*> stores;
-    std::vector<std::string> labels;
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
-      stores.push_back(&tiles[i]->store);
-      labels.push_back(job.tiles[i].label);
-    }
-    writeFigures(job.dir / "plots", montageFigures(stores, labels, w, h, Drawer::plotConfig(film, job.data_dir).font_size_px),
-                 film, job.data_dir);
-  }
+  if (film.outputs.plots) montagePlots(job, tiles, fed);
 }
 
 
