@@ -60,12 +60,24 @@ bool parseInt(const std::string& s, long& out) {
 
 }  // namespace
 
-int cmdSweep(int argc, char** argv) {
+namespace {
+
+// `ccsim sweep`'s command line.
+struct SweepArgs {
   ccsim::campaign::SweepOptions o;
   std::string emit;
   long shards_to_emit = 4;
   bool shards_given = false;
   bool shard_given = false;
+};
+
+// Returns -1 to go on, else the exit code to stop with.
+int parseSweepArgs(int argc, char** argv, SweepArgs& args) {
+  auto& o = args.o;
+  auto& emit = args.emit;
+  auto& shards_to_emit = args.shards_to_emit;
+  auto& shards_given = args.shards_given;
+  auto& shard_given = args.shard_given;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const std::string& name, std::string& v) {
@@ -128,6 +140,14 @@ int cmdSweep(int argc, char** argv) {
       return usage("unexpected argument '" + arg + "'", kSweepHelp);
     }
   }
+  return -1;
+}
+
+// The options that exclude each other; -1 when they agree.
+int checkSweepArgs(const SweepArgs& a) {
+  const auto& o = a.o;
+  const auto& emit = a.emit;
+  const bool shards_given = a.shards_given, shard_given = a.shard_given;
   if (o.campaign.empty()) return usage("missing CAMPAIGN", kSweepHelp);
   if (o.only >= 0 && shard_given) return usage("--only and --shard exclude each other", kSweepHelp);
   if (o.resume && o.force) return usage("--resume and --force exclude each other", kSweepHelp);
@@ -135,18 +155,25 @@ int cmdSweep(int argc, char** argv) {
     return usage("--check runs nothing: it takes no --resume, --force or --emit", kSweepHelp);
   if (shards_given && emit.empty())
     return usage("--shards goes with --emit slurm (one machine's share is --shard I/N)", kSweepHelp);
-  if (!emit.empty()) {
-    if (shard_given || o.only >= 0 || o.resume) return usage("--emit slurm takes --shards, not --shard/--only/--resume", kSweepHelp);
-    try {
-      const auto r = ccsim::campaign::emitSlurm(o, static_cast<int>(shards_to_emit));
-      if (!o.quiet)
-        std::fprintf(stderr, "ccsim: wrote %s/{sweep.sbatch,merge.sbatch,submit.sh}: %zu shards of %zu runs; submit with %s/submit.sh\n",
-                     r.dir.c_str(), r.shards, r.runs, r.dir.c_str());
-    } catch (...) {
-      return failure(std::current_exception(), o.quiet);
-    }
-    return kOk;
+  if (!emit.empty() && (shard_given || o.only >= 0 || o.resume))
+    return usage("--emit slurm takes --shards, not --shard/--only/--resume", kSweepHelp);
+  return -1;
+}
+
+int emitSlurmScripts(const SweepArgs& a) {
+  const auto& o = a.o;
+  try {
+    const auto r = ccsim::campaign::emitSlurm(o, static_cast<int>(a.shards_to_emit));
+    if (!o.quiet)
+      std::fprintf(stderr, "ccsim: wrote %s/{sweep.sbatch,merge.sbatch,submit.sh}: %zu shards of %zu runs; submit with %s/submit.sh\n",
+                   r.dir.c_str(), r.shards, r.runs, r.dir.c_str());
+  } catch (...) {
+    return failure(std::current_exception(), o.quiet);
   }
+  return kOk;
+}
+
+int runSweep(const ccsim::campaign::SweepOptions& o) {
   try {
     const auto r = ccsim::campaign::sweep(o);
     if (o.check_only) {
@@ -164,6 +191,14 @@ int cmdSweep(int argc, char** argv) {
   return kOk;
 }
 
+}  // namespace
+
+int cmdSweep(int argc, char** argv) {
+  SweepArgs a;
+  if (const int rc = parseSweepArgs(argc, argv, a); rc >= 0) return rc;
+  if (const int rc = checkSweepArgs(a); rc >= 0) return rc;
+  return a.emit.empty() ? runSweep(a.o) : emitSlurmScripts(a);
+}
 int cmdSweepMerge(int argc, char** argv) {
   std::vector<std::filesystem::path> positional;
   std::filesystem::path out;
