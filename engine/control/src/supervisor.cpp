@@ -51,6 +51,11 @@ void CaptureSupervisor::abort(double t_s, const char* reason) {
 
 CapturePhase CaptureSupervisor::update(const SupervisorInputs& in) {
   entered_ = false;
+  if (!guard(in)) advance(in);
+  return phase_;
+}
+
+bool CaptureSupervisor::guard(const SupervisorInputs& in) {
   const double t = in.t_s;
   const bool pre_grasp = phase_ == CapturePhase::Approach || phase_ == CapturePhase::StandOff ||
                          phase_ == CapturePhase::FinalApproach || phase_ == CapturePhase::Contact ||
@@ -59,7 +64,7 @@ CapturePhase CaptureSupervisor::update(const SupervisorInputs& in) {
     outcome_ = CaptureOutcome::Aborted;
     reason_ = "a commanded torque or rate beyond its safety bound";
     go(t, CapturePhase::Aborted, reason_);
-    return phase_;
+    return true;
   }
   // Saturation near the target (stand-off to contact) for longer than saturation_s is a fault.
   const bool near = phase_ == CapturePhase::StandOff || phase_ == CapturePhase::FinalApproach ||
@@ -68,7 +73,7 @@ CapturePhase CaptureSupervisor::update(const SupervisorInputs& in) {
     if (saturated_since_s_ < 0) saturated_since_s_ = t;
     if (t - saturated_since_s_ >= lim_.saturation_s) {
       fault(t, "actuator saturation near the target");
-      return phase_;
+      return true;
     }
   } else if (!in.saturated) {
     saturated_since_s_ = -1;
@@ -81,20 +86,25 @@ CapturePhase CaptureSupervisor::update(const SupervisorInputs& in) {
       case CapturePhase::StandOff:
       case CapturePhase::BackOff:
         go(t, CapturePhase::Waiting, "the reference leaving the arm's reach");
-        return phase_;
+        return true;
       case CapturePhase::Waiting:
         outcome_ = CaptureOutcome::Aborted;
         reason_ = "the park leaving the arm's reach";
         go(t, CapturePhase::Aborted, reason_);
-        return phase_;
+        return true;
       case CapturePhase::FinalApproach:
       case CapturePhase::Contact:
         fault(t, "the fixture leaving the arm's reach");
-        return phase_;
+        return true;
       default:
         break;
     }
   }
+  return false;
+}
+
+void CaptureSupervisor::advance(const SupervisorInputs& in) {
+  const double t = in.t_s;
   switch (phase_) {
     case CapturePhase::Approach:
       if (in.touching) fault(t, "a touch before the final approach");
@@ -161,7 +171,6 @@ CapturePhase CaptureSupervisor::update(const SupervisorInputs& in) {
     case CapturePhase::Rigidised:
       break;
   }
-  return phase_;
 }
 
 const char* CaptureSupervisor::finalReason() const {

@@ -79,6 +79,10 @@ class CaptureSupervisor {
  private:
   void go(double t_s, CapturePhase to, const char* reason);
   void fault(double t_s, const char* reason);
+  // update()'s stages: the guards that hold in several phases (an unsafe command, saturation near the target, the
+  // reference out of reach; true when one made a transition), then the phase's own transitions.
+  bool guard(const SupervisorInputs& in);
+  void advance(const SupervisorInputs& in);
 
   SupervisorLimits lim_;
   CapturePhase phase_ = CapturePhase::Approach;
