@@ -107,24 +107,7 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
     throw std::invalid_argument("ccc_robust: readings have the wrong number of joints or wheels");
   out.wheel_torque_Nm.resize(static_cast<std::size_t>(nw));
   out.joint_torque_Nm.resize(static_cast<std::size_t>(nj));
-
-  // The model at the measured (estimated) state, as the CCC does (docs/control.md, point 9).
-  z_base_ << r.base_position_m[0], r.base_position_m[1];
-  state_.setPlanar(r.base_position_m[0], r.base_position_m[1], r.base_angle_rad, r.base_velocity_mps[0],
-                   r.base_velocity_mps[1], r.base_rate_radps, r.wheel_rate_radps, r.joint_angle_rad, r.joint_rate_radps);
-  // After the grasp the stack's model serves (stabilise); the arm's is evaluated up to the tick of the grasp, whose
-  // payload is placed with it (startStabilisation).
-  const bool stacked = phase_ == Captured || phase_ == Missed;
-  if (!stacked) model::computeReduced(model_, data_, state_);
-  if (!started_) {
-    x_in_ = Eigen::Vector3d(r.ee_position_m[0], r.ee_position_m[1], r.ee_angle_rad);
-    theta_b_d_ = r.base_angle_rad;
-    started_ = true;
-  }
-  z_ << r.base_angle_rad, r.ee_position_m[0], r.ee_position_m[1], r.ee_angle_rad;
-  v_q_ << r.base_velocity_mps[0], r.base_velocity_mps[1], r.base_rate_radps, state_.qd_rw, state_.qd;
-  z_dot_(0) = r.base_rate_radps;
-  if (!stacked) z_dot_.tail(3).noalias() = data_.J_e * v_q_;
+  measure(r);
   if (rendezvous_) {
     rendezvousTick(r, spacecraft_tick, out);
     return;
@@ -137,10 +120,7 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
     path_aborted_ = max_rate > sv_.max_joint_rate_radps || !alloc_.qC().allFinite();
   }
   if (path_aborted_) {
-    safeHold(r, out);
-    targets_.phase = static_cast<int>(CapturePhase::Aborted);
-    targets_.outcome = outcomeName(CaptureOutcome::Aborted);
-    targets_.outcome_reason = "a commanded torque or rate beyond its safety bound";
+    abortToSafeHold(r, out);
     return;
   }
 
@@ -158,18 +138,7 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
     return;
   }
 
-  // Contact: the measured force above the noise threshold, latched for contact_latch_s (point 7).
-  force_ << r.contact_force_W_N[0], r.contact_force_W_N[1], 0.0;
-  // A reading above the threshold counts only with the EE within contact_gap_m of the face by the cameras: the
-  // magnitude of the F/T noise exceeds 5σ once in ~3e5 samples (Rayleigh), i.e. in ~4 % of 12 s runs, and the contact
-  // law pulled from 12 cm away is a kick (measured: seed 4 of fig5b's noise).
-  const bool touching_now = r.contact_force_N > threshold_ && faceGap(r) < gap_m_;
-  if (!touching_now) force_.setZero();
-  if (touching_now) {
-    if (last_touch_s_ < 0 || r.t_s - last_touch_s_ > latch_s_) streak_start_s_ = r.t_s;
-    last_touch_s_ = r.t_s;
-  }
-  const bool in_contact = last_touch_s_ >= 0 && r.t_s - last_touch_s_ <= latch_s_;
+  const bool in_contact = detectContact(r);
   if (phase_ == Free && in_contact) phase_ = Contact;
   // The final approach starts where the path ends.
   if (phase_ == Free && r.t_s >= path_.start_s + path_.duration_s) approaching_ = true;
@@ -192,12 +161,56 @@ void CaptureController::update(const ports::SensorReadings& r, bool spacecraft_t
   allocate(data_, spacecraft_tick);
   if (commandUnsafe()) {  // near a singularity the reduced dynamics ask for unbounded torques: the safe hold instead
     path_aborted_ = true;
-    safeHold(r, out);
-    targets_.phase = static_cast<int>(CapturePhase::Aborted);
-    targets_.outcome = outcomeName(CaptureOutcome::Aborted);
-    targets_.outcome_reason = "a commanded torque or rate beyond its safety bound";
+    abortToSafeHold(r, out);
     return;
   }
+  pathCommand(out);
+}
+
+// The model at the measured (estimated) state, as the CCC does (docs/control.md, point 9). After the grasp the stack's
+// model serves (stabilise); the arm's is evaluated up to the tick of the grasp, whose payload is placed with it
+// (startStabilisation).
+void CaptureController::measure(const ports::SensorReadings& r) {
+  z_base_ << r.base_position_m[0], r.base_position_m[1];
+  state_.setPlanar(r.base_position_m[0], r.base_position_m[1], r.base_angle_rad, r.base_velocity_mps[0],
+                   r.base_velocity_mps[1], r.base_rate_radps, r.wheel_rate_radps, r.joint_angle_rad, r.joint_rate_radps);
+  const bool stacked = phase_ == Captured || phase_ == Missed;
+  if (!stacked) model::computeReduced(model_, data_, state_);
+  if (!started_) {
+    x_in_ = Eigen::Vector3d(r.ee_position_m[0], r.ee_position_m[1], r.ee_angle_rad);
+    theta_b_d_ = r.base_angle_rad;
+    started_ = true;
+  }
+  z_ << r.base_angle_rad, r.ee_position_m[0], r.ee_position_m[1], r.ee_angle_rad;
+  v_q_ << r.base_velocity_mps[0], r.base_velocity_mps[1], r.base_rate_radps, state_.qd_rw, state_.qd;
+  z_dot_(0) = r.base_rate_radps;
+  if (!stacked) z_dot_.tail(3).noalias() = data_.J_e * v_q_;
+}
+
+void CaptureController::abortToSafeHold(const ports::SensorReadings& r, ports::ActuatorCommand& out) {
+  safeHold(r, out);
+  targets_.phase = static_cast<int>(CapturePhase::Aborted);
+  targets_.outcome = outcomeName(CaptureOutcome::Aborted);
+  targets_.outcome_reason = "a commanded torque or rate beyond its safety bound";
+}
+
+// Contact: the measured force above the noise threshold, latched for contact_latch_s (point 7). A reading above the
+// threshold counts only with the EE within contact_gap_m of the face by the cameras: the magnitude of the F/T noise
+// exceeds 5σ once in ~3e5 samples (Rayleigh), i.e. in ~4 % of 12 s runs, and the contact law pulled from 12 cm away
+// is a kick (measured: seed 4 of fig5b's noise).
+bool CaptureController::detectContact(const ports::SensorReadings& r) {
+  force_ << r.contact_force_W_N[0], r.contact_force_W_N[1], 0.0;
+  const bool touching_now = r.contact_force_N > threshold_ && faceGap(r) < gap_m_;
+  if (!touching_now) force_.setZero();
+  if (touching_now) {
+    if (last_touch_s_ < 0 || r.t_s - last_touch_s_ > latch_s_) streak_start_s_ = r.t_s;
+    last_touch_s_ = r.t_s;
+  }
+  return last_touch_s_ >= 0 && r.t_s - last_touch_s_ <= latch_s_;
+}
+
+void CaptureController::pathCommand(ports::ActuatorCommand& out) {
+  const int nw = model_.nWheels(), nj = model_.nJoints();
   for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = alloc_.qC()[w];
   for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = alloc_.qC()[nw + j];
   targets_.phase = phase_;

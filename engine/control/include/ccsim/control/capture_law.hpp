@@ -63,6 +63,12 @@ class CaptureController final : public Controller {
   void trackLaw(const PoseTrack& ref);
   double authorityForce(const Eigen::Vector2d& p_c, const Eigen::Vector2d& n) const;
   void safeHold(const ports::SensorReadings& r, ports::ActuatorCommand& out);
+  // update()'s stages in path mode: the model at the measured state; the safe hold with the abort's targets; the
+  // contact from the force, latched (returns whether in contact); the path law's command and its targets.
+  void measure(const ports::SensorReadings& r);
+  void abortToSafeHold(const ports::SensorReadings& r, ports::ActuatorCommand& out);
+  bool detectContact(const ports::SensorReadings& r);
+  void pathCommand(ports::ActuatorCommand& out);
   void lockedHold(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out);
   void writeCommand(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out);
   bool commandUnsafe() const;
