@@ -202,6 +202,10 @@ bool CaptureController::detectContact(const ports::SensorReadings& r) {
   force_ << r.contact_force_W_N[0], r.contact_force_W_N[1], 0.0;
   const bool touching_now = r.contact_force_N > threshold_ && faceGap(r) < gap_m_;
   if (!touching_now) force_.setZero();
+  return latchTouch(r, touching_now);
+}
+
+bool CaptureController::latchTouch(const ports::SensorReadings& r, bool touching_now) {
   if (touching_now) {
     if (last_touch_s_ < 0 || r.t_s - last_touch_s_ > latch_s_) streak_start_s_ = r.t_s;
     last_touch_s_ = r.t_s;

@@ -321,57 +321,10 @@ void CaptureController::rendezvousTick(const ports::SensorReadings& r, bool spac
   // two in a row once in 7e10. A true touch is seen 1 ms later.
   const bool touching_now = over && over_threshold_ticks_ >= 2 && gap < gap_m_;
   if (!touching_now) force_.setZero();
-  if (touching_now) {
-    if (last_touch_s_ < 0 || r.t_s - last_touch_s_ > latch_s_) streak_start_s_ = r.t_s;
-    last_touch_s_ = r.t_s;
-  }
-  const bool in_contact = last_touch_s_ >= 0 && r.t_s - last_touch_s_ <= latch_s_;
+  const bool in_contact = latchTouch(r, touching_now);
   const CapturePhase before = sup_.phase();
   const double v_glide = glideSpeed(gap, rv_.glide_rate_per_s, v_app_, rv_.glide_max_speed_mps);
-
-  SupervisorInputs in;
-  in.t_s = r.t_s;
-  in.touching = touching_now || over_threshold_ticks_ >= kCollisionTicks;
-  in.in_contact = in_contact;
-  in.contact_lost = r.contact_lost;
-  in.motion_done = blend_.done(r.t_s);
-  in.settled = settledOnStandOff(r);
-  in.reachable_ahead = reachableAhead(r, before);
-  // The motion's goal (or in contact the fixture), against the arm's reach for the base where it is: the base recoils
-  // from every push (thrusters off), so a goal that moves with the target can leave the reach while the EE follows
-  // it, stretching the arm to its singularity.
-  {
-    Eigen::Vector2d p;
-    double angle = 0;
-    if (before == CapturePhase::FinalApproach || before == CapturePhase::Contact || before == CapturePhase::Grasping) {
-      const FixtureState f = fixture_.at(r);
-      p = f.p;
-      angle = f.ee_angle_rad;
-    } else {  // the goal the motion ends on (the reference starts from the EE, wherever it is)
-      const PoseTrack goal = goalFor(before, r);
-      p = goal.x.head<2>();
-      angle = goal.x.z();
-    }
-    in.reference_out_of_reach = reach_.margin(r, p, angle) < -kReachHysteresis_m;
-  }
-  in.closing_too_fast = before == CapturePhase::FinalApproach && normal_speed_ > v_glide + sv_.closing_margin_mps;
-  in.grasp_ok = in_contact && r.t_s - streak_start_s_ >= capture_.window_s &&
-                std::fabs(normal_speed_) < capture_.max_normal_speed_mps &&
-                std::fabs(tangential_offset_) < capture_.max_tangential_offset_m;
-  in.saturated = r.actuator_saturated;
-  double max_rate = 0;
-  for (double w : r.joint_rate_radps) max_rate = std::max(max_rate, std::fabs(w));
-  in.unsafe = max_rate > sv_.max_joint_rate_radps;
-  in.holding = r.gripper_holding;
-  in.missed = r.gripper_missed;
-  in.brakes_engaged = r.brakes_engaged;
-  if (before == CapturePhase::Captured) {  // the target at rest on the EE relative to the base: brake the arm
-    const Eigen::Vector2d p_b(r.base_position_m[0], r.base_position_m[1]);
-    const Eigen::Vector2d rel = z_.segment<2>(1) - p_b;
-    const Eigen::Vector2d v_rel = z_dot_.segment<2>(1) - Eigen::Vector2d(r.base_velocity_mps[0], r.base_velocity_mps[1]) -
-                                  r.base_rate_radps * Eigen::Vector2d(-rel.y(), rel.x());
-    in.rigid_ok = v_rel.norm() < rv_.rigidise_speed_mps && std::fabs(z_dot_(3) - r.base_rate_radps) < rv_.rigidise_rate_radps;
-  }
+  const SupervisorInputs in = supervisorInputs(r, before, touching_now, in_contact, v_glide);
   const CapturePhase phase = sup_.update(in);
   if (sup_.entered()) enterPhase(phase, r);
 
@@ -407,6 +360,60 @@ void CaptureController::rendezvousTick(const ports::SensorReadings& r, bool spac
   }
   out.gripper_close = phase == CapturePhase::Grasping;
   writeCommand(r, spacecraft_tick, out);
+}
+
+
+SupervisorInputs CaptureController::supervisorInputs(const ports::SensorReadings& r, CapturePhase before,
+                                                     bool touching_now, bool in_contact, double v_glide) {
+  SupervisorInputs in;
+  in.t_s = r.t_s;
+  in.touching = touching_now || over_threshold_ticks_ >= kCollisionTicks;
+  in.in_contact = in_contact;
+  in.contact_lost = r.contact_lost;
+  in.motion_done = blend_.done(r.t_s);
+  in.settled = settledOnStandOff(r);
+  in.reachable_ahead = reachableAhead(r, before);
+  in.reference_out_of_reach = referenceOutOfReach(r, before);
+  in.closing_too_fast = before == CapturePhase::FinalApproach && normal_speed_ > v_glide + sv_.closing_margin_mps;
+  in.grasp_ok = in_contact && r.t_s - streak_start_s_ >= capture_.window_s &&
+                std::fabs(normal_speed_) < capture_.max_normal_speed_mps &&
+                std::fabs(tangential_offset_) < capture_.max_tangential_offset_m;
+  in.saturated = r.actuator_saturated;
+  double max_rate = 0;
+  for (double w : r.joint_rate_radps) max_rate = std::max(max_rate, std::fabs(w));
+  in.unsafe = max_rate > sv_.max_joint_rate_radps;
+  in.holding = r.gripper_holding;
+  in.missed = r.gripper_missed;
+  in.brakes_engaged = r.brakes_engaged;
+  if (before == CapturePhase::Captured) in.rigid_ok = rigidOk(r);  // the target at rest on the EE: brake the arm
+  return in;
+}
+
+// The motion's goal (or in contact the fixture), against the arm's reach for the base where it is: the base recoils
+// from every push (thrusters off), so a goal that moves with the target can leave the reach while the EE follows
+// it, stretching the arm to its singularity.
+bool CaptureController::referenceOutOfReach(const ports::SensorReadings& r, CapturePhase before) {
+  Eigen::Vector2d p;
+  double angle = 0;
+  if (before == CapturePhase::FinalApproach || before == CapturePhase::Contact || before == CapturePhase::Grasping) {
+    const FixtureState f = fixture_.at(r);
+    p = f.p;
+    angle = f.ee_angle_rad;
+  } else {  // the goal the motion ends on (the reference starts from the EE, wherever it is)
+    const PoseTrack goal = goalFor(before, r);
+    p = goal.x.head<2>();
+    angle = goal.x.z();
+  }
+  return reach_.margin(r, p, angle) < -kReachHysteresis_m;
+}
+
+// The target at rest on the EE relative to the base.
+bool CaptureController::rigidOk(const ports::SensorReadings& r) const {
+  const Eigen::Vector2d p_b(r.base_position_m[0], r.base_position_m[1]);
+  const Eigen::Vector2d rel = z_.segment<2>(1) - p_b;
+  const Eigen::Vector2d v_rel = z_dot_.segment<2>(1) - Eigen::Vector2d(r.base_velocity_mps[0], r.base_velocity_mps[1]) -
+                                r.base_rate_radps * Eigen::Vector2d(-rel.y(), rel.x());
+  return v_rel.norm() < rv_.rigidise_speed_mps && std::fabs(z_dot_(3) - r.base_rate_radps) < rv_.rigidise_rate_radps;
 }
 
 }  // namespace ccsim::control

@@ -68,6 +68,13 @@ class CaptureController final : public Controller {
   void measure(const ports::SensorReadings& r);
   void abortToSafeHold(const ports::SensorReadings& r, ports::ActuatorCommand& out);
   bool detectContact(const ports::SensorReadings& r);
+  // A touch at this tick (or none) into the contact latch; returns whether in contact (latched for contact_latch_s).
+  bool latchTouch(const ports::SensorReadings& r, bool touching_now);
+  // The rendezvous' supervisor inputs at this tick, in phase `before`.
+  SupervisorInputs supervisorInputs(const ports::SensorReadings& r, CapturePhase before, bool touching_now,
+                                    bool in_contact, double v_glide);
+  bool referenceOutOfReach(const ports::SensorReadings& r, CapturePhase before);
+  bool rigidOk(const ports::SensorReadings& r) const;
   void pathCommand(ports::ActuatorCommand& out);
   void lockedHold(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out);
   void writeCommand(const ports::SensorReadings& r, bool spacecraft_tick, ports::ActuatorCommand& out);
