@@ -194,9 +194,9 @@ bool parseNumber(const std::string& text, double lo, double hi, double& out) {
 int refuseInputs(const Options& o) {
   const std::vector<fs::path> inputs = {o.positional[0], o.positional[1]};
   try {
-    for (const auto& r : o.reports) ccsim::sim::refuseInputAsOutput(r, inputs, "--report");
-    if (!o.diff_dir.empty()) ccsim::sim::refuseInputAsOutput(o.diff_dir, inputs, "--diff-dir");
-  } catch (const ccsim::sim::OutputDirError& e) {
+    for (const auto& r : o.reports) ccsim::outputs::refuseInputAsOutput(r, inputs, "--report");
+    if (!o.diff_dir.empty()) ccsim::outputs::refuseInputAsOutput(o.diff_dir, inputs, "--diff-dir");
+  } catch (const ccsim::outputs::OutputDirError& e) {
     std::fprintf(stderr, "ccsim: %s\n", e.what());
     return kNotWritable;
   }

@@ -202,7 +202,7 @@ int cmdRender(int argc, char** argv) {
   if (run_dir.empty()) return usage("missing RUN_DIR");
   opt.run_dir = run_dir;
   try {
-    ccsim::sim::installInterruptHandlers();
+    ccsim::outputs::installInterruptHandlers();
     const auto r = ccsim::sim::replayRun(opt);
     if (!opt.quiet)
       std::fprintf(stderr, "ccsim: wrote %s (%ld frames%s, %.1f s)\n", r.out_dir.c_str(), r.frames,
@@ -234,7 +234,7 @@ int cmdMontage(int argc, char** argv) {
   if (rc >= 0) return rc;
   if (opt.runs.size() < 2) return usage("a montage needs two runs at least", kMontageHelp);
   try {
-    ccsim::sim::installInterruptHandlers();
+    ccsim::outputs::installInterruptHandlers();
     const auto r = ccsim::sim::montageRuns(opt);
     if (!opt.quiet)
       std::fprintf(stderr, "ccsim: wrote %s (%zu runs, %ld frames, %.1f s)\n", r.out_dir.c_str(), opt.runs.size(),

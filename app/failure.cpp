@@ -19,7 +19,7 @@ int printScenarioErrors(const ccsim::scenario::ScenarioError& e) {
 int failure(const std::exception_ptr& error, bool quiet) {
   try {
     std::rethrow_exception(error);
-  } catch (const ccsim::sim::Interrupted& e) {
+  } catch (const ccsim::outputs::Interrupted& e) {
     // Everything the command wrote is gone by now (the staging directory, the parents it created).
     std::fprintf(stderr, "%sccsim: interrupted at t = %.3f s\n", !quiet && ::isatty(STDERR_FILENO) ? "\n" : "",
                  e.time_s());
@@ -33,7 +33,7 @@ int failure(const std::exception_ptr& error, bool quiet) {
     for (const auto& m : e.details()) std::fprintf(stderr, "%s\n", m.c_str());
     std::fprintf(stderr, "ccsim: %s\n", e.what());
     return e.kind() == ccsim::campaign::CampaignError::Kind::Usage ? kUsage : kInvalid;
-  } catch (const ccsim::sim::OutputDirError& e) {
+  } catch (const ccsim::outputs::OutputDirError& e) {
     std::fprintf(stderr, "ccsim: %s\n", e.what());
     return kOutputDir;
   } catch (const ccsim::render::RenderError& e) {

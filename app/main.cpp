@@ -217,7 +217,7 @@ int cmdRun(int argc, char** argv) {
   opt.render = !a.no_render;
   opt.quiet = a.quiet;
   try {
-    ccsim::sim::installInterruptHandlers();
+    ccsim::outputs::installInterruptHandlers();
     const auto result = ccsim::sim::runScenario(loaded, opt);
     if (!a.quiet)
       std::fprintf(stderr, "ccsim: wrote %s (%ld steps, %ld frames, %.1f s)\n", result.out_dir.c_str(), result.steps,

@@ -9,10 +9,10 @@
 #include "ccsim/outputs/output_dir.hpp"
 #include "test_support.hpp"
 
-using ccsim::sim::checkOutputPath;
-using ccsim::sim::OutputDirError;
-using ccsim::sim::removeStaleStaging;
-using ccsim::sim::StagedOutputDir;
+using ccsim::outputs::checkOutputPath;
+using ccsim::outputs::OutputDirError;
+using ccsim::outputs::removeStaleStaging;
+using ccsim::outputs::StagedOutputDir;
 using ccsim::test::TempDir;
 namespace fs = std::filesystem;
 
@@ -60,7 +60,7 @@ TEST(OutputDirFailure, ForceReplacesOnlyACcsimOutput) {
   EXPECT_TRUE(fs::exists(file));
   fs::create_directories(dir.path() / "foreign");
   EXPECT_THROW(checkOutputPath(dir.path() / "foreign", true), OutputDirError);
-  EXPECT_THROW(StagedOutputDir(dir.path() / "foreign", true, ccsim::sim::Replace::kCcsimOutput), OutputDirError);
+  EXPECT_THROW(StagedOutputDir(dir.path() / "foreign", true, ccsim::outputs::Replace::kCcsimOutput), OutputDirError);
   EXPECT_TRUE(fs::is_directory(dir.path() / "foreign"));
   makeOutput(dir.path() / "real", "old");
   fs::create_symlink(dir.path() / "real", dir.path() / "link");
@@ -73,7 +73,7 @@ TEST(OutputDirFailure, ForceReplacesOnlyACcsimOutput) {
   EXPECT_NO_THROW(checkOutputPath(dir.path() / "real", true));
   EXPECT_THROW(checkOutputPath(dir.path() / "real", false), OutputDirError);
   {
-    StagedOutputDir out(dir.path() / "real", true, ccsim::sim::Replace::kCcsimOutput);
+    StagedOutputDir out(dir.path() / "real", true, ccsim::outputs::Replace::kCcsimOutput);
     makeOutput(out.staging(), "new");
     out.commit();
   }

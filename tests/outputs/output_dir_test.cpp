@@ -8,8 +8,8 @@
 
 #include "test_support.hpp"
 
-using ccsim::sim::OutputDirError;
-using ccsim::sim::StagedOutputDir;
+using ccsim::outputs::OutputDirError;
+using ccsim::outputs::StagedOutputDir;
 using ccsim::test::TempDir;
 namespace fs = std::filesystem;
 

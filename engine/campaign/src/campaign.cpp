@@ -61,7 +61,7 @@ bool readBase(const Node& root, const Origin& file_origin, Campaign& c, detail::
     for (auto& m : problems) L.errors.push_back(m);
     c.base_effective = eff;
     c.base_effective_yaml = scenario::emitYaml(eff);
-    c.base_file_hash = log::sha256Hex(sim::readTextFile(c.base_path));
+    c.base_file_hash = log::sha256Hex(outputs::readTextFile(c.base_path));
     c.base_effective_hash = log::sha256Hex(c.base_effective_yaml);
     return problems.empty();
   } catch (const scenario::ScenarioError& e) {

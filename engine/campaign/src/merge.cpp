@@ -61,11 +61,11 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
   for (const auto& s : shards) {
     if (!isCampaignDir(s) || !fs::is_regular_file(s / "campaign.json"))
       throw CampaignError(CampaignError::Kind::Invalid, s.string() + " is not a complete campaign directory (campaign.yaml, state.json, campaign.json)");
-    const Json state = parseJson(sim::readTextFile(s / "state.json"));
+    const Json state = parseJson(outputs::readTextFile(s / "state.json"));
     if (!state.find("complete") || !state.find("complete")->asBool())
       throw CampaignError(CampaignError::Kind::Invalid, s.string() + " is an incomplete campaign (continue it with --resume first)");
-    const std::string text = sim::readTextFile(s / "campaign.yaml");
-    const Json cj = parseJson(sim::readTextFile(s / "campaign.json"));
+    const std::string text = outputs::readTextFile(s / "campaign.yaml");
+    const Json cj = parseJson(outputs::readTextFile(s / "campaign.json"));
     if (composed.empty()) {
       composed = text;
       file = cj.find("campaign")->find("file")->asString();
@@ -95,7 +95,7 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
   // Every shard drew its runs from the base scenario (and all it extends) as it is now.
   for (const auto& s : shards) {
     std::error_code ec;
-    if (!fs::is_regular_file(s / "base.yaml", ec) || sim::readTextFile(s / "base.yaml") != c.base_effective_yaml)
+    if (!fs::is_regular_file(s / "base.yaml", ec) || outputs::readTextFile(s / "base.yaml") != c.base_effective_yaml)
       throw CampaignError(CampaignError::Kind::Invalid, "the base scenario " + c.base_path +
                                                             " (or a file it extends) changed since " + s.string() +
                                                             " ran (its base.yaml differs from the base as composed now)");
@@ -106,17 +106,17 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
                                                             "): a shard is missing");
   }
   {
-    sim::refuseInputAsOutput(out_path, shards, "OUT");
+    outputs::refuseInputAsOutput(out_path, shards, "OUT");
     std::error_code ec;
     if (fs::symlink_status(out_path, ec).type() != fs::file_type::not_found && force && !isCampaignDir(out_path))
-      throw sim::OutputDirError("output path " + out_path.string() +
+      throw outputs::OutputDirError("output path " + out_path.string() +
                                 " is not a campaign directory: --force replaces only one a ccsim sweep wrote");
-    sim::StagedOutputDir out(out_path, force, sim::Replace::kAnyDirectory);
+    outputs::StagedOutputDir out(out_path, force, outputs::Replace::kAnyDirectory);
     std::vector<RunRecord> recs;
     for (const auto& [k, s] : owner) {
       auto r = readRunRecord(c, s, k);
       if (!r) throw std::runtime_error("run " + std::to_string(k) + " of " + s.string() + " has no run.json");
-      sim::linkOrCopyFiles(runDir(s, k), runDir(out.staging(), k));
+      outputs::linkOrCopyFiles(runDir(s, k), runDir(out.staging(), k));
       recs.push_back(*r);
     }
     fs::copy_file(shards.front() / "campaign.yaml", out.staging() / "campaign.yaml");
@@ -160,23 +160,23 @@ SweepReport emitSlurm(const SweepOptions& o, int shards) {
   // Every path goes into the scripts single-quoted (sh), which no character but a control character (a newline ends
   // the shell's line and Slurm's directive) can break out of: those are refused.
   if (hasControlCharacter(root))
-    throw sim::OutputDirError("output path " + scenario::printable(root) +
+    throw outputs::OutputDirError("output path " + scenario::printable(root) +
                               " holds a control character (a newline, a tab...): the Slurm scripts cannot quote it");
   for (const std::string* p : {&ccsim, &camp})
     if (hasControlCharacter(*p))
       throw CampaignError(CampaignError::Kind::Invalid, scenario::printable(*p) +
                                                             " holds a control character (a newline, a tab...): the "
                                                             "Slurm scripts cannot quote it");
-  sim::refuseInputAsOutput(final_dir, {fs::path(o.campaign)}, "--out");
+  outputs::refuseInputAsOutput(final_dir, {fs::path(o.campaign)}, "--out");
   // --force replaces only a directory an earlier --emit slurm wrote (its three scripts), as sweep --force replaces
   // only a campaign directory.
   if (o.force && fs::symlink_status(final_dir, ec).type() != fs::file_type::not_found && !isSlurmDir(final_dir))
-    throw sim::OutputDirError("output path " + final_dir.string() +
+    throw outputs::OutputDirError("output path " + final_dir.string() +
                               " is not a directory `ccsim sweep --emit slurm` wrote (sweep.sbatch, merge.sbatch, "
                               "submit.sh): --force replaces only one");
   const std::string job = jobName(c.name);
   {
-    sim::StagedOutputDir out(final_dir, o.force, sim::Replace::kAnyDirectory);
+    outputs::StagedOutputDir out(final_dir, o.force, outputs::Replace::kAnyDirectory);
     const std::string n = std::to_string(shards);
     // The logs' paths go on sbatch's command line (submit.sh), quoted: an #SBATCH directive cannot quote one.
     std::string a = "#!/bin/bash\n# ccsim sweep as a Slurm array job: one array task per shard (docs/campaigns.md, \"Slurm\").\n";

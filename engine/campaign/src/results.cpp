@@ -110,7 +110,7 @@ std::optional<RunRecord> readRunRecord(const Campaign& c, const fs::path& campai
   if (!fs::is_regular_file(dir / "run.json", ec)) return std::nullopt;
   RunRecord r;
   try {
-    const Json j = parseJson(sim::readTextFile(dir / "run.json"));
+    const Json j = parseJson(outputs::readTextFile(dir / "run.json"));
     r.index = k;
     for (const auto& v : j.find("values")->items()) r.values.push_back(v.asString());
     r.seed = j.find("seed")->asString();
@@ -120,7 +120,7 @@ std::optional<RunRecord> readRunRecord(const Campaign& c, const fs::path& campai
     r.message = j.find("message")->asString();
     if (static_cast<long>(j.find("index")->asNumber()) != k || r.values.size() != valueColumns(c).size())
       throw std::runtime_error("it does not belong to this campaign");
-    if (fs::is_regular_file(dir / "summary.json", ec)) r.summary = flatten(parseJson(sim::readTextFile(dir / "summary.json")));
+    if (fs::is_regular_file(dir / "summary.json", ec)) r.summary = flatten(parseJson(outputs::readTextFile(dir / "summary.json")));
   } catch (const std::exception& e) {
     throw std::runtime_error("malformed run record " + (dir / "run.json").string() + ": " + e.what());
   }

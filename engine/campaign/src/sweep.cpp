@@ -135,52 +135,52 @@ fs::path outDir(const Campaign& c, const SweepOptions& o) {
 // --resume: the directory must hold this campaign, drawn from this base, for this selection.
 void checkResumable(const Campaign& c, const SweepOptions& o, const fs::path& final_dir, const std::string& selection) {
   if (!isCampaignDir(final_dir))
-    throw sim::OutputDirError("--resume: " + final_dir.string() + " is not a campaign directory (campaign.yaml, state.json)");
-  if (sim::readTextFile(final_dir / "campaign.yaml") != c.composed)
-    throw sim::OutputDirError("--resume: " + final_dir.string() + " holds another campaign (its campaign.yaml differs from " +
+    throw outputs::OutputDirError("--resume: " + final_dir.string() + " is not a campaign directory (campaign.yaml, state.json)");
+  if (outputs::readTextFile(final_dir / "campaign.yaml") != c.composed)
+    throw outputs::OutputDirError("--resume: " + final_dir.string() + " holds another campaign (its campaign.yaml differs from " +
                               o.campaign + " as composed now)");
   // The base scenario (and all it extends) as it is now must be the one the recorded runs were drawn from.
   std::error_code bec;
   if (!fs::is_regular_file(final_dir / "base.yaml", bec) ||
-      sim::readTextFile(final_dir / "base.yaml") != c.base_effective_yaml)
-    throw sim::OutputDirError("--resume: the base scenario " + c.base_path +
+      outputs::readTextFile(final_dir / "base.yaml") != c.base_effective_yaml)
+    throw outputs::OutputDirError("--resume: the base scenario " + c.base_path +
                               " (or a file it extends) changed since " + final_dir.string() +
                               " ran (its base.yaml differs from the base as composed now)");
-  const Json state = parseJson(sim::readTextFile(final_dir / "state.json"));
+  const Json state = parseJson(outputs::readTextFile(final_dir / "state.json"));
   if (state.find("selection") == nullptr || state.find("selection")->asString() != selection)
-    throw sim::OutputDirError("--resume: " + final_dir.string() + " ran the selection '" +
+    throw outputs::OutputDirError("--resume: " + final_dir.string() + " ran the selection '" +
                               (state.find("selection") ? state.find("selection")->asString() : "?") + "', not '" +
                               selection + "'");
 }
 
 // The campaign's staging directory: a fresh one, or with --resume one that carries the runs already recorded (their
 // records into `records`).
-std::unique_ptr<sim::StagedOutputDir> openCampaignDir(const Campaign& c, const SweepOptions& o, const fs::path& final_dir,
+std::unique_ptr<outputs::StagedOutputDir> openCampaignDir(const Campaign& c, const SweepOptions& o, const fs::path& final_dir,
                                                       const Selection& sel, std::map<long, RunRecord>& records) {
   std::error_code ec;
   const bool exists = fs::symlink_status(final_dir, ec).type() != fs::file_type::not_found;
-  std::unique_ptr<sim::StagedOutputDir> out;
+  std::unique_ptr<outputs::StagedOutputDir> out;
   try {
-    sim::refuseInputAsOutput(final_dir, {fs::path(o.campaign), fs::path(c.base_path)}, "--out");
+    outputs::refuseInputAsOutput(final_dir, {fs::path(o.campaign), fs::path(c.base_path)}, "--out");
     if (o.resume) {
       checkResumable(c, o, final_dir, sel.name);
-      out = std::make_unique<sim::StagedOutputDir>(final_dir, true, sim::Replace::kAnyDirectory);
+      out = std::make_unique<outputs::StagedOutputDir>(final_dir, true, outputs::Replace::kAnyDirectory);
       for (const long k : sel.runs) {
         if (auto r = readRunRecord(c, final_dir, k)) {
-          sim::linkOrCopyFiles(runDir(final_dir, k), runDir(out->staging(), k));
+          outputs::linkOrCopyFiles(runDir(final_dir, k), runDir(out->staging(), k));
           records[k] = *r;
         }
       }
     } else {
       if (exists && o.force && !isCampaignDir(final_dir))
-        throw sim::OutputDirError("output path " + final_dir.string() +
+        throw outputs::OutputDirError("output path " + final_dir.string() +
                                   " is not a campaign directory: --force replaces only one a ccsim sweep wrote");
-      out = std::make_unique<sim::StagedOutputDir>(final_dir, o.force, sim::Replace::kAnyDirectory);
+      out = std::make_unique<outputs::StagedOutputDir>(final_dir, o.force, outputs::Replace::kAnyDirectory);
     }
-  } catch (const sim::OutputDirError&) {
+  } catch (const outputs::OutputDirError&) {
     throw;
   } catch (const std::exception& e) {  // an unreadable campaign directory to resume, or one that cannot be made
-    throw sim::OutputDirError(e.what());
+    throw outputs::OutputDirError(e.what());
   }
   return out;
 }
@@ -197,7 +197,7 @@ RunRecord recordRun(const Campaign& c, const fs::path& rd, const ChildEnd& end, 
   r.wall_s = end.wall_s;
   // The run's output; a run killed before it opened its log.txt has none (a log that is there but unreadable is an
   // error).
-  const std::string log = fs::exists(fs::symlink_status(rd / "log.txt", ec)) ? sim::readTextFile(rd / "log.txt") : "";
+  const std::string log = fs::exists(fs::symlink_status(rd / "log.txt", ec)) ? outputs::readTextFile(rd / "log.txt") : "";
   if (end.exit_code == 0) {
     r.status = "ok";
   } else {
@@ -209,7 +209,7 @@ RunRecord recordRun(const Campaign& c, const fs::path& rd, const ChildEnd& end, 
   }
   fs::remove_all(rd / "sim", ec);
   if (log.empty()) fs::remove(rd / "log.txt", ec);
-  if (fs::is_regular_file(rd / "summary.json", ec)) r.summary = flatten(parseJson(sim::readTextFile(rd / "summary.json")));
+  if (fs::is_regular_file(rd / "summary.json", ec)) r.summary = flatten(parseJson(outputs::readTextFile(rd / "summary.json")));
   judge(c, r);
   writeRunRecord(rd, r);
   return r;
@@ -232,7 +232,7 @@ class SweepPass {
     ProcessPool pool(jobs_);
     try {
       for (;;) {
-        if (const int sig = sim::interruptSignal(); sig != 0 && stop_signal_ == 0) {
+        if (const int sig = outputs::interruptSignal(); sig != 0 && stop_signal_ == 0) {
           stop_signal_ = sig;
           pool.signalAll(SIGTERM);  // each run removes its own staging directory and exits
         }
@@ -317,7 +317,7 @@ class SweepPass {
 // Stopped by a signal: consistent and resumable (the recorded runs, the campaign, state.json saying it is not
 // complete); the message says how to go on.
 SweepInterrupted interrupted(const Campaign& c, const SweepOptions& o, const fs::path& final_dir, const Selection& sel,
-                             std::size_t recorded, int signal, sim::StagedOutputDir& out) {
+                             std::size_t recorded, int signal, outputs::StagedOutputDir& out) {
   writeFileAtomic(out.staging() / "state.json", stateJson(c, sel.name, false));
   out.commit();
   const std::string which = o.shards > 1 ? " --shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards)
@@ -342,13 +342,13 @@ SweepReport sweep(const SweepOptions& o) {
   }
   const fs::path final_dir = outDir(c, o);
   std::map<long, RunRecord> records;
-  const std::unique_ptr<sim::StagedOutputDir> out = openCampaignDir(c, o, final_dir, sel, records);
+  const std::unique_ptr<outputs::StagedOutputDir> out = openCampaignDir(c, o, final_dir, sel, records);
   const fs::path dir = out->staging();
   writeFileAtomic(dir / "campaign.yaml", c.composed);
   writeFileAtomic(dir / "base.yaml", c.base_effective_yaml);
   writeFileAtomic(dir / "state.json", stateJson(c, sel.name, false));
 
-  sim::installInterruptHandlers();
+  outputs::installInterruptHandlers();
   SweepPass pass(c, o, dir, sel, inputs, records);
   const int stop_signal = pass.run();
   const double wall = pass.wall_s();

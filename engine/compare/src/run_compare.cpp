@@ -98,8 +98,8 @@ FileResult scenarioNote(const fs::path& ref, const fs::path& actual) {
   r.kind = "scenario";
   std::string a, b;
   try {
-    a = sim::readTextFile(ref);
-    b = sim::readTextFile(actual);
+    a = outputs::readTextFile(ref);
+    b = outputs::readTextFile(actual);
   } catch (const std::exception& e) {
     r.verdict = Verdict::Error;
     r.message = e.what();

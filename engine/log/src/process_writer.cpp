@@ -79,7 +79,7 @@ class ProcessLogWriter final : public LogWriter {
   void close() override {
     buffer_ += wire::kClose;
     send();
-    if (broken_ && sim::interruptSignal() != 0) return;  // abandoned: the run's next check throws Interrupted
+    if (broken_ && outputs::interruptSignal() != 0) return;  // abandoned: the run's next check throws Interrupted
     ::shutdown(sock_, SHUT_WR);
     const std::string message = statusMessage();
     const int status = reap();
@@ -114,7 +114,7 @@ class ProcessLogWriter final : public LogWriter {
       }
       if (errno == EINTR) continue;
       if (errno == EAGAIN || errno == EWOULDBLOCK) {
-        if (sim::interruptSignal() != 0) {
+        if (outputs::interruptSignal() != 0) {
           broken_ = true;
           break;
         }

@@ -17,7 +17,7 @@
 #include <string>
 #include <system_error>
 
-namespace ccsim::sim {
+namespace ccsim::outputs {
 namespace fs = std::filesystem;
 namespace {
 
@@ -346,4 +346,4 @@ void writeTextFile(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::outputs

@@ -106,14 +106,14 @@ MontageResult montageRuns(const MontageOptions& opt) {
   }
 
   const fs::path out_dir = opt.out_dir.empty() ? fs::path("out") / "montage" : opt.out_dir;
-  checkOutputPath(out_dir, opt.force, Replace::kCcsimOutput);
-  refuseInputAsOutput(out_dir, opt.runs, "--out");
-  throwIfInterrupted(0);
-  StagedOutputDir out(out_dir, opt.force, Replace::kCcsimOutput);
+  outputs::checkOutputPath(out_dir, opt.force, outputs::Replace::kCcsimOutput);
+  outputs::refuseInputAsOutput(out_dir, opt.runs, "--out");
+  outputs::throwIfInterrupted(0);
+  outputs::StagedOutputDir out(out_dir, opt.force, outputs::Replace::kCcsimOutput);
   job.dir = out.staging();
   std::string runs;
   for (const auto& r : opt.runs) runs += "#   " + r.string() + "\n";
-  writeTextFile(out.staging() / "scenario.yaml", "# Effective scenario of a montage (`ccsim montage`): the film's render.* and "
+  outputs::writeTextFile(out.staging() / "scenario.yaml", "# Effective scenario of a montage (`ccsim montage`): the film's render.* and "
                                              "outputs.* are these, the first run's with --set, of the runs\n" +
                                                  runs + scenario::emitYaml(scenarios.front().effective));
   drawMontage(job);
@@ -126,8 +126,8 @@ MontageResult montageRuns(const MontageOptions& opt) {
   summary.set("render.frames", n);
   summary.set("render.video", job.film.outputs.video);
   summary.set("timing.wall_s", wall_s);
-  writeTextFile(out.staging() / "summary.json", summary.dump());
-  throwIfInterrupted(t_end);
+  outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
+  outputs::throwIfInterrupted(t_end);
   out.commit();
   return MontageResult{out.final(), n, wall_s};
 }

@@ -213,7 +213,7 @@ bool drawFilm(const log::RunLog& run, const LogTimeline& timeline, const FilmPla
   bool all_exact = true;
   if (p.as_run) {
     for (const auto& f : run.frames) {
-      throwIfInterrupted(f.state.t_s);
+      outputs::throwIfInterrupted(f.state.t_s);
       feed(static_cast<std::size_t>(f.telemetry_rows));
       frames.frame(f.index, f.state, FrameInfo{run.meta.controller, f.phase, 2});
     }
@@ -224,7 +224,7 @@ bool drawFilm(const log::RunLog& run, const LogTimeline& timeline, const FilmPla
     }
     for (long j = 0; j < p.frames; ++j) {
       const double t = p.t0 + static_cast<double>(j) * p.step_s;
-      throwIfInterrupted(t);
+      outputs::throwIfInterrupted(t);
       const LogTimeline::Frame f = timeline.at(t);
       all_exact = all_exact && f.exact;
       feed(f.rows);
@@ -271,21 +271,21 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   const LogTimeline timeline(run);
 
   const fs::path out_dir = replayOutDir(opt);
-  checkOutputPath(out_dir, opt.force, Replace::kCcsimOutput);
-  refuseInputAsOutput(out_dir, {opt.run_dir}, "--out");
-  std::optional<StagedOutputDir> staged;  // outlives the sink (its render thread may be writing into it)
+  outputs::checkOutputPath(out_dir, opt.force, outputs::Replace::kCcsimOutput);
+  outputs::refuseInputAsOutput(out_dir, {opt.run_dir}, "--out");
+  std::optional<outputs::StagedOutputDir> staged;  // outlives the sink (its render thread may be writing into it)
   FrameSink frames(s, run.meta.telemetry_columns, scenario::dataDir(), true);
-  StagedOutputDir& out = staged.emplace(out_dir, opt.force, Replace::kCcsimOutput);
+  outputs::StagedOutputDir& out = staged.emplace(out_dir, opt.force, outputs::Replace::kCcsimOutput);
   frames.open(out.staging());
-  writeTextFile(out.staging() / "scenario.yaml",
+  outputs::writeTextFile(out.staging() / "scenario.yaml",
                 "# Effective scenario of a re-render (`ccsim render`) of " + log_path.string() +
                     " (run scenario sha256 " + run.meta.scenario_sha256 + ").\n" + scenario::emitYaml(loaded.effective));
   const bool all_exact = drawFilm(run, timeline, plan, frames);
   frames.finish();
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  writeTextFile(out.staging() / "summary.json", replaySummary(run, s, log_path, plan, opt, all_exact, wall_s));
-  throwIfInterrupted(plan.t1);
+  outputs::writeTextFile(out.staging() / "summary.json", replaySummary(run, s, log_path, plan, opt, all_exact, wall_s));
+  outputs::throwIfInterrupted(plan.t1);
   out.commit();
   return ReplayResult{out.final(), plan.frames, wall_s, plan.as_run || all_exact};
 }

@@ -61,8 +61,8 @@ void checkRunnable(const scenario::LoadedScenario& loaded, const RunOptions& opt
                                                             std::to_string(1.0 / s.render.fps) +
                                                             " s (or run it with --no-render)")});
   }
-  checkOutputPath(opt.out_dir, opt.force, Replace::kCcsimOutput);  // what --out names, before anything is simulated (docs/outputs.md)
-  if (!s.source_path.empty()) refuseInputAsOutput(opt.out_dir, {s.source_path}, "--out");  // a run's own scenario.yaml
+  outputs::checkOutputPath(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);  // what --out names, before anything is simulated (docs/outputs.md)
+  if (!s.source_path.empty()) outputs::refuseInputAsOutput(opt.out_dir, {s.source_path}, "--out");  // a run's own scenario.yaml
 }
 
 // log.h5 (docs/outputs.md): the state at every frame time, rendered or not, and the telemetry.
@@ -107,12 +107,12 @@ class RunLoop {
             task_law_);  // names the columns
     row_.endNaming();
     frames_.emplace(s_, row_.names(), dataDir(), rendering_);
-    StagedOutputDir& out = staged_.emplace(opt.out_dir, opt.force, Replace::kCcsimOutput);
+    outputs::StagedOutputDir& out = staged_.emplace(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
     frames_->open(out.staging());
     effective_yaml_ = scenario::emitYaml(loaded.effective);
     const std::string scenario_text = "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
                                       "# Source: " + s_.source_path + "\n" + effective_yaml_;
-    writeTextFile(out.staging() / "scenario.yaml", scenario_text);
+    outputs::writeTextFile(out.staging() / "scenario.yaml", scenario_text);
     state_log_ = openStateLog(s_, scenario_text, law_, row_.names(), plant_.state(), out.staging());
     csv_.emplace((out.staging() / "telemetry.csv").string(), row_.names());
     progress_.emplace(s_.simulation.duration_s, opt.quiet);
@@ -124,7 +124,7 @@ class RunLoop {
     if (n_frames_ > 0) emitFrame(plant_.state(), 0.0);
     for (long k = 0; k < n_steps_; ++k) {
       // SIGINT, SIGTERM, SIGHUP: the exception unwinds the frame sink (its threads stop) before the staging dir.
-      throwIfInterrupted(plant_.time_s());
+      outputs::throwIfInterrupted(plant_.time_s());
       // The whole state is read at control ticks and around frames only; every plant step checks the contact
       // (below) and its own divergence. Momentum and attitude metrics are sampled at the control rate.
       if (k % control_every_ == 0) controlTick(k % spacecraft_every_ == 0);
@@ -136,7 +136,7 @@ class RunLoop {
   RunResult finish(std::chrono::steady_clock::time_point wall_start) {
     const plant::PlantState& final_state = plant_.state();
     metrics_.observe(final_state, attitudeErrorDeg(final_state));
-    throwIfInterrupted(plant_.time_s());  // not worth finishing the video for
+    outputs::throwIfInterrupted(plant_.time_s());  // not worth finishing the video for
     progress_->finish();
     csv_->close();
     frames_->finish();
@@ -158,9 +158,9 @@ class RunLoop {
                                              .frames = next_frame_});
     saturation_.write(summary, s_);
     if (s_.system.gripper.enabled) writeOutcome(summary, *controller_);
-    StagedOutputDir& out = *staged_;
-    writeTextFile(out.staging() / "summary.json", summary.dump());
-    throwIfInterrupted(plant_.time_s());  // from here on the run is complete: a later signal does not undo it
+    outputs::StagedOutputDir& out = *staged_;
+    outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
+    outputs::throwIfInterrupted(plant_.time_s());  // from here on the run is complete: a later signal does not undo it
     out.commit();
     return RunResult{out.final(), n_steps_, rendering_ ? next_frame_ : 0L, wall_s};
   }
@@ -238,7 +238,7 @@ class RunLoop {
   ports::SensorReadings readings_, estimate_;
   ports::ActuatorCommand command_;
   Row row_;
-  std::optional<StagedOutputDir> staged_;
+  std::optional<outputs::StagedOutputDir> staged_;
   std::optional<FrameSink> frames_;
   std::string effective_yaml_;
   std::unique_ptr<log::LogWriter> state_log_;
@@ -267,7 +267,7 @@ class RunLoop {
 RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   checkRunnable(loaded, opt);
-  throwIfInterrupted(0.0);
+  outputs::throwIfInterrupted(0.0);
   RunLoop loop(loaded, opt);
   loop.run();
   return loop.finish(wall_start);

@@ -1,6 +1,6 @@
 #pragma once
 // What stops `ccsim sweep` and `ccsim sweep-merge` short of a result. The engine throws; app/ prints and picks the
-// exit code (app/failure.hpp). Errors of the output directory are sim::OutputDirError, as for every command.
+// exit code (app/failure.hpp). Errors of the output directory are outputs::OutputDirError, as for every command.
 #include <stdexcept>
 #include <string>
 #include <utility>

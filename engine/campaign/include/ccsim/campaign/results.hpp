@@ -13,7 +13,7 @@
 
 namespace ccsim::campaign {
 
-using sim::writeFileAtomic;  // the campaign's files are replaced whole, never seen half written
+using outputs::writeFileAtomic;  // the campaign's files are replaced whole, never seen half written
 
 struct RunRecord {
   long index = 0;

@@ -1,7 +1,7 @@
 #pragma once
 // `ccsim sweep` and `ccsim sweep-merge`: run a campaign's runs as child processes of the ccsim executable, record
 // them, aggregate; merge shard directories; emit a Slurm array job (docs/campaigns.md). Progress goes to stderr
-// (unless quiet); a failure throws: CampaignError, SweepInterrupted (errors.hpp), sim::OutputDirError for the output
+// (unless quiet); a failure throws: CampaignError, SweepInterrupted (errors.hpp), outputs::OutputDirError for the output
 // directory, anything else an I/O failure.
 #include <filesystem>
 #include <string>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace ccsim::sim {
+namespace ccsim::outputs {
 
 class OutputDirError : public std::runtime_error {
  public:
@@ -92,4 +92,4 @@ int interruptSignal();
 // Throws Interrupted(signal, t_s) if a signal was caught.
 void throwIfInterrupted(double t_s);
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::outputs

@@ -26,7 +26,7 @@ struct MontageResult {
 };
 
 // Throws log::LogError, ReplayError (a bad layout, keys that change a run, runs that cannot share a clock),
-// scenario::ScenarioError, OutputDirError, render::RenderError, Interrupted; leaves nothing behind on a throw.
+// scenario::ScenarioError, outputs::OutputDirError, render::RenderError, outputs::Interrupted; leaves nothing behind on a throw.
 MontageResult montageRuns(const MontageOptions& options);
 
 }  // namespace ccsim::sim

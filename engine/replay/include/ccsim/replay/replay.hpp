@@ -69,8 +69,8 @@ class LogTimeline {
   std::vector<double> row_t_;
 };
 
-// Throws log::LogError (unreadable log), ReplayError, scenario::ScenarioError (a bad --set value), OutputDirError,
-// render::RenderError, Interrupted; on any throw no output directory is left behind.
+// Throws log::LogError (unreadable log), ReplayError, scenario::ScenarioError (a bad --set value), outputs::OutputDirError,
+// render::RenderError, outputs::Interrupted; on any throw no output directory is left behind.
 ReplayResult replayRun(const ReplayOptions& options);
 
 }  // namespace ccsim::sim

@@ -26,7 +26,7 @@ struct RunResult {
   double wall_s = 0;
 };
 
-// Throws OutputDirError (exists, unwritable), plant::DivergenceError, render::RenderError,
+// Throws outputs::OutputDirError (exists, unwritable), plant::DivergenceError, render::RenderError,
 // render::OutputError or std::runtime_error; on any throw no output directory is left behind.
 RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& options);
 
