@@ -77,7 +77,7 @@ int usage(const std::string& message, const char* help = kRenderHelp) {
 int renderFailure(const std::exception_ptr& error, bool quiet) {
   try {
     std::rethrow_exception(error);
-  } catch (const ccsim::sim::ReplayError& e) {
+  } catch (const ccsim::replay::ReplayError& e) {
     std::fprintf(stderr, "ccsim: render: %s\n", e.what());
     return kUsage;
   } catch (const ccsim::log::LogError& e) {
@@ -153,7 +153,7 @@ int parseCommandLine(int argc, char** argv, const SharedOptions& shared, const c
 }
 
 // --label NAME (one label, commas and all) or --labels NAME,NAME,... of `montage`.
-int montageLabels(ccsim::sim::MontageOptions& opt, const std::string& arg, const char* v) {
+int montageLabels(ccsim::replay::MontageOptions& opt, const std::string& arg, const char* v) {
   if (v == nullptr) return usage(arg + " needs " + (arg == "--label" ? "NAME" : "NAME,NAME,..."), kMontageHelp);
   std::vector<std::string> names;
   if (arg == "--label") {
@@ -180,7 +180,7 @@ int montageLabels(ccsim::sim::MontageOptions& opt, const std::string& arg, const
 }  // namespace
 
 int cmdRender(int argc, char** argv) {
-  ccsim::sim::ReplayOptions opt;
+  ccsim::replay::ReplayOptions opt;
   std::string run_dir;
   const int rc = parseCommandLine(
       argc, argv, {opt.overrides, opt.out_dir, opt.force, opt.quiet}, kRenderHelp,
@@ -203,7 +203,7 @@ int cmdRender(int argc, char** argv) {
   opt.run_dir = run_dir;
   try {
     ccsim::outputs::installInterruptHandlers();
-    const auto r = ccsim::sim::replayRun(opt);
+    const auto r = ccsim::replay::replayRun(opt);
     if (!opt.quiet)
       std::fprintf(stderr, "ccsim: wrote %s (%ld frames%s, %.1f s)\n", r.out_dir.c_str(), r.frames,
                    r.exact ? "" : ", some interpolated", r.wall_s);
@@ -214,7 +214,7 @@ int cmdRender(int argc, char** argv) {
 }
 
 int cmdMontage(int argc, char** argv) {
-  ccsim::sim::MontageOptions opt;
+  ccsim::replay::MontageOptions opt;
   const int rc = parseCommandLine(
       argc, argv, {opt.overrides, opt.out_dir, opt.force, opt.quiet}, kMontageHelp,
       [&](const std::string& arg, bool option, auto&& value) -> int {
@@ -235,7 +235,7 @@ int cmdMontage(int argc, char** argv) {
   if (opt.runs.size() < 2) return usage("a montage needs two runs at least", kMontageHelp);
   try {
     ccsim::outputs::installInterruptHandlers();
-    const auto r = ccsim::sim::montageRuns(opt);
+    const auto r = ccsim::replay::montageRuns(opt);
     if (!opt.quiet)
       std::fprintf(stderr, "ccsim: wrote %s (%zu runs, %ld frames, %.1f s)\n", r.out_dir.c_str(), opt.runs.size(),
                    r.frames, r.wall_s);

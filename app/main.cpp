@@ -195,7 +195,7 @@ int cmdInspect(int argc, char** argv) {
   if (a.state.empty()) return usage("missing --state STATE.json", kInspectHelp);
   try {
     const auto loaded = ccsim::scenario::loadScenario(a.scenario, a.overrides);
-    std::fputs(ccsim::sim::inspectState(loaded.scenario, a.state).c_str(), stdout);
+    std::fputs(ccsim::inspect::inspectState(loaded.scenario, a.state).c_str(), stdout);
   } catch (...) {
     return failure(std::current_exception(), a.quiet);
   }

@@ -103,7 +103,7 @@ inline Result runInspect(std::string_view bytes, const std::string& source_dir) 
       scenario::loadScenario(source_dir + "/scenarios/tests/table1_spatial.yaml").scenario;
   const bool use_spatial = !bytes.empty() && (static_cast<unsigned char>(bytes[0]) & 1u) == 0;
   const std::string path = writeInput(workDir(source_dir) / "state.json", bytes);
-  return classify([&] { (void)sim::inspectState(use_spatial ? spatial : planar, path); });
+  return classify([&] { (void)inspect::inspectState(use_spatial ? spatial : planar, path); });
 }
 
 }  // namespace ccsim::fuzz

@@ -11,7 +11,7 @@
 #include "ccsim/scenario/files.hpp"
 #include "ccsim/scenario/tree.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::inspect {
 namespace {
 
 using scenario::diagnostic;
@@ -270,4 +270,4 @@ std::string inspectState(const scenario::Scenario& s, const std::string& state_p
   return o.str();
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::inspect

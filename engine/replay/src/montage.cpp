@@ -14,7 +14,11 @@
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/replay/replay.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::replay {
+using sim::JsonObject;
+using sim::MontageJob;
+using sim::MontageTile;
+using sim::drawMontage;
 namespace fs = std::filesystem;
 namespace {
 
@@ -132,4 +136,4 @@ MontageResult montageRuns(const MontageOptions& opt) {
   return MontageResult{out.final(), n, wall_s};
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::replay

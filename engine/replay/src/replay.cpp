@@ -16,7 +16,10 @@
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/scene/scene_builder.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::replay {
+using sim::FrameInfo;
+using sim::FrameSink;
+using sim::JsonObject;
 namespace fs = std::filesystem;
 namespace {
 
@@ -290,4 +293,4 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   return ReplayResult{out.final(), plan.frames, wall_s, plan.as_run || all_exact};
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::replay

@@ -7,7 +7,7 @@
 
 #include "ccsim/scenario/compose.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::replay {
 
 struct MontageOptions {
   std::vector<std::filesystem::path> runs;     // 2 to 4 run directories
@@ -29,4 +29,4 @@ struct MontageResult {
 // scenario::ScenarioError, outputs::OutputDirError, render::RenderError, outputs::Interrupted; leaves nothing behind on a throw.
 MontageResult montageRuns(const MontageOptions& options);
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::replay

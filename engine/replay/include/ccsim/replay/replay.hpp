@@ -13,7 +13,7 @@
 #include "ccsim/scenario/compose.hpp"
 #include "ccsim/scenario/scenario.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::replay {
 
 // A request that cannot be filmed from the log: a key that would change the physics, a window outside the run.
 class ReplayError : public std::invalid_argument {
@@ -73,4 +73,4 @@ class LogTimeline {
 // render::RenderError, outputs::Interrupted; on any throw no output directory is left behind.
 ReplayResult replayRun(const ReplayOptions& options);
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::replay
