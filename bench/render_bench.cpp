@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   const auto loaded = ccsim::scenario::loadScenario((src / scenario_file).string(), overrides);
   const auto& sc = loaded.scenario;
   ccsim::plant::Plant plant(ccsim::plant::describe(sc));
-  ccsim::sim::TelemetryStore store({"t_s", "contact_force_N", "contact_force_desired_N", "attitude_error_deg",
+  ccsim::figures::TelemetryStore store({"t_s", "contact_force_N", "contact_force_desired_N", "attitude_error_deg",
                                     "tau1_Nm", "tau2_Nm", "tau3_Nm"});
   for (int i = 0; i < 1200; ++i) {
     const double t = i * 0.01;
@@ -130,15 +130,15 @@ int main(int argc, char** argv) {
     st.t_s = t;
     st.base.angle_rad += 0.002 * k;  // every frame differs, like a run
     st.base.position_m[0] += 0.001 * k;
-    auto scene = ccsim::sim::buildScene(sc, st, {"ccsim bench", "t = " + std::to_string(t), "controller: joint_pd",
+    auto scene = ccsim::scene::buildScene(sc, st, {"ccsim bench", "t = " + std::to_string(t), "controller: joint_pd",
                                                  "phase: contact"});
     const std::array<std::array<double, 4>, 3> rects{{{0.66, 0.03, 0.32, 0.3}, {0.66, 0.35, 0.32, 0.28},
                                                       {0.66, 0.65, 0.32, 0.32}}};
     const char* kinds[] = {"force", "attitude_error", "joint_torques"};
     for (int p = 0; p < 3; ++p) {
-      ccsim::sim::PanelOptions o;
+      ccsim::figures::PanelOptions o;
       o.t_end_s = t;
-      auto panel = ccsim::sim::makePanel(kinds[p], store, o);
+      auto panel = ccsim::figures::makePanel(kinds[p], store, o);
       panel.x_px = static_cast<float>(rects[p][0] * 1280);
       panel.y_px = static_cast<float>(rects[p][1] * 720);
       panel.width_px = static_cast<float>(rects[p][2] * 1280);

@@ -18,6 +18,8 @@
 #include "test_support.hpp"
 
 namespace ccsim::sim {
+using figures::plotsPdf;
+using figures::plotsSvg;
 namespace {
 
 render::PlotSeries series(const std::string& label, std::array<float, 4> rgba, float width, bool dashed, int n,

@@ -10,6 +10,16 @@
 #include "ccsim/figures/plots.hpp"
 
 namespace ccsim::sim {
+using figures::Fig8Times;
+using figures::FigureOptions;
+using figures::PanelOptions;
+using figures::TelemetryStore;
+using figures::fig8Times;
+using figures::figureKinds;
+using figures::makePanel;
+using figures::paperFigures;
+using figures::plotColumns;
+using figures::plotsSvg;
 namespace {
 
 TelemetryStore store(const std::vector<std::string>& cols, int rows,

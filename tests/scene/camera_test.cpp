@@ -7,6 +7,8 @@
 #include "ccsim/scene/camera.hpp"
 
 namespace ccsim::sim {
+using scene::cameraAt;
+using scene::cameraFromKeyframes;
 namespace {
 
 scenario::CameraKeyframe key(double t, double x, double fov) { return {t, {x, 0, 5}, {x, 0, 0}, fov}; }

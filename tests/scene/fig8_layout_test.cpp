@@ -5,6 +5,9 @@
 #include "ccsim/scene/fig8_layout.hpp"
 
 namespace ccsim::sim {
+using scene::Fig8Layout;
+using scene::fig8Label;
+using scene::fig8Layout;
 namespace {
 
 scenario::Scenario smoke(const std::vector<std::string>& sets = {}) {

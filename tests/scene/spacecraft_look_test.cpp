@@ -22,6 +22,13 @@
 #include "test_support.hpp"
 
 namespace ccsim::sim {
+using scene::GeneratedMesh;
+using scene::buildScene;
+using scene::kArmHeight_m;
+using scene::kBodyHeight_m;
+using scene::kChaserBusMesh;
+using scene::kGrappleFixtureMesh;
+using scene::kTargetBusMesh;
 namespace {
 
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 
 #include "ccsim/figures/vector_figure.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::figures {
 namespace {
 
 // Helvetica's advance widths (1/1000 em) for WinAnsiEncoding codes 32..255, from the standard AFM (Adobe's
@@ -265,4 +265,4 @@ std::string plotsPdf(const std::vector<render::PlotPanel>& panels, int width_px,
   return pdf;
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::figures

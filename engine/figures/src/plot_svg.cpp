@@ -5,7 +5,7 @@
 
 #include "ccsim/figures/vector_figure.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::figures {
 namespace {
 
 std::string esc(const std::string& s) {
@@ -113,4 +113,4 @@ std::string plotsSvg(const std::vector<render::PlotPanel>& panels, int width_px,
   return o.str();
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::figures

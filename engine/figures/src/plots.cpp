@@ -5,7 +5,7 @@
 #include <regex>
 #include <stdexcept>
 
-namespace ccsim::sim {
+namespace ccsim::figures {
 namespace {
 
 // Colour-blind friendly palette (Okabe-Ito-like), bright enough on dark and on white.
@@ -278,4 +278,4 @@ Fig8Times fig8Times(const TelemetryStore& store, double duration_s) {
   return r;
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::figures

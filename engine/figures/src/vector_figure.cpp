@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace ccsim::sim::vector {
+namespace ccsim::figures::vector {
 namespace {
 
 constexpr Rgb kTitleInk{25, 27, 32}, kLabelInk{85, 88, 96}, kBlack{0, 0, 0};
@@ -140,4 +140,4 @@ Figure layoutFigure(const std::vector<render::PlotPanel>& panels, int width_px, 
   return f;
 }
 
-}  // namespace ccsim::sim::vector
+}  // namespace ccsim::figures::vector

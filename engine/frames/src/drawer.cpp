@@ -14,7 +14,22 @@
 #include "ccsim/scene/scene_builder.hpp"
 #include "ccsim/version.hpp"
 
-namespace ccsim::sim::frames {
+namespace ccsim::frames {
+using scene::kChaserBusMesh;
+using scene::kGrappleFixtureMesh;
+using scene::kTargetBusMesh;
+using figures::FigureOptions;
+using scene::GeneratedMesh;
+using sim::FrameInfo;
+using figures::plotsPdf;
+using figures::plotsSvg;
+using figures::Figure;
+using figures::PanelOptions;
+using figures::figureKinds;
+using figures::makePanel;
+using figures::paperFigures;
+using figures::plotColumns;
+using scene::buildScene;
 namespace fs = std::filesystem;
 
 
@@ -219,4 +234,4 @@ void Drawer::writePlots() {
                s, data_dir);
 }
 
-}  // namespace ccsim::sim::frames
+}  // namespace ccsim::frames

@@ -16,7 +16,11 @@
 #include "ccsim/sim/frame_backend.hpp"
 #include "ccsim/figures/plots.hpp"
 
-namespace ccsim::sim::frames {
+namespace ccsim::frames {
+using figures::TelemetryStore;
+using sim::FrameInfo;
+using sim::MontageJob;
+using figures::Figure;
 
 constexpr double kPathZ_m = 0.2;  // the EE path is drawn above every body (top-down views)
 constexpr std::array<float, 4> kPathRgba{1.0f, 0.85f, 0.25f, 0.95f};
@@ -102,4 +106,4 @@ void writeFigures(const std::filesystem::path& plots_dir, const std::vector<Figu
 // `ccsim montage`'s film and figures (montage_draw.cpp).
 void drawMontage(const MontageJob& job);
 
-}  // namespace ccsim::sim::frames
+}  // namespace ccsim::frames

@@ -10,7 +10,12 @@
 #include "ccsim/scene/scene_builder.hpp"
 #include "drawer.hpp"
 
-namespace ccsim::sim::frames {
+namespace ccsim::frames {
+using scene::fig8Layout;
+using figures::Fig8Times;
+using scene::Fig8Layout;
+using scene::buildScene;
+using scene::fig8Label;
 namespace fs = std::filesystem;
 
 // Top-down, framing the chaser's and target's start and the whole EE path (like the paper's photos).
@@ -101,4 +106,4 @@ void Drawer::writeFig8() {
   render::writePng((dir / "fig8.png").string(), fig);
 }
 
-}  // namespace ccsim::sim::frames
+}  // namespace ccsim::frames

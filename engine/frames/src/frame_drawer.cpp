@@ -7,14 +7,12 @@
 
 #include "drawer.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::frames {
 namespace fs = std::filesystem;
 namespace {
 
-using frames::Drawer;
-using frames::FrameJob;
-using frames::snapshotName;
-using frames::kPathZ_m;
+using sim::FrameBackend;
+using sim::FrameInfo;
 
 class DrawerBackend final : public FrameBackend {
  public:
@@ -76,11 +74,11 @@ void DrawerBackend::finish() {
 }
 
 }  // namespace
-}  // namespace ccsim::sim
+}  // namespace ccsim::frames
 
 // The module's one entry point (FrameSink looks it up by this name): starts the renderer, which throws
 // render::RenderError before any output exists.
 extern "C" __attribute__((visibility("default"))) ccsim::sim::FrameBackend* ccsim_make_frame_backend(
     const ccsim::scenario::Scenario& s, std::vector<std::string> columns, const std::filesystem::path& data_dir) {
-  return new ccsim::sim::DrawerBackend(s, std::move(columns), data_dir);
+  return new ccsim::frames::DrawerBackend(s, std::move(columns), data_dir);
 }

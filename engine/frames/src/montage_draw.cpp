@@ -7,7 +7,12 @@
 #include "ccsim/render/image_io.hpp"
 #include "drawer.hpp"
 
-namespace ccsim::sim::frames {
+namespace ccsim::frames {
+using figures::PanelOptions;
+using sim::FrameInfo;
+using sim::MontageJob;
+using sim::MontageTile;
+using figures::Figure;
 namespace fs = std::filesystem;
 namespace {
 
@@ -206,8 +211,8 @@ void drawMontage(const MontageJob& job) {
 }
 
 
-}  // namespace ccsim::sim::frames
+}  // namespace ccsim::frames
 
 extern "C" __attribute__((visibility("default"))) void ccsim_draw_montage(const ccsim::sim::MontageJob& job) {
-  ccsim::sim::frames::drawMontage(job);
+  ccsim::frames::drawMontage(job);
 }

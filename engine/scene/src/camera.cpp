@@ -5,7 +5,7 @@
 
 #include "ccsim/scene/scene_builder.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::scene {
 
 render::Camera cameraFromKeyframes(const std::vector<scenario::CameraKeyframe>& keys, double t_s) {
   render::Camera cam;
@@ -55,4 +55,4 @@ render::Camera cameraAt(const scenario::Scenario& s, const plant::PlantState& st
   return cameraFor(s);
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::scene

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-namespace ccsim::sim {
+namespace ccsim::scene {
 
 Fig8Layout fig8Layout(const scenario::Scenario& s, std::size_t panels) {
   const auto& f = s.outputs.fig8;
@@ -44,4 +44,4 @@ std::string fig8Label(const scenario::Scenario& s, std::size_t i, bool never_tou
   return i < kDefaults.size() ? kDefaults[i] : "";
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::scene

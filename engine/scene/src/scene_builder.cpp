@@ -6,7 +6,7 @@
 
 #include "ccsim/scene/camera.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::scene {
 namespace {
 
 std::array<double, 4> quatZ(double angle_rad) {
@@ -240,4 +240,4 @@ render::SceneSnapshot buildScene(const scenario::Scenario& s, const plant::Plant
   return scene;
 }
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::scene

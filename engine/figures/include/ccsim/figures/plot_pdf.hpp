@@ -8,7 +8,7 @@
 
 #include "ccsim/render/plot.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::figures {
 
 // A standalone PDF document of `panels` on a white page of width x height pt, `title` at the top left (also the
 // document's /Title). Text is UTF-8; characters outside WinAnsiEncoding (Latin-1, the euro sign, dashes, curly
@@ -16,4 +16,4 @@ namespace ccsim::sim {
 std::string plotsPdf(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
                      const std::string& title);
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::figures

@@ -7,10 +7,10 @@
 
 #include "ccsim/render/plot.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::figures {
 
 // A standalone SVG document of `panels` on a white page of width x height px, `title` at the top left.
 std::string plotsSvg(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
                      const std::string& title);
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::figures

@@ -9,7 +9,7 @@
 
 #include "ccsim/render/plot.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::figures {
 
 // The telemetry rows, kept column by column (float) for plotting. `keep` (empty: every column) names the columns
 // held; the others of a row are dropped on add(), so what a long run holds is only what its plots draw (for
@@ -81,4 +81,4 @@ struct Fig8Times {
 };
 Fig8Times fig8Times(const TelemetryStore& store, double duration_s);
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::figures

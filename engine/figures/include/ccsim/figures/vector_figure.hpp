@@ -10,7 +10,7 @@
 
 #include "ccsim/render/plot.hpp"
 
-namespace ccsim::sim::vector {
+namespace ccsim::figures::vector {
 
 using Rgb = std::array<int, 3>;  // 0..255 each
 
@@ -76,4 +76,4 @@ struct Figure {
 Figure layoutFigure(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
                     const std::string& title);
 
-}  // namespace ccsim::sim::vector
+}  // namespace ccsim::figures::vector

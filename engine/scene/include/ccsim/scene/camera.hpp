@@ -4,7 +4,7 @@
 #include "ccsim/render/scene.hpp"
 #include "ccsim/scenario/scenario.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::scene {
 
 // Camera keyframes: eye, target and field of view eased (smoothstep) between neighbouring keyframes,
 // held before the first and after the last. Precondition: keys non-empty, t_s increasing.
@@ -14,4 +14,4 @@ render::Camera cameraFromKeyframes(const std::vector<scenario::CameraKeyframe>& 
 // Keyframes, when the scenario has any, override the preset.
 render::Camera cameraAt(const scenario::Scenario& s, const plant::PlantState& st);
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::scene

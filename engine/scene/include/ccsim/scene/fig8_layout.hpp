@@ -6,7 +6,7 @@
 
 #include "ccsim/scenario/scenario.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::scene {
 
 struct Fig8Layout {
   int panel_w = 0, panel_h = 0;  // every panel's size (px)
@@ -28,4 +28,4 @@ Fig8Layout fig8Layout(const scenario::Scenario& s, std::size_t panels);
 // ((c) no contact when `never_touched`), (d) captured, then (e), (f).
 std::string fig8Label(const scenario::Scenario& s, std::size_t i, bool never_touched);
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::scene

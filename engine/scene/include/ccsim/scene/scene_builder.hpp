@@ -8,7 +8,7 @@
 #include "ccsim/render/scene.hpp"
 #include "ccsim/scenario/scenario.hpp"
 
-namespace ccsim::sim {
+namespace ccsim::scene {
 
 // The camera of the scenario's preset, framing the chaser and the target (top_down, oblique, custom;
 // follow_ee and keyframes need the state: see camera.hpp's cameraAt, which buildScene uses).
@@ -37,4 +37,4 @@ inline constexpr GeneratedMesh kGrappleFixtureMesh{"grapple_fixture.obj", {-0.03
 inline constexpr double kBodyHeight_m = 0.12;                // the bodies' drawn height above the table
 inline constexpr double kArmHeight_m = kBodyHeight_m + 0.045;  // the arm's (and the EE's) drawn height
 
-}  // namespace ccsim::sim
+}  // namespace ccsim::scene
