@@ -7,10 +7,11 @@
 
 namespace ccsim::render {
 
-std::vector<double> niceTicks(double lo, double hi, int target, double* step_out) {
+namespace {
+
+std::vector<double> ticksFor(double lo, double hi, int target, double* step_out) {
   std::vector<double> ticks;
   if (step_out != nullptr) *step_out = 0;
-  if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo) || target < 1) return ticks;
   const double raw = (hi - lo) / target;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double f = raw / mag;
@@ -21,6 +22,19 @@ std::vector<double> niceTicks(double lo, double hi, int target, double* step_out
     ticks.push_back(std::fabs(v) < step * 1e-9 ? 0.0 : v);
     if (ticks.size() >= 100) break;
   }
+  return ticks;
+}
+
+}  // namespace
+
+std::vector<double> niceTicks(double lo, double hi, int target, double* step_out) {
+  if (step_out != nullptr) *step_out = 0;
+  if (!(std::isfinite(lo) && std::isfinite(hi)) || !(hi > lo) || target < 1) return {};
+  // An axis reads only with two labelled ticks: a step that leaves one in the range (a ±0.43 curve at step 0.5 shows
+  // a lone "0") is refined until two fit. A target of 3 always gives two: the 1-2-5 step is at most 1.43 R / target
+  // for a range R, and a range of two steps holds two of its multiples.
+  std::vector<double> ticks = ticksFor(lo, hi, target, step_out);
+  for (int t = target + 1; ticks.size() < 2 && t <= target + 10; ++t) ticks = ticksFor(lo, hi, t, step_out);
   return ticks;
 }
 

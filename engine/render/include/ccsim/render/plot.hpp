@@ -35,8 +35,9 @@ struct PlotPanel {
   float font_scale = 1.0f;               // relative to the renderer's font size
 };
 
-// Nice tick positions (1, 2, 5 × 10^k) covering [lo, hi] with about `target` ticks (at most 100), and their step
-// into *step (0 when there are none). GL-free (ticks.cpp).
+// Nice tick positions (1, 2, 5 × 10^k) covering [lo, hi] with about `target` ticks (at most 100), never fewer than two
+// for a range lo < hi (the step is refined until two fit), and their step into *step (0 when there are none).
+// GL-free (ticks.cpp).
 std::vector<double> niceTicks(double lo, double hi, int target, double* step = nullptr);
 // Tick label text with the precision the step needs ("0.05", "1.5", "200").
 std::string tickLabel(double value, double step);
