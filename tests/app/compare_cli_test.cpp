@@ -364,6 +364,30 @@ TEST(Imgdiff, OnePixelIsWithinTheGoldenMetricAndABlockFailsWithDiffImages) {
   EXPECT_EQ(runCcsim("imgdiff " + q(pa) + " " + q(junk)).exit_code, 3);
 }
 
+// A diff image that cannot be written (a full disk: here a 512-byte file size limit, SIGXFSZ ignored so the write
+// fails with EFBIG) is an output error, exit 4, and leaves no diff directory behind, empty or half filled.
+TEST(Imgdiff, AFailedDiffWriteLeavesNoDiffDirectory) {
+  TempDir dir;
+  ccsim::render::Image a;
+  a.width = 200;
+  a.height = 100;
+  a.rgba.assign(200u * 100u * 4u, 255);
+  for (std::size_t i = 0; i < a.rgba.size(); ++i)
+    if (i % 4 != 3) a.rgba[i] = static_cast<std::uint8_t>((i * 7919) % 251);  // noise: no PNG of it fits 512 bytes
+  ccsim::render::Image b = a;
+  for (std::size_t i = 0; i < b.rgba.size() / 2; i += 4) b.rgba[i] ^= 0xff;
+  const fs::path pa = dir.path() / "expected.png", pb = dir.path() / "actual.png";
+  ccsim::render::writePng(pa.string(), a);
+  ccsim::render::writePng(pb.string(), b);
+  const fs::path diffs = dir.path() / "diffs" / "nested";
+  const auto r = runCcsim("imgdiff " + q(pa) + " " + q(pb) + " --diff-dir " + q(diffs), "trap '' XFSZ; ulimit -f 1;");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "diffs")) << r.err;
+  // Without the limit the same command writes the three images.
+  EXPECT_EQ(runCcsim("imgdiff " + q(pa) + " " + q(pb) + " --diff-dir " + q(diffs)).exit_code, 1);
+  EXPECT_TRUE(fs::exists(diffs / "actual.diff.png"));
+}
+
 // docs/architecture.md: ccsim maps neither libpng nor FFmpeg (nor OSMesa); compare loads them from its module.
 TEST(CompareCli, TheExecutableLinksNoImageOrVideoLibrary) {
   TempDir dir;

@@ -67,17 +67,27 @@ Json toleranceJson(const ImageTolerance& t) {
 // Writes DIR/<stem>.{actual,expected,diff}.png; returns the diff's path. Throws WriteError.
 Json writeDiffs(const DiffOutput& out, const std::string& stem, const Image& actual, const Image& expected) {
   const fs::path base = out.dir / stem;
+  // The directories this call makes (innermost last) and the files it writes: a failed write (a full disk) takes them
+  // away again, so that no empty diff directory or lone half of a diff set is left.
+  std::vector<fs::path> made;
+  for (fs::path d = base.parent_path(); !d.empty() && !fs::exists(fs::symlink_status(d)); d = d.parent_path())
+    made.insert(made.begin(), d);
   std::error_code ec;
   fs::create_directories(base.parent_path(), ec);
   if (ec) throw WriteError("cannot create " + base.parent_path().string() + ": " + ec.message());
   const std::string a = base.string() + ".actual.png", e = base.string() + ".expected.png",
                     d = base.string() + ".diff.png";
+  std::vector<std::string> written;
   try {
     const MediaBackend& media = mediaBackend();
     media.writePng(a, actual);
+    written.push_back(a);
     media.writePng(e, expected);
+    written.push_back(e);
     media.writePng(d, diffImage(actual, expected));
   } catch (const std::exception& x) {
+    for (const auto& f : written) fs::remove(f, ec);
+    for (auto it = made.rbegin(); it != made.rend(); ++it) fs::remove(*it, ec);  // only if empty
     throw WriteError(x.what());
   }
   return Json::object().set("actual", a).set("expected", e).set("diff", d);
