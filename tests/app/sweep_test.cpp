@@ -1,6 +1,7 @@
 // `ccsim sweep` end to end through the real executable, with a few very short runs.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 
@@ -59,6 +60,51 @@ criteria: ["contact.losses == 0"]
     if (rec.find("status")->asString() == "diverged") {
       EXPECT_NE(rec.find("message")->asString().find("simulation diverged at t ="), std::string::npos);
     }
+  }
+}
+
+// run_time_limit_s stops a run that runs past it (SIGTERM: the run removes its own staging directory): a "timeout",
+// a failure with its message, its scenario kept, no sim/ left. A 600 s run of the short base (about 14 s of wall time
+// here: 60 s took 1.4 s) is stopped at 0.5 s; runs of 0.3 s under a 60 s limit pass.
+TEST(Sweep, ARunPastItsTimeLimitIsStoppedAndRecordedAsATimeout) {
+  TempDir dir;
+  const auto slow = writeShortBase(dir, "600");
+  const auto c = dir.write("slow.yaml", "base: " + slow.string() + R"(
+runs: 2
+seed: 3
+run_time_limit_s: 0.5
+criteria: ["contact.losses == 0"]
+)");
+  const auto out = dir.path() / "out";
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = runCcsim("sweep " + q(c) + " --out " + q(out) + " --jobs 2 --quiet");
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LT(wall_s, 10.0);  // stopped, not run to its end
+  const auto j = ccsim::campaign::parseJson(readFile(out / "campaign.json"));
+  EXPECT_EQ(j.find("outcomes")->find("timeout")->asNumber(), 2);
+  EXPECT_EQ(j.find("success")->find("passed")->asNumber(), 0);
+  for (long k = 0; k < 2; ++k) {
+    const fs::path rd = out / "runs" / std::to_string(k);
+    const auto rec = ccsim::campaign::parseJson(readFile(rd / "run.json"));
+    EXPECT_EQ(rec.find("status")->asString(), "timeout");
+    EXPECT_NE(rec.find("message")->asString().find("run_time_limit_s = 0.5 s"), std::string::npos);
+    EXPECT_TRUE(fs::exists(rd / "short.yaml"));
+    EXPECT_FALSE(fs::exists(rd / "sim"));
+  }
+  // A limit the runs keep to changes nothing but the campaign file.
+  const auto fast = writeShortBase(dir, "0.3");
+  const auto c2 = writeCampaign(dir, "fast.yaml", fast.string(), 2, "run_time_limit_s: 60\n");
+  const auto r2 = runCcsim("sweep " + q(c2) + " --out " + q(dir.path() / "out2") + " --quiet");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(ccsim::campaign::parseJson(readFile(dir.path() / "out2" / "campaign.json"))
+                .find("outcomes")->find("ok")->asNumber(), 2);
+  // Bad limits are refused with their line.
+  for (const std::string bad : {"0", "-1", "1e7", "soon"}) {
+    const auto cb = writeCampaign(dir, "bad.yaml", fast.string(), 1, "run_time_limit_s: " + bad + "\n");
+    const auto rb = runCcsim("sweep " + q(cb) + " --check");
+    EXPECT_EQ(rb.exit_code, 3) << bad << rb.err;
+    EXPECT_NE(rb.err.find("run_time_limit_s: expected a wall-clock time"), std::string::npos) << rb.err;
   }
 }
 

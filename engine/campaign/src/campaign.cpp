@@ -30,6 +30,7 @@ using detail::scalarNumber;
 namespace {
 
 const std::vector<std::string> kTopKeys = {"base", "runs", "seed", "dispersions", "criteria", "keep_worst", "plots",
+                                           "run_time_limit_s",
                                            "description"};
 const std::vector<std::string> kDefaultPlots = {"contact.peak_force_N", "contact.duration_s", "attitude.max_error_deg"};
 
@@ -92,6 +93,14 @@ void readCounts(const Node& root, const Origin& file_origin, Campaign& c, detail
   if (const Node* k = root.find("keep_worst")) {
     if (!scalarInteger(*k, 0, 1000, v)) L.fail(k->origin, "keep_worst", "expected an integer from 0 to 1000");
     c.keep_worst = static_cast<int>(v);
+  }
+  if (const Node* t = root.find("run_time_limit_s")) {
+    double limit = 0;
+    if (!scalarNumber(*t, limit) || !(limit > 0) || limit > 1e6)
+      L.fail(t->origin, "run_time_limit_s", "expected a wall-clock time in seconds, > 0 and at most 1e6, got '" +
+                                                t->scalar + "'");
+    else
+      c.run_time_limit_s = limit;
   }
 }
 

@@ -59,6 +59,7 @@ std::optional<ChildEnd> ProcessPool::wait(std::chrono::milliseconds timeout) {
       if (r != running_[i].pid) continue;
       ChildEnd end;
       end.tag = running_[i].tag;
+      end.timed_out = running_[i].timed_out;
       end.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - running_[i].start).count();
       if (WIFEXITED(status)) {
         end.exit_code = WEXITSTATUS(status);
@@ -76,6 +77,19 @@ std::optional<ChildEnd> ProcessPool::wait(std::chrono::milliseconds timeout) {
 
 void ProcessPool::signalAll(int sig) {
   for (const auto& c : running_) ::kill(c.pid, sig);
+}
+
+void ProcessPool::enforceTimeLimit(double limit_s, double grace_s) {
+  const auto now = std::chrono::steady_clock::now();
+  for (auto& c : running_) {
+    if (!c.timed_out && std::chrono::duration<double>(now - c.start).count() > limit_s) {
+      c.timed_out = true;
+      c.terminated = now;
+      ::kill(c.pid, SIGTERM);
+    } else if (c.timed_out && std::chrono::duration<double>(now - c.terminated).count() > grace_s) {
+      ::kill(c.pid, SIGKILL);
+    }
+  }
 }
 
 }  // namespace ccsim::campaign

@@ -198,7 +198,11 @@ RunRecord recordRun(const Campaign& c, const fs::path& rd, const ChildEnd& end, 
   // The run's output; a run killed before it opened its log.txt has none (a log that is there but unreadable is an
   // error).
   const std::string log = fs::exists(fs::symlink_status(rd / "log.txt", ec)) ? outputs::readTextFile(rd / "log.txt") : "";
-  if (end.exit_code == 0) {
+  if (end.timed_out) {  // stopped past run_time_limit_s, whatever it exited with then
+    r.status = "timeout";
+    r.message = "stopped after run_time_limit_s = " + formatNumber(c.run_time_limit_s) + " s of wall-clock time";
+    r.exit_code = end.exit_code == 0 ? 143 : end.exit_code;
+  } else if (end.exit_code == 0) {
     r.status = "ok";
   } else {
     r.message = lastLine(log);
@@ -214,6 +218,9 @@ RunRecord recordRun(const Campaign& c, const fs::path& rd, const ChildEnd& end, 
   writeRunRecord(rd, r);
   return r;
 }
+
+// A run stopped at its time limit gets this long to remove its staging directory before it is killed.
+constexpr double kTimeoutGrace_s = 5.0;
 
 // The pending runs through a pool of `ccsim run` children, each recorded as it ends, with a progress line; a signal
 // stops the pool (each child removes its own staging directory) and is what it returns (0: every run ended).
@@ -239,6 +246,7 @@ class SweepPass {
         if (pool.running() == 0 && (stop_signal_ != 0 || next_ >= pending_.size())) break;
         while (stop_signal_ == 0 && !pool.full() && next_ < pending_.size()) start(pool, pending_[next_++]);
         progress(pool, false);
+        if (c_.run_time_limit_s > 0) pool.enforceTimeLimit(c_.run_time_limit_s, kTimeoutGrace_s);
         const auto end = pool.wait(std::chrono::milliseconds(200));
         if (end) ended(*end);
       }

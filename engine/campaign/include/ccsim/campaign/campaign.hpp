@@ -30,6 +30,7 @@ struct Campaign {
   std::vector<Criterion> criteria;
   std::vector<scenario::Origin> criteria_origins;
   int keep_worst = 3;                  // runs kept whole per criterion (docs/campaigns.md, "Outputs")
+  double run_time_limit_s = 0;         // a run's wall-clock limit (0: none); past it the run is stopped, "timeout"
   std::vector<std::string> plots;      // metrics with a histogram and a CDF
   std::string composed;                // the campaign as composed: defaults filled in, base absolute (YAML)
   std::string base_file_hash;          // SHA-256 (hex) of the base scenario file's bytes

@@ -15,6 +15,7 @@ struct ChildEnd {
   int exit_code = -1;    // the exit status, or 128 + the signal that killed it
   int signal = 0;        // the signal that killed it, or 0
   double wall_s = 0;
+  bool timed_out = false;  // stopped by enforceTimeLimit
 };
 
 class ProcessPool {
@@ -32,12 +33,17 @@ class ProcessPool {
   std::optional<ChildEnd> wait(std::chrono::milliseconds timeout);
   // Sends `sig` to every running child.
   void signalAll(int sig);
+  // A child running longer than limit_s gets SIGTERM (a `ccsim run` removes its staging directory and exits), and
+  // SIGKILL if it still runs grace_s later; its end says timed_out. Call it between waits.
+  void enforceTimeLimit(double limit_s, double grace_s);
 
  private:
   struct Child {
     pid_t pid;
     long tag;
     std::chrono::steady_clock::time_point start;
+    bool timed_out = false;
+    std::chrono::steady_clock::time_point terminated{};  // when SIGTERM went (timed_out)
   };
   int max_;
   std::vector<Child> running_;
