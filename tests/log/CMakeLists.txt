@@ -1,2 +1,15 @@
 # log.h5: the writer and reader through the module, and files crafted with HDF5 itself.
 ccsim_add_test(log_tests SOURCES log_test.cpp LIBS ccsim_log PkgConfig::HDF5)
+
+# The run's side of the writer process against a fake writer (a script that exits 0 without writing): the same
+# process_writer.cpp, CCSIM_LOG_WRITER pointed at the fake.
+add_executable(log_writer_contract_tests writer_contract_test.cpp ${CMAKE_SOURCE_DIR}/engine/log/src/process_writer.cpp
+  ${CMAKE_SOURCE_DIR}/engine/log/src/sha256.cpp)
+ccsim_warnings(log_writer_contract_tests)
+target_include_directories(log_writer_contract_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/log/include
+  ${CMAKE_SOURCE_DIR}/engine/log/src)
+target_link_libraries(log_writer_contract_tests PRIVATE ccsim_plant ccsim_outputs ccsim_test_support Threads::Threads
+  GTest::gtest_main)
+target_compile_definitions(log_writer_contract_tests PRIVATE
+  CCSIM_LOG_WRITER="${CMAKE_CURRENT_SOURCE_DIR}/fake_writers/exit0_without_writing.sh")
+gtest_discover_tests(log_writer_contract_tests PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
