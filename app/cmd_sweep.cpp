@@ -39,12 +39,13 @@ exit codes: 0 the campaign completed (whatever its runs' outcomes: see campaign.
             130 / 143 / 129 interrupted (DIR is left resumable with --resume)
 )";
 
-constexpr const char* kMergeHelp = R"(usage: ccsim sweep-merge --out OUT DIR... [--force] [--quiet]
-       ccsim sweep-merge OUT DIR... [--force] [--quiet]
+constexpr const char* kMergeHelp = R"(usage: ccsim sweep-merge --out OUT DIR... [--campaign FILE] [--force] [--quiet]
+       ccsim sweep-merge OUT DIR... [--campaign FILE] [--force] [--quiet]
 
 Merges the shard directories DIR... (complete `ccsim sweep --shard I/N` outputs of one campaign that together hold
 every run once) into OUT: results.csv and campaign.json as one `ccsim sweep` of the whole campaign writes them
-(but for the timing columns and campaign.json's "execution").
+(but for the timing columns and campaign.json's "execution"). Shards may come from machines that hold the campaign
+under other paths: --campaign names the campaign file on this machine (default: the path the first shard recorded).
 exit codes: 0 merged, 1 I/O failure, 2 bad command line, 3 the shards do not make one campaign, 4 OUT refused
 )";
 
@@ -201,7 +202,7 @@ int cmdSweep(int argc, char** argv) {
 }
 int cmdSweepMerge(int argc, char** argv) {
   std::vector<std::filesystem::path> positional;
-  std::filesystem::path out;
+  std::filesystem::path out, campaign;
   bool force = false, quiet = false, out_given = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -214,6 +215,10 @@ int cmdSweepMerge(int argc, char** argv) {
       if (out_given) return usage("--out given twice", kMergeHelp);
       out = v;
       out_given = true;
+    } else if (arg == "--campaign" || arg.rfind("--campaign=", 0) == 0) {
+      const std::string v = arg == "--campaign" ? (i + 1 < argc ? argv[++i] : "") : arg.substr(11);
+      if (v.empty()) return usage("--campaign needs the campaign file", kMergeHelp);
+      campaign = v;
     } else if (arg == "--force") {
       force = true;
     } else if (arg == "--quiet") {
@@ -233,7 +238,7 @@ int cmdSweepMerge(int argc, char** argv) {
   }
   if (dirs.empty()) return usage("missing the shard directories", kMergeHelp);
   try {
-    const auto r = ccsim::campaign::sweepMerge(out, dirs, force);
+    const auto r = ccsim::campaign::sweepMerge(out, dirs, force, campaign);
     if (!quiet)
       std::fprintf(stderr, "ccsim: merged %zu shards, %zu runs, %ld passed; wrote %s\n", r.shards, r.runs, r.passed,
                    r.dir.c_str());

@@ -287,6 +287,42 @@ void runTwoShards(const fs::path& campaign, const fs::path& s0, const fs::path& 
 }
 }  // namespace
 
+// Shards run on two machines that hold the campaign under other paths (two copies here, each with its base beside
+// it) merge: their campaign.yaml differ only in the base's path. --campaign names the file on the merging machine;
+// without it the first shard's recorded path is used, and where that is gone the message says so.
+TEST(Sweep, ShardsFromMachinesWithOtherPathsMerge) {
+  TempDir dir;
+  const std::string base_text = "extends: " + sourcePath("scenarios/tests/smoke.yaml") +
+                                "\nsimulation: {duration_s: 0.3}\ntrajectory: {duration_s: 0.3}\n";
+  for (const char* m : {"machine_a", "machine_b"}) {
+    dir.write(std::string(m) + "/short.yaml", base_text);
+    writeCampaign(dir, std::string(m) + "/c.yaml", "short.yaml", 4);
+  }
+  const auto ca = dir.path() / "machine_a" / "c.yaml", cb = dir.path() / "machine_b" / "c.yaml";
+  const auto s0 = dir.path() / "s0", s1 = dir.path() / "s1", whole = dir.path() / "whole";
+  ASSERT_EQ(runCcsim("sweep " + q(ca) + " --shard 0/2 --out " + q(s0) + " --quiet").exit_code, 0);
+  ASSERT_EQ(runCcsim("sweep " + q(cb) + " --shard 1/2 --out " + q(s1) + " --quiet").exit_code, 0);
+  ASSERT_NE(readFile(s0 / "campaign.yaml"), readFile(s1 / "campaign.yaml"));  // the base's paths differ
+  ASSERT_EQ(runCcsim("sweep " + q(ca) + " --out " + q(whole) + " --quiet").exit_code, 0);
+  const auto r = runCcsim("sweep-merge --out " + q(dir.path() / "m") + " " + q(s0) + " " + q(s1) + " --campaign " +
+                          q(ca) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(csvWithoutTiming(dir.path() / "m" / "results.csv"), csvWithoutTiming(whole / "results.csv"));
+  EXPECT_EQ(readFile(dir.path() / "m" / "campaign.yaml"), readFile(whole / "campaign.yaml"));  // this machine's paths
+  // The first shard's recorded file gone (machine b's copy): named, with the way out.
+  fs::remove_all(dir.path() / "machine_b");
+  const auto gone = runCcsim("sweep-merge --out " + q(dir.path() / "n") + " " + q(s1) + " " + q(s0) + " --quiet");
+  EXPECT_EQ(gone.exit_code, 3) << gone.err;
+  EXPECT_NE(gone.err.find("--campaign"), std::string::npos) << gone.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "n"));
+  // A shard of another campaign is still refused.
+  const auto other = writeCampaign(dir, "other.yaml", (dir.path() / "machine_a" / "short.yaml").string(), 3);
+  const auto s2 = dir.path() / "s2";
+  ASSERT_EQ(runCcsim("sweep " + q(other) + " --shard 1/2 --out " + q(s2) + " --quiet").exit_code, 0);
+  EXPECT_EQ(runCcsim("sweep-merge --out " + q(dir.path() / "o") + " " + q(s0) + " " + q(s2) + " --campaign " + q(ca) +
+                     " --quiet").exit_code, 3);
+}
+
 // sweep-merge takes --out as every other command does (the positional OUT still works): both give the same merge.
 TEST(Sweep, MergeTakesOutAsAnOption) {
   TempDir dir;

@@ -48,9 +48,18 @@ bool isSlurmDir(const fs::path& dir) {
   return true;
 }
 
+// A composed campaign without its base's path (the one line that depends on where the machine holds the files):
+// shards of one campaign run on machines with other checkouts compare equal.
+std::string withoutBasePath(const std::string& composed) {
+  scenario::Node n = scenario::parseYaml(composed, "campaign.yaml");
+  std::erase_if(n.entries, [](const auto& e) { return e.first == "base"; });
+  return scenario::emitYaml(n);
+}
+
 }  // namespace
 
-SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bool force) {
+SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& shards, bool force,
+                       const fs::path& campaign) {
   const auto t0 = std::chrono::steady_clock::now();
   if (shards.empty())
     throw CampaignError(CampaignError::Kind::Usage, "sweep-merge needs at least one shard directory");
@@ -67,9 +76,9 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
     const std::string text = outputs::readTextFile(s / "campaign.yaml");
     const Json cj = parseJson(outputs::readTextFile(s / "campaign.json"));
     if (composed.empty()) {
-      composed = text;
-      file = cj.find("campaign")->find("file")->asString();
-    } else if (text != composed) {
+      composed = withoutBasePath(text);
+      file = campaign.empty() ? cj.find("campaign")->find("file")->asString() : campaign.string();
+    } else if (withoutBasePath(text) != composed) {
       throw CampaignError(CampaignError::Kind::Invalid, s.string() + " is a shard of another campaign than " + shards.front().string() +
                                                             " (campaign.yaml differs)");
     }
@@ -87,10 +96,12 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
   try {
     c = loadCampaign(file);
   } catch (const scenario::ScenarioError& e) {
-    throw CampaignError(CampaignError::Kind::Invalid, "the shards' campaign file " + file + " is not valid now",
+    throw CampaignError(CampaignError::Kind::Invalid,
+                        "the shards' campaign file " + file + " is not valid now" +
+                            (campaign.empty() ? " (on a machine that holds it elsewhere, name it with --campaign)" : ""),
                         e.messages());
   }
-  if (c.composed != composed)
+  if (withoutBasePath(c.composed) != composed)
     throw CampaignError(CampaignError::Kind::Invalid, "the campaign file " + file + " changed since the shards ran (its composition differs)");
   // Every shard drew its runs from the base scenario (and all it extends) as it is now.
   for (const auto& s : shards) {
@@ -119,7 +130,7 @@ SweepReport sweepMerge(const fs::path& out_path, const std::vector<fs::path>& sh
       outputs::linkOrCopyFiles(runDir(s, k), runDir(out.staging(), k));
       recs.push_back(*r);
     }
-    fs::copy_file(shards.front() / "campaign.yaml", out.staging() / "campaign.yaml");
+    writeFileAtomic(out.staging() / "campaign.yaml", c.composed);  // this machine's paths
     fs::copy_file(shards.front() / "base.yaml", out.staging() / "base.yaml");
     Execution ex;
     Json from = Json::array();

@@ -34,7 +34,10 @@ struct SweepReport {
 SweepReport sweep(const SweepOptions& o);
 
 // Merges shard directories (complete, of the same campaign, together every run once) into `out`.
-SweepReport sweepMerge(const std::filesystem::path& out, const std::vector<std::filesystem::path>& shards, bool force);
+// `campaign`: the campaign file on this machine (empty: the path the first shard recorded). Shards from machines
+// that hold the campaign under other paths merge: they are compared without their base's path.
+SweepReport sweepMerge(const std::filesystem::path& out, const std::vector<std::filesystem::path>& shards, bool force,
+                       const std::filesystem::path& campaign = {});
 
 // Writes a Slurm array job for the campaign into `out`: sweep.sbatch (one array task per shard), merge.sbatch and
 // submit.sh (submits both, the merge with --dependency=afterok on the array), in at most as many shards as the
