@@ -78,10 +78,22 @@ TEST_F(Render, AWindowIsTheSameFramesAsTheWholeRun) {
   const auto r = runCcsim("render " + path("run").string() + " --quiet --from 0.5 --to 1.0 --set outputs.snapshot_every_frames=1 --out " +
                           path("window").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // Frames 5..10 of the run: the window's 0..5. The run wrote frames 5 and 10.
-  EXPECT_TRUE(readFile(path("window") / "snapshots/frame_000000.png") == readFile(path("run") / "snapshots/frame_000005.png"));
-  EXPECT_TRUE(readFile(path("window") / "snapshots/frame_000005.png") == readFile(path("run") / "snapshots/frame_000010.png"));
-  EXPECT_FALSE(fs::exists(path("window") / "snapshots/frame_000006.png"));
+  // Frames 5..10 of the run, named by the run's frame index: the run wrote frames 5 and 10, the window's files of them
+  // are the same bytes; nothing outside the window.
+  EXPECT_TRUE(readFile(path("window") / "snapshots/frame_000005.png") == readFile(path("run") / "snapshots/frame_000005.png"));
+  EXPECT_TRUE(readFile(path("window") / "snapshots/frame_000010.png") == readFile(path("run") / "snapshots/frame_000010.png"));
+  for (int k = 5; k <= 10; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "snapshots/frame_%06d.png", k);
+    EXPECT_TRUE(fs::exists(path("window") / name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(path("window") / "snapshots/frame_000000.png"));
+  EXPECT_FALSE(fs::exists(path("window") / "snapshots/frame_000011.png"));
+  // A window between two run frames (10 fps: 0.55 s) has no run frames: numbered from 0.
+  const auto between = runCcsim("render " + path("run").string() + " --quiet --from 0.55 --to 1.0 --set "
+                                "outputs.snapshot_every_frames=1 --set outputs.video=false --out " + path("between").string());
+  ASSERT_EQ(between.exit_code, 0) << between.err;
+  EXPECT_TRUE(fs::exists(path("between") / "snapshots/frame_000000.png"));
   EXPECT_FALSE(fs::exists(path("window") / "fig8.png"));  // of the whole run only
 }
 

@@ -56,9 +56,10 @@ void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& 
   auto& m = *drawer_;
   const auto& s = m.s;
   render::SceneSnapshot scene = m.scene(st, info);
-  const bool every = s.outputs.snapshot_every_frames > 0 && k % s.outputs.snapshot_every_frames == 0;
-  const bool snapshot = every || m.snapshot_frames.count(k) > 0;
-  m.enqueue(FrameJob{k, std::move(scene), snapshot, snapshot ? snapshotName(s, k, st.t_s, info.time_decimals) : ""});
+  const long index = info.snapshot_index >= 0 ? info.snapshot_index : k;
+  const bool every = s.outputs.snapshot_every_frames > 0 && index % s.outputs.snapshot_every_frames == 0;
+  const bool snapshot = every || m.snapshot_frames.count(index) > 0;
+  m.enqueue(FrameJob{k, std::move(scene), snapshot, snapshot ? snapshotName(s, index, st.t_s, info.time_decimals) : ""});
 }
 
 void DrawerBackend::pass(const plant::PlantState& st) {

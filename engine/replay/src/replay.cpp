@@ -149,6 +149,7 @@ log::RunLog readRunLog(const fs::path& log_path) {
 struct FilmPlan {
   double t0 = 0, t1 = 0, last_t = 0;  // run seconds: the stretch filmed, the run's last frame
   bool as_run = false;                // the run's frames, one for one
+  long run_frame0 = -1;               // a window of the run's frames on its clock: the run's index of its first; -1: none
   double step_s = 0;                  // run seconds a film frame
   long frames = 0;
   int decimals = 2;                   // the caption's time digits
@@ -177,18 +178,23 @@ FilmPlan planFilm(const log::RunLog& run, const scenario::Scenario& s, const Rep
                       " s of the run at --speed " + seconds(opt.speed) + ", " + seconds(fps) +
                       " fps): at most " + std::to_string(kMaxFilmFrames) + "; raise --speed or narrow --from/--to");
   p.frames = static_cast<long>(frames_wanted);
+  // On the run's clock, starting on one of its frames, the film's frame j is the run's frame run_frame0 + j: its
+  // snapshots are selected and named as the run's (a window's files match the whole run's).
+  const double first = p.t0 * fps;
+  if (!p.as_run && same_clock && std::fabs(first - std::round(first)) < 1e-6) p.run_frame0 = std::lround(first);
   p.decimals = std::max(2, static_cast<int>(std::ceil(std::log10(1.0 / p.step_s) - 1e-9)));
   return p;
 }
 
 // A film other than the run's own: Fig. 8 is of the whole run at its own clock (not written); snapshot times are run
-// times, mapped onto the film's frames.
+// times, mapped onto the film's frames unless the film's frames are the run's (a window on its clock).
 void retimeOutputs(scenario::Scenario& s, const FilmPlan& p, const ReplayOptions& opt) {
   if (p.as_run) return;
   if (s.outputs.fig8.enabled && !opt.quiet)
     std::fprintf(stderr, "ccsim: render: fig8.png is of the whole run at its own frame rate: not written with "
                          "--from, --to, --speed or another render.fps\n");
   s.outputs.fig8.enabled = false;
+  if (p.run_frame0 >= 0) return;  // the run's frame indices: its snapshot times as they are
   std::vector<double> mapped;
   for (double t : s.outputs.snapshot_times_s)
     if (t >= p.t0 - kTimeEps_s && t <= p.t1 + kTimeEps_s) mapped.push_back((t - p.t0) / opt.speed);
@@ -231,7 +237,8 @@ bool drawFilm(const log::RunLog& run, const LogTimeline& timeline, const FilmPla
       const LogTimeline::Frame f = timeline.at(t);
       all_exact = all_exact && f.exact;
       feed(f.rows);
-      frames.frame(j, f.state, FrameInfo{run.meta.controller, f.phase, p.decimals});
+      frames.frame(j, f.state,
+                   FrameInfo{run.meta.controller, f.phase, p.decimals, p.run_frame0 >= 0 ? p.run_frame0 + j : -1});
     }
   }
   feed(run.telemetry.size());

@@ -16,6 +16,9 @@ struct FrameInfo {
   std::string controller;  // law name
   std::string phase;       // "free space", "contact", ...
   int time_decimals = 2;   // of the caption's time (a slow-motion replay needs more to tell frames apart)
+  // The run's frame index this frame's snapshot is selected (outputs.snapshot_*) and named by; -1: the film's own, k
+  // (a run, and a re-render whose frames are not the run's: another clock, or a window between two run frames).
+  long snapshot_index = -1;
 };
 
 class FrameBackend {
