@@ -1,6 +1,8 @@
 // The figures as vector files: the SVG pinned byte for byte (tests/golden/plot_svg_*.svg), and the PDF checked
 // against the SVG of the same panels and against the PDF file format itself. GL-free: no renderer is started.
 #include <gtest/gtest.h>
+#include <sstream>
+#include <set>
 
 #include <algorithm>
 #include <cctype>
@@ -14,13 +16,22 @@
 #include <vector>
 
 #include "ccsim/figures/plot_pdf.hpp"
+#define STB_TRUETYPE_IMPLEMENTATION
+#include <stb/stb_truetype.h>
+#include <zlib.h>
 #include "ccsim/figures/plot_svg.hpp"
 #include "test_support.hpp"
 
 namespace ccsim::sim {
-using figures::plotsPdf;
 using figures::plotsSvg;
 namespace {
+
+// The frames' font (render.font_path's default, Debian's fonts-dejavu-core): what the PDF embeds.
+const std::string kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+std::string plotsPdf(const std::vector<render::PlotPanel>& panels, int w, int h, float font_px, const std::string& title) {
+  return figures::plotsPdf(panels, w, h, font_px, title, kFontFile);
+}
 
 render::PlotSeries series(const std::string& label, std::array<float, 4> rgba, float width, bool dashed, int n,
                           double t0, double t1, double (*f)(double)) {
@@ -304,7 +315,10 @@ TEST(PlotPdf, XrefOffsetsAndStreamLengthAreExact) {
     EXPECT_NE(pdf.find("/Size " + std::to_string(count) + " "), std::string::npos);
     EXPECT_NE(pdf.find("/MediaBox [0 0 " + std::to_string(kSize[i][0]) + " " + std::to_string(kSize[i][1]) + "]"),
               std::string::npos);
-    EXPECT_NE(pdf.find("/BaseFont /Helvetica /Encoding /WinAnsiEncoding"), std::string::npos);
+    EXPECT_NE(pdf.find("/Subtype /TrueType /BaseFont /"), std::string::npos);
+    EXPECT_NE(pdf.find("+DejaVuSans /FirstChar 32 /LastChar 255 /Widths ["), std::string::npos);
+    EXPECT_NE(pdf.find("/FontFile2 8 0 R"), std::string::npos);
+    EXPECT_NE(pdf.find("/Encoding /WinAnsiEncoding"), std::string::npos);
     readPdf(pdf);  // /Length against the bytes up to endstream
   }
 }
@@ -333,13 +347,19 @@ TEST(PlotPdf, DrawsWhatTheSvgDraws) {
   EXPECT_EQ(svgPolylinePoints(plotsSvg(cs[0], 1600, 1000, 24, "")).size(), 5u);  // 4 series, one split by NaN
 }
 
-// Anchored text: x plus the string's advance in Helvetica (Adobe's AFM widths, typed here from the AFM) is the SVG's
-// anchor for text-anchor="end" (the y tick labels), x plus half of it for "middle" (x ticks, x label, no data).
-TEST(PlotPdf, AnchoredTextUsesHelveticaWidths) {
-  const std::map<char, int> afm{{'0', 556}, {'1', 556}, {'2', 556}, {'3', 556}, {'4', 556}, {'5', 556}, {'6', 556},
-                                {'7', 556}, {'8', 556}, {'9', 556}, {'.', 278}, {'-', 333}, {' ', 278}, {'(', 333},
-                                {')', 333}, {'t', 278}, {'s', 500}, {'n', 556}, {'o', 556}, {'d', 556}, {'a', 556},
-                                {'y', 500}, {'e', 556}};
+// Anchored text: x plus the string's advance in the embedded font (its hmtx advance in 1/1000 em, rounded as the PDF's
+// /Widths; read here with stb_truetype, not ccsim's reader) is the SVG's anchor for text-anchor="end" (the y tick
+// labels), x plus half of it for "middle" (x ticks, x label, no data).
+TEST(PlotPdf, AnchoredTextUsesTheEmbeddedFontsWidths) {
+  const std::string ttf = test::readFile(kFontFile);
+  stbtt_fontinfo info;
+  ASSERT_TRUE(stbtt_InitFont(&info, reinterpret_cast<const unsigned char*>(ttf.data()), 0));
+  const double em_scale = stbtt_ScaleForMappingEmToPixels(&info, 1.0f);  // 1 / unitsPerEm
+  auto advance = [&](char c) {
+    int adv = 0, lsb = 0;
+    stbtt_GetCodepointHMetrics(&info, static_cast<unsigned char>(c), &adv, &lsb);
+    return std::lround(1000.0 * adv * em_scale);
+  };
   const auto cs = cases();
   std::size_t ends = 0, middles = 0;
   for (std::size_t i = 0; i < cs.size(); ++i) {
@@ -348,10 +368,7 @@ TEST(PlotPdf, AnchoredTextUsesHelveticaWidths) {
     ASSERT_EQ(page.texts.size(), st.size());
     for (std::size_t k = 0; k < st.size(); ++k) {
       double w = 0;
-      for (const char c : st[k].text) {
-        ASSERT_TRUE(st[k].anchor.empty() || afm.count(c)) << "no width typed for '" << c << "'";
-        w += st[k].anchor.empty() ? 0 : afm.at(c);
-      }
+      for (const char c : st[k].text) w += st[k].anchor.empty() ? 0 : static_cast<double>(advance(c));
       // Both files round to 0.01 px: the anchor, the PDF's x and its font size (which the width scales).
       const double tolerance = 0.0101 + 0.0051 * w / 1000.0;
       w *= page.texts[k].size / 1000.0;
@@ -368,6 +385,51 @@ TEST(PlotPdf, AnchoredTextUsesHelveticaWidths) {
   }
   EXPECT_GT(ends, 10u);
   EXPECT_GT(middles, 10u);
+}
+
+// The embedded program is a subset: inflated (zlib) and read with stb_truetype, every character the figure shows has
+// its outline and the original's advance, a character it does not show ('Q', '@') has none; it is far smaller than
+// the font file.
+TEST(PlotPdf, EmbedsASubsetOfTheFont) {
+  const std::string pdf = plotsPdf(cases()[0], 1600, 1000, 24, kTitles[0]);
+  const std::size_t obj = pdf.find("8 0 obj\n");
+  ASSERT_NE(obj, std::string::npos);
+  const std::size_t len_at = pdf.find("/Length ", obj), len1_at = pdf.find("/Length1 ", obj);
+  const std::size_t length = std::stoul(pdf.substr(len_at + 8)), length1 = std::stoul(pdf.substr(len1_at + 9));
+  const std::size_t data = pdf.find("stream\n", obj) + 7;
+  std::string program(length1, '\0');
+  uLongf got = static_cast<uLongf>(length1);
+  ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(program.data()), &got,
+                       reinterpret_cast<const Bytef*>(pdf.data() + data), static_cast<uLong>(length)), Z_OK);
+  ASSERT_EQ(got, length1);
+  const std::string ttf = test::readFile(kFontFile);
+  EXPECT_LT(program.size(), ttf.size() / 4);
+  stbtt_fontinfo sub, full;
+  ASSERT_TRUE(stbtt_InitFont(&sub, reinterpret_cast<const unsigned char*>(program.data()), 0));
+  ASSERT_TRUE(stbtt_InitFont(&full, reinterpret_cast<const unsigned char*>(ttf.data()), 0));
+  auto outline = [](const stbtt_fontinfo& f, int cp) {
+    stbtt_vertex* v = nullptr;
+    const int n = stbtt_GetCodepointShape(&f, cp, &v);
+    stbtt_FreeShape(&f, v);
+    return n;
+  };
+  std::set<char> shown;  // the characters of the page's texts (WinAnsi: ASCII here)
+  for (const auto& t : readPdf(pdf).texts) shown.insert(t.bytes.begin(), t.bytes.end());
+  ASSERT_GT(shown.size(), 20u);
+  for (const char c : shown) {
+    int a_sub = 0, a_full = 0, lsb = 0;
+    stbtt_GetCodepointHMetrics(&sub, c, &a_sub, &lsb);
+    stbtt_GetCodepointHMetrics(&full, c, &a_full, &lsb);
+    EXPECT_EQ(a_sub, a_full) << c;
+    if (c != ' ') {
+      EXPECT_GT(outline(sub, c), 0) << "no outline for '" << c << "'";
+    }
+  }
+  for (const char c : {'Q', '@', '%'}) {
+    ASSERT_EQ(shown.count(c), 0u) << c;
+    EXPECT_GT(outline(full, c), 0);
+    EXPECT_EQ(outline(sub, c), 0) << "'" << c << "' is not shown but embedded";
+  }
 }
 
 TEST(PlotPdf, IsDeterministic) {
@@ -418,6 +480,25 @@ TEST(PlotPdf, QpdfFindsNoErrors) {
     EXPECT_NE(log.find("No syntax or stream encoding errors found"), std::string::npos) << log;
     EXPECT_EQ(log.find("WARNING"), std::string::npos) << log;
   }
+}
+
+TEST(PlotPdf, PdffontsFindsTheFontEmbeddedAsASubset) {
+  if (!have("pdffonts")) GTEST_SKIP() << "pdffonts (poppler-utils) is not installed";
+  const test::TempDir dir;
+  const auto f = dir.write("f.pdf", plotsPdf(cases()[0], 1600, 1000, 24, kTitles[0]));
+  const auto out = dir.path() / "fonts.txt";
+  ASSERT_EQ(std::system(("pdffonts '" + f.string() + "' > '" + out.string() + "' 2>&1").c_str()), 0);
+  const std::string text = test::readFile(out);
+  // The font's line: name, type, encoding, emb, sub, uni, object ("XXXXXX+DejaVuSans TrueType WinAnsi yes yes no 4 0").
+  const std::size_t at = text.find("+DejaVuSans");
+  ASSERT_NE(at, std::string::npos) << text;
+  std::istringstream line(text.substr(at, text.find('\n', at) - at));
+  std::string name, type, encoding, emb, sub;
+  line >> name >> type >> encoding >> emb >> sub;
+  EXPECT_EQ(type, "TrueType") << text;
+  EXPECT_EQ(encoding, "WinAnsi") << text;
+  EXPECT_EQ(emb, "yes") << text;
+  EXPECT_EQ(sub, "yes") << text;
 }
 
 TEST(PlotPdf, PdftotextReadsTheLabels) {

@@ -3,31 +3,18 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cmath>
+#include <set>
+#include <stdexcept>
 #include <string_view>
 
+#include <zlib.h>
+
 #include "ccsim/figures/vector_figure.hpp"
+#include "truetype.hpp"
 
 namespace ccsim::figures {
 namespace {
-
-// Helvetica's advance widths (1/1000 em) for WinAnsiEncoding codes 32..255, from the standard AFM (Adobe's
-// Helvetica.afm, equal to URW's metric-compatible NimbusSans-Regular.afm); 0 where WinAnsi defines no glyph.
-constexpr std::uint16_t kWidths[224] = {
-    278,  278,  355,  556,  556,  889,  667,  191,  333,  333,  389,  584,  278,  333,  278,  278,  // 32-47
-    556,  556,  556,  556,  556,  556,  556,  556,  556,  556,  278,  278,  584,  584,  584,  556,  // 48-63
-    1015, 667,  667,  722,  722,  667,  611,  778,  722,  278,  500,  667,  556,  833,  722,  778,  // 64-79
-    667,  778,  722,  667,  611,  722,  667,  944,  667,  667,  611,  278,  278,  278,  469,  556,  // 80-95
-    333,  556,  556,  500,  556,  556,  278,  556,  556,  222,  222,  500,  222,  833,  556,  556,  // 96-111
-    556,  556,  333,  500,  278,  556,  500,  722,  500,  500,  500,  334,  260,  334,  584,  0,    // 112-127
-    556,  0,    222,  556,  333,  1000, 556,  556,  333,  1000, 667,  333,  1000, 0,    611,  0,    // 128-143
-    0,    222,  222,  333,  333,  350,  556,  1000, 333,  1000, 500,  333,  944,  0,    500,  667,  // 144-159
-    278,  333,  556,  556,  556,  556,  260,  556,  333,  737,  370,  556,  584,  333,  737,  333,  // 160-175
-    400,  584,  333,  333,  333,  556,  537,  278,  333,  333,  365,  556,  834,  834,  834,  611,  // 176-191
-    667,  667,  667,  667,  667,  667,  1000, 722,  667,  667,  667,  667,  278,  278,  278,  278,  // 192-207
-    722,  722,  778,  778,  778,  778,  778,  584,  778,  722,  722,  722,  722,  667,  667,  611,  // 208-223
-    556,  556,  556,  556,  556,  556,  889,  500,  556,  556,  556,  556,  278,  278,  278,  278,  // 224-239
-    556,  556,  556,  556,  556,  556,  556,  584,  611,  556,  556,  556,  556,  500,  556,  500,  // 240-255
-};
 
 // WinAnsi codes 0x80..0x9F as Unicode (0: undefined); 0xA0..0xFF are Latin-1's own.
 constexpr std::uint16_t kWinAnsi80[32] = {
@@ -74,15 +61,35 @@ std::string winAnsi(std::string_view s) {
   return out;
 }
 
-// The advance width of WinAnsi bytes `s` in Helvetica, 1/1000 em.
-double width(std::string_view s) {
-  double w = 0;
-  for (const char c : s) {
-    const auto b = static_cast<unsigned char>(c);
-    if (b >= 32) w += kWidths[b - 32];
-  }
-  return w;
+// The Unicode character of WinAnsi code b (32..255; 0 where WinAnsi defines none).
+std::uint32_t unicodeOf(unsigned char b) {
+  if (b >= 0x80 && b <= 0x9F) return kWinAnsi80[b - 0x80];
+  return b == 0x7F ? 0 : b;
 }
+
+// The embedded font's side of the PDF: the advance of every WinAnsi code (1/1000 em, the PDF's /Widths, which the
+// anchored text is placed with), and the glyphs the figure's text uses (the subset embedded).
+struct FontUse {
+  explicit FontUse(const TrueTypeFont& f) : font(f) {
+    for (int b = 32; b <= 255; ++b) {
+      const std::uint32_t cp = unicodeOf(static_cast<unsigned char>(b));
+      widths[b - 32] = cp == 0 ? 0 : static_cast<int>(std::lround(1000.0 * f.advance(f.glyph(cp)) / f.unitsPerEm()));
+    }
+  }
+  double width(std::string_view s) {
+    double w = 0;
+    for (const char c : s) {
+      const auto b = static_cast<unsigned char>(c);
+      if (b < 32) continue;
+      w += widths[b - 32];
+      glyphs.insert(font.glyph(unicodeOf(b)));
+    }
+    return w;
+  }
+  const TrueTypeFont& font;
+  int widths[224] = {};
+  std::set<int> glyphs;
+};
 
 // A PDF literal string: ( ) \ escaped, bytes outside printable ASCII as octal, so the file stays 7-bit.
 std::string literal(std::string_view s) {
@@ -142,12 +149,12 @@ std::string colour(const vector::Rgb& c) {
 
 class Content {
  public:
-  Content(double height_pt, std::vector<double>& alphas) : h_(height_pt), alphas_(alphas) {}
+  Content(double height_pt, std::vector<double>& alphas, FontUse& font) : h_(height_pt), alphas_(alphas), font_(font) {}
   std::string& str() { return o_; }
 
   void text(const vector::Text& t) {
     const std::string s = winAnsi(t.text);
-    const double w = width(s) * t.size / 1000.0;
+    const double w = font_.width(s) * t.size / 1000.0;
     const double x = t.anchor == vector::Anchor::End ? t.x - w : t.anchor == vector::Anchor::Middle ? t.x - 0.5 * w : t.x;
     o_ += colour(t.fill) + " rg BT /F1 " + num(t.size) + " Tf " + num(x) + " " + num(h_ - t.y) + " Td " + literal(s) +
           " Tj ET\n";
@@ -202,16 +209,60 @@ class Content {
 
   double h_;
   std::vector<double>& alphas_;
+  FontUse& font_;
   std::string o_;
 };
+
+// A subset's PDF name: six capital letters from its glyphs (ISO 32000-1, 9.6.4), '+', the font's name.
+std::string subsetName(const TrueTypeFont& f, const std::set<int>& glyphs) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (const int g : glyphs) h = (h ^ static_cast<std::uint64_t>(g)) * 1099511628211ull;
+  std::string tag;
+  for (int i = 0; i < 6; ++i, h /= 26) tag += static_cast<char>('A' + h % 26);
+  return tag + "+" + f.postScriptName();
+}
+
+// The font program, deflated (zlib, level 9: the same bytes every time).
+std::string deflate(const std::string& data) {
+  uLongf size = compressBound(static_cast<uLong>(data.size()));
+  std::string out(size, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(data.data()),
+                static_cast<uLong>(data.size()), 9) != Z_OK)
+    throw std::runtime_error("cannot compress the PDF's font");
+  out.resize(size);
+  return out;
+}
+
+// The font's dictionary, descriptor and program (objects 4, 7 and 8): a TrueType subset, WinAnsiEncoding, its
+// /Widths those the text was placed with.
+std::vector<std::string> fontObjects(const FontUse& use) {
+  const TrueTypeFont& f = use.font;
+  const std::string name = subsetName(f, use.glyphs);
+  const double k = 1000.0 / f.unitsPerEm();
+  auto scaled = [&](int v) { return std::to_string(std::lround(v * k)); };
+  std::string widths;
+  for (int i = 0; i < 224; ++i) widths += (i ? " " : "") + std::to_string(use.widths[i]);
+  const std::string program = f.subset(use.glyphs), packed = deflate(program);
+  const auto& b = f.bbox();
+  return {"<< /Type /Font /Subtype /TrueType /BaseFont /" + name + " /FirstChar 32 /LastChar 255 /Widths [" + widths +
+              "] /FontDescriptor 7 0 R /Encoding /WinAnsiEncoding >>",
+          "<< /Type /FontDescriptor /FontName /" + name + " /Flags 32 /FontBBox [" + scaled(b[0]) + " " + scaled(b[1]) +
+              " " + scaled(b[2]) + " " + scaled(b[3]) + "] /ItalicAngle 0 /Ascent " + scaled(f.ascent()) +
+              " /Descent " + scaled(f.descent()) + " /CapHeight " + scaled(f.capHeight()) +
+              " /StemV 80 /FontFile2 8 0 R >>",
+          "<< /Length " + std::to_string(packed.size()) + " /Length1 " + std::to_string(program.size()) +
+              " /Filter /FlateDecode >>\nstream\n" + packed + "\nendstream"};
+}
 
 }  // namespace
 
 std::string plotsPdf(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
-                     const std::string& title) {
+                     const std::string& title, const std::string& font_path) {
   const vector::Figure f = vector::layoutFigure(panels, width_px, height_px, font_px, title);
   std::vector<double> alphas;  // the stroke opacities used, each an ExtGState /A<i>
-  Content c(f.height_px, alphas);
+  const TrueTypeFont font(font_path);
+  FontUse use(font);
+  Content c(f.height_px, alphas, use);
   c.str() += colour(f.background) + " rg 0 0 " + std::to_string(f.width_px) + " " + std::to_string(f.height_px) +
              " re f 4 M\n";
   if (f.has_title) c.text(f.title);
@@ -237,15 +288,18 @@ std::string plotsPdf(const std::vector<render::PlotPanel>& panels, int width_px,
   }
   const std::string& content = c.str();
   const bool ascii = std::all_of(title.begin(), title.end(), [](char ch) { return ch >= 0x20 && ch < 0x7F; });
+  const std::vector<std::string> font_objects = fontObjects(use);
   const std::vector<std::string> objects{
       "<< /Type /Catalog /Pages 2 0 R >>",
       "<< /Type /Pages /Kids [3 0 R] /Count 1 >>",
       "<< /Type /Page /Parent 2 0 R /MediaBox [0 0 " + std::to_string(f.width_px) + " " + std::to_string(f.height_px) +
           "] /Resources << /Font << /F1 4 0 R >> /ExtGState <<" + gstates + " >> >> /Contents 5 0 R >>",
-      "<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica /Encoding /WinAnsiEncoding >>",
+      font_objects[0],
       "<< /Length " + std::to_string(content.size()) + " >>\nstream\n" + content + "\nendstream",
       "<< /Producer (ccsim)" + (title.empty() ? std::string() : " /Title " + (ascii ? literal(title) : utf16(title))) +
-          " >>"};
+          " >>",
+      font_objects[1],
+      font_objects[2]};
   // A binary comment after the header marks the file as binary for transfer tools (PDF 1.4, 7.5.2).
   std::string pdf = "%PDF-1.4\n%\xE2\xE3\xCF\xD3\n";
   std::vector<std::size_t> offsets;

@@ -223,7 +223,7 @@ void writeFigures(const fs::path& plots_dir, const std::vector<Figure>& figures,
     if (format == "svg" || format == "both" || format == "all")
       writeText(plots_dir / fs::path(f.file).replace_extension(".svg"), plotsSvg(f.panels, w, h, rc.font_size_px, f.title));
     if (format == "pdf" || format == "all")
-      writeText(plots_dir / fs::path(f.file).replace_extension(".pdf"), plotsPdf(f.panels, w, h, rc.font_size_px, f.title));
+      writeText(plots_dir / fs::path(f.file).replace_extension(".pdf"), plotsPdf(f.panels, w, h, rc.font_size_px, f.title, rc.font_path));
   }
 }
 
