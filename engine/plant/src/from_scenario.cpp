@@ -1,5 +1,7 @@
 #include "ccsim/plant/from_scenario.hpp"
 
+#include <cmath>
+
 namespace ccsim::plant {
 namespace {
 
@@ -39,6 +41,44 @@ Description describe(const scenario::Scenario& scenario) {
     d.gripper = GripperDescription{g.closing_time_s, g.capture_radius_m, g.capture_angle_rad};
   if (const auto& br = sys.arm.brakes; br.enabled) d.brakes = BrakesDescription{br.holding_torque_Nm, br.engage_time_s};
   d.drive_limits = sys.actuators.limits;
+  return d;
+}
+
+namespace {
+
+Mat3 tensor(const scenario::Vec6& I) { return {I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2]}; }
+
+// R = Rz(yaw) Ry(pitch) Rx(roll), row-major.
+Mat3 rpy(const scenario::Vec3& a) {
+  const double cr = std::cos(a[0]), sr = std::sin(a[0]), cp = std::cos(a[1]), sp = std::sin(a[1]),
+               cy = std::cos(a[2]), sy = std::sin(a[2]);
+  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+          -sp,     cp * sr,                cp * cr};
+}
+
+}  // namespace
+
+SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
+  const auto& sys = scenario.system;
+  const auto& sp = sys.spatial;
+  SpatialDescription d;
+  d.step_s = scenario.simulation.step_s;
+  d.base_mass_kg = sys.base.mass_kg;
+  d.base_inertia_kgm2 = tensor(sp.base_inertia_kgm2);
+  for (const auto& w : sp.wheels)
+    d.wheels.push_back({w.axis, w.position_m, w.mass_kg, w.spin_inertia_kgm2, w.transverse_inertia_kgm2});
+  for (const auto& l : sp.links)
+    d.links.push_back({l.joint_position_m, rpy(l.joint_rpy_rad), l.axis, {l.mass_kg, l.com_m, tensor(l.inertia_kgm2)}});
+  d.ee_position_last_m = sp.ee_position_m;
+  d.ee_rotation_last = rpy(sp.ee_rpy_rad);
+  const auto& b = sys.base;
+  auto& s = d.initial;
+  s.base_position_m = {b.position_m[0], b.position_m[1], 0};
+  s.base_orientation = {std::cos(b.angle_rad / 2), 0, 0, std::sin(b.angle_rad / 2)};
+  s.base_velocity_mps = {b.velocity_mps[0], b.velocity_mps[1], 0};
+  s.base_angular_velocity_W_radps = {0, 0, b.angular_velocity_radps};
+  if (sys.arm.initial_angles_rad.size() == sp.links.size()) s.joint_angle_rad = sys.arm.initial_angles_rad;
   return d;
 }
 

@@ -2,10 +2,17 @@
 // The plant's Description of a scenario: its true system (system.*, no uncertainty: the plant is the truth) and
 // simulation.step_s. The scenario's checks have run (build.cpp); this only maps keys to the plant's terms.
 #include "ccsim/plant/description.hpp"
+#include "ccsim/plant/spatial.hpp"
 #include "ccsim/scenario/scenario.hpp"
 
 namespace ccsim::plant {
 
 Description describe(const scenario::Scenario& scenario);
+
+// The spatial plant's description of a spatial scenario (system.dimension: spatial): system.spatial's base tensor,
+// wheels, links and EE with system.base.mass_kg; the initial state from the planar keys embedded in 3-D (base at
+// (x, y, 0), turned by angle_deg about z, its velocity and rate in the plane) and the arm's initial angles where
+// there is one per link (else 0).
+SpatialDescription describeSpatial(const scenario::Scenario& scenario);
 
 }  // namespace ccsim::plant

@@ -1,0 +1,105 @@
+#pragma once
+// The spatial plant (docs/plant.md, "The spatial plant"): the chaser of system.spatial as a free-floating Bullet
+// Featherstone multibody in 3-D (double precision): a 6-DoF base, reaction wheels on any axes, an N-joint revolute
+// arm, with wheel and joint torques as its only inputs. Its own description (SpatialDescription, filled from a
+// scenario by plant::describeSpatial, from_scenario.hpp); the controller's model is built independently from the
+// same scenario (engine/model), which is what the tests compare it with. Bullet stays behind this header.
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace ccsim::plant {
+
+using Vec3 = std::array<double, 3>;
+using Mat3 = std::array<double, 9>;   // row-major
+using Quat = std::array<double, 4>;   // w, x, y, z; a body-to-world rotation
+
+inline constexpr Mat3 kIdentity3{1, 0, 0, 0, 1, 0, 0, 0, 1};
+
+struct SpatialBodyInertia {
+  double mass_kg = 0;
+  Vec3 com_m{};          // in the body's frame
+  Mat3 inertia_kgm2{};   // about the CoM, body-frame axes (any symmetric positive definite tensor)
+};
+
+// A reaction wheel on the base: its CoM at position_B_m, spinning about axis_B (unit, base frame).
+struct SpatialWheelDescription {
+  Vec3 axis_B{0, 0, 1};
+  Vec3 position_B_m{};
+  double mass_kg = 0;                   // 0: massless (Bullet gets a placeholder mass, taken from the base)
+  double spin_inertia_kgm2 = 0;
+  double transverse_inertia_kgm2 = 0;   // about any axis through its CoM normal to the spin axis
+};
+
+// Revolute joint i at joint_position_parent_m in its parent's frame (the base's, B, for the first), the joint frame
+// turned by joint_rotation_parent from the parent's; link i's frame is the joint frame turned by q_i about `axis`.
+struct SpatialLinkDescription {
+  Vec3 joint_position_parent_m{};
+  Mat3 joint_rotation_parent = kIdentity3;
+  Vec3 axis{0, 0, 1};                   // unit, joint frame
+  SpatialBodyInertia inertia;
+};
+
+// The state at t = 0: the base CoM's pose and twist in W, the wheels' rates relative to the base, the joints.
+struct SpatialInitialState {
+  Vec3 base_position_m{};
+  Quat base_orientation{1, 0, 0, 0};
+  Vec3 base_velocity_mps{};
+  Vec3 base_angular_velocity_W_radps{};
+  std::vector<double> wheel_rate_radps;    // one per wheel, or empty (all 0)
+  std::vector<double> joint_angle_rad;     // one per link, or empty (all 0)
+  std::vector<double> joint_rate_radps;    // one per link, or empty (all 0)
+};
+
+struct SpatialDescription {
+  double step_s = 0;
+  double base_mass_kg = 0;
+  Mat3 base_inertia_kgm2{};             // about the base CoM (the base frame B's origin), B axes
+  std::vector<SpatialWheelDescription> wheels;
+  std::vector<SpatialLinkDescription> links;
+  Vec3 ee_position_last_m{};            // the EE in the last link's frame
+  Mat3 ee_rotation_last = kIdentity3;
+  SpatialInitialState initial;
+};
+
+struct SpatialPose {
+  Vec3 position_m{};
+  Quat orientation{1, 0, 0, 0};
+};
+
+// The true state, as the plant integrates it. Only sensors and logging read it; never the controller.
+struct SpatialPlantState {
+  double t_s = 0;
+  SpatialPose base;                                   // the base frame B (at its CoM)
+  Vec3 base_velocity_mps{};                           // of the base CoM, W
+  Vec3 base_angular_velocity_W_radps{};
+  std::vector<double> wheel_angle_rad, wheel_rate_radps;   // relative to the base
+  std::vector<double> joint_angle_rad, joint_rate_radps;
+  std::vector<SpatialPose> link;                      // each link's frame (at its joint), W
+  SpatialPose ee;
+  // Every body's momentum, summed here (Bullet's getAngularMomentum omits the Σ m (c_i − c) × v_i term, Bullet
+  // issue 2725): linear (W) and angular about the W origin, and the sums of the bodies' magnitudes (the scales).
+  Vec3 momentum_Ns{};
+  Vec3 angular_momentum_Nms{};
+  double momentum_scale_Ns = 0, angular_momentum_scale_Nms = 0;
+};
+
+class SpatialPlant {
+ public:
+  explicit SpatialPlant(const SpatialDescription& description);  // throws std::invalid_argument naming the problem
+  ~SpatialPlant();
+  SpatialPlant(const SpatialPlant&) = delete;
+  SpatialPlant& operator=(const SpatialPlant&) = delete;
+
+  // Held until the next call, applied before every step; sizes must match the wheels and joints.
+  void setTorques(const std::vector<double>& wheel_Nm, const std::vector<double>& joint_Nm);
+  void step();  // one step of step_s; throws DivergenceError (plant.hpp) on a non-finite state
+  SpatialPlantState state() const;
+  double time_s() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ccsim::plant

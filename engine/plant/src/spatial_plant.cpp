@@ -1,0 +1,310 @@
+// The spatial plant (spatial.hpp; docs/plant.md, "The spatial plant"). Bullet's multibody takes a diagonal inertia
+// in each body's frame and puts that frame at the body's CoM: every body is built in its principal frame C (at its
+// CoM, axes the eigenvectors of its tensor), and the description's frames (B, the link frames L_i at their joints)
+// are recovered from it when the state is read. With Q the principal rotation of a body (columns: its principal axes
+// in its own frame), link i's Bullet frame at q = 0 is R_{C(i-1) C(i)} = Q(i-1)^T J_i Q(i) (J_i the joint rotation),
+// its joint axis Q(i)^T a_i, the pivot Q(i-1)^T (p_i − c(i-1)) from the parent's CoM and Q(i)^T c_i to its own CoM.
+// Bullet turns a revolute link by R(axis, q) on the right of its q = 0 rotation, as the model does.
+#include "ccsim/plant/spatial.hpp"
+
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <LinearMath/btQuickprof.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "ccsim/plant/plant.hpp"
+
+namespace ccsim::plant {
+namespace {
+
+// Bullet needs a positive link mass: a massless wheel gets this much, taken from the base (as the planar plant's).
+constexpr double kPlaceholderMass_kg = 1e-9;
+
+Eigen::Vector3d v3(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Eigen::Matrix3d m3(const Mat3& m) {
+  Eigen::Matrix3d r;
+  r << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
+  return r;
+}
+btVector3 bt(const Eigen::Vector3d& v) { return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())}; }
+btQuaternion btRotation(const Eigen::Matrix3d& R) {  // the rotation R as Bullet's quaternion
+  const Eigen::Quaterniond q(R);
+  return {btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())};
+}
+Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Matrix3d eig(const btQuaternion& q) {
+  return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+}
+SpatialPose pose(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return {{p.x(), p.y(), p.z()}, {q.w(), q.x(), q.y(), q.z()}};
+}
+
+// A body's principal frame: its principal moments and the rotation Q (columns: the principal axes, a proper
+// rotation) with I = Q diag(moments) Q^T.
+struct Principal {
+  Eigen::Vector3d moments;
+  Eigen::Matrix3d Q;
+};
+
+Principal principal(const Eigen::Matrix3d& I, const std::string& what) {
+  if (!I.allFinite() || (I - I.transpose()).norm() > 1e-12 * std::max(1.0, I.norm()))
+    throw std::invalid_argument("spatial plant: " + what + "'s inertia tensor is not symmetric");
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+  Principal p{es.eigenvalues(), es.eigenvectors()};
+  if (!(p.moments.minCoeff() > 0)) throw std::invalid_argument("spatial plant: " + what + "'s inertia is not positive definite");
+  if (p.Q.determinant() < 0) p.Q.col(2) = -p.Q.col(2);
+  return p;
+}
+
+// The same rotation of every body, frozen for the readout: Q (principal in own frame) and the CoM in the own frame.
+struct BodyFrame {
+  Eigen::Matrix3d Q = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  double mass = 0;
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the CoM, own frame
+};
+
+}  // namespace
+
+struct SpatialPlant::Impl {
+  SpatialDescription d;
+  btDefaultCollisionConfiguration collision;
+  btCollisionDispatcher dispatcher{&collision};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision};
+  std::unique_ptr<btMultiBody> mb;
+  BodyFrame base;
+  std::vector<BodyFrame> wheels, links;  // wheels: Q maps the wheel frame (z along the axis) into B
+  int nw = 0, nj = 0;
+  long steps = 0;
+  std::vector<double> tau_w, tau_j;
+
+  explicit Impl(const SpatialDescription& desc) : d(desc) {
+    btSetCustomEnterProfileZoneFunc([](const char*) {});
+    btSetCustomLeaveProfileZoneFunc([] {});
+    nw = static_cast<int>(d.wheels.size());
+    nj = static_cast<int>(d.links.size());
+    if (!(d.step_s > 0)) throw std::invalid_argument("spatial plant: step_s must be > 0");
+    if (nj < 1) throw std::invalid_argument("spatial plant: the arm needs a link at least");
+    world.setGravity(btVector3(0, 0, 0));
+    build();
+    setInitialState();
+    world.addMultiBody(mb.get());
+    tau_w.assign(static_cast<std::size_t>(nw), 0.0);
+    tau_j.assign(static_cast<std::size_t>(nj), 0.0);
+  }
+  ~Impl() {
+    if (mb) world.removeMultiBody(mb.get());
+  }
+
+  void build() {
+    const Principal pb = principal(m3(d.base_inertia_kgm2), "the base");
+    base.Q = pb.Q;
+    base.mass = d.base_mass_kg;
+    base.inertia = m3(d.base_inertia_kgm2);
+    int placeholders = 0;
+    for (const auto& w : d.wheels) placeholders += w.mass_kg > 0 ? 0 : 1;
+    const double base_mass = d.base_mass_kg - placeholders * kPlaceholderMass_kg;
+    if (!(base_mass > 0)) throw std::invalid_argument("spatial plant: the base's mass must be > 0");
+    mb = std::make_unique<btMultiBody>(nw + nj, btScalar(base_mass), bt(pb.moments), false, false);
+    // Wheels: each in a frame W with z along its axis, at its CoM; a child of the base.
+    for (int k = 0; k < nw; ++k) {
+      const auto& w = d.wheels[static_cast<std::size_t>(k)];
+      const Eigen::Vector3d a = v3(w.axis_B).normalized();
+      BodyFrame f;
+      f.Q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), a).toRotationMatrix();  // W in B
+      f.com = v3(w.position_B_m);
+      f.mass = w.mass_kg;
+      f.inertia = f.Q * Eigen::Vector3d(w.transverse_inertia_kgm2, w.transverse_inertia_kgm2, w.spin_inertia_kgm2)
+                            .asDiagonal() * f.Q.transpose();
+      if (!(w.spin_inertia_kgm2 > 0) || !(w.transverse_inertia_kgm2 > 0))
+        throw std::invalid_argument("spatial plant: wheel " + std::to_string(k + 1) + "'s inertias must be > 0");
+      const Eigen::Matrix3d R0 = base.Q.transpose() * f.Q;  // the wheel frame in the base's principal frame
+      mb->setupRevolute(k, btScalar(w.mass_kg > 0 ? w.mass_kg : kPlaceholderMass_kg),
+                        btVector3(btScalar(w.transverse_inertia_kgm2), btScalar(w.transverse_inertia_kgm2),
+                                  btScalar(w.spin_inertia_kgm2)),
+                        -1, btRotation(R0.transpose()), btVector3(0, 0, 1), bt(Eigen::Vector3d(base.Q.transpose() * f.com)),
+                        btVector3(0, 0, 0), true);
+      wheels.push_back(f);
+    }
+    // The arm: link i in its principal frame at its CoM.
+    for (int i = 0; i < nj; ++i) {
+      const auto& l = d.links[static_cast<std::size_t>(i)];
+      const Principal pl = principal(m3(l.inertia.inertia_kgm2), "link " + std::to_string(i + 1));
+      if (!(l.inertia.mass_kg > 0)) throw std::invalid_argument("spatial plant: link " + std::to_string(i + 1) + "'s mass must be > 0");
+      BodyFrame f;
+      f.Q = pl.Q;
+      f.com = v3(l.inertia.com_m);
+      f.mass = l.inertia.mass_kg;
+      f.inertia = m3(l.inertia.inertia_kgm2);
+      const BodyFrame& parent = i == 0 ? base : links.back();
+      const Eigen::Matrix3d R0 = parent.Q.transpose() * m3(l.joint_rotation_parent) * f.Q;  // C(i) in C(i-1), q = 0
+      const Eigen::Vector3d axis = f.Q.transpose() * v3(l.axis).normalized();
+      const Eigen::Vector3d to_pivot = parent.Q.transpose() * (v3(l.joint_position_parent_m) - parent.com);
+      mb->setupRevolute(nw + i, btScalar(f.mass), bt(pl.moments), i == 0 ? -1 : nw + i - 1,
+                        btRotation(R0.transpose()), bt(axis), bt(to_pivot), bt(Eigen::Vector3d(f.Q.transpose() * f.com)), true);
+      links.push_back(f);
+    }
+    mb->finalizeMultiDof();
+    // Bullet's defaults that break a free-floating system (docs/plant.md): damping, clamped coordinate velocities
+    // (100 rad/s by default: a wheel above ~955 rpm would be clipped), sleeping; the gyroscopic term on.
+    mb->setLinearDamping(0);
+    mb->setAngularDamping(0);
+    mb->setMaxCoordinateVelocity(btScalar(1e6));
+    mb->setCanSleep(false);
+    mb->setHasSelfCollision(false);
+    mb->setUseGyroTerm(true);
+  }
+
+  void setInitialState() {
+    const auto& s = d.initial;
+    auto pick = [](const std::vector<double>& v, int n, const char* what) {
+      if (!v.empty() && static_cast<int>(v.size()) != n)
+        throw std::invalid_argument(std::string("spatial plant: initial ") + what + " has the wrong size");
+      return v.empty() ? std::vector<double>(static_cast<std::size_t>(n), 0.0) : v;
+    };
+    const auto wr = pick(s.wheel_rate_radps, nw, "wheel_rate_radps");
+    const auto q = pick(s.joint_angle_rad, nj, "joint_angle_rad");
+    const auto qd = pick(s.joint_rate_radps, nj, "joint_rate_radps");
+    const Eigen::Matrix3d R_WB =
+        Eigen::Quaterniond(s.base_orientation[0], s.base_orientation[1], s.base_orientation[2], s.base_orientation[3])
+            .normalized()
+            .toRotationMatrix();
+    const Eigen::Matrix3d R_WC = R_WB * base.Q;  // the base's principal frame
+    mb->setBasePos(bt(v3(s.base_position_m)));
+    mb->setWorldToBaseRot(btRotation(R_WC.transpose()));
+    mb->setBaseVel(bt(v3(s.base_velocity_mps)));
+    mb->setBaseOmega(bt(v3(s.base_angular_velocity_W_radps)));
+    for (int k = 0; k < nw; ++k) mb->setJointVel(k, btScalar(wr[static_cast<std::size_t>(k)]));
+    for (int i = 0; i < nj; ++i) {
+      mb->setJointPos(nw + i, btScalar(q[static_cast<std::size_t>(i)]));
+      mb->setJointVel(nw + i, btScalar(qd[static_cast<std::size_t>(i)]));
+    }
+  }
+
+  void checkFinite() const {
+    constexpr double kMaxPos_m = 1e3, kMaxVel_mps = 1e3, kMaxRate_radps = 1e5;
+    auto check = [&](const char* what, int index, double v, double limit) {
+      if (std::isfinite(v) && std::fabs(v) <= limit) return;
+      std::ostringstream m;
+      m << "simulation diverged at t = " << static_cast<double>(steps) * d.step_s << " s: " << what;
+      if (index >= 0) m << " " << index;
+      m << " = " << v;
+      throw DivergenceError(m.str());
+    };
+    for (int a = 0; a < 3; ++a) {
+      check("base position", -1, mb->getBasePos()[a], kMaxPos_m);
+      check("base velocity", -1, mb->getBaseVel()[a], kMaxVel_mps);
+      check("base rate", -1, mb->getBaseOmega()[a], kMaxRate_radps);
+    }
+    for (int k = 0; k < nw + nj; ++k) check(k < nw ? "wheel rate" : "joint rate", k < nw ? k + 1 : k - nw + 1,
+                                            mb->getJointVel(k), kMaxRate_radps);
+  }
+};
+
+SpatialPlant::SpatialPlant(const SpatialDescription& description) : impl_(std::make_unique<Impl>(description)) {}
+SpatialPlant::~SpatialPlant() = default;
+
+void SpatialPlant::setTorques(const std::vector<double>& wheel_Nm, const std::vector<double>& joint_Nm) {
+  if (wheel_Nm.size() != impl_->tau_w.size() || joint_Nm.size() != impl_->tau_j.size())
+    throw std::invalid_argument("spatial plant: torques have the wrong number of wheels or joints");
+  for (const double t : wheel_Nm)
+    if (!std::isfinite(t)) throw DivergenceError("controller output is not finite: a wheel torque");
+  for (const double t : joint_Nm)
+    if (!std::isfinite(t)) throw DivergenceError("controller output is not finite: a joint torque");
+  impl_->tau_w = wheel_Nm;
+  impl_->tau_j = joint_Nm;
+}
+
+void SpatialPlant::step() {
+  Impl& m = *impl_;
+  for (int k = 0; k < m.nw; ++k) m.mb->addJointTorque(k, btScalar(m.tau_w[static_cast<std::size_t>(k)]));
+  for (int i = 0; i < m.nj; ++i) m.mb->addJointTorque(m.nw + i, btScalar(m.tau_j[static_cast<std::size_t>(i)]));
+  const btScalar dt = btScalar(m.d.step_s);
+  m.world.stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
+  ++m.steps;
+  m.checkFinite();
+}
+
+double SpatialPlant::time_s() const { return static_cast<double>(impl_->steps) * impl_->d.step_s; }
+
+SpatialPlantState SpatialPlant::state() const {
+  const Impl& m = *impl_;
+  btMultiBody& mb = *m.mb;
+  SpatialPlantState s;
+  s.t_s = time_s();
+  const int n = mb.getNumLinks();
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  world_to_local.resize(n + 1);
+  local_origin.resize(n + 1);
+  mb.forwardKinematics(world_to_local, local_origin);
+  std::vector<btVector3> omega(static_cast<std::size_t>(n + 1)), vel(static_cast<std::size_t>(n + 1));
+  mb.compTreeLinkVelocities(omega.data(), vel.data());
+  // Body b's principal frame in W (index 0: the base, k + 1: Bullet link k), its CoM and its velocities in W.
+  auto R_WC = [&](int b) { return Eigen::Matrix3d(eig(world_to_local[b]).transpose()); };
+  auto com = [&](int b) { return eig(local_origin[b]); };
+  auto omegaW = [&](int b) { return Eigen::Vector3d(R_WC(b) * eig(omega[static_cast<std::size_t>(b)])); };
+  auto velW = [&](int b) { return Eigen::Vector3d(R_WC(b) * eig(vel[static_cast<std::size_t>(b)])); };
+  const Eigen::Matrix3d R_WB = R_WC(0) * m.base.Q.transpose();
+  s.base = pose(com(0), R_WB);
+  const Eigen::Vector3d vb = velW(0), wb = omegaW(0);
+  s.base_velocity_mps = {vb.x(), vb.y(), vb.z()};
+  s.base_angular_velocity_W_radps = {wb.x(), wb.y(), wb.z()};
+  for (int k = 0; k < m.nw; ++k) {
+    s.wheel_angle_rad.push_back(mb.getJointPos(k));
+    s.wheel_rate_radps.push_back(mb.getJointVel(k));
+  }
+  Eigen::Matrix3d R_WL = R_WB;
+  Eigen::Vector3d p_L = com(0);
+  for (int i = 0; i < m.nj; ++i) {
+    const int b = m.nw + i + 1;
+    s.joint_angle_rad.push_back(mb.getJointPos(m.nw + i));
+    s.joint_rate_radps.push_back(mb.getJointVel(m.nw + i));
+    const BodyFrame& f = m.links[static_cast<std::size_t>(i)];
+    R_WL = R_WC(b) * f.Q.transpose();        // the link frame from its principal frame
+    p_L = com(b) - R_WL * f.com;             // its origin (the joint) from its CoM
+    s.link.push_back(pose(p_L, R_WL));
+  }
+  s.ee = pose(p_L + R_WL * v3(m.d.ee_position_last_m), R_WL * m3(m.d.ee_rotation_last));
+  // Momentum, body by body, with the masses Bullet integrates (a massless wheel's placeholder taken from the base) and
+  // the bodies' tensors.
+  Eigen::Vector3d P = Eigen::Vector3d::Zero(), L = Eigen::Vector3d::Zero();
+  auto add = [&](double mass, const Eigen::Matrix3d& I_W, const Eigen::Vector3d& c, const Eigen::Vector3d& v,
+                 const Eigen::Vector3d& w) {
+    const Eigen::Vector3d p = mass * v, orbital = c.cross(p), spin = I_W * w;
+    P += p;
+    L += orbital + spin;
+    s.momentum_scale_Ns += p.norm();
+    s.angular_momentum_scale_Nms += orbital.norm() + spin.norm();
+  };
+  add(mb.getBaseMass(), R_WB * m.base.inertia * R_WB.transpose(), com(0), vb, wb);
+  for (int k = 0; k < m.nw; ++k) {
+    const Eigen::Matrix3d R_WW = R_WC(k + 1);  // the wheel's frame is its principal frame
+    const Eigen::Matrix3d I_W = R_WW * Eigen::Vector3d(m.d.wheels[static_cast<std::size_t>(k)].transverse_inertia_kgm2,
+                                                       m.d.wheels[static_cast<std::size_t>(k)].transverse_inertia_kgm2,
+                                                       m.d.wheels[static_cast<std::size_t>(k)].spin_inertia_kgm2)
+                                           .asDiagonal() * R_WW.transpose();
+    add(mb.getLinkMass(k), I_W, com(k + 1), velW(k + 1), omegaW(k + 1));
+  }
+  for (int i = 0; i < m.nj; ++i) {
+    const int b = m.nw + i + 1;
+    const BodyFrame& f = m.links[static_cast<std::size_t>(i)];
+    const Eigen::Matrix3d R_WLi = R_WC(b) * f.Q.transpose();
+    add(f.mass, R_WLi * f.inertia * R_WLi.transpose(), com(b), velW(b), omegaW(b));
+  }
+  s.momentum_Ns = {P.x(), P.y(), P.z()};
+  s.angular_momentum_Nms = {L.x(), L.y(), L.z()};
+  return s;
+}
+
+}  // namespace ccsim::plant

@@ -1,0 +1,154 @@
+// The spatial plant (Bullet, 3-D) against the controller's own model (engine/model, built independently from the
+// same scenario): kinematics, momentum and the mass properties they imply; conservation in torque-free motion;
+// Bullet's defaults that would clip a fast wheel.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "ccsim/model/from_scenario.hpp"
+#include "ccsim/model/model.hpp"
+#include "ccsim/plant/from_scenario.hpp"
+#include "ccsim/plant/spatial.hpp"
+#include "ccsim/scenario/load.hpp"
+
+using namespace ccsim;
+
+namespace {
+
+scenario::Scenario spatialScenario() {
+  return scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/tests/spatial_7joint.yaml").scenario;
+}
+
+// A configuration off every symmetry: the base turned about a skew axis, every joint bent, everything moving.
+plant::SpatialDescription moving(const scenario::Scenario& s) {
+  plant::SpatialDescription d = plant::describeSpatial(s);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
+  d.initial.base_position_m = {0.2, -0.1, 0.3};
+  d.initial.base_orientation = {q.w(), q.x(), q.y(), q.z()};
+  d.initial.base_velocity_mps = {0.01, -0.02, 0.005};
+  d.initial.base_angular_velocity_W_radps = {0.02, 0.01, -0.03};
+  d.initial.wheel_rate_radps = {20, -15, 10, 5};
+  d.initial.joint_angle_rad = {0.3, -0.6, 0.4, 0.9, -0.2, 0.5, 0.1};
+  d.initial.joint_rate_radps = {0.1, -0.05, 0.08, 0.02, -0.1, 0.06, 0.2};
+  return d;
+}
+
+model::State modelState(const model::Model& m, const plant::SpatialPlantState& st) {
+  model::State x;
+  x.p_WB = Eigen::Vector3d(st.base.position_m[0], st.base.position_m[1], st.base.position_m[2]);
+  x.q_WB = Eigen::Quaterniond(st.base.orientation[0], st.base.orientation[1], st.base.orientation[2],
+                              st.base.orientation[3]);
+  x.v_WB = Eigen::Vector3d(st.base_velocity_mps[0], st.base_velocity_mps[1], st.base_velocity_mps[2]);
+  x.omega_W = Eigen::Vector3d(st.base_angular_velocity_W_radps[0], st.base_angular_velocity_W_radps[1],
+                              st.base_angular_velocity_W_radps[2]);
+  auto vec = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
+  };
+  x.q_rw = vec(st.wheel_angle_rad);
+  x.qd_rw = vec(st.wheel_rate_radps);
+  x.q = vec(st.joint_angle_rad);
+  x.qd = vec(st.joint_rate_radps);
+  (void)m;
+  return x;
+}
+
+Eigen::Matrix3d rotation(const plant::Quat& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix(); }
+
+}  // namespace
+
+// The plant's state read back is the state it was given (base pose and twist through the principal frame and back),
+// and every link frame and the EE are where the model's forward kinematics put them. Round-off of a few rotations
+// composed: 1e-12 m and 1e-12 in the rotation matrices' entries.
+TEST(SpatialPlant, KinematicsMatchTheModelsForwardKinematics) {
+  const auto s = spatialScenario();
+  const plant::SpatialDescription d = moving(s);
+  const plant::SpatialPlant p(d);
+  const auto st = p.state();
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(st.base.position_m[a], d.initial.base_position_m[a], 1e-12);
+    EXPECT_NEAR(st.base_velocity_mps[a], d.initial.base_velocity_mps[a], 1e-12);
+    EXPECT_NEAR(st.base_angular_velocity_W_radps[a], d.initial.base_angular_velocity_W_radps[a], 1e-12);
+  }
+  EXPECT_LT((rotation(st.base.orientation) - rotation(d.initial.base_orientation)).cwiseAbs().maxCoeff(), 1e-12);
+  const model::Model m = model::Model::build(model::describe(s.system));
+  model::Data data(m);
+  const model::State x = modelState(m, st);
+  model::forwardKinematics(m, data, x);
+  ASSERT_EQ(st.link.size(), data.T_WL.size());
+  for (std::size_t i = 0; i < st.link.size(); ++i) {
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(st.link[i].position_m[a], data.T_WL[i].translation()(a), 1e-12) << i;
+    EXPECT_LT((rotation(st.link[i].orientation) - data.T_WL[i].rotation()).cwiseAbs().maxCoeff(), 1e-12) << i;
+  }
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(st.ee.position_m[a], data.p_WE(a), 1e-12);
+  EXPECT_LT((rotation(st.ee.orientation) - data.T_WE.rotation()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// The momentum the plant sums from Bullet's bodies equals the model's from the same state: the masses, tensors
+// (the base's has a product of inertia: built on its principal axes), CoMs and velocities agree. The massless-wheel
+// placeholders do not arise here (every wheel has 1 kg); round-off only: 1e-12 of the scales.
+TEST(SpatialPlant, MomentumMatchesTheModels) {
+  const auto s = spatialScenario();
+  const plant::SpatialPlant p(moving(s));
+  const auto st = p.state();
+  const model::Model m = model::Model::build(model::describe(s.system));
+  model::Data data(m);
+  const model::Momentum h = model::momentum(m, data, modelState(m, st));
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(st.momentum_Ns[a], h.linear_Ns(a), 1e-12 * st.momentum_scale_Ns) << a;
+    EXPECT_NEAR(st.angular_momentum_Nms[a], h.angular_Nms(a), 1e-12 * st.angular_momentum_scale_Nms) << a;
+  }
+}
+
+namespace {
+
+struct Drift {
+  double linear = 0, angular = 0;  // the largest relative drift over the run
+};
+
+Drift torqueFree(double step_s) {
+  plant::SpatialDescription d = moving(spatialScenario());
+  d.step_s = step_s;
+  plant::SpatialPlant p(d);
+  const auto s0 = p.state();
+  Drift r;
+  const long n = std::lround(2.0 / step_s);
+  for (long k = 0; k < n; ++k) {
+    p.step();
+    if ((k + 1) % 100 != 0) continue;
+    const auto s = p.state();
+    double dp = 0, dl = 0;
+    for (int a = 0; a < 3; ++a) {
+      dp = std::max(dp, std::fabs(s.momentum_Ns[a] - s0.momentum_Ns[a]));
+      dl = std::max(dl, std::fabs(s.angular_momentum_Nms[a] - s0.angular_momentum_Nms[a]));
+    }
+    r.linear = std::max(r.linear, dp / s0.momentum_scale_Ns);
+    r.angular = std::max(r.angular, dl / s0.angular_momentum_scale_Nms);
+  }
+  return r;
+}
+
+}  // namespace
+
+// No torque: the momentum is constant. Bullet's first-order integrator makes the body-by-body totals drift by O(dt),
+// so the drift halves with the step; a body lost from the sum, or a wrong frame, would not shrink with it.
+TEST(SpatialPlant, TorqueFreeMotionConservesMomentumToFirstOrder) {
+  const Drift coarse = torqueFree(1e-3), fine = torqueFree(5e-4);
+  EXPECT_NEAR(coarse.linear / fine.linear, 2.0, 0.3) << coarse.linear << " " << fine.linear;
+  EXPECT_NEAR(coarse.angular / fine.angular, 2.0, 0.3) << coarse.angular << " " << fine.angular;
+  RecordProperty("rel_drift_linear_dt1e-3", std::to_string(coarse.linear));
+  RecordProperty("rel_drift_angular_dt1e-3", std::to_string(coarse.angular));
+}
+
+// A wheel at 300 rad/s (2865 rpm) on a base at rest, no torque: the rotor's spin about its fixed axis is conserved
+// and the base stays at rest, so its relative rate stays 300 rad/s. Bullet's default (m_maxCoordinateVelocity 100)
+// would clip it to 100 on the first step; its default damping (0.04) would slow it.
+TEST(SpatialPlant, AFastWheelIsNeitherClippedNorDamped) {
+  plant::SpatialDescription d = plant::describeSpatial(spatialScenario());
+  d.initial.wheel_rate_radps = {300, 0, 0, 0};
+  plant::SpatialPlant p(d);
+  for (int k = 0; k < 1000; ++k) p.step();
+  const auto st = p.state();
+  EXPECT_NEAR(st.wheel_rate_radps[0], 300.0, 1e-9);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(st.base_angular_velocity_W_radps[a], 0.0, 1e-12);
+}
