@@ -13,11 +13,8 @@ namespace {
 // render::VideoReader behind the module's interface; only std::runtime_error leaves the module.
 class AvVideoFrames final : public VideoFrames {
  public:
-  explicit AvVideoFrames(const std::string& path) : reader_(open(path)) {
-    const render::VideoStreamInfo& i = reader_->info();
-    info_ = VideoInfo{i.width, i.height, i.fps, i.codec};
-  }
-  const VideoInfo& info() const override { return info_; }
+  explicit AvVideoFrames(const std::string& path) : reader_(open(path)) {}
+  const VideoInfo& info() const override { return reader_->info(); }
   bool next(Image& image) override {
     try {
       return reader_->next(image);
@@ -35,7 +32,6 @@ class AvVideoFrames final : public VideoFrames {
     }
   }
   std::unique_ptr<render::VideoReader> reader_;
-  VideoInfo info_;
 };
 
 class Backend final : public MediaBackend {

@@ -52,6 +52,17 @@ std::string snapshotName(const scenario::Scenario& s, long k, double t_s, int de
   return name;
 }
 
+render::VideoConfig videoConfig(const scenario::Scenario& s) {
+  render::VideoConfig vc;
+  vc.width = s.render.width;
+  vc.height = s.render.height;
+  vc.fps = s.render.fps;
+  vc.crf = s.outputs.video_crf;
+  vc.preset = s.outputs.video_preset;
+  vc.threads = s.outputs.video_threads;
+  return vc;
+}
+
 std::string fmtTime(double t, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "t = %*.*f s", decimals + 4, decimals, t);

@@ -33,6 +33,8 @@ void writeText(const std::filesystem::path& path, const std::string& text);
 
 // snapshots/frame_NNNNNN.png (outputs.snapshot_names: frame), or t_SSS.sss.png with the frame's time (time).
 std::string snapshotName(const scenario::Scenario& s, long k, double t_s, int decimals);
+// The video of a film of `s`: its size and frame rate, outputs.video_crf, _preset and _threads.
+render::VideoConfig videoConfig(const scenario::Scenario& s);
 
 // "t = SSS.ss s", with `decimals` decimals.
 std::string fmtTime(double t, int decimals = 2);

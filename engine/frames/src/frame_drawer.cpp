@@ -34,16 +34,7 @@ void DrawerBackend::open(const fs::path& dir) {
   if (s.outputs.snapshot_every_frames > 0 || !s.outputs.snapshot_times_s.empty())
     fs::create_directories(dir / "snapshots");
   if (s.outputs.plots) fs::create_directories(dir / "plots");
-  if (s.outputs.video) {
-    render::VideoConfig vc;
-    vc.width = s.render.width;
-    vc.height = s.render.height;
-    vc.fps = s.render.fps;
-    vc.crf = s.outputs.video_crf;
-    vc.preset = s.outputs.video_preset;
-    vc.threads = s.outputs.video_threads;
-    drawer_->video = std::make_unique<render::VideoWriter>((dir / "video.mp4").string(), vc);
-  }
+  if (s.outputs.video) drawer_->video = std::make_unique<render::VideoWriter>((dir / "video.mp4").string(), videoConfig(s));
   drawer_->startRenderThread();
 }
 

@@ -96,14 +96,7 @@ std::vector<std::unique_ptr<Drawer>> tileDrawers(const MontageJob& job, int tw, 
 std::unique_ptr<render::VideoWriter> montageVideo(const MontageJob& job) {
   const scenario::Scenario& film = job.film;
   if (!film.outputs.video) return nullptr;
-  render::VideoConfig vc;
-  vc.width = film.render.width;
-  vc.height = film.render.height;
-  vc.fps = film.render.fps;
-  vc.crf = film.outputs.video_crf;
-  vc.preset = film.outputs.video_preset;
-  vc.threads = film.outputs.video_threads;
-  return std::make_unique<render::VideoWriter>((job.dir / "video.mp4").string(), vc);
+  return std::make_unique<render::VideoWriter>((job.dir / "video.mp4").string(), videoConfig(film));
 }
 
 // The overlay: the first run as it is (its caption, path and panels); every other run's bodies, panel and path

@@ -8,14 +8,11 @@
 
 #include "ccsim/compare/image_metric.hpp"
 #include "ccsim/compare/result.hpp"
+#include "ccsim/render/video_reader.hpp"
 
 namespace ccsim::compare {
 
-struct VideoInfo {
-  int width = 0, height = 0;
-  double fps = 0;         // the stream's average frame rate (0 if unknown)
-  std::string codec;
-};
+using VideoInfo = render::VideoStreamInfo;  // size, the stream's average frame rate (0 if unknown), codec
 
 // Frames of one video, in presentation order, decoded to RGBA (BT.709, as ccsim encodes them).
 class VideoFrames {
