@@ -152,3 +152,45 @@ TEST(SpatialPlant, AFastWheelIsNeitherClippedNorDamped) {
   EXPECT_NEAR(st.wheel_rate_radps[0], 300.0, 1e-9);
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(st.base_angular_velocity_W_radps[a], 0.0, 1e-12);
 }
+
+// scenarios/spatial/torque_free.yaml as the scenario describes it (system.spatial.initial, converted from degrees
+// and roll-pitch-yaw): the plant starts in that state, and over the scenario's 10 s the momentum holds to first order
+// in the step (the scenario's 1 ms against 0.5 ms).
+TEST(SpatialPlant, TheTorqueFreeScenarioStartsAsWrittenAndConservesMomentum) {
+  const auto s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/spatial/torque_free.yaml").scenario;
+  const plant::SpatialDescription d = plant::describeSpatial(s);
+  {
+    const plant::SpatialPlant p(d);
+    const auto st = p.state();
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(35 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(-20 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    EXPECT_LT((rotation(st.base.orientation) - R).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_NEAR(st.base_angular_velocity_W_radps[2], -1.7 * M_PI / 180, 1e-15);
+    EXPECT_NEAR(st.wheel_rate_radps[0], 1146 * M_PI / 180, 1e-12);
+    EXPECT_NEAR(st.joint_angle_rad[3], 52 * M_PI / 180, 1e-15);
+    EXPECT_NEAR(st.joint_rate_radps[6], 11.5 * M_PI / 180, 1e-15);
+  }
+  auto drift = [&](double step_s) {
+    plant::SpatialDescription dd = d;
+    dd.step_s = step_s;
+    plant::SpatialPlant p(dd);
+    const auto s0 = p.state();
+    double worst = 0;
+    const long n = std::lround(s.simulation.duration_s / step_s);
+    for (long k = 0; k < n; ++k) {
+      p.step();
+      if ((k + 1) % 500 != 0) continue;
+      const auto st = p.state();
+      for (int a = 0; a < 3; ++a)
+        worst = std::max(worst, std::fabs(st.angular_momentum_Nms[a] - s0.angular_momentum_Nms[a]) /
+                                    s0.angular_momentum_scale_Nms);
+    }
+    return worst;
+  };
+  const double coarse = drift(s.simulation.step_s), fine = drift(s.simulation.step_s / 2);
+  EXPECT_NEAR(coarse / fine, 2.0, 0.3) << coarse << " " << fine;
+  EXPECT_LT(coarse, 1e-3);  // the scenario's step keeps the drift under 0.1 % of the scale over 10 s
+  RecordProperty("rel_drift_angular_10s_dt1e-3", std::to_string(coarse));
+}

@@ -278,6 +278,20 @@ TEST_F(Validation, WhatTheRunCannotDoIsCaughtBeforeIt) {
   }
   EXPECT_TRUE(contains(sp, "system.spatial.links.0.inertia_kgm2", "must be positive definite")) << first(sp);
   EXPECT_TRUE(contains(sp, "system.spatial.links.1.axis", "has no direction")) << first(sp);
+  // The spatial initial state: one entry per wheel and per joint, or none.
+  std::vector<std::string> init;
+  try {
+    ccsim::scenario::loadScenario(spatial, {{"system.spatial.initial.wheel_rates_dps=[1, 2]"},
+                                            {"system.spatial.initial.joint_angles_deg=[1, 2, 3, 4, 5, 6, 7]"},
+                                            {"system.spatial.initial.joint_rates_dps=[1]"}});
+  } catch (const ccsim::scenario::ScenarioError& e) {
+    init = e.messages();
+  }
+  EXPECT_TRUE(contains(init, "system.spatial.initial.wheel_rates_dps", "one entry per wheel (4) or none, got 2"))
+      << first(init);
+  EXPECT_TRUE(contains(init, "system.spatial.initial.joint_rates_dps", "one entry per link (7) or none, got 1"))
+      << first(init);
+  EXPECT_EQ(init.size(), 2u) << first(init);  // seven joint angles for seven links are right
 }
 
 // Key paths keep their list index (0-based, as --set writes them).

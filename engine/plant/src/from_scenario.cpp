@@ -72,13 +72,29 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
     d.links.push_back({l.joint_position_m, rpy(l.joint_rpy_rad), l.axis, {l.mass_kg, l.com_m, tensor(l.inertia_kgm2)}});
   d.ee_position_last_m = sp.ee_position_m;
   d.ee_rotation_last = rpy(sp.ee_rpy_rad);
-  const auto& b = sys.base;
+  const auto& in = sp.initial;
   auto& s = d.initial;
-  s.base_position_m = {b.position_m[0], b.position_m[1], 0};
-  s.base_orientation = {std::cos(b.angle_rad / 2), 0, 0, std::sin(b.angle_rad / 2)};
-  s.base_velocity_mps = {b.velocity_mps[0], b.velocity_mps[1], 0};
-  s.base_angular_velocity_W_radps = {0, 0, b.angular_velocity_radps};
-  if (sys.arm.initial_angles_rad.size() == sp.links.size()) s.joint_angle_rad = sys.arm.initial_angles_rad;
+  s.base_position_m = in.base_position_m;
+  const Mat3 R = rpy(in.base_rpy_rad);  // to a quaternion (Shepperd: the largest of w, x, y, z first)
+  const double tr = R[0] + R[4] + R[8];
+  if (tr > 0) {
+    const double w = 0.5 * std::sqrt(1 + tr);
+    s.base_orientation = {w, (R[7] - R[5]) / (4 * w), (R[2] - R[6]) / (4 * w), (R[3] - R[1]) / (4 * w)};
+  } else if (R[0] >= R[4] && R[0] >= R[8]) {
+    const double x = 0.5 * std::sqrt(1 + R[0] - R[4] - R[8]);
+    s.base_orientation = {(R[7] - R[5]) / (4 * x), x, (R[1] + R[3]) / (4 * x), (R[2] + R[6]) / (4 * x)};
+  } else if (R[4] >= R[8]) {
+    const double y = 0.5 * std::sqrt(1 - R[0] + R[4] - R[8]);
+    s.base_orientation = {(R[2] - R[6]) / (4 * y), (R[1] + R[3]) / (4 * y), y, (R[5] + R[7]) / (4 * y)};
+  } else {
+    const double z = 0.5 * std::sqrt(1 - R[0] - R[4] + R[8]);
+    s.base_orientation = {(R[3] - R[1]) / (4 * z), (R[2] + R[6]) / (4 * z), (R[5] + R[7]) / (4 * z), z};
+  }
+  s.base_velocity_mps = in.base_velocity_mps;
+  s.base_angular_velocity_W_radps = in.base_angular_velocity_radps;
+  s.wheel_rate_radps = in.wheel_rates_radps;
+  s.joint_angle_rad = in.joint_angles_rad;
+  s.joint_rate_radps = in.joint_rates_radps;
   return d;
 }
 

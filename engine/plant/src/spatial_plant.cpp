@@ -24,8 +24,14 @@
 namespace ccsim::plant {
 namespace {
 
-// Bullet needs a positive link mass: a massless wheel gets this much, taken from the base (as the planar plant's).
+// Bullet needs a positive link mass: a massless wheel gets this much, taken from the base (as the planar plant's);
+// and positive moments: a wheel without a transverse inertia (the scenario's default 0) gets this much.
 constexpr double kPlaceholderMass_kg = 1e-9;
+constexpr double kPlaceholderInertia_kgm2 = 1e-9;
+
+double transverse(const SpatialWheelDescription& w) {
+  return w.transverse_inertia_kgm2 > 0 ? w.transverse_inertia_kgm2 : kPlaceholderInertia_kgm2;
+}
 
 Eigen::Vector3d v3(const Vec3& v) { return {v[0], v[1], v[2]}; }
 Eigen::Matrix3d m3(const Mat3& m) {
@@ -124,14 +130,12 @@ struct SpatialPlant::Impl {
       f.Q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), a).toRotationMatrix();  // W in B
       f.com = v3(w.position_B_m);
       f.mass = w.mass_kg;
-      f.inertia = f.Q * Eigen::Vector3d(w.transverse_inertia_kgm2, w.transverse_inertia_kgm2, w.spin_inertia_kgm2)
-                            .asDiagonal() * f.Q.transpose();
-      if (!(w.spin_inertia_kgm2 > 0) || !(w.transverse_inertia_kgm2 > 0))
-        throw std::invalid_argument("spatial plant: wheel " + std::to_string(k + 1) + "'s inertias must be > 0");
+      f.inertia = f.Q * Eigen::Vector3d(transverse(w), transverse(w), w.spin_inertia_kgm2).asDiagonal() * f.Q.transpose();
+      if (!(w.spin_inertia_kgm2 > 0))
+        throw std::invalid_argument("spatial plant: wheel " + std::to_string(k + 1) + "'s spin inertia must be > 0");
       const Eigen::Matrix3d R0 = base.Q.transpose() * f.Q;  // the wheel frame in the base's principal frame
       mb->setupRevolute(k, btScalar(w.mass_kg > 0 ? w.mass_kg : kPlaceholderMass_kg),
-                        btVector3(btScalar(w.transverse_inertia_kgm2), btScalar(w.transverse_inertia_kgm2),
-                                  btScalar(w.spin_inertia_kgm2)),
+                        btVector3(btScalar(transverse(w)), btScalar(transverse(w)), btScalar(w.spin_inertia_kgm2)),
                         -1, btRotation(R0.transpose()), btVector3(0, 0, 1), bt(Eigen::Vector3d(base.Q.transpose() * f.com)),
                         btVector3(0, 0, 0), true);
       wheels.push_back(f);
@@ -290,10 +294,9 @@ SpatialPlantState SpatialPlant::state() const {
   add(mb.getBaseMass(), R_WB * m.base.inertia * R_WB.transpose(), com(0), vb, wb);
   for (int k = 0; k < m.nw; ++k) {
     const Eigen::Matrix3d R_WW = R_WC(k + 1);  // the wheel's frame is its principal frame
-    const Eigen::Matrix3d I_W = R_WW * Eigen::Vector3d(m.d.wheels[static_cast<std::size_t>(k)].transverse_inertia_kgm2,
-                                                       m.d.wheels[static_cast<std::size_t>(k)].transverse_inertia_kgm2,
-                                                       m.d.wheels[static_cast<std::size_t>(k)].spin_inertia_kgm2)
-                                           .asDiagonal() * R_WW.transpose();
+    const auto& w = m.d.wheels[static_cast<std::size_t>(k)];
+    const Eigen::Matrix3d I_W =
+        R_WW * Eigen::Vector3d(transverse(w), transverse(w), w.spin_inertia_kgm2).asDiagonal() * R_WW.transpose();
     add(mb.getLinkMass(k), I_W, com(k + 1), velW(k + 1), omegaW(k + 1));
   }
   for (int i = 0; i < m.nj; ++i) {

@@ -1,6 +1,7 @@
 // buildScenario's simulation and system sections (the spatial description, the planar bodies, the arm, the target,
 // the contact, the panel, the gripper, the drives, the slosh).
 #include <algorithm>
+#include <tuple>
 #include <cstdio>
 
 #include "build_common.hpp"
@@ -48,6 +49,21 @@ void buildSpatial(const Node& sys, Scenario& s, Errors& errors) {
   ss.ee_position_m = vec3(sp, "ee_position_m");
   const Vec3 ee_rpy = vec3(sp, "ee_rpy_deg");
   ss.ee_rpy_rad = {ee_rpy[0] * kDegToRad, ee_rpy[1] * kDegToRad, ee_rpy[2] * kDegToRad};
+  const Node& init = at(sp, "initial");
+  const Vec3 base_rpy = vec3(init, "base_rpy_deg"), base_w = vec3(init, "base_angular_velocity_dps");
+  ss.initial = SpatialInitial{vec3(init, "base_position_m"),
+                              {base_rpy[0] * kDegToRad, base_rpy[1] * kDegToRad, base_rpy[2] * kDegToRad},
+                              vec3(init, "base_velocity_mps"),
+                              {base_w[0] * kDegToRad, base_w[1] * kDegToRad, base_w[2] * kDegToRad},
+                              numbers(init, "wheel_rates_dps", kDegToRad), numbers(init, "joint_angles_deg", kDegToRad),
+                              numbers(init, "joint_rates_dps", kDegToRad)};
+  for (const auto& [key, got, want] : {std::tuple{"wheel_rates_dps", ss.initial.wheel_rates_radps.size(), ss.wheels.size()},
+                                       std::tuple{"joint_angles_deg", ss.initial.joint_angles_rad.size(), ss.links.size()},
+                                       std::tuple{"joint_rates_dps", ss.initial.joint_rates_radps.size(), ss.links.size()}})
+    if (got != 0 && got != want)
+      errors.push_back(diagnostic(at(init, key).origin, std::string("system.spatial.initial.") + key,
+                                  "expected one entry per " + std::string(key[0] == 'w' ? "wheel" : "link") + " (" +
+                                      std::to_string(want) + ") or none, got " + std::to_string(got)));
   if (s.system.dimension == "spatial" && ss.links.empty())
     errors.push_back(diagnostic(at(sp, "links").origin, "system.spatial.links",
                                 "a spatial system needs at least one link"));

@@ -201,6 +201,16 @@ Field buildSchema() {
         }, false),
         vec("ee_position_m", "EE point in the last link frame (m)", 3, "[0, 0, 0]"),
         vec("ee_rpy_deg", "EE frame in the last link frame: roll, pitch, yaw (deg)", 3, "[0, 0, 0]"),
+        section("initial", "the spatial plant's state at t = 0 (docs/plant.md); each list one entry per wheel or "
+                "joint, or empty (all 0)", {
+          vec("base_position_m", "base CoM, world (m)", 3, "[0, 0, 0]"),
+          vec("base_rpy_deg", "base attitude: roll, pitch, yaw (deg), R = Rz Ry Rx", 3, "[0, 0, 0]"),
+          vec("base_velocity_mps", "base CoM velocity, world (m/s)", 3, "[0, 0, 0]"),
+          vec("base_angular_velocity_dps", "base angular velocity, world axes (deg/s)", 3, "[0, 0, 0]"),
+          numbers("wheel_rates_dps", "wheel spin rates relative to the base (deg/s)", "[]", 0, 8),
+          numbers("joint_angles_deg", "relative joint angles (deg)", "[]", 0, 7),
+          numbers("joint_rates_dps", "joint rates (deg/s)", "[]", 0, 7),
+        }),
       }),
       section("panel", "flexible solar panel (Table II), cantilevered on the base, bending in the x–y plane; "
               "a two-chord mass-spring truss (docs/plant.md); its mass rho L W H is in addition to base.mass_kg", {

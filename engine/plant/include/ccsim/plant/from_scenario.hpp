@@ -10,9 +10,7 @@ namespace ccsim::plant {
 Description describe(const scenario::Scenario& scenario);
 
 // The spatial plant's description of a spatial scenario (system.dimension: spatial): system.spatial's base tensor,
-// wheels, links and EE with system.base.mass_kg; the initial state from the planar keys embedded in 3-D (base at
-// (x, y, 0), turned by angle_deg about z, its velocity and rate in the plane) and the arm's initial angles where
-// there is one per link (else 0).
+// wheels, links, EE and initial state, with system.base.mass_kg and simulation.step_s.
 SpatialDescription describeSpatial(const scenario::Scenario& scenario);
 
 }  // namespace ccsim::plant

@@ -123,12 +123,21 @@ struct SpatialLink {
   double mass_kg = 0;
   Vec6 inertia_kgm2{};  // Ixx, Iyy, Izz, Ixy, Ixz, Iyz
 };
+// The spatial plant's state at t = 0 (docs/plant.md, "The spatial plant"); the lists one entry each, or empty (all 0).
+struct SpatialInitial {
+  Vec3 base_position_m{};
+  Vec3 base_rpy_rad{};
+  Vec3 base_velocity_mps{};
+  Vec3 base_angular_velocity_radps{};  // world axes
+  std::vector<double> wheel_rates_radps, joint_angles_rad, joint_rates_radps;
+};
 struct SpatialSystem {
   Vec6 base_inertia_kgm2{1, 1, 1, 0, 0, 0};
   std::vector<SpatialWheel> wheels;
   std::vector<SpatialLink> links;
   Vec3 ee_position_m{};
   Vec3 ee_rpy_rad{};
+  SpatialInitial initial;
 };
 
 // The gripper at the EE (docs/plant.md): commanded closed by the controller (ActuatorCommand::gripper_close), it
