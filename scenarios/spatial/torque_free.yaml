@@ -18,3 +18,12 @@ system:
       wheel_rates_dps: [1146, -859, 573, 286]          # 20, -15, 10, 5 rad/s
       joint_angles_deg: [17, -34, 23, 52, -11, 29, 6]
       joint_rates_dps: [5.7, -2.9, 4.6, 1.1, -5.7, 3.4, 11.5]
+    target:                                             # a free, tumbling target beside it
+      enabled: true
+      mass_kg: 16.7
+      inertia_kgm2: [0.35, 0.42, 0.28, 0.02, -0.01, 0.03]
+      size_m: [0.3, 0.3, 0.3]
+      position_m: [0.4, 1.6, 0.1]
+      rpy_deg: [5, 10, -30]
+      velocity_mps: [0.001, -0.002, 0.0005]
+      angular_velocity_dps: [1.5, -2.0, 2.5]

@@ -153,9 +153,9 @@ TEST(SpatialPlant, AFastWheelIsNeitherClippedNorDamped) {
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(st.base_angular_velocity_W_radps[a], 0.0, 1e-12);
 }
 
-// scenarios/spatial/torque_free.yaml as the scenario describes it (system.spatial.initial, converted from degrees
-// and roll-pitch-yaw): the plant starts in that state, and over the scenario's 10 s the momentum holds to first order
-// in the step (the scenario's 1 ms against 0.5 ms).
+// scenarios/spatial/torque_free.yaml as the scenario describes it (system.spatial.initial and .target, converted from
+// degrees and roll-pitch-yaw): the plant starts in that state, and over the scenario's 10 s the momentum of chaser and
+// tumbling target holds to first order in the step (the scenario's 1 ms against 0.5 ms).
 TEST(SpatialPlant, TheTorqueFreeScenarioStartsAsWrittenAndConservesMomentum) {
   const auto s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/spatial/torque_free.yaml").scenario;
   const plant::SpatialDescription d = plant::describeSpatial(s);
@@ -171,6 +171,14 @@ TEST(SpatialPlant, TheTorqueFreeScenarioStartsAsWrittenAndConservesMomentum) {
     EXPECT_NEAR(st.wheel_rate_radps[0], 1146 * M_PI / 180, 1e-12);
     EXPECT_NEAR(st.joint_angle_rad[3], 52 * M_PI / 180, 1e-15);
     EXPECT_NEAR(st.joint_rate_radps[6], 11.5 * M_PI / 180, 1e-15);
+    ASSERT_TRUE(st.has_target);
+    const Eigen::Matrix3d R_T = (Eigen::AngleAxisd(-30 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(5 * M_PI / 180, Eigen::Vector3d::UnitX()))
+                                    .toRotationMatrix();
+    EXPECT_LT((rotation(st.target.orientation) - R_T).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_NEAR(st.target.position_m[1], 1.6, 1e-15);
+    EXPECT_NEAR(st.target_angular_velocity_W_radps[2], 2.5 * M_PI / 180, 1e-15);
   }
   auto drift = [&](double step_s) {
     plant::SpatialDescription dd = d;
@@ -193,4 +201,65 @@ TEST(SpatialPlant, TheTorqueFreeScenarioStartsAsWrittenAndConservesMomentum) {
   EXPECT_NEAR(coarse / fine, 2.0, 0.3) << coarse << " " << fine;
   EXPECT_LT(coarse, 1e-3);  // the scenario's step keeps the drift under 0.1 % of the scale over 10 s
   RecordProperty("rel_drift_angular_10s_dt1e-3", std::to_string(coarse));
+}
+
+// The free target: an axisymmetric body (I1 = I2 = 0.4, I3 = 0.9 kg m²) whose tensor is given in a target frame
+// turned from its principal axes (so that it has products of inertia: the plant must find the axes), spinning about
+// a tilted axis. Torque-free, Euler's equations have the closed form: ω3 (about the symmetry axis) is constant and
+// (ω1, ω2) turns at λ = (I3 − I1) / I1 · ω3 in the body. Bullet's first-order integration errs by O(dt): the error
+// halves with the step, and at 1 ms it stays under 1 % of |(ω1, ω2)| over 5 s (λT = 6.9 rad: measured 1.7e-3 rad/s of
+// 0.36, a phase lag of 5e-3 rad). The target's momentum is conserved with the system's.
+TEST(SpatialPlant, AFreeAxisymmetricTargetPrecessesAsEulersEquationsSay) {
+  const double I1 = 0.4, I3 = 0.9;
+  const Eigen::Matrix3d P = Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d I_T = P * Eigen::Vector3d(I1, I1, I3).asDiagonal() * P.transpose();  // in the target frame
+  const Eigen::Vector3d w0_body(0.3, -0.2, 1.1);                 // principal axes, rad/s
+  auto run = [&](double step_s, double duration_s) {
+    plant::SpatialDescription d = moving(spatialScenario());
+    d.step_s = step_s;
+    plant::SpatialTargetDescription t;
+    t.inertia.mass_kg = 20;
+    t.inertia.inertia_kgm2 = {I_T(0, 0), I_T(0, 1), I_T(0, 2), I_T(1, 0), I_T(1, 1), I_T(1, 2), I_T(2, 0), I_T(2, 1),
+                              I_T(2, 2)};
+    t.position_m = {0.5, 2.0, -0.2};
+    t.velocity_mps = {0.002, -0.001, 0.003};
+    // Target frame = world at t = 0: its principal axes are P's columns, so ω_W = P ω_body.
+    const Eigen::Vector3d w0 = P * w0_body;
+    t.angular_velocity_W_radps = {w0.x(), w0.y(), w0.z()};
+    d.target = t;
+    plant::SpatialPlant p(d);
+    const auto s0 = p.state();
+    const long n = std::lround(duration_s / step_s);
+    for (long k = 0; k < n; ++k) p.step();
+    return std::pair{s0, p.state()};
+  };
+  const double T = 5.0;
+  const auto [s0, s1] = run(1e-3, T);
+  const auto [h0, h1] = run(5e-4, T);
+  ASSERT_TRUE(s1.has_target);
+  const double lambda = (I3 - I1) / I1 * w0_body.z();
+  const Eigen::Vector3d expected(w0_body.x() * std::cos(lambda * T) - w0_body.y() * std::sin(lambda * T),
+                                 w0_body.x() * std::sin(lambda * T) + w0_body.y() * std::cos(lambda * T), w0_body.z());
+  auto bodyRates = [&](const plant::SpatialPlantState& st) {
+    const Eigen::Vector3d w(st.target_angular_velocity_W_radps[0], st.target_angular_velocity_W_radps[1],
+                            st.target_angular_velocity_W_radps[2]);
+    return Eigen::Vector3d((rotation(st.target.orientation) * P).transpose() * w);  // principal axes
+  };
+  const double err_coarse = (bodyRates(s1) - expected).norm(), err_fine = (bodyRates(h1) - expected).norm();
+  EXPECT_LT(err_coarse, 0.01 * std::hypot(w0_body.x(), w0_body.y()))
+      << bodyRates(s1).transpose() << " vs " << expected.transpose();
+  EXPECT_NEAR(bodyRates(s1).z(), w0_body.z(), 1e-9);  // the spin about the symmetry axis: constant
+  EXPECT_NEAR(err_coarse / err_fine, 2.0, 0.3) << err_coarse << " " << err_fine;
+  // The target drifts in a straight line: x = x0 + v t (to the round-off of N additions, ~1e-12 m here).
+  EXPECT_NEAR(s1.target.position_m[0], 0.5 + 0.002 * T, 1e-11);
+  EXPECT_NEAR(s1.target.position_m[2], -0.2 + 0.003 * T, 1e-11);
+  // The system's momentum, the target's included, holds to first order.
+  for (int a = 0; a < 3; ++a) {
+    const double dc = std::fabs(s1.angular_momentum_Nms[a] - s0.angular_momentum_Nms[a]);
+    const double df = std::fabs(h1.angular_momentum_Nms[a] - h0.angular_momentum_Nms[a]);
+    EXPECT_LT(dc, 1e-4 * s0.angular_momentum_scale_Nms) << a;
+    if (dc > 1e-9 * s0.angular_momentum_scale_Nms) {
+      EXPECT_NEAR(dc / df, 2.0, 0.4) << a;
+    }
+  }
 }

@@ -292,6 +292,17 @@ TEST_F(Validation, WhatTheRunCannotDoIsCaughtBeforeIt) {
   EXPECT_TRUE(contains(init, "system.spatial.initial.joint_rates_dps", "one entry per link (7) or none, got 1"))
       << first(init);
   EXPECT_EQ(init.size(), 2u) << first(init);  // seven joint angles for seven links are right
+  // The spatial target: a tensor that is not positive definite, a fixture normal without a direction.
+  std::vector<std::string> tgt;
+  try {
+    ccsim::scenario::loadScenario(spatial, {{"system.spatial.target.enabled=true"},
+                                            {"system.spatial.target.inertia_kgm2=[1, 1, 1, 0, 0, 3]"},
+                                            {"system.spatial.target.fixture_normal=[0, 0, 0]"}});
+  } catch (const ccsim::scenario::ScenarioError& e) {
+    tgt = e.messages();
+  }
+  EXPECT_TRUE(contains(tgt, "system.spatial.target.inertia_kgm2", "must be positive definite")) << first(tgt);
+  EXPECT_TRUE(contains(tgt, "system.spatial.target.fixture_normal", "has no direction")) << first(tgt);
 }
 
 // Key paths keep their list index (0-based, as --set writes them).

@@ -57,6 +57,25 @@ Mat3 rpy(const scenario::Vec3& a) {
           -sp,     cp * sr,                cp * cr};
 }
 
+// A rotation matrix as a unit quaternion (Shepperd: from the largest of w, x, y, z).
+Quat quaternion(const Mat3& R) {
+  const double tr = R[0] + R[4] + R[8];
+  if (tr > 0) {
+    const double w = 0.5 * std::sqrt(1 + tr);
+    return {w, (R[7] - R[5]) / (4 * w), (R[2] - R[6]) / (4 * w), (R[3] - R[1]) / (4 * w)};
+  }
+  if (R[0] >= R[4] && R[0] >= R[8]) {
+    const double x = 0.5 * std::sqrt(1 + R[0] - R[4] - R[8]);
+    return {(R[7] - R[5]) / (4 * x), x, (R[1] + R[3]) / (4 * x), (R[2] + R[6]) / (4 * x)};
+  }
+  if (R[4] >= R[8]) {
+    const double y = 0.5 * std::sqrt(1 - R[0] + R[4] - R[8]);
+    return {(R[2] - R[6]) / (4 * y), (R[1] + R[3]) / (4 * y), y, (R[5] + R[7]) / (4 * y)};
+  }
+  const double z = 0.5 * std::sqrt(1 - R[0] - R[4] + R[8]);
+  return {(R[3] - R[1]) / (4 * z), (R[2] + R[6]) / (4 * z), (R[5] + R[7]) / (4 * z), z};
+}
+
 }  // namespace
 
 SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
@@ -75,26 +94,24 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
   const auto& in = sp.initial;
   auto& s = d.initial;
   s.base_position_m = in.base_position_m;
-  const Mat3 R = rpy(in.base_rpy_rad);  // to a quaternion (Shepperd: the largest of w, x, y, z first)
-  const double tr = R[0] + R[4] + R[8];
-  if (tr > 0) {
-    const double w = 0.5 * std::sqrt(1 + tr);
-    s.base_orientation = {w, (R[7] - R[5]) / (4 * w), (R[2] - R[6]) / (4 * w), (R[3] - R[1]) / (4 * w)};
-  } else if (R[0] >= R[4] && R[0] >= R[8]) {
-    const double x = 0.5 * std::sqrt(1 + R[0] - R[4] - R[8]);
-    s.base_orientation = {(R[7] - R[5]) / (4 * x), x, (R[1] + R[3]) / (4 * x), (R[2] + R[6]) / (4 * x)};
-  } else if (R[4] >= R[8]) {
-    const double y = 0.5 * std::sqrt(1 - R[0] + R[4] - R[8]);
-    s.base_orientation = {(R[2] - R[6]) / (4 * y), (R[1] + R[3]) / (4 * y), y, (R[5] + R[7]) / (4 * y)};
-  } else {
-    const double z = 0.5 * std::sqrt(1 - R[0] - R[4] + R[8]);
-    s.base_orientation = {(R[3] - R[1]) / (4 * z), (R[2] + R[6]) / (4 * z), (R[5] + R[7]) / (4 * z), z};
-  }
+  s.base_orientation = quaternion(rpy(in.base_rpy_rad));
   s.base_velocity_mps = in.base_velocity_mps;
   s.base_angular_velocity_W_radps = in.base_angular_velocity_radps;
   s.wheel_rate_radps = in.wheel_rates_radps;
   s.joint_angle_rad = in.joint_angles_rad;
   s.joint_rate_radps = in.joint_rates_radps;
+  if (const auto& t = sp.target; t.enabled) {
+    const double n = std::sqrt(t.fixture_normal[0] * t.fixture_normal[0] + t.fixture_normal[1] * t.fixture_normal[1] +
+                               t.fixture_normal[2] * t.fixture_normal[2]);
+    d.target = SpatialTargetDescription{{t.mass_kg, {0, 0, 0}, tensor(t.inertia_kgm2)},
+                                        t.size_m,
+                                        t.position_m,
+                                        quaternion(rpy(t.rpy_rad)),
+                                        t.velocity_mps,
+                                        t.angular_velocity_radps,
+                                        t.fixture_point_m,
+                                        {t.fixture_normal[0] / n, t.fixture_normal[1] / n, t.fixture_normal[2] / n}};
+  }
   return d;
 }
 

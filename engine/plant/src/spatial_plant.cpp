@@ -88,7 +88,8 @@ struct SpatialPlant::Impl {
   btMultiBodyConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision};
   std::unique_ptr<btMultiBody> mb;
-  BodyFrame base;
+  std::unique_ptr<btMultiBody> target;  // a free body, no links (null without a target)
+  BodyFrame base, target_frame;
   std::vector<BodyFrame> wheels, links;  // wheels: Q maps the wheel frame (z along the axis) into B
   int nw = 0, nj = 0;
   long steps = 0;
@@ -105,11 +106,39 @@ struct SpatialPlant::Impl {
     build();
     setInitialState();
     world.addMultiBody(mb.get());
+    if (d.target) buildTarget(*d.target);
     tau_w.assign(static_cast<std::size_t>(nw), 0.0);
     tau_j.assign(static_cast<std::size_t>(nj), 0.0);
   }
   ~Impl() {
+    if (target) world.removeMultiBody(target.get());
     if (mb) world.removeMultiBody(mb.get());
+  }
+
+  // The target on its principal axes, as every body of the chaser.
+  void buildTarget(const SpatialTargetDescription& t) {
+    if (!(t.inertia.mass_kg > 0)) throw std::invalid_argument("spatial plant: the target's mass must be > 0");
+    if (v3(t.inertia.com_m).norm() != 0)
+      throw std::invalid_argument("spatial plant: the target's frame must be at its CoM (com_m = 0)");
+    const Principal p = principal(m3(t.inertia.inertia_kgm2), "the target");
+    target_frame.Q = p.Q;
+    target_frame.mass = t.inertia.mass_kg;
+    target_frame.inertia = m3(t.inertia.inertia_kgm2);
+    target = std::make_unique<btMultiBody>(0, btScalar(t.inertia.mass_kg), bt(p.moments), false, false);
+    target->finalizeMultiDof();
+    target->setLinearDamping(0);
+    target->setAngularDamping(0);
+    target->setMaxCoordinateVelocity(btScalar(1e6));
+    target->setCanSleep(false);
+    target->setUseGyroTerm(true);
+    const Eigen::Matrix3d R_WT =
+        Eigen::Quaterniond(t.orientation[0], t.orientation[1], t.orientation[2], t.orientation[3]).normalized()
+            .toRotationMatrix();
+    target->setBasePos(bt(v3(t.position_m)));
+    target->setWorldToBaseRot(btRotation((R_WT * p.Q).transpose()));
+    target->setBaseVel(bt(v3(t.velocity_mps)));
+    target->setBaseOmega(bt(v3(t.angular_velocity_W_radps)));
+    world.addMultiBody(target.get());
   }
 
   void build() {
@@ -212,6 +241,11 @@ struct SpatialPlant::Impl {
     }
     for (int k = 0; k < nw + nj; ++k) check(k < nw ? "wheel rate" : "joint rate", k < nw ? k + 1 : k - nw + 1,
                                             mb->getJointVel(k), kMaxRate_radps);
+    for (int a = 0; a < 3 && target; ++a) {
+      check("target position", -1, target->getBasePos()[a], kMaxPos_m);
+      check("target velocity", -1, target->getBaseVel()[a], kMaxVel_mps);
+      check("target rate", -1, target->getBaseOmega()[a], kMaxRate_radps);
+    }
   }
 };
 
@@ -304,6 +338,16 @@ SpatialPlantState SpatialPlant::state() const {
     const BodyFrame& f = m.links[static_cast<std::size_t>(i)];
     const Eigen::Matrix3d R_WLi = R_WC(b) * f.Q.transpose();
     add(f.mass, R_WLi * f.inertia * R_WLi.transpose(), com(b), velW(b), omegaW(b));
+  }
+  if (m.target) {
+    const btMultiBody& t = *m.target;
+    const Eigen::Matrix3d R_WT = eig(t.getWorldToBaseRot()).transpose() * m.target_frame.Q.transpose();
+    const Eigen::Vector3d c = eig(t.getBasePos()), v = eig(t.getBaseVel()), w = eig(t.getBaseOmega());
+    s.has_target = true;
+    s.target = pose(c, R_WT);
+    s.target_velocity_mps = {v.x(), v.y(), v.z()};
+    s.target_angular_velocity_W_radps = {w.x(), w.y(), w.z()};
+    add(t.getBaseMass(), R_WT * m.target_frame.inertia * R_WT.transpose(), c, v, w);
   }
   s.momentum_Ns = {P.x(), P.y(), P.z()};
   s.angular_momentum_Nms = {L.x(), L.y(), L.z()};

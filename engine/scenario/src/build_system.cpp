@@ -64,6 +64,13 @@ void buildSpatial(const Node& sys, Scenario& s, Errors& errors) {
       errors.push_back(diagnostic(at(init, key).origin, std::string("system.spatial.initial.") + key,
                                   "expected one entry per " + std::string(key[0] == 'w' ? "wheel" : "link") + " (" +
                                       std::to_string(want) + ") or none, got " + std::to_string(got)));
+  const Node& tg = at(sp, "target");
+  const Vec3 t_rpy = vec3(tg, "rpy_deg"), t_w = vec3(tg, "angular_velocity_dps");
+  ss.target = SpatialTarget{flag(tg, "enabled"), number(tg, "mass_kg"), v6(tg, "inertia_kgm2"), vec3(tg, "size_m"),
+                            vec3(tg, "position_m"),
+                            {t_rpy[0] * kDegToRad, t_rpy[1] * kDegToRad, t_rpy[2] * kDegToRad},
+                            vec3(tg, "velocity_mps"), {t_w[0] * kDegToRad, t_w[1] * kDegToRad, t_w[2] * kDegToRad},
+                            vec3(tg, "fixture_point_m"), vec3(tg, "fixture_normal")};
   if (s.system.dimension == "spatial" && ss.links.empty())
     errors.push_back(diagnostic(at(sp, "links").origin, "system.spatial.links",
                                 "a spatial system needs at least one link"));
@@ -77,6 +84,12 @@ void buildSpatial(const Node& sys, Scenario& s, Errors& errors) {
       return m1 > 0 && m2 > 0 && m3 > 0;
     };
     auto norm = [](const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
+    if (ss.target.enabled && !positiveDefinite(ss.target.inertia_kgm2))
+      errors.push_back(diagnostic(at(tg, "inertia_kgm2").origin, "system.spatial.target.inertia_kgm2",
+                                  "the inertia tensor must be positive definite"));
+    if (ss.target.enabled && !(norm(ss.target.fixture_normal) > 1e-12))
+      errors.push_back(diagnostic(at(tg, "fixture_normal").origin, "system.spatial.target.fixture_normal",
+                                  "the fixture's normal has no direction"));
     if (!positiveDefinite(ss.base_inertia_kgm2))
       errors.push_back(diagnostic(at(sp, "base_inertia_kgm2").origin, "system.spatial.base_inertia_kgm2",
                                   "the inertia tensor must be positive definite"));

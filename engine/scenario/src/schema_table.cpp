@@ -211,6 +211,20 @@ Field buildSchema() {
           numbers("joint_angles_deg", "relative joint angles (deg)", "[]", 0, 7),
           numbers("joint_rates_dps", "joint rates (deg/s)", "[]", 0, 7),
         }),
+        section("target", "the free target in 3-D, a rigid body with a full inertia tensor (the spatial plant builds "
+                "it on its principal axes; docs/plant.md)", {
+          boolean("enabled", "the spatial plant has a target", "false"),
+          num("mass_kg", "mass (kg)", "16.7", massRange()),
+          vec("inertia_kgm2", "inertia about its CoM, target axes: [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2)", 6,
+              "[0.3, 0.3, 0.3, 0, 0, 0]"),
+          vec("size_m", "box extents, target axes (m)", 3, "[0.3, 0.3, 0.3]", positive()),
+          vec("position_m", "CoM, world (m)", 3, "[0, 1.5, 0]"),
+          vec("rpy_deg", "attitude: roll, pitch, yaw (deg), R = Rz Ry Rx", 3, "[0, 0, 0]"),
+          vec("velocity_mps", "CoM velocity, world (m/s)", 3, "[0, 0, 0]"),
+          vec("angular_velocity_dps", "angular velocity, world axes (deg/s)", 3, "[0, 0, 0]"),
+          vec("fixture_point_m", "the grapple fixture, target frame (m)", 3, "[0, -0.15, 0]"),
+          vec("fixture_normal", "the fixture's normal, target frame, into the target (normalised)", 3, "[0, 1, 0]"),
+        }),
       }),
       section("panel", "flexible solar panel (Table II), cantilevered on the base, bending in the x–y plane; "
               "a two-chord mass-spring truss (docs/plant.md); its mass rho L W H is in addition to base.mass_kg", {

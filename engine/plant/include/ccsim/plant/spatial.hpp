@@ -6,6 +6,7 @@
 // same scenario (engine/model), which is what the tests compare it with. Bullet stays behind this header.
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace ccsim::plant {
@@ -51,6 +52,18 @@ struct SpatialInitialState {
   std::vector<double> joint_rate_radps;    // one per link, or empty (all 0)
 };
 
+// The free target: a rigid body with a full inertia tensor, its pose and twist at t = 0, a grapple fixture on it.
+struct SpatialTargetDescription {
+  SpatialBodyInertia inertia;           // com_m must be zero: the target frame T is at its CoM
+  Vec3 size_m{};                        // box extents (contact and drawing), T axes
+  Vec3 position_m{};                    // CoM, W
+  Quat orientation{1, 0, 0, 0};
+  Vec3 velocity_mps{};
+  Vec3 angular_velocity_W_radps{};
+  Vec3 fixture_point_m{};               // T
+  Vec3 fixture_normal{0, 0, 1};         // unit, T, into the target
+};
+
 struct SpatialDescription {
   double step_s = 0;
   double base_mass_kg = 0;
@@ -60,6 +73,7 @@ struct SpatialDescription {
   Vec3 ee_position_last_m{};            // the EE in the last link's frame
   Mat3 ee_rotation_last = kIdentity3;
   SpatialInitialState initial;
+  std::optional<SpatialTargetDescription> target;
 };
 
 struct SpatialPose {
@@ -77,6 +91,11 @@ struct SpatialPlantState {
   std::vector<double> joint_angle_rad, joint_rate_radps;
   std::vector<SpatialPose> link;                      // each link's frame (at its joint), W
   SpatialPose ee;
+  // The target (none without one): its frame T at its CoM, its twist in W.
+  bool has_target = false;
+  SpatialPose target;
+  Vec3 target_velocity_mps{};
+  Vec3 target_angular_velocity_W_radps{};
   // Every body's momentum, summed here (Bullet's getAngularMomentum omits the Σ m (c_i − c) × v_i term, Bullet
   // issue 2725): linear (W) and angular about the W origin, and the sums of the bodies' magnitudes (the scales).
   Vec3 momentum_Ns{};

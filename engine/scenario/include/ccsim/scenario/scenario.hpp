@@ -131,6 +131,19 @@ struct SpatialInitial {
   Vec3 base_angular_velocity_radps{};  // world axes
   std::vector<double> wheel_rates_radps, joint_angles_rad, joint_rates_radps;
 };
+// The free target in 3-D (enabled: the spatial plant has one).
+struct SpatialTarget {
+  bool enabled = false;
+  double mass_kg = 0;
+  Vec6 inertia_kgm2{};                 // about its CoM, target axes
+  Vec3 size_m{};
+  Vec3 position_m{};
+  Vec3 rpy_rad{};
+  Vec3 velocity_mps{};
+  Vec3 angular_velocity_radps{};       // world axes
+  Vec3 fixture_point_m{};              // target frame
+  Vec3 fixture_normal{0, 0, 1};        // unit, target frame, into the target
+};
 struct SpatialSystem {
   Vec6 base_inertia_kgm2{1, 1, 1, 0, 0, 0};
   std::vector<SpatialWheel> wheels;
@@ -138,6 +151,7 @@ struct SpatialSystem {
   Vec3 ee_position_m{};
   Vec3 ee_rpy_rad{};
   SpatialInitial initial;
+  SpatialTarget target;
 };
 
 // The gripper at the EE (docs/plant.md): commanded closed by the controller (ActuatorCommand::gripper_close), it
