@@ -263,3 +263,76 @@ TEST(SpatialPlant, AFreeAxisymmetricTargetPrecessesAsEulersEquationsSay) {
     }
   }
 }
+
+// The 3-D contact, frictionless and without damping (b_e = 0: a linear spring is perfectly elastic): a target box
+// drifting onto the EE tip of the arm at rest, face on, along the EE's +z. Through the impact the force stays along
+// the face's normal (no tangential part), and after the separation the kinetic energy is what it was before, up to
+// the integration's error, which shrinks with the step (measured: 7.2e-6 of it at 1e-4 s, 2.9e-6 at 5e-5 s; a
+// damping sign error would be percents), and the system's momentum is unchanged (a lost reaction on the EE, a fixed
+// wall, would keep the energy but not the momentum). 431 steps of contact, 1.37 N at the peak.
+namespace {
+
+struct Impact {
+  double energy_error = 0;      // |KE after − KE before| / KE before
+  double peak_force_N = 0;
+  double max_tangential = 0;    // the largest |F × n| / |F| over the contact
+  long contact_steps = 0;
+  double momentum_change_Ns = 0;  // |P(end) − P(0)|: the contact is internal
+};
+
+Impact impact(double step_s) {
+  plant::SpatialDescription d = plant::describeSpatial(spatialScenario());
+  d.step_s = step_s;
+  d.contact = {1e4, 0};
+  const auto st0 = plant::SpatialPlant(d).state();
+  const Eigen::Matrix3d R_E = rotation(st0.ee.orientation);
+  const Eigen::Vector3d z = R_E.col(2), p_E(st0.ee.position_m[0], st0.ee.position_m[1], st0.ee.position_m[2]);
+  plant::SpatialTargetDescription t;
+  t.inertia = {2.0, {0, 0, 0}, {0.02, 0, 0, 0, 0.02, 0, 0, 0, 0.02}};
+  t.size_m = {0.2, 0.2, 0.2};
+  const Eigen::Vector3d c = p_E + (0.001 + 0.1) * z, v = -0.01 * z;  // its -z face 1 mm beyond the EE point
+  t.position_m = {c.x(), c.y(), c.z()};
+  t.orientation = st0.ee.orientation;
+  t.velocity_mps = {v.x(), v.y(), v.z()};
+  d.target = t;
+  plant::SpatialPlant p(d);
+  const auto s0 = p.state();
+  const double ke0 = s0.kinetic_energy_J;
+  Impact r;
+  bool touched = false;
+  const long n = std::lround(0.5 / step_s);
+  for (long k = 0; k < n; ++k) {
+    p.step();
+    const auto s = p.state();
+    if (s.contact_force_N > 0) {
+      touched = true;
+      ++r.contact_steps;
+      r.peak_force_N = std::max(r.peak_force_N, s.contact_force_N);
+      const Eigen::Vector3d f(s.contact_force_W_N[0], s.contact_force_W_N[1], s.contact_force_W_N[2]);
+      r.max_tangential = std::max(r.max_tangential, f.cross(z).norm() / f.norm());
+    } else if (touched) {
+      r.energy_error = std::fabs(s.kinetic_energy_J - ke0) / ke0;  // separated: the last value counts
+    }
+  }
+  const auto s1 = p.state();
+  r.momentum_change_Ns = std::hypot(s1.momentum_Ns[0] - s0.momentum_Ns[0], s1.momentum_Ns[1] - s0.momentum_Ns[1],
+                                    s1.momentum_Ns[2] - s0.momentum_Ns[2]);
+  return r;
+}
+
+}  // namespace
+
+TEST(SpatialPlant, AFrictionlessElasticImpactKeepsItsEnergyAndItsNormal) {
+  const Impact coarse = impact(1e-4), fine = impact(5e-5);
+  ASSERT_GT(coarse.contact_steps, 50) << "no contact";
+  EXPECT_GT(coarse.peak_force_N, 0.1);
+  EXPECT_LT(coarse.max_tangential, 1e-6);
+  EXPECT_LT(coarse.energy_error, 1e-4);
+  EXPECT_LT(fine.energy_error, coarse.energy_error);
+  // The reaction on the EE: the system's momentum does not change, where the target's alone turns by 2 m v0 = 0.04 N s
+  // (a fixed wall would conserve the energy too).
+  EXPECT_LT(coarse.momentum_change_Ns, 1e-3 * 0.04) << coarse.momentum_change_Ns;
+  RecordProperty("energy_error_dt1e-4", std::to_string(coarse.energy_error));
+  RecordProperty("peak_force_N", std::to_string(coarse.peak_force_N));
+  RecordProperty("contact_steps", std::to_string(coarse.contact_steps));
+}

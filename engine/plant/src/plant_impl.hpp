@@ -26,6 +26,7 @@
 #pragma GCC diagnostic pop
 #include "actuators.hpp"
 #include "brakes.hpp"
+#include "deepest_point.hpp"
 #include "gripper.hpp"
 
 #include <algorithm>
@@ -79,28 +80,6 @@ inline btDefaultCollisionConstructionInfo smallPools() {
 }  // namespace detail
 
 using namespace detail;
-
-// Collects the deepest penetrating point of a contact query (distance < 0 only: the query also
-// reports separated points within its threshold).
-struct DeepestPoint : btCollisionWorld::ContactResultCallback {
-  bool found = false;
-  btVector3 on_a, on_b, normal_on_b;
-  btScalar distance = 0;
-  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
-                           const btCollisionObjectWrapper*, int, int) override {
-    const btScalar d = cp.getDistance();
-    if (d >= 0 || (found && d >= distance)) return 0;
-    // The callback may see the pair in either order: report everything with the EE as A.
-    const bool swapped = a->getCollisionObject() != ee_object;
-    found = true;
-    distance = d;
-    on_a = swapped ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA();
-    on_b = swapped ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB();
-    normal_on_b = swapped ? -cp.m_normalWorldOnB : cp.m_normalWorldOnB;
-    return 0;
-  }
-  const btCollisionObject* ee_object = nullptr;
-};
 
 struct Plant::Impl {
   const Description desc;  // what was built (the plant keeps its own copy)

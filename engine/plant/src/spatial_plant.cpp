@@ -20,6 +20,7 @@
 #include <string>
 
 #include "ccsim/plant/plant.hpp"
+#include "deepest_point.hpp"
 
 namespace ccsim::plant {
 namespace {
@@ -94,6 +95,13 @@ struct SpatialPlant::Impl {
   int nw = 0, nj = 0;
   long steps = 0;
   std::vector<double> tau_w, tau_j;
+  // The contact: the tip sphere and the target's box, queried on the state with Bullet's narrow phase (not in the
+  // world: the solver makes no contacts of its own); the force found after a step acts over the next.
+  btSphereShape tip_shape{btScalar(kSpatialTipRadius_m)};
+  std::unique_ptr<btBoxShape> box_shape;
+  btCollisionObject tip_object, box_object;
+  btVector3 force_on_ee{0, 0, 0}, contact_point{0, 0, 0};
+  bool in_contact = false;
 
   explicit Impl(const SpatialDescription& desc) : d(desc) {
     btSetCustomEnterProfileZoneFunc([](const char*) {});
@@ -107,6 +115,7 @@ struct SpatialPlant::Impl {
     setInitialState();
     world.addMultiBody(mb.get());
     if (d.target) buildTarget(*d.target);
+    computeContact();
     tau_w.assign(static_cast<std::size_t>(nw), 0.0);
     tau_j.assign(static_cast<std::size_t>(nj), 0.0);
   }
@@ -139,7 +148,77 @@ struct SpatialPlant::Impl {
     target->setBaseVel(bt(v3(t.velocity_mps)));
     target->setBaseOmega(bt(v3(t.angular_velocity_W_radps)));
     world.addMultiBody(target.get());
+    box_shape = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(0.5 * v3(t.size_m))));
+    tip_object.setCollisionShape(&tip_shape);
+    box_object.setCollisionShape(box_shape.get());
   }
+
+  // The last link's frame and the EE in W, from Bullet's state (the link's principal frame, turned back).
+  struct Ee {
+    Eigen::Matrix3d R_WL, R_WE;
+    Eigen::Vector3d p_L, p_E, com;
+  };
+  Ee ee() const {
+    const int last = nw + nj - 1;
+    Ee e;
+    e.com = eig(fk_o[last + 1]);
+    e.R_WL = eig(fk_q[last + 1]).transpose() * links.back().Q.transpose();
+    e.p_L = e.com - e.R_WL * links.back().com;
+    e.p_E = e.p_L + e.R_WL * v3(d.ee_position_last_m);
+    e.R_WE = e.R_WL * m3(d.ee_rotation_last);
+    return e;
+  }
+
+  // The contact force for the state after the last step: the tip sphere (its centre kSpatialTipRadius_m short of the
+  // EE point along the EE's +z) against the target's box, the spring-damper on the depth and its rate at the deepest
+  // point, never pulling.
+  void computeContact() {
+    in_contact = false;
+    force_on_ee.setValue(0, 0, 0);
+    if (!target) return;
+    fk_q.resize(mb->getNumLinks() + 1);
+    fk_o.resize(mb->getNumLinks() + 1);
+    mb->forwardKinematics(fk_q, fk_o);
+    const Ee e = ee();
+    const Eigen::Vector3d z = e.R_WE.col(2);
+    tip_object.setWorldTransform(btTransform(btQuaternion::getIdentity(), bt(Eigen::Vector3d(e.p_E - kSpatialTipRadius_m * z))));
+    box_object.setWorldTransform(btTransform(target->getWorldToBaseRot().inverse(), target->getBasePos()));
+    DeepestPoint hit;
+    hit.ee_object = &tip_object;
+    world.contactPairTest(&tip_object, &box_object, hit);
+    if (!hit.found) return;
+    const Eigen::Vector3d n = eig(hit.normal_on_b);  // from the target towards the EE
+    const Eigen::Vector3d p = 0.5 * (eig(hit.on_a) + eig(hit.on_b));
+    // The contact point's velocity on the last link and on the target.
+    const int last = nw + nj - 1;
+    std::vector<btVector3> omega(static_cast<std::size_t>(mb->getNumLinks() + 1)),
+        vel(static_cast<std::size_t>(mb->getNumLinks() + 1));
+    mb->compTreeLinkVelocities(omega.data(), vel.data());
+    const Eigen::Matrix3d R_WC = eig(fk_q[last + 1]).transpose();
+    const Eigen::Vector3d w_link = R_WC * eig(omega[static_cast<std::size_t>(last + 1)]);
+    const Eigen::Vector3d v_link = R_WC * eig(vel[static_cast<std::size_t>(last + 1)]) + w_link.cross(p - e.com);
+    const Eigen::Vector3d v_t = eig(target->getBaseVel()) + eig(target->getBaseOmega()).cross(p - eig(target->getBasePos()));
+    const double depth = -hit.distance, depth_rate = -(v_link - v_t).dot(n);
+    const double f = std::max(0.0, d.contact.stiffness_Npm * depth + d.contact.damping_Nspm * depth_rate);
+    if (!(f > 0)) return;
+    in_contact = true;
+    force_on_ee = bt(Eigen::Vector3d(f * n));
+    contact_point = bt(p);
+  }
+
+  // Equal and opposite at the contact point, each with its moment about its body's CoM (W).
+  void applyContact() {
+    if (!in_contact) return;
+    const int last = nw + nj - 1;
+    const btVector3 c_link = fk_o[last + 1];
+    mb->addLinkForce(last, force_on_ee);
+    mb->addLinkTorque(last, (contact_point - c_link).cross(force_on_ee));
+    target->addBaseForce(-force_on_ee);
+    target->addBaseTorque((contact_point - target->getBasePos()).cross(-force_on_ee));
+  }
+
+  btAlignedObjectArray<btQuaternion> fk_q;  // world-to-link rotations and CoMs of the last contact query
+  btAlignedObjectArray<btVector3> fk_o;
 
   void build() {
     const Principal pb = principal(m3(d.base_inertia_kgm2), "the base");
@@ -267,10 +346,12 @@ void SpatialPlant::step() {
   Impl& m = *impl_;
   for (int k = 0; k < m.nw; ++k) m.mb->addJointTorque(k, btScalar(m.tau_w[static_cast<std::size_t>(k)]));
   for (int i = 0; i < m.nj; ++i) m.mb->addJointTorque(m.nw + i, btScalar(m.tau_j[static_cast<std::size_t>(i)]));
+  m.applyContact();
   const btScalar dt = btScalar(m.d.step_s);
   m.world.stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
   ++m.steps;
   m.checkFinite();
+  m.computeContact();
 }
 
 double SpatialPlant::time_s() const { return static_cast<double>(impl_->steps) * impl_->d.step_s; }
@@ -320,6 +401,7 @@ SpatialPlantState SpatialPlant::state() const {
   auto add = [&](double mass, const Eigen::Matrix3d& I_W, const Eigen::Vector3d& c, const Eigen::Vector3d& v,
                  const Eigen::Vector3d& w) {
     const Eigen::Vector3d p = mass * v, orbital = c.cross(p), spin = I_W * w;
+    s.kinetic_energy_J += 0.5 * mass * v.squaredNorm() + 0.5 * w.dot(I_W * w);
     P += p;
     L += orbital + spin;
     s.momentum_scale_Ns += p.norm();
@@ -348,6 +430,12 @@ SpatialPlantState SpatialPlant::state() const {
     s.target_velocity_mps = {v.x(), v.y(), v.z()};
     s.target_angular_velocity_W_radps = {w.x(), w.y(), w.z()};
     add(t.getBaseMass(), R_WT * m.target_frame.inertia * R_WT.transpose(), c, v, w);
+  }
+  if (m.in_contact) {
+    const btVector3& f = m.force_on_ee;
+    s.contact_force_N = f.length();
+    s.contact_force_W_N = {-f.x(), -f.y(), -f.z()};  // EE on target: minus the force on the EE
+    s.contact_point_W_m = {m.contact_point.x(), m.contact_point.y(), m.contact_point.z()};
   }
   s.momentum_Ns = {P.x(), P.y(), P.z()};
   s.angular_momentum_Nms = {L.x(), L.y(), L.z()};

@@ -9,6 +9,8 @@
 #include <optional>
 #include <vector>
 
+#include "ccsim/plant/description.hpp"
+
 namespace ccsim::plant {
 
 using Vec3 = std::array<double, 3>;
@@ -74,7 +76,12 @@ struct SpatialDescription {
   Mat3 ee_rotation_last = kIdentity3;
   SpatialInitialState initial;
   std::optional<SpatialTargetDescription> target;
+  // The contact of the EE tip (a sphere of kSpatialTipRadius_m on the EE frame's +z axis, touching the EE point) with
+  // the target's box: the paper's normal spring-damper F = max(0, k_e δ + b_e δ̇), frictionless (no tangential force).
+  ContactDescription contact{1e6, 100};
 };
+
+inline constexpr double kSpatialTipRadius_m = 0.01;
 
 struct SpatialPose {
   Vec3 position_m{};
@@ -96,6 +103,10 @@ struct SpatialPlantState {
   SpatialPose target;
   Vec3 target_velocity_mps{};
   Vec3 target_angular_velocity_W_radps{};
+  double contact_force_N = 0;                         // the normal force, EE on target (> 0 pressing)
+  Vec3 contact_force_W_N{};                           // as a vector in W, EE on target
+  Vec3 contact_point_W_m{};                           // where it acts (between the tip and the face); 0 without
+  double kinetic_energy_J = 0;                        // every body's, summed
   // Every body's momentum, summed here (Bullet's getAngularMomentum omits the Σ m (c_i − c) × v_i term, Bullet
   // issue 2725): linear (W) and angular about the W origin, and the sums of the bodies' magnitudes (the scales).
   Vec3 momentum_Ns{};
