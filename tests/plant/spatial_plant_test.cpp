@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 
 #include "ccsim/model/from_scenario.hpp"
 #include "ccsim/model/model.hpp"
@@ -15,6 +16,10 @@
 using namespace ccsim;
 
 namespace {
+
+// A rigid grasp: the target's pose relative to the last link within a micrometre and a microradian while the arm is
+// driven (Bullet's constraint solve, 10 Gauss-Seidel sweeps, warm started, at 1e-4 s: measured 3.6e-8 m, 2e-8 rad).
+constexpr double kGraspDrift_m = 1e-6, kGraspDrift_rad = 1e-6;
 
 scenario::Scenario spatialScenario() {
   return scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/tests/spatial_7joint.yaml").scenario;
@@ -335,4 +340,84 @@ TEST(SpatialPlant, AFrictionlessElasticImpactKeepsItsEnergyAndItsNormal) {
   RecordProperty("energy_error_dt1e-4", std::to_string(coarse.energy_error));
   RecordProperty("peak_force_N", std::to_string(coarse.peak_force_N));
   RecordProperty("contact_steps", std::to_string(coarse.contact_steps));
+}
+
+// The gripper in 3-D: the target's fixture at the EE point (its normal along the EE's +z), drifting along the face at
+// 1 mm/s; the gripper closes from t = 0 (0.2 s) and holds: the grasp's impulse is internal, so the system's momentum
+// holds across it and over a second of holding (measured 4e-8 of the scale). Then the arm is driven (joint torques
+// for 1 s) and the target moves with the last link: their relative pose holds (kGraspDrift_*). With the fixture 5 cm
+// off, the gripper closes on nothing.
+namespace {
+
+plant::SpatialDescription graspCase(double offset_m, double step_s) {
+  plant::SpatialDescription d = plant::describeSpatial(spatialScenario());
+  d.step_s = step_s;
+  const auto st0 = plant::SpatialPlant(d).state();
+  const Eigen::Matrix3d R_E = rotation(st0.ee.orientation);
+  const Eigen::Vector3d p_E(st0.ee.position_m[0], st0.ee.position_m[1], st0.ee.position_m[2]);
+  plant::SpatialTargetDescription t;
+  t.inertia = {5.0, {0, 0, 0}, {0.05, 0.01, 0, 0.01, 0.06, 0, 0, 0, 0.04}};
+  t.size_m = {0.2, 0.2, 0.2};
+  const Eigen::Vector3d c = p_E + 0.1 * R_E.col(2) + offset_m * R_E.col(0), v = 0.001 * R_E.col(1);
+  t.position_m = {c.x(), c.y(), c.z()};
+  t.orientation = st0.ee.orientation;  // the target's axes the EE's: its -z face towards the tip
+  t.velocity_mps = {v.x(), v.y(), v.z()};
+  t.fixture_point_m = {0, 0, -0.1};
+  t.fixture_normal = {0, 0, 1};
+  d.target = t;
+  d.gripper = plant::GripperDescription{0.2, 0.01, 0.1745};
+  return d;
+}
+
+Eigen::Isometry3d transform(const plant::SpatialPose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = rotation(p.orientation);
+  T.translation() = Eigen::Vector3d(p.position_m[0], p.position_m[1], p.position_m[2]);
+  return T;
+}
+
+}  // namespace
+
+TEST(SpatialPlant, TheGripperHoldsTheTargetRigidlyAndMissesAnOffFixture) {
+  const double dt = 1e-4;
+  plant::SpatialPlant p(graspCase(0.0, dt));
+  const auto before = p.state();
+  p.setGripperClose(true);
+  for (int k = 0; k < 12000; ++k) p.step();  // closed at 0.2 s, then held to 1.2 s
+  auto st = p.state();
+  ASSERT_EQ(st.gripper_state, 2) << "not holding";
+  EXPECT_NEAR(st.grasp_time_s, 0.2, 1e-9);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(st.momentum_Ns[a], before.momentum_Ns[a], 1e-6 * before.momentum_scale_Ns) << a;
+    EXPECT_NEAR(st.angular_momentum_Nms[a], before.angular_momentum_Nms[a], 1e-6 * before.angular_momentum_scale_Nms)
+        << a;
+  }
+  const Eigen::Isometry3d rel0 = transform(st.link.back()).inverse() * transform(st.target);
+  const auto held = st;
+  double worst_p = 0, worst_r = 0;
+  for (int k = 0; k < 10000; ++k) {
+    const double t = dt * k;
+    p.setTorques({0, 0, 0, 0}, {0.3 * std::sin(3 * t), -0.2 * std::cos(2 * t), 0.1, 0.05 * std::sin(5 * t), 0, 0.02, 0});
+    p.step();
+    if (k % 500 != 499) continue;
+    st = p.state();
+    const Eigen::Isometry3d rel = transform(st.link.back()).inverse() * transform(st.target);
+    worst_p = std::max(worst_p, (rel.translation() - rel0.translation()).norm());
+    worst_r = std::max(worst_r, Eigen::AngleAxisd(rel.linear() * rel0.linear().transpose()).angle());
+  }
+  EXPECT_EQ(st.gripper_state, 2);
+  EXPECT_LT(worst_p, kGraspDrift_m);
+  EXPECT_LT(worst_r, kGraspDrift_rad);
+  // Moved: the torques turned the stack (the test is not of a stack at rest).
+  EXPECT_GT((transform(st.target).translation() - transform(held.target).translation()).norm(), 1e-3);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", worst_p);
+  RecordProperty("relative_position_drift_m", buf);
+  std::snprintf(buf, sizeof buf, "%.3g", worst_r);
+  RecordProperty("relative_angle_drift_rad", buf);
+
+  plant::SpatialPlant off(graspCase(0.05, dt));
+  off.setGripperClose(true);
+  for (int k = 0; k < 2500; ++k) off.step();
+  EXPECT_EQ(off.state().gripper_state, 3);
 }

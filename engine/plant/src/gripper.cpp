@@ -9,15 +9,13 @@ namespace {
 // The colliders only carry island tags (see gripper.hpp); their shape only gives the broadphase an AABB.
 constexpr double kColliderRadius_m = 0.01;
 
-btVector3 vec(const Vec2& v) { return btVector3(btScalar(v[0]), btScalar(v[1]), 0); }
-
 }  // namespace
 
-Gripper::Gripper(const GripperDescription& cfg, const TargetDescription& fixture, double step_s,
-                 btMultiBodyDynamicsWorld& world, btMultiBody& chaser, int link, btMultiBody& target)
+Gripper::Gripper(const GripperDescription& cfg, const btVector3& fixture_point_T, const btVector3& fixture_normal_T,
+                 double step_s, btMultiBodyDynamicsWorld& world, btMultiBody& chaser, int link, btMultiBody& target)
     : cfg_(cfg),
-      contact_point_T_(vec(fixture.fixture_point_m)),
-      contact_normal_T_(vec(fixture.fixture_normal)),
+      contact_point_T_(fixture_point_T),
+      contact_normal_T_(fixture_normal_T),
       step_s_(step_s),
       closing_steps_(std::max(1L, std::lround(cfg.closing_time_s / step_s))),
       world_(world),
@@ -138,7 +136,7 @@ void Gripper::attach(const btVector3& tip_W, const btQuaternion& link_world_to_l
 void Gripper::read(PlantState& s) const {
   s.gripper_state = static_cast<int>(state_);
   s.gripper_closure = closure_;
-  s.grasp_time_s = grasp_step_ >= 0 ? static_cast<double>(grasp_step_) * step_s_ : -1;
+  s.grasp_time_s = graspTime_s();
   s.grasp_force_W_N = {force_on_target_.x(), force_on_target_.y()};
   s.grasp_torque_Nm = torque_on_target_.z();
 }

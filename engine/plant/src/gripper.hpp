@@ -22,8 +22,9 @@ class Gripper {
 
   // The chaser's `link` is the last arm link (the EE's); the target is the free target multibody. Both outlive the
   // gripper, and so does the world (the plant's members are declared in that order).
-  Gripper(const GripperDescription& cfg, const TargetDescription& fixture, double step_s,
-          btMultiBodyDynamicsWorld& world, btMultiBody& chaser, int link, btMultiBody& target);
+  // The fixture's point and normal (into the target) are in the target's base frame (Bullet's, at its CoM).
+  Gripper(const GripperDescription& cfg, const btVector3& fixture_point_T, const btVector3& fixture_normal_T,
+          double step_s, btMultiBodyDynamicsWorld& world, btMultiBody& chaser, int link, btMultiBody& target);
   ~Gripper();
   Gripper(const Gripper&) = delete;
   Gripper& operator=(const Gripper&) = delete;
@@ -43,7 +44,13 @@ class Gripper {
                  const btVector3& link_origin_W);
 
   bool holding() const { return state_ == State::holding; }
-  void read(PlantState& s) const;
+  State state() const { return state_; }
+  double closure() const { return closure_; }
+  double graspTime_s() const { return grasp_step_ >= 0 ? static_cast<double>(grasp_step_) * step_s_ : -1; }
+  // This step's constraint force and moment (about its CoM) on the target, W; zero unless holding.
+  const btVector3& forceOnTarget() const { return force_on_target_; }
+  const btVector3& torqueOnTarget() const { return torque_on_target_; }
+  void read(PlantState& s) const;  // the planar plant's state
 
  private:
   void attach(const btVector3& tip_W, const btQuaternion& link_world_to_local, const btVector3& link_origin_W);

@@ -26,8 +26,11 @@ Plant::Impl::Impl(const Description& d, const PlantOptions& options) : desc(d) {
   buildTarget();
   if (step_directly) checkDirectSteppingApplies();
   if (desc.gripper)
-    gripper = std::make_unique<Gripper>(*desc.gripper, desc.target, desc.step_s, *world, *chaser,
-                                        n_wheels + n_joints - 1, *target);
+    gripper = std::make_unique<Gripper>(
+        *desc.gripper,
+        btVector3(btScalar(desc.target.fixture_point_m[0]), btScalar(desc.target.fixture_point_m[1]), 0),
+        btVector3(btScalar(desc.target.fixture_normal[0]), btScalar(desc.target.fixture_normal[1]), 0), desc.step_s,
+        *world, *chaser, n_wheels + n_joints - 1, *target);
   if (desc.brakes)
     brakes = std::make_unique<JointBrakes>(*desc.brakes, desc.step_s, *world, *chaser, n_wheels, n_joints);
   tip_object.setCollisionShape(&tip_shape);

@@ -21,6 +21,7 @@
 
 #include "ccsim/plant/plant.hpp"
 #include "deepest_point.hpp"
+#include "gripper.hpp"
 
 namespace ccsim::plant {
 namespace {
@@ -116,6 +117,7 @@ struct SpatialPlant::Impl {
     world.addMultiBody(mb.get());
     if (d.target) buildTarget(*d.target);
     computeContact();
+    buildGripper();
     tau_w.assign(static_cast<std::size_t>(nw), 0.0);
     tau_j.assign(static_cast<std::size_t>(nj), 0.0);
   }
@@ -219,6 +221,26 @@ struct SpatialPlant::Impl {
 
   btAlignedObjectArray<btQuaternion> fk_q;  // world-to-link rotations and CoMs of the last contact query
   btAlignedObjectArray<btVector3> fk_o;
+  // Declared last: destroyed first (it removes its constraint and colliders from the world).
+  std::unique_ptr<Gripper> gripper;
+
+  void buildGripper() {
+    if (!d.gripper) return;
+    if (!target) throw std::invalid_argument("spatial plant: a gripper needs a target");
+    const auto& t = *d.target;
+    const Eigen::Vector3d n = v3(t.fixture_normal).normalized();
+    gripper = std::make_unique<Gripper>(*d.gripper, bt(Eigen::Vector3d(target_frame.Q.transpose() * v3(t.fixture_point_m))),
+                                        bt(Eigen::Vector3d(target_frame.Q.transpose() * n)), d.step_s, world, *mb,
+                                        nw + nj - 1, *target);
+  }
+
+  // After a step (with this step's kinematics from computeContact): the closure, the envelope test and the grasp.
+  void updateGripper() {
+    if (!gripper) return;
+    const Ee e = ee();
+    const int last = nw + nj - 1;
+    gripper->afterStep(steps, bt(e.p_E), bt(Eigen::Vector3d(e.R_WE.col(2))), fk_q[last + 1], fk_o[last + 1]);
+  }
 
   void build() {
     const Principal pb = principal(m3(d.base_inertia_kgm2), "the base");
@@ -347,11 +369,17 @@ void SpatialPlant::step() {
   for (int k = 0; k < m.nw; ++k) m.mb->addJointTorque(k, btScalar(m.tau_w[static_cast<std::size_t>(k)]));
   for (int i = 0; i < m.nj; ++i) m.mb->addJointTorque(m.nw + i, btScalar(m.tau_j[static_cast<std::size_t>(i)]));
   m.applyContact();
+  if (m.gripper) m.gripper->beforeStep();
   const btScalar dt = btScalar(m.d.step_s);
   m.world.stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
   ++m.steps;
   m.checkFinite();
   m.computeContact();
+  m.updateGripper();
+}
+
+void SpatialPlant::setGripperClose(bool close) {
+  if (impl_->gripper) impl_->gripper->command(close, impl_->steps);
 }
 
 double SpatialPlant::time_s() const { return static_cast<double>(impl_->steps) * impl_->d.step_s; }
@@ -430,6 +458,11 @@ SpatialPlantState SpatialPlant::state() const {
     s.target_velocity_mps = {v.x(), v.y(), v.z()};
     s.target_angular_velocity_W_radps = {w.x(), w.y(), w.z()};
     add(t.getBaseMass(), R_WT * m.target_frame.inertia * R_WT.transpose(), c, v, w);
+  }
+  if (m.gripper) {
+    s.gripper_state = static_cast<int>(m.gripper->state());
+    s.gripper_closure = m.gripper->closure();
+    s.grasp_time_s = m.gripper->graspTime_s();
   }
   if (m.in_contact) {
     const btVector3& f = m.force_on_ee;

@@ -79,6 +79,10 @@ struct SpatialDescription {
   // The contact of the EE tip (a sphere of kSpatialTipRadius_m on the EE frame's +z axis, touching the EE point) with
   // the target's box: the paper's normal spring-damper F = max(0, k_e δ + b_e δ̇), frictionless (no tangential force).
   ContactDescription contact{1e6, 100};
+  // The gripper at the EE (docs/plant.md, "Gripper", the same as the plane's): closed by setGripperClose, the capture
+  // envelope tested at closure on the EE point against the fixture and on the EE's +z against its normal, then a
+  // fixed constraint between the last link and the target from their relative pose. Needs a target.
+  std::optional<GripperDescription> gripper;
 };
 
 inline constexpr double kSpatialTipRadius_m = 0.01;
@@ -107,6 +111,8 @@ struct SpatialPlantState {
   Vec3 contact_force_W_N{};                           // as a vector in W, EE on target
   Vec3 contact_point_W_m{};                           // where it acts (between the tip and the face); 0 without
   double kinetic_energy_J = 0;                        // every body's, summed
+  int gripper_state = 0;                              // 0 open, 1 closing, 2 holding, 3 closed on nothing
+  double gripper_closure = 0, grasp_time_s = -1;
   // Every body's momentum, summed here (Bullet's getAngularMomentum omits the Σ m (c_i − c) × v_i term, Bullet
   // issue 2725): linear (W) and angular about the W origin, and the sums of the bodies' magnitudes (the scales).
   Vec3 momentum_Ns{};
@@ -123,6 +129,8 @@ class SpatialPlant {
 
   // Held until the next call, applied before every step; sizes must match the wheels and joints.
   void setTorques(const std::vector<double>& wheel_Nm, const std::vector<double>& joint_Nm);
+  // The gripper's close command (latched; ignored without a gripper or once it has closed).
+  void setGripperClose(bool close);
   void step();  // one step of step_s; throws DivergenceError (plant.hpp) on a non-finite state
   SpatialPlantState state() const;
   double time_s() const;
