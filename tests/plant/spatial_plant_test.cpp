@@ -421,3 +421,61 @@ TEST(SpatialPlant, TheGripperHoldsTheTargetRigidlyAndMissesAnOffFixture) {
   for (int k = 0; k < 2500; ++k) off.step();
   EXPECT_EQ(off.state().gripper_state, 3);
 }
+
+// Coulomb friction: a box striking the EE tip obliquely (1 cm/s along the EE's z, 10 cm/s across it) slides over the
+// tip all through the contact (friction takes μ times the normal impulse, over the target's and the EE's effective
+// masses, from the relative sliding: less than its 10 cm/s), so at every instant the tangential force is μ times the
+// normal one, against the
+// sliding: the impulse on the target, its momentum change, has a tangential part μ times its normal part, pointing
+// against the sliding (2 %: the face tilts a little under the off-centre normal force; measured 0.2996 for μ = 0.3).
+// Frictionless (μ = 0), the tangential part is only that tilt's (under 1e-3 of the normal part). A slower slide
+// (2 cm/s) sticks part-way and gives 0.21: the test's premise is the sliding.
+namespace {
+
+struct Glance {
+  double normal_Ns = 0, tangential_Ns = 0;  // the target's momentum change along the EE's z and across it
+  double against_slide = 0;                 // the tangential change's direction against the initial slide (cos)
+};
+
+Glance glance(double mu) {
+  plant::SpatialDescription d = plant::describeSpatial(spatialScenario());
+  d.step_s = 1e-4;
+  d.contact = {1e4, 0};
+  d.friction = mu;
+  const auto st0 = plant::SpatialPlant(d).state();
+  const Eigen::Matrix3d R_E = rotation(st0.ee.orientation);
+  const Eigen::Vector3d z = R_E.col(2), x = R_E.col(0);
+  const Eigen::Vector3d p_E(st0.ee.position_m[0], st0.ee.position_m[1], st0.ee.position_m[2]);
+  plant::SpatialTargetDescription t;
+  t.inertia = {2.0, {0, 0, 0}, {0.02, 0, 0, 0, 0.02, 0, 0, 0, 0.02}};
+  t.size_m = {0.2, 0.2, 0.2};
+  const Eigen::Vector3d c = p_E + (0.001 + 0.1) * z, v = -0.01 * z + 0.1 * x;
+  t.position_m = {c.x(), c.y(), c.z()};
+  t.orientation = st0.ee.orientation;
+  t.velocity_mps = {v.x(), v.y(), v.z()};
+  d.target = t;
+  plant::SpatialPlant p(d);
+  for (int k = 0; k < 5000; ++k) p.step();
+  const auto s1 = p.state();
+  const Eigen::Vector3d dp = 2.0 * (Eigen::Vector3d(s1.target_velocity_mps[0], s1.target_velocity_mps[1],
+                                                    s1.target_velocity_mps[2]) - v);
+  Glance g;
+  g.normal_Ns = dp.dot(z);
+  const Eigen::Vector3d tangential = dp - g.normal_Ns * z;
+  g.tangential_Ns = tangential.norm();
+  // The target slides along +x over the EE: friction on it points along -x.
+  g.against_slide = g.tangential_Ns > 0 ? -tangential.normalized().dot(x) : 0;
+  return g;
+}
+
+}  // namespace
+
+TEST(SpatialPlant, CoulombFrictionTakesMuOfTheNormalImpulseAgainstTheSliding) {
+  const Glance g = glance(0.3);
+  ASSERT_GT(g.normal_Ns, 0.02) << "no impact";  // a rebound: about 2 m v_n = 0.04 N s
+  EXPECT_NEAR(g.tangential_Ns / g.normal_Ns, 0.3, 0.3 * 0.02) << g.tangential_Ns << " / " << g.normal_Ns;
+  EXPECT_GT(g.against_slide, 0.999);
+  const Glance none = glance(0.0);
+  EXPECT_LT(none.tangential_Ns, 1e-3 * none.normal_Ns);
+  RecordProperty("tangential_over_normal", std::to_string(g.tangential_Ns / g.normal_Ns));
+}

@@ -101,6 +101,7 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
   s.joint_angle_rad = in.joint_angles_rad;
   s.joint_rate_radps = in.joint_rates_radps;
   d.contact = {sys.contact.stiffness_Npm, sys.contact.damping_Nspm};
+  d.friction = sys.contact.friction;
   if (const auto& t = sp.target; t.enabled) {
     const double n = std::sqrt(t.fixture_normal[0] * t.fixture_normal[0] + t.fixture_normal[1] * t.fixture_normal[1] +
                                t.fixture_normal[2] * t.fixture_normal[2]);

@@ -101,7 +101,7 @@ struct SpatialPlant::Impl {
   btSphereShape tip_shape{btScalar(kSpatialTipRadius_m)};
   std::unique_ptr<btBoxShape> box_shape;
   btCollisionObject tip_object, box_object;
-  btVector3 force_on_ee{0, 0, 0}, contact_point{0, 0, 0};
+  btVector3 force_on_ee{0, 0, 0}, contact_point{0, 0, 0}, contact_normal{0, 0, 0};
   bool in_contact = false;
 
   explicit Impl(const SpatialDescription& desc) : d(desc) {
@@ -200,11 +200,19 @@ struct SpatialPlant::Impl {
     const Eigen::Vector3d w_link = R_WC * eig(omega[static_cast<std::size_t>(last + 1)]);
     const Eigen::Vector3d v_link = R_WC * eig(vel[static_cast<std::size_t>(last + 1)]) + w_link.cross(p - e.com);
     const Eigen::Vector3d v_t = eig(target->getBaseVel()) + eig(target->getBaseOmega()).cross(p - eig(target->getBasePos()));
-    const double depth = -hit.distance, depth_rate = -(v_link - v_t).dot(n);
+    const Eigen::Vector3d v_rel = v_link - v_t;  // the EE's contact point relative to the target's
+    const double depth = -hit.distance, depth_rate = -v_rel.dot(n);
     const double f = std::max(0.0, d.contact.stiffness_Npm * depth + d.contact.damping_Nspm * depth_rate);
     if (!(f > 0)) return;
     in_contact = true;
-    force_on_ee = bt(Eigen::Vector3d(f * n));
+    contact_normal = bt(n);
+    // Coulomb friction against the EE's sliding on the face: μ f, along minus the tangential velocity (linear below
+    // kStictionSpeed_mps).
+    Eigen::Vector3d force = f * n;
+    const Eigen::Vector3d slide = v_rel - v_rel.dot(n) * n;
+    if (d.friction > 0 && slide.norm() > 0)
+      force -= d.friction * f * std::min(1.0, slide.norm() / kStictionSpeed_mps) * slide.normalized();
+    force_on_ee = bt(force);
     contact_point = bt(p);
   }
 
@@ -466,7 +474,7 @@ SpatialPlantState SpatialPlant::state() const {
   }
   if (m.in_contact) {
     const btVector3& f = m.force_on_ee;
-    s.contact_force_N = f.length();
+    s.contact_force_N = f.dot(m.contact_normal);
     s.contact_force_W_N = {-f.x(), -f.y(), -f.z()};  // EE on target: minus the force on the EE
     s.contact_point_W_m = {m.contact_point.x(), m.contact_point.y(), m.contact_point.z()};
   }

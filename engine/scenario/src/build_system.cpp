@@ -137,7 +137,7 @@ void buildTarget(const Node& sys, Scenario& s, Errors& errors) {
     errors.push_back(diagnostic(at(target, "contact_normal").origin, "system.target.contact_normal",
                                 "must be a unit vector, has length " + std::to_string(n_len)));
   const Node& contact = at(sys, "contact");
-  s.system.contact = Contact{number(contact, "stiffness_Npm"), number(contact, "damping_Nspm")};
+  s.system.contact = Contact{number(contact, "stiffness_Npm"), number(contact, "damping_Nspm"), number(contact, "friction")};
   const Node& panel = at(sys, "panel");
   s.system.panel = Panel{flag(panel, "enabled"), number(panel, "youngs_modulus_Pa"), number(panel, "density_kgpm3"),
                          number(panel, "length_m"), number(panel, "thickness_m"), number(panel, "height_m"),

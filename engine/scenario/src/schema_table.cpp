@@ -178,6 +178,8 @@ Field buildSchema() {
       section("contact", "compliant EE–target contact (linear spring-damper normal force)", {
         num("stiffness_Npm", "normal stiffness k_e (N/m)", "1.0e6", positive()),
         num("damping_Nspm", "normal damping b_e (N s/m)", "100", nonNegative()),
+        num("friction", "Coulomb friction coefficient of the spatial contact (0: frictionless, the paper's point "
+            "contact; the planar plant is frictionless; docs/plant.md)", "0", Range{0.0, 10.0, false, false}),
       }),
       section("spatial", "dimension: spatial — the 3D description of base inertia, wheels, arm and EE (the planar "
               "keys of base, wheels and arm other than base.mass_kg are then not used; docs/model.md)", {

@@ -77,8 +77,10 @@ struct SpatialDescription {
   SpatialInitialState initial;
   std::optional<SpatialTargetDescription> target;
   // The contact of the EE tip (a sphere of kSpatialTipRadius_m on the EE frame's +z axis, touching the EE point) with
-  // the target's box: the paper's normal spring-damper F = max(0, k_e δ + b_e δ̇), frictionless (no tangential force).
+  // the target's box: the paper's normal spring-damper F = max(0, k_e δ + b_e δ̇), and Coulomb friction of
+  // coefficient `friction` against the sliding (0: frictionless, no tangential force).
   ContactDescription contact{1e6, 100};
+  double friction = 0;
   // The gripper at the EE (docs/plant.md, "Gripper", the same as the plane's): closed by setGripperClose, the capture
   // envelope tested at closure on the EE point against the fixture and on the EE's +z against its normal, then a
   // fixed constraint between the last link and the target from their relative pose. Needs a target.
@@ -86,6 +88,9 @@ struct SpatialDescription {
 };
 
 inline constexpr double kSpatialTipRadius_m = 0.01;
+// Below this sliding speed the friction force grows linearly from zero (a regularised Coulomb law: no chattering at
+// the reversal of a sliding direction).
+inline constexpr double kStictionSpeed_mps = 1e-5;
 
 struct SpatialPose {
   Vec3 position_m{};

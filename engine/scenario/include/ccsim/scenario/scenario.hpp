@@ -79,6 +79,7 @@ struct Target {
 struct Contact {
   double stiffness_Npm = 1e6;
   double damping_Nspm = 100;
+  double friction = 0;            // Coulomb coefficient, spatial plant only
 };
 
 // The flexible solar panel (paper Table II): a cantilever on the base, bending in the x–y plane. Its mass
