@@ -310,18 +310,24 @@ void write16BitPng(const fs::path& path, const ccsim::render::Image& image) {
   png_destroy_write_struct(&png, &info);
   std::fclose(f);
 }
+// An opaque w x h image whose colour channels are (i * mul) % mod, i the byte index: a pattern for the readers.
+ccsim::render::Image pattern(int w, int h, std::size_t mul, std::size_t mod) {
+  ccsim::render::Image a;
+  a.width = w;
+  a.height = h;
+  a.rgba.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4u, 255);
+  for (std::size_t i = 0; i < a.rgba.size(); ++i)
+    if (i % 4 != 3) a.rgba[i] = static_cast<std::uint8_t>((i * mul) % mod);
+  return a;
+}
+
 }  // namespace
 
-// A 16-bit copy of an image (the same pixels) failed as 98.9 % different: the simplified libpng read took 16-bit
-// samples for linear light. Read as stored, scaled to 8 bits, it is the same image.
+// A 16-bit copy of an image (the same pixels) is the same image: its samples are read as stored and scaled to 8 bits
+// (a read that takes them for linear light finds 98.9 % of the pixels different).
 TEST(Imgdiff, ASixteenBitCopyOfAnImageIsTheSameImage) {
   TempDir dir;
-  ccsim::render::Image a;
-  a.width = 64;
-  a.height = 32;
-  a.rgba.assign(64u * 32u * 4u, 255);
-  for (std::size_t i = 0; i < a.rgba.size(); ++i)
-    if (i % 4 != 3) a.rgba[i] = static_cast<std::uint8_t>((i * 37) % 256);
+  const ccsim::render::Image a = pattern(64, 32, 37, 256);
   const fs::path p8 = dir.path() / "image.png", p16 = dir.path() / "image16.png";
   ccsim::render::writePng(p8.string(), a);
   ASSERT_NO_FATAL_FAILURE(write16BitPng(p16, a));
@@ -368,12 +374,7 @@ TEST(Imgdiff, OnePixelIsWithinTheGoldenMetricAndABlockFailsWithDiffImages) {
 // fails with EFBIG) is an output error, exit 4, and leaves no diff directory behind, empty or half filled.
 TEST(Imgdiff, AFailedDiffWriteLeavesNoDiffDirectory) {
   TempDir dir;
-  ccsim::render::Image a;
-  a.width = 200;
-  a.height = 100;
-  a.rgba.assign(200u * 100u * 4u, 255);
-  for (std::size_t i = 0; i < a.rgba.size(); ++i)
-    if (i % 4 != 3) a.rgba[i] = static_cast<std::uint8_t>((i * 7919) % 251);  // noise: no PNG of it fits 512 bytes
+  const ccsim::render::Image a = pattern(200, 100, 7919, 251);  // noise: no PNG of it fits 512 bytes
   ccsim::render::Image b = a;
   for (std::size_t i = 0; i < b.rgba.size() / 2; i += 4) b.rgba[i] ^= 0xff;
   const fs::path pa = dir.path() / "expected.png", pb = dir.path() / "actual.png";
