@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Fuzzes the scenario layer and `ccsim inspect --state` with libFuzzer (docs/architecture.md, "Fuzzing").
-#   scripts/fuzz.sh [SECONDS]    # each target runs SECONDS (default 300); both targets run side by side
+# Fuzzes the scenario layer, `ccsim inspect --state`, and the JSON and PNG readers of ccsim's own outputs with
+# libFuzzer (docs/architecture.md, "Fuzzing").
+#   scripts/fuzz.sh [SECONDS]    # each target runs SECONDS (default 300); the targets run side by side
 # Builds build-fuzz/ with clang (ASan + UBSan; -fsanitize=fuzzer on the two targets only), seeds the working
 # corpora (build-fuzz/corpus/<target>/) from scenarios/**/*.yaml and a few state files, and copies every new
 # crash / timeout / OOM reproducer to tests/fuzz/corpus/<target>/, which tests/fuzz/replay_test.cpp replays in
 # the normal build. Environment: FUZZ_BUILD_DIR (build-fuzz), FUZZ_TIMEOUT (5 s per input),
-# FUZZ_RSS_MB (2048), FUZZ_MAX_LEN (65536), FUZZ_TARGETS ("scenario inspect").
+# FUZZ_RSS_MB (2048), FUZZ_MAX_LEN (65536), FUZZ_TARGETS ("scenario inspect json png").
 set -euo pipefail
 
 cd "$(dirname "$0")/.."
@@ -15,9 +16,9 @@ BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
 TIMEOUT=${FUZZ_TIMEOUT:-5}
 RSS_MB=${FUZZ_RSS_MB:-2048}
 MAX_LEN=${FUZZ_MAX_LEN:-65536}
-TARGETS=${FUZZ_TARGETS:-scenario inspect}
+TARGETS=${FUZZ_TARGETS:-scenario inspect json png}
 for t in $TARGETS; do
-  case $t in scenario | inspect) ;; *) echo "fuzz: unknown target '$t' (scenario, inspect)" >&2; exit 2 ;; esac
+  case $t in scenario | inspect | json | png) ;; *) echo "fuzz: unknown target '$t' (scenario, inspect, json, png)" >&2; exit 2 ;; esac
 done
 
 # clang 16 and libFuzzer's runtime (Debian 12: clang-16, libclang-rt-16-dev) are needed here only, never in CI.
@@ -39,13 +40,21 @@ cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="$SAN" -DCMAKE_CXX_FLAGS="$SAN" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCCSIM_WERROR=OFF -DCCSIM_BUILD_BENCH=OFF -DCCSIM_BUILD_TESTS=ON -DCCSIM_FUZZ=ON >/dev/null
-cmake --build "$BUILD" --target scenario_fuzz inspect_fuzz
+cmake --build "$BUILD" --target $(for t in $TARGETS; do printf '%s_fuzz ' "$t"; done)
 
 # Seeds: every shipped scenario (also with a few --set lines), and planar and spatial states.
 seed() {
   local t=$1 dir="$BUILD/corpus/$1"
   mkdir -p "$dir" "$BUILD/artifacts/$t"
-  if [ "$t" = scenario ]; then
+  if [ "$t" = json ]; then
+    # ccsim's own JSON files: a summary, a campaign record, a report; and the edges of the grammar.
+    printf '%s\n' '{"contact": {"peak_force_N": 1.25, "losses": 0}, "ok": true, "name": "x\u00e9", "t": [1e-300, -0.5, null]}' \
+      > "$dir/seed-summary.json"
+    printf '%s' '{"a":{"b":{"c":[[[]],{}]}},"e":1E+308,"s":"\ud83d\ude00"}' > "$dir/seed-nested.json"
+    printf '%s' '[0, -0, 0.1e-2, 123456789012345678901234567890]' > "$dir/seed-numbers.json"
+  elif [ "$t" = png ]; then
+    for f in tests/golden/*.png; do cp "$f" "$dir/seed-$(basename "$f")"; done
+  elif [ "$t" = scenario ]; then
     find scenarios -name '*.yaml' | while read -r f; do cp "$f" "$dir/seed-$(basename "$f")"; done
     { cat scenarios/tests/smoke.yaml; printf '#set simulation.duration_s=2\n#set controller.type=impedance\n#set render.panels=[]\n'; } \
       > "$dir/seed-smoke-set.yaml"

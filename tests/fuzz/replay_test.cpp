@@ -1,4 +1,4 @@
-// Replays every reproducer the fuzzer kept (tests/fuzz/corpus/scenario/*, tests/fuzz/corpus/inspect/*) through
+// Replays every reproducer the fuzzer kept (tests/fuzz/corpus/{scenario,inspect,json,png}/*) through
 // the same paths as the fuzz targets: each must end in success or a ScenarioError, never another exception,
 // within a time bound. Built with the normal build; the fuzzer itself is scripts/fuzz.sh (clang only).
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "fuzz_paths.hpp"
+#include "fuzz_readers.hpp"
 
 namespace {
 
@@ -39,6 +40,19 @@ void replayDir(const std::string& sub, Run run) {
 TEST(FuzzReplay, ScenarioCorpus) {
   replayDir("scenario", [](const std::string& b) { return ccsim::fuzz::runScenario(b, CCSIM_SOURCE_DIR); });
 }
+
+// The readers' corpora: success or the reader's own refusal (json::ParseError, render::OutputError).
+template <class Run>
+void replayReaderDir(const std::string& sub, Run run) {
+  replayDir(sub, [&](const std::string& b) {
+    const ccsim::fuzz::ReadResult r = run(b);
+    return ccsim::fuzz::Result{r.ok ? ccsim::fuzz::Outcome::Ok : ccsim::fuzz::Outcome::Other, r.what};
+  });
+}
+
+TEST(FuzzReplay, JsonCorpus) { replayReaderDir("json", [](const std::string& b) { return ccsim::fuzz::runJson(b); }); }
+
+TEST(FuzzReplay, PngCorpus) { replayReaderDir("png", [](const std::string& b) { return ccsim::fuzz::runPng(b); }); }
 
 TEST(FuzzReplay, InspectCorpus) {
   replayDir("inspect", [](const std::string& b) { return ccsim::fuzz::runInspect(b, CCSIM_SOURCE_DIR); });
