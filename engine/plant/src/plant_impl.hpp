@@ -26,6 +26,7 @@
 #pragma GCC diagnostic pop
 #include "actuators.hpp"
 #include "brakes.hpp"
+#include "configure_for_space.hpp"
 #include "deepest_point.hpp"
 #include "gripper.hpp"
 
@@ -55,17 +56,6 @@ inline constexpr double kPlaceholderMass_kg = 1e-9;
 // Truss verticals and diagonals are this much stiffer than the chords, so shear barely adds to bending
 // (shared/bullet-facts.md: ~100x measured to work).
 inline constexpr double kWebStiffnessFactor = 100;
-
-// Bullet's defaults that break a space simulation (shared/bullet-facts.md): damping, clamped
-// coordinate velocities, sleeping.
-inline void configureForSpace(btMultiBody& mb) {
-  mb.setLinearDamping(0);
-  mb.setAngularDamping(0);
-  mb.setMaxCoordinateVelocity(btScalar(1e6));
-  mb.setCanSleep(false);
-  mb.setHasSelfCollision(false);
-  mb.setUseGyroTerm(true);
-}
 
 // Bullet's default pools hold 4096 manifolds and 4096 collision algorithms, built and touched at construction
 // (~2000 page faults, ~30 ms of a 0.4 s rigid run, measured). This plant makes one contact query at a time; the

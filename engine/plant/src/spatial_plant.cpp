@@ -20,6 +20,7 @@
 #include <string>
 
 #include "ccsim/plant/plant.hpp"
+#include "configure_for_space.hpp"
 #include "deepest_point.hpp"
 #include "gripper.hpp"
 
@@ -137,11 +138,7 @@ struct SpatialPlant::Impl {
     target_frame.inertia = m3(t.inertia.inertia_kgm2);
     target = std::make_unique<btMultiBody>(0, btScalar(t.inertia.mass_kg), bt(p.moments), false, false);
     target->finalizeMultiDof();
-    target->setLinearDamping(0);
-    target->setAngularDamping(0);
-    target->setMaxCoordinateVelocity(btScalar(1e6));
-    target->setCanSleep(false);
-    target->setUseGyroTerm(true);
+    detail::configureForSpace(*target);
     const Eigen::Matrix3d R_WT =
         Eigen::Quaterniond(t.orientation[0], t.orientation[1], t.orientation[2], t.orientation[3]).normalized()
             .toRotationMatrix();
@@ -297,14 +294,7 @@ struct SpatialPlant::Impl {
       links.push_back(f);
     }
     mb->finalizeMultiDof();
-    // Bullet's defaults that break a free-floating system (docs/plant.md): damping, clamped coordinate velocities
-    // (100 rad/s by default: a wheel above ~955 rpm would be clipped), sleeping; the gyroscopic term on.
-    mb->setLinearDamping(0);
-    mb->setAngularDamping(0);
-    mb->setMaxCoordinateVelocity(btScalar(1e6));
-    mb->setCanSleep(false);
-    mb->setHasSelfCollision(false);
-    mb->setUseGyroTerm(true);
+    detail::configureForSpace(*mb);  // damping off, no 100 rad/s clamp, no sleeping, the gyroscopic term on
   }
 
   void setInitialState() {
