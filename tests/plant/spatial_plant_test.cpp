@@ -479,3 +479,61 @@ TEST(SpatialPlant, CoulombFrictionTakesMuOfTheNormalImpulseAgainstTheSliding) {
   EXPECT_LT(none.tangential_Ns, 1e-3 * none.normal_Ns);
   RecordProperty("tangential_over_normal", std::to_string(g.tangential_Ns / g.normal_Ns));
 }
+
+// The contact box is the target's own box (size_m in its axes T), whatever its principal axes: a 0.4 x 0.3 x 0.1 m box
+// whose tensor diag(0.3, 0.2, 0.1) puts its principal axes in another order (Eigen sorts the moments), its thin side
+// (z, 0.05 m from the CoM) towards the EE, drifting on at 1 cm/s from a 2 mm gap: the first touch is at 0.2 s (to a
+// step), not at once (a box turned to its principal axes would reach 0.2 m towards the tip and overlap it).
+TEST(SpatialPlant, TheContactBoxIsInTheTargetsOwnAxes) {
+  plant::SpatialDescription d = plant::describeSpatial(spatialScenario());
+  d.step_s = 1e-4;
+  const auto st0 = plant::SpatialPlant(d).state();
+  const Eigen::Matrix3d R_E = rotation(st0.ee.orientation);
+  const Eigen::Vector3d z = R_E.col(2), p_E(st0.ee.position_m[0], st0.ee.position_m[1], st0.ee.position_m[2]);
+  plant::SpatialTargetDescription t;
+  t.inertia = {2.0, {0, 0, 0}, {0.3, 0, 0, 0, 0.2, 0, 0, 0, 0.1}};
+  t.size_m = {0.4, 0.3, 0.1};
+  const Eigen::Vector3d c = p_E + (0.002 + 0.05) * z, v = -0.01 * z;
+  t.position_m = {c.x(), c.y(), c.z()};
+  t.orientation = st0.ee.orientation;
+  t.velocity_mps = {v.x(), v.y(), v.z()};
+  d.target = t;
+  plant::SpatialPlant p(d);
+  double first_touch_s = -1;
+  for (int k = 0; k < 3000 && first_touch_s < 0; ++k) {
+    p.step();
+    if (p.state().contact_force_N > 0) first_touch_s = p.time_s();
+  }
+  EXPECT_NEAR(first_touch_s, 0.2, 2e-4);
+}
+
+// A spatial scenario's gripper reaches the plant with its target; a hand-written description's bad rotations, axes
+// and masses are refused naming them.
+TEST(SpatialPlant, DescriptionsAreCheckedAndTheScenariosGripperArrives) {
+  const auto s = scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/spatial/torque_free.yaml",
+                                        {{"system.gripper.enabled=true"}, {"system.gripper.closing_time_s=0.3"}})
+                     .scenario;
+  const plant::SpatialDescription d = plant::describeSpatial(s);
+  ASSERT_TRUE(d.gripper.has_value());
+  EXPECT_EQ(d.gripper->closing_time_s, 0.3);
+  auto refused = [](plant::SpatialDescription bad, const std::string& what) {
+    try {
+      plant::SpatialPlant p(bad);
+      ADD_FAILURE() << "accepted: " << what;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  plant::SpatialDescription a = d;
+  a.links[2].joint_rotation_parent = {1, 0, 0, 0, 2, 0, 0, 0, 1};
+  refused(a, "link 3's joint rotation is not a rotation");
+  plant::SpatialDescription b = d;
+  b.links[0].axis = {0, 0, 0};
+  refused(b, "link 1's joint axis has no direction");
+  plant::SpatialDescription c = d;
+  c.wheels[1].mass_kg = -1;
+  refused(c, "wheel 2's mass is negative");
+  plant::SpatialDescription e = d;
+  e.ee_rotation_last = {1, 0, 0, 0, -1, 0, 0, 0, 1};  // a reflection
+  refused(e, "the EE's rotation is not a rotation");
+}

@@ -102,6 +102,8 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
   s.joint_rate_radps = in.joint_rates_radps;
   d.contact = {sys.contact.stiffness_Npm, sys.contact.damping_Nspm};
   d.friction = sys.contact.friction;
+  if (const auto& g = sys.gripper; g.enabled && sp.target.enabled)
+    d.gripper = GripperDescription{g.closing_time_s, g.capture_radius_m, g.capture_angle_rad};
   if (const auto& t = sp.target; t.enabled) {
     const double n = std::sqrt(t.fixture_normal[0] * t.fixture_normal[0] + t.fixture_normal[1] * t.fixture_normal[1] +
                                t.fixture_normal[2] * t.fixture_normal[2]);

@@ -63,6 +63,16 @@ struct Principal {
   Eigen::Matrix3d Q;
 };
 
+// A description's rotation must be one (orthonormal, det +1) and an axis must have a direction.
+void checkRotation(const Eigen::Matrix3d& R, const std::string& what) {
+  if (!R.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-9 ||
+      std::fabs(R.determinant() - 1) > 1e-9)
+    throw std::invalid_argument("spatial plant: " + what + " is not a rotation");
+}
+void checkAxis(const Eigen::Vector3d& a, const std::string& what) {
+  if (!a.allFinite() || !(a.norm() > 1e-12)) throw std::invalid_argument("spatial plant: " + what + " has no direction");
+}
+
 Principal principal(const Eigen::Matrix3d& I, const std::string& what) {
   if (!I.allFinite() || (I - I.transpose()).norm() > 1e-12 * std::max(1.0, I.norm()))
     throw std::invalid_argument("spatial plant: " + what + "'s inertia tensor is not symmetric");
@@ -111,6 +121,7 @@ struct SpatialPlant::Impl {
     nw = static_cast<int>(d.wheels.size());
     nj = static_cast<int>(d.links.size());
     if (!(d.step_s > 0)) throw std::invalid_argument("spatial plant: step_s must be > 0");
+    checkRotation(m3(d.ee_rotation_last), "the EE's rotation");
     if (nj < 1) throw std::invalid_argument("spatial plant: the arm needs a link at least");
     world.setGravity(btVector3(0, 0, 0));
     build();
@@ -181,7 +192,9 @@ struct SpatialPlant::Impl {
     const Ee e = ee();
     const Eigen::Vector3d z = e.R_WE.col(2);
     tip_object.setWorldTransform(btTransform(btQuaternion::getIdentity(), bt(Eigen::Vector3d(e.p_E - kSpatialTipRadius_m * z))));
-    box_object.setWorldTransform(btTransform(target->getWorldToBaseRot().inverse(), target->getBasePos()));
+    // The box is in the target's own axes T, not its principal frame: R_WT = R_WC Qᵀ.
+    const Eigen::Matrix3d R_WT = eig(target->getWorldToBaseRot()).transpose() * target_frame.Q.transpose();
+    box_object.setWorldTransform(btTransform(btRotation(R_WT), target->getBasePos()));
     DeepestPoint hit;
     hit.ee_object = &tip_object;
     world.contactPairTest(&tip_object, &box_object, hit);
@@ -260,6 +273,8 @@ struct SpatialPlant::Impl {
     // Wheels: each in a frame W with z along its axis, at its CoM; a child of the base.
     for (int k = 0; k < nw; ++k) {
       const auto& w = d.wheels[static_cast<std::size_t>(k)];
+      checkAxis(v3(w.axis_B), "wheel " + std::to_string(k + 1) + "'s axis");
+      if (!(w.mass_kg >= 0)) throw std::invalid_argument("spatial plant: wheel " + std::to_string(k + 1) + "'s mass is negative");
       const Eigen::Vector3d a = v3(w.axis_B).normalized();
       BodyFrame f;
       f.Q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), a).toRotationMatrix();  // W in B
@@ -278,6 +293,8 @@ struct SpatialPlant::Impl {
     // The arm: link i in its principal frame at its CoM.
     for (int i = 0; i < nj; ++i) {
       const auto& l = d.links[static_cast<std::size_t>(i)];
+      checkAxis(v3(l.axis), "link " + std::to_string(i + 1) + "'s joint axis");
+      checkRotation(m3(l.joint_rotation_parent), "link " + std::to_string(i + 1) + "'s joint rotation");
       const Principal pl = principal(m3(l.inertia.inertia_kgm2), "link " + std::to_string(i + 1));
       if (!(l.inertia.mass_kg > 0)) throw std::invalid_argument("spatial plant: link " + std::to_string(i + 1) + "'s mass must be > 0");
       BodyFrame f;

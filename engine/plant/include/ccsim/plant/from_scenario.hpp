@@ -10,7 +10,8 @@ namespace ccsim::plant {
 Description describe(const scenario::Scenario& scenario);
 
 // The spatial plant's description of a spatial scenario (system.dimension: spatial): system.spatial's base tensor,
-// wheels, links, EE and initial state, with system.base.mass_kg and simulation.step_s.
+// wheels, links, EE, initial state and target, with system.base.mass_kg, simulation.step_s, system.contact and,
+// with a target, system.gripper.
 SpatialDescription describeSpatial(const scenario::Scenario& scenario);
 
 }  // namespace ccsim::plant
