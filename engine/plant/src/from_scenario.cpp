@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace ccsim::plant {
 namespace {
 
@@ -48,32 +50,19 @@ namespace {
 
 Mat3 tensor(const scenario::Vec6& I) { return {I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2]}; }
 
-// R = Rz(yaw) Ry(pitch) Rx(roll), row-major.
-Mat3 rpy(const scenario::Vec3& a) {
-  const double cr = std::cos(a[0]), sr = std::sin(a[0]), cp = std::cos(a[1]), sp = std::sin(a[1]),
-               cy = std::cos(a[2]), sy = std::sin(a[2]);
-  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-          -sp,     cp * sr,                cp * cr};
+// R = Rz(yaw) Ry(pitch) Rx(roll), the model's convention (engine/model's from_scenario.cpp), with Eigen's rotations.
+Eigen::Matrix3d rpyMatrix(const scenario::Vec3& a) {
+  return (Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
 }
-
-// A rotation matrix as a unit quaternion (Shepperd: from the largest of w, x, y, z).
-Quat quaternion(const Mat3& R) {
-  const double tr = R[0] + R[4] + R[8];
-  if (tr > 0) {
-    const double w = 0.5 * std::sqrt(1 + tr);
-    return {w, (R[7] - R[5]) / (4 * w), (R[2] - R[6]) / (4 * w), (R[3] - R[1]) / (4 * w)};
-  }
-  if (R[0] >= R[4] && R[0] >= R[8]) {
-    const double x = 0.5 * std::sqrt(1 + R[0] - R[4] - R[8]);
-    return {(R[7] - R[5]) / (4 * x), x, (R[1] + R[3]) / (4 * x), (R[2] + R[6]) / (4 * x)};
-  }
-  if (R[4] >= R[8]) {
-    const double y = 0.5 * std::sqrt(1 - R[0] + R[4] - R[8]);
-    return {(R[2] - R[6]) / (4 * y), (R[1] + R[3]) / (4 * y), y, (R[5] + R[7]) / (4 * y)};
-  }
-  const double z = 0.5 * std::sqrt(1 - R[0] - R[4] + R[8]);
-  return {(R[3] - R[1]) / (4 * z), (R[2] + R[6]) / (4 * z), (R[5] + R[7]) / (4 * z), z};
+Mat3 rpy(const scenario::Vec3& a) {
+  const Eigen::Matrix3d R = rpyMatrix(a);
+  return {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)};
+}
+Quat quaternion(const scenario::Vec3& a) {
+  const Eigen::Quaterniond q(rpyMatrix(a));
+  return {q.w(), q.x(), q.y(), q.z()};
 }
 
 }  // namespace
@@ -94,7 +83,7 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
   const auto& in = sp.initial;
   auto& s = d.initial;
   s.base_position_m = in.base_position_m;
-  s.base_orientation = quaternion(rpy(in.base_rpy_rad));
+  s.base_orientation = quaternion(in.base_rpy_rad);
   s.base_velocity_mps = in.base_velocity_mps;
   s.base_angular_velocity_W_radps = in.base_angular_velocity_radps;
   s.wheel_rate_radps = in.wheel_rates_radps;
@@ -110,7 +99,7 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
     d.target = SpatialTargetDescription{{t.mass_kg, {0, 0, 0}, tensor(t.inertia_kgm2)},
                                         t.size_m,
                                         t.position_m,
-                                        quaternion(rpy(t.rpy_rad)),
+                                        quaternion(t.rpy_rad),
                                         t.velocity_mps,
                                         t.angular_velocity_radps,
                                         t.fixture_point_m,

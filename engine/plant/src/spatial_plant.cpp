@@ -203,8 +203,8 @@ struct SpatialPlant::Impl {
     const Eigen::Vector3d p = 0.5 * (eig(hit.on_a) + eig(hit.on_b));
     // The contact point's velocity on the last link and on the target.
     const int last = nw + nj - 1;
-    std::vector<btVector3> omega(static_cast<std::size_t>(mb->getNumLinks() + 1)),
-        vel(static_cast<std::size_t>(mb->getNumLinks() + 1));
+    omega.resize(static_cast<std::size_t>(mb->getNumLinks() + 1));  // no allocation after the first contact
+    vel.resize(omega.size());
     mb->compTreeLinkVelocities(omega.data(), vel.data());
     const Eigen::Matrix3d R_WC = eig(fk_q[last + 1]).transpose();
     const Eigen::Vector3d w_link = R_WC * eig(omega[static_cast<std::size_t>(last + 1)]);
@@ -239,6 +239,7 @@ struct SpatialPlant::Impl {
 
   btAlignedObjectArray<btQuaternion> fk_q;  // world-to-link rotations and CoMs of the last contact query
   btAlignedObjectArray<btVector3> fk_o;
+  std::vector<btVector3> omega, vel;  // the links' velocities, local frames, of the last contact
   // Declared last: destroyed first (it removes its constraint and colliders from the world).
   std::unique_ptr<Gripper> gripper;
 
