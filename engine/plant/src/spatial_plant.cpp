@@ -22,6 +22,7 @@
 #include "ccsim/plant/plant.hpp"
 #include "configure_for_space.hpp"
 #include "deepest_point.hpp"
+#include "divergence.hpp"
 #include "gripper.hpp"
 
 namespace ccsim::plant {
@@ -342,26 +343,21 @@ struct SpatialPlant::Impl {
   }
 
   void checkFinite() const {
-    constexpr double kMaxPos_m = 1e3, kMaxVel_mps = 1e3, kMaxRate_radps = 1e5;
-    auto check = [&](const char* what, int index, double v, double limit) {
-      if (std::isfinite(v) && std::fabs(v) <= limit) return;
-      std::ostringstream m;
-      m << "simulation diverged at t = " << static_cast<double>(steps) * d.step_s << " s: " << what;
-      if (index >= 0) m << " " << index;
-      m << " = " << v;
-      throw DivergenceError(m.str());
-    };
+    using detail::kMaxPos_m, detail::kMaxVel_mps, detail::kMaxRate_radps;
+    const double t_s = static_cast<double>(steps) * d.step_s;
+    static const char* const kAxis[] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
-      check("base position", -1, mb->getBasePos()[a], kMaxPos_m);
-      check("base velocity", -1, mb->getBaseVel()[a], kMaxVel_mps);
-      check("base rate", -1, mb->getBaseOmega()[a], kMaxRate_radps);
+      detail::checkBound(t_s, "base position", -1, kAxis[a], mb->getBasePos()[a], kMaxPos_m);
+      detail::checkBound(t_s, "base velocity", -1, kAxis[a], mb->getBaseVel()[a], kMaxVel_mps);
+      detail::checkBound(t_s, "base rate", -1, kAxis[a], mb->getBaseOmega()[a], kMaxRate_radps);
     }
-    for (int k = 0; k < nw + nj; ++k) check(k < nw ? "wheel rate" : "joint rate", k < nw ? k + 1 : k - nw + 1,
-                                            mb->getJointVel(k), kMaxRate_radps);
+    for (int k = 0; k < nw + nj; ++k)
+      detail::checkBound(t_s, k < nw ? "wheel" : "joint", k < nw ? k + 1 : k - nw + 1, "rate_radps",
+                         mb->getJointVel(k), kMaxRate_radps);
     for (int a = 0; a < 3 && target; ++a) {
-      check("target position", -1, target->getBasePos()[a], kMaxPos_m);
-      check("target velocity", -1, target->getBaseVel()[a], kMaxVel_mps);
-      check("target rate", -1, target->getBaseOmega()[a], kMaxRate_radps);
+      detail::checkBound(t_s, "target position", -1, kAxis[a], target->getBasePos()[a], kMaxPos_m);
+      detail::checkBound(t_s, "target velocity", -1, kAxis[a], target->getBaseVel()[a], kMaxVel_mps);
+      detail::checkBound(t_s, "target rate", -1, kAxis[a], target->getBaseOmega()[a], kMaxRate_radps);
     }
   }
 };

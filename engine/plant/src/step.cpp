@@ -1,4 +1,5 @@
 // One plant step: the command applied through the drives, the multibodies stepped, the gripper, the divergence check.
+#include "divergence.hpp"
 #include "plant_impl.hpp"
 
 namespace ccsim::plant {
@@ -49,18 +50,9 @@ void Plant::Impl::updateGripper() {
 // Every step, on Bullet's own coordinates (no derived state, no strings unless it fails): a value that is not
 // finite or absurd (far outside any emulator table, or spinning faster than any real hardware) stops the run.
 void Plant::Impl::checkFinite() const {
-  constexpr double kMaxPos_m = 1e3, kMaxVel_mps = 1e3, kMaxRate_radps = 1e5;
-  // A joint's relative angle: ~16 000 turns. Far past any hardware (cable wraps allow a few turns) and any rate
-  // limit above integrated over a run; it only catches an angle that has run away.
-  constexpr double kMaxJointAngle_rad = 1e5;
   const double t_s = static_cast<double>(steps) * desc.step_s;
-  auto check = [&](const char* body, int index, const char* coord, double v, double limit) {
-    if (std::isfinite(v) && std::fabs(v) <= limit) return;
-    std::ostringstream msg;
-    msg << "simulation diverged at t = " << t_s << " s: " << body;
-    if (index >= 0) msg << " " << index;
-    msg << " " << coord << " = " << v;
-    throw DivergenceError(msg.str());
+  auto check = [t_s](const char* body, int index, const char* coord, double v, double limit) {
+    checkBound(t_s, body, index, coord, v, limit);
   };
   const btVector3 pb = chaser->getBasePos(), vb = chaser->getBaseVel();
   check("base", -1, "x_m", pb.x(), kMaxPos_m);
