@@ -96,7 +96,7 @@ void buildSensorsAndConditions(const Node& root, Scenario& s) {
     s.system.slosh.enabled = false;
     s.sensors.noise = false;
     s.controller.spacecraft_rate_hz = s.controller.manipulator_rate_hz;
-    s.conditions.uncertainty = Uncertainty{};
+    s.conditions.uncertainty = Uncertainty{1, 1, {0, 0}, 1, 1, 1};  // the controller's model is the truth
   }
 }
 
