@@ -11,5 +11,5 @@ add_library(ccsim_campaign STATIC
   src/sweep.cpp
   src/merge.cpp)
 target_include_directories(ccsim_campaign PUBLIC include ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(ccsim_campaign PUBLIC ccsim_scenario ccsim_outputs ccsim_log ccsim_json)
+target_link_libraries(ccsim_campaign PUBLIC ccsim_scenario ccsim_outputs ccsim_log ccsim_json PRIVATE ccsim_plot)
 ccsim_warnings(ccsim_campaign)

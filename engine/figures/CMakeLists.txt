@@ -3,5 +3,5 @@
 add_library(ccsim_figures STATIC src/plots.cpp src/vector_figure.cpp src/plot_svg.cpp src/plot_pdf.cpp src/truetype.cpp)
 target_include_directories(ccsim_figures PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 find_package(ZLIB REQUIRED)
-target_link_libraries(ccsim_figures PUBLIC ccsim_scenario ccsim_render PRIVATE ZLIB::ZLIB)
+target_link_libraries(ccsim_figures PUBLIC ccsim_scenario ccsim_plot PRIVATE ZLIB::ZLIB)
 ccsim_warnings(ccsim_figures)

@@ -24,7 +24,7 @@ add_library(ccsim_render STATIC
   src/shader.cpp
   src/mesh_cache.cpp
   src/overlay.cpp
-  src/plot_draw.cpp src/ticks.cpp
+  src/plot_draw.cpp
   src/renderer.cpp src/frame.cpp src/post.cpp src/strip_geometry.cpp
   src/image_io.cpp
   src/video_writer.cpp src/video_reader.cpp
@@ -37,4 +37,5 @@ ccsim_warnings(ccsim_render)
 # Our objects come first on the link line, then -limgui -lstb; libOSMesa exports the GL entry points
 # itself: never link -lGL (glvnd's stubs would silently swallow every call).
 target_link_libraries(ccsim_render
+  PUBLIC ccsim_plot
   PRIVATE PkgConfig::OSMESA PkgConfig::ASSIMP PkgConfig::IMGUI PkgConfig::LIBAV PkgConfig::PNG Threads::Threads)

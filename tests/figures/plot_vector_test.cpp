@@ -29,13 +29,13 @@ namespace {
 // The frames' font (render.font_path's default, Debian's fonts-dejavu-core): what the PDF embeds.
 const std::string kFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-std::string plotsPdf(const std::vector<render::PlotPanel>& panels, int w, int h, float font_px, const std::string& title) {
+std::string plotsPdf(const std::vector<plot::Panel>& panels, int w, int h, float font_px, const std::string& title) {
   return figures::plotsPdf(panels, w, h, font_px, title, kFontFile);
 }
 
-render::PlotSeries series(const std::string& label, std::array<float, 4> rgba, float width, bool dashed, int n,
+plot::Series series(const std::string& label, std::array<float, 4> rgba, float width, bool dashed, int n,
                           double t0, double t1, double (*f)(double)) {
-  render::PlotSeries s;
+  plot::Series s;
   s.label = label;
   s.color_rgba = rgba;
   s.width_px = width;
@@ -51,15 +51,15 @@ render::PlotSeries series(const std::string& label, std::array<float, 4> rgba, f
 // Inputs that reach every branch of the layout: a title to escape, a wrapped legend with a dashed entry, a line
 // broken by NaN, a fixed x window, a flat series (widened range), an empty panel (no data) and one too small to
 // plot, a second font scale.
-std::vector<std::vector<render::PlotPanel>> cases() {
-  std::vector<std::vector<render::PlotPanel>> out;
+std::vector<std::vector<plot::Panel>> cases() {
+  std::vector<std::vector<plot::Panel>> out;
   {
-    render::PlotPanel p;
+    plot::Panel p;
     p.x_px = 19;
     p.y_px = 53;
     p.width_px = 1562;
     p.height_px = 928;
-    p.theme = render::PlotTheme::Light;
+    p.theme = plot::Theme::Light;
     p.title = "Contact force <F> & \"f_d\"";
     p.y_label = "F (N)";
     p.series.push_back(series("true", {0.12f, 0.47f, 0.71f, 1}, 2.0f, false, 400, 0, 20,
@@ -74,8 +74,8 @@ std::vector<std::vector<render::PlotPanel>> cases() {
     out.push_back({p});
   }
   {
-    std::vector<render::PlotPanel> ps;
-    render::PlotPanel a;
+    std::vector<plot::Panel> ps;
+    plot::Panel a;
     a.x_px = 13;
     a.y_px = 35;
     a.width_px = 380;
@@ -87,19 +87,19 @@ std::vector<std::vector<render::PlotPanel>> cases() {
     a.font_scale = 0.9f;
     a.series.push_back(series("", {0.9f, 0.1f, 0.1f, 1}, 2.0f, false, 100, 8, 12, [](double t) { return 1e3 * std::sin(t); }));
     ps.push_back(a);
-    render::PlotPanel flat = a;
+    plot::Panel flat = a;
     flat.x_px = 406;
     flat.title = "(b) flat";
     flat.x_min = flat.x_max = NAN;
     flat.series = {series("x", {0, 0, 1, 1}, 1.0f, false, 20, 0, 4, [](double) { return -2.5; })};
     ps.push_back(flat);
-    render::PlotPanel empty = a;
+    plot::Panel empty = a;
     empty.y_px = 268;
     empty.title = "(c) empty";
     empty.series = {};
     empty.no_data_text = "no data yet";
     ps.push_back(empty);
-    render::PlotPanel tiny = a;
+    plot::Panel tiny = a;
     tiny.x_px = 406;
     tiny.y_px = 268;
     tiny.height_px = 40;

@@ -150,7 +150,7 @@ TEST(Plots, FiguresAsSvgWithAWindowAndPlainTitles) {
   EXPECT_EQ(*std::max_element(force.series[0].y.begin(), force.series[0].y.end()), 3.0f);
   EXPECT_NE(paperFigures(st, 1600, 1000, 24)[0].title.find("Figs. 4/5"), std::string::npos);  // the default
 
-  render::PlotPanel p = force;
+  plot::Panel p = force;
   p.series[0].label = "a<b & c";
   const std::string svg = plotsSvg({p}, 1600, 1000, 24, "Contact <force>");
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
@@ -167,7 +167,7 @@ TEST(Plots, FiguresAsSvgWithAWindowAndPlainTitles) {
   EXPECT_EQ(count("<svg"), count("</svg>"));
   EXPECT_EQ(count("<g"), count("</g>"));
   // A series broken by NaN (the attitude before 5 s) is one polyline a finite run.
-  render::PlotPanel att = paperFigures(st, 1600, 1000, 24)[1].panels[3];
+  plot::Panel att = paperFigures(st, 1600, 1000, 24)[1].panels[3];
   ASSERT_EQ(att.series.size(), 1u);
   att.series[0].y[att.series[0].y.size() / 2] = NAN;
   const std::string svg2 = plotsSvg({att}, 800, 500, 16, "");

@@ -7,15 +7,15 @@
 #include <string>
 
 #include "ccsim/render/image_io.hpp"
-#include "ccsim/render/plot.hpp"
+#include "ccsim/plot/plot.hpp"
 #include "ccsim/render/renderer.hpp"
 #include "render_test_support.hpp"
 
 namespace ccsim::render {
 namespace {
 
-PlotPanel forcePanel(float x, float y, float w, float h, PlotTheme theme) {
-  PlotPanel p;
+plot::Panel forcePanel(float x, float y, float w, float h, plot::Theme theme) {
+  plot::Panel p;
   p.x_px = x;
   p.y_px = y;
   p.width_px = w;
@@ -23,14 +23,14 @@ PlotPanel forcePanel(float x, float y, float w, float h, PlotTheme theme) {
   p.title = "Contact force";
   p.y_label = "F (N)";
   p.theme = theme;
-  PlotSeries truth, measured, desired;
+  plot::Series truth, measured, desired;
   truth.label = "true";
   truth.color_rgba = {0.35f, 0.68f, 1.0f, 1};
   measured.label = "measured";
   measured.color_rgba = {0.90f, 0.50f, 0.05f, 1};
   desired.label = "desired f_d";
   desired.dashed = true;
-  desired.color_rgba = theme == PlotTheme::Dark ? std::array<float, 4>{0.92f, 0.92f, 0.95f, 1}
+  desired.color_rgba = theme == plot::Theme::Dark ? std::array<float, 4>{0.92f, 0.92f, 0.95f, 1}
                                                 : std::array<float, 4>{0.15f, 0.15f, 0.18f, 1};
   for (int i = 0; i <= 400; ++i) {
     const float t = static_cast<float>(i) * 0.01f;
@@ -49,9 +49,9 @@ PlotPanel forcePanel(float x, float y, float w, float h, PlotTheme theme) {
 
 SceneSnapshot overlayScene() {
   SceneSnapshot scene = test::makeTestScene();
-  scene.panels.push_back(forcePanel(170, 8, 142, 120, PlotTheme::Dark));
+  scene.panels.push_back(forcePanel(170, 8, 142, 120, plot::Theme::Dark));
   scene.panels.back().font_scale = 0.7f;
-  PlotPanel empty;
+  plot::Panel empty;
   empty.x_px = 170;
   empty.y_px = 134;
   empty.width_px = 142;
@@ -67,47 +67,6 @@ SceneSnapshot overlayScene() {
     strip.nodes_m.push_back({0.2 + 0.06 * i, -0.5 + 0.02 * std::sin(i * 0.8), 0.05});
   scene.strips.push_back(strip);
   return scene;
-}
-
-TEST(PlotTicks, AreNiceAndCoverTheRange) {
-  EXPECT_EQ(niceTicks(0, 10, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
-  EXPECT_EQ(niceTicks(-0.3, 0.3, 3), (std::vector<double>{-0.2, 0.0, 0.2}));
-  const auto t = niceTicks(0.013, 0.087, 4);
-  ASSERT_GE(t.size(), 3u);
-  EXPECT_NEAR(t[1] - t[0], 0.02, 1e-12);
-  EXPECT_TRUE(niceTicks(1, 1, 5).empty());
-  EXPECT_TRUE(niceTicks(NAN, 1, 5).empty());
-}
-
-// Every range gets two labelled ticks at least, inside it, a whole step apart: a live panel of a ±0.43° curve at its
-// smallest height (target 2) drew a lone "0" at step 0.5.
-TEST(PlotTicks, EveryRangeHasTwoTicksAtLeast) {
-  EXPECT_EQ(niceTicks(-0.43, 0.43, 2).size() >= 2, true);
-  std::uint64_t x = 88172645463325252ull;  // xorshift64: reproducible ranges over 12 decades
-  for (int i = 0; i < 20000; ++i) {
-    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
-    const double u = static_cast<double>(x % 1000000) / 1e6, v = static_cast<double>((x >> 20) % 1000000) / 1e6;
-    const double lo = (u - 0.5) * std::pow(10.0, -6 + static_cast<int>(x % 12));
-    const double hi = lo + (0.001 + v) * std::pow(10.0, -6 + static_cast<int>((x >> 8) % 12));
-    const int target = 1 + static_cast<int>((x >> 40) % 10);
-    double step = 0;
-    const auto t = niceTicks(lo, hi, target, &step);
-    ASSERT_GE(t.size(), 2u) << lo << " " << hi << " target " << target;
-    // A tick is k·step rounded once (half an ulp of its magnitude), or snapped to 0 within 1e-9 step; the range test
-    // itself allows 1e-9 step beyond either end.
-    const double ulp = 2.2e-16 * std::max(std::fabs(t[0]), std::fabs(t[1]));
-    const double eps = 1e-9 * step + ulp;
-    EXPECT_GE(t.front(), lo - eps);
-    EXPECT_LE(t.back(), hi + eps);
-    EXPECT_NEAR(t[1] - t[0], step, 1e-9 * step + 2 * ulp);
-  }
-}
-
-TEST(PlotTicks, LabelsUseTheStepsPrecision) {
-  EXPECT_EQ(tickLabel(0.05, 0.05), "0.05");
-  EXPECT_EQ(tickLabel(1.5, 0.5), "1.5");
-  EXPECT_EQ(tickLabel(200, 100), "200");
-  EXPECT_EQ(tickLabel(-1e-17, 0.1), "0");
 }
 
 TEST(PlotRender, OverlayPanelsAreDrawnWhereAsked) {
@@ -139,7 +98,7 @@ TEST(PlotRender, OverlayMatchesGoldenImage) {
 
 TEST(PlotRender, StandaloneFigureMatchesGoldenImage) {
   Renderer renderer(test::makeConfig(480, 320));
-  const Image& img = renderer.renderPlots({forcePanel(8, 34, 464, 278, PlotTheme::Light)}, {1, 1, 1}, {"Fig. 4"});
+  const Image& img = renderer.renderPlots({forcePanel(8, 34, 464, 278, plot::Theme::Light)}, {1, 1, 1}, {"Fig. 4"});
   EXPECT_FALSE(test::isSingleColour(img));
   EXPECT_EQ(img.rgba[0], 255) << "white paper background";
   test::expectMatchesGolden(img, "plot_force_480x320.png");
@@ -150,25 +109,25 @@ TEST(PlotRender, SameInputGivesIdenticalBytesAcrossRenderers) {
   {
     Renderer renderer(test::makeConfig(320, 240));
     first = renderer.render(overlayScene());
-    figure = renderer.renderPlots({forcePanel(8, 8, 300, 200, PlotTheme::Light)}, {1, 1, 1});
+    figure = renderer.renderPlots({forcePanel(8, 8, 300, 200, plot::Theme::Light)}, {1, 1, 1});
     EXPECT_EQ(renderer.render(overlayScene()).rgba, first.rgba);
   }
   Renderer other(test::makeConfig(320, 240));
   EXPECT_EQ(other.render(overlayScene()).rgba, first.rgba);
-  EXPECT_EQ(other.renderPlots({forcePanel(8, 8, 300, 200, PlotTheme::Light)}, {1, 1, 1}).rgba, figure.rgba);
+  EXPECT_EQ(other.renderPlots({forcePanel(8, 8, 300, 200, plot::Theme::Light)}, {1, 1, 1}).rgba, figure.rgba);
 }
 
 TEST(PlotRender, DenseSeriesKeepsItsSpike) {
   // 20000 points in a 300 px panel are reduced per pixel column; a one-sample spike must survive.
-  PlotPanel p;
+  plot::Panel p;
   p.x_px = 10;
   p.y_px = 10;
   p.width_px = 300;
   p.height_px = 200;
-  p.theme = PlotTheme::Light;
+  p.theme = plot::Theme::Light;
   p.y_min = 0;
   p.y_max = 10;
-  PlotSeries s;
+  plot::Series s;
   s.color_rgba = {1, 0, 0, 1};
   for (int i = 0; i < 20000; ++i) {
     s.x.push_back(static_cast<float>(i));
@@ -213,17 +172,17 @@ int topRed(const Image& img, int x0, int x1) {
 // (row 166 for 89).
 TEST(PlotRender, AOneSampleSpikeReachesItsValue) {
   auto panel = [](float x, int width_samples) {
-    PlotPanel p;
+    plot::Panel p;
     p.x_px = x;
     p.y_px = 10;
     p.width_px = 300;
     p.height_px = 400;
-    p.theme = PlotTheme::Light;
+    p.theme = plot::Theme::Light;
     p.y_min = 0;
     p.y_max = 10;
     p.x_min = 0;
     p.x_max = 1400;
-    PlotSeries s;
+    plot::Series s;
     s.color_rgba = {1, 0, 0, 1};
     s.width_px = 2.0f;
     for (int i = 0; i <= 1400; ++i) {

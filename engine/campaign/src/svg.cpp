@@ -2,35 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "ccsim/plot/plot.hpp"
+#include "ccsim/plot/svg_text.hpp"
 
 namespace ccsim::campaign {
 namespace {
 
 constexpr double kW = 640, kH = 420, kL = 70, kR = 20, kT = 40, kB = 60;  // size and margins (px)
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-
-std::string label(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-std::string escape(const std::string& s) {
-  std::string o;
-  for (const char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
+constexpr auto num = plot::svgNumber;
+constexpr auto escape = plot::svgEscape;
 
 struct Axis {
   double lo = 0, hi = 1;
@@ -44,17 +26,8 @@ struct Axis {
       hi += pad;
     }
   }
-  // "Nice" tick values (1, 2, 5 times a power of ten), about five of them.
-  std::vector<double> ticks() const {
-    const double raw = (hi - lo) / 5;
-    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-    const double r = raw / mag;
-    const double step = (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * mag;
-    std::vector<double> t;
-    for (double v = std::ceil(lo / step) * step; v <= hi + step * 1e-9 && t.size() < 20; v += step)
-      t.push_back(std::fabs(v) < step * 1e-9 ? 0.0 : v);
-    return t;
-  }
+  // The tick rule of every figure (engine/plot): about five 1-2-5 ticks, and their step for the labels' precision.
+  std::vector<double> ticks(double& step) const { return plot::niceTicks(lo, hi, 5, &step); }
 };
 
 double px(const Axis& a, double v) { return kL + (v - a.lo) / (a.hi - a.lo) * (kW - kL - kR); }
@@ -68,16 +41,19 @@ std::string frame(const std::string& title, const std::string& xlabel, const std
   s += "<text x=\"" + num(kW / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" + escape(title) + "</text>\n";
   s += "<rect x=\"" + num(kL) + "\" y=\"" + num(kT) + "\" width=\"" + num(kW - kL - kR) + "\" height=\"" +
        num(kH - kT - kB) + "\" fill=\"none\" stroke=\"black\"/>\n";
-  for (const double t : x.ticks()) {
+  double x_step = 0, y_step = 0;
+  const std::vector<double> x_ticks = x.ticks(x_step), y_ticks = y.ticks(y_step);
+  for (const double t : x_ticks) {
     s += "<line x1=\"" + num(px(x, t)) + "\" y1=\"" + num(kH - kB) + "\" x2=\"" + num(px(x, t)) + "\" y2=\"" +
          num(kH - kB + 5) + "\" stroke=\"black\"/>";
-    s += "<text x=\"" + num(px(x, t)) + "\" y=\"" + num(kH - kB + 18) + "\" text-anchor=\"middle\">" + label(t) +
-         "</text>\n";
+    s += "<text x=\"" + num(px(x, t)) + "\" y=\"" + num(kH - kB + 18) + "\" text-anchor=\"middle\">" +
+         plot::tickLabel(t, x_step) + "</text>\n";
   }
-  for (const double t : y.ticks()) {
+  for (const double t : y_ticks) {
     s += "<line x1=\"" + num(kL - 5) + "\" y1=\"" + num(py(y, t)) + "\" x2=\"" + num(kL) + "\" y2=\"" + num(py(y, t)) +
          "\" stroke=\"black\"/>";
-    s += "<text x=\"" + num(kL - 8) + "\" y=\"" + num(py(y, t) + 4) + "\" text-anchor=\"end\">" + label(t) + "</text>\n";
+    s += "<text x=\"" + num(kL - 8) + "\" y=\"" + num(py(y, t) + 4) + "\" text-anchor=\"end\">" +
+         plot::tickLabel(t, y_step) + "</text>\n";
   }
   s += "<text x=\"" + num((kL + kW - kR) / 2) + "\" y=\"" + num(kH - 15) + "\" text-anchor=\"middle\">" +
        escape(xlabel) + "</text>\n";

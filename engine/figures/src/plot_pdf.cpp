@@ -256,7 +256,7 @@ std::vector<std::string> fontObjects(const FontUse& use) {
 
 }  // namespace
 
-std::string plotsPdf(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
+std::string plotsPdf(const std::vector<plot::Panel>& panels, int width_px, int height_px, float font_px,
                      const std::string& title, const std::string& font_path) {
   const vector::Figure f = vector::layoutFigure(panels, width_px, height_px, font_px, title);
   std::vector<double> alphas;  // the stroke opacities used, each an ExtGState /A<i>

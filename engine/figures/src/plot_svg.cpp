@@ -4,29 +4,13 @@
 #include <sstream>
 
 #include "ccsim/figures/vector_figure.hpp"
+#include "ccsim/plot/svg_text.hpp"
 
 namespace ccsim::figures {
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (const char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
-}
+constexpr auto esc = plot::svgEscape;
+constexpr auto num = plot::svgNumber;
 
 // Opacity and corner radius as short as they are ("0.25", "0.1", "6").
 std::string shortNum(double v) {
@@ -96,7 +80,7 @@ void panel(std::ostringstream& o, const vector::Panel& p, int id) {
 
 }  // namespace
 
-std::string plotsSvg(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
+std::string plotsSvg(const std::vector<plot::Panel>& panels, int width_px, int height_px, float font_px,
                      const std::string& title) {
   const vector::Figure f = vector::layoutFigure(panels, width_px, height_px, font_px, title);
   std::ostringstream o;

@@ -112,9 +112,9 @@ double TelemetryStore::last(const std::string& name, double fallback) const {
   return (c == nullptr || c->empty()) ? fallback : static_cast<double>(c->back());
 }
 
-render::PlotPanel makePanel(const std::string& kind, const TelemetryStore& store, const PanelOptions& o) {
+plot::Panel makePanel(const std::string& kind, const TelemetryStore& store, const PanelOptions& o) {
   const PanelDef def = definition(kind, store);
-  render::PlotPanel p;
+  plot::Panel p;
   p.title = o.title_prefix + def.title;
   p.y_label = def.y_label;
   p.x_label = "t (s)";
@@ -143,14 +143,14 @@ render::PlotPanel makePanel(const std::string& kind, const TelemetryStore& store
       missing.push_back(sd.column);
       continue;
     }
-    render::PlotSeries s;
+    plot::Series s;
     s.label = sd.label;
     s.dashed = sd.dashed;
-    s.color_rgba = sd.colour < 0 ? (o.theme == render::PlotTheme::Dark ? std::array<float, 4>{0.92f, 0.92f, 0.95f, 1}
+    s.color_rgba = sd.colour < 0 ? (o.theme == plot::Theme::Dark ? std::array<float, 4>{0.92f, 0.92f, 0.95f, 1}
                                                                         : std::array<float, 4>{0.15f, 0.15f, 0.18f, 1})
                                  : kPalette[static_cast<std::size_t>(sd.colour)];
-    if (o.theme == render::PlotTheme::Dark && sd.colour == 0) s.color_rgba = kBrightBlue;
-    s.width_px = o.theme == render::PlotTheme::Light ? 2.5f : 2.0f;
+    if (o.theme == plot::Theme::Dark && sd.colour == 0) s.color_rgba = kBrightBlue;
+    s.width_px = o.theme == plot::Theme::Light ? 2.5f : 2.0f;
     // The lowest and highest of rows from, from + step, ... < to, in time order (one point if they are the same row).
     auto extrema = [&](std::size_t from, std::size_t to, std::size_t step) {
       std::size_t lo = from, hi = from;
@@ -203,14 +203,14 @@ std::vector<Figure> paperFigures(const TelemetryStore& store, int width_px, int 
     const float ch = (H - header - margin * static_cast<float>(rows)) / static_cast<float>(rows);
     for (std::size_t i = 0; i < kinds.size(); ++i) {
       PanelOptions o;
-      o.theme = render::PlotTheme::Light;
+      o.theme = plot::Theme::Light;
       o.max_points = 2 * static_cast<std::size_t>(std::ceil(cw));  // two a pixel column: a bounded draw, extrema kept
       if (fo.window_s.size() == 2) {
         o.t_begin_s = fo.window_s[0];
         o.t_end_s = fo.window_s[1];
       }
       if (kinds.size() > 1) o.title_prefix = std::string("(") + static_cast<char>('a' + i) + ") ";
-      render::PlotPanel p = makePanel(kinds[i], store, o);
+      plot::Panel p = makePanel(kinds[i], store, o);
       const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
       p.x_px = margin + static_cast<float>(c) * (cw + margin);
       p.y_px = header + static_cast<float>(r) * (ch + margin);

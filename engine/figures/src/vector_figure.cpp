@@ -14,26 +14,17 @@ Rgb rgb(const std::array<float, 4>& c) {
   return {b(c[0]), b(c[1]), b(c[2])};
 }
 
-// The renderer's axis rules (engine/render/src/plot_draw.cpp): x tight or as given, y padded by 8 %, a zero-width
-// range widened.
-void widen(double& lo, double& hi) {
-  if (hi - lo > 1e-12 * std::max(1.0, std::fabs(lo))) return;
-  const double pad = std::fabs(lo) > 1e-9 ? std::fabs(lo) * 0.1 : 1.0;
-  lo -= pad;
-  hi += pad;
-}
-
 std::vector<double> ticks(double lo, double hi, int target, double& step) {
-  return render::niceTicks(lo, hi, target, &step);
+  return plot::niceTicks(lo, hi, target, &step);
 }
 
-std::string label(double v, double step) { return render::tickLabel(v, step); }
+std::string label(double v, double step) { return plot::tickLabel(v, step); }
 
 Text text(double x, double y, double size, Anchor anchor, Rgb fill, std::string s) {
   return {x, y, size, anchor, fill, std::move(s)};
 }
 
-Panel layoutPanel(const render::PlotPanel& p, float font_px) {
+Panel layoutPanel(const plot::Panel& p, float font_px) {
   Panel out;
   const double fs = font_px * p.font_scale, small = fs * 0.86, pad = std::round(fs * 0.55);
   const double x0 = p.x_px, y0 = p.y_px, w = p.width_px, h = p.height_px;
@@ -65,22 +56,10 @@ Panel layoutPanel(const render::PlotPanel& p, float font_px) {
     m.emplace_back(text(x0 + pad, y + small * 0.9, small, Anchor::Start, kLabelInk, p.y_label));
     y += small * 1.3;
   }
-  // Ranges.
-  double dx0 = INFINITY, dx1 = -INFINITY, dy0 = INFINITY, dy1 = -INFINITY;
-  for (const auto& s : p.series)
-    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
-        dx0 = std::min(dx0, double(s.x[i]));
-        dx1 = std::max(dx1, double(s.x[i]));
-        dy0 = std::min(dy0, double(s.y[i]));
-        dy1 = std::max(dy1, double(s.y[i]));
-      }
-  const bool data = dx0 <= dx1;
-  double ax0 = std::isfinite(p.x_min) ? p.x_min : (data ? dx0 : 0), ax1 = std::isfinite(p.x_max) ? p.x_max : (data ? dx1 : 1);
-  double ay0 = std::isfinite(p.y_min) ? p.y_min : (data ? dy0 - 0.08 * (dy1 - dy0) : 0);
-  double ay1 = std::isfinite(p.y_max) ? p.y_max : (data ? dy1 + 0.08 * (dy1 - dy0) : 1);
-  widen(ax0, ax1);
-  widen(ay0, ay1);
+  // The data window (engine/plot: the renderer's rule).
+  const plot::Window win = plot::dataWindow(p);
+  const bool data = win.has_data;
+  const double ax0 = win.x0, ax1 = win.x1, ay0 = win.y0, ay1 = win.y1;
   // The renderer's tick density: a y tick every 2.6 small text heights, an x tick every 5.5.
   const double top = y + small * 0.3, bottom = y0 + h - pad - small * 2.45;
   double ystep = 0, xstep = 0;
@@ -127,7 +106,7 @@ Panel layoutPanel(const render::PlotPanel& p, float font_px) {
 
 }  // namespace
 
-Figure layoutFigure(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
+Figure layoutFigure(const std::vector<plot::Panel>& panels, int width_px, int height_px, float font_px,
                     const std::string& title) {
   Figure f;
   f.width_px = width_px;

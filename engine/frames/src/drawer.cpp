@@ -160,16 +160,16 @@ std::vector<std::string> Drawer::plotted(const scenario::Scenario& sc, const std
   return plotColumns(cols, kinds);
 }
 
-std::vector<render::PlotPanel> Drawer::livePanels(double t_s) const {
-  std::vector<render::PlotPanel> out;
+std::vector<plot::Panel> Drawer::livePanels(double t_s) const {
+  std::vector<plot::Panel> out;
   const auto W = static_cast<float>(s.render.width), H = static_cast<float>(s.render.height);
   for (const auto& spec : s.render.panels) {
     PanelOptions o;
     o.t_end_s = t_s;
     o.window_s = spec.window_s;
     o.stride = live_stride;
-    if (s.render.theme == "publication") o.theme = render::PlotTheme::Light;
-    render::PlotPanel p = makePanel(spec.plot, store, o);
+    if (s.render.theme == "publication") o.theme = plot::Theme::Light;
+    plot::Panel p = makePanel(spec.plot, store, o);
     p.x_px = std::round(static_cast<float>(spec.rect[0]) * W);
     p.y_px = std::round(static_cast<float>(spec.rect[1]) * H);
     p.width_px = std::round(static_cast<float>(spec.rect[2]) * W);

@@ -86,7 +86,7 @@ struct Drawer {
   // The columns the live panels, the figures, the caption and Fig. 8 read: the store keeps only these.
   static std::vector<std::string> plotted(const scenario::Scenario& sc, const std::vector<std::string>& cols);
 
-  std::vector<render::PlotPanel> livePanels(double t_s) const;
+  std::vector<plot::Panel> livePanels(double t_s) const;
   std::string phaseText(const FrameInfo& info) const;
 
   // Frame k's scene: the state, the caption (`title` instead of the version and name when given), the EE path so far,

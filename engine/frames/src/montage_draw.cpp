@@ -34,11 +34,11 @@ std::vector<Figure> montageFigures(const std::vector<const TelemetryStore*>& sto
   for (std::size_t f = 0; f < figs.size(); ++f) {
     figs[f].title += ", " + std::to_string(stores.size()) + " runs";
     for (std::size_t p = 0; p < figs[f].panels.size(); ++p) {
-      render::PlotPanel& panel = figs[f].panels[p];
+      plot::Panel& panel = figs[f].panels[p];
       PanelOptions o;
-      o.theme = render::PlotTheme::Light;
+      o.theme = plot::Theme::Light;
       o.max_points = 2 * static_cast<std::size_t>(std::ceil(panel.width_px));
-      std::vector<render::PlotSeries> merged;
+      std::vector<plot::Series> merged;
       // The desired force once: the first run's that asks for a force at all (an MBPD run's is zero throughout).
       std::size_t with_fd = 0;
       for (std::size_t r = stores.size(); r-- > 0;) {
@@ -46,7 +46,7 @@ std::vector<Figure> montageFigures(const std::vector<const TelemetryStore*>& sto
         if (fd != nullptr && std::any_of(fd->begin(), fd->end(), [](float v) { return v != 0.0f; })) with_fd = r;
       }
       for (std::size_t r = 0; r < stores.size(); ++r) {
-        render::PlotPanel one = makePanel(kinds[f][p], *stores[r], o);
+        plot::Panel one = makePanel(kinds[f][p], *stores[r], o);
         for (auto& series : one.series) {
           const bool desired = series.dashed;
           if (desired && r != with_fd) continue;

@@ -104,7 +104,7 @@ Overlay::~Overlay() {
   ImGui::DestroyContext(context_);
 }
 
-void Overlay::draw(const std::vector<std::string>& caption_lines, const std::vector<PlotPanel>& panels,
+void Overlay::draw(const std::vector<std::string>& caption_lines, const std::vector<plot::Panel>& panels,
                    bool caption_as_title) {
   ContextScope scope(context_);
   ImGui_ImplOpenGL3_NewFrame();

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "ccsim/render/plot.hpp"
+#include "ccsim/plot/plot.hpp"
 
 struct ImGuiContext;
 
@@ -19,7 +19,7 @@ class Overlay {
 
   // Draws the plot panels, then the caption, into the currently bound framebuffer.
   // `caption_as_title`: the lines are drawn as plain dark text (a figure title on paper), not in a window.
-  void draw(const std::vector<std::string>& caption_lines, const std::vector<PlotPanel>& panels = {},
+  void draw(const std::vector<std::string>& caption_lines, const std::vector<plot::Panel>& panels = {},
             bool caption_as_title = false);
 
  private:

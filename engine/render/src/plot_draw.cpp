@@ -17,36 +17,12 @@ struct Theme {
   ImU32 background, border, text, dim, grid, axis;
 };
 
-Theme themeFor(PlotTheme t) {
-  if (t == PlotTheme::Light)
+Theme themeFor(plot::Theme t) {
+  if (t == plot::Theme::Light)
     return {IM_COL32(255, 255, 255, 255), IM_COL32(200, 202, 208, 255), IM_COL32(25, 27, 32, 255),
             IM_COL32(85, 88, 96, 255),    IM_COL32(0, 0, 0, 26),        IM_COL32(60, 62, 70, 255)};
   return {IM_COL32(12, 14, 20, 200),    IM_COL32(255, 255, 255, 40), IM_COL32(236, 238, 244, 255),
           IM_COL32(178, 184, 196, 255), IM_COL32(255, 255, 255, 30), IM_COL32(255, 255, 255, 120)};
-}
-
-// Data range of every finite point, or false when there is none.
-bool dataRange(const PlotPanel& p, double& x0, double& x1, double& y0, double& y1) {
-  x0 = y0 = INFINITY;
-  x1 = y1 = -INFINITY;
-  for (const auto& s : p.series) {
-    const std::size_t n = std::min(s.x.size(), s.y.size());
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      x0 = std::min(x0, double(s.x[i]));
-      x1 = std::max(x1, double(s.x[i]));
-      y0 = std::min(y0, double(s.y[i]));
-      y1 = std::max(y1, double(s.y[i]));
-    }
-  }
-  return x0 <= x1;
-}
-
-void widen(double& lo, double& hi) {
-  if (hi - lo > 1e-12 * std::max(1.0, std::fabs(lo))) return;
-  const double pad = std::fabs(lo) > 1e-9 ? std::fabs(lo) * 0.1 : 1.0;  // a flat zero line: [-1, 1]
-  lo -= pad;
-  hi += pad;
 }
 
 // Along a polyline, dashes of `on` px with gaps of `off` px.
@@ -100,7 +76,7 @@ namespace {
 struct Painter {
   ImDrawList& dl;
   ImFont* font;
-  const PlotPanel& p;
+  const plot::Panel& p;
   Theme th;
   float fs, small, pad;  // text size, tick labels, inner margin
   ImVec2 p0, p1;         // the panel's corners
@@ -147,33 +123,7 @@ struct Painter {
   }
 };
 
-// The data's window: the series' range padded by 8 % in y, or the panel's limits where set; [0, 1]² without data.
-struct Window {
-  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
-  bool has_data = false;
-};
-
-Window dataWindow(const PlotPanel& p) {
-  Window w;
-  w.has_data = dataRange(p, w.x0, w.x1, w.y0, w.y1);
-  if (!w.has_data) {
-    w.x0 = 0;
-    w.x1 = 1;
-    w.y0 = 0;
-    w.y1 = 1;
-  } else {
-    const double pad_y = 0.08 * (w.y1 - w.y0);
-    w.y0 -= pad_y;
-    w.y1 += pad_y;
-  }
-  if (std::isfinite(p.x_min)) w.x0 = p.x_min;
-  if (std::isfinite(p.x_max)) w.x1 = p.x_max;
-  if (std::isfinite(p.y_min)) w.y0 = p.y_min;
-  if (std::isfinite(p.y_max)) w.y1 = p.y_max;
-  widen(w.x0, w.x1);
-  widen(w.y0, w.y1);
-  return w;
-}
+using plot::Window;
 
 // The plot area in pixels and the data window it maps.
 struct Area {
@@ -191,14 +141,14 @@ void drawAxes(const Painter& pt, const Area& a, const std::vector<double>& yt, d
   for (double v : yt) {
     const float py = std::round(a.sy(v)) + 0.5f;
     dl.AddLine(ImVec2(a.left, py), ImVec2(a.right, py), th.grid, 1.0f);
-    const std::string s = tickLabel(v, y_step);
+    const std::string s = plot::tickLabel(v, y_step);
     pt.text(pt.small, ImVec2(a.left - pt.fs * 0.3f - pt.textSize(pt.small, s).x, py - pt.small * 0.5f), th.dim, s);
   }
   for (double v : xt) {
     const float px = std::round(a.sx(v)) + 0.5f;
     dl.AddLine(ImVec2(px, a.top), ImVec2(px, a.bottom), th.grid, 1.0f);
     dl.AddLine(ImVec2(px, a.bottom), ImVec2(px, a.bottom + pt.fs * 0.25f), th.axis, 1.0f);
-    const std::string s = tickLabel(v, x_step);
+    const std::string s = plot::tickLabel(v, x_step);
     pt.text(pt.small, ImVec2(px - pt.textSize(pt.small, s).x * 0.5f, a.bottom + pt.fs * 0.3f), th.dim, s);
   }
   if (a.w.y0 < 0 && a.w.y1 > 0) {  // the zero line, a little stronger than the grid
@@ -216,7 +166,7 @@ void drawAxes(const Painter& pt, const Area& a, const std::vector<double>& yt, d
 
 // One series as polylines broken at its non-finite points. A dense series keeps per pixel column its first, lowest,
 // highest and last point (the envelope stays, spikes too).
-void drawSeries(ImDrawList& dl, const PlotSeries& s, const Area& a, std::vector<ImVec2>& run) {
+void drawSeries(ImDrawList& dl, const plot::Series& s, const Area& a, std::vector<ImVec2>& run) {
   const std::size_t n = std::min(s.x.size(), s.y.size());
   const ImU32 col = rgba(s.color_rgba);
   auto flush = [&] {
@@ -274,7 +224,7 @@ void drawSeries(ImDrawList& dl, const PlotSeries& s, const Area& a, std::vector<
 
 }  // namespace
 
-void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
+void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const plot::Panel& p) {
   const float fs = font_px * p.font_scale;
   const Painter pt{dl, font, p, themeFor(p.theme), fs, fs * 0.86f, std::round(fs * 0.55f),
                    ImVec2(p.x_px, p.y_px), ImVec2(p.x_px + p.width_px, p.y_px + p.height_px)};
@@ -283,7 +233,7 @@ void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
   dl.AddRect(pt.p0, pt.p1, pt.th.border, 6.0f);
   dl.PushClipRect(pt.p0, pt.p1, true);
   const float y = pt.header();
-  const Window w = dataWindow(p);
+  const Window w = plot::dataWindow(p);
 
   // Plot area: left margin fits the widest y tick label.
   const float x_label_h = p.x_label.empty() ? 0.0f : small * 1.2f;
@@ -291,10 +241,10 @@ void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
   const float top = y + small * 0.3f;
   const float avail_h = bottom - top;
   const int y_target = std::clamp(static_cast<int>(avail_h / (small * 2.6f)), 2, 8);
-  const auto yt = niceTicks(w.y0, w.y1, y_target);
+  const auto yt = plot::niceTicks(w.y0, w.y1, y_target);
   const double y_step = yt.size() >= 2 ? yt[1] - yt[0] : (w.y1 - w.y0);
   float label_w = 0.0f;
-  for (double v : yt) label_w = std::max(label_w, pt.textSize(small, tickLabel(v, y_step)).x);
+  for (double v : yt) label_w = std::max(label_w, pt.textSize(small, plot::tickLabel(v, y_step)).x);
   const float left = pt.p0.x + pad + label_w + fs * 0.4f;
   const float right = pt.p1.x - pad - fs * 0.6f;
   if (!(right - left > 8.0f) || !(avail_h > 8.0f)) {
@@ -312,7 +262,7 @@ void drawPlot(ImDrawList& dl, ImFont* font, float font_px, const PlotPanel& p) {
     return;
   }
   const int x_target = std::clamp(static_cast<int>((right - left) / (small * 5.5f)), 2, 10);
-  const auto xt = niceTicks(w.x0, w.x1, x_target);
+  const auto xt = plot::niceTicks(w.x0, w.x1, x_target);
   const double x_step = xt.size() >= 2 ? xt[1] - xt[0] : (w.x1 - w.x0);
   drawAxes(pt, area, yt, y_step, xt, x_step);
 

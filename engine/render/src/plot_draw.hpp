@@ -1,6 +1,6 @@
 #pragma once
-// Draws a PlotPanel into an ImGui draw list (shared by the overlay panels and the standalone plot images).
-#include "ccsim/render/plot.hpp"
+// Draws a plot::Panel into an ImGui draw list (shared by the overlay panels and the standalone plot images).
+#include "ccsim/plot/plot.hpp"
 
 struct ImDrawList;
 struct ImFont;
@@ -8,6 +8,6 @@ struct ImFont;
 namespace ccsim::render::detail {
 
 // `font_px`: the renderer's font size; the panel's font_scale multiplies it.
-void drawPlot(ImDrawList& list, ImFont* font, float font_px, const PlotPanel& panel);
+void drawPlot(ImDrawList& list, ImFont* font, float font_px, const plot::Panel& panel);
 
 }  // namespace ccsim::render::detail

@@ -3,7 +3,7 @@
 
 namespace ccsim::render {
 
-void Renderer::Impl::renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
+void Renderer::Impl::renderPlots(const std::vector<plot::Panel>& panels, const std::array<float, 3>& background_rgb,
                                  const std::vector<std::string>& caption_lines) {
   gl->makeCurrent();
   while (glGetError() != GL_NO_ERROR) {

@@ -249,7 +249,7 @@ const Image& Renderer::render(const SceneSnapshot& scene) {
   return impl_->image;
 }
 
-const Image& Renderer::renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
+const Image& Renderer::renderPlots(const std::vector<plot::Panel>& panels, const std::array<float, 3>& background_rgb,
                                    const std::vector<std::string>& caption_lines) {
   impl_->renderPlots(panels, background_rgb, caption_lines);
   return impl_->image;

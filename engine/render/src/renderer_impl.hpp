@@ -179,7 +179,7 @@ struct Renderer::Impl {
   void drawTable(const FramePlan& plan, const Camera& cam, const std::array<float, 16>& view_proj_f,
                  const std::array<float, 16>& light_vp_f);
   void linePass(const FramePlan& plan, const std::vector<ScenePolyline>& polylines);
-  void renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
+  void renderPlots(const std::vector<plot::Panel>& panels, const std::array<float, 3>& background_rgb,
                    const std::vector<std::string>& caption_lines);
   // The frame's rectangle that holds geometry edges (bodies and polylines, projected, with a margin); the
   // table's grid is anti-aliased in its shader and needs no pass. Empty when there is nothing to filter.

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ccsim/render/plot.hpp"
+#include "ccsim/plot/plot.hpp"
 
 namespace ccsim::figures {
 
@@ -15,7 +15,7 @@ namespace ccsim::figures {
 // document's /Title). Text is UTF-8; characters outside WinAnsiEncoding (Latin-1, the euro sign, dashes, curly
 // quotes, bullet, ellipsis, ...) are drawn as '?'. `font_path`: a TrueType font file; throws std::runtime_error
 // naming it when it cannot be read or is no TrueType font.
-std::string plotsPdf(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
+std::string plotsPdf(const std::vector<plot::Panel>& panels, int width_px, int height_px, float font_px,
                      const std::string& title, const std::string& font_path);
 
 }  // namespace ccsim::figures

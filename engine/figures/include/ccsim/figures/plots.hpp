@@ -1,13 +1,13 @@
 #pragma once
 // Plots of a run from its telemetry: the live overlay panels and the standalone figures (plots/*.png,
-// the paper's Figs. 4-7) are built here as GL-free render::PlotPanel descriptions and drawn by the
+// the paper's Figs. 4-7) are built here as GL-free plot::Panel descriptions and drawn by the
 // renderer's one plotting code. Columns are looked up by name; an absent column is skipped, and a panel
 // none of whose columns was logged is drawn with "no data: <columns> not logged".
 #include <array>
 #include <string>
 #include <vector>
 
-#include "ccsim/render/plot.hpp"
+#include "ccsim/plot/plot.hpp"
 
 namespace ccsim::figures {
 
@@ -45,10 +45,10 @@ struct PanelOptions {
   // max_points / 2 runs of consecutive rows (in time order), so a curve's extrema survive and its size (what the
   // renderer turns into vertices) is bounded however long the run. The figures set it from their width in pixels.
   std::size_t max_points = 0;
-  render::PlotTheme theme = render::PlotTheme::Dark;
+  plot::Theme theme = plot::Theme::Dark;
   std::string title_prefix;   // e.g. "(a) "
 };
-render::PlotPanel makePanel(const std::string& kind, const TelemetryStore& store, const PanelOptions& options);
+plot::Panel makePanel(const std::string& kind, const TelemetryStore& store, const PanelOptions& options);
 
 // The panel kinds of the standalone figures (paperFigures).
 std::vector<std::string> figureKinds();
@@ -60,7 +60,7 @@ std::vector<std::string> plotColumns(const std::vector<std::string>& columns, co
 struct Figure {
   std::string file;          // force.png, errors.png, torques.png
   std::string title;
-  std::vector<render::PlotPanel> panels;
+  std::vector<plot::Panel> panels;
 };
 // window_s: [] the whole run, or [t0, t1] (outputs.plot_window_s); paper_titles: "Figs. 4/5: ..." (the paper's
 // numbers) or plain titles (outputs.plot_titles).

@@ -1,5 +1,5 @@
 #pragma once
-// The figures (plots/) as drawing primitives: the layout of render::PlotPanel's axes, ticks, legend and series
+// The figures (plots/) as drawing primitives: the layout of plot::Panel's axes, ticks, legend and series
 // computed once, in page pixels (origin top left, y down), for the vector writers (plot_svg.hpp, plot_pdf.hpp)
 // to print each in its own format. GL-free; part of ccsim_scene.
 #include <array>
@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "ccsim/render/plot.hpp"
+#include "ccsim/plot/plot.hpp"
 
 namespace ccsim::figures::vector {
 
@@ -73,7 +73,7 @@ struct Figure {
 
 // The layout of `panels` on a width x height px page, `title` at the top left: the renderer's axis rules, ticks
 // and legend wrapping (engine/render/src/plot_draw.cpp), text widths estimated at 0.56 em a character.
-Figure layoutFigure(const std::vector<render::PlotPanel>& panels, int width_px, int height_px, float font_px,
+Figure layoutFigure(const std::vector<plot::Panel>& panels, int width_px, int height_px, float font_px,
                     const std::string& title);
 
 }  // namespace ccsim::figures::vector

@@ -69,7 +69,7 @@ class Renderer {
   const Image& render(const SceneSnapshot& scene);  // throws RenderError
   // Draws only plot panels (and caption lines, top-left) on a plain background of the frame's size:
   // the standalone figures (plots/*.png). Same plotting code as the overlay panels.
-  const Image& renderPlots(const std::vector<PlotPanel>& panels, const std::array<float, 3>& background_rgb,
+  const Image& renderPlots(const std::vector<plot::Panel>& panels, const std::array<float, 3>& background_rgb,
                            const std::vector<std::string>& caption_lines = {});
 
  private:

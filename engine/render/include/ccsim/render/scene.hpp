@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ccsim/render/plot.hpp"
+#include "ccsim/plot/plot.hpp"
 
 namespace ccsim::render {
 
@@ -73,7 +73,7 @@ struct SceneSnapshot {
   std::vector<SceneStrip> strips;
   Lighting lighting = Lighting::Key;
   std::vector<std::string> caption_lines;   // drawn by the ImGui overlay, top-left
-  std::vector<PlotPanel> panels;            // live plots drawn by the overlay, in pixels of the frame
+  std::vector<plot::Panel> panels;            // live plots drawn by the overlay, in pixels of the frame
 };
 
 // An RGBA8 image, rows top-down, tightly packed (stride = 4 * width).

@@ -1,11 +1,12 @@
-// Axis ticks for every figure (the raster plots here, the vector figures of engine/figures): GL-free.
+// Axis ticks for every figure: the renderer's raster plots, the vector figures (engine/figures) and the campaign's
+// SVG plots.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "ccsim/render/plot.hpp"
+#include "ccsim/plot/plot.hpp"
 
-namespace ccsim::render {
+namespace ccsim::plot {
 
 namespace {
 
@@ -48,4 +49,4 @@ std::string tickLabel(double value, double step) {
   return s;
 }
 
-}  // namespace ccsim::render
+}  // namespace ccsim::plot
