@@ -137,56 +137,71 @@ void Estimator::update(const ports::SensorReadings& in, const ports::ActuatorCom
   if (!started_) {
     start(in);
   } else {
-    // The gripper's switch says the target now rides on the last link: from here on the model is the stack's
-    // (the target as believed, where the filter last saw it), and the target moves with the EE.
-    if (in.gripper_holding && !holding_) {
-      holding_ = true;
-      model_ = model::Model::build(model::withPayload(
-          model_, data_, Eigen::Vector3d(prev_.target_position_m[0], prev_.target_position_m[1], 0), target_mass_kg_,
-          target_inertia_kgm2_));
-      data_ = model::Data(model_);
-    }
-    // Predict over the interval just ended with the model's accelerations at the previous estimate.
-    predictAccelerations(prev_, applied);
-    const double T = dt_s_;
-    base_x_.predict(a_q_[0], T);
-    base_y_.predict(a_q_[1], T);
-    base_theta_.predict(a_q_[2], T);
-    for (std::size_t w = 0; w < wheels_.size(); ++w) wheels_[w].predict(a_q_[3 + static_cast<Eigen::Index>(w)], T);
-    ee_x_.predict(a_e_[0], T);
-    ee_y_.predict(a_e_[1], T);
-    ee_theta_.predict(a_e_[2], T);
-    // The free target under the measured push: a = F / m_t, α = (r × F) / I_t about its CoM.
-    const double ct = std::cos(prev_.target_angle_rad), st = std::sin(prev_.target_angle_rad);
-    const Eigen::Vector2d r_c(ct * contact_point_T_.x() - st * contact_point_T_.y(),
-                              st * contact_point_T_.x() + ct * contact_point_T_.y());
-    const double fx = prev_.contact_force_W_N[0], fy = prev_.contact_force_W_N[1];
-    if (!holding_) {
-      target_x_.predict(fx / target_mass_kg_, T);
-      target_y_.predict(fy / target_mass_kg_, T);
-      target_theta_.predict((r_c.x() * fy - r_c.y() * fx) / target_inertia_kgm2_, T);
-    } else {  // held: it moves with the EE
-      target_x_.predict(a_e_[0], T);
-      target_y_.predict(a_e_[1], T);
-      target_theta_.predict(a_e_[2], T);
-    }
-
-    // Measurements: cameras every tick; attitude and gyro when the spacecraft loop sampled them.
-    base_x_.measurePosition(in.base_position_m[0], r_pos_);
-    base_y_.measurePosition(in.base_position_m[1], r_pos_);
-    if (spacecraft_tick) {
-      base_theta_.measurePosition(in.base_angle_rad, r_attitude_);
-      base_theta_.measureVelocity(in.base_rate_radps, r_gyro_);
-    }
-    for (std::size_t w = 0; w < wheels_.size(); ++w) wheels_[w].measureVelocity(in.wheel_rate_radps[w], r_wheel_);
-    ee_x_.measurePosition(in.ee_position_m[0], r_pos_);
-    ee_y_.measurePosition(in.ee_position_m[1], r_pos_);
-    ee_theta_.measurePosition(in.ee_angle_rad, r_ee_angle_);
-    target_x_.measurePosition(in.target_position_m[0], r_pos_);
-    target_y_.measurePosition(in.target_position_m[1], r_pos_);
-    target_theta_.measurePosition(in.target_angle_rad, r_target_angle_);
+    if (in.gripper_holding && !holding_) holdTarget();
+    predict(applied);
+    measure(in, spacecraft_tick);
   }
+  writeEstimate(in, out);
+  writeJointRates(in, out);
+  prev_ = out;
+}
 
+// The gripper's switch says the target now rides on the last link: from here on the model is the stack's (the target
+// as believed, where the filter last saw it), and the target moves with the EE.
+void Estimator::holdTarget() {
+  holding_ = true;
+  model_ = model::Model::build(model::withPayload(
+      model_, data_, Eigen::Vector3d(prev_.target_position_m[0], prev_.target_position_m[1], 0), target_mass_kg_,
+      target_inertia_kgm2_));
+  data_ = model::Data(model_);
+}
+
+// Predict over the interval just ended with the model's accelerations at the previous estimate.
+void Estimator::predict(const ports::ActuatorCommand& applied) {
+  predictAccelerations(prev_, applied);
+  const double T = dt_s_;
+  base_x_.predict(a_q_[0], T);
+  base_y_.predict(a_q_[1], T);
+  base_theta_.predict(a_q_[2], T);
+  for (std::size_t w = 0; w < wheels_.size(); ++w) wheels_[w].predict(a_q_[3 + static_cast<Eigen::Index>(w)], T);
+  ee_x_.predict(a_e_[0], T);
+  ee_y_.predict(a_e_[1], T);
+  ee_theta_.predict(a_e_[2], T);
+  // The free target under the measured push: a = F / m_t, α = (r × F) / I_t about its CoM.
+  const double ct = std::cos(prev_.target_angle_rad), st = std::sin(prev_.target_angle_rad);
+  const Eigen::Vector2d r_c(ct * contact_point_T_.x() - st * contact_point_T_.y(),
+                            st * contact_point_T_.x() + ct * contact_point_T_.y());
+  const double fx = prev_.contact_force_W_N[0], fy = prev_.contact_force_W_N[1];
+  if (!holding_) {
+    target_x_.predict(fx / target_mass_kg_, T);
+    target_y_.predict(fy / target_mass_kg_, T);
+    target_theta_.predict((r_c.x() * fy - r_c.y() * fx) / target_inertia_kgm2_, T);
+  } else {  // held: it moves with the EE
+    target_x_.predict(a_e_[0], T);
+    target_y_.predict(a_e_[1], T);
+    target_theta_.predict(a_e_[2], T);
+  }
+}
+
+// Measurements: cameras every tick; attitude and gyro when the spacecraft loop sampled them.
+void Estimator::measure(const ports::SensorReadings& in, bool spacecraft_tick) {
+  base_x_.measurePosition(in.base_position_m[0], r_pos_);
+  base_y_.measurePosition(in.base_position_m[1], r_pos_);
+  if (spacecraft_tick) {
+    base_theta_.measurePosition(in.base_angle_rad, r_attitude_);
+    base_theta_.measureVelocity(in.base_rate_radps, r_gyro_);
+  }
+  for (std::size_t w = 0; w < wheels_.size(); ++w) wheels_[w].measureVelocity(in.wheel_rate_radps[w], r_wheel_);
+  ee_x_.measurePosition(in.ee_position_m[0], r_pos_);
+  ee_y_.measurePosition(in.ee_position_m[1], r_pos_);
+  ee_theta_.measurePosition(in.ee_angle_rad, r_ee_angle_);
+  target_x_.measurePosition(in.target_position_m[0], r_pos_);
+  target_y_.measurePosition(in.target_position_m[1], r_pos_);
+  target_theta_.measurePosition(in.target_angle_rad, r_target_angle_);
+}
+
+// The filters' states into the readings, and the target's acceleration under the measured push (or the EE's, held).
+void Estimator::writeEstimate(const ports::SensorReadings& in, ports::SensorReadings& out) const {
   out.base_position_m = {base_x_.p(), base_y_.p()};
   out.base_angle_rad = base_theta_.p();
   out.base_velocity_mps = {base_x_.v(), base_y_.v()};
@@ -209,9 +224,11 @@ void Estimator::update(const ports::SensorReadings& in, const ports::ActuatorCom
     out.target_angular_acceleration_radps2 =
         (rx * in.contact_force_W_N[1] - ry * in.contact_force_W_N[0]) / target_inertia_kgm2_;
   }
+}
 
-  // Joint rates from the filtered EE and base velocities: J_arm q̇ = v_e − J_base v_b − J_wheel q̇_rw (J_e at the
-  // previous estimate's configuration, 1 ms old).
+// Joint rates from the filtered EE and base velocities: J_arm q̇ = v_e − J_base v_b − J_wheel q̇_rw (J_e at the
+// previous estimate's configuration, 1 ms old).
+void Estimator::writeJointRates(const ports::SensorReadings& in, ports::SensorReadings& out) {
   const int nw = model_.nWheels(), nj = model_.nJoints();
   v_arm_rhs_ << ee_x_.v(), ee_y_.v(), ee_theta_.v();
   const Eigen::Vector3d v_b(base_x_.v(), base_y_.v(), base_theta_.v());
@@ -229,7 +246,6 @@ void Estimator::update(const ports::SensorReadings& in, const ports::ActuatorCom
     q_dot_ = arm_lu_.solve(v_arm_rhs_);
     for (int j = 0; j < nj; ++j) out.joint_rate_radps[static_cast<std::size_t>(j)] = q_dot_[j];
   }
-  prev_ = out;
 }
 
 std::unique_ptr<Estimator> makeEstimator(const scenario::Scenario& s) {

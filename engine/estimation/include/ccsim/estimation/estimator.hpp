@@ -31,6 +31,12 @@ class Estimator {
  private:
   void start(const ports::SensorReadings& in);
   void predictAccelerations(const ports::SensorReadings& prev, const ports::ActuatorCommand& applied);
+  // update's stages, in order.
+  void holdTarget();
+  void predict(const ports::ActuatorCommand& applied);
+  void measure(const ports::SensorReadings& in, bool spacecraft_tick);
+  void writeEstimate(const ports::SensorReadings& in, ports::SensorReadings& out) const;
+  void writeJointRates(const ports::SensorReadings& in, ports::SensorReadings& out);
 
   model::Model model_;
   model::Data data_;
