@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Fuzzes the scenario layer, `ccsim inspect --state`, and the JSON and PNG readers of ccsim's own outputs with
-# libFuzzer (docs/architecture.md, "Fuzzing").
+# Fuzzes the scenario layer, `ccsim inspect --state`, the campaign file, and the readers of ccsim's own outputs and
+# compare's inputs (JSON, PNG, telemetry.csv, tolerance files, log.h5) with libFuzzer (docs/architecture.md, "Fuzzing").
 #   scripts/fuzz.sh [SECONDS]    # each target runs SECONDS (default 300); the targets run side by side
-# Builds build-fuzz/ with clang (ASan + UBSan; -fsanitize=fuzzer on the two targets only), seeds the working
-# corpora (build-fuzz/corpus/<target>/) from scenarios/**/*.yaml and a few state files, and copies every new
+# Builds build-fuzz/ with clang (ASan + UBSan; -fsanitize=fuzzer on the targets only), seeds the working corpora
+# (build-fuzz/corpus/<target>/) from the shipped scenarios and campaigns, tests/fuzz/seeds/<target>/ (a run's
+# telemetry.csv and log.h5) and inputs written here, and copies every new
 # crash / timeout / OOM reproducer to tests/fuzz/corpus/<target>/, which tests/fuzz/replay_test.cpp replays in
 # the normal build. Environment: FUZZ_BUILD_DIR (build-fuzz), FUZZ_TIMEOUT (5 s per input),
-# FUZZ_RSS_MB (2048), FUZZ_MAX_LEN (65536), FUZZ_TARGETS ("scenario inspect json png").
+# FUZZ_RSS_MB (2048), FUZZ_MAX_LEN (65536; log: at least its seed's size), FUZZ_TARGETS (all:
+# "scenario inspect campaign json png telemetry tolerances log").
 set -euo pipefail
 
 cd "$(dirname "$0")/.."
@@ -16,9 +18,10 @@ BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
 TIMEOUT=${FUZZ_TIMEOUT:-5}
 RSS_MB=${FUZZ_RSS_MB:-2048}
 MAX_LEN=${FUZZ_MAX_LEN:-65536}
-TARGETS=${FUZZ_TARGETS:-scenario inspect json png}
+ALL="scenario inspect campaign json png telemetry tolerances log"
+TARGETS=${FUZZ_TARGETS:-$ALL}
 for t in $TARGETS; do
-  case $t in scenario | inspect | json | png) ;; *) echo "fuzz: unknown target '$t' (scenario, inspect, json, png)" >&2; exit 2 ;; esac
+  case " $ALL " in *" $t "*) ;; *) echo "fuzz: unknown target '$t' ($ALL)" >&2; exit 2 ;; esac
 done
 
 # clang 16 and libFuzzer's runtime (Debian 12: clang-16, libclang-rt-16-dev) are needed here only, never in CI.
@@ -52,6 +55,18 @@ seed() {
       > "$dir/seed-summary.json"
     printf '%s' '{"a":{"b":{"c":[[[]],{}]}},"e":1E+308,"s":"\ud83d\ude00"}' > "$dir/seed-nested.json"
     printf '%s' '[0, -0, 0.1e-2, 123456789012345678901234567890]' > "$dir/seed-numbers.json"
+  elif [ "$t" = campaign ]; then
+    # The shipped campaigns name their base as ../capture/...: the input is written to scenarios/fuzz/ of a copy.
+    for f in scenarios/campaigns/*.yaml; do cp "$f" "$dir/seed-$(basename "$f")"; done
+    printf 'base: robust_nonideal.yaml\nruns: 3\nseed: 7\ndisperse:\n  system.target.mass_kg: {uniform: [10, 20]}\n' \
+      > "$dir/seed-flat-base.yaml"
+  elif [ "$t" = telemetry ]; then
+    printf 't_s,a_m,b_deg\n0,1,nan\n0.001,-inf,2e-308\n' > "$dir/seed-small.csv"
+    printf 't_s\n' > "$dir/seed-header-only.csv"
+  elif [ "$t" = tolerances ]; then
+    # docs/compare.md's example file, and globs at their edges.
+    sed -n '/^## Tolerance file/,/^Precedence/p' docs/compare.md | sed -n '/^```yaml/,/^```/p' | sed '1d;$d' > "$dir/seed-docs.yaml"
+    printf 'ignore: ["[a-", "*?*?*?*?*?*a", "[]]", "\\\\"]\nimages: {files: {"[!a]*": {threshold: 0}}}\n' > "$dir/seed-globs.yaml"
   elif [ "$t" = png ]; then
     for f in tests/golden/*.png; do cp "$f" "$dir/seed-$(basename "$f")"; done
   elif [ "$t" = scenario ]; then
@@ -69,16 +84,19 @@ seed() {
       ' "joints": {"angle": [0.3, -0.9, 0.5], "rate": [0.1, 0.2, -0.1]}}' > "$dir/seed-spatial.json"
     printf '{"base": {"position": [1e308, -1e308], "angle": 1e300, "velocity": [0, 0], "angular_velocity": 0}}\n' > "$dir/seed-huge.json"
   fi
+  cp tests/fuzz/seeds/"$t"/* "$dir/" 2>/dev/null || true
   cp tests/fuzz/corpus/"$t"/* "$dir/" 2>/dev/null || true
 }
 
 # Runs one target for SECS seconds; restarts after a finding so that the rest of the time is still used.
 fuzz_one() {
-  local t=$1 end=$((SECONDS + SECS)) log="$BUILD/fuzz-$1.log"
+  local t=$1 end=$((SECONDS + SECS)) log="$BUILD/fuzz-$1.log" max_len=$MAX_LEN
+  # A log.h5 seed is ~180 KB (HDF5's chunks): the mutations must be allowed to keep its whole length.
+  if [ "$t" = log ]; then max_len=$(( MAX_LEN > 262144 ? MAX_LEN : 262144 )); fi
   : > "$log"
   while [ $SECONDS -lt "$end" ]; do
     "$BUILD/tests/fuzz/${t}_fuzz" "$BUILD/corpus/$t" -max_total_time=$((end - SECONDS)) -timeout="$TIMEOUT" \
-      -rss_limit_mb="$RSS_MB" -max_len="$MAX_LEN" -print_final_stats=1 \
+      -rss_limit_mb="$RSS_MB" -max_len="$max_len" -print_final_stats=1 \
       -artifact_prefix="$BUILD/artifacts/$t/" >>"$log" 2>&1 || echo "fuzz: $t: finding (see $log)" >&2
   done
   mkdir -p "tests/fuzz/corpus/$t"

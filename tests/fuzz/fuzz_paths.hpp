@@ -1,8 +1,10 @@
 #pragma once
-// The two paths the fuzzer drives (tests/fuzz/scenario_fuzz.cpp, inspect_fuzz.cpp) and the replay test
-// (tests/fuzz/replay_test.cpp) replays: a scenario file through parse -> compose -> validate -> build with
-// --set overrides taken from the input, and a state file through `ccsim inspect --state`.
+// The scenario paths the fuzzer drives (tests/fuzz/path_fuzz.cpp, built as scenario_fuzz, inspect_fuzz and
+// campaign_fuzz) and the replay test (tests/fuzz/replay_test.cpp) replays: a scenario file through parse -> compose
+// -> validate -> build with --set overrides taken from the input, a state file through `ccsim inspect --state`, and
+// a campaign file through its reader (the base scenario, every dispersion's reach) and the first runs' inputs.
 // Every input must end in success or a ScenarioError; anything else is a finding.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -13,6 +15,7 @@
 
 #include <unistd.h>
 
+#include "ccsim/campaign/campaign.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/scenario/tree.hpp"
 #include "ccsim/inspect/inspect.hpp"
@@ -104,6 +107,18 @@ inline Result runInspect(std::string_view bytes, const std::string& source_dir) 
   const bool use_spatial = !bytes.empty() && (static_cast<unsigned char>(bytes[0]) & 1u) == 0;
   const std::string path = writeInput(workDir(source_dir) / "state.json", bytes);
   return classify([&] { (void)inspect::inspectState(use_spatial ? spatial : planar, path); });
+}
+
+// The campaign path: the input is a campaign file in the copy of scenarios/ (so that `base: robust_nonideal.yaml` and
+// `base: ../capture/robust_nonideal.yaml` reach real scenarios); then runs 0 to 2 are drawn and validated, as
+// `sweep --check` does for each run.
+inline Result runCampaign(std::string_view bytes, const std::string& source_dir) {
+  const std::string path = writeInput(workDir(source_dir) / "campaign.yaml", bytes);
+  return classify([&] {
+    const campaign::Campaign c = campaign::loadCampaign(path);
+    (void)campaign::valueColumns(c);
+    for (long k = 0; k < std::min<long>(c.runs, 3); ++k) (void)campaign::runInputs(c, k);
+  });
 }
 
 }  // namespace ccsim::fuzz

@@ -1,6 +1,7 @@
-// Replays every reproducer the fuzzer kept (tests/fuzz/corpus/{scenario,inspect,json,png}/*) through
-// the same paths as the fuzz targets: each must end in success or a ScenarioError, never another exception,
-// within a time bound. Built with the normal build; the fuzzer itself is scripts/fuzz.sh (clang only).
+// Replays every reproducer the fuzzer kept (tests/fuzz/corpus/<target>/*) and the committed seeds
+// (tests/fuzz/seeds/<target>/*: a real run's telemetry.csv and log.h5) through the same paths as the fuzz targets:
+// each must end in success or the path's own refusal, never another exception, within a time bound. Built with the
+// normal build; the fuzzer itself is scripts/fuzz.sh (clang only).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -19,8 +20,8 @@ namespace fs = std::filesystem;
 constexpr double kMaxSecondsPerInput = 10.0;
 
 template <class Run>
-void replayDir(const std::string& sub, Run run) {
-  const fs::path dir = fs::path(CCSIM_TEST_DATA_DIR) / "corpus" / sub;
+void replayDir(const std::string& sub, Run run, const std::string& kind = "corpus") {
+  const fs::path dir = fs::path(CCSIM_TEST_DATA_DIR) / kind / sub;
   ASSERT_TRUE(fs::is_directory(dir)) << dir;
   int n = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
@@ -41,13 +42,50 @@ TEST(FuzzReplay, ScenarioCorpus) {
   replayDir("scenario", [](const std::string& b) { return ccsim::fuzz::runScenario(b, CCSIM_SOURCE_DIR); });
 }
 
-// The readers' corpora: success or the reader's own refusal (json::ParseError, render::OutputError).
+TEST(FuzzReplay, CampaignCorpus) {
+  replayDir("campaign", [](const std::string& b) { return ccsim::fuzz::runCampaign(b, CCSIM_SOURCE_DIR); });
+}
+
+// The readers' corpora: success or the reader's own refusal (fuzz_readers.hpp names each reader's).
 template <class Run>
-void replayReaderDir(const std::string& sub, Run run) {
-  replayDir(sub, [&](const std::string& b) {
-    const ccsim::fuzz::ReadResult r = run(b);
-    return ccsim::fuzz::Result{r.ok ? ccsim::fuzz::Outcome::Ok : ccsim::fuzz::Outcome::Other, r.what};
-  });
+void replayReaderDir(const std::string& sub, Run run, const std::string& kind = "corpus") {
+  replayDir(
+      sub,
+      [&](const std::string& b) {
+        const ccsim::fuzz::ReadResult r = run(b);
+        return ccsim::fuzz::Result{r.ok ? ccsim::fuzz::Outcome::Ok : ccsim::fuzz::Outcome::Other, r.what};
+      },
+      kind);
+}
+
+TEST(FuzzReplay, TelemetryCorpusAndSeeds) {
+  const auto run = [](const std::string& b) { return ccsim::fuzz::runTelemetry(b); };
+  replayReaderDir("telemetry", run);
+  replayReaderDir("telemetry", run, "seeds");
+}
+
+TEST(FuzzReplay, TolerancesCorpus) {
+  replayReaderDir("tolerances", [](const std::string& b) { return ccsim::fuzz::runTolerances(b); });
+}
+
+TEST(FuzzReplay, LogCorpusAndSeeds) {
+  const auto run = [](const std::string& b) { return ccsim::fuzz::runLog(b); };
+  replayReaderDir("log", run);
+  replayReaderDir("log", run, "seeds");
+}
+
+// The seeds are read, not refused: the replay of the log and the telemetry reaches past the readers' checks.
+TEST(FuzzReplay, TheSeedsAreReadWhole) {
+  const fs::path seeds = fs::path(CCSIM_TEST_DATA_DIR) / "seeds";
+  for (const auto& e : fs::directory_iterator(seeds / "log")) {
+    const ccsim::log::RunLog run = ccsim::log::readLog(e.path());
+    EXPECT_GT(run.frames.size(), 1u) << e.path();
+  }
+  for (const auto& e : fs::directory_iterator(seeds / "telemetry")) {
+    std::ifstream in(e.path(), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_GT(ccsim::compare::parseTelemetry(text, e.path().string()).rows.size(), 1u) << e.path();
+  }
 }
 
 TEST(FuzzReplay, JsonCorpus) { replayReaderDir("json", [](const std::string& b) { return ccsim::fuzz::runJson(b); }); }

@@ -27,6 +27,16 @@ struct Node {
   Origin origin;          // where the value starts
   Origin key_origin;      // for a map entry's value: where its key starts
 
+  // Declared here, defaulted below the class: the containers of Node hold Node itself, and clang (16) with GCC 12's
+  // libstdc++ in C++20 mode instantiates an implicit member's constexpr container code where Node is still
+  // incomplete. The fuzz build (clang) compiles the scenario layer as C++20 thanks to this.
+  Node();
+  Node(const Node&);
+  Node(Node&&) noexcept;
+  Node& operator=(const Node&);
+  Node& operator=(Node&&) noexcept;
+  ~Node();
+
   bool isMap() const { return kind == Kind::Map; }
   bool isSeq() const { return kind == Kind::Sequence; }
   bool isScalar() const { return kind == Kind::Scalar; }
@@ -38,6 +48,13 @@ struct Node {
   Node& set(const std::string& key, Node value);
   bool erase(const std::string& key);
 };
+
+inline Node::Node() = default;
+inline Node::Node(const Node&) = default;
+inline Node::Node(Node&&) noexcept = default;
+inline Node& Node::operator=(const Node&) = default;
+inline Node& Node::operator=(Node&&) noexcept = default;
+inline Node::~Node() = default;
 
 // Thrown for problems that stop loading before validation (syntax errors, missing files).
 // Each entry is already formatted as "file:line:col: key.path: message".
