@@ -108,6 +108,9 @@ fuzz_one() {
   grep -E 'stat::number_of_executed_units' "$log" | awk -v t="$t" '{n += $2} END {print "fuzz: " t ": executions " n}' >&2
 }
 
+# libhdf5's own leaks and over-reads on a crafted file are not ccsim's findings (tests/fuzz/{lsan,asan}.supp say why).
+export LSAN_OPTIONS="suppressions=$ROOT/tests/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export ASAN_OPTIONS="suppressions=$ROOT/tests/fuzz/asan.supp${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 pids=()
 for t in $TARGETS; do seed "$t"; fuzz_one "$t" & pids+=($!); done
 rc=0
