@@ -11,7 +11,7 @@ PACKAGES=(
   libassimp-dev
   libimgui-dev libstb-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
-  libyaml-cpp-dev libpng-dev zlib1g-dev libhdf5-dev
+  libyaml-cpp-dev libpng-dev zlib1g-dev libhdf5-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg fonts-dejavu-core python3 time
   qpdf poppler-utils

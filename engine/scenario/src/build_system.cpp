@@ -1,10 +1,12 @@
 // buildScenario's simulation and system sections (the spatial description, the planar bodies, the arm, the target,
 // the contact, the panel, the gripper, the drives, the slosh).
 #include <algorithm>
+#include <optional>
 #include <tuple>
 #include <cstdio>
 
 #include "build_common.hpp"
+#include "urdf.hpp"
 
 namespace ccsim::scenario::build {
 
@@ -29,7 +31,40 @@ void buildSimulation(const Node& root, Scenario& s, Errors& errors) {
 
 namespace {
 
-void buildSpatial(const Node& sys, Scenario& s, Errors& errors) {
+// system.spatial.urdf.file given: the URDF replaces base_inertia_kgm2, wheels and links (and gives the base's mass), and the
+// EE offset is read in urdf.ee_link's frame. A scenario that also lists wheels or links is refused (one source).
+std::optional<double> buildUrdfChaser(const Node& sys, Scenario& s, Errors& errors) {
+  const Node& sp = at(sys, "spatial");
+  const Node& urdf = at(sp, "urdf");
+  const Node* file = urdf.find("file");
+  if (file == nullptr) return std::nullopt;
+  const std::size_t before = errors.size();
+  for (const char* key : {"wheels", "links"})
+    if (!at(sp, key).items.empty())
+      errors.push_back(diagnostic(at(sp, key).origin, std::string("system.spatial.") + key,
+                                  "given by system.spatial.urdf.file: list the chaser in one place"));
+  if (at(sp, "base_inertia_kgm2").origin.line > 0)
+    errors.push_back(diagnostic(at(sp, "base_inertia_kgm2").origin, "system.spatial.base_inertia_kgm2",
+                                "given by system.spatial.urdf.file: list the chaser in one place"));
+  if (urdf.find("ee_link") == nullptr) {
+    errors.push_back(diagnostic(file->origin, "system.spatial.urdf.ee_link",
+                                "missing required key with urdf.file (the link that carries the EE)"));
+    return std::nullopt;
+  }
+  auto& ss = s.system.spatial;
+  build::UrdfRequest rq{text(urdf, "file"), {}, text(urdf, "ee_link"), ss.ee_position_m, ss.ee_rpy_rad, file->origin};
+  for (const auto& w : at(urdf, "wheels").items) rq.wheels.push_back(w.scalar);
+  const build::UrdfChaser c = build::readUrdfChaser(rq, errors);
+  if (errors.size() != before) return std::nullopt;  // the URDF's or the scenario's problems: nothing taken
+  ss.base_inertia_kgm2 = c.base_inertia_kgm2;
+  ss.wheels = c.wheels;
+  ss.links = c.links;
+  ss.ee_position_m = c.ee_position_m;
+  ss.ee_rpy_rad = c.ee_rpy_rad;
+  return c.base_mass_kg;
+}
+
+std::optional<double> buildSpatial(const Node& sys, Scenario& s, Errors& errors) {
   const Node& sp = at(sys, "spatial");
   auto v6 = [&](const Node& n, const std::string& key) {
     auto v = numbers(n, key);
@@ -49,6 +84,9 @@ void buildSpatial(const Node& sys, Scenario& s, Errors& errors) {
   ss.ee_position_m = vec3(sp, "ee_position_m");
   const Vec3 ee_rpy = vec3(sp, "ee_rpy_deg");
   ss.ee_rpy_rad = {ee_rpy[0] * kDegToRad, ee_rpy[1] * kDegToRad, ee_rpy[2] * kDegToRad};
+  const std::optional<double> urdf_base_mass_kg = buildUrdfChaser(sys, s, errors);
+  // A URDF that could not be taken has been reported: the checks below would only repeat it.
+  if (at(sp, "urdf").find("file") != nullptr && !urdf_base_mass_kg) return std::nullopt;
   const Node& init = at(sp, "initial");
   const Vec3 base_rpy = vec3(init, "base_rpy_deg"), base_w = vec3(init, "base_angular_velocity_dps");
   ss.initial = SpatialInitial{vec3(init, "base_position_m"),
@@ -109,6 +147,7 @@ void buildSpatial(const Node& sys, Scenario& s, Errors& errors) {
                                     "system.spatial.wheels." + std::to_string(i) + ".axis",
                                     "the spin axis has no direction"));
   }
+  return urdf_base_mass_kg;
 }
 
 void buildArm(const Node& sys, Scenario& s, Errors& errors) {
@@ -162,11 +201,12 @@ void buildTarget(const Node& sys, Scenario& s, Errors& errors) {
 void buildSystem(const Node& root, Scenario& s, Errors& errors) {
   const Node& sys = at(root, "system");
   s.system.dimension = text(sys, "dimension");
-  buildSpatial(sys, s, errors);
+  const std::optional<double> urdf_base_mass_kg = buildSpatial(sys, s, errors);
   const Node& base = at(sys, "base");
   s.system.base = Base{number(base, "mass_kg"), number(base, "inertia_kgm2"), vec2(base, "size_m"),
                        vec2(base, "position_m"), number(base, "angle_deg") * kDegToRad,
                        vec2(base, "velocity_mps"), number(base, "angular_velocity_dps") * kDegToRad};
+  if (urdf_base_mass_kg) s.system.base.mass_kg = *urdf_base_mass_kg;
   for (const auto& w : at(sys, "wheels").items)
     s.system.wheels.push_back(
         Wheel{number(w, "inertia_kgm2"), number(w, "mass_kg"), number(w, "initial_rate_dps") * kDegToRad,

@@ -1,0 +1,255 @@
+// system.spatial.urdf: the spatial chaser read from a URDF file (engine/scenario/src/urdf.cpp). The expected numbers
+// are worked out by hand in each test from the URDF's own: frames composed, the base moved to its CoM, fixed links
+// merged with the parallel-axis theorem, inertials turned into their link's axes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ccsim/scenario/load.hpp"
+#include "scenario_fixture.hpp"
+#include "test_support.hpp"
+
+namespace ccsim::test {
+namespace {
+
+constexpr double kTol = 1e-12;  // the conversion is a few products and sums of O(1) numbers
+
+std::string inertial(const std::string& xyz, const std::string& rpy, double m, const std::string& diag) {
+  std::vector<std::string> d;
+  std::size_t a = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t b = diag.find(' ', a);
+    d.push_back(diag.substr(a, b - a));
+    a = b + 1;
+  }
+  return "<inertial><origin xyz=\"" + xyz + "\" rpy=\"" + rpy + "\"/><mass value=\"" + std::to_string(m) +
+         "\"/><inertia ixx=\"" + d[0] + "\" iyy=\"" + d[1] + "\" izz=\"" + d[2] +
+         "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
+}
+
+// A chaser: a base with its CoM off the root frame, a wheel turned onto base x, two arm links (the second on a turned
+// joint about y), and a massless tool frame fixed to the second.
+std::string chaserUrdf() {
+  return "<robot name=\"chaser\">\n"
+         "  <link name=\"base_link\">" + inertial("0.01 -0.02 0.03", "0 0 0", 20, "1.0 1.2 1.4") + "</link>\n"
+         "  <link name=\"rw_link\">" + inertial("0 0 0", "0 0 0", 0.5, "0.002 0.002 0.004") + "</link>\n"
+         "  <joint name=\"rw\" type=\"continuous\"><parent link=\"base_link\"/><child link=\"rw_link\"/>"
+         "<origin xyz=\"0.1 0 0\" rpy=\"0 1.5707963267948966 0\"/><axis xyz=\"0 0 1\"/></joint>\n"
+         "  <link name=\"l1\">" + inertial("0 0.185 0", "0 0 0", 0.23, "0.028 0.028 0.028") + "</link>\n"
+         "  <joint name=\"j1\" type=\"revolute\"><parent link=\"base_link\"/><child link=\"l1\"/>"
+         "<origin xyz=\"0 0.16 0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\" effort=\"3\" velocity=\"1\"/>"
+         "</joint>\n"
+         "  <link name=\"l2\">" + inertial("0 0.143 0", "0 0 0", 0.38, "0.018 0.018 0.018") + "</link>\n"
+         "  <joint name=\"j2\" type=\"continuous\"><parent link=\"l1\"/><child link=\"l2\"/>"
+         "<origin xyz=\"0 0.37 0\" rpy=\"0.1 0.2 0.3\"/><axis xyz=\"0 2 0\"/></joint>\n"
+         "  <link name=\"tool0\"/>\n"
+         "  <joint name=\"tool\" type=\"fixed\"><parent link=\"l2\"/><child link=\"tool0\"/>"
+         "<origin xyz=\"0 0.3 0\" rpy=\"0 0 1.5707963267948966\"/></joint>\n"
+         "</robot>\n";
+}
+
+std::vector<scenario::Override> urdfSets(const std::string& file, const std::string& wheels = "[rw]",
+                                         const std::string& ee = "tool0") {
+  return {{"system.dimension=spatial"},
+          {"system.spatial.urdf.file=" + file},
+          {"system.spatial.urdf.wheels=" + wheels},
+          {"system.spatial.urdf.ee_link=" + ee},
+          {"system.spatial.ee_position_m=[0.01, 0, 0]"}};
+}
+
+scenario::Scenario loadWith(const TempDir& dir, const std::string& urdf, std::vector<scenario::Override> sets) {
+  dir.write("chaser.urdf", urdf);
+  const auto path = dir.write("s.yaml", joinLines(minimalLines()));
+  return scenario::loadScenario(path.string(), sets).scenario;
+}
+
+std::vector<std::string> errorsWith(const TempDir& dir, const std::string& urdf,
+                                    const std::vector<scenario::Override>& sets) {
+  dir.write("chaser.urdf", urdf);
+  return loadErrors(dir, joinLines(minimalLines()), sets);
+}
+
+void expectVec(const std::array<double, 3>& got, const std::array<double, 3>& want, const char* what) {
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], kTol) << what << "[" << i << "]";
+}
+
+TEST(Urdf, TheChainBecomesTheSpatialDescription) {
+  TempDir dir;
+  const std::string file = (dir.path() / "chaser.urdf").string();
+  const scenario::Scenario s = loadWith(dir, chaserUrdf(), urdfSets(file));
+  const auto& sp = s.system.spatial;
+  // The base: the root link alone (the wheel is its own body), its frame at its CoM c = (0.01, -0.02, 0.03).
+  EXPECT_NEAR(s.system.base.mass_kg, 20, kTol);
+  const std::array<double, 6> Ib{1.0, 1.2, 1.4, 0, 0, 0};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(sp.base_inertia_kgm2[i], Ib[i], kTol) << i;
+  // The wheel: its joint turned +90° about y puts its z axis on base x; its CoM at (0.1, 0, 0) - c.
+  ASSERT_EQ(sp.wheels.size(), 1u);
+  expectVec(sp.wheels[0].axis, {1, 0, 0}, "wheel axis");
+  expectVec(sp.wheels[0].position_m, {0.09, 0.02, -0.03}, "wheel position");
+  EXPECT_NEAR(sp.wheels[0].mass_kg, 0.5, kTol);
+  EXPECT_NEAR(sp.wheels[0].spin_inertia_kgm2, 0.004, kTol);
+  EXPECT_NEAR(sp.wheels[0].transverse_inertia_kgm2, 0.002, kTol);
+  // Joint 1 in the base frame (from the CoM), joint 2 in link 1's frame with its turn; axes normalised.
+  ASSERT_EQ(sp.links.size(), 2u);
+  expectVec(sp.links[0].joint_position_m, {-0.01, 0.18, -0.03}, "joint 1");
+  expectVec(sp.links[0].joint_rpy_rad, {0, 0, 0}, "joint 1 rpy");
+  expectVec(sp.links[0].com_m, {0, 0.185, 0}, "link 1 CoM");
+  EXPECT_NEAR(sp.links[0].mass_kg, 0.23, kTol);
+  expectVec(sp.links[1].joint_position_m, {0, 0.37, 0}, "joint 2");
+  expectVec(sp.links[1].joint_rpy_rad, {0.1, 0.2, 0.3}, "joint 2 rpy");
+  expectVec(sp.links[1].axis, {0, 1, 0}, "joint 2 axis");
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(sp.links[1].inertia_kgm2[i], i < 3 ? 0.018 : 0.0, kTol) << i;
+  // The EE: tool0 at (0, 0.3, 0) turned 90° about z in link 2, and the scenario's offset (0.01, 0, 0) in tool0's
+  // axes, which is +y in link 2's.
+  expectVec(sp.ee_position_m, {0, 0.31, 0}, "EE position");
+  expectVec(sp.ee_rpy_rad, {0, 0, M_PI / 2}, "EE rpy");
+}
+
+// A fixed link with mass is merged into its parent: masses add, the CoM is their mean, and the inertia about the new
+// CoM is each body's own plus m d² (parallel axes). An inertial turned 90° about z swaps its xx and yy.
+TEST(Urdf, FixedLinksAreMergedAndInertialsTurnedIntoTheirLinksAxes) {
+  const std::string urdf =
+      "<robot name=\"r\">\n"
+      "  <link name=\"base\">" + inertial("0 0 0", "0 0 0", 10, "1 1 1") + "</link>\n"
+      "  <link name=\"bus\">" + inertial("0 0 0", "0 0 0", 2, "0.01 0.01 0.01") + "</link>\n"
+      "  <joint name=\"bus_mount\" type=\"fixed\"><parent link=\"base\"/><child link=\"bus\"/>"
+      "<origin xyz=\"0.5 0 0\"/></joint>\n"
+      "  <link name=\"l1\">" + inertial("0 0.1 0", "0 0 1.5707963267948966", 1, "0.01 0.02 0.03") + "</link>\n"
+      "  <joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"l1\"/><origin xyz=\"0 0.16 0\"/>"
+      "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+      "  <link name=\"tip\">" + inertial("0 0 0", "0 0 0", 0.5, "0.001 0.001 0.001") + "</link>\n"
+      "  <joint name=\"tip_mount\" type=\"fixed\"><parent link=\"l1\"/><child link=\"tip\"/>"
+      "<origin xyz=\"0 0.2 0\"/></joint>\n"
+      "</robot>\n";
+  TempDir dir;
+  const scenario::Scenario s = loadWith(dir, urdf, urdfSets((dir.path() / "chaser.urdf").string(), "[]", "tip"));
+  const auto& sp = s.system.spatial;
+  // Base + bus: 12 kg, CoM at x = 2 · 0.5 / 12 = 1/12; about it, y and z gain 10 (1/12)² + 2 (5/12)² = 60/144.
+  EXPECT_NEAR(s.system.base.mass_kg, 12, kTol);
+  const double gain = 60.0 / 144.0;
+  const std::array<double, 6> Ib{1.01, 1.01 + gain, 1.01 + gain, 0, 0, 0};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(sp.base_inertia_kgm2[i], Ib[i], kTol) << i;
+  EXPECT_TRUE(sp.wheels.empty());
+  ASSERT_EQ(sp.links.size(), 1u);
+  expectVec(sp.links[0].joint_position_m, {-1.0 / 12, 0.16, 0}, "joint 1 from the merged CoM");
+  // Link + tip: 1.5 kg, CoM at y = (0.1 + 0.5 · 0.2) / 1.5 = 2/15; link's own inertia turned: xx 0.02, yy 0.01;
+  // about the merged CoM x and z gain 1 (2/15 - 0.1)² + 0.5 (0.2 - 2/15)² = 1/300.
+  EXPECT_NEAR(sp.links[0].mass_kg, 1.5, kTol);
+  expectVec(sp.links[0].com_m, {0, 2.0 / 15, 0}, "merged CoM");
+  const double g = 1.0 / 300;
+  const std::array<double, 6> Il{0.02 + 0.001 + g, 0.01 + 0.001, 0.03 + 0.001 + g, 0, 0, 0};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(sp.links[0].inertia_kgm2[i], Il[i], kTol) << i;
+  expectVec(sp.ee_position_m, {0.01, 0.2, 0}, "EE on the merged tip");
+}
+
+// Each problem is reported at the URDF's line of the element at fault, named in the scenario's key.
+struct BadCase {
+  const char* what;
+  std::string urdf;
+  std::string wheels, ee;
+  int line;                 // expected line in chaser.urdf (0: the scenario's own line)
+  const char* message;      // a part of the message
+};
+
+std::string twoLinkRobot(const std::string& j1_type, const std::string& l1_inertial, const std::string& extra = "") {
+  return "<robot name=\"r\">\n"                                                                           // 1
+         "  <link name=\"base\">" + inertial("0 0 0", "0 0 0", 10, "1 1 1") + "</link>\n"                   // 2
+         "  <link name=\"l1\">" + l1_inertial + "</link>\n"                                                 // 3
+         "  <joint name=\"j1\" type=\"" + j1_type + "\"><parent link=\"base\"/><child link=\"l1\"/>"        // 4
+         "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n" +
+         extra + "</robot>\n";
+}
+
+TEST(Urdf, ProblemsNameTheUrdfLine) {
+  const std::string good = inertial("0 0.1 0", "0 0 0", 1, "0.01 0.01 0.01");
+  const std::string l2 =
+      "  <link name=\"l2\">" + good + "</link>\n"                                                         // 5
+      "  <joint name=\"j2\" type=\"revolute\"><parent link=\"base\"/><child link=\"l2\"/><axis xyz=\"0 0 1\"/>"  // 6
+      "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+  const std::vector<BadCase> cases = {
+      {"not XML", "<robot name=\"r\">\n  <link name=\"base\">\n</robot>\n", "[]", "base", 3, "not XML"},
+      {"prismatic", twoLinkRobot("prismatic", good), "[]", "l1", 4, "not prismatic"},
+      {"no inertial", twoLinkRobot("revolute", ""), "[]", "l1", 4, "its link has no inertial"},
+      {"not positive definite", twoLinkRobot("revolute", inertial("0 0 0", "0 0 0", 1, "1 1 -0.5")), "[]", "l1", 3,
+       "positive definite"},
+      {"no body's inertia", twoLinkRobot("revolute", inertial("0 0 0", "0 0 0", 1, "1 1 3")), "[]", "l1", 3,
+       "exceeds the sum of the other two"},
+      {"a branch", twoLinkRobot("revolute", good, l2), "[]", "l1", 6, "the arm branches"},
+      {"a wheel that is not continuous", twoLinkRobot("revolute", good, l2), "[j2]", "l1", 6, "must be continuous"},
+      {"an unknown wheel", twoLinkRobot("revolute", good), "[rw]", "l1", 0, "no joint 'rw'"},
+      {"an EE off the last link", twoLinkRobot("revolute", good), "[]", "base", 2, "not on the arm's last link"},
+      {"a joint to no link (liburdfdom's own check)",
+       twoLinkRobot("revolute", good,
+                    "  <joint name=\"j3\" type=\"fixed\"><parent link=\"base\"/><child link=\"ghost\"/></joint>\n"),
+       "[]", "l1", 5, "liburdfdom: "},
+      {"two roots (liburdfdom's own check)", twoLinkRobot("revolute", good, "  <link name=\"loose\"/>\n"), "[]", "l1",
+       0, "liburdfdom: "},
+  };
+  for (const BadCase& c : cases) {
+    TempDir dir;
+    const std::string file = (dir.path() / "chaser.urdf").string();
+    const auto errors = errorsWith(dir, c.urdf, urdfSets(file, c.wheels, c.ee));
+    ASSERT_FALSE(errors.empty()) << c.what;
+    const std::string& e = errors.front();
+    EXPECT_NE(e.find("system.spatial.urdf"), std::string::npos) << c.what << ": " << e;
+    EXPECT_NE(e.find(c.message), std::string::npos) << c.what << ": " << e;
+    if (c.line > 0) {
+      EXPECT_EQ(e.rfind(file + ":" + std::to_string(c.line) + ":", 0), 0u) << c.what << ": " << e;
+    }
+  }
+}
+
+TEST(Urdf, TheChaserIsListedInOnePlace) {
+  TempDir dir;
+  const std::string file = (dir.path() / "chaser.urdf").string();
+  auto sets = urdfSets(file);
+  sets.push_back({"system.spatial.links=[{joint_position_m: [0, 0, 0], com_m: [0, 0.1, 0], mass_kg: 1, "
+                  "inertia_kgm2: [1, 1, 1, 0, 0, 0]}]"});
+  auto errors = errorsWith(dir, chaserUrdf(), sets);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("system.spatial.links: given by system.spatial.urdf.file"), std::string::npos) << errors[0];
+  // ee_link is required with a URDF.
+  sets = urdfSets(file);
+  sets.erase(sets.begin() + 3);
+  errors = errorsWith(dir, chaserUrdf(), sets);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("system.spatial.urdf.ee_link: missing required key"), std::string::npos) << errors[0];
+}
+
+// The shipped URDF example is scenarios/tests/spatial_7joint.yaml written as a URDF: read, it is that description,
+// number for number (the wheels' axes normalised, as the model normalises the YAML's; the wheel tensors, written
+// in the base's axes with 17 digits, give back the rotor's spin and transverse inertia to rounding).
+TEST(Urdf, TheShippedUrdfIsTheYamlDescription) {
+  const std::string dir = std::string(CCSIM_SOURCE_DIR) + "/scenarios/";
+  const scenario::Scenario u = scenario::loadScenario(dir + "spatial/urdf_7joint.yaml").scenario;
+  const scenario::Scenario y = scenario::loadScenario(dir + "tests/spatial_7joint.yaml").scenario;
+  const auto &a = u.system.spatial, &b = y.system.spatial;
+  EXPECT_NEAR(u.system.base.mass_kg, y.system.base.mass_kg, kTol);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(a.base_inertia_kgm2[i], b.base_inertia_kgm2[i], kTol) << i;
+  ASSERT_EQ(a.wheels.size(), b.wheels.size());
+  for (std::size_t w = 0; w < a.wheels.size(); ++w) {
+    const auto& bw = b.wheels[w];
+    const double n = std::sqrt(bw.axis[0] * bw.axis[0] + bw.axis[1] * bw.axis[1] + bw.axis[2] * bw.axis[2]);
+    expectVec(a.wheels[w].axis, {bw.axis[0] / n, bw.axis[1] / n, bw.axis[2] / n}, "wheel axis");
+    expectVec(a.wheels[w].position_m, bw.position_m, "wheel position");
+    EXPECT_NEAR(a.wheels[w].mass_kg, bw.mass_kg, kTol);
+    EXPECT_NEAR(a.wheels[w].spin_inertia_kgm2, bw.spin_inertia_kgm2, kTol);
+    EXPECT_NEAR(a.wheels[w].transverse_inertia_kgm2, bw.transverse_inertia_kgm2, kTol);
+  }
+  ASSERT_EQ(a.links.size(), b.links.size());
+  for (std::size_t l = 0; l < a.links.size(); ++l) {
+    expectVec(a.links[l].joint_position_m, b.links[l].joint_position_m, "joint position");
+    expectVec(a.links[l].joint_rpy_rad, b.links[l].joint_rpy_rad, "joint rpy");
+    expectVec(a.links[l].axis, b.links[l].axis, "joint axis");
+    expectVec(a.links[l].com_m, b.links[l].com_m, "link CoM");
+    EXPECT_NEAR(a.links[l].mass_kg, b.links[l].mass_kg, kTol);
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(a.links[l].inertia_kgm2[i], b.links[l].inertia_kgm2[i], kTol) << l;
+  }
+  expectVec(a.ee_position_m, b.ee_position_m, "EE position");
+  expectVec(a.ee_rpy_rad, b.ee_rpy_rad, "EE rpy");
+}
+
+}  // namespace
+}  // namespace ccsim::test
