@@ -319,6 +319,57 @@ TEST(Log, RefusesWhatACraftedLogDeclaresBeyondWhatItHolds) {
   }
 }
 
+// frames/t_s of `p` replaced by a dataset of the same values stored otherwise: `contiguous` (no chunks, no filters), or
+// chunked and deflated but of `file_type`.
+void replaceTimes(const std::filesystem::path& p, bool contiguous, hid_t file_type) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t d = H5Dopen2(f, "frames/t_s", H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space, &n, nullptr);
+  std::vector<double> t(n);
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, t.data());
+  H5Dclose(d);
+  H5Ldelete(f, "frames/t_s", H5P_DEFAULT);
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  if (!contiguous) {
+    const hsize_t chunk = 64;
+    H5Pset_chunk(dcpl, 1, &chunk);
+    H5Pset_shuffle(dcpl);
+    H5Pset_deflate(dcpl, 1);
+  }
+  const hid_t fixed = H5Screate_simple(1, &n, nullptr);  // a contiguous dataset cannot grow: a fixed extent
+  const hid_t nd = H5Dcreate2(f, "frames/t_s", file_type, contiguous ? fixed : space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  H5Sclose(fixed);
+  H5Dwrite(nd, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, t.data());
+  H5Dclose(nd);
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  H5Fclose(f);
+}
+
+// A dataset is read only as the writer stores it: chunks of at most 512 samples, shuffled and deflated, of the exact
+// file type. libhdf5 1.10.8 crashed (SEGV in H5Dread) on a crafted type and allocated gigabytes for a crafted chunk
+// (log_fuzz; the reproducers are in tests/fuzz/corpus/log/ and the replay test reads them); the same values stored
+// contiguously, or as 32-bit floats, are refused before libhdf5 reads them.
+TEST(Log, ReadsADatasetOnlyAsTheWriterStoresIt) {
+  test::TempDir dir;
+  const auto good = dir.path() / "good.h5";
+  writeLog(good, makeMeta(false), 30);
+  const auto contiguous = dir.path() / "contiguous.h5", single = dir.path() / "single.h5";
+  std::filesystem::copy_file(good, contiguous);
+  std::filesystem::copy_file(good, single);
+  replaceTimes(contiguous, true, H5T_IEEE_F64LE);
+  expectRefused(contiguous, "frames/t_s is not stored as ccsim writes it");
+  replaceTimes(single, false, H5T_IEEE_F32LE);
+  expectRefused(single, "frames/t_s has the wrong type");
+  // The same replacement with the writer's storage and type reads back: the checks refuse the crafting, not the act.
+  const auto same = dir.path() / "same.h5";
+  std::filesystem::copy_file(good, same);
+  replaceTimes(same, false, H5T_IEEE_F64LE);
+  EXPECT_NO_THROW(readLog(same));
+}
+
 // The writer in a process of its own (what `ccsim run` uses: the calls streamed through a socket to ccsim-log-writer)
 // writes the same bytes as the direct one.
 TEST(Log, TheWriterProcessWritesTheSameBytes) {

@@ -475,6 +475,27 @@ class Reader {
     return s;
   }
 
+  // A dataset's storage as the writer makes it (Appender): chunked, at most kTelemetryChunk samples a chunk across its
+  // whole width, shuffled then deflated, nothing else. libhdf5 1.10.8 is read only through that path: a crafted
+  // layout crashed it inside H5Dread (log_fuzz: a SEGV in H5VM_memcpyvv, and multi-GB chunk buffers from a chunk's
+  // declared size), so any other layout is refused before a byte is read.
+  void checkStorage(hid_t d, int rank, std::size_t width, const std::string& what) {
+    const Id dcpl(H5Dget_create_plist(d), H5Pclose);
+    hsize_t chunk[2] = {0, 0};
+    bool ok = dcpl.ok() && H5Pget_layout(dcpl.get()) == H5D_CHUNKED && H5Pget_chunk(dcpl.get(), 2, chunk) == rank &&
+              chunk[0] >= 1 && chunk[0] <= kTelemetryChunk && (rank == 1 || chunk[1] == width);
+    ok = ok && H5Pget_nfilters(dcpl.get()) == 2;
+    for (unsigned k = 0; ok && k < 2; ++k) {
+      unsigned flags = 0, config = 0;
+      std::size_t values = 0;
+      const H5Z_filter_t filter = H5Pget_filter2(dcpl.get(), k, &flags, &values, nullptr, 0, nullptr, &config);
+      ok = filter == (k == 0 ? H5Z_FILTER_SHUFFLE : H5Z_FILTER_DEFLATE);
+    }
+    if (!ok)
+      fail(path_, what + " is not stored as ccsim writes it (chunks of at most " + std::to_string(kTelemetryChunk) +
+                      " samples, shuffled and deflated): a damaged or crafted log");
+  }
+
   // A dataset of shape [samples] (width 1) or [samples, width]; `expect` (if given) its sample count.
   template <typename T>
   std::vector<T> readArray(hid_t group, const std::string& name, std::size_t width, const std::size_t* expect,
@@ -483,7 +504,12 @@ class Reader {
     const Id d(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose);
     if (!d.ok()) fail(path_, "cannot open dataset " + where + name);
     const Id type(H5Dget_type(d.get()), H5Tclose);
-    if (H5Tget_class(type.get()) != cls) fail(path_, where + name + " has the wrong type");
+    // Exactly a type the writer uses (IEEE double, 64- or 8-bit signed integers, little endian): libhdf5's
+    // conversion of a crafted one (its size or layout edited) crashed inside H5Dread (log_fuzz).
+    const bool written = cls == H5T_FLOAT
+                             ? H5Tequal(type.get(), H5T_IEEE_F64LE) > 0
+                             : H5Tequal(type.get(), H5T_STD_I64LE) > 0 || H5Tequal(type.get(), H5T_STD_I8LE) > 0;
+    if (H5Tget_class(type.get()) != cls || !written) fail(path_, where + name + " has the wrong type");
     const Id space(H5Dget_space(d.get()), H5Sclose);
     const int rank = H5Sget_simple_extent_ndims(space.get());
     hsize_t dims[2] = {0, 1};
@@ -491,6 +517,7 @@ class Reader {
         (rank == 2 && dims[1] != width))
       fail(path_, where + name + " has the wrong shape (expected [samples" +
                       (width == 1 ? std::string("]") : ", " + std::to_string(width) + "]") + ")");
+    checkStorage(d.get(), rank, width, where + name);
     if (expect != nullptr && dims[0] != *expect)
       fail(path_, where + name + " has " + std::to_string(dims[0]) + " samples where the others have " +
                       std::to_string(*expect));
