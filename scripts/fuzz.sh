@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Fuzzes the scenario layer, `ccsim inspect --state`, the campaign file, and the readers of ccsim's own outputs and
-# compare's inputs (JSON, PNG, telemetry.csv, tolerance files, log.h5) with libFuzzer (docs/architecture.md, "Fuzzing").
+# Fuzzes the scenario layer, `ccsim inspect --state`, the campaign file, a URDF chaser, and the readers of ccsim's
+# own outputs and compare's inputs (JSON, PNG, telemetry.csv, tolerance files, log.h5) with libFuzzer
+# (docs/architecture.md, "Fuzzing").
 #   scripts/fuzz.sh [SECONDS]    # each target runs SECONDS (default 300); the targets run side by side
 # Builds build-fuzz/ with clang (ASan + UBSan; -fsanitize=fuzzer on the targets only), seeds the working corpora
 # (build-fuzz/corpus/<target>/) from the shipped scenarios and campaigns, tests/fuzz/seeds/<target>/ (a run's
@@ -8,7 +9,7 @@
 # crash / timeout / OOM reproducer to tests/fuzz/corpus/<target>/, which tests/fuzz/replay_test.cpp replays in
 # the normal build. Environment: FUZZ_BUILD_DIR (build-fuzz), FUZZ_TIMEOUT (5 s per input),
 # FUZZ_RSS_MB (2048), FUZZ_MAX_LEN (65536; log: at least its seed's size), FUZZ_TARGETS (all:
-# "scenario inspect campaign json png telemetry tolerances log").
+# "scenario inspect campaign urdf json png telemetry tolerances log").
 set -euo pipefail
 
 cd "$(dirname "$0")/.."
@@ -18,7 +19,7 @@ BUILD=${FUZZ_BUILD_DIR:-build-fuzz}
 TIMEOUT=${FUZZ_TIMEOUT:-5}
 RSS_MB=${FUZZ_RSS_MB:-2048}
 MAX_LEN=${FUZZ_MAX_LEN:-65536}
-ALL="scenario inspect campaign json png telemetry tolerances log"
+ALL="scenario inspect campaign urdf json png telemetry tolerances log"
 TARGETS=${FUZZ_TARGETS:-$ALL}
 for t in $TARGETS; do
   case " $ALL " in *" $t "*) ;; *) echo "fuzz: unknown target '$t' ($ALL)" >&2; exit 2 ;; esac
@@ -60,6 +61,8 @@ seed() {
     for f in scenarios/campaigns/*.yaml; do cp "$f" "$dir/seed-$(basename "$f")"; done
     printf 'base: robust_nonideal.yaml\nruns: 3\nseed: 7\ndisperse:\n  system.target.mass_kg: {uniform: [10, 20]}\n' \
       > "$dir/seed-flat-base.yaml"
+  elif [ "$t" = urdf ]; then
+    cp scenarios/spatial/chaser_7joint.urdf "$dir/seed-chaser_7joint.urdf"
   elif [ "$t" = telemetry ]; then
     printf 't_s,a_m,b_deg\n0,1,nan\n0.001,-inf,2e-308\n' > "$dir/seed-small.csv"
     printf 't_s\n' > "$dir/seed-header-only.csv"
@@ -90,13 +93,19 @@ seed() {
 
 # Runs one target for SECS seconds; restarts after a finding so that the rest of the time is still used.
 fuzz_one() {
-  local t=$1 end=$((SECONDS + SECS)) log="$BUILD/fuzz-$1.log" max_len=$MAX_LEN
-  # A log.h5 seed is ~180 KB (HDF5's chunks): the mutations must be allowed to keep its whole length.
-  if [ "$t" = log ]; then max_len=$(( MAX_LEN > 262144 ? MAX_LEN : 262144 )); fi
+  local t=$1 end=$((SECONDS + SECS)) log="$BUILD/fuzz-$1.log" max_len=$MAX_LEN malloc_limit=$RSS_MB
+  local asan=$ASAN_OPTIONS
+  if [ "$t" = log ]; then
+    # A log.h5 seed is ~180 KB (HDF5's chunks): the mutations must be allowed to keep its whole length. libhdf5
+    # mallocs what a damaged header declares (up to terabytes) and handles the failure, or reads nothing into it: a C
+    # malloc may fail here (allocator_may_return_null; libFuzzer's malloc limit at 1 TB) while C++'s new still
+    # reports, and the RSS limit still bounds the memory used.
+    max_len=$(( MAX_LEN > 262144 ? MAX_LEN : 262144 )) malloc_limit=1048576 asan="$asan:allocator_may_return_null=1"
+  fi
   : > "$log"
   while [ $SECONDS -lt "$end" ]; do
-    "$BUILD/tests/fuzz/${t}_fuzz" "$BUILD/corpus/$t" -max_total_time=$((end - SECONDS)) -timeout="$TIMEOUT" \
-      -rss_limit_mb="$RSS_MB" -max_len="$max_len" -print_final_stats=1 \
+    ASAN_OPTIONS=$asan "$BUILD/tests/fuzz/${t}_fuzz" "$BUILD/corpus/$t" -max_total_time=$((end - SECONDS)) \
+      -timeout="$TIMEOUT" -rss_limit_mb="$RSS_MB" -malloc_limit_mb="$malloc_limit" -max_len="$max_len" -print_final_stats=1 \
       -artifact_prefix="$BUILD/artifacts/$t/" >>"$log" 2>&1 || echo "fuzz: $t: finding (see $log)" >&2
   done
   mkdir -p "tests/fuzz/corpus/$t"

@@ -1,8 +1,9 @@
 #pragma once
 // The scenario paths the fuzzer drives (tests/fuzz/path_fuzz.cpp, built as scenario_fuzz, inspect_fuzz and
-// campaign_fuzz) and the replay test (tests/fuzz/replay_test.cpp) replays: a scenario file through parse -> compose
+// campaign_fuzz, urdf_fuzz) and the replay test (tests/fuzz/replay_test.cpp) replays: a scenario file through parse -> compose
 // -> validate -> build with --set overrides taken from the input, a state file through `ccsim inspect --state`, and
-// a campaign file through its reader (the base scenario, every dispersion's reach) and the first runs' inputs.
+// a campaign file through its reader (the base scenario, every dispersion's reach) and the first runs' inputs, and
+// a URDF through the spatial chaser's reader.
 // Every input must end in success or a ScenarioError; anything else is a finding.
 #include <algorithm>
 #include <cstdio>
@@ -119,6 +120,18 @@ inline Result runCampaign(std::string_view bytes, const std::string& source_dir)
     (void)campaign::valueColumns(c);
     for (long k = 0; k < std::min<long>(c.runs, 3); ++k) (void)campaign::runInputs(c, k);
   });
+}
+
+// The URDF path: the input is the chaser's URDF file of a fixed spatial scenario (the 7-joint chaser's wheel and EE
+// names, as scenarios/spatial/urdf_7joint.yaml), read through liburdfdom and ccsim's conversion.
+inline Result runUrdf(std::string_view bytes, const std::string& source_dir) {
+  const std::filesystem::path dir = workDir(source_dir);
+  static const std::string scenario = writeInput(
+      dir / "urdf_input.yaml",
+      "extends: ../demo/approach_joint_pd.yaml\n"
+      "system: {dimension: spatial, spatial: {urdf: {file: input.urdf, wheels: [rw1, rw2, rw3, rw4], ee_link: link7}}}\n");
+  writeInput(dir / "input.urdf", bytes);
+  return classify([&] { (void)scenario::loadScenario(scenario); });
 }
 
 }  // namespace ccsim::fuzz

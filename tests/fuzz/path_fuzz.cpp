@@ -1,5 +1,5 @@
 // libFuzzer target for one of fuzz_paths.hpp's scenario paths, CCSIM_FUZZ_RUN (runScenario, runInspect,
-// runCampaign), named CCSIM_FUZZ_NAME: anything but success or a ScenarioError aborts (a finding).
+// runCampaign, runUrdf), named CCSIM_FUZZ_NAME: anything but success or a ScenarioError aborts (a finding).
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>

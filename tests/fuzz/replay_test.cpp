@@ -46,6 +46,10 @@ TEST(FuzzReplay, CampaignCorpus) {
   replayDir("campaign", [](const std::string& b) { return ccsim::fuzz::runCampaign(b, CCSIM_SOURCE_DIR); });
 }
 
+TEST(FuzzReplay, UrdfCorpus) {
+  replayDir("urdf", [](const std::string& b) { return ccsim::fuzz::runUrdf(b, CCSIM_SOURCE_DIR); });
+}
+
 // The readers' corpora: success or the reader's own refusal (fuzz_readers.hpp names each reader's).
 template <class Run>
 void replayReaderDir(const std::string& sub, Run run, const std::string& kind = "corpus") {
