@@ -6,6 +6,7 @@ add_library(ccsim_sim STATIC
   src/progress.cpp
   src/frame_sink.cpp
   src/runner.cpp
+  src/spatial_run.cpp
   src/telemetry_row.cpp
   src/run_metrics.cpp
   src/run_summary.cpp

@@ -1,8 +1,19 @@
 # The spatial system of scenarios/tests/spatial_7joint.yaml (a 100 kg base with a product of inertia, four pyramid
 # wheels, a 7-joint arm) floating free with no control: the base drifting and tumbling, every wheel and joint moving.
 # Nothing acts from outside, so the total momentum is constant: the spatial plant's conservation test
-# (tests/plant/spatial_plant_test.cpp). `ccsim run` does not take spatial systems yet (the runner is planar).
+# (tests/plant/spatial_plant_test.cpp). `ccsim run scenarios/spatial/torque_free.yaml` runs it with the actuators off
+# (controller.law: none) and writes its state to telemetry.csv and the drift of its momentum and energy to
+# summary.json; a spatial run is not filmed or logged yet (docs/outputs.md, "Spatial runs").
 extends: ../tests/spatial_7joint.yaml
+
+controller:
+  law: none
+
+render:
+  enabled: false
+
+outputs:
+  log: false
 
 simulation:
   step_s: 0.001

@@ -166,16 +166,6 @@ TEST(Cli, CorruptFontNamesTheScenarioKeyAndPathWithNoOutput) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(Cli, SpatialSystemsAreForInspectOnly) {
-  TempDir dir;
-  const auto out = dir.path() / "out";
-  const auto r = runCcsim("run '" + sourcePath("scenarios/tests/spatial_7joint.yaml") + "' --no-render --out '" +
-                          out.string() + "'");
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("spatial systems are supported by `ccsim inspect` only"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out));
-}
-
 // An index past any list in a --set path is an invalid scenario (exit 3), not an uncaught
 // std::out_of_range (exit 134); a write error on standard output is a failure (exit 1), not exit 0.
 TEST(Cli, HugeListIndexAndFullStdoutAreErrors) {

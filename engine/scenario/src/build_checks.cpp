@@ -17,7 +17,10 @@ void checkRate(const Node& controller, const std::string& key, double step_s, Er
 
 void checkController(const Node& root, const Scenario& s, Errors& errors) {
   const Node& ctl = at(root, "controller");
-  if (s.controller.law != "joint_pd" && s.system.dimension == "planar") {
+  if (s.controller.law == "none" && s.system.dimension == "planar")
+    errors.push_back(diagnostic(at(ctl, "law").origin, "controller.law",
+                                "none (the actuators off) runs spatial systems only so far"));
+  if (s.controller.law != "joint_pd" && s.controller.law != "none" && s.system.dimension == "planar") {
     // The task laws control [θ_b, x_e, y_e, θ_e] with [τ_rw, τ]: at least three joints for the EE rows and one
     // actuator more for the attitude (eq. 51 needs as many actuators as controlled coordinates).
     const std::size_t nj = s.system.arm.links.size(), nw = s.system.wheels.size();

@@ -26,6 +26,7 @@
 #include "ccsim/version.hpp"
 #include "run_metrics.hpp"
 #include "run_summary.hpp"
+#include "spatial_run.hpp"
 #include "telemetry_row.hpp"
 
 namespace ccsim::sim {
@@ -48,9 +49,6 @@ namespace {
 // Everything that can fail before the run starts fails before any output exists.
 void checkRunnable(const scenario::LoadedScenario& loaded, const RunOptions& opt) {
   const scenario::Scenario& s = loaded.scenario;
-  if (s.system.dimension != "planar")
-    throw std::runtime_error("system.dimension: " + s.system.dimension +
-                             " systems are supported by `ccsim inspect` only: the plant is planar");
   // A rendered run has at least one frame (frame 0 at t = 0 needs a whole frame period after it); a shorter one would
   // write an MP4 with no stream.
   if (opt.render && s.render.enabled && std::floor(s.simulation.duration_s * s.render.fps + 1e-9) < 1) {
@@ -265,6 +263,7 @@ class RunLoop {
 }  // namespace
 
 RunResult runScenario(const scenario::LoadedScenario& loaded, const RunOptions& opt) {
+  if (loaded.scenario.system.dimension == "spatial") return runSpatialScenario(loaded, opt);
   const auto wall_start = std::chrono::steady_clock::now();
   checkRunnable(loaded, opt);
   outputs::throwIfInterrupted(0.0);

@@ -1,0 +1,191 @@
+// `ccsim run` of a spatial system: spatial_run.hpp.
+#include "spatial_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ccsim/log/run_log.hpp"
+#include "ccsim/outputs/output_dir.hpp"
+#include "ccsim/plant/from_scenario.hpp"
+#include "ccsim/plant/spatial.hpp"
+#include "ccsim/sim/progress.hpp"
+#include "ccsim/sim/summary_json.hpp"
+#include "ccsim/sim/telemetry.hpp"
+#include "ccsim/version.hpp"
+
+namespace ccsim::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using plant::SpatialPlantState;
+
+// What a spatial run cannot do yet is refused before any output exists, naming what to set.
+void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
+  if (s.controller.law != "none")
+    throw std::runtime_error("controller.law: " + s.controller.law +
+                             " does not run a spatial system yet (the 3-D sensors and laws are not built): "
+                             "controller.law: none runs it with its actuators off");
+  if (opt.render && s.render.enabled)
+    throw std::runtime_error("a spatial run is not filmed yet: run it with --no-render, or set render.enabled: false");
+  if (s.outputs.log)
+    throw std::runtime_error("log.h5 holds planar states only so far: set outputs.log: false for a spatial run");
+}
+
+double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
+
+// telemetry.csv's columns (docs/outputs.md, "Spatial runs"), in the order row() writes them.
+std::vector<std::string> columns(const SpatialPlantState& st) {
+  std::vector<std::string> c = {"t_s"};
+  auto pose = [&](const std::string& body) {
+    for (const char* a : {"x", "y", "z"}) c.push_back(body + "_" + a + "_m");
+    for (const char* a : {"qw", "qx", "qy", "qz"}) c.push_back(body + "_" + a);
+  };
+  auto triple = [&](const std::string& name, const std::string& unit) {
+    for (const char* a : {"x", "y", "z"}) c.push_back(name + "_" + a + "_" + unit);
+  };
+  pose("base");
+  triple("base_v", "mps");
+  triple("base_w", "radps");
+  for (std::size_t w = 1; w <= st.wheel_rate_radps.size(); ++w) c.push_back("wheel" + std::to_string(w) + "_rate_radps");
+  for (std::size_t j = 1; j <= st.joint_angle_rad.size(); ++j) c.push_back("q" + std::to_string(j) + "_rad");
+  for (std::size_t j = 1; j <= st.joint_rate_radps.size(); ++j) c.push_back("qd" + std::to_string(j) + "_radps");
+  pose("ee");
+  if (st.has_target) {
+    pose("target");
+    triple("target_v", "mps");
+    triple("target_w", "radps");
+    c.push_back("contact_force_N");
+    c.push_back("gripper_state");
+  }
+  triple("momentum", "Ns");
+  triple("angular_momentum", "Nms");
+  c.push_back("kinetic_energy_J");
+  return c;
+}
+
+void row(const SpatialPlantState& st, std::vector<double>& v) {
+  v.clear();
+  v.push_back(st.t_s);
+  auto pose = [&](const plant::SpatialPose& p) {
+    v.insert(v.end(), p.position_m.begin(), p.position_m.end());
+    v.insert(v.end(), p.orientation.begin(), p.orientation.end());
+  };
+  auto triple = [&](const plant::Vec3& a) { v.insert(v.end(), a.begin(), a.end()); };
+  pose(st.base);
+  triple(st.base_velocity_mps);
+  triple(st.base_angular_velocity_W_radps);
+  v.insert(v.end(), st.wheel_rate_radps.begin(), st.wheel_rate_radps.end());
+  v.insert(v.end(), st.joint_angle_rad.begin(), st.joint_angle_rad.end());
+  v.insert(v.end(), st.joint_rate_radps.begin(), st.joint_rate_radps.end());
+  pose(st.ee);
+  if (st.has_target) {
+    pose(st.target);
+    triple(st.target_velocity_mps);
+    triple(st.target_angular_velocity_W_radps);
+    v.push_back(st.contact_force_N);
+    v.push_back(st.gripper_state);
+  }
+  triple(st.momentum_Ns);
+  triple(st.angular_momentum_Nms);
+  v.push_back(st.kinetic_energy_J);
+}
+
+// The running maxima of summary.json's momentum.* (the planar run's keys, with 3-D vectors), energy.* and the contact.
+struct SpatialMetrics {
+  bool have_initial = false;
+  plant::Vec3 p0{}, l0{};
+  double max_scale_p = 0, max_scale_l = 0, max_dp = 0, max_dl = 0, peak_force_N = 0;
+  double ke0 = 0, max_dke = 0;  // kinetic energy: constant too with the actuators off and no damping
+  void observe(const SpatialPlantState& st) {
+    if (!have_initial) {
+      p0 = st.momentum_Ns;
+      l0 = st.angular_momentum_Nms;
+      ke0 = st.kinetic_energy_J;
+      have_initial = true;
+    }
+    max_scale_p = std::max(max_scale_p, st.momentum_scale_Ns);
+    max_scale_l = std::max(max_scale_l, st.angular_momentum_scale_Nms);
+    max_dp = std::max(max_dp, norm3(st.momentum_Ns[0] - p0[0], st.momentum_Ns[1] - p0[1], st.momentum_Ns[2] - p0[2]));
+    max_dl = std::max(max_dl, norm3(st.angular_momentum_Nms[0] - l0[0], st.angular_momentum_Nms[1] - l0[1],
+                                    st.angular_momentum_Nms[2] - l0[2]));
+    peak_force_N = std::max(peak_force_N, st.contact_force_N);
+    max_dke = std::max(max_dke, std::fabs(st.kinetic_energy_J - ke0));
+  }
+  double relDrift() const {
+    return std::max(max_scale_p > 0 ? max_dp / max_scale_p : 0.0, max_scale_l > 0 ? max_dl / max_scale_l : 0.0);
+  }
+};
+
+}  // namespace
+
+RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOptions& opt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const scenario::Scenario& s = loaded.scenario;
+  checkSpatialRunnable(s, opt);
+  plant::SpatialPlant plant(plant::describeSpatial(s));
+  const std::vector<double> wheels_off(s.system.spatial.wheels.size(), 0.0), joints_off(s.system.spatial.links.size(), 0.0);
+  plant.setTorques(wheels_off, joints_off);
+  outputs::StagedOutputDir out(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
+  const std::string effective_yaml = scenario::emitYaml(loaded.effective);
+  outputs::writeTextFile(out.staging() / "scenario.yaml",
+                         "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
+                         "# Source: " + s.source_path + "\n" + effective_yaml);
+  SpatialPlantState st = plant.state();
+  CsvWriter csv((out.staging() / "telemetry.csv").string(), columns(st));
+  Progress progress(s.simulation.duration_s, opt.quiet);
+  SpatialMetrics metrics;
+  std::vector<double> values;
+  // The state at every control tick (as the planar run samples it), a row every telemetry_every_ticks of them.
+  const long n_steps = std::lround(s.simulation.duration_s / s.simulation.step_s);
+  const long control_every = std::lround(1.0 / (s.controller.manipulator_rate_hz * s.simulation.step_s));
+  long tick = 0;
+  for (long k = 0; k < n_steps; ++k) {
+    outputs::throwIfInterrupted(plant.time_s());
+    if (k % control_every == 0) {
+      st = plant.state();
+      metrics.observe(st);
+      if (tick++ % s.outputs.telemetry_every_ticks == 0) {
+        row(st, values);
+        csv.row(values);
+      }
+    }
+    plant.step();
+    progress.update(plant.time_s());
+  }
+  st = plant.state();
+  metrics.observe(st);
+  progress.finish();
+  csv.close();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double sim_s = static_cast<double>(n_steps) * s.simulation.step_s;
+  JsonObject summary;
+  summary.set("scenario.name", s.name);
+  summary.set("provenance.ccsim_version", std::string(kVersion));
+  summary.set("provenance.effective_scenario_sha256", log::sha256Hex(effective_yaml));
+  summary.set("controller.law", s.controller.law);
+  summary.set("system.dimension", std::string("spatial"));
+  summary.set("timing.sim_duration_s", sim_s);
+  summary.set("timing.steps", n_steps);
+  summary.set("timing.wall_s", wall_s);
+  summary.set("timing.real_time_factor", wall_s > 0 ? sim_s / wall_s : 0.0);
+  summary.set("render.frames", 0L);
+  summary.set("render.video", false);
+  summary.set("momentum.max_rel_drift", metrics.relDrift());
+  summary.set("momentum.max_linear_drift_Ns", metrics.max_dp);
+  summary.set("momentum.max_angular_drift_Nms", metrics.max_dl);
+  summary.set("energy.initial_kinetic_J", metrics.ke0);
+  summary.set("energy.final_kinetic_J", st.kinetic_energy_J);
+  summary.set("energy.max_rel_drift", metrics.ke0 > 0 ? metrics.max_dke / metrics.ke0 : 0.0);
+  if (st.has_target) summary.set("contact.peak_force_N", metrics.peak_force_N);
+  outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
+  outputs::throwIfInterrupted(plant.time_s());
+  out.commit();
+  return RunResult{out.final(), n_steps, 0L, wall_s};
+}
+
+}  // namespace ccsim::sim

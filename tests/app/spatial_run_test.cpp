@@ -1,0 +1,122 @@
+// `ccsim run` of a spatial system (engine/sim/src/spatial_run.cpp): the spatial plant with its actuators off, its
+// state in telemetry.csv and its momentum's and energy's drift in summary.json; what it cannot do yet refused before
+// any output exists.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ccsim/json/json.hpp"
+#include "run_ccsim.hpp"
+
+namespace ccsim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Csv {
+  std::map<std::string, std::size_t> column;
+  std::vector<std::vector<double>> rows;
+  double at(std::size_t r, const std::string& name) const { return rows.at(r).at(column.at(name)); }
+};
+
+const json::Json& get(const json::Json& j, const char* section, const char* key) {
+  const json::Json* a = j.find(section);
+  const json::Json* b = a ? a->find(key) : nullptr;
+  static const json::Json null;
+  return b ? *b : null;
+}
+
+Csv readCsv(const fs::path& p) {
+  std::istringstream in(readFile(p));
+  Csv c;
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream header(line);
+  for (std::size_t k = 0; std::getline(header, cell, ','); ++k) c.column[cell] = k;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::vector<double> row;
+    while (std::getline(fields, cell, ',')) row.push_back(std::stod(cell));
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
+// scenarios/spatial/torque_free.yaml (2 s of it): the first row is the state the scenario writes, the momentum and the
+// energy stay constant to the plant's first-order drift, and summary.json's maxima are the telemetry's (every tick
+// is a row): the summary's largest |Δp| is the largest over the rows, computed here again.
+TEST(SpatialRun, TheTorqueFreeScenarioRunsAndItsSummaryIsItsTelemetrys) {
+  TempDir dir;
+  const fs::path out = dir.path() / "run";
+  const std::string args = "run '" + sourcePath("scenarios/spatial/torque_free.yaml") +
+                           "' --quiet --set simulation.duration_s=2 --set outputs.telemetry_every_ticks=1 --out ";
+  const auto r = runCcsim(args + "'" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv c = readCsv(out / "telemetry.csv");
+  ASSERT_EQ(c.rows.size(), 2000u);  // a row a control tick (1 kHz), t = 0 ... 1.999 s
+  EXPECT_NEAR(c.at(0, "base_x_m"), 0.2, 1e-15);
+  EXPECT_NEAR(c.at(0, "base_z_m"), 0.3, 1e-15);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(35 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-20 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitX()));
+  const double sign = c.at(0, "base_qw") * q.w() < 0 ? -1 : 1;  // q and -q are the same attitude
+  EXPECT_NEAR(sign * c.at(0, "base_qw"), q.w(), 1e-12);
+  EXPECT_NEAR(sign * c.at(0, "base_qz"), q.z(), 1e-12);
+  EXPECT_NEAR(c.at(0, "wheel1_rate_radps"), 1146 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(c.at(0, "q4_rad"), 52 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(c.at(0, "target_y_m"), 1.6, 1e-15);
+  double max_dp = 0, max_ke = 0;
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    double d2 = 0;
+    for (const char* a : {"x", "y", "z"}) {
+      const std::string col = std::string("momentum_") + a + "_Ns";
+      d2 += std::pow(c.at(k, col) - c.at(0, col), 2);
+    }
+    max_dp = std::max(max_dp, std::sqrt(d2));
+    max_ke = std::max(max_ke, std::fabs(c.at(k, "kinetic_energy_J") - c.at(0, "kinetic_energy_J")));
+  }
+  const json::Json s = json::parse(readFile(out / "summary.json"));
+  // The summary also observes the final state (t = 2 s, after the last row): its maximum is at least the rows'.
+  EXPECT_GE(get(s, "momentum", "max_linear_drift_Ns").asNumber(), max_dp);
+  EXPECT_LE(get(s, "momentum", "max_linear_drift_Ns").asNumber(), max_dp * 1.01 + 1e-12);
+  // First order in the step at 1 ms: under 1e-4 of the scale over 2 s (tests/plant measures 1.2e-5 over 10 s).
+  EXPECT_LT(get(s, "momentum", "max_rel_drift").asNumber(), 1e-4);
+  EXPECT_LT(max_ke / c.at(0, "kinetic_energy_J"), 1e-4);
+  EXPECT_EQ(get(s, "system", "dimension").asString(), "spatial");
+  EXPECT_EQ(get(s, "controller", "law").asString(), "none");
+  // The same scenario, the same bytes.
+  const fs::path again = dir.path() / "again";
+  ASSERT_EQ(runCcsim(args + "'" + again.string() + "'").exit_code, 0);
+  EXPECT_EQ(readFile(out / "telemetry.csv"), readFile(again / "telemetry.csv"));
+}
+
+// A law, frames or log.h5 are not built for spatial runs yet: each is refused naming the key to set, exit 1, and
+// nothing is written. `law: none` on a planar system is an invalid scenario (exit 3).
+TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
+  TempDir dir;
+  const fs::path out = dir.path() / "run";
+  const std::string base = "run '" + sourcePath("scenarios/spatial/torque_free.yaml") + "' --quiet --out '" +
+                           out.string() + "' ";
+  for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--set controller.law=ccc", "controller.law: ccc does not run a spatial system yet"},
+           {"--set render.enabled=true", "a spatial run is not filmed yet"},
+           {"--set outputs.log=true", "set outputs.log: false for a spatial run"}}) {
+    const auto r = runCcsim(base + set);
+    EXPECT_EQ(r.exit_code, 1) << set << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << set;
+  }
+  const auto planar = runCcsim("validate '" + sourcePath("scenarios/tests/smoke.yaml") + "' --set controller.law=none");
+  EXPECT_EQ(planar.exit_code, 3) << planar.err;
+  EXPECT_NE(planar.err.find("controller.law: none (the actuators off) runs spatial systems only so far"),
+            std::string::npos) << planar.err;
+}
+
+}  // namespace
+}  // namespace ccsim::test
