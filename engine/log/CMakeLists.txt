@@ -14,7 +14,7 @@ target_compile_definitions(ccsim_log_writer PRIVATE CCSIM_LOG_MODULE="$<TARGET_F
 add_dependencies(ccsim_log_writer ccsim_log_hdf5)
 ccsim_warnings(ccsim_log_writer)
 
-add_library(ccsim_log STATIC src/loader.cpp src/process_writer.cpp src/sha256.cpp)
+add_library(ccsim_log STATIC src/loader.cpp src/process_writer.cpp src/process_reader.cpp src/sha256.cpp)
 target_include_directories(ccsim_log PUBLIC include)
 target_link_libraries(ccsim_log PUBLIC ccsim_plant PRIVATE ccsim_outputs ccsim_modules Threads::Threads)
 target_compile_definitions(ccsim_log PRIVATE CCSIM_LOG_MODULE="$<TARGET_FILE:ccsim_log_hdf5>"

@@ -163,6 +163,41 @@ TEST(Log, RoundTripsEveryFieldBitForBit) {
   }
 }
 
+// The log read in the reader process (`ccsim-log-writer --read`, what render and montage use) is the log read here,
+// every field bit for bit; a refusal comes back as the reader's own message.
+TEST(Log, TheReaderProcessGivesTheSameLog) {
+  test::TempDir dir;
+  const auto p = dir.path() / "log.h5";
+  writeLog(p, makeMeta(true), 300);
+  const RunLog here = readLog(p), there = readLogProcess(p);
+  EXPECT_EQ(there.meta.scenario_text, here.meta.scenario_text);
+  EXPECT_EQ(there.meta.telemetry_columns, here.meta.telemetry_columns);
+  EXPECT_EQ(there.meta.fps, here.meta.fps);
+  EXPECT_EQ(there.meta.joints, here.meta.joints);
+  EXPECT_EQ(there.meta.panel_nodes, here.meta.panel_nodes);
+  EXPECT_EQ(there.meta.ticks, here.meta.ticks);
+  ASSERT_EQ(there.frames.size(), here.frames.size());
+  for (std::size_t k = 0; k < here.frames.size(); ++k) {
+    EXPECT_EQ(there.frames[k].index, here.frames[k].index);
+    EXPECT_EQ(there.frames[k].telemetry_rows, here.frames[k].telemetry_rows);
+    EXPECT_EQ(there.frames[k].phase, here.frames[k].phase);
+    expectSameState(there.frames[k].state, here.frames[k].state);
+  }
+  ASSERT_EQ(there.telemetry.size(), here.telemetry.size());
+  for (std::size_t r = 0; r < here.telemetry.size(); ++r)
+    for (std::size_t c = 0; c < here.telemetry[r].size(); ++c)
+      EXPECT_TRUE(same(there.telemetry[r][c], here.telemetry[r][c])) << r << " " << c;
+  ASSERT_EQ(there.ticks.size(), here.ticks.size());
+  for (std::size_t k = 0; k < here.ticks.size(); ++k) expectSameState(there.ticks[k], here.ticks[k]);
+  const auto missing = dir.path() / "missing.h5";
+  try {
+    readLogProcess(missing);
+    ADD_FAILURE() << "read " << missing;
+  } catch (const LogError& e) {
+    EXPECT_NE(std::string(e.what()).find(missing.string() + ": no such file"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Log, TheSameLogIsTheSameBytes) {
   test::TempDir dir;
   writeLog(dir.path() / "a.h5", makeMeta(false), 40);

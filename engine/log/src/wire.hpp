@@ -49,6 +49,29 @@ inline void putState(std::string& out, const std::vector<detail::StateField>& fi
   }
 }
 
+// A whole log, as `ccsim-log-writer --read` answers (process_reader.cpp): 'O', the meta, the frames (index, rows,
+// phase, state), the telemetry rows, the ticks; or 'E' and the reader's message.
+inline void putLog(std::string& out, const RunLog& log) {
+  out += 'O';
+  putMeta(out, "", log.meta);
+  const auto fields = detail::stateFields(detail::Dims{log.meta.joints, log.meta.wheels, log.meta.panel_nodes});
+  std::vector<double> scratch;
+  putU64(out, log.frames.size());
+  for (const auto& f : log.frames) {
+    putI64(out, f.index);
+    putI64(out, f.telemetry_rows);
+    putStr(out, f.phase);
+    putState(out, fields, f.state, scratch);
+  }
+  putU64(out, log.telemetry.size());
+  for (const auto& row : log.telemetry) {
+    putU64(out, row.size());
+    put(out, row.data(), row.size() * sizeof(double));
+  }
+  putU64(out, log.ticks.size());
+  for (const auto& t : log.ticks) putState(out, fields, t, scratch);
+}
+
 // Reads what put* wrote from a byte source `next(void*, n)` that throws at the end of the stream.
 template <typename Next>
 class Reader {
@@ -90,6 +113,39 @@ class Reader {
       f.set(s, scratch.data());
     }
   }
+  // What putLog wrote after its 'O'.
+  RunLog log() {
+    RunLog l;
+    std::string unused;
+    l.meta = meta(unused);
+    const auto fields = detail::stateFields(detail::Dims{l.meta.joints, l.meta.wheels, l.meta.panel_nodes});
+    std::vector<double> scratch;
+    l.frames.resize(count());
+    for (auto& f : l.frames) {
+      f.index = static_cast<long>(i64());
+      f.telemetry_rows = i64();
+      f.phase = str();
+      state(fields, f.state, scratch);
+    }
+    l.telemetry.resize(count());
+    for (auto& row : l.telemetry) {
+      row.resize(count());
+      raw(row.data(), row.size() * sizeof(double));
+    }
+    l.ticks.resize(count());
+    for (auto& t : l.ticks) state(fields, t, scratch);
+    return l;
+  }
+
+ private:
+  // A count the stream declares: at most what a log may hold (run_log.hpp's reader bounds samples at 2^27).
+  std::size_t count() {
+    const std::uint64_t n = u64();
+    if (n > (std::uint64_t{1} << 27)) throw std::runtime_error("log stream: a count of " + std::to_string(n));
+    return static_cast<std::size_t>(n);
+  }
+
+ public:
 
  private:
   Next next_;

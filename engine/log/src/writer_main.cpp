@@ -2,6 +2,8 @@
 // record a call from stdin and makes the same calls on the HDF5 writer, so that libhdf5 and its ~35 libraries are
 // mapped in this process, not in the run's. Exit 0 when the log was closed complete; otherwise the error on stdout
 // and exit 1. End of input without the close record: the file is left incomplete (the run failed), exit 2.
+// `ccsim-log-writer --read PATH` reads a log instead and writes it to stdout (wire::putLog; process_reader.cpp), or
+// 'E' and the reader's refusal; exit 0 either way. A crash of libhdf5 on a crafted file ends this process only.
 #include <malloc.h>
 #include <unistd.h>
 
@@ -47,7 +49,29 @@ class Input {
 
 }  // namespace
 
-int main() {
+namespace {
+
+int readToStdout(const char* path) {
+  std::string out;
+  try {
+    ccsim::log::wire::putLog(out, ccsim::log::readLog(path));
+  } catch (const std::exception& e) {
+    out = 'E';
+    ccsim::log::wire::putStr(out, e.what());
+  }
+  for (std::size_t at = 0; at < out.size();) {
+    const ssize_t n = ::write(1, out.data() + at, out.size() - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return 1;
+    at += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--read") == 0) return readToStdout(argv[2]);
   // Keep freed memory: zlib's state and HDF5's chunk buffers come and go a chunk at a time (app/main.cpp says why).
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   mallopt(M_MMAP_THRESHOLD, 8 << 20);

@@ -66,7 +66,7 @@ MontageResult montageRuns(const MontageOptions& opt) {
     std::error_code ec;
     if (!fs::exists(fs::symlink_status(p, ec)))
       throw log::LogError(p.string() + ": no such file (each RUN must be the directory of a run with outputs.log: true)");
-    logs.push_back(log::readLog(p));
+    logs.push_back(log::readLogProcess(p));  // libhdf5 crashing stays in the reader
     if (logs.back().frames.empty()) throw log::LogError(p.string() + ": the log has no frames");
     scenarios.push_back(scenario::loadScenarioText(logs.back().meta.scenario_text, p.string() + ":/scenario",
                                                    logs.back().meta.source_path, opt.overrides, {.rendering = true}));

@@ -137,7 +137,7 @@ log::RunLog readRunLog(const fs::path& log_path) {
   if (!fs::exists(fs::symlink_status(log_path, ec)))
     throw log::LogError(log_path.string() + ": no such file (RUN_DIR must be the directory of a run with "
                         "outputs.log: true)");
-  log::RunLog run = log::readLog(log_path);
+  log::RunLog run = log::readLogProcess(log_path);  // libhdf5 crashing stays in the reader
   if (run.frames.empty()) throw log::LogError(log_path.string() + ": the log has no frames (a run shorter than a frame)");
   for (const auto& f : run.frames)
     if (!std::isfinite(f.state.t_s))

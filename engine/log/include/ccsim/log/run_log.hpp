@@ -72,6 +72,10 @@ std::unique_ptr<LogWriter> openLogWriter(const std::filesystem::path& path, cons
 std::unique_ptr<LogWriter> openLogWriterProcess(const std::filesystem::path& path, const LogMeta& meta);
 // Reads a whole log; throws LogError naming the file and what is wrong with it.
 RunLog readLog(const std::filesystem::path& path);
+// The same read in a process of its own (`ccsim-log-writer --read`), the log streamed back: libhdf5 1.10 has bugs
+// of its own on crafted files (docs/architecture.md, "Fuzzing"), and a crash of it there is a LogError here ("the
+// log reader was killed by signal N") instead of the end of `ccsim render`. What `render` and `montage` use.
+RunLog readLogProcess(const std::filesystem::path& path);
 
 // SHA-256 of `data`, as 64 lowercase hex digits (FIPS 180-4).
 std::string sha256Hex(const std::string& data);
