@@ -5,7 +5,8 @@
 #   scripts/fuzz.sh [SECONDS]    # each target runs SECONDS (default 300); the targets run side by side
 # Builds build-fuzz/ with clang (ASan + UBSan; -fsanitize=fuzzer on the targets only), seeds the working corpora
 # (build-fuzz/corpus/<target>/) from the shipped scenarios and campaigns, tests/fuzz/seeds/<target>/ (a run's
-# telemetry.csv and log.h5) and inputs written here, and copies every new
+# telemetry.csv and log.h5), tests/fuzz/corpus/<target>/ and inputs written here, merges what adds coverage back into
+# tests/fuzz/corpus/<target>/ (but for log), and copies every new
 # crash / timeout / OOM reproducer to tests/fuzz/corpus/<target>/, which tests/fuzz/replay_test.cpp replays in
 # the normal build. Environment: FUZZ_BUILD_DIR (build-fuzz), FUZZ_TIMEOUT (5 s per input),
 # FUZZ_RSS_MB (2048), FUZZ_MAX_LEN (65536; log: at least its seed's size), FUZZ_TARGETS (all:
@@ -109,6 +110,12 @@ fuzz_one() {
       -artifact_prefix="$BUILD/artifacts/$t/" >>"$log" 2>&1 || echo "fuzz: $t: finding (see $log)" >&2
   done
   mkdir -p "tests/fuzz/corpus/$t"
+  # The corpus is kept: what of the working corpus adds coverage is merged into tests/fuzz/corpus/<target>/ (the
+  # replay test runs it). Not for log: its inputs are whole ~180 KB files; its reproducers are kept below.
+  if [ "$t" != log ]; then
+    ASAN_OPTIONS=$asan "$BUILD/tests/fuzz/${t}_fuzz" -merge=1 "tests/fuzz/corpus/$t" "$BUILD/corpus/$t" >>"$log" 2>&1 ||
+      echo "fuzz: $t: the merge failed (see $log)" >&2
+  fi
   for a in "$BUILD/artifacts/$t"/*; do
     [ -f "$a" ] || continue
     [ -e "tests/fuzz/corpus/$t/$(basename "$a")" ] || { cp "$a" "tests/fuzz/corpus/$t/"; echo "fuzz: $t: kept $(basename "$a")" >&2; }

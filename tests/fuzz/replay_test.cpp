@@ -1,4 +1,4 @@
-// Replays every reproducer the fuzzer kept (tests/fuzz/corpus/<target>/*) and the committed seeds
+// Replays the fuzzer's kept corpus and every reproducer (tests/fuzz/corpus/<target>/*) and the committed seeds
 // (tests/fuzz/seeds/<target>/*: a real run's telemetry.csv and log.h5) through the same paths as the fuzz targets:
 // each must end in success or the path's own refusal, never another exception, within a time bound. Built with the
 // normal build; the fuzzer itself is scripts/fuzz.sh (clang only).
