@@ -142,6 +142,22 @@ TEST_F(Render, AnUnreadableLogIsRefused) {
   EXPECT_EQ(runCcsim("render " + path("run").string() + " --speed 0").exit_code, 2);
 }
 
+// A log on which libhdf5 itself crashes (SIGFPE inside H5Dopen2: log_fuzz's reproducer) is refused like any damaged
+// log, exit 3 naming the signal; without the reader process `render` died with it (exit 136). Montage reads alike.
+TEST_F(Render, ALogThatCrashesLibhdf5IsRefused) {
+  const fs::path crafted = path("crafted");
+  fs::create_directories(crafted);
+  fs::copy_file(std::string(CCSIM_SOURCE_DIR) + "/tests/fuzz/corpus/log/hdf5-open-sigfpe.h5", crafted / "log.h5");
+  const auto r = runCcsim("render " + crafted.string() + " --out " + path("crafted-out").string());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("the log reader was killed by signal 8"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("crafted-out")));
+  const auto m = runCcsim("montage " + path("run").string() + " " + crafted.string() + " --out " +
+                          path("crafted-montage").string());
+  EXPECT_EQ(m.exit_code, 3) << m.err;
+  EXPECT_FALSE(fs::exists(path("crafted-montage")));
+}
+
 // Two runs side by side on one clock: the longer run's 15 frames, the shorter (1 s: 10 frames) holding its last one;
 // the figures with one curve a run.
 TEST_F(Render, AMontageFilmsRunsSideBySideOnOneClock) {

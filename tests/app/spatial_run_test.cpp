@@ -112,6 +112,18 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out)) << set;
   }
+  // A run's own directory as --out of a run of its scenario.yaml: refused (exit 4), the run left as it was, as for
+  // a planar run (a forced run replaces its output directory, and this one holds its input).
+  {
+    const fs::path previous = dir.path() / "previous";
+    ASSERT_EQ(runCcsim(base.substr(0, base.find(" --out ")) + " --set simulation.duration_s=0.01 --out '" +
+                       previous.string() + "'").exit_code, 0);
+    const std::string before = readFile(previous / "scenario.yaml");
+    const auto r = runCcsim("run '" + (previous / "scenario.yaml").string() + "' --quiet --force --out '" +
+                            previous.string() + "'");
+    EXPECT_EQ(r.exit_code, 4) << r.err;
+    EXPECT_EQ(readFile(previous / "scenario.yaml"), before);
+  }
   const auto planar = runCcsim("validate '" + sourcePath("scenarios/tests/smoke.yaml") + "' --set controller.law=none");
   EXPECT_EQ(planar.exit_code, 3) << planar.err;
   EXPECT_NE(planar.err.find("controller.law: none (the actuators off) runs spatial systems only so far"),

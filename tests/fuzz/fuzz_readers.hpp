@@ -110,11 +110,13 @@ inline ReadResult runTolerances(std::string_view bytes) {
 }
 
 // log.h5 as `ccsim render` reads it before drawing: the reader, the run's scenario text (an effective scenario),
-// the sizes against that scenario, then the frames on a clock, sampled at its ends and between frames.
-inline ReadResult runLog(std::string_view bytes) {
+// the sizes against that scenario, then the frames on a clock, sampled at its ends and between frames. The fuzzer
+// reads in this process (`in_process`), so that libhdf5's own faults are seen; the replay test reads as render
+// does, in the reader process, where such a fault is a LogError.
+inline ReadResult runLog(std::string_view bytes, bool in_process = true) {
   const std::string file = inputFile(bytes, "log.h5");
   return classifyRead<log::LogError, scenario::ScenarioError>([&] {
-    const log::RunLog run = log::readLog(file);
+    const log::RunLog run = in_process ? log::readLog(file) : log::readLogProcess(file);
     const scenario::LoadedScenario loaded =
         scenario::loadScenarioText(run.meta.scenario_text, file + ":/scenario", run.meta.source_path, {},
                                    {.rendering = true});

@@ -73,7 +73,7 @@ TEST(FuzzReplay, TolerancesCorpus) {
 }
 
 TEST(FuzzReplay, LogCorpusAndSeeds) {
-  const auto run = [](const std::string& b) { return ccsim::fuzz::runLog(b); };
+  const auto run = [](const std::string& b) { return ccsim::fuzz::runLog(b, false); };  // as render reads
   replayReaderDir("log", run);
   replayReaderDir("log", run, "seeds");
 }

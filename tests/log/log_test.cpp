@@ -170,7 +170,12 @@ TEST(Log, TheReaderProcessGivesTheSameLog) {
   const auto p = dir.path() / "log.h5";
   writeLog(p, makeMeta(true), 300);
   const RunLog here = readLog(p), there = readLogProcess(p);
+  EXPECT_EQ(there.meta.ccsim_version, here.meta.ccsim_version);
   EXPECT_EQ(there.meta.scenario_text, here.meta.scenario_text);
+  EXPECT_EQ(there.meta.scenario_sha256, here.meta.scenario_sha256);
+  EXPECT_EQ(there.meta.source_path, here.meta.source_path);
+  EXPECT_EQ(there.meta.controller, here.meta.controller);
+  EXPECT_EQ(there.meta.wheels, here.meta.wheels);
   EXPECT_EQ(there.meta.telemetry_columns, here.meta.telemetry_columns);
   EXPECT_EQ(there.meta.fps, here.meta.fps);
   EXPECT_EQ(there.meta.joints, here.meta.joints);
@@ -195,6 +200,20 @@ TEST(Log, TheReaderProcessGivesTheSameLog) {
     ADD_FAILURE() << "read " << missing;
   } catch (const LogError& e) {
     EXPECT_NE(std::string(e.what()).find(missing.string() + ": no such file"), std::string::npos) << e.what();
+  }
+}
+
+// log_fuzz's crafted log on which libhdf5 1.10.8 divides by zero inside H5Dopen2 (SIGFPE in H5D__chunk_set_info, a
+// zero chunk dimension), before the reader can check anything: read as render reads it, it is a LogError naming
+// the signal, and this process goes on.
+TEST(Log, ACrashOfLibhdf5InTheReaderProcessIsALogError) {
+  const std::filesystem::path p = std::string(CCSIM_SOURCE_DIR) + "/tests/fuzz/corpus/log/hdf5-open-sigfpe.h5";
+  try {
+    (void)readLogProcess(p);
+    ADD_FAILURE() << "read " << p;
+  } catch (const LogError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string() + ": the log reader was killed by signal 8"), std::string::npos)
+        << e.what();
   }
 }
 

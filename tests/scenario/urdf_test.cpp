@@ -3,6 +3,7 @@
 // merged with the parallel-axis theorem, inertials turned into their link's axes.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -144,12 +145,45 @@ TEST(Urdf, FixedLinksAreMergedAndInertialsTurnedIntoTheirLinksAxes) {
   expectVec(sp.ee_position_m, {0.01, 0.2, 0}, "EE on the merged tip");
 }
 
+// A full inertia tensor on an inertial turned about all three axes lands in the link's axes as R I Rᵀ (Eigen's
+// rotation here, an independent construction; with R and Rᵀ swapped the tensor differs by up to 9.7e-3 kg m²).
+// A URDF named by a planar system is not read: the planar chaser keeps its own keys.
+TEST(Urdf, AFullTensorIsTurnedIntoItsLinksAxesAndAPlanarSystemIgnoresTheUrdf) {
+  const std::string urdf =
+      "<robot name=\"r\">\n"
+      "  <link name=\"base\">" + inertial("0 0 0", "0 0 0", 10, "1 1 1") + "</link>\n"
+      "  <link name=\"l1\"><inertial><origin xyz=\"0.02 0.1 -0.01\" rpy=\"0.3 -0.2 0.5\"/><mass value=\"2\"/>"
+      "<inertia ixx=\"0.05\" iyy=\"0.04\" izz=\"0.03\" ixy=\"0.005\" ixz=\"-0.002\" iyz=\"0.001\"/></inertial></link>\n"
+      "  <joint name=\"j1\" type=\"revolute\"><parent link=\"base\"/><child link=\"l1\"/><axis xyz=\"0 0 1\"/>"
+      "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n"
+      "</robot>\n";
+  TempDir dir;
+  const std::string file = (dir.path() / "chaser.urdf").string();
+  const scenario::Scenario s = loadWith(dir, urdf, urdfSets(file, "[]", "l1"));
+  Eigen::Matrix3d I;
+  I << 0.05, 0.005, -0.002, 0.005, 0.04, 0.001, -0.002, 0.001, 0.03;
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d J = R * I * R.transpose();
+  const auto& l = s.system.spatial.links.at(0);
+  const std::array<double, 6> want{J(0, 0), J(1, 1), J(2, 2), J(0, 1), J(0, 2), J(1, 2)};
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(l.inertia_kgm2[k], want[k], kTol) << k;
+  expectVec(l.com_m, {0.02, 0.1, -0.01}, "CoM");
+  // The same file under a planar system: the scenario's own base mass (19.7 kg) and no spatial chaser.
+  auto planar = urdfSets(file, "[]", "l1");
+  planar.front() = {"system.dimension=planar"};
+  const scenario::Scenario p = loadWith(dir, urdf, planar);
+  EXPECT_EQ(p.system.base.mass_kg, 19.7);
+  EXPECT_TRUE(p.system.spatial.links.empty());
+}
+
 // Each problem is reported at the URDF's line of the element at fault, named in the scenario's key.
 struct BadCase {
   const char* what;
   std::string urdf;
   std::string wheels, ee;
-  int line;                 // expected line in chaser.urdf (0: the scenario's own line)
+  int line;                 // expected line in chaser.urdf (0: reported in the scenario, at the key that names it)
   const char* message;      // a part of the message
 };
 
@@ -180,12 +214,44 @@ TEST(Urdf, ProblemsNameTheUrdfLine) {
       {"a wheel that is not continuous", twoLinkRobot("revolute", good, l2), "[j2]", "l1", 6, "must be continuous"},
       {"an unknown wheel", twoLinkRobot("revolute", good), "[rw]", "l1", 0, "no joint 'rw'"},
       {"an EE off the last link", twoLinkRobot("revolute", good), "[]", "base", 2, "not on the arm's last link"},
+      {"a wheel joint that is fixed", twoLinkRobot("revolute", good,
+                                                   "  <link name=\"rotor\">" + good + "</link>\n"
+                                                   "  <joint name=\"rw\" type=\"fixed\"><parent link=\"base\"/>"
+                                                   "<child link=\"rotor\"/></joint>\n"),
+       "[rw]", "l1", 6, "a wheel's joint must be continuous"},
+      {"a rotor off its axis", twoLinkRobot("revolute", good,
+                                            "  <link name=\"rotor\">" + inertial("0.01 0 0", "0 0 0", 1, "0.01 0.01 0.02") +
+                                            "</link>\n"
+                                            "  <joint name=\"rw\" type=\"continuous\"><parent link=\"base\"/>"
+                                            "<child link=\"rotor\"/><axis xyz=\"0 0 1\"/></joint>\n"),
+       "[rw]", "l1", 6, "off its spin axis"},
+      {"a rotor not symmetric about its axis",
+       twoLinkRobot("revolute", good,
+                    "  <link name=\"rotor\">" + inertial("0 0 0", "0 0 0", 1, "0.01 0.012 0.02") + "</link>\n"
+                    "  <joint name=\"rw\" type=\"continuous\"><parent link=\"base\"/>"
+                    "<child link=\"rotor\"/><axis xyz=\"0 0 1\"/></joint>\n"),
+       "[rw]", "l1", 6, "not symmetric about its spin axis"},
+      {"a wheel off the base",
+       twoLinkRobot("revolute", good,
+                    "  <link name=\"rotor\">" + inertial("0 0 0", "0 0 0", 1, "0.01 0.01 0.02") + "</link>\n"
+                    "  <joint name=\"rw\" type=\"continuous\"><parent link=\"l1\"/>"
+                    "<child link=\"rotor\"/><axis xyz=\"0 0 1\"/></joint>\n"),
+       "[rw]", "l1", 6, "a wheel must be on the base"},
+      {"a floating joint", twoLinkRobot("floating", good), "[]", "l1", 4, "not floating"},
+      {"a massless link", twoLinkRobot("revolute", inertial("0 0 0", "0 0 0", 0, "1 1 1")), "[]", "l1", 3,
+       "mass must be > 0"},
+      {"a mimic joint", twoLinkRobot("revolute", good,
+                                     "  <link name=\"l2\">" + good + "</link>\n"
+                                     "  <joint name=\"j2\" type=\"revolute\"><parent link=\"l1\"/><child link=\"l2\"/>"
+                                     "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"
+                                     "<mimic joint=\"j1\"/></joint>\n"),
+       "[]", "l2", 6, "a mimic joint cannot be built"},
       {"a joint to no link (liburdfdom's own check)",
        twoLinkRobot("revolute", good,
                     "  <joint name=\"j3\" type=\"fixed\"><parent link=\"base\"/><child link=\"ghost\"/></joint>\n"),
        "[]", "l1", 5, "liburdfdom: "},
-      {"two roots (liburdfdom's own check)", twoLinkRobot("revolute", good, "  <link name=\"loose\"/>\n"), "[]", "l1",
-       0, "liburdfdom: "},
+      {"two roots (liburdfdom's own check: at the first link it names)",
+       twoLinkRobot("revolute", good, "  <link name=\"loose\"/>\n"), "[]", "l1", 2, "liburdfdom: "},
   };
   for (const BadCase& c : cases) {
     TempDir dir;
@@ -195,9 +261,10 @@ TEST(Urdf, ProblemsNameTheUrdfLine) {
     const std::string& e = errors.front();
     EXPECT_NE(e.find("system.spatial.urdf"), std::string::npos) << c.what << ": " << e;
     EXPECT_NE(e.find(c.message), std::string::npos) << c.what << ": " << e;
-    if (c.line > 0) {
+    if (c.line > 0)
       EXPECT_EQ(e.rfind(file + ":" + std::to_string(c.line) + ":", 0), 0u) << c.what << ": " << e;
-    }
+    else
+      EXPECT_EQ(e.rfind("<command line --set", 0), 0u) << c.what << ": " << e;
   }
 }
 

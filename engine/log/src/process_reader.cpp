@@ -32,18 +32,35 @@ RunLog readLogProcess(const std::filesystem::path& path) {
     ::close(out[0]);
     throw LogError(std::string("cannot start the log reader ") + CCSIM_LOG_WRITER + ": " + std::strerror(rc));
   }
+  // The pipe closed and the reader reaped however this ends (a failed allocation of a huge answer included).
+  struct Child {
+    int fd;
+    pid_t pid;
+    int status = 0;
+    bool reaped = false;
+    int reap() {
+      if (fd >= 0) ::close(fd);
+      fd = -1;
+      while (!reaped && waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      reaped = true;
+      return status;
+    }
+    ~Child() {
+      if (reaped) return;
+      ::kill(pid, SIGKILL);
+      reap();
+    }
+  } child{out[0], pid};
   std::string data;
   char buf[65536];
   for (;;) {
-    const ssize_t n = ::read(out[0], buf, sizeof buf);
+    const ssize_t n = ::read(child.fd, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     data.append(buf, static_cast<std::size_t>(n));
   }
-  ::close(out[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const int status = child.reap();
   if (WIFSIGNALED(status))
     throw LogError(path.string() + ": the log reader was killed by signal " + std::to_string(WTERMSIG(status)) +
                    " (" + strsignal(WTERMSIG(status)) + ") reading it: libhdf5 failed on a damaged or crafted file");

@@ -71,14 +71,15 @@ int readToStdout(const char* path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The process that started this one decides about interruptions (a run, or a render reading its log): this one
+  // ends when its input does, or when its read is done.
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
+  std::signal(SIGHUP, SIG_IGN);
   if (argc == 3 && std::strcmp(argv[1], "--read") == 0) return readToStdout(argv[2]);
   // Keep freed memory: zlib's state and HDF5's chunk buffers come and go a chunk at a time (app/main.cpp says why).
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
   mallopt(M_MMAP_THRESHOLD, 8 << 20);
-  // The run decides about interruptions; this process ends when its input does.
-  std::signal(SIGINT, SIG_IGN);
-  std::signal(SIGTERM, SIG_IGN);
-  std::signal(SIGHUP, SIG_IGN);
   using namespace ccsim::log;
   static Input input;
   wire::Reader reader([](void* p, std::size_t n) { input(p, n); });

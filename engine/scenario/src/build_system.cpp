@@ -37,7 +37,7 @@ std::optional<double> buildUrdfChaser(const Node& sys, Scenario& s, Errors& erro
   const Node& sp = at(sys, "spatial");
   const Node& urdf = at(sp, "urdf");
   const Node* file = urdf.find("file");
-  if (file == nullptr) return std::nullopt;
+  if (file == nullptr || s.system.dimension != "spatial") return std::nullopt;  // a planar system is not read from it
   const std::size_t before = errors.size();
   for (const char* key : {"wheels", "links"})
     if (!at(sp, key).items.empty())
@@ -52,8 +52,12 @@ std::optional<double> buildUrdfChaser(const Node& sys, Scenario& s, Errors& erro
     return std::nullopt;
   }
   auto& ss = s.system.spatial;
-  build::UrdfRequest rq{text(urdf, "file"), {}, text(urdf, "ee_link"), ss.ee_position_m, ss.ee_rpy_rad, file->origin};
-  for (const auto& w : at(urdf, "wheels").items) rq.wheels.push_back(w.scalar);
+  build::UrdfRequest rq{text(urdf, "file"), {}, {}, text(urdf, "ee_link"), at(urdf, "ee_link").origin,
+                        ss.ee_position_m, ss.ee_rpy_rad, file->origin};
+  for (const auto& w : at(urdf, "wheels").items) {
+    rq.wheels.push_back(w.scalar);
+    rq.wheel_where.push_back(w.origin);
+  }
   const build::UrdfChaser c = build::readUrdfChaser(rq, errors);
   if (errors.size() != before) return std::nullopt;  // the URDF's or the scenario's problems: nothing taken
   ss.base_inertia_kgm2 = c.base_inertia_kgm2;
@@ -61,6 +65,7 @@ std::optional<double> buildUrdfChaser(const Node& sys, Scenario& s, Errors& erro
   ss.links = c.links;
   ss.ee_position_m = c.ee_position_m;
   ss.ee_rpy_rad = c.ee_rpy_rad;
+  ss.urdf_file = rq.file;
   return c.base_mass_kg;
 }
 
@@ -128,7 +133,7 @@ std::optional<double> buildSpatial(const Node& sys, Scenario& s, Errors& errors)
     if (ss.target.enabled && !(norm(ss.target.fixture_normal) > 1e-12))
       errors.push_back(diagnostic(at(tg, "fixture_normal").origin, "system.spatial.target.fixture_normal",
                                   "the fixture's normal has no direction"));
-    if (!positiveDefinite(ss.base_inertia_kgm2))
+    if (urdf_base_mass_kg == std::nullopt && !positiveDefinite(ss.base_inertia_kgm2))  // a URDF's: checked there
       errors.push_back(diagnostic(at(sp, "base_inertia_kgm2").origin, "system.spatial.base_inertia_kgm2",
                                   "the inertia tensor must be positive definite"));
     const auto& links = at(sp, "links").items;

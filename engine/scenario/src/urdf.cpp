@@ -47,11 +47,9 @@ Mat3 fromRpy(const Vec3& rpy) {
           -sp,     cp * sr,                cp * cr};
 }
 Vec3 toRpy(const Mat3& r) {
-  if (std::fabs(r[6]) > 1 - 1e-12) {  // pitch ±90°: roll and yaw turn about the same axis; put it all in yaw
-    const double pitch = r[6] < 0 ? M_PI / 2 : -M_PI / 2;
-    return {0, pitch, std::atan2(-r[1], r[4])};
-  }
-  return {std::atan2(r[7], r[8]), std::asin(-r[6]), std::atan2(r[3], r[0])};
+  const double cos_pitch = std::hypot(r[0], r[3]), pitch = std::atan2(-r[6], cos_pitch);
+  if (cos_pitch < 1e-12) return {0, pitch, std::atan2(-r[1], r[4])};  // pitch ±90°: roll and yaw turn alike; all yaw
+  return {std::atan2(r[7], r[8]), pitch, std::atan2(r[3], r[0])};
 }
 Mat3 fromQuaternion(const urdf::Rotation& q) {
   const double x = q.x, y = q.y, z = q.z, w = q.w;
@@ -146,9 +144,14 @@ class Reader {
     urdf::ModelInterfaceSharedPtr model;
     {
       Collect collect;
+      struct Restore {  // console_bridge gets its handler back however parseURDF ends
+        ~Restore() { console_bridge::restorePreviousOutputHandler(); }
+      };
       console_bridge::useOutputHandler(&collect);
-      model = urdf::parseURDF(text.str());
-      console_bridge::restorePreviousOutputHandler();
+      {
+        const Restore restore;
+        model = urdf::parseURDF(text.str());
+      }
       if (!model) {
         for (const auto& e : collect.errors) fail(lineOfMessage(e), "liburdfdom: " + e);
         if (collect.errors.empty()) fail(Origin{rq_.file, 1, 1}, "liburdfdom could not read the model");
@@ -277,8 +280,6 @@ class Reader {
   // A wheel: the continuous joint's child and what is fixed to it, in the base's CoM frame.
   void addWheel(const Moving& m, const urdf::ModelInterface& model, const Vec3& base_com) {
     const urdf::Joint& j = *m.joint;
-    if (j.type != urdf::Joint::CONTINUOUS)
-      fail(jointAt(j.name), "joint '" + j.name + "': a wheel's joint must be continuous");
     Body wheel;
     std::map<std::string, Frame> frames;
     const auto below = gather(*model.getLink(j.child_link_name), Frame{}, wheel, frames);
@@ -293,25 +294,38 @@ class Reader {
     const Vec3 a = unitAxis(j, m.in_body.R);
     const double spin = dot(a, rotate(I, a));
     const double trace = I[0] + I[4] + I[8], transverse = (trace - spin) / 2;
-    // Axisymmetric about the spin axis: I = spin a aᵀ + transverse (1 − a aᵀ), to 1e-9 of the trace.
+    // Axisymmetric about the spin axis: I = spin a aᵀ + transverse (1 − a aᵀ), to 1e-6 of the trace (URDF files
+    // commonly carry six significant digits).
     double residual = 0;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) {
         const double rotor = spin * a[r] * a[c] + transverse * ((r == c ? 1.0 : 0.0) - a[r] * a[c]);
         residual = std::max(residual, std::fabs(I[3 * r + c] - rotor));
       }
-    if (residual > 1e-9 * trace)
+    if (residual > 1e-6 * trace)
       fail(jointAt(j.name), "wheel '" + j.name + "': its inertia is not symmetric about its spin axis (ccsim's "
                             "wheel is a rotor: spin and transverse inertia)");
-    const Vec3 com = plus(rotate(m.in_body.R, wheel.com()), m.in_body.t);
+    // The rotor spins about its joint's axis: its CoM must be on it (a rotor off its axis is no wheel of ccsim's).
+    const Vec3 c = wheel.com(), axis = rotate(transpose(m.in_body.R), a);  // both in the joint's frame
+    const Vec3 off = sub(c, scale(axis, dot(c, axis)));
+    if (std::sqrt(dot(off, off)) > 1e-6)
+      fail(jointAt(j.name), "wheel '" + j.name + "': its CoM is " + std::to_string(std::sqrt(dot(off, off))) +
+                                " m off its spin axis (a rotor spins about an axis through its CoM)");
+    const Vec3 com = plus(rotate(m.in_body.R, c), m.in_body.t);
     out_.wheels.push_back(SpatialWheel{a, sub(com, base_com), wheel.mass, spin, transverse});
   }
 
   UrdfChaser build(const urdf::ModelInterface& model) {
     const urdf::LinkConstSharedPtr root = model.getRoot();
-    for (const auto& w : rq_.wheels)
-      if (!model.getJoint(w)) fail(rq_.where, "wheels: no joint '" + w + "' in " + rq_.file);
-    if (!model.getLink(rq_.ee_link)) fail(rq_.where, "ee_link: no link '" + rq_.ee_link + "' in " + rq_.file);
+    for (std::size_t k = 0; k < rq_.wheels.size(); ++k) {
+      const std::string& w = rq_.wheels[k];
+      const Origin& named = k < rq_.wheel_where.size() ? rq_.wheel_where[k] : rq_.where;
+      const urdf::JointConstSharedPtr j = model.getJoint(w);
+      if (!j) fail(named, "wheels: no joint '" + w + "' in " + rq_.file);
+      else if (j->type != urdf::Joint::CONTINUOUS)
+        fail(jointAt(w), "joint '" + w + "': a wheel's joint must be continuous");
+    }
+    if (!model.getLink(rq_.ee_link)) fail(rq_.ee_where, "ee_link: no link '" + rq_.ee_link + "' in " + rq_.file);
     if (!errors_.empty()) return {};
     // The base: the root and everything fixed to it. ccsim's base frame is at the base's CoM, in the root's axes.
     Body base;
@@ -321,6 +335,8 @@ class Reader {
     const Vec3 base_com = base.com();
     out_.base_mass_kg = base.mass;
     out_.base_inertia_kgm2 = packed(base.inertiaAboutCom());
+    if (const std::string problem = inertiaProblem(base.inertiaAboutCom()); !problem.empty())
+      return fail(linkAt(root->name), "the base (root link '" + root->name + "' and what is fixed to it): " + problem);
     std::vector<Moving> arm;
     for (const auto& m : moving) {
       if (std::find(rq_.wheels.begin(), rq_.wheels.end(), m.joint->name) != rq_.wheels.end())

@@ -14,7 +14,9 @@ namespace ccsim::scenario::build {
 struct UrdfRequest {
   std::string file;                 // absolute
   std::vector<std::string> wheels;  // continuous joints on the base that are reaction wheels
+  std::vector<Origin> wheel_where;  // where each is named in the scenario
   std::string ee_link;              // the link that carries the EE (the last moving link or one fixed to it)
+  Origin ee_where;                  // where ee_link is named
   Vec3 ee_position_m{};             // the EE in ee_link's frame
   Vec3 ee_rpy_rad{};
   Origin where;                     // the scenario's urdf key, for problems of the request itself

@@ -34,6 +34,12 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
     throw std::runtime_error("a spatial run is not filmed yet: run it with --no-render, or set render.enabled: false");
   if (s.outputs.log)
     throw std::runtime_error("log.h5 holds planar states only so far: set outputs.log: false for a spatial run");
+  // What --out names, before anything is simulated, and never one of the run's inputs (its scenario, its URDF).
+  outputs::checkOutputPath(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
+  std::vector<fs::path> inputs;
+  if (!s.source_path.empty()) inputs.push_back(s.source_path);
+  if (!s.system.spatial.urdf_file.empty()) inputs.push_back(s.system.spatial.urdf_file);
+  outputs::refuseInputAsOutput(opt.out_dir, inputs, "--out");
 }
 
 double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
@@ -100,7 +106,7 @@ struct SpatialMetrics {
   bool have_initial = false;
   plant::Vec3 p0{}, l0{};
   double max_scale_p = 0, max_scale_l = 0, max_dp = 0, max_dl = 0, peak_force_N = 0;
-  double ke0 = 0, max_dke = 0;  // kinetic energy: constant too with the actuators off and no damping
+  double ke0 = 0, max_dke = 0;  // kinetic energy (J): constant too with the actuators off and no damping
   void observe(const SpatialPlantState& st) {
     if (!have_initial) {
       p0 = st.momentum_Ns;
@@ -180,6 +186,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   summary.set("momentum.max_angular_drift_Nms", metrics.max_dl);
   summary.set("energy.initial_kinetic_J", metrics.ke0);
   summary.set("energy.final_kinetic_J", st.kinetic_energy_J);
+  summary.set("energy.max_drift_J", metrics.max_dke);  // from rest the relative drift has no scale
   summary.set("energy.max_rel_drift", metrics.ke0 > 0 ? metrics.max_dke / metrics.ke0 : 0.0);
   if (st.has_target) summary.set("contact.peak_force_N", metrics.peak_force_N);
   outputs::writeTextFile(out.staging() / "summary.json", summary.dump());

@@ -155,6 +155,7 @@ struct SpatialSystem {
   Vec3 ee_rpy_rad{};
   SpatialInitial initial;
   SpatialTarget target;
+  std::string urdf_file;      // system.spatial.urdf.file, absolute, or empty: where wheels, links and the base came from
 };
 
 // The gripper at the EE (docs/plant.md): commanded closed by the controller (ActuatorCommand::gripper_close), it
