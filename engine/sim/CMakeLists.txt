@@ -10,6 +10,7 @@ add_library(ccsim_sim STATIC
   src/telemetry_row.cpp
   src/run_metrics.cpp
   src/run_summary.cpp
+  src/run_files.cpp
   src/settling.cpp)
 target_include_directories(ccsim_sim PUBLIC include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ccsim_sim PUBLIC ccsim_model ccsim_scenario ccsim_plant ccsim_sensors ccsim_estimation ccsim_control

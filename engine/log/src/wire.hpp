@@ -145,9 +145,6 @@ class Reader {
     return static_cast<std::size_t>(n);
   }
 
- public:
-
- private:
   Next next_;
 };
 

@@ -5,29 +5,11 @@
 #include <cstdio>
 
 #include "ccsim/control/supervisor.hpp"
-#include "ccsim/log/run_log.hpp"
-#include "ccsim/version.hpp"
+#include "run_files.hpp"
 #include "telemetry_row.hpp"
 
 namespace ccsim::sim {
 namespace {
-
-void addRun(JsonObject& summary, const RunRecord& r) {
-  const scenario::Scenario& s = r.scenario;
-  const double dt = s.simulation.step_s;
-  summary.set("scenario.name", s.name);
-  summary.set("provenance.ccsim_version", std::string(kVersion));
-  // Of the effective scenario without its two comment lines (the source's path): equal for equal scenarios wherever
-  // they came from; `tail -n +3 scenario.yaml | sha256sum` gives it.
-  summary.set("provenance.effective_scenario_sha256", log::sha256Hex(r.effective_yaml));
-  summary.set("controller.law", r.law);
-  summary.set("timing.sim_duration_s", static_cast<double>(r.steps) * dt);
-  summary.set("timing.steps", r.steps);
-  summary.set("timing.wall_s", r.wall_s);
-  summary.set("timing.real_time_factor", r.wall_s > 0 ? static_cast<double>(r.steps) * dt / r.wall_s : 0.0);
-  summary.set("render.frames", r.rendering ? r.frames : 0L);
-  summary.set("render.video", r.rendering && s.outputs.video);
-}
 
 void addMotion(JsonObject& summary, const RunRecord& r) {
   const scenario::Scenario& s = r.scenario;
@@ -98,7 +80,8 @@ void addCapture(JsonObject& summary, const RunRecord& r) {
 
 JsonObject summarise(const RunRecord& run) {
   JsonObject summary;
-  addRun(summary, run);
+  addRunIdentity(summary,
+                 {run.scenario, run.law, run.effective_yaml, run.steps, run.wall_s, run.rendering, run.frames});
   addMotion(summary, run);
   addContact(summary, run);
   if (run.scenario.system.gripper.enabled) addCapture(summary, run);

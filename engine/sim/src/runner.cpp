@@ -25,6 +25,7 @@
 #include "ccsim/scenario/files.hpp"
 #include "ccsim/version.hpp"
 #include "run_metrics.hpp"
+#include "run_files.hpp"
 #include "run_summary.hpp"
 #include "spatial_run.hpp"
 #include "telemetry_row.hpp"
@@ -59,8 +60,7 @@ void checkRunnable(const scenario::LoadedScenario& loaded, const RunOptions& opt
                                                             std::to_string(1.0 / s.render.fps) +
                                                             " s (or run it with --no-render)")});
   }
-  outputs::checkOutputPath(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);  // what --out names, before anything is simulated (docs/outputs.md)
-  if (!s.source_path.empty()) outputs::refuseInputAsOutput(opt.out_dir, {s.source_path}, "--out");  // a run's own scenario.yaml
+  checkRunOutput(s, opt);
 }
 
 // log.h5 (docs/outputs.md): the state at every frame time, rendered or not, and the telemetry.
@@ -108,8 +108,7 @@ class RunLoop {
     outputs::StagedOutputDir& out = staged_.emplace(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
     frames_->open(out.staging());
     effective_yaml_ = scenario::emitYaml(loaded.effective);
-    const std::string scenario_text = "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
-                                      "# Source: " + s_.source_path + "\n" + effective_yaml_;
+    const std::string scenario_text = runScenarioText(s_, effective_yaml_);
     outputs::writeTextFile(out.staging() / "scenario.yaml", scenario_text);
     state_log_ = openStateLog(s_, scenario_text, law_, row_.names(), plant_.state(), out.staging());
     csv_.emplace((out.staging() / "telemetry.csv").string(), row_.names());

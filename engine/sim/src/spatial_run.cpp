@@ -9,19 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "ccsim/log/run_log.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/plant/spatial.hpp"
 #include "ccsim/sim/progress.hpp"
 #include "ccsim/sim/summary_json.hpp"
 #include "ccsim/sim/telemetry.hpp"
-#include "ccsim/version.hpp"
+#include "run_files.hpp"
 
 namespace ccsim::sim {
 namespace {
 
-namespace fs = std::filesystem;
 using plant::SpatialPlantState;
 
 // What a spatial run cannot do yet is refused before any output exists, naming what to set.
@@ -34,12 +32,7 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
     throw std::runtime_error("a spatial run is not filmed yet: run it with --no-render, or set render.enabled: false");
   if (s.outputs.log)
     throw std::runtime_error("log.h5 holds planar states only so far: set outputs.log: false for a spatial run");
-  // What --out names, before anything is simulated, and never one of the run's inputs (its scenario, its URDF).
-  outputs::checkOutputPath(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
-  std::vector<fs::path> inputs;
-  if (!s.source_path.empty()) inputs.push_back(s.source_path);
-  if (!s.system.spatial.urdf_file.empty()) inputs.push_back(s.system.spatial.urdf_file);
-  outputs::refuseInputAsOutput(opt.out_dir, inputs, "--out");
+  checkRunOutput(s, opt);
 }
 
 double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
@@ -57,7 +50,8 @@ std::vector<std::string> columns(const SpatialPlantState& st) {
   pose("base");
   triple("base_v", "mps");
   triple("base_w", "radps");
-  for (std::size_t w = 1; w <= st.wheel_rate_radps.size(); ++w) c.push_back("wheel" + std::to_string(w) + "_rate_radps");
+  for (std::size_t w = 1; w <= st.wheel_rate_radps.size(); ++w)
+    c.push_back("wheel" + std::to_string(w) + "_rate_radps");
   for (std::size_t j = 1; j <= st.joint_angle_rad.size(); ++j) c.push_back("q" + std::to_string(j) + "_rad");
   for (std::size_t j = 1; j <= st.joint_rate_radps.size(); ++j) c.push_back("qd" + std::to_string(j) + "_radps");
   pose("ee");
@@ -134,13 +128,11 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   const scenario::Scenario& s = loaded.scenario;
   checkSpatialRunnable(s, opt);
   plant::SpatialPlant plant(plant::describeSpatial(s));
-  const std::vector<double> wheels_off(s.system.spatial.wheels.size(), 0.0), joints_off(s.system.spatial.links.size(), 0.0);
-  plant.setTorques(wheels_off, joints_off);
+  plant.setTorques(std::vector<double>(s.system.spatial.wheels.size(), 0.0),  // the actuators off, held all run
+                   std::vector<double>(s.system.spatial.links.size(), 0.0));
   outputs::StagedOutputDir out(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
   const std::string effective_yaml = scenario::emitYaml(loaded.effective);
-  outputs::writeTextFile(out.staging() / "scenario.yaml",
-                         "# Effective scenario of this run (extends, --set overrides and defaults applied).\n"
-                         "# Source: " + s.source_path + "\n" + effective_yaml);
+  outputs::writeTextFile(out.staging() / "scenario.yaml", runScenarioText(s, effective_yaml));
   SpatialPlantState st = plant.state();
   CsvWriter csv((out.staging() / "telemetry.csv").string(), columns(st));
   Progress progress(s.simulation.duration_s, opt.quiet);
@@ -168,19 +160,9 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   progress.finish();
   csv.close();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const double sim_s = static_cast<double>(n_steps) * s.simulation.step_s;
   JsonObject summary;
-  summary.set("scenario.name", s.name);
-  summary.set("provenance.ccsim_version", std::string(kVersion));
-  summary.set("provenance.effective_scenario_sha256", log::sha256Hex(effective_yaml));
-  summary.set("controller.law", s.controller.law);
+  addRunIdentity(summary, {s, s.controller.law, effective_yaml, n_steps, wall_s, false, 0L});
   summary.set("system.dimension", std::string("spatial"));
-  summary.set("timing.sim_duration_s", sim_s);
-  summary.set("timing.steps", n_steps);
-  summary.set("timing.wall_s", wall_s);
-  summary.set("timing.real_time_factor", wall_s > 0 ? sim_s / wall_s : 0.0);
-  summary.set("render.frames", 0L);
-  summary.set("render.video", false);
   summary.set("momentum.max_rel_drift", metrics.relDrift());
   summary.set("momentum.max_linear_drift_Ns", metrics.max_dp);
   summary.set("momentum.max_angular_drift_Nms", metrics.max_dl);
