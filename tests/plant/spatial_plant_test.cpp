@@ -12,18 +12,18 @@
 #include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/plant/spatial.hpp"
 #include "ccsim/scenario/load.hpp"
+#include "spatial_support.hpp"
 
 using namespace ccsim;
+using test::modelState;
+using test::rotation;
+using test::spatialScenario;
 
 namespace {
 
 // A rigid grasp: the target's pose relative to the last link within a micrometre and a microradian while the arm is
 // driven (Bullet's constraint solve, 10 Gauss-Seidel sweeps, warm started, at 1e-4 s: measured 3.6e-8 m, 2e-8 rad).
 constexpr double kGraspDrift_m = 1e-6, kGraspDrift_rad = 1e-6;
-
-scenario::Scenario spatialScenario() {
-  return scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/tests/spatial_7joint.yaml").scenario;
-}
 
 // A configuration off every symmetry: the base turned about a skew axis, every joint bent, everything moving.
 plant::SpatialDescription moving(const scenario::Scenario& s) {
@@ -38,27 +38,6 @@ plant::SpatialDescription moving(const scenario::Scenario& s) {
   d.initial.joint_rate_radps = {0.1, -0.05, 0.08, 0.02, -0.1, 0.06, 0.2};
   return d;
 }
-
-model::State modelState(const model::Model& m, const plant::SpatialPlantState& st) {
-  model::State x;
-  x.p_WB = Eigen::Vector3d(st.base.position_m[0], st.base.position_m[1], st.base.position_m[2]);
-  x.q_WB = Eigen::Quaterniond(st.base.orientation[0], st.base.orientation[1], st.base.orientation[2],
-                              st.base.orientation[3]);
-  x.v_WB = Eigen::Vector3d(st.base_velocity_mps[0], st.base_velocity_mps[1], st.base_velocity_mps[2]);
-  x.omega_W = Eigen::Vector3d(st.base_angular_velocity_W_radps[0], st.base_angular_velocity_W_radps[1],
-                              st.base_angular_velocity_W_radps[2]);
-  auto vec = [](const std::vector<double>& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())).eval();
-  };
-  x.q_rw = vec(st.wheel_angle_rad);
-  x.qd_rw = vec(st.wheel_rate_radps);
-  x.q = vec(st.joint_angle_rad);
-  x.qd = vec(st.joint_rate_radps);
-  (void)m;
-  return x;
-}
-
-Eigen::Matrix3d rotation(const plant::Quat& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix(); }
 
 }  // namespace
 
@@ -78,7 +57,7 @@ TEST(SpatialPlant, KinematicsMatchTheModelsForwardKinematics) {
   EXPECT_LT((rotation(st.base.orientation) - rotation(d.initial.base_orientation)).cwiseAbs().maxCoeff(), 1e-12);
   const model::Model m = model::Model::build(model::describe(s.system));
   model::Data data(m);
-  const model::State x = modelState(m, st);
+  const model::State x = modelState(st);
   model::forwardKinematics(m, data, x);
   ASSERT_EQ(st.link.size(), data.T_WL.size());
   for (std::size_t i = 0; i < st.link.size(); ++i) {
@@ -98,7 +77,7 @@ TEST(SpatialPlant, MomentumMatchesTheModels) {
   const auto st = p.state();
   const model::Model m = model::Model::build(model::describe(s.system));
   model::Data data(m);
-  const model::Momentum h = model::momentum(m, data, modelState(m, st));
+  const model::Momentum h = model::momentum(m, data, modelState(st));
   for (int a = 0; a < 3; ++a) {
     EXPECT_NEAR(st.momentum_Ns[a], h.linear_Ns(a), 1e-12 * st.momentum_scale_Ns) << a;
     EXPECT_NEAR(st.angular_momentum_Nms[a], h.angular_Nms(a), 1e-12 * st.angular_momentum_scale_Nms) << a;

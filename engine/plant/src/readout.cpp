@@ -1,4 +1,5 @@
 // The plant's state read out of Bullet, and the rigid chaser's mass matrix.
+#include "bullet_mass_matrix.hpp"
 #include "plant_impl.hpp"
 
 namespace ccsim::plant {
@@ -87,49 +88,14 @@ void Plant::Impl::readState(PlantState& s) const {
   if (brakes) brakes->read(s);
 }
 
-// M⁻¹ column by column (unit generalized forces; the articulated-body quantities for the current state
-// from a dt = 0 pass, which changes no velocity), inverted, then reordered to the model's v_q.
+// Bullet's M (bullet_mass_matrix.hpp), reordered to the model's v_q.
 std::vector<double> Plant::Impl::massMatrix() {
   if (slosh_on || panel) throw std::logic_error("plant: massMatrix() covers the rigid chaser only (slosh and panel off)");
   const int n_dof = chaser->getNumDofs();
-  const int n = 6 + n_dof;  // Bullet: [ω (W), v (W), joints]
-  btAlignedObjectArray<btScalar> scratch_r;
-  btAlignedObjectArray<btVector3> scratch_v;
-  btAlignedObjectArray<btMatrix3x3> scratch_m;
-  chaser->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0, scratch_r, scratch_v, scratch_m, false, false, false);
-  // Augmented [M⁻¹ | I], Gauss-Jordan with partial pivoting gives M.
-  std::vector<double> a(static_cast<std::size_t>(n * 2 * n), 0.0);
-  auto at = [&](int r, int col) -> double& { return a[static_cast<std::size_t>(r * 2 * n + col)]; };
-  std::vector<btScalar> force(static_cast<std::size_t>(n)), response(static_cast<std::size_t>(n));
-  for (int col = 0; col < n; ++col) {
-    std::fill(force.begin(), force.end(), btScalar(0));
-    force[static_cast<std::size_t>(col)] = 1;
-    chaser->calcAccelerationDeltasMultiDof(force.data(), response.data(), scratch_r, scratch_v);
-    for (int r = 0; r < n; ++r) at(r, col) = response[static_cast<std::size_t>(r)];
-    at(col, n + col) = 1;
-  }
-  for (int col = 0; col < n; ++col) {
-    int pivot = col;
-    for (int r = col + 1; r < n; ++r)
-      if (std::fabs(at(r, col)) > std::fabs(at(pivot, col))) pivot = r;
-    for (int k = 0; k < 2 * n; ++k) std::swap(at(col, k), at(pivot, k));
-    const double inv = 1.0 / at(col, col);
-    for (int k = 0; k < 2 * n; ++k) at(col, k) *= inv;
-    for (int r = 0; r < n; ++r) {
-      if (r == col || at(r, col) == 0) continue;
-      const double f = at(r, col);
-      for (int k = 0; k < 2 * n; ++k) at(r, k) -= f * at(col, k);
-    }
-  }
   // Model ordering [v_x, v_y, ω_z, wheels, joints] from Bullet's [ω_x, ω_y, ω_z, v_x, v_y, v_z, dofs].
   std::vector<int> index = {3, 4, 2};
   for (int k = 0; k < n_dof; ++k) index.push_back(6 + k);
-  const int nv = static_cast<int>(index.size());
-  std::vector<double> m(static_cast<std::size_t>(nv * nv));
-  for (int r = 0; r < nv; ++r)
-    for (int col = 0; col < nv; ++col)
-      m[static_cast<std::size_t>(r * nv + col)] = at(index[static_cast<std::size_t>(r)], n + index[static_cast<std::size_t>(col)]);
-  return m;
+  return detail::reorder(detail::bulletMassMatrix(*chaser), 6 + n_dof, index);
 }
 
 }  // namespace ccsim::plant

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "ccsim/plant/plant.hpp"
+#include "bullet_mass_matrix.hpp"
 #include "configure_for_space.hpp"
 #include "deepest_point.hpp"
 #include "divergence.hpp"
@@ -392,6 +393,14 @@ void SpatialPlant::step() {
 
 void SpatialPlant::setGripperClose(bool close) {
   if (impl_->gripper) impl_->gripper->command(close, impl_->steps);
+}
+
+std::vector<double> SpatialPlant::massMatrix() const {
+  // Bullet's [ω, v, wheels, joints] (W for the base: the base's Bullet frame is at its CoM) to [v, ω, wheels, joints].
+  const int n = 6 + impl_->mb->getNumDofs();
+  std::vector<int> index = {3, 4, 5, 0, 1, 2};
+  for (int k = 6; k < n; ++k) index.push_back(k);
+  return detail::reorder(detail::bulletMassMatrix(*impl_->mb), n, index);
 }
 
 double SpatialPlant::time_s() const { return static_cast<double>(impl_->steps) * impl_->d.step_s; }

@@ -139,6 +139,10 @@ class SpatialPlant {
   void step();  // one step of step_s; throws DivergenceError (plant.hpp) on a non-finite state
   SpatialPlantState state() const;
   double time_s() const;
+  // The chaser's joint-space mass matrix at the current configuration (the target is not part of it), row-major,
+  // in the model's ordering v_q = [v_b (W), ω_b (W), q̇_rw, q̇] (engine/model): what the tests compare with the model's
+  // M_q. Massless wheels count with their placeholder mass (kPlaceholderMass_kg in the plant, 1e-9 kg).
+  std::vector<double> massMatrix() const;
 
  private:
   struct Impl;
