@@ -12,3 +12,9 @@ ccsim_add_test(plant_slow_tests
   SOURCES panel_slow_test.cpp
   LIBS ccsim_plant
   LABELS slow)
+
+# The spatial plant over a minute of torque-free motion, down to a 10 µs step.
+ccsim_add_test(plant_spatial_slow_tests
+  SOURCES spatial_slow_test.cpp
+  LIBS ccsim_plant ccsim_model
+  LABELS slow)

@@ -123,7 +123,8 @@ struct ModelIntegrator {
 };
 
 // The torques both sides get: smooth, every actuator driven, held over each plant step (the plant's zero-order hold).
-void torques(double t, Eigen::VectorXd& tau_rw, Eigen::VectorXd& tau) {
+using TorqueFn = void (*)(double t, Eigen::VectorXd& tau_rw, Eigen::VectorXd& tau);
+void smoothTorques(double t, Eigen::VectorXd& tau_rw, Eigen::VectorXd& tau) {
   for (Eigen::Index k = 0; k < tau_rw.size(); ++k) tau_rw(k) = 0.05 * std::cos(3 * t + static_cast<double>(k));
   for (Eigen::Index i = 0; i < tau.size(); ++i) tau(i) = 0.02 * std::sin(2 * t + 0.7 * static_cast<double>(i));
 }
@@ -134,10 +135,11 @@ void torques(double t, Eigen::VectorXd& tau_rw, Eigen::VectorXd& tau) {
 struct Difference {
   double joint_rad = 0, attitude_rad = 0, position_m = 0, wheel_rate_radps = 0;
   double joint_travel_rad = 0;        // the largest |q_i(t) − q_i(0)|: how far the arm moved
+  double final_wheel_rate_radps = 0;  // the plant's wheel 1 at the end
   double max_joint_acceleration = 0;  // the model's largest |q̈_i|
 };
 
-Difference plantAgainstModel(double step_s, double duration_s) {
+Difference plantAgainstModel(double step_s, double duration_s, TorqueFn torques = smoothTorques) {
   const auto s = test::spatialScenario();
   plant::SpatialDescription d = plant::describeSpatial(s);
   d.step_s = step_s;
@@ -175,6 +177,7 @@ Difference plantAgainstModel(double step_s, double duration_s) {
     r.joint_travel_rad = std::max(r.joint_travel_rad, (x.q - q_start).cwiseAbs().maxCoeff());
   }
   r.max_joint_acceleration = rk.max_joint_acceleration;
+  r.final_wheel_rate_radps = p.state().wheel_rate_radps[0];
   return r;
 }
 
@@ -307,4 +310,19 @@ TEST(SpatialDynamics, AFreeTargetFlipsAboutItsIntermediateAxisWithEulersPeriod) 
   EXPECT_LT(rate_error_coarse, 0.01);
   EXPECT_NEAR(rate_error_coarse / rate_error_fine, 2.0, 0.4);
   RecordProperty("flip_period_rel_error_dt1e-3", std::to_string(e_coarse));
+}
+
+// Wheel 1 driven by 2 N m for 6.5 s, past 600 rad/s (5700 rpm; Bullet's default m_maxCoordinateVelocity would hold it
+// at 100 rad/s, its default damping would slow it), the rest of the chaser free: its rate is the model's (the
+// difference, first order in the step, stays under 1e-4 of it; measured 2.7e-4 rad/s, 4e-7 of it) and nothing clips it.
+TEST(SpatialDynamics, AWheelDrivenPast600RadPerSecondIsNotClamped) {
+  const Difference d = plantAgainstModel(1e-3, 6.5, [](double, Eigen::VectorXd& tau_rw, Eigen::VectorXd& tau) {
+    tau_rw.setZero();
+    tau_rw(0) = 2.0;
+    tau.setZero();
+  });
+  std::printf("wheel 1 at %.2f rad/s after 6.5 s; plant - model %.2e rad/s\n", d.final_wheel_rate_radps,
+              d.wheel_rate_radps);
+  EXPECT_GT(d.final_wheel_rate_radps, 600.0);
+  EXPECT_LT(d.wheel_rate_radps, 1e-4 * d.final_wheel_rate_radps);
 }
