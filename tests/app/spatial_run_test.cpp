@@ -106,7 +106,13 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
            {"--set controller.law=ccc", "controller.law: ccc does not run a spatial system yet"},
            {"--set render.enabled=true", "a spatial run is not filmed yet"},
-           {"--set outputs.log=true", "set outputs.log: false for a spatial run"}}) {
+           {"--set outputs.log=true", "set outputs.log: false for a spatial run"},
+           {"--set controller.law=mbpd", "trajectory.ee_goal_xyz_m: a spatial mbpd needs the EE's goal point"},
+           {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set controller.estimator.type=kalman",
+            "controller.estimator.type: kalman has no spatial estimator yet"},
+           {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set sensors.noise=true "
+            "--set sensors.velocity_model=difference",
+            "sensors.velocity_model: difference is not modelled for a spatial system yet"}}) {
     const auto r = runCcsim(base + set);
     EXPECT_EQ(r.exit_code, 1) << set << ": " << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
@@ -128,6 +134,36 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
   EXPECT_EQ(planar.exit_code, 3) << planar.err;
   EXPECT_NE(planar.err.find("controller.law: none (the actuators off) runs spatial systems only so far"),
             std::string::npos) << planar.err;
+}
+
+// scenarios/spatial/reach_7dof.yaml: SPART's 7-DoF chaser moves its EE 0.71 m and turns it by ~20° by the spatial
+// MBPD, the wheels holding the base, through the spatial sensors (Table III's noise, 17-bit encoders). The bounds are
+// the gripper's capture envelope (system.gripper's defaults: 1 cm and 10°) for the EE at the end, and a tenth of a
+// degree for the base's attitude (the multi-rate wheel loop at 100 Hz holds it to 0.08° while the arm moves 45 kg of
+// link 2 m). Measured: 0.16 mm, 0.0026°, base 0.078° at most (0.003° at the end). Under ideal sensors the EE ends
+// within 2 µm and 0.001°: what is left with noise is the sensors'.
+TEST(SpatialRun, Reach7DofReachesItsPoseWithTheBaseAttitudeHeld) {
+  TempDir dir;
+  for (const char* noise : {"true", "false"}) {
+    const fs::path out = dir.path() / (std::string("run_") + noise);
+    const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") + "' --quiet --set sensors.noise=" +
+                            noise + " --out '" + out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json::Json summary = json::parse(readFile(out / "summary.json"));
+    const double position = get(summary, "reach", "final_position_error_m").asNumber();
+    const double orientation = get(summary, "reach", "final_orientation_error_deg").asNumber();
+    const double attitude = get(summary, "attitude", "max_error_deg").asNumber();
+    std::printf("noise %s: EE %.3g m, %.3g deg from its goal; base attitude at most %.3g deg\n", noise, position,
+                orientation, attitude);
+    EXPECT_LT(position, std::string(noise) == "true" ? 0.01 : 1e-4);
+    EXPECT_LT(orientation, std::string(noise) == "true" ? 10.0 : 0.01);
+    EXPECT_LT(attitude, 0.1);
+    // The law moved the arm: the path's end is 0.71 m from its start, and the torques are those of a motion.
+    const Csv t = readCsv(out / "telemetry.csv");
+    EXPECT_GT(get(summary, "torque", "max_joint_Nm").asNumber(), 0.1);
+    EXPECT_NEAR(t.at(t.rows.size() - 1, "ee_d_x_m"), 3.224, 1e-9);
+    EXPECT_NEAR(t.at(t.rows.size() - 1, "ee_d_z_m"), 2.706, 1e-9);
+  }
 }
 
 }  // namespace

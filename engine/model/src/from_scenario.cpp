@@ -106,6 +106,13 @@ scenario::System believedSystem(const scenario::Scenario& s) {
   b.contact.damping_Nspm *= u.contact_damping_factor;
   b.target.mass_kg *= u.target_mass_factor;
   b.target.inertia_kgm2 *= u.target_mass_factor;
+  // The spatial chaser the same way: its base tensor scaled, the arm's first joint seen from a CoM that is off by the
+  // offset (in the base's x, y).
+  for (double& v : b.spatial.base_inertia_kgm2) v *= u.base_inertia_factor;
+  if (!b.spatial.links.empty()) {
+    b.spatial.links.front().joint_position_m[0] -= u.base_com_offset_m[0];
+    b.spatial.links.front().joint_position_m[1] -= u.base_com_offset_m[1];
+  }
   return b;
 }
 

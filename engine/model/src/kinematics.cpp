@@ -3,6 +3,8 @@
 
 namespace ccsim::model {
 
+Eigen::Vector3d eulerZyx(const Eigen::Matrix3d& R) { return detail::eulerZyx(R); }
+
 void detail::checkState(const Model& m, const State& s) {
   if (s.q.size() != m.nJoints() || s.qd.size() != m.nJoints() || s.q_rw.size() != m.nWheels() ||
       s.qd_rw.size() != m.nWheels())

@@ -117,7 +117,7 @@ void eulerForm(const Model& m, Data& d, const State& s) {
     d.theta_b_dot(0) = s.omega_W.z();
     d.theta_e_dot(0) = w.v_task(2);
   } else {
-    const Vector3d tb = eulerZyx(R_WB), te = eulerZyx(R_WE);
+    const Vector3d tb = detail::eulerZyx(R_WB), te = detail::eulerZyx(R_WE);
     const Matrix3d Eb = eulerRateMatrix(tb), Ee = eulerRateMatrix(te);
     const Vector3d tbd = Eb.partialPivLu().solve(s.omega_W);
     const Vector3d ted = Ee.partialPivLu().solve(Vector3d(w.v_task.tail<3>()));

@@ -21,6 +21,11 @@ void buildTrajectory(const Node& root, Scenario& s) {
   s.trajectory.ee_goal_angle_rad =
       traj.find("ee_goal_angle_deg") ? number(traj, "ee_goal_angle_deg") * kDegToRad
                                      : tg.angle_rad + std::atan2(tg.contact_normal[1], tg.contact_normal[0]);
+  s.trajectory.has_ee_goal_xyz = traj.find("ee_goal_xyz_m") != nullptr;
+  s.trajectory.ee_goal_xyz_m = s.trajectory.has_ee_goal_xyz ? vec3(traj, "ee_goal_xyz_m") : Vec3{0, 0, 0};
+  s.trajectory.has_ee_goal_rpy = traj.find("ee_goal_rpy_deg") != nullptr;
+  const Vec3 rpy = s.trajectory.has_ee_goal_rpy ? vec3(traj, "ee_goal_rpy_deg") : Vec3{0, 0, 0};
+  s.trajectory.ee_goal_rpy_rad = {rpy[0] * kDegToRad, rpy[1] * kDegToRad, rpy[2] * kDegToRad};
 }
 
 void buildRender(const Node& root, Scenario& s, Errors& errors) {

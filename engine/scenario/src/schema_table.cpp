@@ -224,6 +224,10 @@ Field buildSchema() {
                    2, "")),
       optional(num("ee_goal_angle_deg", "task laws: EE angle at the path end (deg); default: along the contact normal",
                    "", angle_deg)),
+      optional(vec("ee_goal_xyz_m", "spatial task laws: the EE point's path end, world (m); needed by a spatial mbpd",
+                   3, "")),
+      optional(vec("ee_goal_rpy_deg", "spatial task laws: the EE frame at the path end, roll, pitch, yaw about world "
+                   "x, y, z (deg; R = Rz Ry Rx); default: the EE's orientation at t = 0", 3, "")),
       num("capture_window_s", "how long contact must hold without a loss for the capture to count (s)", "1.0",
           nonNegative()),
     }, true),

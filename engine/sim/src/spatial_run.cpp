@@ -1,6 +1,7 @@
 // `ccsim run` of a spatial system: spatial_run.hpp.
 #include "spatial_run.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "ccsim/control/spatial_task_law.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/plant/spatial.hpp"
 #include "ccsim/sim/progress.hpp"
 #include "ccsim/sim/summary_json.hpp"
+#include "ccsim/sensors/spatial_sensors.hpp"
 #include "ccsim/sim/telemetry.hpp"
 #include "run_files.hpp"
 
@@ -22,12 +25,20 @@ namespace {
 
 using plant::SpatialPlantState;
 
-// What a spatial run cannot do yet is refused before any output exists, naming what to set.
+// What a spatial run cannot do yet is refused before any output exists, naming what to set. The law's own checks
+// (makeSpatialController) and the sensors' run first too.
 void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
-  if (s.controller.law != "none")
-    throw std::runtime_error("controller.law: " + s.controller.law +
-                             " does not run a spatial system yet (the 3-D sensors and laws are not built): "
-                             "controller.law: none runs it with its actuators off");
+  if (s.controller.law != "none") {
+    try {
+      (void)control::makeSpatialController(s);  // each throws std::invalid_argument naming the key
+      (void)sensors::SpatialSensors(s);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());  // not a bad scenario: what a spatial run cannot do yet
+    }
+    if (s.controller.estimator.type != "none")
+      throw std::runtime_error("controller.estimator.type: " + s.controller.estimator.type +
+                               " has no spatial estimator yet: a spatial law sees the sensors (type: none)");
+  }
   if (opt.render && s.render.enabled)
     throw std::runtime_error("a spatial run is not filmed yet: run it with --no-render, or set render.enabled: false");
   if (s.outputs.log)
@@ -38,7 +49,7 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
 double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
 
 // telemetry.csv's columns (docs/outputs.md, "Spatial runs"), in the order row() writes them.
-std::vector<std::string> columns(const SpatialPlantState& st) {
+std::vector<std::string> columns(const SpatialPlantState& st, bool controlled) {
   std::vector<std::string> c = {"t_s"};
   auto pose = [&](const std::string& body) {
     for (const char* a : {"x", "y", "z"}) c.push_back(body + "_" + a + "_m");
@@ -65,6 +76,16 @@ std::vector<std::string> columns(const SpatialPlantState& st) {
   triple("momentum", "Ns");
   triple("angular_momentum", "Nms");
   c.push_back("kinetic_energy_J");
+  if (controlled) {  // the law's commands, its path and its errors as it measured them
+    for (std::size_t w = 1; w <= st.wheel_rate_radps.size(); ++w)
+      c.push_back("wheel" + std::to_string(w) + "_torque_Nm");
+    for (std::size_t j = 1; j <= st.joint_angle_rad.size(); ++j) c.push_back("tau" + std::to_string(j) + "_Nm");
+    triple("ee_d", "m");
+    for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("ee_d_") + a + "_rad");
+    for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("e_base_") + a + "_rad");
+    triple("e_ee", "m");
+    for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("e_ee_") + a + "_rad");
+  }
   return c;
 }
 
@@ -94,6 +115,71 @@ void row(const SpatialPlantState& st, std::vector<double>& v) {
   triple(st.angular_momentum_Nms);
   v.push_back(st.kinetic_energy_J);
 }
+
+// The closed loop (controller.law other than none): the sensors, the law, its command held on the plant until the
+// next manipulator tick.
+struct SpatialLoop {
+  sensors::SpatialSensors sensors;
+  std::unique_ptr<control::SpatialMbpdController> law;
+  ports::SpatialSensorReadings readings;
+  ports::ActuatorCommand command;
+  explicit SpatialLoop(const scenario::Scenario& s) : sensors(s), law(control::makeSpatialController(s)) {}
+  void tick(const SpatialPlantState& st, bool spacecraft_tick, plant::SpatialPlant& plant) {
+    sensors.sample(st, spacecraft_tick, readings);
+    law->update(readings, spacecraft_tick, command);
+    plant.setTorques(command.wheel_torque_Nm, command.joint_torque_Nm);
+  }
+  void row(std::vector<double>& v) const {
+    v.insert(v.end(), command.wheel_torque_Nm.begin(), command.wheel_torque_Nm.end());
+    v.insert(v.end(), command.joint_torque_Nm.begin(), command.joint_torque_Nm.end());
+    const control::SpatialTaskTargets& t = law->targets();
+    v.insert(v.end(), t.ee_position_d.data(), t.ee_position_d.data() + 3);
+    v.insert(v.end(), t.ee_euler_d.data(), t.ee_euler_d.data() + 3);
+    v.insert(v.end(), t.e.data(), t.e.data() + t.e.size());
+  }
+};
+
+Eigen::Quaterniond quat(const plant::Quat& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
+
+// summary.json's reach.* and attitude.* of a controlled run, from the true state: the EE's distance and angle from
+// its goal at the end, the base's largest and final turn from its initial attitude, the largest commands.
+struct ReachMetrics {
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond goal_orientation = Eigen::Quaterniond::Identity(), base0 = Eigen::Quaterniond::Identity();
+  bool started = false, hold_ee_orientation = true;
+  double max_attitude_rad = 0, attitude_rad = 0, position_m = 0, orientation_rad = 0;
+  double max_joint_Nm = 0, max_wheel_Nm = 0;
+  explicit ReachMetrics(const scenario::Scenario& s) {
+    const auto& g = s.trajectory.ee_goal_xyz_m;
+    goal = Eigen::Vector3d(g[0], g[1], g[2]);
+    hold_ee_orientation = !s.trajectory.has_ee_goal_rpy;
+    const auto& a = s.trajectory.ee_goal_rpy_rad;
+    goal_orientation = Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX());
+  }
+  void observe(const SpatialPlantState& st, const ports::ActuatorCommand& cmd) {
+    if (!started) {
+      base0 = quat(st.base.orientation);
+      if (hold_ee_orientation) goal_orientation = quat(st.ee.orientation);
+      started = true;
+    }
+    attitude_rad = quat(st.base.orientation).angularDistance(base0);
+    max_attitude_rad = std::max(max_attitude_rad, attitude_rad);
+    position_m = (Eigen::Vector3d(st.ee.position_m[0], st.ee.position_m[1], st.ee.position_m[2]) - goal).norm();
+    orientation_rad = quat(st.ee.orientation).angularDistance(goal_orientation);
+    for (double t : cmd.joint_torque_Nm) max_joint_Nm = std::max(max_joint_Nm, std::fabs(t));
+    for (double t : cmd.wheel_torque_Nm) max_wheel_Nm = std::max(max_wheel_Nm, std::fabs(t));
+  }
+  void write(JsonObject& summary) const {
+    constexpr double kDeg = 180 / M_PI;
+    summary.set("reach.final_position_error_m", position_m);
+    summary.set("reach.final_orientation_error_deg", orientation_rad * kDeg);
+    summary.set("attitude.max_error_deg", max_attitude_rad * kDeg);
+    summary.set("attitude.final_error_deg", attitude_rad * kDeg);
+    summary.set("torque.max_joint_Nm", max_joint_Nm);
+    summary.set("torque.max_wheel_Nm", max_wheel_Nm);
+  }
+};
 
 // The running maxima of summary.json's momentum.* (the planar run's keys, with 3-D vectors), energy.* and the contact.
 struct SpatialMetrics {
@@ -128,27 +214,40 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   const scenario::Scenario& s = loaded.scenario;
   checkSpatialRunnable(s, opt);
   plant::SpatialPlant plant(plant::describeSpatial(s));
-  plant.setTorques(std::vector<double>(s.system.spatial.wheels.size(), 0.0),  // the actuators off, held all run
+  plant.setTorques(std::vector<double>(s.system.spatial.wheels.size(), 0.0),  // law none: the actuators off all run
                    std::vector<double>(s.system.spatial.links.size(), 0.0));
+  std::optional<SpatialLoop> loop;
+  std::optional<ReachMetrics> reach;
+  if (s.controller.law != "none") {
+    loop.emplace(s);
+    reach.emplace(s);
+  }
   outputs::StagedOutputDir out(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
   const std::string effective_yaml = scenario::emitYaml(loaded.effective);
   outputs::writeTextFile(out.staging() / "scenario.yaml", runScenarioText(s, effective_yaml));
   SpatialPlantState st = plant.state();
-  CsvWriter csv((out.staging() / "telemetry.csv").string(), columns(st));
+  CsvWriter csv((out.staging() / "telemetry.csv").string(), columns(st, loop.has_value()));
   Progress progress(s.simulation.duration_s, opt.quiet);
   SpatialMetrics metrics;
   std::vector<double> values;
-  // The state at every control tick (as the planar run samples it), a row every telemetry_every_ticks of them.
+  // The state at every control tick (as the planar run samples it), a row every telemetry_every_ticks of them; the
+  // law's tick on the same state, its torques held until the next.
   const long n_steps = std::lround(s.simulation.duration_s / s.simulation.step_s);
   const long control_every = std::lround(1.0 / (s.controller.manipulator_rate_hz * s.simulation.step_s));
+  const long spacecraft_every = std::lround(1.0 / (s.controller.spacecraft_rate_hz * s.simulation.step_s));
   long tick = 0;
   for (long k = 0; k < n_steps; ++k) {
     outputs::throwIfInterrupted(plant.time_s());
     if (k % control_every == 0) {
       st = plant.state();
       metrics.observe(st);
+      if (loop) {
+        loop->tick(st, k % spacecraft_every == 0, plant);
+        reach->observe(st, loop->command);
+      }
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
         row(st, values);
+        if (loop) loop->row(values);
         csv.row(values);
       }
     }
@@ -157,6 +256,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   }
   st = plant.state();
   metrics.observe(st);
+  if (reach) reach->observe(st, loop->command);
   progress.finish();
   csv.close();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -171,6 +271,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   summary.set("energy.max_drift_J", metrics.max_dke);  // from rest the relative drift has no scale
   summary.set("energy.max_rel_drift", metrics.ke0 > 0 ? metrics.max_dke / metrics.ke0 : 0.0);
   if (st.has_target) summary.set("contact.peak_force_N", metrics.peak_force_N);
+  if (reach) reach->write(summary);
   outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
   outputs::throwIfInterrupted(plant.time_s());
   out.commit();

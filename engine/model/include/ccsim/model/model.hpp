@@ -132,6 +132,10 @@ struct Data {
   std::shared_ptr<Work> work;
 };
 
+// The ZYX Euler angles [φ, θ, ψ] of a rotation, R = Rz(ψ) Ry(θ) Rx(φ): the spatial reduced form's angles (theta_b,
+// theta_e), for a law that measures a frame's orientation itself.
+Eigen::Vector3d eulerZyx(const Eigen::Matrix3d& R);
+
 // Forward kinematics only (T_WL, p_W_com, T_WE, p_WE, ee_angle_rad).
 void forwardKinematics(const Model& m, Data& d, const State& s);
 // Kinematics, M_q, c_q, J_e and J̇_e v_q at the state.

@@ -302,6 +302,10 @@ struct Trajectory {
   std::vector<double> joint_goal_rad;  // joint_pd: final joint angles
   Vec2 ee_goal_m{};                    // task laws: path end (derived: the contact point at t = 0)
   double ee_goal_angle_rad{};          // derived: along the contact normal
+  bool has_ee_goal_xyz{};              // spatial task laws: trajectory.ee_goal_xyz_m given
+  Vec3 ee_goal_xyz_m{};
+  bool has_ee_goal_rpy{};              // trajectory.ee_goal_rpy_deg given (else the EE keeps its initial orientation)
+  Vec3 ee_goal_rpy_rad{};
   double capture_window_s{};           // contact must hold this long without a loss
 };
 
