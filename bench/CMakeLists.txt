@@ -17,7 +17,7 @@ target_link_libraries(ccsim_model_bench PRIVATE ccsim_model ccsim_scenario bench
 target_compile_definitions(ccsim_model_bench PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}")
 ccsim_warnings(ccsim_model_bench)
 
-add_executable(ccsim_control_bench control_bench.cpp moving_capture_bench.cpp)
+add_executable(ccsim_control_bench control_bench.cpp moving_capture_bench.cpp spatial_bench.cpp)
 target_link_libraries(ccsim_control_bench PRIVATE ccsim_control ccsim_estimation ccsim_plant ccsim_sensors ccsim_scenario
   ccsim_allocation_counter benchmark::benchmark)
 target_compile_definitions(ccsim_control_bench PRIVATE CCSIM_SOURCE_DIR="${CCSIM_SOURCE_DIR}")

@@ -516,3 +516,35 @@ TEST(SpatialPlant, DescriptionsAreCheckedAndTheScenariosGripperArrives) {
   e.ee_rotation_last = {1, 0, 0, 0, -1, 0, 0, 0, 1};  // a reflection
   refused(e, "the EE's rotation is not a rotation");
 }
+
+// The direct multibody step (engine/plant/src/direct_step.hpp, the default) and Bullet's world give the same numbers
+// bit for bit: the grasp case (the target drifting onto the EE, the contact, the close command, the grasp, after which
+// both step through the world) with the joints driven, every state compared at every step for 0.5 s.
+TEST(SpatialPlant, TheDirectStepIsTheWorldsStepBitForBit) {
+  const double dt = 1e-4;
+  plant::SpatialPlant direct(graspCase(0.0, dt)), world(graspCase(0.0, dt), plant::PlantOptions{.step_through_world = true});
+  direct.setGripperClose(true);
+  world.setGripperClose(true);
+  auto same = [](const plant::SpatialPlantState& a, const plant::SpatialPlantState& b) {
+    return a.base.position_m == b.base.position_m && a.base.orientation == b.base.orientation &&
+           a.base_velocity_mps == b.base_velocity_mps && a.base_angular_velocity_W_radps == b.base_angular_velocity_W_radps &&
+           a.wheel_rate_radps == b.wheel_rate_radps && a.joint_angle_rad == b.joint_angle_rad &&
+           a.joint_rate_radps == b.joint_rate_radps && a.target.position_m == b.target.position_m &&
+           a.target.orientation == b.target.orientation && a.contact_force_N == b.contact_force_N &&
+           a.gripper_state == b.gripper_state;
+  };
+  bool touched = false;
+  for (int k = 0; k < 5000; ++k) {
+    const double t = dt * k;
+    const std::vector<double> wheels{0.01, 0, -0.01, 0}, joints{0.3 * std::sin(3 * t), -0.2, 0.1, 0, 0, 0.02, 0};
+    direct.setTorques(wheels, joints);
+    world.setTorques(wheels, joints);
+    direct.step();
+    world.step();
+    const auto a = direct.state(), b = world.state();
+    touched = touched || a.contact_force_N > 0;
+    ASSERT_TRUE(same(a, b)) << "step " << k;
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_EQ(direct.state().gripper_state, 2);  // held: the comparison covers the grasp and holding through the world
+}

@@ -67,18 +67,10 @@ void Plant::Impl::buildChaser() {
 }
 
 // The direct step (stepMultiBodies) equals the world's only while the world has nothing else to do for the
-// multibodies: no colliders or constraints, no gravity, no sleeping, explicit Euler on dynamic bases. A change to
-// the plant that breaks one of these must step through the world instead (or extend stepMultiBodies).
+// multibodies (direct_step.hpp). A change to the plant that breaks one of these must step through the world instead.
 void Plant::Impl::checkDirectSteppingApplies() const {
-  const btVector3 g = world->getGravity();
-  bool ok = world->getNumCollisionObjects() == 0 && world->getNumConstraints() == 0 &&
-            world->getNumMultiBodyConstraints() == 0 && g.x() == 0 && g.y() == 0 && g.z() == 0;
-  for (const btMultiBody* mb : {chaser.get(), target.get()}) {
-    ok = ok && mb->getBaseCollider() == nullptr && !mb->isUsingRK4Integration() && !mb->isBaseKinematic() &&
-         !mb->getCanSleep() && !mb->internalNeedsJointFeedback();
-    for (int i = 0; i < mb->getNumLinks(); ++i) ok = ok && mb->getLink(i).m_collider == nullptr;
-  }
-  if (!ok) throw std::logic_error("plant: the direct multibody step does not apply to this world (docs/plant.md)");
+  if (!detail::directSteppingApplies(*world, {chaser.get(), target.get()}))
+    throw std::logic_error("plant: the direct multibody step does not apply to this world (docs/plant.md)");
 }
 
 void Plant::Impl::buildTarget() {

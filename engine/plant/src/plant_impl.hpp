@@ -27,6 +27,7 @@
 #include "actuators.hpp"
 #include "brakes.hpp"
 #include "configure_for_space.hpp"
+#include "direct_step.hpp"
 #include "deepest_point.hpp"
 #include "gripper.hpp"
 
@@ -118,9 +119,7 @@ struct Plant::Impl {
   btAlignedObjectArray<btVector3> local_origin;
   mutable std::vector<btVector3> omega_local, vel_local;
   mutable bool velocities_fresh = false;  // omega_local, vel_local are this step's (computed on first use)
-  btAlignedObjectArray<btScalar> aba_r;
-  btAlignedObjectArray<btVector3> aba_v;
-  btAlignedObjectArray<btMatrix3x3> aba_m;
+  detail::DirectStep direct_step;
   // The gripper (desc.gripper; null without one). Declared after the world and the multibodies, so it is
   // destroyed before them (it removes its constraint and colliders from the world).
   std::unique_ptr<Gripper> gripper;

@@ -23,6 +23,7 @@
 #include "bullet_mass_matrix.hpp"
 #include "configure_for_space.hpp"
 #include "deepest_point.hpp"
+#include "direct_step.hpp"
 #include "divergence.hpp"
 #include "gripper.hpp"
 
@@ -117,7 +118,12 @@ struct SpatialPlant::Impl {
   btVector3 force_on_ee{0, 0, 0}, contact_point{0, 0, 0}, contact_normal{0, 0, 0};
   bool in_contact = false;
 
-  explicit Impl(const SpatialDescription& desc) : d(desc) {
+  // Stepped by the direct multibody step (direct_step.hpp) until the gripper holds (the world's solver enforces the
+  // grasp), or always through the world (PlantOptions::step_through_world: the reference for their equality).
+  bool step_directly = false;
+  detail::DirectStep direct_step;
+
+  Impl(const SpatialDescription& desc, const PlantOptions& options) : d(desc) {
     btSetCustomEnterProfileZoneFunc([](const char*) {});
     btSetCustomLeaveProfileZoneFunc([] {});
     nw = static_cast<int>(d.wheels.size());
@@ -132,6 +138,7 @@ struct SpatialPlant::Impl {
     if (d.target) buildTarget(*d.target);
     computeContact();
     buildGripper();
+    step_directly = !options.step_through_world && detail::directSteppingApplies(world, {mb.get(), target.get()});
     tau_w.assign(static_cast<std::size_t>(nw), 0.0);
     tau_j.assign(static_cast<std::size_t>(nj), 0.0);
   }
@@ -260,7 +267,8 @@ struct SpatialPlant::Impl {
     if (!gripper) return;
     const Ee e = ee();
     const int last = nw + nj - 1;
-    gripper->afterStep(steps, bt(e.p_E), bt(Eigen::Vector3d(e.R_WE.col(2))), fk_q[last + 1], fk_o[last + 1]);
+    if (gripper->afterStep(steps, bt(e.p_E), bt(Eigen::Vector3d(e.R_WE.col(2))), fk_q[last + 1], fk_o[last + 1]))
+      step_directly = false;
   }
 
   void build() {
@@ -363,7 +371,8 @@ struct SpatialPlant::Impl {
   }
 };
 
-SpatialPlant::SpatialPlant(const SpatialDescription& description) : impl_(std::make_unique<Impl>(description)) {}
+SpatialPlant::SpatialPlant(const SpatialDescription& description, const PlantOptions& options)
+    : impl_(std::make_unique<Impl>(description, options)) {}
 SpatialPlant::~SpatialPlant() = default;
 
 void SpatialPlant::setTorques(const std::vector<double>& wheel_Nm, const std::vector<double>& joint_Nm) {
@@ -384,7 +393,12 @@ void SpatialPlant::step() {
   m.applyContact();
   if (m.gripper) m.gripper->beforeStep();
   const btScalar dt = btScalar(m.d.step_s);
-  m.world.stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
+  if (m.step_directly) {
+    m.direct_step(*m.mb, dt);
+    if (m.target) m.direct_step(*m.target, dt);
+  } else {
+    m.world.stepSimulation(dt, 0, dt);  // maxSubSteps = 0: exactly one step of dt
+  }
   ++m.steps;
   m.checkFinite();
   m.computeContact();

@@ -23,20 +23,9 @@ void Plant::Impl::applyCommand() {
   }
 }
 
-// One step of every multibody as btMultiBodyDynamicsWorld::stepSimulation does it with no collision objects,
-// constraints or gravity: the articulated-body algorithm with the applied forces, which also integrates the
-// velocities; the (zero) constraint velocity deltas; the positions; then the forces cleared.
+// One step of every multibody as the world would step them (direct_step.hpp).
 void Plant::Impl::stepMultiBodies(btScalar dt) {
-  for (btMultiBody* mb : {chaser.get(), target.get()}) {
-    const int n = mb->getNumLinks() + 1;
-    aba_r.resize(n);
-    aba_v.resize(n);
-    aba_m.resize(n);
-    mb->computeAccelerationsArticulatedBodyAlgorithmMultiDof(dt, aba_r, aba_v, aba_m, false, false, false);
-    mb->processDeltaVeeMultiDof2();
-    mb->stepPositionsMultiDof(dt);
-    mb->clearForcesAndTorques();
-  }
+  for (btMultiBody* mb : {chaser.get(), target.get()}) direct_step(*mb, dt);
 }
 
 // After every step's kinematics: the gripper's closure, envelope test and grasp. Once it holds, every step goes

@@ -26,7 +26,7 @@ Field buildSchema() {
     section("controller", "the control law and its loops", {
       choice("law", "control law: joint_pd (baseline), mbpd (eqs. 81–84), impedance (85–90), ccc (38–76), "
              "ccc_robust (the CCC for a free target, with capture: docs/control.md), none (the actuators off: "
-             "spatial systems, the one law a spatial run has so far)",
+             "spatial systems only); a spatial system runs none and mbpd so far",
              "joint_pd", {"joint_pd", "mbpd", "impedance", "ccc", "ccc_robust", "none"}),
       num("manipulator_rate_hz", "rate of the joint-torque loop (Hz)", "1000", Range{0.0, 1.0e5, true, false}),
       num("spacecraft_rate_hz", "rate of the wheel-torque (attitude) loop (Hz); slower: torque and attitude held",

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ccsim/plant/description.hpp"
+#include "ccsim/plant/plant.hpp"
 
 namespace ccsim::plant {
 
@@ -127,7 +128,9 @@ struct SpatialPlantState {
 
 class SpatialPlant {
  public:
-  explicit SpatialPlant(const SpatialDescription& description);  // throws std::invalid_argument naming the problem
+  // Throws std::invalid_argument naming the problem. options.step_through_world: every step through Bullet's world
+  // (the reference the direct step is tested against; the same numbers bit for bit).
+  explicit SpatialPlant(const SpatialDescription& description, const PlantOptions& options = {});
   ~SpatialPlant();
   SpatialPlant(const SpatialPlant&) = delete;
   SpatialPlant& operator=(const SpatialPlant&) = delete;

@@ -1,0 +1,69 @@
+// The spatial loop's parts (docs/benchmarks.md, "Spatial"): one step of the spatial plant (SPART's 7-DoF chaser with
+// its four wheels and a free target beside the EE, the contact queried every step), the true state read out (what the
+// run does at each control tick), and one control tick (the spatial sensors' sample and the spatial MBPD), with the
+// heap allocations per tick. Part of ccsim_control_bench (tests/support/allocation_counter.cpp replaces operator new).
+// Run: build/bench/ccsim_control_bench --benchmark_filter=Spatial --benchmark_repetitions=5
+//      --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "allocation_counter.hpp"
+#include "ccsim/control/spatial_task_law.hpp"
+#include "ccsim/plant/from_scenario.hpp"
+#include "ccsim/plant/spatial.hpp"
+#include "ccsim/scenario/load.hpp"
+#include "ccsim/sensors/spatial_sensors.hpp"
+
+namespace {
+
+// reach_7dof with a target: a 200 kg box 5 cm beyond the EE along its approach axis (not touching: the contact query
+// runs and finds the gap).
+ccsim::scenario::Scenario reachWithTarget() {
+  return ccsim::scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/spatial/reach_7dof.yaml",
+                                       {{"system.spatial.target.enabled=true"},
+                                        {"system.spatial.target.mass_kg=200"},
+                                        {"system.spatial.target.inertia_kgm2=[20, 25, 30, 0, 0, 0]"},
+                                        {"system.spatial.target.size_m=[1, 1, 1]"},
+                                        {"system.spatial.target.position_m=[4.2, 0.0, 3.5]"}})
+      .scenario;
+}
+
+void BM_SpatialPlantStep(benchmark::State& state, bool read_state) {
+  const auto s = reachWithTarget();
+  ccsim::plant::SpatialPlant plant(ccsim::plant::describeSpatial(s));
+  plant.setTorques({0.01, -0.01, 0.02, 0.0}, {0.1, -0.1, 0.05, 0.02, -0.02, 0.01, 0.005});
+  double sink = 0;
+  for (auto _ : state) {
+    plant.step();
+    if (read_state) sink += plant.state().kinetic_energy_J;
+  }
+  benchmark::DoNotOptimize(sink);
+}
+BENCHMARK_CAPTURE(BM_SpatialPlantStep, spart_4wheels_target, false);
+BENCHMARK_CAPTURE(BM_SpatialPlantStep, spart_4wheels_target_with_state, true);
+
+// One manipulator tick on a fixed true state (a spacecraft tick every fifth, as reach_7dof's 500/100 Hz).
+void BM_SpatialMbpdTick(benchmark::State& state) {
+  const auto s = reachWithTarget();
+  const ccsim::plant::SpatialPlant plant(ccsim::plant::describeSpatial(s));
+  ccsim::plant::SpatialPlantState truth = plant.state();
+  ccsim::sensors::SpatialSensors sensors(s);
+  auto law = ccsim::control::makeSpatialController(s);
+  ccsim::ports::SpatialSensorReadings r;
+  ccsim::ports::ActuatorCommand cmd;
+  sensors.sample(truth, true, r);  // warm-up: sizes every buffer
+  law->update(r, true, cmd);
+  long ticks = 0;
+  const long before = ccsim::test::heapAllocations();
+  for (auto _ : state) {
+    truth.t_s += 2e-3;
+    sensors.sample(truth, ticks % 5 == 0, r);
+    law->update(r, ticks % 5 == 0, cmd);
+    benchmark::DoNotOptimize(cmd.joint_torque_Nm.data());
+    ++ticks;
+  }
+  state.counters["allocs_per_tick"] =
+      static_cast<double>(ccsim::test::heapAllocations() - before) / static_cast<double>(ticks > 0 ? ticks : 1);
+}
+BENCHMARK(BM_SpatialMbpdTick);
+
+}  // namespace
