@@ -104,7 +104,7 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
   const std::string base = "run '" + sourcePath("scenarios/spatial/torque_free.yaml") + "' --quiet --out '" +
                            out.string() + "' ";
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
-           {"--set controller.law=ccc", "controller.law: ccc does not run a spatial system yet"},
+           {"--set controller.law=joint_pd", "controller.law: joint_pd does not run a spatial system yet"},
            {"--set render.enabled=true", "a spatial run is not filmed yet"},
            {"--set outputs.log=true", "set outputs.log: false for a spatial run"},
            {"--set controller.law=mbpd", "trajectory.ee_goal_xyz_m: a spatial mbpd needs the EE's goal point"},
@@ -163,6 +163,72 @@ TEST(SpatialRun, Reach7DofReachesItsPoseWithTheBaseAttitudeHeld) {
     EXPECT_GT(get(summary, "torque", "max_joint_Nm").asNumber(), 0.1);
     EXPECT_NEAR(t.at(t.rows.size() - 1, "ee_d_x_m"), 3.224, 1e-9);
     EXPECT_NEAR(t.at(t.rows.size() - 1, "ee_d_z_m"), 2.706, 1e-9);
+  }
+}
+
+// scenarios/spatial/contact_ccc.yaml: the paper's CCC as written on the 7-joint chaser, its EE arriving square on the
+// −z face of a free 16.7 kg cube at the end of a 10 s path. The contact force is the plant's spring-damper, checked
+// here from the telemetry alone (every control tick a row): the tip sphere's depth into the face from the EE's and the
+// target's poses, δ = r − (p_face − c)·n with c = p_E − r z_E the sphere's centre, its rate by central differences
+// (1 ms apart over a 13 ms touch: their error ~(ωh)²/6 of b_e δ̇, 1e-3 of it), F = k_e δ + b_e δ̇ within
+// 1e-3 N + 1 %; the force along the face's normal (frictionless: |F × n| ≤ 1e-6 |F|, the plant test's bound; measured
+// 3e-8: Bullet's box normal through the target's principal frame and the telemetry's quaternion). As written (no target
+// acceleration) the free target is pushed off and the touch ends within 0.1 s (measured 13 ms, 0.14 N at the peak;
+// fig5a in the plane: 16 ms, 0.56 N); with target_acceleration: from_force the contact holds to the end of the run
+// (0.49 N at the end, against the f_d / 2 = 0.5 N a wall would settle to, point 6). Measured |F − k_e δ − b_e δ̇|:
+// 2.3e-5 N and 8.5e-5 N at most.
+TEST(SpatialRun, ContactCccTouchesAndItsForceIsTheSpringDampersInThreeD) {
+  TempDir dir;
+  for (const char* accel : {"none", "from_force"}) {
+    const fs::path out = dir.path() / (std::string("run_") + accel);
+    const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/contact_ccc.yaml") +
+                            "' --quiet --set controller.ccc.target_acceleration=" + accel + " --out '" + out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Csv t = readCsv(out / "telemetry.csv");
+    auto vec = [&](std::size_t i, const std::string& p, const char* unit) {
+      return Eigen::Vector3d(t.at(i, p + "_x_" + unit), t.at(i, p + "_y_" + unit), t.at(i, p + "_z_" + unit));
+    };
+    auto quat = [&](std::size_t i, const std::string& p) {
+      return Eigen::Quaterniond(t.at(i, p + "_qw"), t.at(i, p + "_qx"), t.at(i, p + "_qy"), t.at(i, p + "_qz"));
+    };
+    constexpr double r_tip = 0.01, half = 0.1895, k_e = 1e6, b_e = 100;
+    auto depth = [&](std::size_t i) {
+      const Eigen::Matrix3d R_T = quat(i, "target").toRotationMatrix(), R_E = quat(i, "ee").toRotationMatrix();
+      const Eigen::Vector3d n = R_T.col(2), face = vec(i, "target", "m") - half * n;
+      const Eigen::Vector3d c = vec(i, "ee", "m") - r_tip * R_E.col(2);
+      return r_tip - (face - c).dot(n);
+    };
+    const double dt = 1e-3;
+    std::size_t first = 0, last = 0, checked = 0;
+    double worst = 0, peak = 0;
+    for (std::size_t i = 1; i + 1 < t.rows.size(); ++i) {
+      const double f = t.at(i, "contact_force_N");
+      if (f <= 0) continue;
+      if (first == 0) first = i;
+      last = i;
+      const double d = depth(i), d_dot = (depth(i + 1) - depth(i - 1)) / (2 * dt);
+      if (t.at(i - 1, "contact_force_N") > 0 && t.at(i + 1, "contact_force_N") > 0) {  // inside the touch
+        EXPECT_NEAR(f, k_e * d + b_e * d_dot, 1e-3 + 0.01 * f) << accel << " t = " << t.at(i, "t_s");
+        worst = std::max(worst, std::fabs(f - k_e * d - b_e * d_dot));
+        peak = std::max(peak, f);
+        ++checked;
+      }
+      const Eigen::Vector3d F = vec(i, "contact_force", "N"), n = quat(i, "target").toRotationMatrix().col(2);
+      EXPECT_LE(F.cross(n).norm(), 1e-6 * F.norm()) << t.at(i, "t_s");
+      EXPECT_GT(F.dot(n), 0);  // pressing into the target
+      EXPECT_NEAR(t.at(i, "contact_weight"), 1.0, 1e-6);  // the CCC's contact gains
+    }
+    ASSERT_GT(first, 0u) << accel << ": no touch";
+    EXPECT_GT(checked, 5u);
+    const double t_first = t.at(first, "t_s"), t_last = t.at(last, "t_s");
+    std::printf("%s: touch at %.3f s, last contact %.3f s, peak %.3f N; |F - k_e d - b_e d'| at most %.2e N\n", accel,
+                t_first, t_last, peak, worst);
+    EXPECT_NEAR(t_first, 9.9, 0.2);  // at the path's end: 1 µm beyond the face
+    if (std::string(accel) == "none") {
+      EXPECT_LT(t_last - t_first, 0.1);
+    } else {
+      EXPECT_EQ(last, t.rows.size() - 2);  // in contact to the end
+    }
   }
 }
 

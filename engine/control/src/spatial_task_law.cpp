@@ -12,86 +12,154 @@ namespace {
 Eigen::Matrix3d rotationOf(const ports::Quat& q) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
+Eigen::Vector3d vec(const ports::Vec3& v) { return {v[0], v[1], v[2]}; }
+Eigen::Matrix3d zyx(const Eigen::Vector3d& e) {  // R = Rz(ψ) Ry(θ) Rx(φ)
+  return (Eigen::AngleAxisd(e(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(e(1), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(e(0), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+// Angles a taken to the 2π-branch nearest `near` (the error is then the short way round).
+Eigen::Vector3d nearest(const Eigen::Vector3d& a, const Eigen::Vector3d& near) {
+  Eigen::Vector3d r;
+  for (int i = 0; i < 3; ++i) r(i) = near(i) + std::remainder(a(i) - near(i), 2 * M_PI);
+  return r;
+}
 
 }  // namespace
 
-SpatialMbpdController::SpatialMbpdController(model::Model model, SpatialMbpdConfig config)
+SpatialTaskController::SpatialTaskController(model::Model model, SpatialTaskConfig config)
     : model_(std::move(model)), data_(model_), cfg_(config), core_(model_) {
   if (model_.dimension() != model::Dimension::Spatial)
-    throw std::invalid_argument("spatial mbpd: the model is not spatial");
-  const int nc = model_.nControlled();
+    throw std::invalid_argument("spatial task law: the model is not spatial");
+  const int nc = model_.nControlled(), nt = model_.nTask();
   for (Eigen::VectorXd* v : {&z_, &z_dot_, &z_d_, &z_d_dot_, &z_d_ddot_}) v->setZero(nc);
   v_q_.setZero(model_.nv());
-  zero_task_.setZero(model_.nTask());
+  force_.setZero(nt);
+  f_des_.setZero(nt);
   state_.q_rw.setZero(model_.nWheels());
   state_.qd_rw.setZero(model_.nWheels());
   state_.q.setZero(model_.nJoints());
   state_.qd.setZero(model_.nJoints());
   targets_.e.setZero(nc);
+  cfg_.fixture_normal_T.normalize();
 }
 
-void SpatialMbpdController::update(const ports::SpatialSensorReadings& r, bool spacecraft_tick,
-                                   ports::ActuatorCommand& out) {
+// The controller's state, from the sensors only: the base pose from the camera and the integrated gyro, its rate from
+// the gyro (turned into W), the wheels and joints from their encoders; then the model, z and ż (eq. 46), z from the
+// attitude and the EE's pose as the camera sees it.
+void SpatialTaskController::measure(const ports::SpatialSensorReadings& r) {
   const int nw = model_.nWheels(), nj = model_.nJoints();
-  if (static_cast<int>(r.joint_angle_rad.size()) != nj || static_cast<int>(r.joint_rate_radps.size()) != nj ||
-      static_cast<int>(r.wheel_rate_radps.size()) != nw)
-    throw std::invalid_argument("spatial mbpd: readings have the wrong number of joints or wheels");
-  // The controller's state, from the sensors only: the base pose from the camera and the integrated gyro, its rate
-  // from the gyro (turned into W), the wheels and joints from their encoders.
   const Eigen::Matrix3d R_WB = rotationOf(r.base_orientation);
-  state_.p_WB = Eigen::Vector3d(r.base_position_m[0], r.base_position_m[1], r.base_position_m[2]);
+  state_.p_WB = vec(r.base_position_m);
   state_.q_WB = Eigen::Quaterniond(R_WB);
-  state_.v_WB = Eigen::Vector3d(r.base_velocity_mps[0], r.base_velocity_mps[1], r.base_velocity_mps[2]);
-  state_.omega_W = R_WB * Eigen::Vector3d(r.base_rate_B_radps[0], r.base_rate_B_radps[1], r.base_rate_B_radps[2]);
+  state_.v_WB = vec(r.base_velocity_mps);
+  state_.omega_W = R_WB * vec(r.base_rate_B_radps);
   for (int w = 0; w < nw; ++w) state_.qd_rw(w) = r.wheel_rate_radps[static_cast<std::size_t>(w)];
   for (int j = 0; j < nj; ++j) {
     state_.q(j) = r.joint_angle_rad[static_cast<std::size_t>(j)];
     state_.qd(j) = r.joint_rate_radps[static_cast<std::size_t>(j)];
   }
   model::computeReduced(model_, data_, state_);
-  // z: the attitude, and the EE's pose as the camera sees it; ż through the model (eq. 46).
   v_q_ << state_.v_WB, state_.omega_W, state_.qd_rw, state_.qd;
   measuredTaskCoordinates(model_, data_, v_q_, z_, z_dot_);
-  const Eigen::Vector3d x_e(r.ee_position_m[0], r.ee_position_m[1], r.ee_position_m[2]);
-  const Eigen::Vector3d euler_e = model::eulerZyx(rotationOf(r.ee_orientation));
-  z_.segment<3>(3) = x_e;
-  z_.tail<3>() = euler_e;
+  z_.segment<3>(3) = vec(r.ee_position_m);
+  z_.tail<3>() = model::eulerZyx(rotationOf(r.ee_orientation));
+}
+
+void SpatialTaskController::contactTarget(const ports::SpatialSensorReadings& r, Eigen::Matrix<double, 6, 1>& x_c,
+                                          Eigen::Matrix<double, 6, 1>& xd_c) const {
+  const Eigen::Matrix3d R_WT = rotationOf(r.target_orientation);
+  const Eigen::Vector3d arm = R_WT * cfg_.fixture_point_T, w_T = vec(r.target_angular_velocity_W_radps);
+  const Eigen::Vector3d euler_c = nearest(model::eulerZyx(R_WT * R_goal_T_), z_.tail<3>());
+  x_c << vec(r.target_position_m) + arm, euler_c;
+  xd_c << vec(r.target_velocity_mps) + w_T.cross(arm), model::eulerZyxRates(euler_c, w_T);
+}
+
+void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool spacecraft_tick,
+                                   ports::ActuatorCommand& out) {
+  const int nw = model_.nWheels(), nj = model_.nJoints();
+  if (static_cast<int>(r.joint_angle_rad.size()) != nj || static_cast<int>(r.joint_rate_radps.size()) != nj ||
+      static_cast<int>(r.wheel_rate_radps.size()) != nw)
+    throw std::invalid_argument("spatial task law: readings have the wrong number of joints or wheels");
+  measure(r);
   if (!started_) {
-    x_in_ = x_e;
-    euler_in_ = euler_e;
+    x_in_ = z_.segment<3>(3);
+    euler_in_ = z_.tail<3>();
     targets_.base_euler_d = z_.head<3>();
+    // The orientation the EE must keep relative to the target in contact: its goal's, in the target's frame now.
+    const Eigen::Matrix3d R_goal = cfg_.hold_ee_orientation ? rotationOf(r.ee_orientation) : zyx(cfg_.ee_goal_euler);
+    R_goal_T_ = rotationOf(r.target_orientation).transpose() * R_goal;
     started_ = true;
   }
-  // The path (eq. 57, sign fixed): the EE point and its Euler angles, each angle's span the short way round.
+  // The free-space path (eq. 57, sign fixed): the EE point and its Euler angles, each angle's span the short way.
   const Scaling sc = quinticScaling(r.t_s, cfg_.path_start_s, cfg_.path_duration_s);
   const Eigen::Vector3d span_x = cfg_.ee_goal_m - x_in_;
   Eigen::Vector3d span_a = Eigen::Vector3d::Zero();
   if (!cfg_.hold_ee_orientation)
     for (int i = 0; i < 3; ++i) span_a(i) = std::remainder(cfg_.ee_goal_euler(i) - euler_in_(i), 2 * M_PI);
-  targets_.ee_position_d = x_in_ + sc.s * span_x;
-  targets_.ee_euler_d = euler_in_ + sc.s * span_a;
-  z_d_ << targets_.base_euler_d, targets_.ee_position_d, targets_.ee_euler_d;
-  z_d_dot_ << Eigen::Vector3d::Zero(), sc.s_dot * span_x, sc.s_dot * span_a;
-  z_d_ddot_ << Eigen::Vector3d::Zero(), sc.s_ddot * span_x, sc.s_ddot * span_a;
-  core_.law(data_, z_, z_dot_, z_d_, z_d_dot_, z_d_ddot_, cfg_.gains, cfg_.gains, zero_task_, zero_task_, false,
-            ForceCompensation::Cancel);
+  Eigen::Matrix<double, 6, 1> x_d, xd_d, xdd_d;
+  x_d << x_in_ + sc.s * span_x, nearest(euler_in_ + sc.s * span_a, z_.tail<3>());
+  xd_d << sc.s_dot * span_x, sc.s_dot * span_a;
+  xdd_d << sc.s_ddot * span_x, sc.s_ddot * span_a;
+  // The measured force (on the target, W; the moment about the EE point is not measured: the point contact is at it)
+  // and the blending of eqs. 72–76.
+  force_ << vec(r.contact_force_W_N), Eigen::Vector3d::Zero();
+  double f_norm = force_.head<3>().norm();
+  if (f_norm <= cfg_.contact_threshold_N) {  // noise is not contact (point 7)
+    force_.setZero();
+    f_norm = 0;
+  }
+  ImpedanceGains ee = cfg_.free;
+  double w2 = 0;
+  f_des_.setZero();
+  if (cfg_.law == TaskLaw::Ccc) {
+    const double w1 = blendFree(f_norm, cfg_.a1);
+    w2 = blendContact(f_norm, cfg_.a2);
+    ee.m_d = cfg_.free.m_d * w1 + cfg_.contact.m_d * w2;
+    ee.k_d = cfg_.free.k_d * w1 + cfg_.contact.k_d * w2;
+    ee.k_p = cfg_.free.k_p * w1 + cfg_.contact.k_p * w2;
+    if (w2 > 0) {
+      Eigen::Matrix<double, 6, 1> x_c, xd_c;
+      contactTarget(r, x_c, xd_c);
+      x_d = w1 * x_d + w2 * x_c;  // eq. 76
+      xd_d = w1 * xd_d + w2 * xd_c;
+      xdd_d = w1 * xdd_d;  // as written: the target's acceleration is not measured (point 17)
+      if (cfg_.target_mass_kg > 0) xdd_d.head<3>() += w2 * force_.head<3>() / cfg_.target_mass_kg;
+      double f_d = cfg_.desired_force_N;
+      if (cfg_.exact_force) f_d *= (cfg_.contact.k_p + cfg_.design_k_e_Npm) / cfg_.design_k_e_Npm;
+      f_des_.head<3>() = f_d * w2 * (rotationOf(r.target_orientation) * cfg_.fixture_normal_T);  // eq. 66
+    }
+  }
+  z_d_ << targets_.base_euler_d, x_d;
+  z_d_dot_ << Eigen::Vector3d::Zero(), xd_d;
+  z_d_ddot_ << Eigen::Vector3d::Zero(), xdd_d;
+  core_.law(data_, z_, z_dot_, z_d_, z_d_dot_, z_d_ddot_, cfg_.attitude, ee, force_, f_des_,
+            cfg_.law != TaskLaw::Mbpd, cfg_.compensation);
   core_.allocate(data_, spacecraft_tick);
   const Eigen::VectorXd& q_c = core_.qC();
   out.wheel_torque_Nm.resize(static_cast<std::size_t>(nw));
   out.joint_torque_Nm.resize(static_cast<std::size_t>(nj));
   for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = q_c(w);
   for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = q_c(nw + j);
+  targets_.ee_position_d = x_d.head<3>();
+  targets_.ee_euler_d = x_d.tail<3>();
   targets_.e = core_.e();
+  targets_.contact_weight = w2;
+  targets_.desired_force_N = f_des_.norm();
 }
 
-std::unique_ptr<SpatialMbpdController> makeSpatialController(const scenario::Scenario& s) {
-  if (s.controller.law != "mbpd")
-    throw std::invalid_argument("controller.law: " + s.controller.law +
-                                " does not run a spatial system yet: mbpd (or none, the actuators off) does");
+std::unique_ptr<SpatialTaskController> makeSpatialController(const scenario::Scenario& s) {
+  const auto& c = s.controller;
+  if (c.law != "mbpd" && c.law != "impedance" && c.law != "ccc")
+    throw std::invalid_argument("controller.law: " + c.law +
+                                " does not run a spatial system yet: mbpd, impedance and ccc (or none, the actuators "
+                                "off) do");
   if (!s.trajectory.has_ee_goal_xyz)
-    throw std::invalid_argument("trajectory.ee_goal_xyz_m: a spatial mbpd needs the EE's goal point (m, world)");
-  SpatialMbpdConfig cfg;
-  cfg.gains = pdGains(s.controller.mbpd.damping_ratio, s.controller.mbpd.natural_frequency_radps);
+    throw std::invalid_argument("trajectory.ee_goal_xyz_m: a spatial " + c.law +
+                                " needs the EE's goal point (m, world)");
+  const scenario::System believed = model::believedSystem(s);
+  const double k_e = believed.contact.stiffness_Npm, b_e = believed.contact.damping_Nspm;
+  SpatialTaskConfig cfg;
   cfg.path_start_s = s.trajectory.start_s;
   cfg.path_duration_s = s.trajectory.duration_s;
   const auto& g = s.trajectory.ee_goal_xyz_m;
@@ -99,7 +167,36 @@ std::unique_ptr<SpatialMbpdController> makeSpatialController(const scenario::Sce
   cfg.hold_ee_orientation = !s.trajectory.has_ee_goal_rpy;
   const auto& a = s.trajectory.ee_goal_rpy_rad;
   cfg.ee_goal_euler = Eigen::Vector3d(a[0], a[1], a[2]);  // roll, pitch, yaw about W's x, y, z: ZYX [φ, θ, ψ]
-  return std::make_unique<SpatialMbpdController>(model::Model::build(model::describe(model::believedSystem(s))), cfg);
+  const auto& fp = s.system.spatial.target.fixture_point_m;
+  const auto& fn = s.system.spatial.target.fixture_normal;
+  cfg.fixture_point_T = Eigen::Vector3d(fp[0], fp[1], fp[2]);
+  cfg.fixture_normal_T = Eigen::Vector3d(fn[0], fn[1], fn[2]);
+  cfg.design_k_e_Npm = k_e;
+  if (c.law == "mbpd") {  // eqs. 83–84: the same unit-mass PD on every controlled coordinate
+    cfg.law = TaskLaw::Mbpd;
+    cfg.attitude = cfg.free = pdGains(c.mbpd.damping_ratio, c.mbpd.natural_frequency_radps);
+  } else if (c.law == "impedance") {  // eqs. 87–90: M_d = m_d I, on the attitude rows too
+    cfg.law = TaskLaw::Impedance;
+    cfg.attitude = cfg.free = contactGains(c.impedance.damping_ratio, c.impedance.natural_frequency_radps, k_e, b_e,
+                                           c.impedance_mass_factor);
+  } else {
+    cfg.law = TaskLaw::Ccc;
+    cfg.attitude = pdGains(c.attitude.damping_ratio, c.attitude.natural_frequency_radps);
+    cfg.free = freeSpaceGains(c.ccc.free_space.damping_ratio, c.ccc.free_space.natural_frequency_radps,
+                              c.ccc.free_space_mass_kg);
+    cfg.contact = contactGains(c.ccc.contact.damping_ratio, c.ccc.contact.natural_frequency_radps, k_e, b_e,
+                               c.ccc.contact_mass_factor);
+    cfg.desired_force_N = c.ccc.desired_force_N;
+    cfg.a1 = c.ccc.a1;
+    cfg.a2 = c.ccc.a2;
+    cfg.contact_threshold_N = c.ccc.contact_threshold_N;
+    cfg.exact_force = c.ccc.exact_force;
+    if (c.ccc.target_acceleration == "from_force") cfg.target_mass_kg = believed.spatial.target.mass_kg;
+    cfg.compensation = c.ccc.force_compensation == "literal" ? ForceCompensation::Literal
+                       : c.ccc.force_compensation == "none"  ? ForceCompensation::None
+                                                             : ForceCompensation::Cancel;
+  }
+  return std::make_unique<SpatialTaskController>(model::Model::build(model::describe(believed)), cfg);
 }
 
 }  // namespace ccsim::control

@@ -109,6 +109,8 @@ scenario::System believedSystem(const scenario::Scenario& s) {
   // The spatial chaser the same way: its base tensor scaled, the arm's first joint seen from a CoM that is off by the
   // offset (in the base's x, y).
   for (double& v : b.spatial.base_inertia_kgm2) v *= u.base_inertia_factor;
+  b.spatial.target.mass_kg *= u.target_mass_factor;
+  for (double& v : b.spatial.target.inertia_kgm2) v *= u.target_mass_factor;
   if (!b.spatial.links.empty()) {
     b.spatial.links.front().joint_position_m[0] -= u.base_com_offset_m[0];
     b.spatial.links.front().joint_position_m[1] -= u.base_com_offset_m[1];

@@ -4,6 +4,9 @@
 namespace ccsim::model {
 
 Eigen::Vector3d eulerZyx(const Eigen::Matrix3d& R) { return detail::eulerZyx(R); }
+Eigen::Vector3d eulerZyxRates(const Eigen::Vector3d& euler, const Eigen::Vector3d& omega_W) {
+  return detail::eulerRateMatrix(euler).partialPivLu().solve(omega_W);
+}
 
 void detail::checkState(const Model& m, const State& s) {
   if (s.q.size() != m.nJoints() || s.qd.size() != m.nJoints() || s.q_rw.size() != m.nWheels() ||

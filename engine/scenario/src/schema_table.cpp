@@ -26,7 +26,7 @@ Field buildSchema() {
     section("controller", "the control law and its loops", {
       choice("law", "control law: joint_pd (baseline), mbpd (eqs. 81–84), impedance (85–90), ccc (38–76), "
              "ccc_robust (the CCC for a free target, with capture: docs/control.md), none (the actuators off: "
-             "spatial systems only); a spatial system runs none and mbpd so far",
+             "spatial systems only); a spatial system runs none, mbpd, impedance and ccc so far",
              "joint_pd", {"joint_pd", "mbpd", "impedance", "ccc", "ccc_robust", "none"}),
       num("manipulator_rate_hz", "rate of the joint-torque loop (Hz)", "1000", Range{0.0, 1.0e5, true, false}),
       num("spacecraft_rate_hz", "rate of the wheel-torque (attitude) loop (Hz); slower: torque and attitude held",
@@ -224,7 +224,7 @@ Field buildSchema() {
                    2, "")),
       optional(num("ee_goal_angle_deg", "task laws: EE angle at the path end (deg); default: along the contact normal",
                    "", angle_deg)),
-      optional(vec("ee_goal_xyz_m", "spatial task laws: the EE point's path end, world (m); needed by a spatial mbpd",
+      optional(vec("ee_goal_xyz_m", "spatial task laws: the EE point's path end, world (m); needed by a spatial task law",
                    3, "")),
       optional(vec("ee_goal_rpy_deg", "spatial task laws: the EE frame at the path end, roll, pitch, yaw about world "
                    "x, y, z (deg; R = Rz Ry Rx); default: the EE's orientation at t = 0", 3, "")),

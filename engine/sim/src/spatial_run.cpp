@@ -71,6 +71,7 @@ std::vector<std::string> columns(const SpatialPlantState& st, bool controlled) {
     triple("target_v", "mps");
     triple("target_w", "radps");
     c.push_back("contact_force_N");
+    triple("contact_force", "N");
     c.push_back("gripper_state");
   }
   triple("momentum", "Ns");
@@ -85,6 +86,8 @@ std::vector<std::string> columns(const SpatialPlantState& st, bool controlled) {
     for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("e_base_") + a + "_rad");
     triple("e_ee", "m");
     for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("e_ee_") + a + "_rad");
+    c.push_back("contact_weight");
+    c.push_back("desired_force_N");
   }
   return c;
 }
@@ -109,6 +112,7 @@ void row(const SpatialPlantState& st, std::vector<double>& v) {
     triple(st.target_velocity_mps);
     triple(st.target_angular_velocity_W_radps);
     v.push_back(st.contact_force_N);
+    triple(st.contact_force_W_N);
     v.push_back(st.gripper_state);
   }
   triple(st.momentum_Ns);
@@ -120,7 +124,7 @@ void row(const SpatialPlantState& st, std::vector<double>& v) {
 // next manipulator tick.
 struct SpatialLoop {
   sensors::SpatialSensors sensors;
-  std::unique_ptr<control::SpatialMbpdController> law;
+  std::unique_ptr<control::SpatialTaskController> law;
   ports::SpatialSensorReadings readings;
   ports::ActuatorCommand command;
   explicit SpatialLoop(const scenario::Scenario& s) : sensors(s), law(control::makeSpatialController(s)) {}
@@ -136,6 +140,8 @@ struct SpatialLoop {
     v.insert(v.end(), t.ee_position_d.data(), t.ee_position_d.data() + 3);
     v.insert(v.end(), t.ee_euler_d.data(), t.ee_euler_d.data() + 3);
     v.insert(v.end(), t.e.data(), t.e.data() + t.e.size());
+    v.push_back(t.contact_weight);
+    v.push_back(t.desired_force_N);
   }
 };
 

@@ -135,6 +135,9 @@ struct Data {
 // The ZYX Euler angles [φ, θ, ψ] of a rotation, R = Rz(ψ) Ry(θ) Rx(φ): the spatial reduced form's angles (theta_b,
 // theta_e), for a law that measures a frame's orientation itself.
 Eigen::Vector3d eulerZyx(const Eigen::Matrix3d& R);
+// The ZYX Euler angles' rates of a frame at angles `euler` turning at omega_W (world axes): θ̇ = E(θ)⁻¹ ω
+// (docs/model.md; singular at ±90° of pitch).
+Eigen::Vector3d eulerZyxRates(const Eigen::Vector3d& euler, const Eigen::Vector3d& omega_W);
 
 // Forward kinematics only (T_WL, p_W_com, T_WE, p_WE, ee_angle_rad).
 void forwardKinematics(const Model& m, Data& d, const State& s);
