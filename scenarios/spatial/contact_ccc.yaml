@@ -53,7 +53,8 @@ system:
       fixture_normal: [0, 0, 1]
 
 render:
-  enabled: false
+  enabled: true
+  camera: {preset: oblique}    # follows the stack (docs/render.md, "Spatial films")
 
 outputs:
   log: false

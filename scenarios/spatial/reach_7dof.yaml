@@ -35,7 +35,8 @@ system:
       joint_angles_deg: [10, 30, -10, -60, 10, 30, 0]
 
 render:
-  enabled: false
+  enabled: true
+  camera: {preset: oblique}    # follows the stack (docs/render.md, "Spatial films")
 
 outputs:
   log: false

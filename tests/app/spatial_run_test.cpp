@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ccsim/json/json.hpp"
+#include "ccsim/render/image_io.hpp"
 #include "run_ccsim.hpp"
 
 namespace ccsim::test {
@@ -96,7 +97,7 @@ TEST(SpatialRun, TheTorqueFreeScenarioRunsAndItsSummaryIsItsTelemetrys) {
   EXPECT_EQ(readFile(out / "telemetry.csv"), readFile(again / "telemetry.csv"));
 }
 
-// A law, frames or log.h5 are not built for spatial runs yet: each is refused naming the key to set, exit 1, and
+// A law, an estimator or log.h5 that a spatial run does not have yet: each is refused naming the key to set, exit 1, and
 // nothing is written. `law: none` on a planar system is an invalid scenario (exit 3).
 TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
   TempDir dir;
@@ -105,7 +106,6 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
                            out.string() + "' ";
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
            {"--set controller.law=joint_pd", "controller.law: joint_pd does not run a spatial system yet"},
-           {"--set render.enabled=true", "a spatial run is not filmed yet"},
            {"--set outputs.log=true", "set outputs.log: false for a spatial run"},
            {"--set controller.law=mbpd", "trajectory.ee_goal_xyz_m: a spatial mbpd needs the EE's goal point"},
            {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set controller.estimator.type=kalman",
@@ -146,8 +146,8 @@ TEST(SpatialRun, Reach7DofReachesItsPoseWithTheBaseAttitudeHeld) {
   TempDir dir;
   for (const char* noise : {"true", "false"}) {
     const fs::path out = dir.path() / (std::string("run_") + noise);
-    const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") + "' --quiet --set sensors.noise=" +
-                            noise + " --out '" + out.string() + "'");
+    const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +
+                            "' --quiet --no-render --set sensors.noise=" + noise + " --out '" + out.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const json::Json summary = json::parse(readFile(out / "summary.json"));
     const double position = get(summary, "reach", "final_position_error_m").asNumber();
@@ -182,7 +182,7 @@ TEST(SpatialRun, ContactCccTouchesAndItsForceIsTheSpringDampersInThreeD) {
   for (const char* accel : {"none", "from_force"}) {
     const fs::path out = dir.path() / (std::string("run_") + accel);
     const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/contact_ccc.yaml") +
-                            "' --quiet --set controller.ccc.target_acceleration=" + accel + " --out '" + out.string() + "'");
+                            "' --quiet --no-render --set controller.ccc.target_acceleration=" + accel + " --out '" + out.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Csv t = readCsv(out / "telemetry.csv");
     auto vec = [&](std::size_t i, const std::string& p, const char* unit) {
@@ -229,6 +229,40 @@ TEST(SpatialRun, ContactCccTouchesAndItsForceIsTheSpringDampersInThreeD) {
     } else {
       EXPECT_EQ(last, t.rows.size() - 2);  // in contact to the end
     }
+  }
+}
+
+// A spatial run's film (docs/render.md, "Spatial films"): reach_7dof for 1 s at 5 frames per second, 320 × 180, a
+// snapshot every frame and the video; the frames show the stack (bodies over ≥ 2 % of the pixels, not the background
+// alone), summary.json counts them, and a second run gives the same snapshot bytes. plots/ and Fig. 8 are planar only:
+// not written, and said so on stderr.
+TEST(SpatialRun, AFilmOfTheStackIsDeterministic) {
+  TempDir dir;
+  const std::string base = "run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +
+                           "' --set simulation.duration_s=1 --set render.fps=5 "
+                           "--set render.width=320 --set render.height=180 --set outputs.snapshot_every_frames=1 "
+                           "--set outputs.video=true --out ";
+  const fs::path one = dir.path() / "one", two = dir.path() / "two";
+  const auto r = runCcsim(base + "'" + one.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("not (planar only so far): outputs.plots outputs.fig8"), std::string::npos) << r.err;
+  ASSERT_EQ(runCcsim(base + "'" + two.string() + "' --quiet").exit_code, 0);
+  const json::Json summary = json::parse(readFile(one / "summary.json"));
+  EXPECT_EQ(get(summary, "render", "frames").asNumber(), 5);
+  EXPECT_GT(fs::file_size(one / "video.mp4"), 1000u);
+  EXPECT_FALSE(fs::exists(one / "plots"));
+  EXPECT_FALSE(fs::exists(one / "fig8.png"));
+  for (int k = 0; k < 5; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", k);
+    ASSERT_TRUE(fs::exists(one / "snapshots" / name)) << name;
+    EXPECT_EQ(readFile(one / "snapshots" / name), readFile(two / "snapshots" / name)) << name;
+    const render::Image img = render::readPng((one / "snapshots" / name).string());
+    const std::uint8_t* bg = &img.rgba[img.rgba.size() - 4];  // the bottom-right corner: background
+    long other = 0;
+    for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4)
+      other += std::abs(img.rgba[i] - bg[0]) + std::abs(img.rgba[i + 1] - bg[1]) + std::abs(img.rgba[i + 2] - bg[2]) > 30;
+    EXPECT_GT(static_cast<double>(other), 0.02 * img.width * img.height) << name;
   }
 }
 

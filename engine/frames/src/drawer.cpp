@@ -202,20 +202,36 @@ render::SceneSnapshot Drawer::scene(const plant::PlantState& st, const FrameInfo
   controller = info.controller;
   ee_path.push_back({st.ee.position_m[0], st.ee.position_m[1], kPathZ_m});
   if (s.outputs.fig8.enabled) states.push_back(st);
-  std::vector<std::string> caption;
-  if (s.render.caption)
-    caption = {!title.empty() ? title : s.render.theme == "publication" ? s.name : std::string("ccsim ") + kVersion + "  |  " + s.name,
-               fmtTime(st.t_s, info.time_decimals), "controller: " + info.controller, "phase: " + phaseText(info)};
-  render::SceneSnapshot scene = buildScene(s, st, std::move(caption));
-  if (s.render.ee_path && ee_path.size() >= 2) {
-    render::ScenePolyline path;
-    path.points_m = ee_path;
-    // On the publication theme's light table the presentation's yellow is too faint: a dark amber.
-    path.color_rgba = s.render.theme == "publication" ? std::array<float, 4>{0.80f, 0.45f, 0.00f, 0.95f} : kPathRgba;
-    path.width_px = 2.5f;
-    scene.polylines.push_back(std::move(path));
-  }
+  render::SceneSnapshot scene = buildScene(s, st, caption(st.t_s, info, title));
+  addPath(scene);
   scene.panels = livePanels(st.t_s);
+  return scene;
+}
+
+// The caption's lines (shared by the planar and the spatial frames).
+std::vector<std::string> Drawer::caption(double t_s, const FrameInfo& info, const std::string& title) const {
+  if (!s.render.caption) return {};
+  return {!title.empty() ? title : s.render.theme == "publication" ? s.name : std::string("ccsim ") + kVersion + "  |  " + s.name,
+          fmtTime(t_s, info.time_decimals), "controller: " + info.controller, "phase: " + phaseText(info)};
+}
+
+// The EE path so far as a polyline, in the theme's colour (empty below two points).
+void Drawer::addPath(render::SceneSnapshot& scene) const {
+  if (!s.render.ee_path || ee_path.size() < 2) return;
+  render::ScenePolyline path;
+  path.points_m = ee_path;
+  // On the publication theme's light table the presentation's yellow is too faint: a dark amber.
+  path.color_rgba = s.render.theme == "publication" ? std::array<float, 4>{0.80f, 0.45f, 0.00f, 0.95f} : kPathRgba;
+  path.width_px = 2.5f;
+  scene.polylines.push_back(std::move(path));
+}
+
+render::SceneSnapshot Drawer::spatialScene(const plant::SpatialPlantState& st, const FrameInfo& info) {
+  controller = info.controller;
+  if (!spatial_geometry) spatial_geometry = scene::spatialGeometry(s);
+  ee_path.push_back(st.ee.position_m);
+  render::SceneSnapshot scene = scene::buildSpatialScene(s, *spatial_geometry, st, caption(st.t_s, info, ""));
+  addPath(scene);
   return scene;
 }
 

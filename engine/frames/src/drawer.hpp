@@ -15,6 +15,7 @@
 #include "ccsim/render/renderer.hpp"
 #include "ccsim/sim/frame_backend.hpp"
 #include "ccsim/figures/plots.hpp"
+#include "ccsim/scene/spatial_scene.hpp"
 
 namespace ccsim::frames {
 using figures::TelemetryStore;
@@ -88,10 +89,15 @@ struct Drawer {
 
   std::vector<plot::Panel> livePanels(double t_s) const;
   std::string phaseText(const FrameInfo& info) const;
+  std::vector<std::string> caption(double t_s, const FrameInfo& info, const std::string& title) const;
+  void addPath(render::SceneSnapshot& scene) const;
 
   // Frame k's scene: the state, the caption (`title` instead of the version and name when given), the EE path so far,
   // the live panels.
   render::SceneSnapshot scene(const plant::PlantState& st, const FrameInfo& info, const std::string& title = "");
+  // A spatial run's frame (scene::buildSpatialScene): the bodies in 3-D, the caption, the EE path in 3-D.
+  render::SceneSnapshot spatialScene(const plant::SpatialPlantState& st, const FrameInfo& info);
+  std::optional<scene::SpatialGeometry> spatial_geometry;  // the bodies' sizes, from the first spatial frame on
 
   // Fig. 8 (fig8.cpp): its camera and fig8.png.
   render::Camera fig8Camera() const;

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "ccsim/scene/spatial_scene.hpp"
 #include "drawer.hpp"
 
 namespace ccsim::frames {
@@ -21,6 +22,7 @@ class DrawerBackend final : public FrameBackend {
   void open(const fs::path& dir) override;
   void record(const std::vector<double>& row) override;
   void frame(long k, const plant::PlantState& state, const FrameInfo& info) override;
+  void spatialFrame(long k, const plant::SpatialPlantState& state, const FrameInfo& info) override;
   void pass(const plant::PlantState& state) override;
   void finish() override;
 
@@ -47,6 +49,16 @@ void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& 
   auto& m = *drawer_;
   const auto& s = m.s;
   render::SceneSnapshot scene = m.scene(st, info);
+  const long index = info.snapshot_index >= 0 ? info.snapshot_index : k;
+  const bool every = s.outputs.snapshot_every_frames > 0 && index % s.outputs.snapshot_every_frames == 0;
+  const bool snapshot = every || m.snapshot_frames.count(index) > 0;
+  m.enqueue(FrameJob{k, std::move(scene), snapshot, snapshot ? snapshotName(s, index, st.t_s, info.time_decimals) : ""});
+}
+
+void DrawerBackend::spatialFrame(long k, const plant::SpatialPlantState& st, const FrameInfo& info) {
+  auto& m = *drawer_;
+  const auto& s = m.s;
+  render::SceneSnapshot scene = m.spatialScene(st, info);
   const long index = info.snapshot_index >= 0 ? info.snapshot_index : k;
   const bool every = s.outputs.snapshot_every_frames > 0 && index % s.outputs.snapshot_every_frames == 0;
   const bool snapshot = every || m.snapshot_frames.count(index) > 0;

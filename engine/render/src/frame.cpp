@@ -145,7 +145,7 @@ Renderer::Impl::FramePlan Renderer::Impl::planFrame(const SceneSnapshot& scene) 
     const double tilt = std::acos(std::clamp(-dir[2], -1.0, 1.0));
     const double half_diag =
         std::atan(std::tan(cam.fov_y_deg * std::numbers::pi / 360.0) * std::sqrt(1.0 + aspect * aspect));
-    if (tilt + half_diag > std::atan(20.0)) aa_rect = {0, 0, config.width, config.height};
+    if (scene.table && tilt + half_diag > std::atan(20.0)) aa_rect = {0, 0, config.width, config.height};
   }
   const double table_z_m = has_bodies ? lo[2] - kTableGap_m : 0.0;
 
@@ -321,7 +321,7 @@ void Renderer::Impl::mainPass(const FramePlan& plan, const SceneSnapshot& scene)
     item.mesh->draw();
   };
 
-  drawTable(plan, scene.camera, view_proj_f, light_vp_f);
+  if (scene.table) drawTable(plan, scene.camera, view_proj_f, light_vp_f);
   glUniform1f(su.specular, 0.30f);
   glUniform1f(su.shininess, 40.0f);
   for (const auto& item : opaque) drawItem(item);

@@ -50,6 +50,10 @@ void FrameSink::frame(long k, const plant::PlantState& state, const FrameInfo& i
   if (backend_) backend_->frame(k, state, info);
 }
 
+void FrameSink::spatialFrame(long k, const plant::SpatialPlantState& state, const FrameInfo& info) {
+  if (backend_) backend_->spatialFrame(k, state, info);
+}
+
 void FrameSink::pass(const plant::PlantState& state) {
   if (backend_) backend_->pass(state);
 }

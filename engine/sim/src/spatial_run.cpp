@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -14,7 +15,9 @@
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/plant/spatial.hpp"
+#include "ccsim/sim/frame_sink.hpp"
 #include "ccsim/sim/progress.hpp"
+#include "ccsim/sim/runner.hpp"
 #include "ccsim/sim/summary_json.hpp"
 #include "ccsim/sensors/spatial_sensors.hpp"
 #include "ccsim/sim/telemetry.hpp"
@@ -39,8 +42,9 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
       throw std::runtime_error("controller.estimator.type: " + s.controller.estimator.type +
                                " has no spatial estimator yet: a spatial law sees the sensors (type: none)");
   }
-  if (opt.render && s.render.enabled)
-    throw std::runtime_error("a spatial run is not filmed yet: run it with --no-render, or set render.enabled: false");
+  if (opt.render && s.render.enabled && std::floor(s.simulation.duration_s * s.render.fps + 1e-9) < 1)
+    throw std::runtime_error("simulation.duration_s: a rendered run needs at least one frame, 1 / render.fps = " +
+                             std::to_string(1.0 / s.render.fps) + " s (or run it with --no-render)");
   if (s.outputs.log)
     throw std::runtime_error("log.h5 holds planar states only so far: set outputs.log: false for a spatial run");
   checkRunOutput(s, opt);
@@ -213,6 +217,30 @@ struct SpatialMetrics {
   }
 };
 
+// What a spatial run films: the scenario with what only the planar frames draw switched off (the live panels, plots/
+// and Fig. 8 read the planar telemetry's columns), and a note on stderr when the scenario asked for any of them.
+scenario::Scenario filmScenario(const scenario::Scenario& s, bool quiet) {
+  scenario::Scenario film = s;
+  std::string dropped;
+  if (!film.render.panels.empty()) dropped += " render.panels";
+  if (film.outputs.plots) dropped += " outputs.plots";
+  if (film.outputs.fig8.enabled) dropped += " outputs.fig8";
+  film.render.panels.clear();
+  film.outputs.plots = false;
+  film.outputs.fig8.enabled = false;
+  if (!dropped.empty() && !quiet)
+    std::fprintf(stderr, "ccsim: note: a spatial run's film has frames, snapshots and the video; not (planar only so "
+                         "far):%s\n", dropped.c_str());
+  return film;
+}
+
+// The caption's phase: the law's contact weight, else the plant's contact.
+std::string spatialPhase(const SpatialPlantState& st, const std::optional<SpatialLoop>& loop) {
+  if (!loop) return "actuators off";
+  if (loop->law->targets().contact_weight > 0 || st.contact_force_N > 0) return "contact";
+  return "free space";
+}
+
 }  // namespace
 
 RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOptions& opt) {
@@ -228,11 +256,30 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
     loop.emplace(s);
     reach.emplace(s);
   }
-  outputs::StagedOutputDir out(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
+  // The frame sink starts the renderer before any output exists; the staging directory outlives it (its render thread
+  // may be writing a snapshot into it when a run fails).
+  const bool rendering = opt.render && s.render.enabled;
+  const scenario::Scenario film = filmScenario(s, opt.quiet || !rendering);
+  SpatialPlantState st = plant.state();
+  const std::vector<std::string> names = columns(st, loop.has_value());
+  std::optional<outputs::StagedOutputDir> staged;
+  std::optional<FrameSink> frames;
+  frames.emplace(film, names, dataDir(), rendering);
+  outputs::StagedOutputDir& out = staged.emplace(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
+  frames->open(out.staging());
   const std::string effective_yaml = scenario::emitYaml(loaded.effective);
   outputs::writeTextFile(out.staging() / "scenario.yaml", runScenarioText(s, effective_yaml));
-  SpatialPlantState st = plant.state();
-  CsvWriter csv((out.staging() / "telemetry.csv").string(), columns(st, loop.has_value()));
+  CsvWriter csv((out.staging() / "telemetry.csv").string(), names);
+  // Frame j shows the state of the first step at or after j / fps (at most one step late: the caption gives its time).
+  const long n_frames = rendering ? static_cast<long>(std::floor(s.simulation.duration_s * s.render.fps + 1e-9)) : 0;
+  long next_frame = 0;
+  auto emitFrames = [&]() {
+    while (next_frame < n_frames && static_cast<double>(next_frame) / s.render.fps <= plant.time_s() + 1e-12) {
+      const SpatialPlantState now = plant.state();
+      frames->spatialFrame(next_frame++, now, FrameInfo{s.controller.law, spatialPhase(now, loop)});
+    }
+  };
+  emitFrames();
   Progress progress(s.simulation.duration_s, opt.quiet);
   SpatialMetrics metrics;
   std::vector<double> values;
@@ -258,6 +305,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
       }
     }
     plant.step();
+    emitFrames();
     progress.update(plant.time_s());
   }
   st = plant.state();
@@ -265,9 +313,10 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   if (reach) reach->observe(st, loop->command);
   progress.finish();
   csv.close();
+  frames->finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   JsonObject summary;
-  addRunIdentity(summary, {s, s.controller.law, effective_yaml, n_steps, wall_s, false, 0L});
+  addRunIdentity(summary, {s, s.controller.law, effective_yaml, n_steps, wall_s, rendering, next_frame});
   summary.set("system.dimension", std::string("spatial"));
   summary.set("momentum.max_rel_drift", metrics.relDrift());
   summary.set("momentum.max_linear_drift_Ns", metrics.max_dp);
@@ -281,7 +330,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
   outputs::throwIfInterrupted(plant.time_s());
   out.commit();
-  return RunResult{out.final(), n_steps, 0L, wall_s};
+  return RunResult{out.final(), n_steps, next_frame, wall_s};
 }
 
 }  // namespace ccsim::sim

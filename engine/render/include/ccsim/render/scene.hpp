@@ -72,6 +72,9 @@ struct SceneSnapshot {
   std::vector<ScenePolyline> polylines;
   std::vector<SceneStrip> strips;
   Lighting lighting = Lighting::Key;
+  // The table under the bodies (the planar emulator's; it takes their shadows). Off: the bodies float in the
+  // background colour (a spatial run's film: space).
+  bool table = true;
   std::vector<std::string> caption_lines;   // drawn by the ImGui overlay, top-left
   std::vector<plot::Panel> panels;            // live plots drawn by the overlay, in pixels of the frame
 };

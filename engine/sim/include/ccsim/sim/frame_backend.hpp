@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/spatial.hpp"
 #include "ccsim/scenario/scenario.hpp"
 
 namespace ccsim::sim {
@@ -27,6 +28,8 @@ class FrameBackend {
   virtual void open(const std::filesystem::path& dir) = 0;
   virtual void record(const std::vector<double>& row) = 0;
   virtual void frame(long k, const plant::PlantState& state, const FrameInfo& info) = 0;
+  // A spatial run's frame k (docs/render.md, "Spatial films").
+  virtual void spatialFrame(long k, const plant::SpatialPlantState& state, const FrameInfo& info) = 0;
   // A frame that is not drawn (before a replay's --from): only what later frames show of the past (the EE path).
   virtual void pass(const plant::PlantState& state) = 0;
   virtual void finish() = 0;
