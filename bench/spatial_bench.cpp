@@ -8,6 +8,7 @@
 
 #include "allocation_counter.hpp"
 #include "ccsim/control/spatial_task_law.hpp"
+#include "ccsim/estimation/spatial_estimator.hpp"
 #include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/plant/spatial.hpp"
 #include "ccsim/scenario/load.hpp"
@@ -41,29 +42,37 @@ void BM_SpatialPlantStep(benchmark::State& state, bool read_state) {
 BENCHMARK_CAPTURE(BM_SpatialPlantStep, spart_4wheels_target, false);
 BENCHMARK_CAPTURE(BM_SpatialPlantStep, spart_4wheels_target_with_state, true);
 
-// One manipulator tick on a fixed true state (a spacecraft tick every fifth, as reach_7dof's 500/100 Hz).
-void BM_SpatialMbpdTick(benchmark::State& state) {
-  const auto s = reachWithTarget();
+// One manipulator tick on a fixed true state (a spacecraft tick every fifth, as reach_7dof's 500/100 Hz): the spatial
+// sensors' sample, the spatial estimator's update when `kalman`, the MBPD.
+void BM_SpatialMbpdTick(benchmark::State& state, bool kalman) {
+  auto s = reachWithTarget();
+  if (kalman) s.controller.estimator.type = "kalman";
   const ccsim::plant::SpatialPlant plant(ccsim::plant::describeSpatial(s));
   ccsim::plant::SpatialPlantState truth = plant.state();
   ccsim::sensors::SpatialSensors sensors(s);
+  auto estimator = ccsim::estimation::makeSpatialEstimator(s);
   auto law = ccsim::control::makeSpatialController(s);
-  ccsim::ports::SpatialSensorReadings r;
+  ccsim::ports::SpatialSensorReadings r, estimate;
   ccsim::ports::ActuatorCommand cmd;
-  sensors.sample(truth, true, r);  // warm-up: sizes every buffer
-  law->update(r, true, cmd);
+  auto tick = [&](bool spacecraft_tick) {
+    sensors.sample(truth, spacecraft_tick, r);
+    if (estimator) estimator->update(r, cmd, estimate);
+    law->update(estimator ? estimate : r, spacecraft_tick, cmd);
+  };
+  tick(true);  // warm-up: sizes every buffer
+  tick(false);
   long ticks = 0;
   const long before = ccsim::test::heapAllocations();
   for (auto _ : state) {
     truth.t_s += 2e-3;
-    sensors.sample(truth, ticks % 5 == 0, r);
-    law->update(r, ticks % 5 == 0, cmd);
+    tick(ticks % 5 == 0);
     benchmark::DoNotOptimize(cmd.joint_torque_Nm.data());
     ++ticks;
   }
   state.counters["allocs_per_tick"] =
       static_cast<double>(ccsim::test::heapAllocations() - before) / static_cast<double>(ticks > 0 ? ticks : 1);
 }
-BENCHMARK(BM_SpatialMbpdTick);
+BENCHMARK_CAPTURE(BM_SpatialMbpdTick, sensors_law, false);
+BENCHMARK_CAPTURE(BM_SpatialMbpdTick, sensors_estimator_law, true);
 
 }  // namespace

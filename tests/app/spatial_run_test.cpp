@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -97,7 +98,7 @@ TEST(SpatialRun, TheTorqueFreeScenarioRunsAndItsSummaryIsItsTelemetrys) {
   EXPECT_EQ(readFile(out / "telemetry.csv"), readFile(again / "telemetry.csv"));
 }
 
-// A law, an estimator or log.h5 that a spatial run does not have yet: each is refused naming the key to set, exit 1, and
+// A law, a sensor model or log.h5 that a spatial run does not have yet: each is refused naming the key to set, exit 1, and
 // nothing is written. `law: none` on a planar system is an invalid scenario (exit 3).
 TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
   TempDir dir;
@@ -108,8 +109,6 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
            {"--set controller.law=joint_pd", "controller.law: joint_pd does not run a spatial system yet"},
            {"--set outputs.log=true", "set outputs.log: false for a spatial run"},
            {"--set controller.law=mbpd", "trajectory.ee_goal_xyz_m: a spatial mbpd needs the EE's goal point"},
-           {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set controller.estimator.type=kalman",
-            "controller.estimator.type: kalman has no spatial estimator yet"},
            {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set sensors.noise=true "
             "--set sensors.velocity_model=difference",
             "sensors.velocity_model: difference is not modelled for a spatial system yet"}}) {
@@ -264,6 +263,39 @@ TEST(SpatialRun, AFilmOfTheStackIsDeterministic) {
       other += std::abs(img.rgba[i] - bg[0]) + std::abs(img.rgba[i + 1] - bg[1]) + std::abs(img.rgba[i + 2] - bg[2]) > 30;
     EXPECT_GT(static_cast<double>(other), 0.02 * img.width * img.height) << name;
   }
+}
+
+// The spatial estimator (controller.estimator.type: kalman) on reach_7dof with Table III's own 500-count encoders
+// (0.003 rad: 0.024 rad/s of first-difference noise on every joint rate): its joint filters take the rates from the
+// encoders' angles and the model's predicted accelerations, so the torques carry less noise (median of the largest
+// joint torque each tick: measured 10.1 → 1.85 N m; at least 3× less asserted) and the EE ends nearer its goal
+// (5.3 → 0.32 mm; at least 5× nearer asserted). The estimator must be better than no estimator by a margin that noise
+// of one seed cannot close.
+TEST(SpatialRun, TheSpatialEstimatorTakesTheEncodersNoiseOutOfTheTorques) {
+  TempDir dir;
+  std::map<std::string, std::pair<double, double>> result;  // median joint torque, final EE error
+  for (const char* est : {"none", "kalman"}) {
+    const fs::path out = dir.path() / est;
+    const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +
+                            "' --quiet --no-render --set sensors.encoder_resolution_rad=0.003 "
+                            "--set outputs.telemetry_every_ticks=1 --set controller.estimator.type=" + est + " --out '" +
+                            out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Csv t = readCsv(out / "telemetry.csv");
+    std::vector<double> peak;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      double m = 0;
+      for (int j = 1; j <= 7; ++j) m = std::max(m, std::fabs(t.at(i, "tau" + std::to_string(j) + "_Nm")));
+      peak.push_back(m);
+    }
+    std::nth_element(peak.begin(), peak.begin() + static_cast<long>(peak.size() / 2), peak.end());
+    const json::Json summary = json::parse(readFile(out / "summary.json"));
+    result[est] = {peak[peak.size() / 2], get(summary, "reach", "final_position_error_m").asNumber()};
+    std::printf("estimator %s: median joint torque %.3g N m, EE %.3g m from its goal\n", est, result[est].first,
+                result[est].second);
+  }
+  EXPECT_LT(result["kalman"].first, result["none"].first / 3);
+  EXPECT_LT(result["kalman"].second, result["none"].second / 5);
 }
 
 }  // namespace

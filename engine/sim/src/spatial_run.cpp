@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ccsim/control/spatial_task_law.hpp"
+#include "ccsim/estimation/spatial_estimator.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/plant/spatial.hpp"
@@ -38,9 +39,6 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(e.what());  // not a bad scenario: what a spatial run cannot do yet
     }
-    if (s.controller.estimator.type != "none")
-      throw std::runtime_error("controller.estimator.type: " + s.controller.estimator.type +
-                               " has no spatial estimator yet: a spatial law sees the sensors (type: none)");
   }
   if (opt.render && s.render.enabled && std::floor(s.simulation.duration_s * s.render.fps + 1e-9) < 1)
     throw std::runtime_error("simulation.duration_s: a rendered run needs at least one frame, 1 / render.fps = " +
@@ -124,17 +122,20 @@ void row(const SpatialPlantState& st, std::vector<double>& v) {
   v.push_back(st.kinetic_energy_J);
 }
 
-// The closed loop (controller.law other than none): the sensors, the law, its command held on the plant until the
-// next manipulator tick.
+// The closed loop (controller.law other than none): the sensors, the estimator (controller.estimator.type: kalman) or
+// the readings as they are, the law, its command held on the plant until the next manipulator tick.
 struct SpatialLoop {
   sensors::SpatialSensors sensors;
+  std::unique_ptr<estimation::SpatialEstimator> estimator;  // null: the law sees the readings
   std::unique_ptr<control::SpatialTaskController> law;
-  ports::SpatialSensorReadings readings;
+  ports::SpatialSensorReadings readings, estimate;
   ports::ActuatorCommand command;
-  explicit SpatialLoop(const scenario::Scenario& s) : sensors(s), law(control::makeSpatialController(s)) {}
+  explicit SpatialLoop(const scenario::Scenario& s)
+      : sensors(s), estimator(estimation::makeSpatialEstimator(s)), law(control::makeSpatialController(s)) {}
   void tick(const SpatialPlantState& st, bool spacecraft_tick, plant::SpatialPlant& plant) {
     sensors.sample(st, spacecraft_tick, readings);
-    law->update(readings, spacecraft_tick, command);
+    if (estimator) estimator->update(readings, command, estimate);
+    law->update(estimator ? estimate : readings, spacecraft_tick, command);
     plant.setTorques(command.wheel_torque_Nm, command.joint_torque_Nm);
   }
   void row(std::vector<double>& v) const {

@@ -1,0 +1,146 @@
+#include "ccsim/estimation/spatial_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "ccsim/model/from_scenario.hpp"
+
+namespace ccsim::estimation {
+namespace {
+
+// As the planar estimator's: ideal sensors get this variance instead of zero, so every gain stays defined.
+constexpr double kExactVariance = 1e-18;
+double variance(bool noisy, double v) { return noisy ? std::max(v, kExactVariance) : kExactVariance; }
+
+}  // namespace
+
+SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
+    : model_(model::Model::build(model::describe(model::believedSystem(s)))),
+      data_(model_),
+      dt_s_(1.0 / s.controller.manipulator_rate_hz) {
+  if (model_.dimension() != model::Dimension::Spatial)
+    throw std::invalid_argument("spatial estimator: the system is not spatial");
+  target_mass_kg_ = model::believedSystem(s).spatial.target.mass_kg;
+  const auto& se = s.sensors;
+  const double q = se.encoder_resolution_rad, dT = se.velocity_difference_period_s;
+  r_pos_ = variance(se.noise, se.camera_position_sigma_m * se.camera_position_sigma_m);
+  r_encoder_ = variance(se.noise, q * q / 12.0);
+  r_wheel_ = variance(se.noise, 2.0 / (dT * dT) * q * q / 12.0);
+  const auto& e = s.controller.estimator;
+  q_base_ = AxisFilter::noiseForBandwidth(e.base_bandwidth_radps, r_pos_, dt_s_);
+  q_joint_ = AxisFilter::noiseForBandwidth(e.ee_bandwidth_radps, r_encoder_, dt_s_);
+  qd_joint_ = AxisFilter::biasNoiseForBandwidth(e.bias_bandwidth_radps, r_encoder_, dt_s_);
+  q_target_ = AxisFilter::noiseForBandwidth(e.target_bandwidth_radps, r_pos_, dt_s_);
+  q_wheel_ = e.wheel_bandwidth_radps * e.wheel_bandwidth_radps * r_wheel_ * dt_s_;  // a rate measured directly
+  const int nv = model_.nv(), nw = model_.nWheels(), nj = model_.nJoints();
+  joints_.resize(static_cast<std::size_t>(nj));
+  wheels_.resize(static_cast<std::size_t>(nw));
+  state_.q_rw.setZero(nw);
+  state_.qd_rw.setZero(nw);
+  state_.q.setZero(nj);
+  state_.qd.setZero(nj);
+  rhs_.setZero(nv);
+  a_q_.setZero(nv);
+  f_on_ee_.setZero(model_.nTask());
+  ldlt_ = Eigen::LDLT<Eigen::MatrixXd>(nv);
+  prev_.wheel_rate_radps.assign(static_cast<std::size_t>(nw), 0.0);
+  prev_.joint_angle_rad.assign(static_cast<std::size_t>(nj), 0.0);
+  prev_.joint_rate_radps.assign(static_cast<std::size_t>(nj), 0.0);
+}
+
+// The model at the previous estimate and its accelerations over the interval just ended:
+// M_q v̇_q = [0, τ_rw, τ] − c_q + J_eᵀ [F_on_EE; 0] (F_on_EE = −F_ext, the measured force on the target).
+void SpatialEstimator::predictAccelerations(const ports::SpatialSensorReadings& r, const ports::ActuatorCommand& applied) {
+  const int nw = model_.nWheels(), nj = model_.nJoints();
+  const Eigen::Quaterniond q_WB(r.base_orientation[0], r.base_orientation[1], r.base_orientation[2],
+                                r.base_orientation[3]);
+  state_.p_WB = Eigen::Vector3d(r.base_position_m[0], r.base_position_m[1], r.base_position_m[2]);
+  state_.q_WB = q_WB.normalized();
+  state_.v_WB = Eigen::Vector3d(r.base_velocity_mps[0], r.base_velocity_mps[1], r.base_velocity_mps[2]);
+  state_.omega_W = state_.q_WB * Eigen::Vector3d(r.base_rate_B_radps[0], r.base_rate_B_radps[1], r.base_rate_B_radps[2]);
+  for (int w = 0; w < nw; ++w) state_.qd_rw(w) = r.wheel_rate_radps[static_cast<std::size_t>(w)];
+  for (int j = 0; j < nj; ++j) {
+    state_.q(j) = r.joint_angle_rad[static_cast<std::size_t>(j)];
+    state_.qd(j) = r.joint_rate_radps[static_cast<std::size_t>(j)];
+  }
+  model::computeDynamics(model_, data_, state_);
+  rhs_.setZero();
+  if (applied.wheel_torque_Nm.size() == static_cast<std::size_t>(nw) &&
+      applied.joint_torque_Nm.size() == static_cast<std::size_t>(nj)) {
+    for (int w = 0; w < nw; ++w) rhs_[6 + w] = applied.wheel_torque_Nm[static_cast<std::size_t>(w)];
+    for (int j = 0; j < nj; ++j) rhs_[6 + nw + j] = applied.joint_torque_Nm[static_cast<std::size_t>(j)];
+  }
+  rhs_ -= data_.c_q;
+  f_on_ee_.setZero();
+  if (!r.gripper_holding)
+    for (int a = 0; a < 3; ++a) f_on_ee_[a] = -r.contact_force_W_N[static_cast<std::size_t>(a)];
+  rhs_.noalias() += data_.J_e.transpose() * f_on_ee_;
+  ldlt_.compute(data_.M_q);
+  a_q_ = ldlt_.solve(rhs_);
+}
+
+void SpatialEstimator::start(const ports::SpatialSensorReadings& in) {
+  const double r_v = r_wheel_;  // the readings' rates carry eq. 77's variance
+  for (int a = 0; a < 3; ++a) {
+    base_[a].init(in.base_position_m[static_cast<std::size_t>(a)], in.base_velocity_mps[static_cast<std::size_t>(a)],
+                  r_pos_, r_v, q_base_);
+    target_[a].init(in.target_position_m[static_cast<std::size_t>(a)],
+                    in.target_velocity_mps[static_cast<std::size_t>(a)], r_pos_, r_v, q_target_);
+  }
+  for (std::size_t j = 0; j < joints_.size(); ++j)
+    joints_[j].init(in.joint_angle_rad[j], in.joint_rate_radps[j], r_encoder_, r_v, q_joint_, qd_joint_, true);
+  for (std::size_t w = 0; w < wheels_.size(); ++w) wheels_[w].init(0, in.wheel_rate_radps[w], 0, r_wheel_, q_wheel_);
+  started_ = true;
+}
+
+void SpatialEstimator::update(const ports::SpatialSensorReadings& in, const ports::ActuatorCommand& applied,
+                              ports::SpatialSensorReadings& out) {
+  if (in.joint_angle_rad.size() != joints_.size() || in.joint_rate_radps.size() != joints_.size() ||
+      in.wheel_rate_radps.size() != wheels_.size())
+    throw std::invalid_argument("spatial estimator: readings have the wrong number of joints or wheels");
+  out = in;  // what passes through: attitude, gyro, the EE's and the target's orientations, force, switches
+  if (!started_) {
+    start(in);
+  } else {
+    predictAccelerations(prev_, applied);
+    const double T = dt_s_;
+    const int nw = static_cast<int>(wheels_.size());
+    for (int a = 0; a < 3; ++a) {
+      base_[a].predict(a_q_[a], T);
+      base_[a].measurePosition(in.base_position_m[static_cast<std::size_t>(a)], r_pos_);
+      // The free target under the measured push (prev_: the force over the interval); held, the camera alone.
+      const double push = prev_.gripper_holding ? 0.0 : prev_.contact_force_W_N[static_cast<std::size_t>(a)] / target_mass_kg_;
+      target_[a].predict(push, T);
+      target_[a].measurePosition(in.target_position_m[static_cast<std::size_t>(a)], r_pos_);
+    }
+    for (std::size_t w = 0; w < wheels_.size(); ++w) {
+      wheels_[w].predict(a_q_[6 + static_cast<Eigen::Index>(w)], T);
+      wheels_[w].measureVelocity(in.wheel_rate_radps[w], r_wheel_);
+    }
+    for (std::size_t j = 0; j < joints_.size(); ++j) {
+      joints_[j].predict(a_q_[6 + nw + static_cast<Eigen::Index>(j)], T);
+      joints_[j].measurePosition(in.joint_angle_rad[j], r_encoder_);
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    out.base_position_m[static_cast<std::size_t>(a)] = base_[a].p();
+    out.base_velocity_mps[static_cast<std::size_t>(a)] = base_[a].v();
+    out.target_position_m[static_cast<std::size_t>(a)] = target_[a].p();
+    out.target_velocity_mps[static_cast<std::size_t>(a)] = target_[a].v();
+  }
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    out.joint_angle_rad[j] = joints_[j].p();
+    out.joint_rate_radps[j] = joints_[j].v();
+  }
+  for (std::size_t w = 0; w < wheels_.size(); ++w) out.wheel_rate_radps[w] = wheels_[w].v();
+  prev_ = out;
+}
+
+std::unique_ptr<SpatialEstimator> makeSpatialEstimator(const scenario::Scenario& s) {
+  if (s.controller.estimator.type == "none") return nullptr;
+  if (s.controller.estimator.type == "kalman") return std::make_unique<SpatialEstimator>(s);
+  throw std::invalid_argument("unknown controller.estimator.type '" + s.controller.estimator.type + "'");
+}
+
+}  // namespace ccsim::estimation
