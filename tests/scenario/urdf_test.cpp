@@ -318,5 +318,52 @@ TEST(Urdf, TheShippedUrdfIsTheYamlDescription) {
   expectVec(a.ee_rpy_rad, b.ee_rpy_rad, "EE rpy");
 }
 
+// The URDF's visuals, for the film: boxes, cylinders and spheres on the base (into B, at the base's CoM: the root's
+// visual at 0.1 m on x sits 0.09, 0.02, −0.03 from a CoM at 0.01, −0.02, 0.03) and on each link (in the link's frame,
+// a fixed child's through its joint), with their materials' colours; a mesh and a wheel's visual are not taken.
+TEST(Urdf, VisualsAreTakenIntoTheirBodiesFrames) {
+  TempDir dir;
+  std::string urdf = chaserUrdf();
+  auto insert = [&](const std::string& link, const std::string& visual) {
+    const std::string tag = "<link name=\"" + link + "\">";
+    const std::size_t at = urdf.find(tag);
+    ASSERT_NE(at, std::string::npos) << link;
+    urdf.insert(at + tag.size(), visual);
+  };
+  insert("base_link", "<visual><origin xyz=\"0.1 0 0\"/><geometry><box size=\"0.4 0.3 0.2\"/></geometry>"
+                      "<material name=\"gold\"><color rgba=\"0.8 0.6 0.2 1\"/></material></visual>");
+  insert("rw_link", "<visual><geometry><cylinder radius=\"0.05\" length=\"0.02\"/></geometry></visual>");
+  insert("l1", "<visual><origin xyz=\"0 0.185 0\" rpy=\"1.5707963267948966 0 0\"/><geometry><cylinder "
+               "radius=\"0.02\" length=\"0.37\"/></geometry></visual>"
+               "<visual><geometry><mesh filename=\"elbow.stl\"/></geometry></visual>");
+  urdf.replace(urdf.find("<link name=\"tool0\"/>"), std::string("<link name=\"tool0\"/>").size(),
+               "<link name=\"tool0\"><visual><origin xyz=\"0 0 0.05\"/><geometry><sphere radius=\"0.03\"/>"
+               "</geometry></visual></link>");
+  const auto s = loadWith(dir, urdf, urdfSets((dir.path() / "chaser.urdf").string()));
+  const auto& v = s.system.spatial.visuals;
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].body, -1);
+  EXPECT_EQ(v[0].shape, "box");
+  expectVec(v[0].position_m, {0.09, 0.02, -0.03}, "base visual");
+  expectVec(v[0].size_m, {0.4, 0.3, 0.2}, "box size");
+  EXPECT_NEAR(v[0].rgba[0], 0.8, 1e-6);
+  EXPECT_NEAR(v[0].rgba[3], 1.0, 1e-6);
+  EXPECT_EQ(v[1].body, 0);
+  EXPECT_EQ(v[1].shape, "cylinder");
+  expectVec(v[1].size_m, {0.04, 0.04, 0.37}, "cylinder size");
+  expectVec(v[1].position_m, {0, 0.185, 0}, "link 1 visual");
+  expectVec(v[1].rpy_rad, {M_PI / 2, 0, 0}, "link 1 visual rpy");
+  EXPECT_EQ(v[1].rgba[3], 0.0);  // no material
+  // tool0 is fixed to l2 at (0, 0.3, 0) turned 90° about z: its sphere's (0, 0, 0.05) stays on z.
+  EXPECT_EQ(v[2].body, 1);
+  EXPECT_EQ(v[2].shape, "sphere");
+  expectVec(v[2].position_m, {0, 0.3, 0.05}, "tool visual");
+  expectVec(v[2].rpy_rad, {0, 0, M_PI / 2}, "tool visual rpy");
+  expectVec(v[2].size_m, {0.06, 0.06, 0.06}, "sphere size");
+  // A chaser written in the scenario has none.
+  EXPECT_TRUE(scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/tests/spatial_7joint.yaml")
+                  .scenario.system.spatial.visuals.empty());
+}
+
 }  // namespace
 }  // namespace ccsim::test

@@ -77,3 +77,31 @@ TEST(SpatialScene, LinksSpanTheirJointsAndTheCameraHoldsTheStack) {
     EXPECT_LT(std::acos(to.normalized().dot(axis)), half_fov) << b.name;
   }
 }
+
+// A chaser read from a URDF is drawn with the URDF's visuals (scenarios/spatial/spart_7dof.urdf: the base's box, one
+// cylinder a link, the EE body's sphere merged into link 7): the base's box at the base's pose in the URDF's size, and
+// link 2's boom cylinder at link 2's frame composed with the visual's origin (0, −0.887, 0.084), turned 90° about x.
+TEST(SpatialScene, AUrdfChaserIsDrawnWithItsVisuals) {
+  const auto s = load("scenarios/spatial/reach_7dof.yaml");
+  const plant::SpatialPlant p(plant::describeSpatial(s));
+  const plant::SpatialPlantState st = p.state();
+  const render::SceneSnapshot sc = scene::buildSpatialScene(s, scene::spatialGeometry(s), st, {});
+  const render::SceneBody& base = named(sc, "base_visual");
+  EXPECT_EQ(base.shape, render::Shape::Box);
+  EXPECT_NEAR(base.size_m[0], 3.1083, 1e-12);
+  EXPECT_LT((Eigen::Vector3d(base.position_m.data()) - Eigen::Vector3d(st.base.position_m.data())).norm(), 1e-12);
+  std::size_t boom_count = 0;
+  for (const auto& b : sc.bodies) boom_count += b.name == "link2_visual";
+  ASSERT_EQ(boom_count, 1u);
+  const render::SceneBody& boom = named(sc, "link2_visual");
+  EXPECT_NEAR(boom.size_m[2], 1.774, 1e-12);
+  const Eigen::Quaterniond q_L(st.link[1].orientation[0], st.link[1].orientation[1], st.link[1].orientation[2],
+                               st.link[1].orientation[3]);
+  const Eigen::Vector3d expected = Eigen::Vector3d(st.link[1].position_m.data()) + q_L * Eigen::Vector3d(0, -0.887, 0.084);
+  EXPECT_LT((Eigen::Vector3d(boom.position_m.data()) - expected).norm(), 1e-9);
+  // The boom's axis (the cylinder's z, turned 90° about the link's x) is the link's −y, along the boom.
+  const Eigen::Quaterniond q_b(boom.quaternion_wxyz[0], boom.quaternion_wxyz[1], boom.quaternion_wxyz[2],
+                               boom.quaternion_wxyz[3]);
+  EXPECT_LT(((q_b * Eigen::Vector3d::UnitZ()).cross(q_L * Eigen::Vector3d::UnitY())).norm(), 1e-5);
+  EXPECT_THROW(named(sc, "base"), std::runtime_error);  // not the mass-property box as well
+}

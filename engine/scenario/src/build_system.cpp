@@ -66,6 +66,7 @@ std::optional<double> buildUrdfChaser(const Node& sys, Scenario& s, Errors& erro
   ss.ee_position_m = c.ee_position_m;
   ss.ee_rpy_rad = c.ee_rpy_rad;
   ss.urdf_file = rq.file;
+  ss.visuals = c.visuals;
   return c.base_mass_kg;
 }
 

@@ -229,6 +229,39 @@ class Reader {
     body.add(i.mass, inertial.t, I);
   }
 
+  // The link's box, cylinder and sphere visuals, on the body being gathered (visual_body_: −1 the base, i link i; −2 a
+  // wheel, whose visuals are not drawn), in that body's frame (the base's later shifted to its CoM).
+  void addVisuals(const urdf::Link& link, const Frame& in_body) {
+    if (visual_body_ < -1) return;
+    for (const auto& v : link.visual_array) {
+      if (!v || !v->geometry) continue;
+      SpatialVisual out;
+      out.body = visual_body_;
+      const urdf::Geometry& g = *v->geometry;
+      if (g.type == urdf::Geometry::BOX) {
+        const auto& b = static_cast<const urdf::Box&>(g);
+        out.shape = "box";
+        out.size_m = {b.dim.x, b.dim.y, b.dim.z};
+      } else if (g.type == urdf::Geometry::CYLINDER) {
+        const auto& c = static_cast<const urdf::Cylinder&>(g);
+        out.shape = "cylinder";
+        out.size_m = {2 * c.radius, 2 * c.radius, c.length};
+      } else if (g.type == urdf::Geometry::SPHERE) {
+        const auto& sp = static_cast<const urdf::Sphere&>(g);
+        out.shape = "sphere";
+        out.size_m = {2 * sp.radius, 2 * sp.radius, 2 * sp.radius};
+      } else {
+        continue;  // a mesh: the film draws the body from its mass properties instead (docs/render.md)
+      }
+      const Frame f = in_body.then(fromPose(v->origin));
+      out.position_m = f.t;
+      out.rpy_rad = toRpy(f.R);
+      if (v->material) out.rgba = {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
+      out_.visuals.push_back(out);
+    }
+  }
+  int visual_body_ = -1;
+
   struct Moving {  // a revolute or continuous joint leaving a body, with its frame in that body
     urdf::JointConstSharedPtr joint;
     Frame in_body;
@@ -239,6 +272,7 @@ class Reader {
                              std::map<std::string, Frame>& frames) {
     frames[link.name] = in_body;
     addInertial(link, in_body, body);
+    addVisuals(link, in_body);
     std::vector<Moving> moving;
     for (std::size_t k = 0; k < link.child_joints.size(); ++k) {
       const urdf::Joint& j = *link.child_joints[k];
@@ -282,7 +316,10 @@ class Reader {
     const urdf::Joint& j = *m.joint;
     Body wheel;
     std::map<std::string, Frame> frames;
+    const int body_before = visual_body_;
+    visual_body_ = -2;
     const auto below = gather(*model.getLink(j.child_link_name), Frame{}, wheel, frames);
+    visual_body_ = body_before;
     for (const auto& b : below)
       fail(jointAt(b.joint->name), "joint '" + b.joint->name + "': a wheel carries no moving joint");
     if (!(wheel.mass > 0)) {
@@ -333,6 +370,7 @@ class Reader {
     const std::vector<Moving> moving = gather(*root, Frame{}, base, frames);
     if (!(base.mass > 0)) return fail(linkAt(root->name), "the base (root link '" + root->name + "') has no mass");
     const Vec3 base_com = base.com();
+    for (auto& v : out_.visuals) v.position_m = sub(v.position_m, base_com);  // into B, at the base's CoM
     out_.base_mass_kg = base.mass;
     out_.base_inertia_kgm2 = packed(base.inertiaAboutCom());
     if (const std::string problem = inertiaProblem(base.inertiaAboutCom()); !problem.empty())
@@ -361,6 +399,7 @@ class Reader {
       const urdf::Joint& j = *m.joint;
       Body body;
       frames.clear();
+      visual_body_ = static_cast<int>(out_.links.size());
       std::vector<Moving> below = gather(*model.getLink(j.child_link_name), Frame{}, body, frames);
       if (!(body.mass > 0)) return fail(jointAt(j.name), "joint '" + j.name + "': its link has no inertial");
       const Vec3 position = out_.links.empty() ? sub(m.in_body.t, base_com) : m.in_body.t;

@@ -45,6 +45,31 @@ Palette palette(const scenario::Scenario& s) {
           {0.16f, 0.16f, 0.18f, 1}, {0.85f, 0.85f, 0.88f, 1}};
 }
 
+Eigen::Quaterniond fromRpy(const std::array<double, 3>& rpy) {
+  return Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX());
+}
+
+// The URDF's visuals of body `index` (−1 the base) at the body's pose (p, q); false when it has none.
+bool addVisuals(const scenario::Scenario& s, int index, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
+                std::array<float, 4> fallback, std::vector<render::SceneBody>& out) {
+  bool any = false;
+  for (const auto& v : s.system.spatial.visuals) {
+    if (v.body != index) continue;
+    any = true;
+    const render::Shape shape = v.shape == "box"        ? render::Shape::Box
+                                : v.shape == "cylinder" ? render::Shape::Cylinder
+                                                        : render::Shape::Sphere;
+    std::array<float, 4> rgba = fallback;
+    if (s.render.look == "realistic" && v.rgba[3] > 0)
+      rgba = {static_cast<float>(v.rgba[0]), static_cast<float>(v.rgba[1]), static_cast<float>(v.rgba[2]),
+              static_cast<float>(v.rgba[3])};
+    out.push_back(body((index < 0 ? std::string("base") : "link" + std::to_string(index + 1)) + "_visual", shape,
+                       p + q * v3(v.position_m), q * fromRpy(v.rpy_rad), v.size_m, rgba));
+  }
+  return any;
+}
+
 }  // namespace
 
 SpatialGeometry spatialGeometry(const scenario::Scenario& s) {
@@ -134,7 +159,8 @@ render::SceneSnapshot buildSpatialScene(const scenario::Scenario& s, const Spati
   const Palette c = palette(s);
   const Eigen::Quaterniond q_B = q4(st.base.orientation);
   const Eigen::Vector3d p_B = v3(st.base.position_m);
-  scene.bodies.push_back(body("base", render::Shape::Box, p_B, q_B * q4(g.base_principal_wxyz), g.base_size_m, c.base));
+  if (!addVisuals(s, -1, p_B, q_B, c.base, scene.bodies))
+    scene.bodies.push_back(body("base", render::Shape::Box, p_B, q_B * q4(g.base_principal_wxyz), g.base_size_m, c.base));
   for (std::size_t k = 0; k < g.wheels.size(); ++k) {
     const auto& w = g.wheels[k];
     // A cylinder's local z along the spin axis, turned by the wheel's angle (its spokes would show it: none yet).
@@ -144,6 +170,7 @@ render::SceneSnapshot buildSpatialScene(const scenario::Scenario& s, const Spati
   }
   for (std::size_t i = 0; i < st.link.size(); ++i) {
     const Eigen::Vector3d a = v3(st.link[i].position_m);
+    if (addVisuals(s, static_cast<int>(i), a, q4(st.link[i].orientation), c.link, scene.bodies)) continue;
     const Eigen::Vector3d b = i + 1 < st.link.size() ? v3(st.link[i + 1].position_m) : v3(st.ee.position_m);
     const double length = (b - a).norm(), r = g.link_radius_m[i];
     if (length > 1e-6) {

@@ -147,6 +147,18 @@ struct SpatialTarget {
   Vec3 fixture_point_m{};         // target frame
   Vec3 fixture_normal{};          // unit, target frame, into the target
 };
+// A URDF <visual> primitive, for the film (docs/render.md, "Spatial films"): on the base (body −1, its frame B at its
+// CoM) or on link `body` (its frame at its joint); its pose in that frame; box extents, or a cylinder's (diameter,
+// diameter, length along its z), or a sphere's diameter in size_m; its material's colour (alpha 0: none given).
+struct SpatialVisual {
+  int body{};
+  std::string shape{};  // box, cylinder, sphere
+  Vec3 size_m{};
+  Vec3 position_m{};
+  Vec3 rpy_rad{};
+  std::array<double, 4> rgba{};
+};
+
 struct SpatialSystem {
   Vec6 base_inertia_kgm2{};
   std::vector<SpatialWheel> wheels;
@@ -156,6 +168,7 @@ struct SpatialSystem {
   SpatialInitial initial;
   SpatialTarget target;
   std::string urdf_file;      // system.spatial.urdf.file, absolute, or empty: where wheels, links and the base came from
+  std::vector<SpatialVisual> visuals;  // the URDF's visual primitives (meshes are not read): empty without a URDF
 };
 
 // The gripper at the EE (docs/plant.md): commanded closed by the controller (ActuatorCommand::gripper_close), it
