@@ -93,6 +93,9 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
   d.friction = sys.contact.friction;
   if (const auto& g = sys.gripper; g.enabled && sp.target.enabled)
     d.gripper = GripperDescription{g.closing_time_s, g.capture_radius_m, g.capture_angle_rad};
+  if (const auto& sl = sys.slosh; sl.enabled)  // in 3-D: the displacement's x, y in the base frame, z = 0 at t = 0
+    d.slosh = SloshDescription{sl.mass_kg, sl.stiffness_Npm, sl.damping_Nspm, sl.included_in_base_mass,
+                               sl.initial_displacement_m};
   if (const auto& t = sp.target; t.enabled) {
     const double n = std::sqrt(t.fixture_normal[0] * t.fixture_normal[0] + t.fixture_normal[1] * t.fixture_normal[1] +
                                t.fixture_normal[2] * t.fixture_normal[2]);

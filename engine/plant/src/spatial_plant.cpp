@@ -276,11 +276,13 @@ struct SpatialPlant::Impl {
     base.Q = pb.Q;
     base.mass = d.base_mass_kg;
     base.inertia = m3(d.base_inertia_kgm2);
-    int placeholders = 0;
+    int placeholders = d.slosh ? 2 : 0;  // the slosh's two carriages
     for (const auto& w : d.wheels) placeholders += w.mass_kg > 0 ? 0 : 1;
-    const double base_mass = d.base_mass_kg - placeholders * kPlaceholderMass_kg;
+    const double slosh_in_base = d.slosh && d.slosh->included_in_base_mass ? d.slosh->mass_kg : 0.0;
+    const double base_mass = d.base_mass_kg - slosh_in_base - placeholders * kPlaceholderMass_kg;
     if (!(base_mass > 0)) throw std::invalid_argument("spatial plant: the base's mass must be > 0");
-    mb = std::make_unique<btMultiBody>(nw + nj, btScalar(base_mass), bt(pb.moments), false, false);
+    if (d.slosh && !(d.slosh->mass_kg > 0)) throw std::invalid_argument("spatial plant: the slosh mass must be > 0");
+    mb = std::make_unique<btMultiBody>(nw + nj + (d.slosh ? 3 : 0), btScalar(base_mass), bt(pb.moments), false, false);
     // Wheels: each in a frame W with z along its axis, at its CoM; a child of the base.
     for (int k = 0; k < nw; ++k) {
       const auto& w = d.wheels[static_cast<std::size_t>(k)];
@@ -321,6 +323,19 @@ struct SpatialPlant::Impl {
                         btRotation(R0.transpose()), bt(axis), bt(to_pivot), bt(Eigen::Vector3d(f.Q.transpose() * f.com)), true);
       links.push_back(f);
     }
+    // Slosh: three prismatic links at the base CoM after the arm (wheel and joint indices unchanged), along the base's
+    // x, y and z (placeholder carriages on x and y, the point mass on z); the spring-damper is applied every step.
+    if (d.slosh) {
+      // The carriages' frames are B's (as the links': rotParentToThis = R0ᵀ with R0 = B in C = Qᵀ): each slides
+      // along its own axis of B.
+      const btQuaternion parent_to_B = btRotation(base.Q);
+      for (int a = 0; a < 3; ++a) {
+        const bool mass = a == 2;
+        mb->setupPrismatic(nw + nj + a, btScalar(mass ? d.slosh->mass_kg : kPlaceholderMass_kg), btVector3(0, 0, 0),
+                           a == 0 ? -1 : nw + nj + a - 1, a == 0 ? parent_to_B : btQuaternion::getIdentity(),
+                           bt(Eigen::Vector3d(Eigen::Vector3d::Unit(a))), btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+      }
+    }
     mb->finalizeMultiDof();
     detail::configureForSpace(*mb);  // damping off, no 100 rad/s clamp, no sleeping, the gyroscopic term on
   }
@@ -349,6 +364,8 @@ struct SpatialPlant::Impl {
       mb->setJointPos(nw + i, btScalar(q[static_cast<std::size_t>(i)]));
       mb->setJointVel(nw + i, btScalar(qd[static_cast<std::size_t>(i)]));
     }
+    if (d.slosh)
+      for (int a = 0; a < 2; ++a) mb->setJointPos(nw + nj + a, btScalar(d.slosh->initial_displacement_m[static_cast<std::size_t>(a)]));
   }
 
   void checkFinite() const {
@@ -363,6 +380,10 @@ struct SpatialPlant::Impl {
     for (int k = 0; k < nw + nj; ++k)
       detail::checkBound(t_s, k < nw ? "wheel" : "joint", k < nw ? k + 1 : k - nw + 1, "rate_radps",
                          mb->getJointVel(k), kMaxRate_radps);
+    for (int a = 0; a < 3 && d.slosh; ++a) {
+      detail::checkBound(t_s, "slosh displacement", -1, kAxis[a], mb->getJointPos(nw + nj + a), kMaxPos_m);
+      detail::checkBound(t_s, "slosh velocity", -1, kAxis[a], mb->getJointVel(nw + nj + a), kMaxVel_mps);
+    }
     for (int a = 0; a < 3 && target; ++a) {
       detail::checkBound(t_s, "target position", -1, kAxis[a], target->getBasePos()[a], kMaxPos_m);
       detail::checkBound(t_s, "target velocity", -1, kAxis[a], target->getBaseVel()[a], kMaxVel_mps);
@@ -390,6 +411,12 @@ void SpatialPlant::step() {
   Impl& m = *impl_;
   for (int k = 0; k < m.nw; ++k) m.mb->addJointTorque(k, btScalar(m.tau_w[static_cast<std::size_t>(k)]));
   for (int i = 0; i < m.nj; ++i) m.mb->addJointTorque(m.nw + i, btScalar(m.tau_j[static_cast<std::size_t>(i)]));
+  if (m.d.slosh)  // the spring-damper on each axis of the relative displacement (a force on a prismatic joint)
+    for (int a = 0; a < 3; ++a) {
+      const int k = m.nw + m.nj + a;
+      m.mb->addJointTorque(k, btScalar(-m.d.slosh->stiffness_Npm * m.mb->getJointPos(k) -
+                                       m.d.slosh->damping_Nspm * m.mb->getJointVel(k)));
+    }
   m.applyContact();
   if (m.gripper) m.gripper->beforeStep();
   const btScalar dt = btScalar(m.d.step_s);
@@ -410,6 +437,7 @@ void SpatialPlant::setGripperClose(bool close) {
 }
 
 std::vector<double> SpatialPlant::massMatrix() const {
+  if (impl_->d.slosh) throw std::logic_error("spatial plant: massMatrix() covers the rigid chaser only (slosh off)");
   // Bullet's [ω, v, wheels, joints] (W for the base: the base's Bullet frame is at its CoM) to [v, ω, wheels, joints].
   const int n = 6 + impl_->mb->getNumDofs();
   std::vector<int> index = {3, 4, 5, 0, 1, 2};
@@ -483,6 +511,15 @@ SpatialPlantState SpatialPlant::state() const {
     const BodyFrame& f = m.links[static_cast<std::size_t>(i)];
     const Eigen::Matrix3d R_WLi = R_WC(b) * f.Q.transpose();
     add(f.mass, R_WLi * f.inertia * R_WLi.transpose(), com(b), velW(b), omegaW(b));
+  }
+  if (m.d.slosh) {  // the carriages' placeholders and the point mass (no rotational inertia)
+    s.has_slosh = true;
+    for (int a = 0; a < 3; ++a) {
+      const int k = m.nw + m.nj + a;
+      s.slosh_displacement_m[static_cast<std::size_t>(a)] = mb.getJointPos(k);
+      s.slosh_velocity_mps[static_cast<std::size_t>(a)] = mb.getJointVel(k);
+      add(mb.getLinkMass(k), Eigen::Matrix3d::Zero(), com(k + 1), velW(k + 1), omegaW(k + 1));
+    }
   }
   if (m.target) {
     const btMultiBody& t = *m.target;

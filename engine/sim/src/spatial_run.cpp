@@ -76,6 +76,7 @@ std::vector<std::string> columns(const SpatialPlantState& st, bool controlled) {
     triple("contact_force", "N");
     c.push_back("gripper_state");
   }
+  if (st.has_slosh) triple("slosh", "m");  // the slosh mass from the base CoM, base axes
   triple("momentum", "Ns");
   triple("angular_momentum", "Nms");
   c.push_back("kinetic_energy_J");
@@ -117,6 +118,7 @@ void row(const SpatialPlantState& st, std::vector<double>& v) {
     triple(st.contact_force_W_N);
     v.push_back(st.gripper_state);
   }
+  if (st.has_slosh) triple(st.slosh_displacement_m);
   triple(st.momentum_Ns);
   triple(st.angular_momentum_Nms);
   v.push_back(st.kinetic_energy_J);

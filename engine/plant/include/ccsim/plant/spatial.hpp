@@ -86,6 +86,9 @@ struct SpatialDescription {
   // envelope tested at closure on the EE point against the fixture and on the EE's +z against its normal, then a
   // fixed constraint between the last link and the target from their relative pose. Needs a target.
   std::optional<GripperDescription> gripper;
+  // Fuel slosh in 3-D (docs/plant.md, "The spatial plant"): the point mass on an isotropic spring-damper at the base's
+  // CoM, free along the base's three axes; its initial displacement's x and y in the base frame (z = 0).
+  std::optional<SloshDescription> slosh;
 };
 
 inline constexpr double kSpatialTipRadius_m = 0.01;
@@ -117,6 +120,8 @@ struct SpatialPlantState {
   Vec3 contact_force_W_N{};                           // as a vector in W, EE on target
   Vec3 contact_point_W_m{};                           // where it acts (between the tip and the face); 0 without
   double kinetic_energy_J = 0;                        // every body's, summed
+  bool has_slosh = false;                             // the slosh mass relative to the base CoM, base axes
+  Vec3 slosh_displacement_m{}, slosh_velocity_mps{};
   int gripper_state = 0;                              // 0 open, 1 closing, 2 holding, 3 closed on nothing
   double gripper_closure = 0, grasp_time_s = -1;
   // Every body's momentum, summed here (Bullet's getAngularMomentum omits the Σ m (c_i − c) × v_i term, Bullet
@@ -142,7 +147,8 @@ class SpatialPlant {
   void step();  // one step of step_s; throws DivergenceError (plant.hpp) on a non-finite state
   SpatialPlantState state() const;
   double time_s() const;
-  // The chaser's joint-space mass matrix at the current configuration (the target is not part of it), row-major,
+  // The chaser's joint-space mass matrix at the current configuration (the target is not part of it; refused with
+  // slosh, which the model has not: std::logic_error), row-major,
   // in the model's ordering v_q = [v_b (W), ω_b (W), q̇_rw, q̇] (engine/model): what the tests compare with the model's
   // M_q. Massless wheels count with their placeholder mass (kPlaceholderMass_kg in the plant, 1e-9 kg).
   std::vector<double> massMatrix() const;
