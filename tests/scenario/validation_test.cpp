@@ -173,6 +173,39 @@ TEST_F(Validation, ControlPeriodMustBeWholeSteps) {
                        "controller.manipulator_rate_hz: ", "whole number of simulation.step_s steps"));
 }
 
+// The spacecraft loop runs every n-th manipulator tick: 500 Hz against 333.33 Hz would tick it every 6 ms while the gyro
+// integrates over 3 ms (the attitude at half speed: found by a review, measured on reach_7dof).
+TEST_F(Validation, SpacecraftPeriodMustBeWholeManipulatorPeriods) {
+  const auto errors = loadErrors(dir, ccsim::test::joinLines(ccsim::test::minimalLines()),
+                                 {{"simulation.step_s=1e-3"}, {"controller.manipulator_rate_hz=500"},
+                                  {"controller.spacecraft_rate_hz=333.3333333333333"}});
+  EXPECT_TRUE(hasError(errors, "<command line --set #3>:1:1: controller.spacecraft_rate_hz: ",
+                       "whole number of manipulator periods"));
+  EXPECT_TRUE(loadErrors(dir, ccsim::test::joinLines(ccsim::test::minimalLines()),
+                         {{"simulation.step_s=1e-3"}, {"controller.manipulator_rate_hz=500"},
+                          {"controller.spacecraft_rate_hz=250"}})
+                  .empty());
+}
+
+// A spatial task law needs the EE's goal point and enough actuators for its 9 coordinates: invalid scenarios (exit 3),
+// caught by `validate`, not at run time.
+TEST_F(Validation, SpatialTaskLawsNeedTheirGoalAndTheirActuators) {
+  const std::string spatial = std::string(CCSIM_SOURCE_DIR) + "/scenarios/tests/spatial_7joint.yaml";
+  auto errors = [&](std::vector<ccsim::scenario::Override> o) {
+    try {
+      (void)ccsim::scenario::loadScenario(spatial, o);
+    } catch (const ccsim::scenario::ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(errors({{"controller.law=mbpd"}}).find("trajectory.ee_goal_xyz_m: missing required key"), std::string::npos);
+  EXPECT_NE(errors({{"controller.law=ccc"}, {"trajectory.ee_goal_xyz_m=[1, 0, 1]"}, {"system.spatial.wheels=[]"}})
+                .find("needs at least 6 joints and 9 actuators; the system has 7 joint(s) and 0 wheel(s)"),
+            std::string::npos);
+  EXPECT_EQ(errors({{"controller.law=impedance"}, {"trajectory.ee_goal_xyz_m=[1, 0, 1]"}}), "");
+}
+
 TEST_F(Validation, OverrideErrorsPointAtTheCommandLine) {
   const auto errors = loadErrors(dir, ccsim::test::joinLines(ccsim::test::minimalLines()),
                                  {{"system.base.mass_kg=-3"}, {"render.widht=10"}});

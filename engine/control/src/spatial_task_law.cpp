@@ -13,11 +13,6 @@ Eigen::Matrix3d rotationOf(const ports::Quat& q) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
 Eigen::Vector3d vec(const ports::Vec3& v) { return {v[0], v[1], v[2]}; }
-Eigen::Matrix3d zyx(const Eigen::Vector3d& e) {  // R = Rz(ψ) Ry(θ) Rx(φ)
-  return (Eigen::AngleAxisd(e(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(e(1), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(e(0), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
 // Angles a taken to the 2π-branch nearest `near` (the error is then the short way round).
 Eigen::Vector3d nearest(const Eigen::Vector3d& a, const Eigen::Vector3d& near) {
   Eigen::Vector3d r;
@@ -48,17 +43,8 @@ SpatialTaskController::SpatialTaskController(model::Model model, SpatialTaskConf
 // the gyro (turned into W), the wheels and joints from their encoders; then the model, z and ż (eq. 46), z from the
 // attitude and the EE's pose as the camera sees it.
 void SpatialTaskController::measure(const ports::SpatialSensorReadings& r) {
-  const int nw = model_.nWheels(), nj = model_.nJoints();
-  const Eigen::Matrix3d R_WB = rotationOf(r.base_orientation);
-  state_.p_WB = vec(r.base_position_m);
-  state_.q_WB = Eigen::Quaterniond(R_WB);
-  state_.v_WB = vec(r.base_velocity_mps);
-  state_.omega_W = R_WB * vec(r.base_rate_B_radps);
-  for (int w = 0; w < nw; ++w) state_.qd_rw(w) = r.wheel_rate_radps[static_cast<std::size_t>(w)];
-  for (int j = 0; j < nj; ++j) {
-    state_.q(j) = r.joint_angle_rad[static_cast<std::size_t>(j)];
-    state_.qd(j) = r.joint_rate_radps[static_cast<std::size_t>(j)];
-  }
+  state_.setSpatial(r.base_position_m, r.base_orientation, r.base_velocity_mps, r.base_rate_B_radps, r.wheel_rate_radps,
+                    r.joint_angle_rad, r.joint_rate_radps);
   model::computeReduced(model_, data_, state_);
   v_q_ << state_.v_WB, state_.omega_W, state_.qd_rw, state_.qd;
   measuredTaskCoordinates(model_, data_, v_q_, z_, z_dot_);
@@ -87,7 +73,8 @@ void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool s
     euler_in_ = z_.tail<3>();
     targets_.base_euler_d = z_.head<3>();
     // The orientation the EE must keep relative to the target in contact: its goal's, in the target's frame now.
-    const Eigen::Matrix3d R_goal = cfg_.hold_ee_orientation ? rotationOf(r.ee_orientation) : zyx(cfg_.ee_goal_euler);
+    const Eigen::Matrix3d R_goal =
+        cfg_.hold_ee_orientation ? rotationOf(r.ee_orientation) : model::rotationZyx(cfg_.ee_goal_euler);
     R_goal_T_ = rotationOf(r.target_orientation).transpose() * R_goal;
     started_ = true;
   }

@@ -53,17 +53,8 @@ SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
 // M_q v̇_q = [0, τ_rw, τ] − c_q + J_eᵀ [F_on_EE; 0] (F_on_EE = −F_ext, the measured force on the target).
 void SpatialEstimator::predictAccelerations(const ports::SpatialSensorReadings& r, const ports::ActuatorCommand& applied) {
   const int nw = model_.nWheels(), nj = model_.nJoints();
-  const Eigen::Quaterniond q_WB(r.base_orientation[0], r.base_orientation[1], r.base_orientation[2],
-                                r.base_orientation[3]);
-  state_.p_WB = Eigen::Vector3d(r.base_position_m[0], r.base_position_m[1], r.base_position_m[2]);
-  state_.q_WB = q_WB.normalized();
-  state_.v_WB = Eigen::Vector3d(r.base_velocity_mps[0], r.base_velocity_mps[1], r.base_velocity_mps[2]);
-  state_.omega_W = state_.q_WB * Eigen::Vector3d(r.base_rate_B_radps[0], r.base_rate_B_radps[1], r.base_rate_B_radps[2]);
-  for (int w = 0; w < nw; ++w) state_.qd_rw(w) = r.wheel_rate_radps[static_cast<std::size_t>(w)];
-  for (int j = 0; j < nj; ++j) {
-    state_.q(j) = r.joint_angle_rad[static_cast<std::size_t>(j)];
-    state_.qd(j) = r.joint_rate_radps[static_cast<std::size_t>(j)];
-  }
+  state_.setSpatial(r.base_position_m, r.base_orientation, r.base_velocity_mps, r.base_rate_B_radps, r.wheel_rate_radps,
+                    r.joint_angle_rad, r.joint_rate_radps);
   model::computeDynamics(model_, data_, state_);
   rhs_.setZero();
   if (applied.wheel_torque_Nm.size() == static_cast<std::size_t>(nw) &&

@@ -45,24 +45,21 @@ void DrawerBackend::record(const std::vector<double>& row) {
 }
 
 
-void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& info) {
-  auto& m = *drawer_;
+// Frame k's scene to the render thread, with its snapshot when outputs.snapshot_* selects it.
+void enqueueFrame(Drawer& m, long k, render::SceneSnapshot scene, double t_s, const FrameInfo& info) {
   const auto& s = m.s;
-  render::SceneSnapshot scene = m.scene(st, info);
   const long index = info.snapshot_index >= 0 ? info.snapshot_index : k;
   const bool every = s.outputs.snapshot_every_frames > 0 && index % s.outputs.snapshot_every_frames == 0;
   const bool snapshot = every || m.snapshot_frames.count(index) > 0;
-  m.enqueue(FrameJob{k, std::move(scene), snapshot, snapshot ? snapshotName(s, index, st.t_s, info.time_decimals) : ""});
+  m.enqueue(FrameJob{k, std::move(scene), snapshot, snapshot ? snapshotName(s, index, t_s, info.time_decimals) : ""});
+}
+
+void DrawerBackend::frame(long k, const plant::PlantState& st, const FrameInfo& info) {
+  enqueueFrame(*drawer_, k, drawer_->scene(st, info), st.t_s, info);
 }
 
 void DrawerBackend::spatialFrame(long k, const plant::SpatialPlantState& st, const FrameInfo& info) {
-  auto& m = *drawer_;
-  const auto& s = m.s;
-  render::SceneSnapshot scene = m.spatialScene(st, info);
-  const long index = info.snapshot_index >= 0 ? info.snapshot_index : k;
-  const bool every = s.outputs.snapshot_every_frames > 0 && index % s.outputs.snapshot_every_frames == 0;
-  const bool snapshot = every || m.snapshot_frames.count(index) > 0;
-  m.enqueue(FrameJob{k, std::move(scene), snapshot, snapshot ? snapshotName(s, index, st.t_s, info.time_decimals) : ""});
+  enqueueFrame(*drawer_, k, drawer_->spatialScene(st, info), st.t_s, info);
 }
 
 void DrawerBackend::pass(const plant::PlantState& st) {

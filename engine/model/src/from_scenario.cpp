@@ -106,9 +106,13 @@ scenario::System believedSystem(const scenario::Scenario& s) {
   b.contact.damping_Nspm *= u.contact_damping_factor;
   b.target.mass_kg *= u.target_mass_factor;
   b.target.inertia_kgm2 *= u.target_mass_factor;
-  // The spatial chaser the same way: its base tensor scaled, the arm's first joint seen from a CoM that is off by the
-  // offset (in the base's x, y).
+  // The spatial chaser the same way: its base tensor scaled, the arm's first joint and the wheels seen from a CoM that
+  // is off by the offset (in the base's x, y: the uncertainty's offset is planar).
   for (double& v : b.spatial.base_inertia_kgm2) v *= u.base_inertia_factor;
+  for (auto& w : b.spatial.wheels) {
+    w.position_m[0] -= u.base_com_offset_m[0];
+    w.position_m[1] -= u.base_com_offset_m[1];
+  }
   b.spatial.target.mass_kg *= u.target_mass_factor;
   for (double& v : b.spatial.target.inertia_kgm2) v *= u.target_mass_factor;
   if (!b.spatial.links.empty()) {

@@ -4,6 +4,11 @@
 namespace ccsim::model {
 
 Eigen::Vector3d eulerZyx(const Eigen::Matrix3d& R) { return detail::eulerZyx(R); }
+Eigen::Matrix3d rotationZyx(const Eigen::Vector3d& e) {
+  return (Eigen::AngleAxisd(e(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(e(1), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(e(0), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
 Eigen::Vector3d eulerZyxRates(const Eigen::Vector3d& euler, const Eigen::Vector3d& omega_W) {
   return detail::eulerRateMatrix(euler).partialPivLu().solve(omega_W);
 }

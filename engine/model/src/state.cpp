@@ -31,6 +31,21 @@ void State::setPlanar(double x, double y, double theta, double vx, double vy, do
   omega_W = Vector3d(0, 0, omega);
 }
 
+void State::setSpatial(const std::array<double, 3>& p_W, const std::array<double, 4>& q_wxyz,
+                       const std::array<double, 3>& v_W, const std::array<double, 3>& omega_B,
+                       const std::vector<double>& wheel_rates, const std::vector<double>& joint_angles,
+                       const std::vector<double>& joint_rates) {
+  for (Eigen::Index j = 0; j < q.size(); ++j) {
+    q[j] = joint_angles[static_cast<std::size_t>(j)];
+    qd[j] = joint_rates[static_cast<std::size_t>(j)];
+  }
+  for (Eigen::Index w = 0; w < qd_rw.size(); ++w) qd_rw[w] = wheel_rates[static_cast<std::size_t>(w)];
+  p_WB = Vector3d(p_W[0], p_W[1], p_W[2]);
+  q_WB = Eigen::Quaterniond(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3]).normalized();
+  v_WB = Vector3d(v_W[0], v_W[1], v_W[2]);
+  omega_W = q_WB * Vector3d(omega_B[0], omega_B[1], omega_B[2]);
+}
+
 VectorXd State::velocity(const Model& m) const {
   VectorXd v(m.nv());
   if (m.dimension() == Dimension::Planar) {

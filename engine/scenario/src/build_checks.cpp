@@ -38,11 +38,35 @@ void checkController(const Node& root, const Scenario& s, Errors& errors) {
   if (cap.find("hold_joint_angles_deg") != nullptr)
     onePerLink(s, cap, "hold_joint_angles_deg", "controller.capture.hold_joint_angles_deg",
                s.controller.capture.hold_joint_angles_rad.size(), errors);
+  const bool spatial_task_law = s.system.dimension == "spatial" &&
+                                (s.controller.law == "mbpd" || s.controller.law == "impedance" || s.controller.law == "ccc");
+  if (spatial_task_law) {
+    // The spatial task laws control [θ_b, r_e, θ_e] (9 coordinates) with [τ_rw, τ]: at least 6 joints for the EE's
+    // 6-D pose and 9 actuators (eq. 51), and the path's end (no target point to take it from yet).
+    const std::size_t nj = s.system.spatial.links.size(), nw = s.system.spatial.wheels.size();
+    if (nj < 6 || nw + nj < 9)
+      errors.push_back(diagnostic(at(ctl, "law").origin, "controller.law",
+                                  s.controller.law + " on a spatial system controls the attitude and the EE's 6-D pose "
+                                  "(9 coordinates) and needs at least 6 joints and 9 actuators; the system has " +
+                                      std::to_string(nj) + " joint(s) and " + std::to_string(nw) + " wheel(s)"));
+    if (!s.trajectory.has_ee_goal_xyz)
+      errors.push_back(diagnostic(at(root, "trajectory").origin, "trajectory.ee_goal_xyz_m",
+                                  "missing required key (a spatial " + s.controller.law + " needs the EE's goal point)"));
+  }
   checkRate(ctl, "manipulator_rate_hz", s.simulation.step_s, errors);
   checkRate(ctl, "spacecraft_rate_hz", s.simulation.step_s, errors);
-  if (s.controller.spacecraft_rate_hz > s.controller.manipulator_rate_hz)
+  if (s.controller.spacecraft_rate_hz > s.controller.manipulator_rate_hz) {
     errors.push_back(diagnostic(at(ctl, "spacecraft_rate_hz").origin, "controller.spacecraft_rate_hz",
                                 "must not exceed controller.manipulator_rate_hz"));
+  } else {
+    // The spacecraft loop runs on manipulator ticks (every n-th): its period must be a whole number of them, or its
+    // ticks come at the common multiple of the two periods while the gyro integrates over its own.
+    const double ticks = s.controller.manipulator_rate_hz / s.controller.spacecraft_rate_hz;
+    if (std::fabs(ticks - std::round(ticks)) > 1e-6 * ticks)
+      errors.push_back(diagnostic(at(ctl, "spacecraft_rate_hz").origin, "controller.spacecraft_rate_hz",
+                                  "the spacecraft period must be a whole number of manipulator periods; "
+                                  "manipulator_rate_hz / spacecraft_rate_hz = " + std::to_string(ticks)));
+  }
 }
 
 void checkTrajectory(const Node& root, const Scenario& s, Errors& errors) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ccsim/model/model.hpp"
 #include "ccsim/scene/camera.hpp"
 
 namespace ccsim::scene {
@@ -46,8 +47,7 @@ Palette palette(const scenario::Scenario& s) {
 }
 
 Eigen::Quaterniond fromRpy(const std::array<double, 3>& rpy) {
-  return Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX());
+  return Eigen::Quaterniond(model::rotationZyx(v3(rpy)));
 }
 
 // The URDF's visuals of body `index` (−1 the base) at the body's pose (p, q); false when it has none.

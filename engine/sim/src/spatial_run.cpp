@@ -13,6 +13,7 @@
 
 #include "ccsim/control/spatial_task_law.hpp"
 #include "ccsim/estimation/spatial_estimator.hpp"
+#include "ccsim/model/model.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/plant/spatial.hpp"
@@ -167,8 +168,7 @@ struct ReachMetrics {
     goal = Eigen::Vector3d(g[0], g[1], g[2]);
     hold_ee_orientation = !s.trajectory.has_ee_goal_rpy;
     const auto& a = s.trajectory.ee_goal_rpy_rad;
-    goal_orientation = Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX());
+    goal_orientation = Eigen::Quaterniond(model::rotationZyx(Eigen::Vector3d(a[0], a[1], a[2])));
   }
   void observe(const SpatialPlantState& st, const ports::ActuatorCommand& cmd) {
     if (!started) {

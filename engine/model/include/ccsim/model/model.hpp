@@ -17,6 +17,7 @@
 // - Generalized forces: Q_act = [0, 0, τ_rw, τ] (thrusters off), Q_ext = J_eᵀ F_ext with F_ext the
 //   force (and moment) applied ON the EE, in W.
 #include <Eigen/Dense>
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -98,6 +99,12 @@ struct State {
   void setPlanar(double x, double y, double theta, double vx, double vy, double omega,
                  const std::vector<double>& wheel_rates, const std::vector<double>& joint_angles,
                  const std::vector<double>& joint_rates);
+  // The same for a spatial state: the base's CoM position and velocity (W), its attitude (w, x, y, z; normalised), its
+  // angular velocity in its own axes (turned into W by the attitude, as a gyro reports it).
+  void setSpatial(const std::array<double, 3>& p_W, const std::array<double, 4>& q_wxyz,
+                  const std::array<double, 3>& v_W, const std::array<double, 3>& omega_B,
+                  const std::vector<double>& wheel_rates, const std::vector<double>& joint_angles,
+                  const std::vector<double>& joint_rates);
   Eigen::VectorXd velocity(const Model& m) const;           // v_q in the ordering above
   void setVelocity(const Model& m, const Eigen::VectorXd& v_q);
 };
@@ -135,6 +142,8 @@ struct Data {
 // The ZYX Euler angles [φ, θ, ψ] of a rotation, R = Rz(ψ) Ry(θ) Rx(φ): the spatial reduced form's angles (theta_b,
 // theta_e), for a law that measures a frame's orientation itself.
 Eigen::Vector3d eulerZyx(const Eigen::Matrix3d& R);
+// Its inverse: R = Rz(ψ) Ry(θ) Rx(φ) of euler = [φ, θ, ψ] (roll, pitch, yaw about W's x, y, z).
+Eigen::Matrix3d rotationZyx(const Eigen::Vector3d& euler);
 // The ZYX Euler angles' rates of a frame at angles `euler` turning at omega_W (world axes): θ̇ = E(θ)⁻¹ ω
 // (docs/model.md; singular at ±90° of pitch).
 Eigen::Vector3d eulerZyxRates(const Eigen::Vector3d& euler, const Eigen::Vector3d& omega_W);
