@@ -1,11 +1,12 @@
 # The paper's CCC as written touching a free target in 3-D: the counterpart of scenarios/paper/fig5a_ccc_ideal.yaml
 # on the 7-joint spatial chaser (scenarios/tests/spatial_7joint.yaml: 100 kg base, four pyramid wheels). Ideal
 # conditions, the paper's gains (common.yaml: ω_n = 0.6 rad/s in free space, 7.5 rad/s in contact, f_d = 1 N,
-# k_e = 1e6 N/m, b_e = 100 N s/m). The EE starts bent out of every plane (joints 20, 40, −10, 50, 15, 20, 10°, its
-# approach axis +z along (0.953, 0.269, −0.135)) and follows a 10 s quintic 0.15 m along that axis and 3.6 cm across
+# k_e = 1e6 N/m, b_e = 100 N s/m). The EE starts bent out of every plane (joints 20, 60, −10, 100, 15, 40, 10°, its
+# approach axis +z along (−0.142, 0.214, −0.967)) and follows a 10 s quintic 0.137 m along that axis and 3.4 cm across
 # it to the centre of the target's −z face, 1 µm beyond it (fig5a's arrival): the target (fig5a's 16.7 kg, 0.379 m
 # cube, I = 0.4 kg m²) is turned with the EE's orientation, so the face meets the approach axis square. As in fig5a
-# the touch of a free target without its acceleration rebounds (docs/control.md, "Spatial task-space laws").
+# the touch of a free target without its acceleration rebounds (docs/control.md, "Spatial task-space laws"). The
+# first configuration tried, bent less (q4 = 50°), stretched the arm through a wrist singularity on the way.
 extends: ../tests/spatial_7joint.yaml
 
 simulation:

@@ -135,11 +135,10 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
 }
 
 // scenarios/spatial/reach_7dof.yaml: SPART's 7-DoF chaser moves its EE 0.71 m and turns it by ~20° by the spatial
-// MBPD, the wheels holding the base, through the spatial sensors (Table III's noise, 17-bit encoders). The bounds are
-// the gripper's capture envelope (system.gripper's defaults: 1 cm and 10°) for the EE at the end, and a tenth of a
-// degree for the base's attitude (the multi-rate wheel loop at 100 Hz holds it to 0.08° while the arm moves 45 kg of
-// link 2 m). Measured: 0.16 mm, 0.0026°, base 0.078° at most (0.003° at the end). Under ideal sensors the EE ends
-// within 2 µm and 0.001°: what is left with noise is the sensors'.
+// MBPD, the wheels holding the base, through the spatial sensors (Table III's noise, 17-bit encoders). Measured: the EE
+// 0.16 mm and 0.0026° from its goal, the base within 0.078° all run; under ideal sensors 1.7 µm and 0.0009°: what is
+// left with noise is the sensors'. The bounds are about 10× those (a regression would cross them; the gripper's
+// capture envelope, 1 cm and 10°, is far wider), and the base within a tenth of a degree.
 TEST(SpatialRun, Reach7DofReachesItsPoseWithTheBaseAttitudeHeld) {
   TempDir dir;
   for (const char* noise : {"true", "false"}) {
@@ -153,8 +152,8 @@ TEST(SpatialRun, Reach7DofReachesItsPoseWithTheBaseAttitudeHeld) {
     const double attitude = get(summary, "attitude", "max_error_deg").asNumber();
     std::printf("noise %s: EE %.3g m, %.3g deg from its goal; base attitude at most %.3g deg\n", noise, position,
                 orientation, attitude);
-    EXPECT_LT(position, std::string(noise) == "true" ? 0.01 : 1e-4);
-    EXPECT_LT(orientation, std::string(noise) == "true" ? 10.0 : 0.01);
+    EXPECT_LT(position, std::string(noise) == "true" ? 2e-3 : 2e-5);
+    EXPECT_LT(orientation, std::string(noise) == "true" ? 0.03 : 0.01);
     EXPECT_LT(attitude, 0.1);
     // The law moved the arm: the path's end is 0.71 m from its start, and the torques are those of a motion.
     const Csv t = readCsv(out / "telemetry.csv");

@@ -64,8 +64,8 @@ double worstMassMatrixError(const std::string& scenario_path, int trials) {
 
 // 1e-9 of the scale: Bullet's M comes from inverting its M⁻¹ (13–17 columns of articulated-body responses), which
 // costs a few digits of the 16 (its condition number is up to ~1e6 here); the massless wheel of Table I carries the
-// plant's 1e-9 kg placeholder, 1e-9 of a 0.7 kg m² entry at most. Measured: Table I 1.4e-14, 7-joint 2.9e-14, SPART
-// 1.3e-12.
+// plant's 1e-9 kg placeholder, 1e-9 of a 0.7 kg m² entry at most. Measured: Table I 8.6e-15, 7-joint 3.2e-14, SPART
+// 1.8e-13.
 TEST(SpatialDynamics, BulletsMassMatrixIsTheModelsAtRandomStates) {
   for (const char* path : {"scenarios/tests/table1_spatial.yaml", "scenarios/tests/spatial_7joint.yaml",
                            "scenarios/tests/spart_7dof.yaml"}) {

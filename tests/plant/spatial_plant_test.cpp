@@ -525,6 +525,8 @@ TEST(SpatialPlant, TheDirectStepIsTheWorldsStepBitForBit) {
   plant::SpatialPlant direct(graspCase(0.0, dt)), world(graspCase(0.0, dt), plant::PlantOptions{.step_through_world = true});
   direct.setGripperClose(true);
   world.setGripperClose(true);
+  ASSERT_TRUE(direct.stepsDirectly());  // the comparison is of the two paths, not of the world with itself
+  ASSERT_FALSE(world.stepsDirectly());
   auto same = [](const plant::SpatialPlantState& a, const plant::SpatialPlantState& b) {
     return a.base.position_m == b.base.position_m && a.base.orientation == b.base.orientation &&
            a.base_velocity_mps == b.base_velocity_mps && a.base_angular_velocity_W_radps == b.base_angular_velocity_W_radps &&
@@ -547,4 +549,5 @@ TEST(SpatialPlant, TheDirectStepIsTheWorldsStepBitForBit) {
   }
   EXPECT_TRUE(touched);
   EXPECT_EQ(direct.state().gripper_state, 2);  // held: the comparison covers the grasp and holding through the world
+  EXPECT_FALSE(direct.stepsDirectly());        // which the held plant steps through
 }

@@ -70,30 +70,45 @@ TEST(SpatialSensors, IdealReadingsAreTheTruthAndTheAttitudeIsHeldBetweenSpacecra
   EXPECT_EQ(r.base_orientation, s.base.orientation);
 }
 
-// Table III on every axis: 20000 samples of a fixed state; the sample σ of a normal is within 3 % of σ at 3 standard
-// errors (σ/√(2n) = 0.5 %): camera positions σ_p, the EE's orientation turned by a rotation vector of σ_a per
-// body-axis component, rates with the eq. 77 σ of a first difference (√(2/ΔT²) σ_p, √(2/ΔT² q²/12)); encoders on
+// Table III on every axis: 20000 samples of a fixed state; the sample σ of a normal is within 3 % of σ, 6 standard
+// errors (σ/√(2n) = 0.5 %): camera positions σ_p (base, EE, target), the EE's and the target's orientations turned by a
+// rotation vector of σ_a per body-axis component, velocities with the eq. 77 σ of a first difference (√(2/ΔT²) σ_p,
+// and √2 σ_a / ΔT for the target's angular velocity), joint and wheel rates √(2/ΔT² q²/12), the force σ_F; encoders on
 // their quantum.
 TEST(SpatialSensors, NoiseHasTableIIIsStatisticsOnEveryAxis) {
   const auto sc = reach({{"sensors.noise=true"}, {"sensors.encoder_resolution_rad=0.003"}});
   sensors::SpatialSensors sn(sc);
   ports::SpatialSensorReadings r;
-  const plant::SpatialPlantState s = truth();
+  plant::SpatialPlantState s = truth();
+  s.has_target = true;
+  const Eigen::Quaterniond qt(Eigen::AngleAxisd(0.7, Eigen::Vector3d(-1, 0.3, 0.2).normalized()));
+  s.target.position_m = {4.0, 1.0, 2.0};
+  s.target.orientation = {qt.w(), qt.x(), qt.y(), qt.z()};
+  s.target_velocity_mps = {0.001, 0.0, -0.002};
+  s.target_angular_velocity_W_radps = {0.01, 0.02, -0.01};
+  s.contact_force_W_N = {0.1, -0.2, 0.3};
   const int n = 20000;
-  Eigen::Vector3d sum_p = Eigen::Vector3d::Zero(), sum_a = Eigen::Vector3d::Zero(), sum_v = Eigen::Vector3d::Zero();
-  double sum_qd = 0;
+  // Sums of squared errors, by reading: each a 3-vector (one per axis) or a scalar in its first entry.
+  enum { kBase, kEe, kTarget, kEeAngle, kTargetAngle, kBaseVel, kTargetVel, kTargetRate, kForce, kJointRate, kWheel, kN };
+  std::array<Eigen::Vector3d, kN> sum;
+  for (auto& v : sum) v.setZero();
+  auto add = [&](int which, const Eigen::Vector3d& e) { sum[static_cast<std::size_t>(which)] += e.cwiseProduct(e); };
+  auto diff = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return Eigen::Vector3d(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  };
   for (int k = 0; k < n; ++k) {
     sn.sample(s, false, r);
-    const Eigen::Vector3d dp(r.ee_position_m[0] - s.ee.position_m[0], r.ee_position_m[1] - s.ee.position_m[1],
-                             r.ee_position_m[2] - s.ee.position_m[2]);
-    sum_p += dp.cwiseProduct(dp);
-    const Eigen::Vector3d da = rotationBetween(s.ee.orientation, r.ee_orientation);
-    sum_a += da.cwiseProduct(da);
-    const Eigen::Vector3d dv(r.base_velocity_mps[0] - s.base_velocity_mps[0],
-                             r.base_velocity_mps[1] - s.base_velocity_mps[1],
-                             r.base_velocity_mps[2] - s.base_velocity_mps[2]);
-    sum_v += dv.cwiseProduct(dv);
-    sum_qd += std::pow(r.joint_rate_radps[2] - s.joint_rate_radps[2], 2);
+    add(kBase, diff(r.base_position_m, s.base.position_m));
+    add(kEe, diff(r.ee_position_m, s.ee.position_m));
+    add(kTarget, diff(r.target_position_m, s.target.position_m));
+    add(kEeAngle, rotationBetween(s.ee.orientation, r.ee_orientation));
+    add(kTargetAngle, rotationBetween(s.target.orientation, r.target_orientation));
+    add(kBaseVel, diff(r.base_velocity_mps, s.base_velocity_mps));
+    add(kTargetVel, diff(r.target_velocity_mps, s.target_velocity_mps));
+    add(kTargetRate, diff(r.target_angular_velocity_W_radps, s.target_angular_velocity_W_radps));
+    add(kForce, diff(r.contact_force_W_N, s.contact_force_W_N));
+    add(kJointRate, Eigen::Vector3d(r.joint_rate_radps[2] - s.joint_rate_radps[2], 0, 0));
+    add(kWheel, Eigen::Vector3d(r.wheel_rate_radps[1] - s.wheel_rate_radps[1], 0, 0));
     for (std::size_t j = 0; j < s.joint_angle_rad.size(); ++j) {
       const double steps = r.joint_angle_rad[j] / 0.003;
       ASSERT_NEAR(steps, std::round(steps), 1e-9);
@@ -101,13 +116,16 @@ TEST(SpatialSensors, NoiseHasTableIIIsStatisticsOnEveryAxis) {
     }
   }
   const double sp = sc.sensors.camera_position_sigma_m, sa = sc.sensors.camera_angle_sigma_rad;
-  const double dT = sc.sensors.velocity_difference_period_s, q = 0.003;
-  for (int a = 0; a < 3; ++a) {
-    EXPECT_NEAR(std::sqrt(sum_p(a) / n) / sp, 1.0, 0.03) << a;
-    EXPECT_NEAR(std::sqrt(sum_a(a) / n) / sa, 1.0, 0.03) << a;
-    EXPECT_NEAR(std::sqrt(sum_v(a) / n) / (std::sqrt(2.0) / dT * sp), 1.0, 0.03) << a;
+  const double dT = sc.sensors.velocity_difference_period_s, q = 0.003, sf = sc.sensors.force_sigma_N;
+  const double s_rate = std::sqrt(2.0 / (dT * dT) * q * q / 12);
+  const std::array<double, kN> sigma{sp, sp, sp, sa, sa, std::sqrt(2.0) / dT * sp, std::sqrt(2.0) / dT * sp,
+                                     std::sqrt(2.0) / dT * sa, sf, s_rate, s_rate};
+  for (int w = 0; w < kN; ++w) {
+    const int axes = w == kJointRate || w == kWheel ? 1 : 3;
+    for (int a = 0; a < axes; ++a)
+      EXPECT_NEAR(std::sqrt(sum[static_cast<std::size_t>(w)](a) / n) / sigma[static_cast<std::size_t>(w)], 1.0, 0.03)
+          << "reading " << w << " axis " << a;
   }
-  EXPECT_NEAR(std::sqrt(sum_qd / n) / std::sqrt(2.0 / (dT * dT) * q * q / 12), 1.0, 0.03);
 }
 
 // The gyro without noise but with a constant bias b (σ_v = σ_u = 0) on a base at rest: the attitude integrated from it

@@ -445,6 +445,8 @@ std::vector<double> SpatialPlant::massMatrix() const {
   return detail::reorder(detail::bulletMassMatrix(*impl_->mb), n, index);
 }
 
+bool SpatialPlant::stepsDirectly() const { return impl_->step_directly; }
+
 double SpatialPlant::time_s() const { return static_cast<double>(impl_->steps) * impl_->d.step_s; }
 
 SpatialPlantState SpatialPlant::state() const {

@@ -326,8 +326,10 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   summary.set("momentum.max_angular_drift_Nms", metrics.max_dl);
   summary.set("energy.initial_kinetic_J", metrics.ke0);
   summary.set("energy.final_kinetic_J", st.kinetic_energy_J);
-  summary.set("energy.max_drift_J", metrics.max_dke);  // from rest the relative drift has no scale
-  summary.set("energy.max_rel_drift", metrics.ke0 > 0 ? metrics.max_dke / metrics.ke0 : 0.0);
+  if (!loop) {  // with a law the actuators do work: the change is theirs, not a drift
+    summary.set("energy.max_drift_J", metrics.max_dke);  // from rest the relative drift has no scale
+    summary.set("energy.max_rel_drift", metrics.ke0 > 0 ? metrics.max_dke / metrics.ke0 : 0.0);
+  }
   if (st.has_target) summary.set("contact.peak_force_N", metrics.peak_force_N);
   if (reach) reach->write(summary);
   outputs::writeTextFile(out.staging() / "summary.json", summary.dump());

@@ -147,6 +147,9 @@ class SpatialPlant {
   void step();  // one step of step_s; throws DivergenceError (plant.hpp) on a non-finite state
   SpatialPlantState state() const;
   double time_s() const;
+  // Whether the next step is the direct multibody step (direct_step.hpp) rather than Bullet's world's: until the gripper
+  // holds, unless PlantOptions::step_through_world.
+  bool stepsDirectly() const;
   // The chaser's joint-space mass matrix at the current configuration (the target is not part of it; refused with
   // slosh, which the model has not: std::logic_error), row-major,
   // in the model's ordering v_q = [v_b (W), ω_b (W), q̇_rw, q̇] (engine/model): what the tests compare with the model's

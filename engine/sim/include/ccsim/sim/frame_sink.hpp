@@ -30,7 +30,8 @@ class FrameSink {
   void record(const std::vector<double>& row);
   // Frame k, the state at t = k / fps.
   void frame(long k, const plant::PlantState& state, const FrameInfo& info);
-  // Frame k of a spatial run, the state at t = k / fps, drawn in 3-D.
+  // Frame k of a spatial run, drawn in 3-D: the state of the first plant step at or after t = k / fps (the run's
+  // choice: no interpolation between steps yet).
   void spatialFrame(long k, const plant::SpatialPlantState& state, const FrameInfo& info);
   // A state that is not drawn but is part of what later frames show (the EE path so far): a replay's frames before
   // its --from.
