@@ -263,6 +263,25 @@ TEST(SpatialRun, AFilmOfTheStackIsDeterministic) {
   }
 }
 
+// The spatial impedance law (eqs. 85–90: the contact gains on every coordinate, the force fed back) on contact_ccc's
+// approach: it touches the face at the path's end; it has no blending and no desired force (w2 and |F_des| stay 0).
+TEST(SpatialRun, TheSpatialImpedanceLawTouchesTheTarget) {
+  TempDir dir;
+  const fs::path out = dir.path() / "run";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/contact_ccc.yaml") +
+                          "' --quiet --no-render --set controller.law=impedance --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv t = readCsv(out / "telemetry.csv");
+  double peak = 0;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    peak = std::max(peak, t.at(i, "contact_force_N"));
+    EXPECT_EQ(t.at(i, "contact_weight"), 0.0);
+    EXPECT_EQ(t.at(i, "desired_force_N"), 0.0);
+  }
+  EXPECT_GT(peak, 0.0);
+  std::printf("impedance: peak contact force %.3g N\n", peak);
+}
+
 // The spatial estimator (controller.estimator.type: kalman) on reach_7dof with Table III's own 500-count encoders
 // (0.003 rad: 0.024 rad/s of first-difference noise on every joint rate): its joint filters take the rates from the
 // encoders' angles and the model's predicted accelerations, so the torques carry less noise (median of the largest
