@@ -158,31 +158,7 @@ std::unique_ptr<SpatialTaskController> makeSpatialController(const scenario::Sce
   const auto& fn = s.system.spatial.target.fixture_normal;
   cfg.fixture_point_T = Eigen::Vector3d(fp[0], fp[1], fp[2]);
   cfg.fixture_normal_T = Eigen::Vector3d(fn[0], fn[1], fn[2]);
-  cfg.design_k_e_Npm = k_e;
-  if (c.law == "mbpd") {  // eqs. 83–84: the same unit-mass PD on every controlled coordinate
-    cfg.law = TaskLaw::Mbpd;
-    cfg.attitude = cfg.free = pdGains(c.mbpd.damping_ratio, c.mbpd.natural_frequency_radps);
-  } else if (c.law == "impedance") {  // eqs. 87–90: M_d = m_d I, on the attitude rows too
-    cfg.law = TaskLaw::Impedance;
-    cfg.attitude = cfg.free = contactGains(c.impedance.damping_ratio, c.impedance.natural_frequency_radps, k_e, b_e,
-                                           c.impedance_mass_factor);
-  } else {
-    cfg.law = TaskLaw::Ccc;
-    cfg.attitude = pdGains(c.attitude.damping_ratio, c.attitude.natural_frequency_radps);
-    cfg.free = freeSpaceGains(c.ccc.free_space.damping_ratio, c.ccc.free_space.natural_frequency_radps,
-                              c.ccc.free_space_mass_kg);
-    cfg.contact = contactGains(c.ccc.contact.damping_ratio, c.ccc.contact.natural_frequency_radps, k_e, b_e,
-                               c.ccc.contact_mass_factor);
-    cfg.desired_force_N = c.ccc.desired_force_N;
-    cfg.a1 = c.ccc.a1;
-    cfg.a2 = c.ccc.a2;
-    cfg.contact_threshold_N = c.ccc.contact_threshold_N;
-    cfg.exact_force = c.ccc.exact_force;
-    if (c.ccc.target_acceleration == "from_force") cfg.target_mass_kg = believed.spatial.target.mass_kg;
-    cfg.compensation = c.ccc.force_compensation == "literal" ? ForceCompensation::Literal
-                       : c.ccc.force_compensation == "none"  ? ForceCompensation::None
-                                                             : ForceCompensation::Cancel;
-  }
+  static_cast<TaskLawParams&>(cfg) = taskLawParams(s, k_e, b_e, believed.spatial.target.mass_kg);
   return std::make_unique<SpatialTaskController>(model::Model::build(model::describe(believed)), cfg);
 }
 

@@ -123,6 +123,39 @@ void TaskSpaceController::update(const ports::SensorReadings& r, bool spacecraft
 
 namespace ccsim::control {
 
+TaskLawParams taskLawParams(const scenario::Scenario& s, double k_e, double b_e, double target_mass_kg) {
+  const auto& c = s.controller;
+  TaskLawParams p;
+  p.design_k_e_Npm = k_e;
+  if (c.law == "mbpd") {  // eqs. 83–84: the same unit-mass PD on every controlled coordinate
+    p.law = TaskLaw::Mbpd;
+    p.attitude = p.free = pdGains(c.mbpd.damping_ratio, c.mbpd.natural_frequency_radps);
+  } else if (c.law == "impedance") {  // eqs. 87–90: M_d = m_d I, on the attitude row too
+    p.law = TaskLaw::Impedance;
+    p.attitude = p.free = contactGains(c.impedance.damping_ratio, c.impedance.natural_frequency_radps, k_e, b_e,
+                                       c.impedance_mass_factor);
+  } else if (c.law == "ccc") {
+    p.law = TaskLaw::Ccc;
+    p.attitude = pdGains(c.attitude.damping_ratio, c.attitude.natural_frequency_radps);
+    p.free = freeSpaceGains(c.ccc.free_space.damping_ratio, c.ccc.free_space.natural_frequency_radps,
+                            c.ccc.free_space_mass_kg);
+    p.contact = contactGains(c.ccc.contact.damping_ratio, c.ccc.contact.natural_frequency_radps, k_e, b_e,
+                             c.ccc.contact_mass_factor);
+    p.desired_force_N = c.ccc.desired_force_N;
+    p.a1 = c.ccc.a1;
+    p.a2 = c.ccc.a2;
+    p.contact_threshold_N = c.ccc.contact_threshold_N;
+    p.exact_force = c.ccc.exact_force;
+    if (c.ccc.target_acceleration == "from_force") p.target_mass_kg = target_mass_kg;
+    p.compensation = c.ccc.force_compensation == "literal" ? ForceCompensation::Literal
+                     : c.ccc.force_compensation == "none"  ? ForceCompensation::None
+                                                           : ForceCompensation::Cancel;
+  } else {
+    throw std::invalid_argument("not a task-space law: '" + c.law + "'");
+  }
+  return p;
+}
+
 std::unique_ptr<Controller> makeTaskSpaceController(const scenario::Scenario& s) {
   const auto& c = s.controller;
   const scenario::System believed = model::believedSystem(s);
@@ -134,33 +167,7 @@ std::unique_ptr<Controller> makeTaskSpaceController(const scenario::Scenario& s)
   cfg.contact_point_T = Eigen::Vector2d(s.system.target.contact_point_m[0], s.system.target.contact_point_m[1]);
   cfg.contact_normal_T = Eigen::Vector2d(s.system.target.contact_normal[0], s.system.target.contact_normal[1]);
   cfg.contact_angle_offset_rad = s.trajectory.ee_goal_angle_rad - s.system.target.angle_rad;
-  cfg.design_k_e_Npm = k_e;
-  if (c.law == "mbpd") {  // eqs. 83–84: the same unit-mass PD on every controlled coordinate
-    cfg.law = TaskLaw::Mbpd;
-    cfg.attitude = cfg.free = pdGains(c.mbpd.damping_ratio, c.mbpd.natural_frequency_radps);
-  } else if (c.law == "impedance") {  // eqs. 87–90: M_d = m_d I_4, on the attitude row too
-    cfg.law = TaskLaw::Impedance;
-    cfg.attitude = cfg.free = contactGains(c.impedance.damping_ratio, c.impedance.natural_frequency_radps, k_e, b_e,
-                                           c.impedance_mass_factor);
-  } else if (c.law == "ccc") {
-    cfg.law = TaskLaw::Ccc;
-    cfg.attitude = pdGains(c.attitude.damping_ratio, c.attitude.natural_frequency_radps);
-    cfg.free = freeSpaceGains(c.ccc.free_space.damping_ratio, c.ccc.free_space.natural_frequency_radps,
-                              c.ccc.free_space_mass_kg);
-    cfg.contact = contactGains(c.ccc.contact.damping_ratio, c.ccc.contact.natural_frequency_radps, k_e, b_e,
-                               c.ccc.contact_mass_factor);
-    cfg.desired_force_N = c.ccc.desired_force_N;
-    cfg.a1 = c.ccc.a1;
-    cfg.a2 = c.ccc.a2;
-    cfg.contact_threshold_N = c.ccc.contact_threshold_N;
-    cfg.exact_force = c.ccc.exact_force;
-    if (c.ccc.target_acceleration == "from_force") cfg.target_mass_kg = believed.target.mass_kg;
-    cfg.compensation = c.ccc.force_compensation == "literal" ? ForceCompensation::Literal
-                       : c.ccc.force_compensation == "none"  ? ForceCompensation::None
-                                                             : ForceCompensation::Cancel;
-  } else {
-    throw std::invalid_argument("not a task-space law: '" + c.law + "'");
-  }
+  static_cast<TaskLawParams&>(cfg) = taskLawParams(s, k_e, b_e, believed.target.mass_kg);
   // The impedance law feeds the force back with the eq. 38 compensation as well (eq. 85).
   return std::make_unique<TaskSpaceController>(model::Model::build(model::describe(believed)), cfg, c.law);
 }

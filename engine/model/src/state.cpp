@@ -17,14 +17,22 @@ State State::planar(double x, double y, double theta, double vx, double vy, doub
   return s;
 }
 
+namespace {
+// The wheel rates and the joint angles and rates of a state, from a reading's vectors (sized as the state's).
+void setJoints(State& x, const std::vector<double>& wheel_rates, const std::vector<double>& joint_angles,
+               const std::vector<double>& joint_rates) {
+  for (Eigen::Index j = 0; j < x.q.size(); ++j) {
+    x.q[j] = joint_angles[static_cast<std::size_t>(j)];
+    x.qd[j] = joint_rates[static_cast<std::size_t>(j)];
+  }
+  for (Eigen::Index w = 0; w < x.qd_rw.size(); ++w) x.qd_rw[w] = wheel_rates[static_cast<std::size_t>(w)];
+}
+}  // namespace
+
 void State::setPlanar(double x, double y, double theta, double vx, double vy, double omega,
                       const std::vector<double>& wheel_rates, const std::vector<double>& joint_angles,
                       const std::vector<double>& joint_rates) {
-  for (Eigen::Index j = 0; j < q.size(); ++j) {
-    q[j] = joint_angles[static_cast<std::size_t>(j)];
-    qd[j] = joint_rates[static_cast<std::size_t>(j)];
-  }
-  for (Eigen::Index w = 0; w < qd_rw.size(); ++w) qd_rw[w] = wheel_rates[static_cast<std::size_t>(w)];
+  setJoints(*this, wheel_rates, joint_angles, joint_rates);
   p_WB = Vector3d(x, y, 0);
   q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Vector3d::UnitZ()));
   v_WB = Vector3d(vx, vy, 0);
@@ -35,11 +43,7 @@ void State::setSpatial(const std::array<double, 3>& p_W, const std::array<double
                        const std::array<double, 3>& v_W, const std::array<double, 3>& omega_B,
                        const std::vector<double>& wheel_rates, const std::vector<double>& joint_angles,
                        const std::vector<double>& joint_rates) {
-  for (Eigen::Index j = 0; j < q.size(); ++j) {
-    q[j] = joint_angles[static_cast<std::size_t>(j)];
-    qd[j] = joint_rates[static_cast<std::size_t>(j)];
-  }
-  for (Eigen::Index w = 0; w < qd_rw.size(); ++w) qd_rw[w] = wheel_rates[static_cast<std::size_t>(w)];
+  setJoints(*this, wheel_rates, joint_angles, joint_rates);
   p_WB = Vector3d(p_W[0], p_W[1], p_W[2]);
   q_WB = Eigen::Quaterniond(q_wxyz[0], q_wxyz[1], q_wxyz[2], q_wxyz[3]).normalized();
   v_WB = Vector3d(v_W[0], v_W[1], v_W[2]);

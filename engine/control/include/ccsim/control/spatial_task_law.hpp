@@ -23,18 +23,7 @@
 
 namespace ccsim::control {
 
-struct SpatialTaskConfig {
-  TaskLaw law = TaskLaw::Mbpd;
-  ImpedanceGains attitude;           // on the θ_b rows
-  ImpedanceGains free;               // EE rows in free space (MBPD: the unit-mass PD; impedance: eqs. 87–90)
-  ImpedanceGains contact;            // CCC: EE rows in contact (eqs. 67–70)
-  double desired_force_N = 1;        // f_d (eq. 66)
-  double a1 = 1e12, a2 = 1e-12;      // eq. 75
-  double contact_threshold_N = 0;    // a measured |F| at or below this is no contact (noise; point 7)
-  bool exact_force = false;          // F_des scaled by (K_p + k_e)/k_e (point 6)
-  double design_k_e_Npm = 1e6;       // the stiffness the controller believes
-  ForceCompensation compensation = ForceCompensation::Cancel;
-  double target_mass_kg = 0;         // > 0: ẍ_e,d^c from F_ext / m_t on the linear rows (point 17); else as written
+struct SpatialTaskConfig : TaskLawParams {
   double path_start_s = 0, path_duration_s = 1;
   Eigen::Vector3d ee_goal_m = Eigen::Vector3d::Zero();
   bool hold_ee_orientation = true;   // no rpy goal: the EE keeps the orientation measured at the first tick

@@ -21,7 +21,8 @@ enum class TaskLaw { Mbpd, Impedance, Ccc };
 
 // ForceCompensation and Allocator: task_core.hpp.
 
-struct TaskLawConfig {
+// What controller.* sets for a task-space law, the same in the plane and in 3-D (spatial_task_law.hpp).
+struct TaskLawParams {
   TaskLaw law = TaskLaw::Ccc;
   ImpedanceGains attitude;        // eqs. 53–54 (CCC), or the law's own gains on the attitude row
   ImpedanceGains free;            // EE gains in free space (MBPD: unit-mass PD; impedance: eq. 87–90)
@@ -35,6 +36,14 @@ struct TaskLawConfig {
   // ẍ_e,d^c: 0 as written (the target's acceleration is not measured), or the acceleration the measured
   // contact force gives the free target, F_ext / m_t (point 17). target_mass_kg <= 0: as written.
   double target_mass_kg = 0;
+};
+
+// The parameters of the scenario's task law (controller.law mbpd, impedance or ccc; throws std::invalid_argument for
+// another): its gains from controller.* against the believed contact (k_e, b_e), and for target_acceleration:
+// from_force the believed target's mass.
+TaskLawParams taskLawParams(const scenario::Scenario& s, double k_e_Npm, double b_e_Nspm, double target_mass_kg);
+
+struct TaskLawConfig : TaskLawParams {
   // Path (eq. 57, sign fixed): x_e,d = x_in + S(t)(x_fin − x_in), x_in measured at the first tick.
   double path_start_s = 0, path_duration_s = 1;
   Eigen::VectorXd ee_goal;        // x_fin: planar [x, y, θ]
