@@ -141,15 +141,8 @@ struct Difference {
 
 Difference plantAgainstModel(double step_s, double duration_s, TorqueFn torques = smoothTorques) {
   const auto s = test::spatialScenario();
-  plant::SpatialDescription d = plant::describeSpatial(s);
+  plant::SpatialDescription d = test::moving(s);
   d.step_s = step_s;
-  const Eigen::Quaterniond q0(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
-  d.initial.base_orientation = {q0.w(), q0.x(), q0.y(), q0.z()};
-  d.initial.base_velocity_mps = {0.01, -0.02, 0.005};
-  d.initial.base_angular_velocity_W_radps = {0.02, 0.01, -0.03};
-  d.initial.wheel_rate_radps = {20, -15, 10, 5};
-  d.initial.joint_angle_rad = {0.3, -0.6, 0.4, 0.9, -0.2, 0.5, 0.1};
-  d.initial.joint_rate_radps = {0.1, -0.05, 0.08, 0.02, -0.1, 0.06, 0.2};
   d.target.reset();
   plant::SpatialPlant p(d);
   const model::Model m = model::Model::build(model::describe(s.system));

@@ -16,6 +16,7 @@
 
 using namespace ccsim;
 using test::modelState;
+using test::moving;
 using test::rotation;
 using test::spatialScenario;
 
@@ -24,20 +25,6 @@ namespace {
 // A rigid grasp: the target's pose relative to the last link within a micrometre and a microradian while the arm is
 // driven (Bullet's constraint solve, 10 Gauss-Seidel sweeps, warm started, at 1e-4 s: measured 3.6e-8 m, 2e-8 rad).
 constexpr double kGraspDrift_m = 1e-6, kGraspDrift_rad = 1e-6;
-
-// A configuration off every symmetry: the base turned about a skew axis, every joint bent, everything moving.
-plant::SpatialDescription moving(const scenario::Scenario& s) {
-  plant::SpatialDescription d = plant::describeSpatial(s);
-  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
-  d.initial.base_position_m = {0.2, -0.1, 0.3};
-  d.initial.base_orientation = {q.w(), q.x(), q.y(), q.z()};
-  d.initial.base_velocity_mps = {0.01, -0.02, 0.005};
-  d.initial.base_angular_velocity_W_radps = {0.02, 0.01, -0.03};
-  d.initial.wheel_rate_radps = {20, -15, 10, 5};
-  d.initial.joint_angle_rad = {0.3, -0.6, 0.4, 0.9, -0.2, 0.5, 0.1};
-  d.initial.joint_rate_radps = {0.1, -0.05, 0.08, 0.02, -0.1, 0.06, 0.2};
-  return d;
-}
 
 }  // namespace
 
