@@ -263,6 +263,31 @@ TEST(SpatialRun, AFilmOfTheStackIsDeterministic) {
   }
 }
 
+// The attitude rows on the quaternion (the default) and on the paper's ZYX Euler angles, reach_7dof with ideal sensors
+// and a goal that turns the EE through −90° of pitch (from −30° to the flipped-over (178.4°, −70°, 5.8°)), where the
+// Euler rates' E⁻¹ is singular: on the quaternion the reach is as clean as the regular one (measured: 0.0034° at the
+// end, joint torques ≤ 6.8 N m); on the Euler angles the torques spike passing the singularity (82 N m, 100 N m on a
+// wheel) and the EE ends ten times farther (0.036°). Asserted: the quaternion's EE within 0.01° and its torque peak at
+// most a quarter of the Euler form's.
+TEST(SpatialRun, TheQuaternionAttitudeErrorPassesThePitchSingularity) {
+  TempDir dir;
+  std::map<std::string, std::pair<double, double>> result;  // peak joint torque, final orientation error
+  for (const char* mode : {"quaternion", "euler"}) {
+    const fs::path out = dir.path() / mode;
+    const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +
+                            "' --quiet --no-render --set sensors.noise=false --set controller.spatial_attitude_error=" +
+                            mode + " --set 'trajectory.ee_goal_rpy_deg=[178.4, -70, 5.82]' --out '" + out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json::Json summary = json::parse(readFile(out / "summary.json"));
+    result[mode] = {get(summary, "torque", "max_joint_Nm").asNumber(),
+                    get(summary, "reach", "final_orientation_error_deg").asNumber()};
+    std::printf("%s: peak joint torque %.3g N m, EE %.3g deg from its goal\n", mode, result[mode].first,
+                result[mode].second);
+  }
+  EXPECT_LT(result["quaternion"].second, 0.01);
+  EXPECT_LT(result["quaternion"].first, result["euler"].first / 4);
+}
+
 // The spatial impedance law (eqs. 85–90: the contact gains on every coordinate, the force fed back) on contact_ccc's
 // approach: it touches the face at the path's end; it has no blending and no desired force (w2 and |F_des| stay 0).
 TEST(SpatialRun, TheSpatialImpedanceLawTouchesTheTarget) {
@@ -285,12 +310,12 @@ TEST(SpatialRun, TheSpatialImpedanceLawTouchesTheTarget) {
 // The spatial estimator (controller.estimator.type: kalman) on reach_7dof with Table III's own 500-count encoders
 // (0.003 rad: 0.024 rad/s of first-difference noise on every joint rate): its joint filters take the rates from the
 // encoders' angles and the model's predicted accelerations, so the torques carry less noise (median of the largest
-// joint torque each tick: measured 10.1 → 1.85 N m; at least 3× less asserted) and the EE ends nearer its goal
-// (5.3 → 0.32 mm; at least 5× nearer asserted). The estimator must be better than no estimator by a margin that noise
-// of one seed cannot close.
+// joint torque each tick: measured 10.1 → 1.8 N m; at least 3× less asserted) and the EE holds nearer its goal (the rms
+// of its true distance over the last 5 s, 15–20 s: 6.6 → 1.0 mm; at least 3× nearer asserted; a single instant's is
+// noise's draw). The estimator must be better than no estimator by a margin that noise of one seed cannot close.
 TEST(SpatialRun, TheSpatialEstimatorTakesTheEncodersNoiseOutOfTheTorques) {
   TempDir dir;
-  std::map<std::string, std::pair<double, double>> result;  // median joint torque, final EE error
+  std::map<std::string, std::pair<double, double>> result;  // median joint torque, rms EE error over the last 5 s
   for (const char* est : {"none", "kalman"}) {
     const fs::path out = dir.path() / est;
     const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +
@@ -306,13 +331,20 @@ TEST(SpatialRun, TheSpatialEstimatorTakesTheEncodersNoiseOutOfTheTorques) {
       peak.push_back(m);
     }
     std::nth_element(peak.begin(), peak.begin() + static_cast<long>(peak.size() / 2), peak.end());
-    const json::Json summary = json::parse(readFile(out / "summary.json"));
-    result[est] = {peak[peak.size() / 2], get(summary, "reach", "final_position_error_m").asNumber()};
-    std::printf("estimator %s: median joint torque %.3g N m, EE %.3g m from its goal\n", est, result[est].first,
-                result[est].second);
+    double sum = 0;
+    int late = 0;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      if (t.at(i, "t_s") < 15) continue;
+      sum += std::pow(t.at(i, "ee_x_m") - 3.224, 2) + std::pow(t.at(i, "ee_y_m") - 0.473, 2) +
+             std::pow(t.at(i, "ee_z_m") - 2.706, 2);
+      ++late;
+    }
+    result[est] = {peak[peak.size() / 2], std::sqrt(sum / late)};
+    std::printf("estimator %s: median joint torque %.3g N m, EE %.3g m from its goal (rms, 15-20 s)\n", est,
+                result[est].first, result[est].second);
   }
   EXPECT_LT(result["kalman"].first, result["none"].first / 3);
-  EXPECT_LT(result["kalman"].second, result["none"].second / 5);
+  EXPECT_LT(result["kalman"].second, result["none"].second / 3);
 }
 
 }  // namespace

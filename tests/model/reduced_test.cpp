@@ -197,3 +197,56 @@ TEST(ModelReduced, DirectRouteEqualsThePapersCartesianRoute) {
     RecordProperty("routes_rel_diff_nv" + std::to_string(m.nv()), sci(worst));
   }
 }
+
+// The twist form (computeReducedTwist: eq. 26 in v_cont = [ω_b, v_e, ω_e], no Euler step) against the full model's
+// forward dynamics mapped to d/dt v_cont = [ω̇_b, J_e v̇_q + J̇_e v_q] directly: M̄ v̇_cont + c̄ = J̄cᵀ Q_c + J̄eᵀ F_ext,
+// at random states including pitches past ±70° (where the Euler form is refused by the previous test: this one has no
+// singular pitch), to the same 1e-10 of the largest term; and E*ᵀ M̄ E* is the Euler form's M̄* (1e-10 of its norm).
+TEST(ModelReduced, TheTwistFormMatchesForwardDynamicsAtAnyPitch) {
+  const Model m = Model::build(spatialArm(7));
+  Data d(m), e(m);
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double worst = 0;
+  int steep = 0, checked = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const State s = randomState(m, rng);
+    computeDynamics(m, d, s);
+    const Eigen::JacobiSVD<MatrixXd> arm(d.J_e.rightCols(m.nJoints()));
+    if (arm.singularValues().tail(1)(0) < 0.02 * arm.singularValues()(0)) continue;
+    ++checked;
+    const int nr = m.nWheels(), nm = m.nJoints(), nt = m.nTask();
+    VectorXd tau_rw(nr), tau(nm), F(nt);
+    for (int k = 0; k < nr; ++k) tau_rw(k) = 0.1 * u(rng);
+    for (int k = 0; k < nm; ++k) tau(k) = u(rng);
+    for (int k = 0; k < nt; ++k) F(k) = 2 * u(rng);
+    computeReducedTwist(m, d, s);
+    const VectorXd vd = forwardDynamics(m, d, s, tau_rw, tau, F);
+    VectorXd vcont_dot(m.nControlled());
+    vcont_dot << vd.segment(3, 3), d.J_e * vd + d.Jdot_e_v;
+    VectorXd Q_c(nr + nm);
+    Q_c << tau_rw, tau;
+    const VectorXd inertial = d.M_bar_star * vcont_dot, act = d.Jc_bar_star_T * Q_c, ext = d.Je_bar_star_T * F;
+    const VectorXd res = inertial + d.c_bar_star - act - ext;
+    const double scale = std::max({inertial.cwiseAbs().maxCoeff(), d.c_bar_star.cwiseAbs().maxCoeff(),
+                                   act.cwiseAbs().maxCoeff(), ext.cwiseAbs().maxCoeff()});
+    worst = std::max(worst, res.cwiseAbs().maxCoeff() / scale);
+    const Vector3d pitch_b = Vector3d(std::asin(std::clamp(-s.q_WB.toRotationMatrix()(2, 0), -1.0, 1.0)), 0, 0);
+    if (std::fabs(pitch_b.x()) > 1.2) {
+      ++steep;
+      continue;  // the Euler form is not compared where it is near-singular
+    }
+    computeReduced(m, e, s);
+    if (std::fabs(e.theta_e(1)) > 1.2) continue;
+    MatrixXd Estar = MatrixXd::Identity(m.nControlled(), m.nControlled());
+    Estar.topLeftCorner<3, 3>() = rateMatrix(e.theta_b);
+    Estar.bottomRightCorner<3, 3>() = rateMatrix(e.theta_e);
+    const MatrixXd M_star = Estar.transpose() * d.M_bar_star * Estar;
+    EXPECT_LT((M_star - e.M_bar_star).norm(), 1e-10 * e.M_bar_star.norm());
+  }
+  EXPECT_GE(checked, 20);
+  EXPECT_LT(worst, 1e-10);
+  std::printf("twist form: %d states, worst residual %.2e, %d past 70 deg of base pitch\n", checked, worst, steep);
+  RecordProperty("twist_rel_residual", sci(worst));
+  RecordProperty("states_past_70deg_pitch", std::to_string(steep));
+}

@@ -45,11 +45,34 @@ SpatialTaskController::SpatialTaskController(model::Model model, SpatialTaskConf
 void SpatialTaskController::measure(const ports::SpatialSensorReadings& r) {
   state_.setSpatial(r.base_position_m, r.base_orientation, r.base_velocity_mps, r.base_rate_B_radps, r.wheel_rate_radps,
                     r.joint_angle_rad, r.joint_rate_radps);
-  model::computeReduced(model_, data_, state_);
   v_q_ << state_.v_WB, state_.omega_W, state_.qd_rw, state_.qd;
-  measuredTaskCoordinates(model_, data_, v_q_, z_, z_dot_);
+  if (cfg_.quaternion_attitude) {  // v_cont = [ω_b, v_e, ω_e]: z's angle rows are filled against the desired pose
+    model::computeReducedTwist(model_, data_, state_);
+    z_dot_.head<3>() = state_.omega_W;
+    z_dot_.tail<6>().noalias() = data_.J_e * v_q_;
+  } else {
+    model::computeReduced(model_, data_, state_);
+    measuredTaskCoordinates(model_, data_, v_q_, z_, z_dot_);
+    z_.tail<3>() = model::eulerZyx(rotationOf(r.ee_orientation));
+  }
   z_.segment<3>(3) = vec(r.ee_position_m);
-  z_.tail<3>() = model::eulerZyx(rotationOf(r.ee_orientation));
+}
+
+// The attitude rows on the quaternion (docs/control.md, "Spatial task-space laws"): z's angle rows are the rotation
+// vectors of the measured orientations relative to the desired ones (world axes) and z_d's are 0, so the core's
+// e = z − z_d is that error; ż's are the measured angular velocities, ż_d's and z̈_d's the desired ones.
+void SpatialTaskController::quaternionRows(const ports::SpatialSensorReadings& r, const Eigen::Matrix3d& R_ed,
+                                           const Eigen::Vector3d& w_ed, const Eigen::Vector3d& wd_ed) {
+  const Eigen::AngleAxisd base_error(rotationOf(r.base_orientation) * R_b0_.transpose());
+  const Eigen::AngleAxisd ee_error(rotationOf(r.ee_orientation) * R_ed.transpose());
+  z_.head<3>() = base_error.angle() * base_error.axis();
+  z_.tail<3>() = ee_error.angle() * ee_error.axis();
+  z_d_.head<3>().setZero();
+  z_d_.tail<3>().setZero();
+  z_d_dot_.head<3>().setZero();
+  z_d_dot_.tail<3>() = w_ed;
+  z_d_ddot_.head<3>().setZero();
+  z_d_ddot_.tail<3>() = wd_ed;
 }
 
 void SpatialTaskController::contactTarget(const ports::SpatialSensorReadings& r, Eigen::Matrix<double, 6, 1>& x_c,
@@ -76,6 +99,10 @@ void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool s
     const Eigen::Matrix3d R_goal =
         cfg_.hold_ee_orientation ? rotationOf(r.ee_orientation) : model::rotationZyx(cfg_.ee_goal_euler);
     R_goal_T_ = rotationOf(r.target_orientation).transpose() * R_goal;
+    R_b0_ = rotationOf(r.base_orientation);
+    R_in_ = rotationOf(r.ee_orientation);
+    const Eigen::AngleAxisd turn(R_in_.transpose() * R_goal);  // the path's turn, in the EE's first axes
+    phi_ = turn.angle() * turn.axis();
     started_ = true;
   }
   // The free-space path (eq. 57, sign fixed): the EE point and its Euler angles, each angle's span the short way.
@@ -88,6 +115,11 @@ void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool s
   x_d << x_in_ + sc.s * span_x, nearest(euler_in_ + sc.s * span_a, z_.tail<3>());
   xd_d << sc.s_dot * span_x, sc.s_dot * span_a;
   xdd_d << sc.s_ddot * span_x, sc.s_ddot * span_a;
+  // On the quaternion: the geodesic R_d = R_in Exp(S φ), ω_d = Ṡ R_in φ, ω̇_d = S̈ R_in φ (Exp(S φ) leaves φ as it is).
+  Eigen::Matrix3d R_ed = R_in_ * Eigen::AngleAxisd(sc.s * phi_.norm(), phi_.norm() > 0 ? phi_.normalized()
+                                                                                      : Eigen::Vector3d::UnitZ())
+                                     .toRotationMatrix();
+  Eigen::Vector3d w_ed = sc.s_dot * (R_in_ * phi_), wd_ed = sc.s_ddot * (R_in_ * phi_);
   // The measured force (on the target, W; the moment about the EE point is not measured: the point contact is at it)
   // and the blending of eqs. 72–76.
   force_ << vec(r.contact_force_W_N), Eigen::Vector3d::Zero();
@@ -110,6 +142,13 @@ void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool s
       contactTarget(r, x_c, xd_c);
       x_d = w1 * x_d + w2 * x_c;  // eq. 76
       xd_d = w1 * xd_d + w2 * xd_c;
+      // On the quaternion: the orientation w2 of the way from the path's to the contact target's (the geodesic), the
+      // angular velocities and accelerations blended as eq. 76 blends rates.
+      const Eigen::Matrix3d R_c = rotationOf(r.target_orientation) * R_goal_T_;
+      const Eigen::AngleAxisd to_contact(R_ed.transpose() * R_c);
+      R_ed = R_ed * Eigen::AngleAxisd(w2 * to_contact.angle(), to_contact.axis()).toRotationMatrix();
+      w_ed = w1 * w_ed + w2 * vec(r.target_angular_velocity_W_radps);
+      wd_ed = w1 * wd_ed;
       xdd_d = w1 * xdd_d;  // as written: the target's acceleration is not measured (point 17)
       if (cfg_.target_mass_kg > 0) xdd_d.head<3>() += w2 * force_.head<3>() / cfg_.target_mass_kg;
       double f_d = cfg_.desired_force_N;
@@ -120,6 +159,7 @@ void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool s
   z_d_ << targets_.base_euler_d, x_d;
   z_d_dot_ << Eigen::Vector3d::Zero(), xd_d;
   z_d_ddot_ << Eigen::Vector3d::Zero(), xdd_d;
+  if (cfg_.quaternion_attitude) quaternionRows(r, R_ed, w_ed, wd_ed);
   core_.law(data_, z_, z_dot_, z_d_, z_d_dot_, z_d_ddot_, cfg_.attitude, ee, force_, f_des_,
             cfg_.law != TaskLaw::Mbpd, cfg_.compensation);
   core_.allocate(data_, spacecraft_tick);
@@ -129,7 +169,7 @@ void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool s
   for (int w = 0; w < nw; ++w) out.wheel_torque_Nm[static_cast<std::size_t>(w)] = q_c(w);
   for (int j = 0; j < nj; ++j) out.joint_torque_Nm[static_cast<std::size_t>(j)] = q_c(nw + j);
   targets_.ee_position_d = x_d.head<3>();
-  targets_.ee_euler_d = x_d.tail<3>();
+  targets_.ee_euler_d = cfg_.quaternion_attitude ? Eigen::Vector3d(model::eulerZyx(R_ed)) : Eigen::Vector3d(x_d.tail<3>());
   targets_.e = core_.e();
   targets_.contact_weight = w2;
   targets_.desired_force_N = f_des_.norm();
@@ -156,6 +196,7 @@ std::unique_ptr<SpatialTaskController> makeSpatialController(const scenario::Sce
   cfg.ee_goal_euler = Eigen::Vector3d(a[0], a[1], a[2]);  // roll, pitch, yaw about W's x, y, z: ZYX [φ, θ, ψ]
   const auto& fp = s.system.spatial.target.fixture_point_m;
   const auto& fn = s.system.spatial.target.fixture_normal;
+  cfg.quaternion_attitude = s.controller.spatial_attitude_error != "euler";
   cfg.fixture_point_T = Eigen::Vector3d(fp[0], fp[1], fp[2]);
   cfg.fixture_normal_T = Eigen::Vector3d(fn[0], fn[1], fn[2]);
   static_cast<TaskLawParams&>(cfg) = taskLawParams(s, k_e, b_e, believed.spatial.target.mass_kg);

@@ -154,6 +154,17 @@ void computeReduced(const Model& m, Data& d, const State& s) {
   eulerForm(m, d, s);
 }
 
+void computeReducedTwist(const Model& m, Data& d, const State& s) {
+  requireReducible(m);
+  computeDynamics(m, d, s);
+  reduceDirect(m, d);
+  // Eq. 26 as it stands, before the Euler step: E* = I, Ė* = 0 (M̄ is already in M_bar_star).
+  Data::Work& w = *d.work;
+  d.c_bar_star = w.cbar;
+  d.Jc_bar_star_T = w.Jbar_c;
+  d.Je_bar_star_T = w.Jbar_e;
+}
+
 void computeReducedViaCartesian(const Model& m, Data& d, const State& s) {
   requireReducible(m);
   computeDynamics(m, d, s);

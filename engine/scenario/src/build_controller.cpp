@@ -7,6 +7,7 @@ namespace ccsim::scenario::build {
 void buildController(const Node& root, Scenario& s) {
   const Node& ctl = at(root, "controller");
   s.controller.law = text(ctl, "law");
+  s.controller.spatial_attitude_error = ctl.find("spatial_attitude_error") ? text(ctl, "spatial_attitude_error") : "";
   s.controller.manipulator_rate_hz = number(ctl, "manipulator_rate_hz");
   s.controller.spacecraft_rate_hz = number(ctl, "spacecraft_rate_hz");
   auto spec = [&](const Node& n) {

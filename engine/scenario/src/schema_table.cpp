@@ -28,6 +28,9 @@ Field buildSchema() {
              "ccc_robust (the CCC for a free target, with capture: docs/control.md), none (the actuators off: "
              "spatial systems only); a spatial system runs none, mbpd, impedance and ccc so far",
              "joint_pd", {"joint_pd", "mbpd", "impedance", "ccc", "ccc_robust", "none"}),
+      optional(choice("spatial_attitude_error", "spatial task laws' attitude rows: quaternion (rotation-vector errors "
+                      "in the twist form, no singular pitch; used when absent) or euler (the ZYX Euler angles of eqs. "
+                      "31–37 as written)", "", {"quaternion", "euler"})),
       num("manipulator_rate_hz", "rate of the joint-torque loop (Hz)", "1000", Range{0.0, 1.0e5, true, false}),
       num("spacecraft_rate_hz", "rate of the wheel-torque (attitude) loop (Hz); slower: torque and attitude held",
           "1000", Range{0.0, 1.0e5, true, false}),

@@ -87,9 +87,10 @@ std::vector<std::string> columns(const SpatialPlantState& st, bool controlled) {
     for (std::size_t j = 1; j <= st.joint_angle_rad.size(); ++j) c.push_back("tau" + std::to_string(j) + "_Nm");
     triple("ee_d", "m");
     for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("ee_d_") + a + "_rad");
-    for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("e_base_") + a + "_rad");
+    // The attitude errors: rotation vectors in W (x, y, z) on the quaternion, the ZYX angles' (roll, pitch, yaw) else.
+    triple("e_base", "rad");
     triple("e_ee", "m");
-    for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("e_ee_") + a + "_rad");
+    for (const char* a : {"rx", "ry", "rz"}) c.push_back(std::string("e_ee_") + a + "_rad");
     c.push_back("contact_weight");
     c.push_back("desired_force_N");
   }

@@ -28,6 +28,9 @@ struct SpatialTaskConfig : TaskLawParams {
   Eigen::Vector3d ee_goal_m = Eigen::Vector3d::Zero();
   bool hold_ee_orientation = true;   // no rpy goal: the EE keeps the orientation measured at the first tick
   Eigen::Vector3d ee_goal_euler = Eigen::Vector3d::Zero();  // ZYX [φ, θ, ψ] (rad)
+  // The attitude rows: on the quaternion (rotation-vector errors in the twist form v_cont = [ω_b, v_e, ω_e], no
+  // singular pitch; the default) or on the ZYX Euler angles of eqs. 31–37 as the paper writes them.
+  bool quaternion_attitude = true;
   Eigen::Vector3d fixture_point_T = Eigen::Vector3d::Zero();   // the contact target on the target, target frame
   Eigen::Vector3d fixture_normal_T = Eigen::Vector3d::UnitZ(); // unit, into the target, target frame
 };
@@ -37,7 +40,7 @@ struct SpatialTaskTargets {
   Eigen::Vector3d base_euler_d = Eigen::Vector3d::Zero();   // the held attitude
   Eigen::Vector3d ee_position_d = Eigen::Vector3d::Zero();  // x_e,d: the path, blended with the contact target
   Eigen::Vector3d ee_euler_d = Eigen::Vector3d::Zero();
-  Eigen::VectorXd e;                                        // z − z_d: [θ_b, r_e, θ_e] (rad, m, rad)
+  Eigen::VectorXd e;  // z − z_d: the attitude error (rotation vector, W; or Euler angles), r_e, the EE's (rad, m, rad)
   double contact_weight = 0;                                // w2 (eq. 75)
   double desired_force_N = 0;                               // |F_des|
 };
@@ -53,6 +56,8 @@ class SpatialTaskController {
 
  private:
   void measure(const ports::SpatialSensorReadings& r);
+  void quaternionRows(const ports::SpatialSensorReadings& r, const Eigen::Matrix3d& R_ed, const Eigen::Vector3d& w_ed,
+                      const Eigen::Vector3d& wd_ed);
   // The contact target (eq. 63 in 3-D) and its rates from the target's measured pose and twist.
   void contactTarget(const ports::SpatialSensorReadings& r, Eigen::Matrix<double, 6, 1>& x_c,
                      Eigen::Matrix<double, 6, 1>& xd_c) const;
@@ -65,6 +70,8 @@ class SpatialTaskController {
   Eigen::VectorXd z_, z_dot_, z_d_, z_d_dot_, z_d_ddot_, v_q_, force_, f_des_;
   Eigen::Vector3d x_in_ = Eigen::Vector3d::Zero(), euler_in_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_goal_T_ = Eigen::Matrix3d::Identity();  // the EE's goal orientation in the target's frame
+  Eigen::Matrix3d R_b0_ = Eigen::Matrix3d::Identity(), R_in_ = Eigen::Matrix3d::Identity();  // first attitude, EE
+  Eigen::Vector3d phi_ = Eigen::Vector3d::Zero();           // the path's turn from R_in_ to the goal, R_in_'s axes
   bool started_ = false;
   SpatialTaskTargets targets_;
 };

@@ -155,6 +155,10 @@ void computeDynamics(const Model& m, Data& d, const State& s);
 // computeDynamics plus the reduced Euler-angle form. Needs nJoints() >= nTask() (throws std::invalid_argument),
 // and, spatially, Euler pitch angles away from ±90° (E singular there).
 void computeReduced(const Model& m, Data& d, const State& s);
+// The reduced dynamics in the controlled velocities themselves, v_cont = [ω_b, v_e, ω_e] (eq. 26 before the Euler
+// step of eqs. 31–37: E* = I): the same M_bar_star, c_bar_star, Jc_bar_star_T and Je_bar_star_T fields, with no
+// singular pitch. The spatial laws' attitude error on the quaternion works in these (docs/control.md); theta_* are not set.
+void computeReducedTwist(const Model& m, Data& d, const State& s);
 // The same outputs by the paper's route (eqs. 13–30: J_x, Cartesian M_x, c_x, Schur elimination of [v_b, q̇_rw]);
 // slower, kept as the reference the direct route is tested against.
 void computeReducedViaCartesian(const Model& m, Data& d, const State& s);

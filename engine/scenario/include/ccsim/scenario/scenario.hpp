@@ -294,6 +294,7 @@ struct SupervisorSpec {
 
 struct Controller {
   std::string law{};
+  std::string spatial_attitude_error{};  // controller.spatial_attitude_error, or empty (quaternion)
   double manipulator_rate_hz{};
   double spacecraft_rate_hz{};
   SecondOrderSpec joint_pd{};
