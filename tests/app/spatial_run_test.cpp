@@ -263,6 +263,39 @@ TEST(SpatialRun, AFilmOfTheStackIsDeterministic) {
   }
 }
 
+// A URDF's mesh visual in the film: SPART's chaser with its base's box replaced by the realistic look's bus mesh
+// (assets/meshes/chaser_bus.obj at 7× its size, in its own frame): the run starts (the mesh preloaded), and its frame
+// differs from the box's while showing bodies.
+TEST(SpatialRun, AUrdfMeshVisualIsFilmed) {
+  TempDir dir;
+  std::string urdf = readFile(sourcePath("scenarios/spatial/spart_7dof.urdf"));
+  const std::string box = "<visual><geometry><box size=\"3.1083 1.6308 1.6308\"/></geometry><material name=\"bus\"/></visual>";
+  ASSERT_NE(urdf.find(box), std::string::npos);
+  urdf.replace(urdf.find(box), box.size(),
+               "<visual><geometry><mesh filename=\"" + sourcePath("assets/meshes/chaser_bus.obj") +
+                   "\" scale=\"7 7 7\"/></geometry></visual>");
+  const fs::path file = dir.write("spart_mesh.urdf", urdf);
+  std::map<std::string, render::Image> frame;
+  for (const char* which : {"box", "mesh"}) {
+    const fs::path out = dir.path() / which;
+    std::string cmd = "run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +
+                      "' --quiet --set simulation.duration_s=0.2 --set render.fps=5 --set render.width=320 "
+                      "--set render.height=180 --set outputs.snapshot_every_frames=1 --set outputs.video=false --out '" +
+                      out.string() + "'";
+    if (std::string(which) == "mesh") cmd += " --set 'system.spatial.urdf.file=" + file.string() + "'";
+    const auto r = runCcsim(cmd);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    frame[which] = render::readPng((out / "snapshots" / "frame_000000.png").string());
+  }
+  EXPECT_NE(frame["box"].rgba, frame["mesh"].rgba);
+  const auto& img = frame["mesh"];
+  const std::uint8_t* bg = &img.rgba[img.rgba.size() - 4];
+  long other = 0;
+  for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4)
+    other += std::abs(img.rgba[i] - bg[0]) + std::abs(img.rgba[i + 1] - bg[1]) + std::abs(img.rgba[i + 2] - bg[2]) > 30;
+  EXPECT_GT(static_cast<double>(other), 0.02 * img.width * img.height);
+}
+
 // The attitude rows on the quaternion (the default) and on the paper's ZYX Euler angles, reach_7dof with ideal sensors
 // and a goal that turns the EE through −90° of pitch (from −30° to the flipped-over (178.4°, −70°, 5.8°)), where the
 // Euler rates' E⁻¹ is singular: on the quaternion the reach is as clean as the regular one (measured: 0.0034° at the

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -320,7 +321,8 @@ TEST(Urdf, TheShippedUrdfIsTheYamlDescription) {
 
 // The URDF's visuals, for the film: boxes, cylinders and spheres on the base (into B, at the base's CoM: the root's
 // visual at 0.1 m on x sits 0.09, 0.02, −0.03 from a CoM at 0.01, −0.02, 0.03) and on each link (in the link's frame,
-// a fixed child's through its joint), with their materials' colours; a mesh and a wheel's visual are not taken.
+// a fixed child's through its joint), with their materials' colours; a package:// mesh found nowhere and a wheel's
+// visual are not taken.
 TEST(Urdf, VisualsAreTakenIntoTheirBodiesFrames) {
   TempDir dir;
   std::string urdf = chaserUrdf();
@@ -335,7 +337,7 @@ TEST(Urdf, VisualsAreTakenIntoTheirBodiesFrames) {
   insert("rw_link", "<visual><geometry><cylinder radius=\"0.05\" length=\"0.02\"/></geometry></visual>");
   insert("l1", "<visual><origin xyz=\"0 0.185 0\" rpy=\"1.5707963267948966 0 0\"/><geometry><cylinder "
                "radius=\"0.02\" length=\"0.37\"/></geometry></visual>"
-               "<visual><geometry><mesh filename=\"elbow.stl\"/></geometry></visual>");
+               "<visual><geometry><mesh filename=\"package://arm/meshes/elbow.stl\"/></geometry></visual>");
   urdf.replace(urdf.find("<link name=\"tool0\"/>"), std::string("<link name=\"tool0\"/>").size(),
                "<link name=\"tool0\"><visual><origin xyz=\"0 0 0.05\"/><geometry><sphere radius=\"0.03\"/>"
                "</geometry></visual></link>");
@@ -363,6 +365,37 @@ TEST(Urdf, VisualsAreTakenIntoTheirBodiesFrames) {
   // A chaser written in the scenario has none.
   EXPECT_TRUE(scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/tests/spatial_7joint.yaml")
                   .scenario.system.spatial.visuals.empty());
+}
+
+// Mesh visuals: a file relative to the URDF's folder is taken (absolute, with the URDF's scale in size_m); a
+// package:// mesh found beside the URDF (the ROS layout, its package's folder dropped) too, one found nowhere is skipped
+// (the body drawn from its mass properties); a path that names no file is an error at the link's line.
+TEST(Urdf, MeshVisualsAreResolvedBesideTheUrdf) {
+  TempDir dir;
+  dir.write("meshes/bus.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  std::string urdf = chaserUrdf();
+  const std::string tag = "<link name=\"base_link\">";
+  urdf.insert(urdf.find(tag) + tag.size(),
+              "<visual><geometry><mesh filename=\"meshes/bus.obj\" scale=\"2 3 4\"/></geometry></visual>"
+              "<visual><geometry><mesh filename=\"package://chaser_description/meshes/bus.obj\"/></geometry></visual>"
+              "<visual><geometry><mesh filename=\"package://chaser_description/meshes/gone.stl\"/></geometry></visual>");
+  const auto s = loadWith(dir, urdf, urdfSets((dir.path() / "chaser.urdf").string()));
+  const auto& v = s.system.spatial.visuals;
+  ASSERT_EQ(v.size(), 2u);
+  const std::string bus = std::filesystem::weakly_canonical(dir.path() / "meshes/bus.obj").string();
+  EXPECT_EQ(v[0].shape, "mesh");
+  EXPECT_EQ(v[0].mesh_file, bus);
+  expectVec(v[0].size_m, {2, 3, 4}, "mesh scale");
+  EXPECT_EQ(v[1].mesh_file, bus);
+  std::string broken = chaserUrdf();
+  broken.insert(broken.find(tag) + tag.size(),
+                "<visual><geometry><mesh filename=\"meshes/none.obj\"/></geometry></visual>");
+  const auto errors = errorsWith(dir, broken, urdfSets((dir.path() / "chaser.urdf").string()));
+  bool found = false;
+  for (const auto& e : errors)
+    found = found || (e.find("chaser.urdf:2:") != std::string::npos &&
+                      e.find("its visual mesh 'meshes/none.obj' is not a file") != std::string::npos);
+  EXPECT_TRUE(found) << ::testing::PrintToString(errors);
 }
 
 }  // namespace

@@ -123,6 +123,9 @@ render::RendererConfig Drawer::config(const scenario::Scenario& sc, const fs::pa
   }
   for (const auto* m : {&sc.render.base_mesh, &sc.render.target_mesh})
     if (frames && !m->path.empty()) rc.preload_meshes.emplace_back(m->where, m->path);
+  for (const auto& v : sc.system.spatial.visuals)  // a spatial chaser's URDF meshes fail at start-up too
+    if (frames && v.shape == "mesh")
+      rc.preload_meshes.emplace_back("system.spatial.urdf (" + sc.system.spatial.urdf_file + ")", v.mesh_file);
   // The realistic look's generated meshes (assets/meshes/, relative to the mesh folder) fail at start-up too.
   if (frames && sc.render.look == "realistic")
     for (const GeneratedMesh* m : {&kChaserBusMesh, &kTargetBusMesh, &kGrappleFixtureMesh})

@@ -38,7 +38,9 @@ void Renderer::Impl::addBody(const SceneBody& body, const Vec3& eye, Vec3& lo, V
   const Mat3 r = detail::rotationFromQuaternion(body.quaternion_wxyz);
   Vec3 s = body.shape == Shape::Sphere ? Vec3{body.size_m[0], body.size_m[0], body.size_m[0]} : body.size_m;
   Vec3 centre{0, 0, 0};  // of the mesh's bounds, in its own frame
-  if (body.shape == Shape::Mesh) {
+  if (body.shape == Shape::Mesh && body.mesh_own_frame) {
+    s = body.size_m;  // the mesh's own frame, scaled: centre stays 0
+  } else if (body.shape == Shape::Mesh) {
     double k = INFINITY;
     for (int c = 0; c < 3; ++c) {
       const double extent = mesh.boundsMax()[c] - mesh.boundsMin()[c];

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -250,8 +251,15 @@ class Reader {
         const auto& sp = static_cast<const urdf::Sphere&>(g);
         out.shape = "sphere";
         out.size_m = {2 * sp.radius, 2 * sp.radius, 2 * sp.radius};
+      } else if (g.type == urdf::Geometry::MESH) {
+        const auto& mesh = static_cast<const urdf::Mesh&>(g);
+        const std::string file = meshPath(mesh.filename, link.name);
+        if (file.empty()) continue;  // package:// not found beside the URDF: the body is drawn from its mass properties
+        out.shape = "mesh";
+        out.mesh_file = file;
+        out.size_m = {mesh.scale.x, mesh.scale.y, mesh.scale.z};
       } else {
-        continue;  // a mesh: the film draws the body from its mass properties instead (docs/render.md)
+        continue;
       }
       const Frame f = in_body.then(fromPose(v->origin));
       out.position_m = f.t;
@@ -261,6 +269,31 @@ class Reader {
     }
   }
   int visual_body_ = -1;
+
+  // A mesh visual's file: absolute, relative to the URDF's folder, or file://; package://<package>/<path> is looked
+  // for as <path> beside the URDF and one folder up (a ROS package's layout), and skipped when it is in neither (the
+  // empty string). A path that names no file is an error at the link's line.
+  std::string meshPath(const std::string& name, const std::string& link) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(rq_.file).parent_path();
+    const std::string package = "package://", file_url = "file://";
+    if (name.rfind(package, 0) == 0) {
+      const std::string rest = name.substr(package.size());
+      const std::size_t slash = rest.find('/');
+      if (slash == std::string::npos) return "";
+      for (const fs::path& candidate : {dir / rest.substr(slash + 1), dir.parent_path() / rest.substr(slash + 1)})
+        if (fs::is_regular_file(candidate)) return fs::weakly_canonical(candidate).string();
+      return "";
+    }
+    fs::path p = name.rfind(file_url, 0) == 0 ? fs::path(name.substr(file_url.size())) : fs::path(name);
+    if (p.is_relative()) p = dir / p;
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) {
+      fail(linkAt(link), "link '" + link + "': its visual mesh '" + name + "' is not a file (looked for " + p.string() + ")");
+      return "";
+    }
+    return fs::weakly_canonical(p).string();
+  }
 
   struct Moving {  // a revolute or continuous joint leaving a body, with its frame in that body
     urdf::JointConstSharedPtr joint;

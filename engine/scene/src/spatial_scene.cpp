@@ -59,6 +59,7 @@ bool addVisuals(const scenario::Scenario& s, int index, const Eigen::Vector3d& p
     any = true;
     const render::Shape shape = v.shape == "box"        ? render::Shape::Box
                                 : v.shape == "cylinder" ? render::Shape::Cylinder
+                                : v.shape == "mesh"     ? render::Shape::Mesh
                                                         : render::Shape::Sphere;
     std::array<float, 4> rgba = fallback;
     if (s.render.look == "realistic" && v.rgba[3] > 0)
@@ -66,6 +67,10 @@ bool addVisuals(const scenario::Scenario& s, int index, const Eigen::Vector3d& p
               static_cast<float>(v.rgba[3])};
     out.push_back(body((index < 0 ? std::string("base") : "link" + std::to_string(index + 1)) + "_visual", shape,
                        p + q * v3(v.position_m), q * fromRpy(v.rpy_rad), v.size_m, rgba));
+    if (shape == render::Shape::Mesh) {  // in its own frame, at the URDF's scale
+      out.back().mesh = v.mesh_file;
+      out.back().mesh_own_frame = true;
+    }
   }
   return any;
 }

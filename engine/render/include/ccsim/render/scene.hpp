@@ -26,6 +26,9 @@ struct SceneBody {
   // body's origin.
   std::array<double, 3> size_m{1, 1, 1};
   std::array<float, 4> color_rgba{0.7f, 0.7f, 0.7f, 1.0f};
+  // Shape::Mesh only: true draws the mesh in its own coordinates scaled by size_m on each axis (a URDF mesh's scale),
+  // its origin at position_m, with no fitting or centring.
+  bool mesh_own_frame = false;
 };
 
 // A polyline drawn in the scene (EE path, panel centreline, ...).

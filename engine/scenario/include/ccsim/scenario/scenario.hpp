@@ -152,7 +152,8 @@ struct SpatialTarget {
 // diameter, length along its z), or a sphere's diameter in size_m; its material's colour (alpha 0: none given).
 struct SpatialVisual {
   int body{};
-  std::string shape{};  // box, cylinder, sphere
+  std::string shape{};  // box, cylinder, sphere, mesh (size_m: the mesh's scale on each axis)
+  std::string mesh_file{};  // mesh: absolute
   Vec3 size_m{};
   Vec3 position_m{};
   Vec3 rpy_rad{};
@@ -168,7 +169,7 @@ struct SpatialSystem {
   SpatialInitial initial;
   SpatialTarget target;
   std::string urdf_file;      // system.spatial.urdf.file, absolute, or empty: where wheels, links and the base came from
-  std::vector<SpatialVisual> visuals;  // the URDF's visual primitives (meshes are not read): empty without a URDF
+  std::vector<SpatialVisual> visuals;  // the URDF's visuals (boxes, cylinders, spheres, meshes): empty without a URDF
 };
 
 // The gripper at the EE (docs/plant.md): commanded closed by the controller (ActuatorCommand::gripper_close), it
