@@ -108,6 +108,9 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
            {"--set controller.law=joint_pd", "controller.law: joint_pd does not run a spatial system yet"},
            {"--set outputs.log=true", "set outputs.log: false for a spatial run"},
+           {"--set system.panel.enabled=true", "the flexible panel is not built for a spatial system yet"},
+           {"--set system.actuators.limits=true", "the drives' limits are not built for a spatial system yet"},
+           {"--set system.arm.brakes.enabled=true", "the joint brakes are not built for a spatial system yet"},
            {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set sensors.noise=true "
             "--set sensors.velocity_model=difference",
             "sensors.velocity_model: difference is not modelled for a spatial system yet"}}) {

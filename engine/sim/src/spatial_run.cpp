@@ -41,6 +41,13 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
       throw std::runtime_error(e.what());  // not a bad scenario: what a spatial run cannot do yet
     }
   }
+  // The planar plant's options a spatial plant does not have yet: refused rather than silently left out.
+  if (s.system.panel.enabled)
+    throw std::runtime_error("system.panel.enabled: the flexible panel is not built for a spatial system yet");
+  if (s.system.actuators.limits)
+    throw std::runtime_error("system.actuators.limits: the drives' limits are not built for a spatial system yet");
+  if (s.system.arm.brakes.enabled)
+    throw std::runtime_error("system.arm.brakes.enabled: the joint brakes are not built for a spatial system yet");
   if (opt.render && s.render.enabled && std::floor(s.simulation.duration_s * s.render.fps + 1e-9) < 1)
     throw std::runtime_error("simulation.duration_s: a rendered run needs at least one frame, 1 / render.fps = " +
                              std::to_string(1.0 / s.render.fps) + " s (or run it with --no-render)");
