@@ -75,17 +75,22 @@ TEST(SpatialTaskLaw, TheContactTargetIsTheFixtureOnTheTurnedTargetAndTheOrientat
   for (double tau : cmd.joint_torque_Nm) EXPECT_TRUE(std::isfinite(tau));
 }
 
-// The MBPD has no contact phase: the same force leaves its target on the path.
+// The MBPD has no contact phase and feeds no force back: the same readings with and without a measured force give the
+// same torques, bit for bit, and its target stays on the path.
 TEST(SpatialTaskLaw, TheMbpdIgnoresTheForce) {
   const auto s = contactCcc("mbpd");
-  auto law = control::makeSpatialController(s);
+  auto law = control::makeSpatialController(s), twin = control::makeSpatialController(s);
   ports::SpatialSensorReadings r = readings(s);
-  ports::ActuatorCommand cmd;
+  ports::ActuatorCommand cmd, cmd_twin;
   law->update(r, true, cmd);
+  twin->update(r, true, cmd_twin);
   r.t_s = 1e-3;
+  twin->update(r, true, cmd_twin);
   r.contact_force_W_N = {0.3, 0.2, 0.1};
   r.contact_force_N = 0.374;
   law->update(r, true, cmd);
+  EXPECT_EQ(cmd.joint_torque_Nm, cmd_twin.joint_torque_Nm);
+  EXPECT_EQ(cmd.wheel_torque_Nm, cmd_twin.wheel_torque_Nm);
   EXPECT_EQ(law->targets().contact_weight, 0.0);
   EXPECT_EQ(law->targets().desired_force_N, 0.0);
   EXPECT_LT((law->targets().ee_position_d - Eigen::Vector3d(r.ee_position_m.data())).norm(), 1e-6);  // S(1 ms) ≈ 1e-8

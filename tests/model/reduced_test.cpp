@@ -200,8 +200,8 @@ TEST(ModelReduced, DirectRouteEqualsThePapersCartesianRoute) {
 
 // The twist form (computeReducedTwist: eq. 26 in v_cont = [ω_b, v_e, ω_e], no Euler step) against the full model's
 // forward dynamics mapped to d/dt v_cont = [ω̇_b, J_e v̇_q + J̇_e v_q] directly: M̄ v̇_cont + c̄ = J̄cᵀ Q_c + J̄eᵀ F_ext,
-// at random states including pitches past ±70° (where the Euler form is refused by the previous test: this one has no
-// singular pitch), to the same 1e-10 of the largest term; and E*ᵀ M̄ E* is the Euler form's M̄* (1e-10 of its norm).
+// at random states including base pitches past ±68.8° (1.2 rad, where the Euler form is refused by the previous test:
+// this one has no singular pitch), to the same 1e-10 of the largest term; and E*ᵀ M̄ E* is the Euler form's M̄* (1e-10 of its norm).
 TEST(ModelReduced, TheTwistFormMatchesForwardDynamicsAtAnyPitch) {
   const Model m = Model::build(spatialArm(7));
   Data d(m), e(m);
@@ -245,6 +245,7 @@ TEST(ModelReduced, TheTwistFormMatchesForwardDynamicsAtAnyPitch) {
     EXPECT_LT((M_star - e.M_bar_star).norm(), 1e-10 * e.M_bar_star.norm());
   }
   EXPECT_GE(checked, 20);
+  EXPECT_GE(steep, 1);  // some states past the Euler form's reach: the claim "at any pitch" is exercised
   EXPECT_LT(worst, 1e-10);
   std::printf("twist form: %d states, worst residual %.2e, %d past 70 deg of base pitch\n", checked, worst, steep);
   RecordProperty("twist_rel_residual", sci(worst));

@@ -79,9 +79,16 @@ void SpatialTaskController::contactTarget(const ports::SpatialSensorReadings& r,
                                           Eigen::Matrix<double, 6, 1>& xd_c) const {
   const Eigen::Matrix3d R_WT = rotationOf(r.target_orientation);
   const Eigen::Vector3d arm = R_WT * cfg_.fixture_point_T, w_T = vec(r.target_angular_velocity_W_radps);
+  x_c.head<3>() = vec(r.target_position_m) + arm;
+  xd_c.head<3>() = vec(r.target_velocity_mps) + w_T.cross(arm);
+  if (cfg_.quaternion_attitude) {  // the orientation is blended on the quaternion (update): no Euler rates here
+    x_c.tail<3>().setZero();
+    xd_c.tail<3>().setZero();
+    return;
+  }
   const Eigen::Vector3d euler_c = nearest(model::eulerZyx(R_WT * R_goal_T_), z_.tail<3>());
-  x_c << vec(r.target_position_m) + arm, euler_c;
-  xd_c << vec(r.target_velocity_mps) + w_T.cross(arm), model::eulerZyxRates(euler_c, w_T);
+  x_c.tail<3>() = euler_c;
+  xd_c.tail<3>() = model::eulerZyxRates(euler_c, w_T);
 }
 
 void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool spacecraft_tick,
@@ -112,6 +119,7 @@ void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool s
   if (!cfg_.hold_ee_orientation)
     for (int i = 0; i < 3; ++i) span_a(i) = std::remainder(cfg_.ee_goal_euler(i) - euler_in_(i), 2 * M_PI);
   Eigen::Matrix<double, 6, 1> x_d, xd_d, xdd_d;
+  // (On the quaternion the angle entries below are unused: quaternionRows fills the attitude rows.)
   x_d << x_in_ + sc.s * span_x, nearest(euler_in_ + sc.s * span_a, z_.tail<3>());
   xd_d << sc.s_dot * span_x, sc.s_dot * span_a;
   xdd_d << sc.s_ddot * span_x, sc.s_ddot * span_a;

@@ -521,6 +521,7 @@ SpatialPlantState SpatialPlant::state() const {
       s.slosh_displacement_m[static_cast<std::size_t>(a)] = mb.getJointPos(k);
       s.slosh_velocity_mps[static_cast<std::size_t>(a)] = mb.getJointVel(k);
       add(mb.getLinkMass(k), Eigen::Matrix3d::Zero(), com(k + 1), velW(k + 1), omegaW(k + 1));
+      s.slosh_potential_J += 0.5 * m.d.slosh->stiffness_Npm * mb.getJointPos(k) * mb.getJointPos(k);
     }
   }
   if (m.target) {

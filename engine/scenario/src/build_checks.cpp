@@ -40,7 +40,11 @@ void checkController(const Node& root, const Scenario& s, Errors& errors) {
                s.controller.capture.hold_joint_angles_rad.size(), errors);
   const bool spatial_task_law = s.system.dimension == "spatial" &&
                                 (s.controller.law == "mbpd" || s.controller.law == "impedance" || s.controller.law == "ccc");
-  if (spatial_task_law) {
+  // A chaser from a URDF that could not be read has no links: its own errors say why, not this check.
+  const Node* urdf = root.find("system") ? root.find("system")->find("spatial") : nullptr;
+  urdf = urdf ? urdf->find("urdf") : nullptr;
+  const bool urdf_failed = urdf && urdf->find("file") && s.system.spatial.links.empty();
+  if (spatial_task_law && !urdf_failed) {
     // The spatial task laws control [θ_b, r_e, θ_e] (9 coordinates) with [τ_rw, τ]: at least 6 joints for the EE's
     // 6-D pose and 9 actuators (eq. 51), and the path's end (no target point to take it from yet).
     const std::size_t nj = s.system.spatial.links.size(), nw = s.system.spatial.wheels.size();

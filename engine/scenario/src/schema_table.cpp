@@ -32,7 +32,8 @@ Field buildSchema() {
                       "in the twist form, no singular pitch; used when absent) or euler (the ZYX Euler angles of eqs. "
                       "31–37 as written)", "", {"quaternion", "euler"})),
       num("manipulator_rate_hz", "rate of the joint-torque loop (Hz)", "1000", Range{0.0, 1.0e5, true, false}),
-      num("spacecraft_rate_hz", "rate of the wheel-torque (attitude) loop (Hz); slower: torque and attitude held",
+      num("spacecraft_rate_hz", "rate of the wheel-torque (attitude) loop (Hz); slower: torque and attitude held; "
+          "its period a whole number of manipulator periods",
           "1000", Range{0.0, 1.0e5, true, false}),
       section("attitude", "spacecraft attitude loop (eqs. 53–54; joint_pd's wheel PD)", {
         num("natural_frequency_radps", "ω_n,b (rad/s)", "0.6", positive()),

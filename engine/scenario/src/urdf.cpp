@@ -230,7 +230,7 @@ class Reader {
     body.add(i.mass, inertial.t, I);
   }
 
-  // The link's box, cylinder and sphere visuals, on the body being gathered (visual_body_: −1 the base, i link i; −2 a
+  // The link's box, cylinder, sphere and mesh visuals, on the body being gathered (visual_body_: −1 the base, i link i; −2 a
   // wheel, whose visuals are not drawn), in that body's frame (the base's later shifted to its CoM).
   void addVisuals(const urdf::Link& link, const Frame& in_body) {
     if (visual_body_ < -1) return;
@@ -281,8 +281,9 @@ class Reader {
       const std::string rest = name.substr(package.size());
       const std::size_t slash = rest.find('/');
       if (slash == std::string::npos) return "";
+      std::error_code ec;  // a name the file system refuses (too long, …) is found nowhere, as a missing one
       for (const fs::path& candidate : {dir / rest.substr(slash + 1), dir.parent_path() / rest.substr(slash + 1)})
-        if (fs::is_regular_file(candidate)) return fs::weakly_canonical(candidate).string();
+        if (fs::is_regular_file(candidate, ec)) return fs::weakly_canonical(candidate, ec).string();
       return "";
     }
     fs::path p = name.rfind(file_url, 0) == 0 ? fs::path(name.substr(file_url.size())) : fs::path(name);
@@ -292,7 +293,7 @@ class Reader {
       fail(linkAt(link), "link '" + link + "': its visual mesh '" + name + "' is not a file (looked for " + p.string() + ")");
       return "";
     }
-    return fs::weakly_canonical(p).string();
+    return fs::weakly_canonical(p, ec).string();
   }
 
   struct Moving {  // a revolute or continuous joint leaving a body, with its frame in that body

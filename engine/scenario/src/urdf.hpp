@@ -29,7 +29,7 @@ struct UrdfChaser {
   std::vector<SpatialLink> links;
   Vec3 ee_position_m{};             // in the last link's frame
   Vec3 ee_rpy_rad{};
-  std::vector<SpatialVisual> visuals;  // base's and links' box, cylinder and sphere visuals (meshes skipped)
+  std::vector<SpatialVisual> visuals;  // the base's and the links' visuals (a package:// mesh found nowhere skipped)
 };
 
 // Every problem goes to `errors` as "urdf_file:line:col: system.spatial.urdf: what" (the request's own problems at

@@ -207,12 +207,15 @@ struct SpatialMetrics {
   bool have_initial = false;
   plant::Vec3 p0{}, l0{};
   double max_scale_p = 0, max_scale_l = 0, max_dp = 0, max_dl = 0, peak_force_N = 0;
-  double ke0 = 0, max_dke = 0;  // kinetic energy (J): constant too with the actuators off and no damping
+  // The energy (J): the bodies' kinetic energy and the slosh spring's potential, constant too with the actuators off
+  // and no damping (the slosh's b_s dissipates it).
+  double ke0 = 0, e0 = 0, max_dke = 0;
   void observe(const SpatialPlantState& st) {
     if (!have_initial) {
       p0 = st.momentum_Ns;
       l0 = st.angular_momentum_Nms;
       ke0 = st.kinetic_energy_J;
+      e0 = st.kinetic_energy_J + st.slosh_potential_J;
       have_initial = true;
     }
     max_scale_p = std::max(max_scale_p, st.momentum_scale_Ns);
@@ -221,7 +224,7 @@ struct SpatialMetrics {
     max_dl = std::max(max_dl, norm3(st.angular_momentum_Nms[0] - l0[0], st.angular_momentum_Nms[1] - l0[1],
                                     st.angular_momentum_Nms[2] - l0[2]));
     peak_force_N = std::max(peak_force_N, st.contact_force_N);
-    max_dke = std::max(max_dke, std::fabs(st.kinetic_energy_J - ke0));
+    max_dke = std::max(max_dke, std::fabs(st.kinetic_energy_J + st.slosh_potential_J - e0));
   }
   double relDrift() const {
     return std::max(max_scale_p > 0 ? max_dp / max_scale_p : 0.0, max_scale_l > 0 ? max_dl / max_scale_l : 0.0);
@@ -336,7 +339,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   summary.set("energy.final_kinetic_J", st.kinetic_energy_J);
   if (!loop) {  // with a law the actuators do work: the change is theirs, not a drift
     summary.set("energy.max_drift_J", metrics.max_dke);  // from rest the relative drift has no scale
-    summary.set("energy.max_rel_drift", metrics.ke0 > 0 ? metrics.max_dke / metrics.ke0 : 0.0);
+    summary.set("energy.max_rel_drift", metrics.e0 > 0 ? metrics.max_dke / metrics.e0 : 0.0);
   }
   if (st.has_target) summary.set("contact.peak_force_N", metrics.peak_force_N);
   if (reach) reach->write(summary);

@@ -122,6 +122,7 @@ struct SpatialPlantState {
   double kinetic_energy_J = 0;                        // every body's, summed
   bool has_slosh = false;                             // the slosh mass relative to the base CoM, base axes
   Vec3 slosh_displacement_m{}, slosh_velocity_mps{};
+  double slosh_potential_J = 0;                       // its spring's, ½ k_s |d|² (with kinetic_energy_J: the energy)
   int gripper_state = 0;                              // 0 open, 1 closing, 2 holding, 3 closed on nothing
   double gripper_closure = 0, grasp_time_s = -1;
   // Every body's momentum, summed here (Bullet's getAngularMomentum omits the Σ m (c_i − c) × v_i term, Bullet

@@ -8,9 +8,9 @@
 // each wheel as the uniform disk of its mass and spin inertia (r = √(2 I_s / m)), each link as a cylinder from its
 // joint to the next joint (the last to the EE) of the radius of a solid rod with its smallest principal moment
 // (r = √(2 I_min / m), at most a quarter of its length), the target as its box, the fixture as a marker on it, the
-// EE as a sphere. A chaser read from a URDF is drawn with the URDF's box, cylinder and sphere visuals where a body has
-// them (system.spatial.visuals; in their materials' colours under the realistic look), its mass-property shapes where
-// it has none (or only meshes, which are not read yet).
+// EE as a sphere. A chaser read from a URDF is drawn with the URDF's visuals where a body has them (boxes, cylinders,
+// spheres and meshes: system.spatial.visuals; in their materials' colours under the realistic look), its
+// mass-property shapes where it has none.
 #include <array>
 #include <string>
 #include <vector>
