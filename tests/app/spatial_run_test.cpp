@@ -109,7 +109,6 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
            {"--set controller.law=joint_pd", "controller.law: joint_pd does not run a spatial system yet"},
            {"--set outputs.log=true", "set outputs.log: false for a spatial run"},
            {"--set system.panel.enabled=true", "the flexible panel is not built for a spatial system yet"},
-           {"--set system.actuators.limits=true", "the drives' limits are not built for a spatial system yet"},
            {"--set system.arm.brakes.enabled=true", "the joint brakes are not built for a spatial system yet"},
            {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set sensors.noise=true "
             "--set sensors.velocity_model=difference",
@@ -297,6 +296,30 @@ TEST(SpatialRun, AUrdfMeshVisualIsFilmed) {
   for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4)
     other += std::abs(img.rgba[i] - bg[0]) + std::abs(img.rgba[i + 1] - bg[1]) + std::abs(img.rgba[i + 2] - bg[2]) > 30;
   EXPECT_GT(static_cast<double>(other), 0.02 * img.width * img.height);
+}
+
+// Drive limits on a spatial run (system.actuators.limits, a wheel's torque limit of 5 mN m on contact_ccc's chaser):
+// the wheel saturates, its sat_rw1_torque column says so at every row it did, and summary.json's
+// actuators.saturated_ticks.rw1_torque is that column's count (every control tick a row); an unlimited drive never.
+TEST(SpatialRun, DriveLimitsAreCountedAsThePlanarRunCountsThem) {
+  TempDir dir;
+  const fs::path out = dir.path() / "run";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/contact_ccc.yaml") +
+                          "' --quiet --no-render --set simulation.duration_s=3 --set system.actuators.limits=true "
+                          "--set system.spatial.wheels.0.max_torque_Nm=0.005 --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv t = readCsv(out / "telemetry.csv");
+  double rows = 0, other = 0;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    rows += t.at(i, "sat_rw1_torque");
+    other += t.at(i, "sat_rw2_torque") + t.at(i, "sat_tau1");
+  }
+  const json::Json summary = json::parse(readFile(out / "summary.json"));
+  const json::Json* counts = summary.find("actuators") ? summary.find("actuators")->find("saturated_ticks") : nullptr;
+  ASSERT_NE(counts, nullptr);
+  EXPECT_GT(rows, 100);
+  EXPECT_EQ(counts->find("rw1_torque")->asNumber(), rows);
+  EXPECT_EQ(other, 0);  // no limit set: never limiting
 }
 
 // The attitude rows on the quaternion (the default) and on the paper's ZYX Euler angles, reach_7dof with ideal sensors

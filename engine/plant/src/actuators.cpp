@@ -14,12 +14,28 @@ double clampTorque(double command_Nm, double max_Nm, bool& saturated) {
 
 }  // namespace
 
+Actuators::Actuators(bool limits, std::vector<double> joint_max_Nm, std::vector<double> wheel_max_Nm,
+                     std::vector<double> wheel_max_rate_radps)
+    : limits_(limits),
+      joint_max_Nm_(std::move(joint_max_Nm)),
+      wheel_max_Nm_(std::move(wheel_max_Nm)),
+      wheel_max_rate_radps_(std::move(wheel_max_rate_radps)) {
+  for (auto* v : {&joint_max_Nm_, &wheel_max_Nm_, &wheel_max_rate_radps_})
+    for (double& x : *v)
+      if (!(x > 0)) x = INFINITY;
+  size();
+}
+
 Actuators::Actuators(const Description& description) : limits_(description.drive_limits) {
   for (const auto& l : description.arm.links) joint_max_Nm_.push_back(l.max_torque_Nm);
   for (const auto& w : description.wheels) {
     wheel_max_Nm_.push_back(w.max_torque_Nm);
     wheel_max_rate_radps_.push_back(w.max_momentum_Nms / w.spin_inertia_kgm2);  // h = I_w w
   }
+  size();
+}
+
+void Actuators::size() {
   joint_applied_Nm_.assign(joint_max_Nm_.size(), 0.0);
   wheel_applied_Nm_.assign(wheel_max_Nm_.size(), 0.0);
   joint_torque_sat_.assign(joint_max_Nm_.size(), false);

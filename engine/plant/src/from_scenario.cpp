@@ -75,9 +75,11 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
   d.base_mass_kg = sys.base.mass_kg;
   d.base_inertia_kgm2 = tensor(sp.base_inertia_kgm2);
   for (const auto& w : sp.wheels)
-    d.wheels.push_back({w.axis, w.position_m, w.mass_kg, w.spin_inertia_kgm2, w.transverse_inertia_kgm2});
+    d.wheels.push_back({w.axis, w.position_m, w.mass_kg, w.spin_inertia_kgm2, w.transverse_inertia_kgm2,
+                        w.max_torque_Nm, w.max_momentum_Nms});
   for (const auto& l : sp.links)
-    d.links.push_back({l.joint_position_m, rpy(l.joint_rpy_rad), l.axis, {l.mass_kg, l.com_m, tensor(l.inertia_kgm2)}});
+    d.links.push_back({l.joint_position_m, rpy(l.joint_rpy_rad), l.axis, {l.mass_kg, l.com_m, tensor(l.inertia_kgm2)},
+                       l.max_torque_Nm});
   d.ee_position_last_m = sp.ee_position_m;
   d.ee_rotation_last = rpy(sp.ee_rpy_rad);
   const auto& in = sp.initial;
@@ -93,6 +95,7 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
   d.friction = sys.contact.friction;
   if (const auto& g = sys.gripper; g.enabled && sp.target.enabled)
     d.gripper = GripperDescription{g.closing_time_s, g.capture_radius_m, g.capture_angle_rad};
+  d.drive_limits = sys.actuators.limits;
   if (const auto& sl = sys.slosh; sl.enabled)  // in 3-D: the displacement's x, y in the base frame, z = 0 at t = 0
     d.slosh = SloshDescription{sl.mass_kg, sl.stiffness_Npm, sl.damping_Nspm, sl.included_in_base_mass,
                                sl.initial_displacement_m};

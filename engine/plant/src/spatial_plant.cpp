@@ -20,6 +20,7 @@
 #include <string>
 
 #include "ccsim/plant/plant.hpp"
+#include "actuators.hpp"
 #include "bullet_mass_matrix.hpp"
 #include "configure_for_space.hpp"
 #include "deepest_point.hpp"
@@ -109,7 +110,8 @@ struct SpatialPlant::Impl {
   std::vector<BodyFrame> wheels, links;  // wheels: Q maps the wheel frame (z along the axis) into B
   int nw = 0, nj = 0;
   long steps = 0;
-  std::vector<double> tau_w, tau_j;
+  ports::ActuatorCommand command;        // the torques held since setTorques, as the drives take them
+  std::unique_ptr<Actuators> drives;     // the planar plant's drives (actuators.hpp), on this multibody's layout
   // The contact: the tip sphere and the target's box, queried on the state with Bullet's narrow phase (not in the
   // world: the solver makes no contacts of its own); the force found after a step acts over the next.
   btSphereShape tip_shape{btScalar(kSpatialTipRadius_m)};
@@ -139,8 +141,15 @@ struct SpatialPlant::Impl {
     computeContact();
     buildGripper();
     step_directly = !options.step_through_world && detail::directSteppingApplies(world, {mb.get(), target.get()});
-    tau_w.assign(static_cast<std::size_t>(nw), 0.0);
-    tau_j.assign(static_cast<std::size_t>(nj), 0.0);
+    command.wheel_torque_Nm.assign(static_cast<std::size_t>(nw), 0.0);
+    command.joint_torque_Nm.assign(static_cast<std::size_t>(nj), 0.0);
+    std::vector<double> joint_max, wheel_max, wheel_rate;
+    for (const auto& l : d.links) joint_max.push_back(l.max_torque_Nm);
+    for (const auto& w : d.wheels) {
+      wheel_max.push_back(w.max_torque_Nm);
+      wheel_rate.push_back(w.max_momentum_Nms / w.spin_inertia_kgm2);  // h = I_s ω (0: not limited)
+    }
+    drives = std::make_unique<Actuators>(d.drive_limits, joint_max, wheel_max, wheel_rate);
   }
   ~Impl() {
     if (target) world.removeMultiBody(target.get());
@@ -397,20 +406,20 @@ SpatialPlant::SpatialPlant(const SpatialDescription& description, const PlantOpt
 SpatialPlant::~SpatialPlant() = default;
 
 void SpatialPlant::setTorques(const std::vector<double>& wheel_Nm, const std::vector<double>& joint_Nm) {
-  if (wheel_Nm.size() != impl_->tau_w.size() || joint_Nm.size() != impl_->tau_j.size())
+  if (wheel_Nm.size() != impl_->command.wheel_torque_Nm.size() ||
+      joint_Nm.size() != impl_->command.joint_torque_Nm.size())
     throw std::invalid_argument("spatial plant: torques have the wrong number of wheels or joints");
   for (const double t : wheel_Nm)
     if (!std::isfinite(t)) throw DivergenceError("controller output is not finite: a wheel torque");
   for (const double t : joint_Nm)
     if (!std::isfinite(t)) throw DivergenceError("controller output is not finite: a joint torque");
-  impl_->tau_w = wheel_Nm;
-  impl_->tau_j = joint_Nm;
+  impl_->command.wheel_torque_Nm = wheel_Nm;
+  impl_->command.joint_torque_Nm = joint_Nm;
 }
 
 void SpatialPlant::step() {
   Impl& m = *impl_;
-  for (int k = 0; k < m.nw; ++k) m.mb->addJointTorque(k, btScalar(m.tau_w[static_cast<std::size_t>(k)]));
-  for (int i = 0; i < m.nj; ++i) m.mb->addJointTorque(m.nw + i, btScalar(m.tau_j[static_cast<std::size_t>(i)]));
+  m.drives->apply(m.command, *m.mb);  // the wheels' and the joints' torques, through their drives' limits
   if (m.d.slosh)  // the spring-damper on each axis of the relative displacement (a force on a prismatic joint)
     for (int a = 0; a < 3; ++a) {
       const int k = m.nw + m.nj + a;
@@ -534,6 +543,11 @@ SpatialPlantState SpatialPlant::state() const {
     s.target_angular_velocity_W_radps = {w.x(), w.y(), w.z()};
     add(t.getBaseMass(), R_WT * m.target_frame.inertia * R_WT.transpose(), c, v, w);
   }
+  s.wheel_torque_applied_Nm = m.drives->wheelApplied();
+  s.joint_torque_applied_Nm = m.drives->jointApplied();
+  s.wheel_torque_saturated = m.drives->wheelSaturated();
+  s.wheel_speed_saturated = m.drives->wheelSpeedSaturated();
+  s.joint_torque_saturated = m.drives->jointSaturated();
   if (m.gripper) {
     s.gripper_state = static_cast<int>(m.gripper->state());
     s.gripper_closure = m.gripper->closure();

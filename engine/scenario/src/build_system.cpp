@@ -80,12 +80,14 @@ std::optional<double> buildSpatial(const Node& sys, Scenario& s, Errors& errors)
   ss.base_inertia_kgm2 = v6(sp, "base_inertia_kgm2");
   for (const auto& w : at(sp, "wheels").items)
     ss.wheels.push_back(SpatialWheel{vec3(w, "axis"), vec3(w, "position_m"), number(w, "mass_kg"),
-                                     number(w, "spin_inertia_kgm2"), number(w, "transverse_inertia_kgm2")});
+                                     number(w, "spin_inertia_kgm2"), number(w, "transverse_inertia_kgm2"),
+                                     number(w, "max_torque_Nm"), number(w, "max_momentum_Nms")});
   for (const auto& l : at(sp, "links").items) {
     const Vec3 rpy = vec3(l, "joint_rpy_deg");
     ss.links.push_back(SpatialLink{vec3(l, "joint_position_m"),
                                    {rpy[0] * kDegToRad, rpy[1] * kDegToRad, rpy[2] * kDegToRad},
-                                   vec3(l, "axis"), vec3(l, "com_m"), number(l, "mass_kg"), v6(l, "inertia_kgm2")});
+                                   vec3(l, "axis"), vec3(l, "com_m"), number(l, "mass_kg"), v6(l, "inertia_kgm2"),
+                                   number(l, "max_torque_Nm")});
   }
   ss.ee_position_m = vec3(sp, "ee_position_m");
   const Vec3 ee_rpy = vec3(sp, "ee_rpy_deg");

@@ -77,6 +77,10 @@ Field systemSchema() {
         num("mass_kg", "mass (kg)", "0", nonNegative()),
         num("spin_inertia_kgm2", "inertia about the spin axis (kg m^2)", "", positive()),
         num("transverse_inertia_kgm2", "inertia about an axis across the spin axis (kg m^2)", "0", nonNegative()),
+        num("max_torque_Nm", "the drive's torque limit with system.actuators.limits (N m; 0: not limited)", "0",
+            nonNegative()),
+        num("max_momentum_Nms", "momentum capacity with system.actuators.limits: no torque drives the wheel beyond "
+            "max_momentum_Nms / spin_inertia_kgm2 relative to the base (N m s; 0: not limited)", "0", nonNegative()),
       }, false),
       list("links", "the serial arm, from the base outwards; link i's frame is at joint i", 0, 7, {
         vec("joint_position_m", "joint i in the parent frame (base frame for joint 1) at q = 0 (m)", 3, ""),
@@ -86,6 +90,8 @@ Field systemSchema() {
         vec("com_m", "link CoM in the link frame (m)", 3, ""),
         num("mass_kg", "mass (kg)", "", positive()),
         vec("inertia_kgm2", "inertia about the CoM, link axes: [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2)", 6, ""),
+        num("max_torque_Nm", "the joint drive's torque limit with system.actuators.limits (N m; 0: not limited)", "0",
+            nonNegative()),
       }, false),
       vec("ee_position_m", "EE point in the last link frame, or in urdf.ee_link's (m)", 3, "[0, 0, 0]"),
       vec("ee_rpy_deg", "EE frame in the last link frame, or in urdf.ee_link's: roll, pitch, yaw (deg)", 3,

@@ -383,7 +383,10 @@ class Reader {
       fail(jointAt(j.name), "wheel '" + j.name + "': its CoM is " + std::to_string(std::sqrt(dot(off, off))) +
                                 " m off its spin axis (a rotor spins about an axis through its CoM)");
     const Vec3 com = plus(rotate(m.in_body.R, c), m.in_body.t);
-    out_.wheels.push_back(SpatialWheel{a, sub(com, base_com), wheel.mass, spin, transverse});
+    // The joint's <limit>: effort the drive's torque limit, velocity its speed limit (the momentum capacity spin · v).
+    const double effort = j.limits ? j.limits->effort : 0, velocity = j.limits ? j.limits->velocity : 0;
+    out_.wheels.push_back(SpatialWheel{a, sub(com, base_com), wheel.mass, spin, transverse, std::max(effort, 0.0),
+                                       std::max(velocity, 0.0) * spin});
   }
 
   UrdfChaser build(const urdf::ModelInterface& model) {
@@ -438,7 +441,8 @@ class Reader {
       if (!(body.mass > 0)) return fail(jointAt(j.name), "joint '" + j.name + "': its link has no inertial");
       const Vec3 position = out_.links.empty() ? sub(m.in_body.t, base_com) : m.in_body.t;
       out_.links.push_back(SpatialLink{position, toRpy(m.in_body.R), unitAxis(j, kIdentity), body.com(), body.mass,
-                                       packed(body.inertiaAboutCom())});
+                                       packed(body.inertiaAboutCom()),
+                                       j.limits ? std::max(j.limits->effort, 0.0) : 0.0});  // <limit effort>
       if (frames.count(rq_.ee_link) != 0) {
         const Frame ee = frames[rq_.ee_link].then(Frame{fromRpy(rq_.ee_rpy_rad), rq_.ee_position_m});
         out_.ee_position_m = ee.t;

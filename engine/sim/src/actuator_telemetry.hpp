@@ -26,19 +26,24 @@ void addActuatorColumns(Row& row, const scenario::Scenario& s, const plant::Plan
   if (s.system.arm.brakes.enabled) row.add("brakes_engaged", st.brake_state == 2 ? 1.0 : 0.0);
 }
 
-// Control ticks at which each drive was limiting (the state read at the tick: its last plant step).
+// Control ticks at which each drive was limiting (the state read at the tick: its last plant step); a planar or a
+// spatial plant's state (both carry the drives' flags).
 class SaturationCounts {
  public:
-  void observe(const plant::PlantState& st) {
+  template <class State>
+  void observe(const State& st) {
     count(joint_torque_, st.joint_torque_saturated);
     count(wheel_torque_, st.wheel_torque_saturated);
     count(wheel_speed_, st.wheel_speed_saturated);
   }
   void write(JsonObject& summary, const scenario::Scenario& s) const {
-    if (!s.system.actuators.limits) return;
-    for (std::size_t j = 0; j < s.system.arm.links.size(); ++j)
+    write(summary, s.system.actuators.limits, s.system.arm.links.size(), s.system.wheels.size());
+  }
+  void write(JsonObject& summary, bool limits, std::size_t n_joints, std::size_t n_wheels) const {
+    if (!limits) return;
+    for (std::size_t j = 0; j < n_joints; ++j)
       summary.set("actuators.saturated_ticks.tau" + std::to_string(j + 1), at(joint_torque_, j));
-    for (std::size_t w = 0; w < s.system.wheels.size(); ++w) {
+    for (std::size_t w = 0; w < n_wheels; ++w) {
       summary.set("actuators.saturated_ticks.rw" + std::to_string(w + 1) + "_torque", at(wheel_torque_, w));
       summary.set("actuators.saturated_ticks.rw" + std::to_string(w + 1) + "_speed", at(wheel_speed_, w));
     }

@@ -23,6 +23,7 @@
 #include "ccsim/sim/summary_json.hpp"
 #include "ccsim/sensors/spatial_sensors.hpp"
 #include "ccsim/sim/telemetry.hpp"
+#include "actuator_telemetry.hpp"
 #include "run_files.hpp"
 
 namespace ccsim::sim {
@@ -44,8 +45,6 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
   // The planar plant's options a spatial plant does not have yet: refused rather than silently left out.
   if (s.system.panel.enabled)
     throw std::runtime_error("system.panel.enabled: the flexible panel is not built for a spatial system yet");
-  if (s.system.actuators.limits)
-    throw std::runtime_error("system.actuators.limits: the drives' limits are not built for a spatial system yet");
   if (s.system.arm.brakes.enabled)
     throw std::runtime_error("system.arm.brakes.enabled: the joint brakes are not built for a spatial system yet");
   if (opt.render && s.render.enabled && std::floor(s.simulation.duration_s * s.render.fps + 1e-9) < 1)
@@ -59,7 +58,7 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
 double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
 
 // telemetry.csv's columns (docs/outputs.md, "Spatial runs"), in the order row() writes them.
-std::vector<std::string> columns(const SpatialPlantState& st, bool controlled) {
+std::vector<std::string> columns(const SpatialPlantState& st, bool controlled, bool limits) {
   std::vector<std::string> c = {"t_s"};
   auto pose = [&](const std::string& body) {
     for (const char* a : {"x", "y", "z"}) c.push_back(body + "_" + a + "_m");
@@ -88,6 +87,13 @@ std::vector<std::string> columns(const SpatialPlantState& st, bool controlled) {
   triple("momentum", "Ns");
   triple("angular_momentum", "Nms");
   c.push_back("kinetic_energy_J");
+  if (limits) {  // the drives limiting their output in the step before the row (docs/outputs.md, as the planar run's)
+    for (std::size_t j = 1; j <= st.joint_angle_rad.size(); ++j) c.push_back("sat_tau" + std::to_string(j));
+    for (std::size_t w = 1; w <= st.wheel_rate_radps.size(); ++w) {
+      c.push_back("sat_rw" + std::to_string(w) + "_torque");
+      c.push_back("sat_rw" + std::to_string(w) + "_speed");
+    }
+  }
   if (controlled) {  // the law's commands, its path and its errors as it measured them
     for (std::size_t w = 1; w <= st.wheel_rate_radps.size(); ++w)
       c.push_back("wheel" + std::to_string(w) + "_torque_Nm");
@@ -104,7 +110,7 @@ std::vector<std::string> columns(const SpatialPlantState& st, bool controlled) {
   return c;
 }
 
-void row(const SpatialPlantState& st, std::vector<double>& v) {
+void row(const SpatialPlantState& st, bool limits, std::vector<double>& v) {
   v.clear();
   v.push_back(st.t_s);
   auto pose = [&](const plant::SpatialPose& p) {
@@ -131,6 +137,13 @@ void row(const SpatialPlantState& st, std::vector<double>& v) {
   triple(st.momentum_Ns);
   triple(st.angular_momentum_Nms);
   v.push_back(st.kinetic_energy_J);
+  if (limits) {
+    for (const bool f : st.joint_torque_saturated) v.push_back(f ? 1.0 : 0.0);
+    for (std::size_t w = 0; w < st.wheel_torque_saturated.size(); ++w) {
+      v.push_back(st.wheel_torque_saturated[w] ? 1.0 : 0.0);
+      v.push_back(st.wheel_speed_saturated[w] ? 1.0 : 0.0);
+    }
+  }
 }
 
 // The closed loop (controller.law other than none): the sensors, the estimator (controller.estimator.type: kalman) or
@@ -275,7 +288,8 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   const bool rendering = opt.render && s.render.enabled;
   const scenario::Scenario film = filmScenario(s, opt.quiet || !rendering);
   SpatialPlantState st = plant.state();
-  const std::vector<std::string> names = columns(st, loop.has_value());
+  const bool limits = s.system.actuators.limits;
+  const std::vector<std::string> names = columns(st, loop.has_value(), limits);
   std::optional<outputs::StagedOutputDir> staged;
   std::optional<FrameSink> frames;
   frames.emplace(film, names, dataDir(), rendering);
@@ -296,6 +310,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   emitFrames();
   Progress progress(s.simulation.duration_s, opt.quiet);
   SpatialMetrics metrics;
+  SaturationCounts saturation;
   std::vector<double> values;
   // The state at every control tick (as the planar run samples it), a row every telemetry_every_ticks of them; the
   // law's tick on the same state, its torques held until the next.
@@ -308,12 +323,13 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
     if (k % control_every == 0) {
       st = plant.state();
       metrics.observe(st);
+      saturation.observe(st);
       if (loop) {
         loop->tick(st, k % spacecraft_every == 0, plant);
         reach->observe(st, loop->command);
       }
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
-        row(st, values);
+        row(st, limits, values);
         if (loop) loop->row(values);
         csv.row(values);
       }
@@ -343,6 +359,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   }
   if (st.has_target) summary.set("contact.peak_force_N", metrics.peak_force_N);
   if (reach) reach->write(summary);
+  saturation.write(summary, limits, s.system.spatial.links.size(), s.system.spatial.wheels.size());
   outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
   outputs::throwIfInterrupted(plant.time_s());
   out.commit();

@@ -33,6 +33,7 @@ struct SpatialWheelDescription {
   double mass_kg = 0;                   // 0: massless (Bullet gets a placeholder mass, taken from the base)
   double spin_inertia_kgm2 = 0;
   double transverse_inertia_kgm2 = 0;   // about any axis through its CoM normal to the spin axis
+  double max_torque_Nm = 0, max_momentum_Nms = 0;  // with drive_limits; 0: not limited
 };
 
 // Revolute joint i at joint_position_parent_m in its parent's frame (the base's, B, for the first), the joint frame
@@ -42,6 +43,7 @@ struct SpatialLinkDescription {
   Mat3 joint_rotation_parent = kIdentity3;
   Vec3 axis{0, 0, 1};                   // unit, joint frame
   SpatialBodyInertia inertia;
+  double max_torque_Nm = 0;             // with drive_limits; 0: not limited
 };
 
 // The state at t = 0: the base CoM's pose and twist in W, the wheels' rates relative to the base, the joints.
@@ -89,6 +91,10 @@ struct SpatialDescription {
   // Fuel slosh in 3-D (docs/plant.md, "The spatial plant"): the point mass on an isotropic spring-damper at the base's
   // CoM, free along the base's three axes; its initial displacement's x and y in the base frame (z = 0).
   std::optional<SloshDescription> slosh;
+  // The drives' limits (system.actuators.limits, docs/plant.md "Actuator limits"; the planar plant's drives): each
+  // wheel and joint torque clamped to its max_torque_Nm, no wheel torque that would spin a wheel beyond
+  // max_momentum_Nms / spin inertia relative to the base. A limit of 0 does not limit.
+  bool drive_limits = false;
 };
 
 inline constexpr double kSpatialTipRadius_m = 0.01;
@@ -123,6 +129,9 @@ struct SpatialPlantState {
   bool has_slosh = false;                             // the slosh mass relative to the base CoM, base axes
   Vec3 slosh_displacement_m{}, slosh_velocity_mps{};
   double slosh_potential_J = 0;                       // its spring's, ½ k_s |d|² (with kinetic_energy_J: the energy)
+  // The drives (with drive_limits): the torques applied over the last step, and whether each drive limited them.
+  std::vector<double> wheel_torque_applied_Nm, joint_torque_applied_Nm;
+  std::vector<bool> wheel_torque_saturated, wheel_speed_saturated, joint_torque_saturated;
   int gripper_state = 0;                              // 0 open, 1 closing, 2 holding, 3 closed on nothing
   double gripper_closure = 0, grasp_time_s = -1;
   // Every body's momentum, summed here (Bullet's getAngularMomentum omits the Σ m (c_i − c) × v_i term, Bullet

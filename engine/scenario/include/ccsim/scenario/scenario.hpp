@@ -117,6 +117,7 @@ struct SpatialWheel {
   Vec3 axis{};
   Vec3 position_m{};
   double mass_kg{}, spin_inertia_kgm2{}, transverse_inertia_kgm2{};
+  double max_torque_Nm{}, max_momentum_Nms{};  // with system.actuators.limits; 0: not limited
 };
 struct SpatialLink {
   Vec3 joint_position_m{};
@@ -125,6 +126,7 @@ struct SpatialLink {
   Vec3 com_m{};
   double mass_kg{};
   Vec6 inertia_kgm2{};  // Ixx, Iyy, Izz, Ixy, Ixz, Iyz
+  double max_torque_Nm{};  // with system.actuators.limits; 0: not limited
 };
 // The spatial plant's state at t = 0 (docs/plant.md, "The spatial plant"); the lists one entry each, or empty (all 0).
 struct SpatialInitial {
