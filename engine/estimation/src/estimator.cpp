@@ -12,12 +12,7 @@ namespace {
 
 constexpr double kMinArmRcond = 1e-3;
 
-// Ideal sensors report exact values: the filters then get a variance this small instead of zero, so that every
-// gain stays defined. The process noises scale with the same r (q = ω⁴ r T), so the filters keep their bandwidths:
-// with ideal sensors the estimate is still a filter of the model's prediction errors, with no measurement noise.
-constexpr double kExactVariance = 1e-18;
-
-double variance(bool noisy, double sigma) { return noisy ? std::max(sigma * sigma, kExactVariance) : kExactVariance; }
+double variance(bool noisy, double sigma) { return measurementVariance(noisy, sigma); }
 
 }  // namespace
 

@@ -7,14 +7,6 @@
 #include "ccsim/model/from_scenario.hpp"
 
 namespace ccsim::estimation {
-namespace {
-
-// As the planar estimator's: ideal sensors get this variance instead of zero, so every gain stays defined.
-constexpr double kExactVariance = 1e-18;
-double variance(bool noisy, double v) { return noisy ? std::max(v, kExactVariance) : kExactVariance; }
-
-}  // namespace
-
 SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
     : model_(model::Model::build(model::describe(model::believedSystem(s)))),
       data_(model_),
@@ -24,9 +16,9 @@ SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
   target_mass_kg_ = model::believedSystem(s).spatial.target.mass_kg;
   const auto& se = s.sensors;
   const double q = se.encoder_resolution_rad, dT = se.velocity_difference_period_s;
-  r_pos_ = variance(se.noise, se.camera_position_sigma_m * se.camera_position_sigma_m);
-  r_encoder_ = variance(se.noise, q * q / 12.0);
-  r_wheel_ = variance(se.noise, 2.0 / (dT * dT) * q * q / 12.0);
+  r_pos_ = measurementVariance(se.noise, se.camera_position_sigma_m);
+  r_encoder_ = measurementVariance(se.noise, q / std::sqrt(12.0));                        // quantisation, uniform
+  r_wheel_ = measurementVariance(se.noise, std::sqrt(2.0 / (dT * dT) * q * q / 12.0));  // eq. 77
   const auto& e = s.controller.estimator;
   q_base_ = AxisFilter::noiseForBandwidth(e.base_bandwidth_radps, r_pos_, dt_s_);
   q_joint_ = AxisFilter::noiseForBandwidth(e.ee_bandwidth_radps, r_encoder_, dt_s_);

@@ -9,8 +9,18 @@
 // continuous-time [p, v] filter of natural frequency ω and damping ratio 1/√2 (the Kalman–Bucy double integrator);
 // q_d = ω_d⁶ r T a triple integrator of bandwidth ω_d.
 #include <Eigen/Core>
+#include <algorithm>
 
 namespace ccsim::estimation {
+
+// Ideal sensors report exact values: the filters then get a variance this small instead of zero, so that every gain
+// stays defined. The process noises scale with the same r (q = ω⁴ r T), so the filters keep their bandwidths: with
+// ideal sensors the estimate is still a filter of the model's prediction errors, with no measurement noise.
+inline constexpr double kExactVariance = 1e-18;
+// A measurement's variance: σ² with noise, kExactVariance without.
+inline double measurementVariance(bool noisy, double sigma) {
+  return noisy ? std::max(sigma * sigma, kExactVariance) : kExactVariance;
+}
 
 class AxisFilter {
  public:
