@@ -138,7 +138,7 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
 
 // scenarios/spatial/reach_7dof.yaml: SPART's 7-DoF chaser moves its EE 0.71 m and turns it by ~20° by the spatial
 // MBPD, the wheels holding the base, through the spatial sensors (Table III's noise, 17-bit encoders). Measured: the EE
-// 0.16 mm and 0.0026° from its goal, the base within 0.078° all run; under ideal sensors 1.7 µm and 0.0009°: what is
+// 0.16 mm and 0.0027° from its goal, the base within 0.078° all run; under ideal sensors 1.7 µm and 0.0009°: what is
 // left with noise is the sensors'. The bounds are about 10× those (a regression would cross them; the gripper's
 // capture envelope, 1 cm and 10°, is far wider), and the base within a tenth of a degree.
 TEST(SpatialRun, Reach7DofReachesItsPoseWithTheBaseAttitudeHeld) {
