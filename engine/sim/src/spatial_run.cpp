@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include "ccsim/sensors/spatial_sensors.hpp"
 #include "ccsim/sim/telemetry.hpp"
 #include "actuator_telemetry.hpp"
+#include "telemetry_row.hpp"
 #include "run_files.hpp"
 
 namespace ccsim::sim {
@@ -31,17 +33,9 @@ namespace {
 
 using plant::SpatialPlantState;
 
-// What a spatial run cannot do yet is refused before any output exists, naming what to set. The law's own checks
-// (makeSpatialController) and the sensors' run first too.
+// What a spatial run cannot do yet is refused before any output exists, naming what to set (the law's and the sensors'
+// own refusals when the run builds its loop, still before any output).
 void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
-  if (s.controller.law != "none") {
-    try {
-      (void)control::makeSpatialController(s);  // each throws std::invalid_argument naming the key
-      (void)sensors::SpatialSensors(s);
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(e.what());  // not a bad scenario: what a spatial run cannot do yet
-    }
-  }
   // The planar plant's options a spatial plant does not have yet: refused rather than silently left out.
   if (s.system.panel.enabled)
     throw std::runtime_error("system.panel.enabled: the flexible panel is not built for a spatial system yet");
@@ -57,91 +51,44 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
 
 double norm3(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
 
-// telemetry.csv's columns (docs/outputs.md, "Spatial runs"), in the order row() writes them.
-std::vector<std::string> columns(const SpatialPlantState& st, bool controlled, bool limits) {
-  std::vector<std::string> c = {"t_s"};
-  auto pose = [&](const std::string& body) {
-    for (const char* a : {"x", "y", "z"}) c.push_back(body + "_" + a + "_m");
-    for (const char* a : {"qw", "qx", "qy", "qz"}) c.push_back(body + "_" + a);
-  };
-  auto triple = [&](const std::string& name, const std::string& unit) {
-    for (const char* a : {"x", "y", "z"}) c.push_back(name + "_" + a + "_" + unit);
-  };
-  pose("base");
-  triple("base_v", "mps");
-  triple("base_w", "radps");
-  for (std::size_t w = 1; w <= st.wheel_rate_radps.size(); ++w)
-    c.push_back("wheel" + std::to_string(w) + "_rate_radps");
-  for (std::size_t j = 1; j <= st.joint_angle_rad.size(); ++j) c.push_back("q" + std::to_string(j) + "_rad");
-  for (std::size_t j = 1; j <= st.joint_rate_radps.size(); ++j) c.push_back("qd" + std::to_string(j) + "_radps");
-  pose("ee");
-  if (st.has_target) {
-    pose("target");
-    triple("target_v", "mps");
-    triple("target_w", "radps");
-    c.push_back("contact_force_N");
-    triple("contact_force", "N");
-    c.push_back("gripper_state");
-  }
-  if (st.has_slosh) triple("slosh", "m");  // the slosh mass from the base CoM, base axes
-  triple("momentum", "Ns");
-  triple("angular_momentum", "Nms");
-  c.push_back("kinetic_energy_J");
-  if (limits) {  // the drives limiting their output in the step before the row (docs/outputs.md, as the planar run's)
-    for (std::size_t j = 1; j <= st.joint_angle_rad.size(); ++j) c.push_back("sat_tau" + std::to_string(j));
-    for (std::size_t w = 1; w <= st.wheel_rate_radps.size(); ++w) {
-      c.push_back("sat_rw" + std::to_string(w) + "_torque");
-      c.push_back("sat_rw" + std::to_string(w) + "_speed");
-    }
-  }
-  if (controlled) {  // the law's commands, its path and its errors as it measured them
-    for (std::size_t w = 1; w <= st.wheel_rate_radps.size(); ++w)
-      c.push_back("wheel" + std::to_string(w) + "_torque_Nm");
-    for (std::size_t j = 1; j <= st.joint_angle_rad.size(); ++j) c.push_back("tau" + std::to_string(j) + "_Nm");
-    triple("ee_d", "m");
-    for (const char* a : {"roll", "pitch", "yaw"}) c.push_back(std::string("ee_d_") + a + "_rad");
-    // The attitude errors: rotation vectors in W (x, y, z) on the quaternion, the ZYX angles' (roll, pitch, yaw) else.
-    triple("e_base", "rad");
-    triple("e_ee", "m");
-    for (const char* a : {"rx", "ry", "rz"}) c.push_back(std::string("e_ee_") + a + "_rad");
-    c.push_back("contact_weight");
-    c.push_back("desired_force_N");
-  }
-  return c;
+// One pose's columns: its position and its quaternion (W from the body), `names` the seven column names.
+void addPose(Row& r, const char* const (&names)[7], const plant::SpatialPose& p) {
+  for (int i = 0; i < 3; ++i) r.add(names[i], p.position_m[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 4; ++i) r.add(names[3 + i], p.orientation[static_cast<std::size_t>(i)]);
+}
+void addTriple(Row& r, const char* const (&names)[3], const std::array<double, 3>& v) {
+  for (int i = 0; i < 3; ++i) r.add(names[i], v[static_cast<std::size_t>(i)]);
 }
 
-void row(const SpatialPlantState& st, bool limits, std::vector<double>& v) {
-  v.clear();
-  v.push_back(st.t_s);
-  auto pose = [&](const plant::SpatialPose& p) {
-    v.insert(v.end(), p.position_m.begin(), p.position_m.end());
-    v.insert(v.end(), p.orientation.begin(), p.orientation.end());
-  };
-  auto triple = [&](const plant::Vec3& a) { v.insert(v.end(), a.begin(), a.end()); };
-  pose(st.base);
-  triple(st.base_velocity_mps);
-  triple(st.base_angular_velocity_W_radps);
-  v.insert(v.end(), st.wheel_rate_radps.begin(), st.wheel_rate_radps.end());
-  v.insert(v.end(), st.joint_angle_rad.begin(), st.joint_angle_rad.end());
-  v.insert(v.end(), st.joint_rate_radps.begin(), st.joint_rate_radps.end());
-  pose(st.ee);
+// The true state's columns of telemetry.csv (docs/outputs.md, "Spatial runs"), named and filled by the same code (Row).
+void addStateColumns(Row& r, const SpatialPlantState& st, bool limits) {
+  r.add("t_s", st.t_s);
+  addPose(r, {"base_x_m", "base_y_m", "base_z_m", "base_qw", "base_qx", "base_qy", "base_qz"}, st.base);
+  addTriple(r, {"base_v_x_mps", "base_v_y_mps", "base_v_z_mps"}, st.base_velocity_mps);
+  addTriple(r, {"base_w_x_radps", "base_w_y_radps", "base_w_z_radps"}, st.base_angular_velocity_W_radps);
+  for (std::size_t w = 0; w < st.wheel_rate_radps.size(); ++w) r.add("wheel", w + 1, "_rate_radps", st.wheel_rate_radps[w]);
+  for (std::size_t j = 0; j < st.joint_angle_rad.size(); ++j) r.add("q", j + 1, "_rad", st.joint_angle_rad[j]);
+  for (std::size_t j = 0; j < st.joint_rate_radps.size(); ++j) r.add("qd", j + 1, "_radps", st.joint_rate_radps[j]);
+  addPose(r, {"ee_x_m", "ee_y_m", "ee_z_m", "ee_qw", "ee_qx", "ee_qy", "ee_qz"}, st.ee);
   if (st.has_target) {
-    pose(st.target);
-    triple(st.target_velocity_mps);
-    triple(st.target_angular_velocity_W_radps);
-    v.push_back(st.contact_force_N);
-    triple(st.contact_force_W_N);
-    v.push_back(st.gripper_state);
+    addPose(r, {"target_x_m", "target_y_m", "target_z_m", "target_qw", "target_qx", "target_qy", "target_qz"},
+            st.target);
+    addTriple(r, {"target_v_x_mps", "target_v_y_mps", "target_v_z_mps"}, st.target_velocity_mps);
+    addTriple(r, {"target_w_x_radps", "target_w_y_radps", "target_w_z_radps"}, st.target_angular_velocity_W_radps);
+    r.add("contact_force_N", st.contact_force_N);
+    addTriple(r, {"contact_force_x_N", "contact_force_y_N", "contact_force_z_N"}, st.contact_force_W_N);
+    r.add("gripper_state", st.gripper_state);
   }
-  if (st.has_slosh) triple(st.slosh_displacement_m);
-  triple(st.momentum_Ns);
-  triple(st.angular_momentum_Nms);
-  v.push_back(st.kinetic_energy_J);
-  if (limits) {
-    for (const bool f : st.joint_torque_saturated) v.push_back(f ? 1.0 : 0.0);
+  if (st.has_slosh) addTriple(r, {"slosh_x_m", "slosh_y_m", "slosh_z_m"}, st.slosh_displacement_m);  // base axes
+  addTriple(r, {"momentum_x_Ns", "momentum_y_Ns", "momentum_z_Ns"}, st.momentum_Ns);
+  addTriple(r, {"angular_momentum_x_Nms", "angular_momentum_y_Nms", "angular_momentum_z_Nms"}, st.angular_momentum_Nms);
+  r.add("kinetic_energy_J", st.kinetic_energy_J);
+  if (limits) {  // the drives limiting their output in the step before the row (as the planar run's columns)
+    for (std::size_t j = 0; j < st.joint_torque_saturated.size(); ++j)
+      r.add("sat_tau", j + 1, "", st.joint_torque_saturated[j] ? 1.0 : 0.0);
     for (std::size_t w = 0; w < st.wheel_torque_saturated.size(); ++w) {
-      v.push_back(st.wheel_torque_saturated[w] ? 1.0 : 0.0);
-      v.push_back(st.wheel_speed_saturated[w] ? 1.0 : 0.0);
+      r.add("sat_rw", w + 1, "_torque", st.wheel_torque_saturated[w] ? 1.0 : 0.0);
+      r.add("sat_rw", w + 1, "_speed", st.wheel_speed_saturated[w] ? 1.0 : 0.0);
     }
   }
 }
@@ -155,22 +102,32 @@ struct SpatialLoop {
   ports::SpatialSensorReadings readings, estimate;
   ports::ActuatorCommand command;
   explicit SpatialLoop(const scenario::Scenario& s)
-      : sensors(s), estimator(estimation::makeSpatialEstimator(s)), law(control::makeSpatialController(s)) {}
+      : sensors(s), estimator(estimation::makeSpatialEstimator(s)), law(control::makeSpatialController(s)) {
+    command.wheel_torque_Nm.assign(s.system.spatial.wheels.size(), 0.0);  // before the first tick: the actuators off
+    command.joint_torque_Nm.assign(s.system.spatial.links.size(), 0.0);
+  }
   void tick(const SpatialPlantState& st, bool spacecraft_tick, plant::SpatialPlant& plant) {
     sensors.sample(st, spacecraft_tick, readings);
     if (estimator) estimator->update(readings, command, estimate);
     law->update(estimator ? estimate : readings, spacecraft_tick, command);
     plant.setTorques(command.wheel_torque_Nm, command.joint_torque_Nm);
   }
-  void row(std::vector<double>& v) const {
-    v.insert(v.end(), command.wheel_torque_Nm.begin(), command.wheel_torque_Nm.end());
-    v.insert(v.end(), command.joint_torque_Nm.begin(), command.joint_torque_Nm.end());
+  // The law's columns: the commands it sent on the tick, its path, its errors as it measured them (the attitude's: a
+  // rotation vector in W on the quaternion, the ZYX angles' errors on the Euler angles), w2 and |F_des|.
+  void addColumns(Row& r) const {
+    for (std::size_t w = 0; w < command.wheel_torque_Nm.size(); ++w)
+      r.add("wheel", w + 1, "_torque_Nm", command.wheel_torque_Nm[w]);
+    for (std::size_t j = 0; j < command.joint_torque_Nm.size(); ++j) r.add("tau", j + 1, "_Nm", command.joint_torque_Nm[j]);
     const control::SpatialTaskTargets& t = law->targets();
-    v.insert(v.end(), t.ee_position_d.data(), t.ee_position_d.data() + 3);
-    v.insert(v.end(), t.ee_euler_d.data(), t.ee_euler_d.data() + 3);
-    v.insert(v.end(), t.e.data(), t.e.data() + t.e.size());
-    v.push_back(t.contact_weight);
-    v.push_back(t.desired_force_N);
+    static const char* const kNames[] = {"ee_d_x_m",    "ee_d_y_m",     "ee_d_z_m",     "ee_d_roll_rad",
+                                         "ee_d_pitch_rad", "ee_d_yaw_rad", "e_base_x_rad", "e_base_y_rad",
+                                         "e_base_z_rad", "e_ee_x_m",     "e_ee_y_m",     "e_ee_z_m",
+                                         "e_ee_rx_rad",  "e_ee_ry_rad",  "e_ee_rz_rad"};
+    for (int i = 0; i < 3; ++i) r.add(kNames[i], t.ee_position_d(i));
+    for (int i = 0; i < 3; ++i) r.add(kNames[3 + i], t.ee_euler_d(i));
+    for (int i = 0; i < 9; ++i) r.add(kNames[6 + i], t.e(i));
+    r.add("contact_weight", t.contact_weight);
+    r.add("desired_force_N", t.desired_force_N);
   }
 };
 
@@ -280,7 +237,11 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   std::optional<SpatialLoop> loop;
   std::optional<ReachMetrics> reach;
   if (s.controller.law != "none") {
-    loop.emplace(s);
+    try {
+      loop.emplace(s);  // the law and the sensors throw std::invalid_argument naming the key
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(e.what());  // not a bad scenario: what a spatial run cannot do yet
+    }
     reach.emplace(s);
   }
   // The frame sink starts the renderer before any output exists; the staging directory outlives it (its render thread
@@ -289,7 +250,15 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   const scenario::Scenario film = filmScenario(s, opt.quiet || !rendering);
   SpatialPlantState st = plant.state();
   const bool limits = s.system.actuators.limits;
-  const std::vector<std::string> names = columns(st, loop.has_value(), limits);
+  Row telemetry;  // named on the first state, then filled in the same order
+  auto fillRow = [&]() {
+    telemetry.begin();
+    addStateColumns(telemetry, st, limits);
+    if (loop) loop->addColumns(telemetry);
+  };
+  fillRow();
+  telemetry.endNaming();
+  const std::vector<std::string>& names = telemetry.names();
   std::optional<outputs::StagedOutputDir> staged;
   std::optional<FrameSink> frames;
   frames.emplace(film, names, dataDir(), rendering);
@@ -311,7 +280,6 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   Progress progress(s.simulation.duration_s, opt.quiet);
   SpatialMetrics metrics;
   SaturationCounts saturation;
-  std::vector<double> values;
   // The state at every control tick (as the planar run samples it), a row every telemetry_every_ticks of them; the
   // law's tick on the same state, its torques held until the next.
   const long n_steps = std::lround(s.simulation.duration_s / s.simulation.step_s);
@@ -329,9 +297,8 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
         reach->observe(st, loop->command);
       }
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
-        row(st, limits, values);
-        if (loop) loop->row(values);
-        csv.row(values);
+        fillRow();
+        csv.row(telemetry.values());
       }
     }
     plant.step();

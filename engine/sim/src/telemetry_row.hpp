@@ -3,6 +3,7 @@
 // motion relative to the base that the row and the capture metrics share.
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,7 @@ class Row {
       names_.emplace_back(name);
       values_.push_back(0.0);
     } else {
-      values_[i_++] = value;
+      at() = value;
     }
   }
   // "<prefix><index><suffix>", e.g. q2_deg; the name is only built while naming (not on every logged tick).
@@ -33,7 +34,7 @@ class Row {
       names_.push_back(prefix + std::to_string(index) + suffix);
       values_.push_back(0.0);
     } else {
-      values_[i_++] = value;
+      at() = value;
     }
   }
   void begin() { i_ = 0; }
@@ -42,6 +43,11 @@ class Row {
   const std::vector<double>& values() const { return values_; }
 
  private:
+  // The next value's slot: a row that fills more values than it named is a programming error, not a wider row.
+  double& at() {
+    if (i_ >= values_.size()) throw std::logic_error("telemetry row: more values than the named columns");
+    return values_[i_++];
+  }
   bool naming_ = true;
   std::size_t i_ = 0;
   std::vector<std::string> names_;
