@@ -39,5 +39,5 @@ render:
   camera: {preset: oblique}    # follows the stack (docs/render.md, "Spatial films")
 
 outputs:
-  log: false
+  plots: false                 # plots/ reads the planar telemetry's columns (docs/render.md, "Spatial films")
   telemetry_every_ticks: 5

@@ -1,5 +1,5 @@
 # log.h5: the writer and reader through the module, and files crafted with HDF5 itself.
-ccsim_add_test(log_tests SOURCES log_test.cpp LIBS ccsim_log PkgConfig::HDF5)
+ccsim_add_test(log_tests SOURCES log_test.cpp spatial_log_test.cpp LIBS ccsim_log PkgConfig::HDF5)
 
 # The run's side of the writer process against a fake writer (a script that exits 0 without writing): the same
 # process_writer.cpp, CCSIM_LOG_WRITER pointed at the fake.

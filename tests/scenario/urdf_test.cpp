@@ -286,6 +286,30 @@ TEST(Urdf, TheChaserIsListedInOnePlace) {
   EXPECT_NE(errors[0].find("system.spatial.urdf.ee_link: missing required key"), std::string::npos) << errors[0];
 }
 
+// A run's scenario.yaml lists every key with its value, the default base_inertia_kgm2 of a URDF chaser among them: it
+// loads again, as the same chaser (what `ccsim run RUN/scenario.yaml` and `ccsim render RUN` read). A base inertia
+// other than the default beside the URDF is still a second source.
+TEST(Urdf, ARunsEffectiveScenarioLoadsAgain) {
+  const std::string path = std::string(CCSIM_SOURCE_DIR) + "/scenarios/spatial/reach_7dof.yaml";
+  const scenario::LoadedScenario first = scenario::loadScenario(path);
+  const std::string text = scenario::emitYaml(first.effective);
+  ASSERT_NE(text.find("base_inertia_kgm2: [1, 1, 1, 0, 0, 0]"), std::string::npos) << "the default is emitted";
+  const scenario::LoadedScenario again = scenario::loadScenarioText(text, "scenario.yaml", path, {});
+  const auto &a = first.scenario.system.spatial, &b = again.scenario.system.spatial;
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(a.base_inertia_kgm2[i], b.base_inertia_kgm2[i]) << i;
+  ASSERT_EQ(a.links.size(), b.links.size());
+  for (std::size_t j = 0; j < a.links.size(); ++j) EXPECT_EQ(a.links[j].mass_kg, b.links[j].mass_kg) << j;
+  EXPECT_EQ(a.wheels.size(), b.wheels.size());
+  try {
+    scenario::loadScenario(path, {{"system.spatial.base_inertia_kgm2=[2, 1, 1, 0, 0, 0]"}});
+    ADD_FAILURE() << "a second base inertia was accepted";
+  } catch (const scenario::ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("system.spatial.base_inertia_kgm2: given by system.spatial.urdf.file"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // The shipped URDF example is scenarios/tests/spatial_7joint.yaml written as a URDF: read, it is that description,
 // number for number (the wheels' axes normalised, as the model normalises the YAML's; the wheel tensors, written
 // in the base's axes with 17 digits, give back the rotor's spin and transverse inertia to rounding).

@@ -229,11 +229,13 @@ void Drawer::addPath(render::SceneSnapshot& scene) const {
   scene.polylines.push_back(std::move(path));
 }
 
-render::SceneSnapshot Drawer::spatialScene(const plant::SpatialPlantState& st, const FrameInfo& info) {
+render::SceneSnapshot Drawer::spatialScene(const plant::SpatialPlantState& st, const FrameInfo& info,
+                                           const std::string& title) {
   controller = info.controller;
   if (!spatial_geometry) spatial_geometry = scene::spatialGeometry(s);
   ee_path.push_back(st.ee.position_m);
-  render::SceneSnapshot scene = scene::buildSpatialScene(s, *spatial_geometry, st, caption(st.t_s, info, ""));
+  if (s.outputs.fig8.enabled) spatial_states.push_back(st);
+  render::SceneSnapshot scene = scene::buildSpatialScene(s, *spatial_geometry, st, caption(st.t_s, info, title));
   addPath(scene);
   return scene;
 }

@@ -62,6 +62,7 @@ struct Drawer {
   std::set<long> snapshot_frames;             // from outputs.snapshot_times_s
   std::vector<std::array<double, 3>> ee_path;  // one point per frame
   std::vector<plant::PlantState> states;       // one per frame, for fig8 (kept only when fig8 is on)
+  std::vector<plant::SpatialPlantState> spatial_states;  // a spatial run's, the same
   std::string controller;
   std::size_t live_stride = 1;
 
@@ -95,13 +96,20 @@ struct Drawer {
   // Frame k's scene: the state, the caption (`title` instead of the version and name when given), the EE path so far,
   // the live panels.
   render::SceneSnapshot scene(const plant::PlantState& st, const FrameInfo& info, const std::string& title = "");
-  // A spatial run's frame (scene::buildSpatialScene): the bodies in 3-D, the caption, the EE path in 3-D.
-  render::SceneSnapshot spatialScene(const plant::SpatialPlantState& st, const FrameInfo& info);
+  // A spatial run's frame (scene::buildSpatialScene): the bodies in 3-D, the caption (`title` as scene's), the EE path
+  // in 3-D.
+  render::SceneSnapshot spatialScene(const plant::SpatialPlantState& st, const FrameInfo& info,
+                                     const std::string& title = "");
   std::optional<scene::SpatialGeometry> spatial_geometry;  // the bodies' sizes, from the first spatial frame on
 
-  // Fig. 8 (fig8.cpp): its camera and fig8.png.
+  // Fig. 8 (fig8.cpp): its camera and fig8.png, of a planar or a spatial run.
   render::Camera fig8Camera() const;
   void writeFig8();
+  // Its panels' times: outputs.fig8.panel_times_s, or from the telemetry (figures::fig8Times, and for a capture run
+  // (d), captured); `never_touched` when the run never touched its target.
+  std::vector<double> fig8PanelTimes(bool& never_touched) const;
+  // Frame k of fig8.png's panel i, drawn with `r` into `fig` at the layout's place.
+  static void placePanel(render::Image& fig, const render::Image& part, int x0, int y0);
 
   // plots/ in outputs.plot_format.
   void writePlots();

@@ -1,5 +1,6 @@
 // Fig. 8 (fig8.png): the paper's snapshots of a run, (a) initial position, (b) free-space motion, (c) contact and,
-// for a capture run, (d) captured, drawn from the states the Drawer kept, with the EE path.
+// for a capture run, (d) captured, drawn from the states the Drawer kept, with the EE path; of a planar or a spatial
+// run.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -8,6 +9,7 @@
 #include "ccsim/render/image_io.hpp"
 #include "ccsim/scene/fig8_layout.hpp"
 #include "ccsim/scene/scene_builder.hpp"
+#include "ccsim/scene/spatial_scene.hpp"
 #include "drawer.hpp"
 
 namespace ccsim::frames {
@@ -45,27 +47,42 @@ render::Camera Drawer::fig8Camera() const {
   return cam;
 }
 
-void Drawer::writeFig8() {
-  if (states.empty()) return;
+std::vector<double> Drawer::fig8PanelTimes(bool& never_touched) const {
   const auto& spec = s.outputs.fig8;
-  std::vector<double> panel_t = spec.panel_times_s;
-  bool never_touched = false;
-  if (panel_t.empty()) {
-    const Fig8Times times = fig8Times(store, s.simulation.duration_s);
-    panel_t.assign(times.t_s.begin(), times.t_s.end());
-    never_touched = times.source == "fallback";
-    // A capture run adds (d): halfway from the grasp (the first telemetry row of phase 3, captured) to the run's end.
-    if (s.system.gripper.enabled) {
-      const auto* ph = store.column("phase");
-      const auto* t = store.column("t_s");
-      if (ph != nullptr && t != nullptr)
-        for (std::size_t i = 0; i < ph->size() && i < t->size(); ++i)
-          if ((*ph)[i] > 2.5f && (*ph)[i] < 3.5f) {
-            panel_t.push_back(0.5 * ((*t)[i] + s.simulation.duration_s));
-            break;
-          }
-    }
+  never_touched = false;
+  if (!spec.panel_times_s.empty()) return spec.panel_times_s;
+  const Fig8Times times = fig8Times(store, s.simulation.duration_s);
+  std::vector<double> panel_t(times.t_s.begin(), times.t_s.end());
+  never_touched = times.source == "fallback";
+  // A capture run adds (d): halfway from the grasp (the first telemetry row of phase 3, captured) to the run's end.
+  if (s.system.gripper.enabled) {
+    const auto* ph = store.column("phase");
+    const auto* t = store.column("t_s");
+    if (ph != nullptr && t != nullptr)
+      for (std::size_t i = 0; i < ph->size() && i < t->size(); ++i)
+        if ((*ph)[i] > 2.5f && (*ph)[i] < 3.5f) {
+          panel_t.push_back(0.5 * ((*t)[i] + s.simulation.duration_s));
+          break;
+        }
   }
+  return panel_t;
+}
+
+void Drawer::placePanel(render::Image& fig, const render::Image& part, int x0, int y0) {
+  for (int y = 0; y < part.height && y0 + y < fig.height; ++y)
+    std::memcpy(&fig.rgba[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(fig.width) + static_cast<std::size_t>(x0)) * 4],
+                &part.rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(part.width) * 4],
+                static_cast<std::size_t>(std::min(part.width, fig.width - x0)) * 4);
+}
+
+// A planar run's panels top-down (fig8Camera), a spatial run's from one oblique camera that holds every panel's state
+// (scene::spatialOverviewCamera), so that the panels compare; each with the whole EE path faint and the path so far.
+void Drawer::writeFig8() {
+  const bool spatial = !spatial_states.empty();
+  const std::size_t n_states = spatial ? spatial_states.size() : states.size();
+  if (n_states == 0) return;
+  bool never_touched = false;
+  const std::vector<double> panel_t = fig8PanelTimes(never_touched);
   const Fig8Layout layout = fig8Layout(s, panel_t.size());
   // Panels of another size or font than the frames' get a renderer of their own.
   std::optional<render::Renderer> own;
@@ -81,11 +98,27 @@ void Drawer::writeFig8() {
   fig.width = layout.width;
   fig.height = layout.height;
   fig.rgba.assign(static_cast<std::size_t>(fig.width) * static_cast<std::size_t>(fig.height) * 4, 255);  // white
+  std::vector<long> frame_of(panel_t.size());
+  for (std::size_t i = 0; i < panel_t.size(); ++i)
+    frame_of[i] = std::clamp<long>(std::lround(panel_t[i] * s.render.fps), 0, static_cast<long>(n_states) - 1);
+  std::optional<render::Camera> spatial_camera;
+  if (spatial) {
+    std::vector<const plant::SpatialPlantState*> shown;
+    for (long k : frame_of) shown.push_back(&spatial_states[static_cast<std::size_t>(k)]);
+    spatial_camera = scene::spatialOverviewCamera(s, *spatial_geometry, shown);
+  }
   for (std::size_t i = 0; i < panel_t.size(); ++i) {
-    const long k = std::clamp<long>(std::lround(panel_t[i] * s.render.fps), 0, static_cast<long>(states.size()) - 1);
-    const plant::PlantState& st = states[static_cast<std::size_t>(k)];
-    render::SceneSnapshot scene = buildScene(s, st, {fig8Label(s, i, never_touched), fmtTime(st.t_s)});
-    if (s.render.camera.keyframes.empty() && s.render.camera.preset != "custom") scene.camera = fig8Camera();
+    const long k = frame_of[i];
+    render::SceneSnapshot scene;
+    if (spatial) {
+      const plant::SpatialPlantState& st = spatial_states[static_cast<std::size_t>(k)];
+      scene = scene::buildSpatialScene(s, *spatial_geometry, st, {fig8Label(s, i, never_touched), fmtTime(st.t_s)});
+      scene.camera = *spatial_camera;
+    } else {
+      const plant::PlantState& st = states[static_cast<std::size_t>(k)];
+      scene = buildScene(s, st, {fig8Label(s, i, never_touched), fmtTime(st.t_s)});
+      if (s.render.camera.keyframes.empty() && s.render.camera.preset != "custom") scene.camera = fig8Camera();
+    }
     render::ScenePolyline whole;
     for (const auto& p : ee_path) whole.points_m.push_back(p);
     whole.color_rgba = {kPathRgba[0], kPathRgba[1], kPathRgba[2], 0.30f};
@@ -96,12 +129,7 @@ void Drawer::writeFig8() {
     done.width_px = 3.0f;
     scene.polylines.push_back(std::move(whole));
     scene.polylines.push_back(std::move(done));
-    const render::Image& part = r.render(scene);
-    const int x0 = layout.x(i), y0 = layout.y(i);
-    for (int y = 0; y < part.height && y0 + y < fig.height; ++y)
-      std::memcpy(&fig.rgba[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(fig.width) + static_cast<std::size_t>(x0)) * 4],
-                  &part.rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(part.width) * 4],
-                  static_cast<std::size_t>(std::min(part.width, fig.width - x0)) * 4);
+    placePanel(fig, r.render(scene), layout.x(i), layout.y(i));
   }
   render::writePng((dir / "fig8.png").string(), fig);
 }

@@ -24,6 +24,7 @@ class DrawerBackend final : public FrameBackend {
   void frame(long k, const plant::PlantState& state, const FrameInfo& info) override;
   void spatialFrame(long k, const plant::SpatialPlantState& state, const FrameInfo& info) override;
   void pass(const plant::PlantState& state) override;
+  void spatialPass(const plant::SpatialPlantState& state) override;
   void finish() override;
 
  private:
@@ -65,6 +66,8 @@ void DrawerBackend::spatialFrame(long k, const plant::SpatialPlantState& st, con
 void DrawerBackend::pass(const plant::PlantState& st) {
   drawer_->ee_path.push_back({st.ee.position_m[0], st.ee.position_m[1], kPathZ_m});
 }
+
+void DrawerBackend::spatialPass(const plant::SpatialPlantState& st) { drawer_->ee_path.push_back(st.ee.position_m); }
 
 void DrawerBackend::finish() {
   auto& m = *drawer_;

@@ -171,7 +171,7 @@ void drawMontage(const MontageJob& job) {
   render::Image canvas;
   canvas.width = W;
   canvas.height = H;
-  const std::size_t n_frames = job.tiles.front().states.size();
+  const std::size_t n_frames = job.tiles.front().frames();
   std::vector<std::size_t> fed(job.tiles.size(), 0);
   for (std::size_t j = 0; j < n_frames; ++j) {
     canvas.rgba.assign(static_cast<std::size_t>(W) * static_cast<std::size_t>(H) * 4, 0);
@@ -184,7 +184,8 @@ void drawMontage(const MontageJob& job) {
       Drawer& d = *tiles[i];
       for (; fed[i] < t.rows[j] && fed[i] < t.telemetry.size(); ++fed[i]) d.store.add(t.telemetry[fed[i]]);
       const FrameInfo info{t.controller, t.ended[j] ? "ended" : t.phases[j], 2};
-      scenes.push_back(d.scene(t.states[j], info, t.label + (t.ended[j] ? "  (ended)" : "")));
+      const std::string title = t.label + (t.ended[j] ? "  (ended)" : "");
+      scenes.push_back(t.spatial ? d.spatialScene(t.spatial_states[j], info, title) : d.scene(t.states[j], info, title));
       phases.push_back(info.phase);
     }
     if (job.overlay) {
@@ -195,7 +196,7 @@ void drawMontage(const MontageJob& job) {
     }
     if (video) video->addFrame(canvas);
     if (film.outputs.snapshot_every_frames > 0 && j % static_cast<std::size_t>(film.outputs.snapshot_every_frames) == 0) {
-      render::writePng((job.dir / "snapshots" / snapshotName(film, static_cast<long>(j), job.tiles.front().states[j].t_s, 2)).string(),
+      render::writePng((job.dir / "snapshots" / snapshotName(film, static_cast<long>(j), job.tiles.front().t_s(j), 2)).string(),
                        canvas);
     }
   }

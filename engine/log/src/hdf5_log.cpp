@@ -1,7 +1,8 @@
-// log.h5 with the HDF5 C library: the ccsim_log_hdf5 module (run_log.hpp says why a module). Layout, version 1
-// (docs/outputs.md "log.h5"):
+// log.h5 with the HDF5 C library: the ccsim_log_hdf5 module (run_log.hpp says why a module). Layout, version 1 for a
+// planar run, 2 for a spatial one (docs/outputs.md "log.h5"):
 //   /                 attributes format = "ccsim-log", format_version, ccsim_version, scenario_sha256, source_path,
-//                     controller, fps, joints, wheels, panel_nodes, ticks, complete (1 once closed)
+//                     controller, fps, joints, wheels, panel_nodes, ticks, complete (1 once closed); version 2 adds
+//                     dimension ("spatial"), target and slosh (1: the state has that part)
 //   /scenario         the effective scenario text (string)
 //   /frames/<field>   the state at every frame (render.fps), [frames] or [frames, width] doubles (state_fields.hpp),
 //                     with frame, telemetry_rows (int64) and phase (int8, labels in its attribute)
@@ -24,7 +25,6 @@ namespace ccsim::log {
 namespace {
 namespace fs = std::filesystem;
 using detail::Dims;
-using detail::StateField;
 
 // Small chunks: the log is written beside the run (openLogWriterProcess), and chunks deflated as they fill overlap
 // the simulation where big ones were left to close(), which the run waits for (the file 1 % larger).
@@ -181,11 +181,12 @@ class Appender {
   hsize_t buffered_ = 0, written_ = 0;
 };
 
-// The state fields of one group (frames or ticks).
+// The state fields of one group (frames or ticks), of a planar or a spatial state.
+template <typename State>
 class StateTable {
  public:
   StateTable(hid_t file, const char* name, const Dims& dims, const fs::path& path)
-      : group_(makeGroup(file, name, path)), fields_(detail::stateFields(dims)) {
+      : group_(makeGroup(file, name, path)), fields_(detail::fieldsOf<State>(dims)) {
     for (const auto& f : fields_) {
       if (f.cols == 0) continue;  // no panel, no wheels: no dataset
       columns_.emplace_back(group_.get(), f.name, f.cols, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, sizeof(double), kStateChunk,
@@ -194,7 +195,7 @@ class StateTable {
     }
     scratch_.resize(widest_);
   }
-  void add(const plant::PlantState& s) {
+  void add(const State& s) {
     std::size_t c = 0;
     for (const auto& f : fields_) {
       if (f.cols == 0) continue;
@@ -209,7 +210,7 @@ class StateTable {
 
  private:
   Id group_;
-  std::vector<StateField> fields_;
+  std::vector<detail::StateFieldOf<State>> fields_;
   std::vector<Appender> columns_;
   std::size_t widest_ = 1;
   std::vector<double> scratch_;
@@ -224,7 +225,8 @@ class Hdf5Writer final : public LogWriter {
     if (!file_.ok()) fail(path, "cannot create the log");
     const hid_t f = file_.get();
     writeStringAttribute(f, "format", kFormatName, path);
-    writeNumberAttribute(f, "format_version", kFormatVersion, H5T_STD_I32LE, H5T_NATIVE_INT, path);
+    writeNumberAttribute(f, "format_version", meta.spatial ? kFormatVersion : kPlanarFormatVersion, H5T_STD_I32LE,
+                         H5T_NATIVE_INT, path);
     writeStringAttribute(f, "ccsim_version", meta.ccsim_version, path);
     writeStringAttribute(f, "scenario_sha256", meta.scenario_sha256, path);
     writeStringAttribute(f, "source_path", meta.source_path, path);
@@ -235,6 +237,11 @@ class Hdf5Writer final : public LogWriter {
     writeNumberAttribute(f, "panel_nodes", static_cast<std::int64_t>(meta.panel_nodes), H5T_STD_I64LE,
                          H5T_NATIVE_INT64, path);
     writeNumberAttribute(f, "ticks", meta.ticks ? 1 : 0, H5T_STD_I32LE, H5T_NATIVE_INT, path);
+    if (meta.spatial) {  // a planar log stays version 1, without these
+      writeStringAttribute(f, "dimension", "spatial", path);
+      writeNumberAttribute(f, "target", meta.has_target ? 1 : 0, H5T_STD_I32LE, H5T_NATIVE_INT, path);
+      writeNumberAttribute(f, "slosh", meta.has_slosh ? 1 : 0, H5T_STD_I32LE, H5T_NATIVE_INT, path);
+    }
     {
       const Id type = stringType(meta.scenario_text.size());
       const Id space(H5Screate(H5S_SCALAR), H5Sclose);
@@ -245,15 +252,25 @@ class Hdf5Writer final : public LogWriter {
       if (text.empty()) text.push_back('\0');
       check(H5Dwrite(d.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), path, "write the scenario");
     }
-    const Dims dims{meta.joints, meta.wheels, meta.panel_nodes};
-    frames_ = std::make_unique<StateTable>(f, "frames", dims, path);
-    frame_index_ = std::make_unique<Appender>(frames_->group(), "frame", 1, H5T_STD_I64LE, H5T_NATIVE_INT64,
+    const Dims dims = detail::dims(meta);
+    hid_t frames_group = -1;
+    if (meta.spatial) {
+      spatial_frames_ = std::make_unique<StateTable<plant::SpatialPlantState>>(f, "frames", dims, path);
+      frames_group = spatial_frames_->group();
+    } else {
+      frames_ = std::make_unique<StateTable<plant::PlantState>>(f, "frames", dims, path);
+      frames_group = frames_->group();
+    }
+    frame_index_ = std::make_unique<Appender>(frames_group, "frame", 1, H5T_STD_I64LE, H5T_NATIVE_INT64,
                                               sizeof(std::int64_t), kStateChunk, "", path);
-    frame_rows_ = std::make_unique<Appender>(frames_->group(), "telemetry_rows", 1, H5T_STD_I64LE, H5T_NATIVE_INT64,
+    frame_rows_ = std::make_unique<Appender>(frames_group, "telemetry_rows", 1, H5T_STD_I64LE, H5T_NATIVE_INT64,
                                              sizeof(std::int64_t), kStateChunk, "", path);
-    frame_phase_ = std::make_unique<Appender>(frames_->group(), "phase", 1, H5T_STD_I8LE, H5T_NATIVE_INT8,
+    frame_phase_ = std::make_unique<Appender>(frames_group, "phase", 1, H5T_STD_I8LE, H5T_NATIVE_INT8,
                                               sizeof(std::int8_t), kStateChunk, "", path);
-    if (meta.ticks) ticks_ = std::make_unique<StateTable>(f, "ticks", dims, path);
+    if (meta.ticks && meta.spatial)
+      spatial_ticks_ = std::make_unique<StateTable<plant::SpatialPlantState>>(f, "ticks", dims, path);
+    else if (meta.ticks)
+      ticks_ = std::make_unique<StateTable<plant::PlantState>>(f, "ticks", dims, path);
     telemetry_group_ = makeGroup(f, "telemetry", path);
     std::string order;
     for (const auto& c : meta.telemetry_columns) {
@@ -265,7 +282,24 @@ class Hdf5Writer final : public LogWriter {
   }
 
   void frame(long index, std::int64_t telemetry_rows, const std::string& phase, const plant::PlantState& s) override {
+    if (!frames_) fail(path_, "a planar state written to a spatial run's log");
     frames_->add(s);
+    frameRecord(index, telemetry_rows, phase);
+  }
+  void frame(long index, std::int64_t telemetry_rows, const std::string& phase,
+             const plant::SpatialPlantState& s) override {
+    if (!spatial_frames_) fail(path_, "a spatial state written to a planar run's log");
+    spatial_frames_->add(s);
+    frameRecord(index, telemetry_rows, phase);
+  }
+  void tick(const plant::PlantState& s) override {
+    if (ticks_) ticks_->add(s);
+  }
+  void tick(const plant::SpatialPlantState& s) override {
+    if (spatial_ticks_) spatial_ticks_->add(s);
+  }
+  // A frame's index, telemetry rows and phase, whichever its state.
+  void frameRecord(long index, std::int64_t telemetry_rows, const std::string& phase) {
     const std::int64_t k = index;
     frame_index_->add(&k);
     frame_rows_->add(&telemetry_rows);
@@ -278,9 +312,6 @@ class Hdf5Writer final : public LogWriter {
     const auto code = static_cast<std::int8_t>(it - phases_.begin());
     frame_phase_->add(&code);
   }
-  void tick(const plant::PlantState& s) override {
-    if (ticks_) ticks_->add(s);
-  }
   void row(const std::vector<double>& values) override {
     for (std::size_t i = 0; i < telemetry_.size(); ++i) {
       const double v = i < values.size() ? values[i] : NAN;
@@ -288,7 +319,9 @@ class Hdf5Writer final : public LogWriter {
     }
   }
   void close() override {
-    frames_->flush();
+    if (frames_) frames_->flush();
+    if (spatial_frames_) spatial_frames_->flush();
+    if (spatial_ticks_) spatial_ticks_->flush();
     frame_index_->flush();
     frame_rows_->flush();
     frame_phase_->flush();
@@ -303,6 +336,8 @@ class Hdf5Writer final : public LogWriter {
     frame_phase_.reset();
     frames_.reset();
     ticks_.reset();
+    spatial_frames_.reset();
+    spatial_ticks_.reset();
     telemetry_.clear();
     telemetry_group_ = Id();
     check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), path_, "flush the log");
@@ -313,7 +348,8 @@ class Hdf5Writer final : public LogWriter {
   fs::path path_;
   LogMeta meta_;
   Id file_;
-  std::unique_ptr<StateTable> frames_, ticks_;
+  std::unique_ptr<StateTable<plant::PlantState>> frames_, ticks_;                   // a planar run's
+  std::unique_ptr<StateTable<plant::SpatialPlantState>> spatial_frames_, spatial_ticks_;  // a spatial run's
   std::unique_ptr<Appender> frame_index_, frame_rows_, frame_phase_;
   Id telemetry_group_;
   std::vector<Appender> telemetry_;
@@ -358,13 +394,33 @@ class Reader {
     m.wheels = dimension(f, "wheels");
     m.panel_nodes = dimension(f, "panel_nodes");
     m.ticks = intAttribute(f, "ticks") != 0;
+    if (H5Aexists(f, "dimension") > 0) {
+      const std::string dimension = stringAttribute(f, "dimension", "dimension");
+      if (dimension != "spatial" && dimension != "planar")
+        fail(path_, "attribute dimension is \"" + dimension + "\", not planar or spatial");
+      m.spatial = dimension == "spatial";
+    }
+    if (m.spatial) {
+      if (version < 2) fail(path_, "a spatial log of format version " + std::to_string(version) + " (spatial: 2)");
+      m.has_target = intAttribute(f, "target") != 0;
+      m.has_slosh = intAttribute(f, "slosh") != 0;
+      if (m.panel_nodes != 0) fail(path_, "a spatial log with panel nodes (a spatial run has no panel)");
+    }
     m.scenario_text = stringDataset(f, "scenario");
     if (sha256Hex(m.scenario_text) != m.scenario_sha256)
       fail(path_, "the scenario's hash does not match its text: a damaged or edited log");
-    const Dims dims{m.joints, m.wheels, m.panel_nodes};
+    const Dims dims = detail::dims(m);
 
     const Id frames = openGroup(f, "frames");
-    const auto states = readStates(frames.get(), "frames", dims);
+    std::vector<plant::PlantState> states;
+    std::vector<plant::SpatialPlantState> spatial_states;
+    if (m.spatial) {
+      spatial_states = readStates<plant::SpatialPlantState>(frames.get(), "frames", dims);
+      states.resize(spatial_states.size());
+      for (std::size_t i = 0; i < states.size(); ++i) states[i].t_s = spatial_states[i].t_s;  // LoggedFrame::t_s()
+    } else {
+      states = readStates<plant::PlantState>(frames.get(), "frames", dims);
+    }
     const auto index = readInts(frames.get(), "frame", states.size());
     const auto rows = readInts(frames.get(), "telemetry_rows", states.size());
     const auto phase = readInts(frames.get(), "phase", states.size());
@@ -382,11 +438,14 @@ class Reader {
       if (phase[i] < 0 || static_cast<std::size_t>(phase[i]) >= labels.size())
         fail(path_, "frames/phase " + std::to_string(phase[i]) + " has no label");
       log.frames[i] = LoggedFrame{static_cast<long>(index[i]), rows[i], labels[static_cast<std::size_t>(phase[i])],
-                                  states[i]};
+                                  states[i], m.spatial ? spatial_states[i] : plant::SpatialPlantState{}};
     }
     if (m.ticks) {
       const Id ticks = openGroup(f, "ticks");
-      log.ticks = readStates(ticks.get(), "ticks", dims);
+      if (m.spatial)
+        log.spatial_ticks = readStates<plant::SpatialPlantState>(ticks.get(), "ticks", dims);
+      else
+        log.ticks = readStates<plant::PlantState>(ticks.get(), "ticks", dims);
     }
 
     const Id tel = openGroup(f, "telemetry");
@@ -545,8 +604,9 @@ class Reader {
     return readArray<std::int64_t>(g, name, 1, &n, "frames/", H5T_NATIVE_INT64, H5T_INTEGER);
   }
 
-  std::vector<plant::PlantState> readStates(hid_t group, const std::string& where, const Dims& dims) {
-    const auto fields = detail::stateFields(dims);
+  template <typename State>
+  std::vector<State> readStates(hid_t group, const std::string& where, const Dims& dims) {
+    const auto fields = detail::fieldsOf<State>(dims);
     std::vector<std::vector<double>> data;
     std::size_t n = 0;
     bool first = true;
@@ -559,11 +619,10 @@ class Reader {
       if (first) n = data.back().size() / fd.cols;
       first = false;
     }
-    std::vector<plant::PlantState> states(n);
+    std::vector<State> states(n);
     for (std::size_t i = 0; i < n; ++i) {
-      plant::PlantState& s = states[i];
-      s.wheel_angle_rad.assign(dims.wheels, 0.0);
-      s.wheel_rate_radps.assign(dims.wheels, 0.0);
+      State& s = states[i];
+      detail::initState(s, dims);
       for (std::size_t k = 0; k < fields.size(); ++k)
         if (fields[k].cols > 0) fields[k].set(s, data[k].data() + i * fields[k].cols);
     }

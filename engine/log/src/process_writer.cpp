@@ -22,7 +22,10 @@ namespace {
 class ProcessLogWriter final : public LogWriter {
  public:
   ProcessLogWriter(const std::filesystem::path& path, const LogMeta& meta)
-      : fields_(detail::stateFields(detail::Dims{meta.joints, meta.wheels, meta.panel_nodes})), path_(path) {
+      : fields_(detail::stateFields(detail::dims(meta))),
+        spatial_fields_(detail::spatialStateFields(detail::dims(meta))),
+        spatial_(meta.spatial),
+        path_(path) {
     int sock[2], out[2];
     if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sock) != 0) fail("cannot create the log's socket");
     if (pipe2(out, O_CLOEXEC) != 0) {
@@ -58,18 +61,14 @@ class ProcessLogWriter final : public LogWriter {
   }
 
   void frame(long index, std::int64_t telemetry_rows, const std::string& phase, const plant::PlantState& s) override {
-    buffer_ += wire::kFrame;
-    wire::putI64(buffer_, index);
-    wire::putI64(buffer_, telemetry_rows);
-    wire::putStr(buffer_, phase);
-    wire::putState(buffer_, fields_, s, scratch_);
-    maybeSend();
+    putFrame(index, telemetry_rows, phase, fields_, s, false);
   }
-  void tick(const plant::PlantState& s) override {
-    buffer_ += wire::kTick;
-    wire::putState(buffer_, fields_, s, scratch_);
-    maybeSend();
+  void tick(const plant::PlantState& s) override { putTick(fields_, s, false); }
+  void frame(long index, std::int64_t telemetry_rows, const std::string& phase,
+             const plant::SpatialPlantState& s) override {
+    putFrame(index, telemetry_rows, phase, spatial_fields_, s, true);
   }
+  void tick(const plant::SpatialPlantState& s) override { putTick(spatial_fields_, s, true); }
   void row(const std::vector<double>& values) override {
     buffer_ += wire::kRow;
     wire::putU64(buffer_, values.size());
@@ -96,6 +95,31 @@ class ProcessLogWriter final : public LogWriter {
   static constexpr std::size_t kSendAt = 16 * 1024;
 
   [[noreturn]] static void fail(const std::string& what) { throw LogError(what + ": " + std::strerror(errno)); }
+
+  // A state of the other dimension than the log's would be read by the writer as garbage: refused here.
+  void checkDimension(bool spatial) const {
+    if (spatial != spatial_)
+      throw LogError(path_.string() + ": a " + (spatial ? "spatial" : "planar") + " state written to a " +
+                     (spatial_ ? "spatial" : "planar") + " run's log");
+  }
+  template <typename State>
+  void putFrame(long index, std::int64_t telemetry_rows, const std::string& phase,
+                const std::vector<detail::StateFieldOf<State>>& fields, const State& s, bool spatial) {
+    checkDimension(spatial);
+    buffer_ += wire::kFrame;
+    wire::putI64(buffer_, index);
+    wire::putI64(buffer_, telemetry_rows);
+    wire::putStr(buffer_, phase);
+    wire::putState(buffer_, fields, s, scratch_);
+    maybeSend();
+  }
+  template <typename State>
+  void putTick(const std::vector<detail::StateFieldOf<State>>& fields, const State& s, bool spatial) {
+    checkDimension(spatial);
+    buffer_ += wire::kTick;
+    wire::putState(buffer_, fields, s, scratch_);
+    maybeSend();
+  }
 
   void maybeSend() {
     if (buffer_.size() >= kSendAt) send();
@@ -162,6 +186,8 @@ class ProcessLogWriter final : public LogWriter {
   }
 
   std::vector<detail::StateField> fields_;
+  detail::SpatialFields spatial_fields_;
+  bool spatial_ = false;
   std::filesystem::path path_;
   std::string buffer_;
   std::vector<double> scratch_;

@@ -37,11 +37,14 @@ inline void putMeta(std::string& out, const std::string& path, const LogMeta& m)
   putU64(out, m.wheels);
   putU64(out, m.panel_nodes);
   out += m.ticks ? '\1' : '\0';
+  out += static_cast<char>((m.spatial ? 1 : 0) | (m.has_target ? 2 : 0) | (m.has_slosh ? 4 : 0));
 }
 
-// The state as the log stores it: every field of stateFields, flattened (what the writer reads of a state).
-inline void putState(std::string& out, const std::vector<detail::StateField>& fields, const plant::PlantState& s,
-                     std::vector<double>& scratch) {
+// The state as the log stores it: every field of its table (state_fields.hpp), flattened (what the writer reads of
+// a state).
+template <typename State>
+void putState(std::string& out, const std::vector<detail::StateFieldOf<State>>& fields, const State& s,
+              std::vector<double>& scratch) {
   for (const auto& f : fields) {
     scratch.resize(f.cols);
     f.get(s, scratch.data());
@@ -54,22 +57,32 @@ inline void putState(std::string& out, const std::vector<detail::StateField>& fi
 inline void putLog(std::string& out, const RunLog& log) {
   out += 'O';
   putMeta(out, "", log.meta);
-  const auto fields = detail::stateFields(detail::Dims{log.meta.joints, log.meta.wheels, log.meta.panel_nodes});
+  const detail::Dims dims = detail::dims(log.meta);
+  const auto fields = detail::stateFields(dims);
+  const auto spatial_fields = detail::spatialStateFields(dims);
   std::vector<double> scratch;
   putU64(out, log.frames.size());
   for (const auto& f : log.frames) {
     putI64(out, f.index);
     putI64(out, f.telemetry_rows);
     putStr(out, f.phase);
-    putState(out, fields, f.state, scratch);
+    if (log.meta.spatial)
+      putState(out, spatial_fields, f.spatial_state, scratch);
+    else
+      putState(out, fields, f.state, scratch);
   }
   putU64(out, log.telemetry.size());
   for (const auto& row : log.telemetry) {
     putU64(out, row.size());
     put(out, row.data(), row.size() * sizeof(double));
   }
-  putU64(out, log.ticks.size());
-  for (const auto& t : log.ticks) putState(out, fields, t, scratch);
+  if (log.meta.spatial) {
+    putU64(out, log.spatial_ticks.size());
+    for (const auto& t : log.spatial_ticks) putState(out, spatial_fields, t, scratch);
+  } else {
+    putU64(out, log.ticks.size());
+    for (const auto& t : log.ticks) putState(out, fields, t, scratch);
+  }
 }
 
 // Reads what put* wrote from a byte source `next(void*, n)` that throws at the end of the stream.
@@ -104,9 +117,16 @@ class Reader {
     m.wheels = u64();
     m.panel_nodes = u64();
     m.ticks = byte() != 0;
+    const char parts = byte();
+    m.spatial = (parts & 1) != 0;
+    m.has_target = (parts & 2) != 0;
+    m.has_slosh = (parts & 4) != 0;
     return m;
   }
-  void state(const std::vector<detail::StateField>& fields, plant::PlantState& s, std::vector<double>& scratch) {
+  template <typename State>
+  void state(const std::vector<detail::StateFieldOf<State>>& fields, const detail::Dims& dims, State& s,
+             std::vector<double>& scratch) {
+    detail::initState(s, dims);
     for (const auto& f : fields) {
       scratch.resize(f.cols);
       raw(scratch.data(), f.cols * sizeof(double));
@@ -118,22 +138,34 @@ class Reader {
     RunLog l;
     std::string unused;
     l.meta = meta(unused);
-    const auto fields = detail::stateFields(detail::Dims{l.meta.joints, l.meta.wheels, l.meta.panel_nodes});
+    const detail::Dims dims = detail::dims(l.meta);
+    const auto fields = detail::stateFields(dims);
+    const auto spatial_fields = detail::spatialStateFields(dims);
     std::vector<double> scratch;
     l.frames.resize(count());
     for (auto& f : l.frames) {
       f.index = static_cast<long>(i64());
       f.telemetry_rows = i64();
       f.phase = str();
-      state(fields, f.state, scratch);
+      if (l.meta.spatial) {
+        state(spatial_fields, dims, f.spatial_state, scratch);
+        f.state.t_s = f.spatial_state.t_s;
+      } else {
+        state(fields, dims, f.state, scratch);
+      }
     }
     l.telemetry.resize(count());
     for (auto& row : l.telemetry) {
       row.resize(count());
       raw(row.data(), row.size() * sizeof(double));
     }
-    l.ticks.resize(count());
-    for (auto& t : l.ticks) state(fields, t, scratch);
+    if (l.meta.spatial) {
+      l.spatial_ticks.resize(count());
+      for (auto& t : l.spatial_ticks) state(spatial_fields, dims, t, scratch);
+    } else {
+      l.ticks.resize(count());
+      for (auto& t : l.ticks) state(fields, dims, t, scratch);
+    }
     return l;
   }
 

@@ -86,22 +86,35 @@ int main(int argc, char** argv) {
   try {
     std::string path;
     const LogMeta meta = reader.meta(path);
-    const auto fields = detail::stateFields(detail::Dims{meta.joints, meta.wheels, meta.panel_nodes});
+    const detail::Dims dims = detail::dims(meta);
+    const auto fields = detail::stateFields(dims);
+    const auto spatial_fields = detail::spatialStateFields(dims);
     auto writer = openLogWriter(path, meta);
     ccsim::plant::PlantState state;
+    ccsim::plant::SpatialPlantState spatial_state;
     std::vector<double> scratch, row;
     for (;;) {
       switch (reader.byte()) {
         case wire::kFrame: {
           const std::int64_t index = reader.i64(), rows = reader.i64();
           const std::string phase = reader.str();
-          reader.state(fields, state, scratch);
-          writer->frame(static_cast<long>(index), rows, phase, state);
+          if (meta.spatial) {
+            reader.state(spatial_fields, dims, spatial_state, scratch);
+            writer->frame(static_cast<long>(index), rows, phase, spatial_state);
+          } else {
+            reader.state(fields, dims, state, scratch);
+            writer->frame(static_cast<long>(index), rows, phase, state);
+          }
           break;
         }
         case wire::kTick:
-          reader.state(fields, state, scratch);
-          writer->tick(state);
+          if (meta.spatial) {
+            reader.state(spatial_fields, dims, spatial_state, scratch);
+            writer->tick(spatial_state);
+          } else {
+            reader.state(fields, dims, state, scratch);
+            writer->tick(state);
+          }
           break;
         case wire::kRow:
           row.resize(reader.u64());

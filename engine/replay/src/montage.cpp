@@ -71,6 +71,13 @@ MontageResult montageRuns(const MontageOptions& opt) {
     scenarios.push_back(scenario::loadScenarioText(logs.back().meta.scenario_text, p.string() + ":/scenario",
                                                    logs.back().meta.source_path, opt.overrides, {.rendering = true}));
     checkLogMatchesScenario(logs.back(), scenarios.back().scenario, p);
+    if (logs.back().meta.spatial != logs.front().meta.spatial)
+      throw ReplayError(p.string() + ": a " + (logs.back().meta.spatial ? "spatial" : "planar") + " run in a montage of " +
+                        (logs.front().meta.spatial ? "spatial" : "planar") +
+                        " runs: a montage's runs are all planar or all spatial");
+    // A spatial run's tile and the film draw what a spatial film draws (no live panels, no plots/).
+    if (logs.back().meta.spatial)
+      scenarios.back().scenario = sim::spatialFilmScenario(scenarios.back().scenario, opt.quiet || logs.size() > 1);
   }
   MontageJob job;
   job.film = scenarios.front().scenario;
@@ -85,7 +92,7 @@ MontageResult montageRuns(const MontageOptions& opt) {
                       std::to_string(rows) + " tiles (64 px at least each)");
   // One clock: the film's fps over the longest run; a shorter run holds its last state, marked ended.
   double t_end = 0;
-  for (const auto& l : logs) t_end = std::max(t_end, l.frames.back().state.t_s);
+  for (const auto& l : logs) t_end = std::max(t_end, l.frames.back().t_s());
   const long n = static_cast<long>(std::floor(t_end * fps + kTimeEps_s)) + 1;
   for (std::size_t i = 0; i < logs.size(); ++i) {
     MontageTile tile;
@@ -96,12 +103,16 @@ MontageResult montageRuns(const MontageOptions& opt) {
     tile.columns = logs[i].meta.telemetry_columns;
     tile.telemetry = logs[i].telemetry;
     const LogTimeline timeline(logs[i]);
-    const double last = logs[i].frames.back().state.t_s;
+    const double last = logs[i].frames.back().t_s();
+    tile.spatial = logs[i].meta.spatial;
     for (long j = 0; j < n; ++j) {
       const double t = static_cast<double>(j) / fps;
       const bool ended = t > last + kTimeEps_s;
       LogTimeline::Frame f = timeline.at(std::min(t, last));
-      tile.states.push_back(std::move(f.state));
+      if (tile.spatial)
+        tile.spatial_states.push_back(std::move(f.spatial_state));
+      else
+        tile.states.push_back(std::move(f.state));
       tile.rows.push_back(ended ? logs[i].telemetry.size() : f.rows);
       tile.phases.push_back(f.phase);
       tile.ended.push_back(ended);

@@ -39,10 +39,11 @@ constexpr double kTimeEps_s = 1e-9;
 
 // The state at time t from samples sorted by time: a sample at t itself when there is one (`exact`), else the
 // linear interpolation of the two around it (the plant's interpolate, as the run makes its frames between
-// plant steps).
-static plant::PlantState stateAt(const std::vector<const plant::PlantState*>& samples, double t, bool& exact) {
+// plant steps). Planar or spatial states alike.
+template <typename State>
+static State stateAt(const std::vector<const State*>& samples, double t, bool& exact) {
   const auto it = std::lower_bound(samples.begin(), samples.end(), t - kTimeEps_s,
-                                   [](const plant::PlantState* s, double v) { return s->t_s < v; });
+                                   [](const State* s, double v) { return s->t_s < v; });
   if (it == samples.end()) {
     exact = false;
     return *samples.back();
@@ -53,13 +54,17 @@ static plant::PlantState stateAt(const std::vector<const plant::PlantState*>& sa
   }
   exact = false;
   if (it == samples.begin()) return **it;
-  const plant::PlantState& a = **(it - 1);
-  const plant::PlantState& b = **it;
+  const State& a = **(it - 1);
+  const State& b = **it;
   return plant::interpolate(a, b, (t - a.t_s) / (b.t_s - a.t_s));
 }
 
 LogTimeline::LogTimeline(const log::RunLog& run) : run_(run) {
-  if (!run.ticks.empty())
+  if (run.meta.spatial && !run.spatial_ticks.empty())
+    for (const auto& st : run.spatial_ticks) spatial_samples_.push_back(&st);
+  else if (run.meta.spatial)
+    for (const auto& f : run.frames) spatial_samples_.push_back(&f.spatial_state);
+  else if (!run.ticks.empty())
     for (const auto& st : run.ticks) samples_.push_back(&st);
   else
     for (const auto& f : run.frames) samples_.push_back(&f.state);
@@ -71,15 +76,18 @@ LogTimeline::LogTimeline(const log::RunLog& run) : run_(run) {
 
 LogTimeline::Frame LogTimeline::at(double t) const {
   Frame f;
-  f.state = stateAt(samples_, t, f.exact);
+  if (run_.meta.spatial)
+    f.spatial_state = stateAt(spatial_samples_, t, f.exact);
+  else
+    f.state = stateAt(samples_, t, f.exact);
   // Rows the run had logged before a frame at t (a row at t itself comes after it: rows are logged before the
   // step, frames after); a logged frame at t says it exactly.
   const auto& frames = run_.frames;
   const auto fr = std::lower_bound(frames.begin(), frames.end(), t - kTimeEps_s,
-                                   [](const log::LoggedFrame& a, double v) { return a.state.t_s < v; });
+                                   [](const log::LoggedFrame& a, double v) { return a.t_s() < v; });
   f.rows = static_cast<std::size_t>(std::lower_bound(row_t_.begin(), row_t_.end(), t - kTimeEps_s) - row_t_.begin());
   f.phase = frames.front().phase;
-  if (fr != frames.end() && std::fabs(fr->state.t_s - t) <= kTimeEps_s) {
+  if (fr != frames.end() && std::fabs(fr->t_s() - t) <= kTimeEps_s) {
     f.rows = static_cast<std::size_t>(fr->telemetry_rows);
     f.phase = fr->phase;
   } else if (fr != frames.begin()) {
@@ -102,13 +110,23 @@ bool replayMayChange(const std::string& key) {
 }
 
 void checkLogMatchesScenario(const log::RunLog& run, const scenario::Scenario& s, const fs::path& log_path) {
-  const std::size_t joints = s.system.arm.links.size(), wheels = s.system.wheels.size();
-  const std::size_t nodes = s.system.panel.enabled ? 2 * (static_cast<std::size_t>(s.system.panel.bays) + 1) : 0;
+  const bool spatial = s.system.dimension == "spatial";
+  if (run.meta.spatial != spatial)
+    throw log::LogError(log_path.string() + ": a " + (run.meta.spatial ? "spatial" : "planar") +
+                        " log whose scenario is " + (spatial ? "spatial" : "planar") + ": a damaged or edited log");
+  const std::size_t joints = spatial ? s.system.spatial.links.size() : s.system.arm.links.size();
+  const std::size_t wheels = spatial ? s.system.spatial.wheels.size() : s.system.wheels.size();
+  const std::size_t nodes =
+      !spatial && s.system.panel.enabled ? 2 * (static_cast<std::size_t>(s.system.panel.bays) + 1) : 0;
   auto mismatch = [&](const char* what, std::size_t logged, std::size_t expected) {
     if (logged != expected)
       throw log::LogError(log_path.string() + ": its " + what + " attribute is " + std::to_string(logged) +
                           " where its scenario has " + std::to_string(expected) + ": a damaged or edited log");
   };
+  if (spatial) {
+    mismatch("target", run.meta.has_target ? 1 : 0, s.system.spatial.target.enabled ? 1 : 0);
+    mismatch("slosh", run.meta.has_slosh ? 1 : 0, s.system.slosh.enabled ? 1 : 0);
+  }
   mismatch("joints", run.meta.joints, joints);
   mismatch("wheels", run.meta.wheels, wheels);
   mismatch("panel_nodes", run.meta.panel_nodes, nodes);
@@ -140,7 +158,7 @@ log::RunLog readRunLog(const fs::path& log_path) {
   log::RunLog run = log::readLogProcess(log_path);  // libhdf5 crashing stays in the reader
   if (run.frames.empty()) throw log::LogError(log_path.string() + ": the log has no frames (a run shorter than a frame)");
   for (const auto& f : run.frames)
-    if (!std::isfinite(f.state.t_s))
+    if (!std::isfinite(f.t_s()))
       throw log::LogError(log_path.string() + ": a frame's time is not a finite number (a damaged or foreign log)");
   return run;
 }
@@ -157,7 +175,7 @@ struct FilmPlan {
 
 FilmPlan planFilm(const log::RunLog& run, const scenario::Scenario& s, const ReplayOptions& opt) {
   FilmPlan p;
-  p.last_t = run.frames.back().state.t_s;
+  p.last_t = run.frames.back().t_s();
   p.t0 = opt.from_s;
   p.t1 = std::min(opt.to_s, p.last_t);
   if (p.t0 > p.t1 + kTimeEps_s)
@@ -219,17 +237,28 @@ bool drawFilm(const log::RunLog& run, const LogTimeline& timeline, const FilmPla
   auto feed = [&](std::size_t rows) {
     for (; fed < rows && fed < run.telemetry.size(); ++fed) frames.record(run.telemetry[fed]);
   };
+  const bool spatial = run.meta.spatial;
+  // A logged or interpolated state to the sink, as its dimension is drawn.
+  auto draw = [&](long k, const plant::PlantState& st, const plant::SpatialPlantState& sst, const FrameInfo& info) {
+    if (spatial)
+      frames.spatialFrame(k, sst, info);
+    else
+      frames.frame(k, st, info);
+  };
   bool all_exact = true;
   if (p.as_run) {
     for (const auto& f : run.frames) {
-      outputs::throwIfInterrupted(f.state.t_s);
+      outputs::throwIfInterrupted(f.t_s());
       feed(static_cast<std::size_t>(f.telemetry_rows));
-      frames.frame(f.index, f.state, FrameInfo{run.meta.controller, f.phase, 2});
+      draw(f.index, f.state, f.spatial_state, FrameInfo{run.meta.controller, f.phase, 2});
     }
   } else {
     for (const auto& f : run.frames) {  // the path so far
-      if (f.state.t_s >= p.t0 - kTimeEps_s) break;
-      frames.pass(f.state);
+      if (f.t_s() >= p.t0 - kTimeEps_s) break;
+      if (spatial)
+        frames.spatialPass(f.spatial_state);
+      else
+        frames.pass(f.state);
     }
     for (long j = 0; j < p.frames; ++j) {
       const double t = p.t0 + static_cast<double>(j) * p.step_s;
@@ -237,8 +266,8 @@ bool drawFilm(const log::RunLog& run, const LogTimeline& timeline, const FilmPla
       const LogTimeline::Frame f = timeline.at(t);
       all_exact = all_exact && f.exact;
       feed(f.rows);
-      frames.frame(j, f.state,
-                   FrameInfo{run.meta.controller, f.phase, p.decimals, p.run_frame0 >= 0 ? p.run_frame0 + j : -1});
+      draw(j, f.state, f.spatial_state,
+           FrameInfo{run.meta.controller, f.phase, p.decimals, p.run_frame0 >= 0 ? p.run_frame0 + j : -1});
     }
   }
   feed(run.telemetry.size());
@@ -276,6 +305,7 @@ ReplayResult replayRun(const ReplayOptions& opt) {
   scenario::Scenario& s = loaded.scenario;
   checkLogMatchesScenario(run, s, log_path);
   if (!s.render.enabled) throw ReplayError("render.enabled is false: nothing to film");
+  if (run.meta.spatial) s = sim::spatialFilmScenario(s, opt.quiet);
   const FilmPlan plan = planFilm(run, s, opt);
   retimeOutputs(s, plan, opt);
   const LogTimeline timeline(run);

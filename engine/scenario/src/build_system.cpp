@@ -32,7 +32,8 @@ void buildSimulation(const Node& root, Scenario& s, Errors& errors) {
 namespace {
 
 // system.spatial.urdf.file given: the URDF replaces base_inertia_kgm2, wheels and links (and gives the base's mass), and the
-// EE offset is read in urdf.ee_link's frame. A scenario that also lists wheels or links is refused (one source).
+// EE offset is read in urdf.ee_link's frame. A scenario that also lists wheels or links, or a base inertia other than
+// the default, is refused (one source).
 std::optional<double> buildUrdfChaser(const Node& sys, Scenario& s, Errors& errors) {
   const Node& sp = at(sys, "spatial");
   const Node& urdf = at(sp, "urdf");
@@ -43,7 +44,10 @@ std::optional<double> buildUrdfChaser(const Node& sys, Scenario& s, Errors& erro
     if (!at(sp, key).items.empty())
       errors.push_back(diagnostic(at(sp, key).origin, std::string("system.spatial.") + key,
                                   "given by system.spatial.urdf.file: list the chaser in one place"));
-  if (at(sp, "base_inertia_kgm2").origin.line > 0)
+  // Its default (the schema's [1, 1, 1, 0, 0, 0]) is no second source: a run's scenario.yaml lists every key with its
+  // value, and must load again (ccsim run RUN/scenario.yaml, ccsim render RUN).
+  if (at(sp, "base_inertia_kgm2").origin.line > 0 &&
+      numbers(sp, "base_inertia_kgm2") != std::vector<double>{1, 1, 1, 0, 0, 0})
     errors.push_back(diagnostic(at(sp, "base_inertia_kgm2").origin, "system.spatial.base_inertia_kgm2",
                                 "given by system.spatial.urdf.file: list the chaser in one place"));
   if (urdf.find("ee_link") == nullptr) {

@@ -118,6 +118,47 @@ SpatialGeometry spatialGeometry(const scenario::Scenario& s) {
   return g;
 }
 
+namespace {
+
+// oblique's and top_down's camera on `states`: it looks at their centre (the mean of every state's base, EE and
+// target) from a fixed direction, at the distance that holds, in the vertical field of view, the sphere around the
+// centre that holds every base (its box's half diagonal), EE and target (its box's).
+render::Camera framing(const scenario::Scenario& s, const SpatialGeometry& g,
+                       const std::vector<const plant::SpatialPlantState*>& states) {
+  const auto& spec = s.render.camera;
+  render::Camera cam;
+  cam.fov_y_deg = spec.fov_y_deg;
+  const double base_half = 0.5 * v3(g.base_size_m).norm(), ee_margin = 4 * g.ee_radius_m;
+  const double target_half = 0.5 * v3(g.target_size_m).norm();
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  double n = 0;
+  for (const auto* st : states) {
+    c += v3(st->base.position_m) + v3(st->ee.position_m);
+    n += 2;
+    if (st->has_target) {
+      c += v3(st->target.position_m);
+      n += 1;
+    }
+  }
+  c /= n;
+  double radius = 0;
+  for (const auto* st : states) {
+    radius = std::max(radius, (v3(st->base.position_m) - c).norm() + base_half);
+    radius = std::max(radius, (v3(st->ee.position_m) - c).norm() + ee_margin);
+    if (st->has_target) radius = std::max(radius, (v3(st->target.position_m) - c).norm() + target_half);
+  }
+  const double half_fov = 0.5 * cam.fov_y_deg * M_PI / 180;
+  const double distance = 1.05 * radius / std::sin(half_fov);
+  const Eigen::Vector3d dir = spec.preset == "top_down" ? Eigen::Vector3d(0, 0, 1)
+                                                        : Eigen::Vector3d(0.7, 1.6, 1.0).normalized();
+  cam.eye_m = arr(Eigen::Vector3d(c + distance * dir));
+  cam.target_m = arr(c);
+  cam.up = spec.preset == "top_down" ? std::array<double, 3>{0, 1, 0} : std::array<double, 3>{0, 0, 1};
+  return cam;
+}
+
+}  // namespace
+
 render::Camera spatialCamera(const scenario::Scenario& s, const SpatialGeometry& g, const plant::SpatialPlantState& st) {
   const auto& spec = s.render.camera;
   if (!spec.keyframes.empty()) return cameraFromKeyframes(spec.keyframes, st.t_s);
@@ -129,28 +170,22 @@ render::Camera spatialCamera(const scenario::Scenario& s, const SpatialGeometry&
     cam.up = {0, 0, 1};
     return cam;
   }
-  const Eigen::Vector3d p_b = v3(st.base.position_m), p_e = v3(st.ee.position_m);
   if (spec.preset == "follow_ee") {
+    const Eigen::Vector3d p_e = v3(st.ee.position_m);
     cam.eye_m = arr(Eigen::Vector3d(p_e + Eigen::Vector3d(0, 0, spec.follow_height_m)));
     cam.target_m = arr(p_e);
     cam.up = {0, 1, 0};
     return cam;
   }
-  // The stack's centre and the radius of the sphere around it that holds the base (its box's half diagonal), the EE
-  // and the target (its box's).
-  const double base_half = 0.5 * v3(g.base_size_m).norm(), ee_margin = 4 * g.ee_radius_m;
-  Eigen::Vector3d c = 0.5 * (p_b + p_e);
-  if (st.has_target) c = (p_b + p_e + v3(st.target.position_m)) / 3;
-  double radius = std::max((p_b - c).norm() + base_half, (p_e - c).norm() + ee_margin);
-  if (st.has_target) radius = std::max(radius, (v3(st.target.position_m) - c).norm() + 0.5 * v3(g.target_size_m).norm());
-  const double half_fov = 0.5 * cam.fov_y_deg * M_PI / 180;
-  const double distance = 1.05 * radius / std::sin(half_fov);
-  const Eigen::Vector3d dir = spec.preset == "top_down" ? Eigen::Vector3d(0, 0, 1)
-                                                        : Eigen::Vector3d(0.7, 1.6, 1.0).normalized();
-  cam.eye_m = arr(Eigen::Vector3d(c + distance * dir));
-  cam.target_m = arr(c);
-  cam.up = spec.preset == "top_down" ? std::array<double, 3>{0, 1, 0} : std::array<double, 3>{0, 0, 1};
-  return cam;
+  return framing(s, g, {&st});
+}
+
+render::Camera spatialOverviewCamera(const scenario::Scenario& s, const SpatialGeometry& g,
+                                     const std::vector<const plant::SpatialPlantState*>& states) {
+  const auto& spec = s.render.camera;
+  if (!spec.keyframes.empty() || spec.preset == "custom" || spec.preset == "follow_ee" || states.empty())
+    return spatialCamera(s, g, states.empty() ? plant::SpatialPlantState{} : *states.front());
+  return framing(s, g, states);
 }
 
 render::SceneSnapshot buildSpatialScene(const scenario::Scenario& s, const SpatialGeometry& g,

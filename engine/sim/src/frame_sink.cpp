@@ -2,7 +2,9 @@
 
 #include "ccsim/modules/module.hpp"
 
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace ccsim::sim {
@@ -58,8 +60,25 @@ void FrameSink::pass(const plant::PlantState& state) {
   if (backend_) backend_->pass(state);
 }
 
+void FrameSink::spatialPass(const plant::SpatialPlantState& state) {
+  if (backend_) backend_->spatialPass(state);
+}
+
 void FrameSink::finish() {
   if (backend_) backend_->finish();
+}
+
+scenario::Scenario spatialFilmScenario(const scenario::Scenario& s, bool quiet) {
+  scenario::Scenario film = s;
+  std::string dropped;
+  if (!film.render.panels.empty()) dropped += " render.panels";
+  if (film.outputs.plots) dropped += " outputs.plots";
+  film.render.panels.clear();
+  film.outputs.plots = false;
+  if (!dropped.empty() && !quiet)
+    std::fprintf(stderr, "ccsim: note: a spatial run's film has frames, snapshots, the video and Fig. 8; not (their "
+                         "figures read the planar telemetry's columns):%s\n", dropped.c_str());
+  return film;
 }
 
 }  // namespace ccsim::sim

@@ -19,6 +19,20 @@ void checkRunOutput(const scenario::Scenario& s, const RunOptions& opt) {
   if (!inputs.empty()) outputs::refuseInputAsOutput(opt.out_dir, inputs, "--out");
 }
 
+log::LogMeta runLogMeta(const scenario::Scenario& s, const std::string& scenario_text, const std::string& law,
+                        const std::vector<std::string>& columns) {
+  log::LogMeta meta;
+  meta.ccsim_version = kVersion;
+  meta.scenario_text = scenario_text;
+  meta.scenario_sha256 = log::sha256Hex(scenario_text);
+  meta.source_path = s.source_path;
+  meta.controller = law;
+  meta.fps = s.render.fps;
+  meta.telemetry_columns = columns;
+  meta.ticks = s.outputs.log_ticks;
+  return meta;
+}
+
 void addRunIdentity(JsonObject& summary, const RunIdentity& r) {
   const double dt = r.scenario.simulation.step_s;
   summary.set("scenario.name", r.scenario.name);

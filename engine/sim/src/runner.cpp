@@ -68,18 +68,10 @@ std::unique_ptr<log::LogWriter> openStateLog(const scenario::Scenario& s, const 
                                              const std::string& law, const std::vector<std::string>& columns,
                                              const plant::PlantState& st, const fs::path& staging) {
   if (!s.outputs.log) return nullptr;
-  log::LogMeta meta;
-  meta.ccsim_version = kVersion;
-  meta.scenario_text = scenario_text;
-  meta.scenario_sha256 = log::sha256Hex(scenario_text);
-  meta.source_path = s.source_path;
-  meta.controller = law;
-  meta.fps = s.render.fps;
-  meta.telemetry_columns = columns;
+  log::LogMeta meta = runLogMeta(s, scenario_text, law, columns);
   meta.joints = st.joint_angle_rad.size();
   meta.wheels = st.wheel_angle_rad.size();
   meta.panel_nodes = st.panel_nodes_m.size();
-  meta.ticks = s.outputs.log_ticks;
   return log::openLogWriterProcess(staging / "log.h5", meta);
 }
 

@@ -14,6 +14,7 @@
 
 #include "ccsim/control/spatial_task_law.hpp"
 #include "ccsim/estimation/spatial_estimator.hpp"
+#include "ccsim/log/run_log.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/plant/from_scenario.hpp"
@@ -44,8 +45,6 @@ void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
   if (opt.render && s.render.enabled && std::floor(s.simulation.duration_s * s.render.fps + 1e-9) < 1)
     throw std::runtime_error("simulation.duration_s: a rendered run needs at least one frame, 1 / render.fps = " +
                              std::to_string(1.0 / s.render.fps) + " s (or run it with --no-render)");
-  if (s.outputs.log)
-    throw std::runtime_error("log.h5 holds planar states only so far: set outputs.log: false for a spatial run");
   checkRunOutput(s, opt);
 }
 
@@ -201,28 +200,25 @@ struct SpatialMetrics {
   }
 };
 
-// What a spatial run films: the scenario with what only the planar frames draw switched off (the live panels, plots/
-// and Fig. 8 read the planar telemetry's columns), and a note on stderr when the scenario asked for any of them.
-scenario::Scenario filmScenario(const scenario::Scenario& s, bool quiet) {
-  scenario::Scenario film = s;
-  std::string dropped;
-  if (!film.render.panels.empty()) dropped += " render.panels";
-  if (film.outputs.plots) dropped += " outputs.plots";
-  if (film.outputs.fig8.enabled) dropped += " outputs.fig8";
-  film.render.panels.clear();
-  film.outputs.plots = false;
-  film.outputs.fig8.enabled = false;
-  if (!dropped.empty() && !quiet)
-    std::fprintf(stderr, "ccsim: note: a spatial run's film has frames, snapshots and the video; not (planar only so "
-                         "far):%s\n", dropped.c_str());
-  return film;
-}
-
 // The caption's phase: the law's contact weight, else the plant's contact.
 std::string spatialPhase(const SpatialPlantState& st, const std::optional<SpatialLoop>& loop) {
   if (!loop) return "actuators off";
   if (loop->law->targets().contact_weight > 0 || st.contact_force_N > 0) return "contact";
   return "free space";
+}
+
+// log.h5 of a spatial run (docs/outputs.md "log.h5"): format 2, its states the spatial plant's.
+std::unique_ptr<log::LogWriter> openSpatialLog(const scenario::Scenario& s, const std::string& scenario_text,
+                                               const std::vector<std::string>& columns, const SpatialPlantState& st,
+                                               const std::filesystem::path& staging) {
+  if (!s.outputs.log) return nullptr;
+  log::LogMeta meta = runLogMeta(s, scenario_text, s.controller.law, columns);
+  meta.spatial = true;
+  meta.joints = st.joint_angle_rad.size();
+  meta.wheels = st.wheel_angle_rad.size();
+  meta.has_target = st.has_target;
+  meta.has_slosh = st.has_slosh;
+  return log::openLogWriterProcess(staging / "log.h5", meta);
 }
 
 }  // namespace
@@ -247,7 +243,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   // The frame sink starts the renderer before any output exists; the staging directory outlives it (its render thread
   // may be writing a snapshot into it when a run fails).
   const bool rendering = opt.render && s.render.enabled;
-  const scenario::Scenario film = filmScenario(s, opt.quiet || !rendering);
+  const scenario::Scenario film = spatialFilmScenario(s, opt.quiet || !rendering);
   SpatialPlantState st = plant.state();
   const bool limits = s.system.actuators.limits;
   Row telemetry;  // named on the first state, then filled in the same order
@@ -265,18 +261,25 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   outputs::StagedOutputDir& out = staged.emplace(opt.out_dir, opt.force, outputs::Replace::kCcsimOutput);
   frames->open(out.staging());
   const std::string effective_yaml = scenario::emitYaml(loaded.effective);
-  outputs::writeTextFile(out.staging() / "scenario.yaml", runScenarioText(s, effective_yaml));
+  const std::string scenario_text = runScenarioText(s, effective_yaml);
+  outputs::writeTextFile(out.staging() / "scenario.yaml", scenario_text);
+  std::unique_ptr<log::LogWriter> state_log = openSpatialLog(s, scenario_text, names, st, out.staging());
   CsvWriter csv((out.staging() / "telemetry.csv").string(), names);
-  // Frame j shows the state of the first step at or after j / fps (at most one step late: the caption gives its time).
-  const long n_frames = rendering ? static_cast<long>(std::floor(s.simulation.duration_s * s.render.fps + 1e-9)) : 0;
+  // Frame j is the state at exactly j / fps, interpolated between the ends of the step it falls in (as the planar
+  // run's); taken when the run renders or logs.
+  const long n_frames = rendering || state_log
+                            ? static_cast<long>(std::floor(s.simulation.duration_s * s.render.fps + 1e-9))
+                            : 0;
   long next_frame = 0;
-  auto emitFrames = [&]() {
-    while (next_frame < n_frames && static_cast<double>(next_frame) / s.render.fps <= plant.time_s() + 1e-12) {
-      const SpatialPlantState now = plant.state();
-      frames->spatialFrame(next_frame++, now, FrameInfo{s.controller.law, spatialPhase(now, loop)});
-    }
+  std::int64_t rows_logged = 0;  // telemetry rows so far: what each logged frame had seen
+  auto frameTime = [&](long j) { return static_cast<double>(j) / s.render.fps; };
+  auto emitFrame = [&](const SpatialPlantState& now) {
+    const FrameInfo info{s.controller.law, spatialPhase(now, loop)};
+    if (state_log) state_log->frame(next_frame, rows_logged, info.phase, now);
+    frames->spatialFrame(next_frame++, now, info);
   };
-  emitFrames();
+  SpatialPlantState previous;
+  if (n_frames > 0) emitFrame(plant.state());
   Progress progress(s.simulation.duration_s, opt.quiet);
   SpatialMetrics metrics;
   SaturationCounts saturation;
@@ -286,6 +289,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   const long control_every = std::lround(1.0 / (s.controller.manipulator_rate_hz * s.simulation.step_s));
   const long spacecraft_every = std::lround(1.0 / (s.controller.spacecraft_rate_hz * s.simulation.step_s));
   long tick = 0;
+  const double dt = s.simulation.step_s;
   for (long k = 0; k < n_steps; ++k) {
     outputs::throwIfInterrupted(plant.time_s());
     if (k % control_every == 0) {
@@ -296,13 +300,23 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
         loop->tick(st, k % spacecraft_every == 0, plant);
         reach->observe(st, loop->command);
       }
+      if (state_log && s.outputs.log_ticks) state_log->tick(st);
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
         fillRow();
         csv.row(telemetry.values());
+        frames->record(telemetry.values());
+        if (state_log) state_log->row(telemetry.values());
+        ++rows_logged;
       }
     }
+    // The state before the step is kept only when a frame falls inside it (interpolation needs both ends).
+    if (next_frame < n_frames && frameTime(next_frame) <= static_cast<double>(k + 1) * dt + 1e-12) previous = plant.state();
     plant.step();
-    emitFrames();
+    while (next_frame < n_frames && frameTime(next_frame) <= plant.time_s() + 1e-12) {
+      const SpatialPlantState now = plant.state();
+      const double alpha = (frameTime(next_frame) - previous.t_s) / (now.t_s - previous.t_s);
+      emitFrame(plant::interpolate(previous, now, std::clamp(alpha, 0.0, 1.0)));
+    }
     progress.update(plant.time_s());
   }
   st = plant.state();
@@ -311,9 +325,10 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   progress.finish();
   csv.close();
   frames->finish();
+  if (state_log) state_log->close();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   JsonObject summary;
-  addRunIdentity(summary, {s, s.controller.law, effective_yaml, n_steps, wall_s, rendering, next_frame});
+  addRunIdentity(summary, {s, s.controller.law, effective_yaml, n_steps, wall_s, rendering, rendering ? next_frame : 0});
   summary.set("system.dimension", std::string("spatial"));
   summary.set("momentum.max_rel_drift", metrics.relDrift());
   summary.set("momentum.max_linear_drift_Ns", metrics.max_dp);
@@ -330,7 +345,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
   outputs::throwIfInterrupted(plant.time_s());
   out.commit();
-  return RunResult{out.final(), n_steps, next_frame, wall_s};
+  return RunResult{out.final(), n_steps, rendering ? next_frame : 0L, wall_s};
 }
 
 }  // namespace ccsim::sim

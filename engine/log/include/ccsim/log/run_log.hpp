@@ -12,10 +12,14 @@
 #include <vector>
 
 #include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/spatial.hpp"
 
 namespace ccsim::log {
 
-inline constexpr int kFormatVersion = 1;            // what this ccsim writes and the newest it reads
+// The newest format this ccsim reads, and what it writes for a spatial run: version 2 adds the spatial state (the
+// `dimension` attribute). A planar run's log is written as version 1, as before, the same bytes.
+inline constexpr int kFormatVersion = 2;
+inline constexpr int kPlanarFormatVersion = 1;
 inline constexpr const char* kFormatName = "ccsim-log";
 
 // A log that cannot be read: missing, truncated, not HDF5, not a ccsim log, a newer format, inconsistent.
@@ -34,6 +38,9 @@ struct LogMeta {
   double fps = 0;                // render.fps of the run: the frames' rate
   std::vector<std::string> telemetry_columns;
   std::size_t joints = 0, wheels = 0, panel_nodes = 0;  // the state's dimensions
+  // A spatial run's log (the `dimension` attribute "spatial"): its states are plant::SpatialPlantState, with the
+  // target's fields when it has a target and the slosh mass's when it has slosh.
+  bool spatial = false, has_target = false, has_slosh = false;
   bool ticks = false;            // the log also has the state at every control tick (outputs.log_ticks)
 };
 
@@ -43,14 +50,17 @@ struct LoggedFrame {
   long index = 0;
   std::int64_t telemetry_rows = 0;
   std::string phase;
-  plant::PlantState state;
+  plant::PlantState state;                  // a planar run's; of a spatial run's frame, only t_s (its time)
+  plant::SpatialPlantState spatial_state;   // a spatial run's (meta.spatial)
+  double t_s() const { return state.t_s; }  // the frame's time, whichever the run's dimension
 };
 
 struct RunLog {
   LogMeta meta;
   std::vector<LoggedFrame> frames;
   std::vector<std::vector<double>> telemetry;  // rows, in meta.telemetry_columns order
-  std::vector<plant::PlantState> ticks;        // empty unless meta.ticks
+  std::vector<plant::PlantState> ticks;        // empty unless meta.ticks (and a planar run)
+  std::vector<plant::SpatialPlantState> spatial_ticks;  // a spatial run's, empty unless meta.ticks
 };
 
 class LogWriter {
@@ -58,6 +68,10 @@ class LogWriter {
   virtual ~LogWriter() = default;
   virtual void frame(long index, std::int64_t telemetry_rows, const std::string& phase, const plant::PlantState& s) = 0;
   virtual void tick(const plant::PlantState& s) = 0;   // ignored unless meta.ticks
+  // A spatial run's (meta.spatial): the same calls with its states.
+  virtual void frame(long index, std::int64_t telemetry_rows, const std::string& phase,
+                     const plant::SpatialPlantState& s) = 0;
+  virtual void tick(const plant::SpatialPlantState& s) = 0;
   virtual void row(const std::vector<double>& values) = 0;
   // Flushes what is buffered, marks the log complete and closes it; throws LogError. Without close() (the run
   // failed) the file is left incomplete, and the run's staging directory goes with it.

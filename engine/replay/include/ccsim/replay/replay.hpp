@@ -45,7 +45,8 @@ bool replayMayChange(const std::string& key_path);
 // The key path of a `--set key.path=value`.
 std::string overrideKey(const scenario::Override& o);
 
-// A log's sizes against the scenario stored in it (the arm's joints, the wheels, the panel's nodes): a damaged or
+// A log's sizes against the scenario stored in it (its dimension, the arm's joints, the wheels, the panel's nodes, a
+// spatial run's target and slosh): a damaged or
 // crafted log whose attributes disagree would draw a body with a link missing or index past its states. Throws
 // log::LogError naming the file and the first mismatch.
 void checkLogMatchesScenario(const log::RunLog& run, const scenario::Scenario& s, const std::filesystem::path& log_path);
@@ -56,7 +57,8 @@ class LogTimeline {
  public:
   explicit LogTimeline(const log::RunLog& run);  // throws log::LogError (no t_s column)
   struct Frame {
-    plant::PlantState state;
+    plant::PlantState state;                 // a planar run's
+    plant::SpatialPlantState spatial_state;  // a spatial run's
     std::size_t rows = 0;
     std::string phase;
     bool exact = false;  // a logged sample, not interpolated
@@ -65,7 +67,8 @@ class LogTimeline {
 
  private:
   const log::RunLog& run_;
-  std::vector<const plant::PlantState*> samples_;
+  std::vector<const plant::PlantState*> samples_;                // a planar run's
+  std::vector<const plant::SpatialPlantState*> spatial_samples_;  // a spatial run's
   std::vector<double> row_t_;
 };
 

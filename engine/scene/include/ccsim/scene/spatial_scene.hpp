@@ -49,4 +49,10 @@ render::SceneSnapshot buildSpatialScene(const scenario::Scenario& s, const Spati
 // field of view.
 render::Camera spatialCamera(const scenario::Scenario& s, const SpatialGeometry& g, const plant::SpatialPlantState& st);
 
+// One camera for several states (a spatial run's Fig. 8): oblique's and top_down's framing of all of them at once
+// (their centre, the sphere that holds every state's base, EE and target); keyframes, custom and follow_ee as for the
+// first state.
+render::Camera spatialOverviewCamera(const scenario::Scenario& s, const SpatialGeometry& g,
+                                     const std::vector<const plant::SpatialPlantState*>& states);
+
 }  // namespace ccsim::scene

@@ -32,22 +32,28 @@ class FrameBackend {
   virtual void spatialFrame(long k, const plant::SpatialPlantState& state, const FrameInfo& info) = 0;
   // A frame that is not drawn (before a replay's --from): only what later frames show of the past (the EE path).
   virtual void pass(const plant::PlantState& state) = 0;
+  virtual void spatialPass(const plant::SpatialPlantState& state) = 0;  // a spatial run's
   virtual void finish() = 0;
 };
 
-// Several runs in one film (`ccsim montage`, engine/sim/src/montage.cpp builds the timeline, the module draws it):
-// tile i is drawn with its run's scenario at the tile's size, from states[j] at film frame j, with the telemetry rows
-// rows[j] its live panels have seen.
+// Several runs in one film (`ccsim montage`, engine/replay/src/montage.cpp builds the timeline, the module draws it):
+// tile i is drawn with its run's scenario at the tile's size, from states[j] (a spatial run's: spatial_states[j]) at
+// film frame j, with the telemetry rows rows[j] its live panels have seen. The runs of one montage are all planar or
+// all spatial.
 struct MontageTile {
   scenario::Scenario scenario;
   std::string label;                         // the run's name on its tile and in the figures' legends
   std::string controller;
   std::vector<std::string> columns;
   std::vector<std::vector<double>> telemetry;
-  std::vector<plant::PlantState> states;     // one a film frame
+  bool spatial = false;                      // a spatial run's tile: spatial_states, not states
+  std::vector<plant::PlantState> states;     // one a film frame (a planar run's)
+  std::vector<plant::SpatialPlantState> spatial_states;  // one a film frame (a spatial run's)
   std::vector<std::size_t> rows;
   std::vector<std::string> phases;
   std::vector<bool> ended;                   // the run had ended at that frame: its last state, held
+  std::size_t frames() const { return spatial ? spatial_states.size() : states.size(); }
+  double t_s(std::size_t j) const { return spatial ? spatial_states[j].t_s : states[j].t_s; }
 };
 struct MontageJob {
   scenario::Scenario film;   // the film's size, fps and outputs (video, snapshots, plots): the first run's, with --set

@@ -30,18 +30,23 @@ class FrameSink {
   void record(const std::vector<double>& row);
   // Frame k, the state at t = k / fps.
   void frame(long k, const plant::PlantState& state, const FrameInfo& info);
-  // Frame k of a spatial run, drawn in 3-D: the state of the first plant step at or after t = k / fps (the run's
-  // choice: no interpolation between steps yet).
+  // Frame k of a spatial run, drawn in 3-D: the state at t = k / fps.
   void spatialFrame(long k, const plant::SpatialPlantState& state, const FrameInfo& info);
   // A state that is not drawn but is part of what later frames show (the EE path so far): a replay's frames before
   // its --from.
   void pass(const plant::PlantState& state);
+  void spatialPass(const plant::SpatialPlantState& state);  // a spatial run's
   // Closes the video and writes the figures.
   void finish();
 
  private:
   std::unique_ptr<FrameBackend> backend_;  // null without rendering
 };
+
+// What a spatial run films (docs/render.md, "Spatial films"), the run's and a re-render's: the scenario with the live
+// panels and plots/ switched off (their figures read the planar telemetry's columns), and a note on stderr, unless
+// `quiet`, when the scenario asked for either.
+scenario::Scenario spatialFilmScenario(const scenario::Scenario& s, bool quiet);
 
 // Draws several runs into one film and its figures (the renderer module's ccsim_draw_montage; docs/outputs.md
 // "Several runs in one film"). Throws render::RenderError, render::OutputError, std::runtime_error.
