@@ -98,7 +98,7 @@ TEST(SpatialRun, TheTorqueFreeScenarioRunsAndItsSummaryIsItsTelemetrys) {
   EXPECT_EQ(readFile(out / "telemetry.csv"), readFile(again / "telemetry.csv"));
 }
 
-// A law, a sensor model or log.h5 that a spatial run does not have yet: each is refused naming the key to set, exit 1, and
+// A law, a sensor model or a plant option that a spatial run does not have yet: each is refused naming the key, exit 1, and
 // nothing is written. `law: none` on a planar system is an invalid scenario (exit 3).
 TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
   TempDir dir;
@@ -107,7 +107,6 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
                            out.string() + "' ";
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
            {"--set controller.law=joint_pd", "controller.law: joint_pd does not run a spatial system yet"},
-           {"--set outputs.log=true", "set outputs.log: false for a spatial run"},
            {"--set system.panel.enabled=true", "the flexible panel is not built for a spatial system yet"},
            {"--set system.arm.brakes.enabled=true", "the joint brakes are not built for a spatial system yet"},
            {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set sensors.noise=true "
@@ -233,24 +232,24 @@ TEST(SpatialRun, ContactCccTouchesAndItsForceIsTheSpringDampersInThreeD) {
 
 // A spatial run's film (docs/render.md, "Spatial films"): reach_7dof for 1 s at 5 frames per second, 320 × 180, a
 // snapshot every frame and the video; the frames show the stack (bodies over ≥ 2 % of the pixels, not the background
-// alone), summary.json counts them, and a second run gives the same snapshot bytes. plots/ and Fig. 8 are planar only:
-// not written, and said so on stderr.
+// alone), summary.json counts them, and a second run gives the same snapshot bytes. Fig. 8 is written; plots/ reads the
+// planar telemetry's columns: asked for, it is not written, and said so on stderr.
 TEST(SpatialRun, AFilmOfTheStackIsDeterministic) {
   TempDir dir;
   const std::string base = "run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +
                            "' --set simulation.duration_s=1 --set render.fps=5 "
                            "--set render.width=320 --set render.height=180 --set outputs.snapshot_every_frames=1 "
-                           "--set outputs.video=true --out ";
+                           "--set outputs.video=true --set outputs.plots=true --out ";
   const fs::path one = dir.path() / "one", two = dir.path() / "two";
   const auto r = runCcsim(base + "'" + one.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("not (planar only so far): outputs.plots outputs.fig8"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("telemetry's columns): outputs.plots"), std::string::npos) << r.err;
   ASSERT_EQ(runCcsim(base + "'" + two.string() + "' --quiet").exit_code, 0);
   const json::Json summary = json::parse(readFile(one / "summary.json"));
   EXPECT_EQ(get(summary, "render", "frames").asNumber(), 5);
   EXPECT_GT(fs::file_size(one / "video.mp4"), 1000u);
   EXPECT_FALSE(fs::exists(one / "plots"));
-  EXPECT_FALSE(fs::exists(one / "fig8.png"));
+  EXPECT_TRUE(fs::exists(one / "fig8.png"));
   for (int k = 0; k < 5; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%06d.png", k);
