@@ -106,7 +106,7 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
   const std::string base = "run '" + sourcePath("scenarios/spatial/torque_free.yaml") + "' --quiet --out '" +
                            out.string() + "' ";
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
-           {"--set controller.law=joint_pd", "controller.law: joint_pd does not run a spatial system yet"},
+           {"--set controller.law=ccc_robust", "controller.law: ccc_robust does not run a spatial system yet"},
            {"--set system.panel.enabled=true", "the flexible panel is not built for a spatial system yet"},
            {"--set system.arm.brakes.enabled=true", "the joint brakes are not built for a spatial system yet"},
            {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set sensors.noise=true "
@@ -403,6 +403,66 @@ TEST(SpatialRun, TheSpatialEstimatorTakesTheEncodersNoiseOutOfTheTorques) {
   }
   EXPECT_LT(result["kalman"].first, result["none"].first / 3);
   EXPECT_LT(result["kalman"].second, result["none"].second / 3);
+}
+
+}  // namespace
+}  // namespace ccsim::test
+
+namespace ccsim::test {
+namespace {
+
+// joint_pd on the spatial 7-joint chaser (docs/control.md, "Spatial joint PD"), ideal sensors. The joints held where
+// they start (all 0) and the base set turning at ω0 = (0.2, −0.3, 0.4) °/s (world axes): the attitude loop (ω_n =
+// 0.6 rad/s, ζ = 1) on the locked system's inertia is the critically damped e(t) = ω0 t e^{−ω_n t} about the world
+// axes, peaking at 1/ω_n. The arm is held by its joint PD, not rigid: the response departs from the locked body's by
+// 2.6 % of the peak at the joints' ω_n = 4 rad/s and 0.30 % at 20 (measured), so the test stiffens the joints to
+// 20 rad/s and bounds the departure at 1 %.
+TEST(SpatialRun, JointPdHoldsTheAttitudeAsTheCriticallyDampedLoopItIs) {
+  TempDir dir;
+  const fs::path out = dir.path() / "run";
+  const auto r = runCcsim("run '" + sourcePath("scenarios/tests/spatial_7joint.yaml") +
+                          "' --quiet --no-render --set controller.law=joint_pd --set 'trajectory.joint_goal_deg=[0,0,0,0,0,0,0]' "
+                          "--set simulation.duration_s=10 --set outputs.log=false --set conditions.ideal=true "
+                          "--set 'system.spatial.initial.base_angular_velocity_dps=[0.2,-0.3,0.4]' "
+                          "--set outputs.telemetry_every_ticks=10 --set controller.joint_pd.natural_frequency_radps=20 "
+                          "--out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Csv t = readCsv(out / "telemetry.csv");
+  const double kDeg = M_PI / 180, wn = 0.6;
+  const Eigen::Vector3d w0 = Eigen::Vector3d(0.2, -0.3, 0.4) * kDeg;
+  const double peak = w0.norm() / (wn * std::exp(1.0));
+  double worst = 0, q_max = 0;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const double time = t.at(i, "t_s");
+    const Eigen::Vector3d e(t.at(i, "e_base_x_rad"), t.at(i, "e_base_y_rad"), t.at(i, "e_base_z_rad"));
+    worst = std::max(worst, (e - w0 * time * std::exp(-wn * time)).norm());
+    for (int j = 1; j <= 7; ++j) q_max = std::max(q_max, std::fabs(t.at(i, "q" + std::to_string(j) + "_rad")));
+  }
+  EXPECT_LT(worst, 0.01 * peak) << "departure " << worst / peak << " of the peak " << peak;
+  EXPECT_LT(q_max, 1e-3);  // the joints stay where they are held
+}
+
+// The joints driven 20° to 60° along a 5 s quintic and held 15 s more: each ends within 0.01° of its goal (measured
+// 0.0010°); the arm's swing turns the base (its attitude loop at the paper's 0.6 rad/s is slow: 5.0° at worst, measured),
+// which the loop takes back to within 0.6° by the end (0.062°). A goal of the planar arm's size is an invalid scenario.
+TEST(SpatialRun, JointPdTakesTheJointsToTheirGoal) {
+  TempDir dir;
+  const fs::path out = dir.path() / "run";
+  const std::string base = "run '" + sourcePath("scenarios/tests/spatial_7joint.yaml") +
+                           "' --quiet --no-render --set controller.law=joint_pd --set trajectory.duration_s=5 "
+                           "--set simulation.duration_s=20 --set outputs.log=false --set conditions.ideal=true ";
+  const auto r = runCcsim(base + "--set 'trajectory.joint_goal_deg=[30,40,-20,60,10,-30,20]' --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json::Json summary = json::parse(readFile(out / "summary.json"));
+  EXPECT_LT(get(summary, "joints", "final_error_deg").asNumber(), 0.01);
+  EXPECT_GT(get(summary, "joints", "max_tracking_error_deg").asNumber(), 0.0);
+  EXPECT_LT(get(summary, "attitude", "final_error_deg").asNumber(), 0.6);
+  EXPECT_GT(get(summary, "attitude", "max_error_deg").asNumber(), get(summary, "attitude", "final_error_deg").asNumber());
+  const auto bad = runCcsim(base + "--set 'trajectory.joint_goal_deg=[30,40,-20]' --out '" + (dir.path() / "bad").string() + "'");
+  EXPECT_EQ(bad.exit_code, 3) << bad.err;
+  EXPECT_NE(bad.err.find("trajectory.joint_goal_deg: expected one angle per joint of system.spatial (7), got 3"),
+            std::string::npos)
+      << bad.err;
 }
 
 }  // namespace

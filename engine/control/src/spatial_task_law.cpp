@@ -187,8 +187,8 @@ std::unique_ptr<SpatialTaskController> makeSpatialController(const scenario::Sce
   const auto& c = s.controller;
   if (c.law != "mbpd" && c.law != "impedance" && c.law != "ccc")
     throw std::invalid_argument("controller.law: " + c.law +
-                                " does not run a spatial system yet: mbpd, impedance and ccc (or none, the actuators "
-                                "off) do");
+                                " does not run a spatial system yet: joint_pd, mbpd, impedance and ccc (or none, the "
+                                "actuators off) do");
   if (!s.trajectory.has_ee_goal_xyz)
     throw std::invalid_argument("trajectory.ee_goal_xyz_m: a spatial " + c.law +
                                 " needs the EE's goal point (m, world)");

@@ -75,6 +75,17 @@ void checkController(const Node& root, const Scenario& s, Errors& errors) {
 
 void checkTrajectory(const Node& root, const Scenario& s, Errors& errors) {
   const Node& traj = at(root, "trajectory");
+  if (s.system.dimension == "spatial") {  // the goal of a spatial joint_pd, one angle a joint of system.spatial
+    const std::size_t n = s.system.spatial.links.size(), got = s.trajectory.joint_goal_rad.size();
+    if (s.controller.law != "joint_pd") return;  // not read by a spatial system's other laws
+    if (traj.find("joint_goal_deg") == nullptr)
+      errors.push_back(diagnostic(traj.origin, "trajectory.joint_goal_deg", "missing required key (joint_pd needs it)"));
+    else if (got != n)
+      errors.push_back(diagnostic(at(traj, "joint_goal_deg").origin, "trajectory.joint_goal_deg",
+                                  "expected one angle per joint of system.spatial (" + std::to_string(n) + "), got " +
+                                      std::to_string(got)));
+    return;
+  }
   if (traj.find("joint_goal_deg") != nullptr)
     onePerLink(s, traj, "joint_goal_deg", "trajectory.joint_goal_deg", s.trajectory.joint_goal_rad.size(), errors);
   else if (s.controller.law == "joint_pd")

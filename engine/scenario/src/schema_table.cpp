@@ -222,7 +222,8 @@ Field buildSchema() {
     section("trajectory", "the desired path (quintic rest-to-rest, eq. 57 with its sign fixed)", {
       num("start_s", "when the motion starts (s)", "0", nonNegative()),
       num("duration_s", "duration of the motion (s)", "", positive()),
-      optional(numbers("joint_goal_deg", "joint_pd: final relative joint angles (deg), one per link", "", 1, 7,
+      optional(numbers("joint_goal_deg", "joint_pd: final relative joint angles (deg), one per link (of system.spatial's "
+                       "arm for a spatial system)", "", 1, 7,
                        angle_deg)),
       optional(vec("ee_goal_m", "task laws: EE path end, world (m); default: the target's contact point at t = 0",
                    2, "")),

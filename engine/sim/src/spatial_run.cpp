@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ccsim/control/spatial_joint_pd.hpp"
 #include "ccsim/control/spatial_task_law.hpp"
 #include "ccsim/estimation/spatial_estimator.hpp"
 #include "ccsim/log/run_log.hpp"
@@ -93,30 +94,49 @@ void addStateColumns(Row& r, const SpatialPlantState& st, bool limits) {
 }
 
 // The closed loop (controller.law other than none): the sensors, the estimator (controller.estimator.type: kalman) or
-// the readings as they are, the law, its command held on the plant until the next manipulator tick.
+// the readings as they are, the law (a task-space law, or joint_pd), its command held on the plant until the next
+// manipulator tick.
 struct SpatialLoop {
   sensors::SpatialSensors sensors;
   std::unique_ptr<estimation::SpatialEstimator> estimator;  // null: the law sees the readings
-  std::unique_ptr<control::SpatialTaskController> law;
+  std::unique_ptr<control::SpatialTaskController> law;      // mbpd, impedance, ccc
+  std::unique_ptr<control::SpatialJointPd> joint_pd;        // joint_pd (one of the two)
   ports::SpatialSensorReadings readings, estimate;
   ports::ActuatorCommand command;
-  explicit SpatialLoop(const scenario::Scenario& s)
-      : sensors(s), estimator(estimation::makeSpatialEstimator(s)), law(control::makeSpatialController(s)) {
+  explicit SpatialLoop(const scenario::Scenario& s) : sensors(s), estimator(estimation::makeSpatialEstimator(s)) {
+    if (s.controller.law == "joint_pd")
+      joint_pd = control::makeSpatialJointPd(s);
+    else
+      law = control::makeSpatialController(s);
     command.wheel_torque_Nm.assign(s.system.spatial.wheels.size(), 0.0);  // before the first tick: the actuators off
     command.joint_torque_Nm.assign(s.system.spatial.links.size(), 0.0);
   }
   void tick(const SpatialPlantState& st, bool spacecraft_tick, plant::SpatialPlant& plant) {
     sensors.sample(st, spacecraft_tick, readings);
     if (estimator) estimator->update(readings, command, estimate);
-    law->update(estimator ? estimate : readings, spacecraft_tick, command);
+    const ports::SpatialSensorReadings& seen = estimator ? estimate : readings;
+    if (joint_pd)
+      joint_pd->update(seen, spacecraft_tick, command);
+    else
+      law->update(seen, spacecraft_tick, command);
     plant.setTorques(command.wheel_torque_Nm, command.joint_torque_Nm);
   }
-  // The law's columns: the commands it sent on the tick, its path, its errors as it measured them (the attitude's: a
-  // rotation vector in W on the quaternion, the ZYX angles' errors on the Euler angles), w2 and |F_des|.
+  double contactWeight() const { return law ? law->targets().contact_weight : 0.0; }
+  // The law's columns: the commands it sent on the tick, then a task law's path, its errors as it measured them (the
+  // attitude's: a rotation vector in W on the quaternion, the ZYX angles' errors on the Euler angles), w2 and |F_des|;
+  // joint_pd's path (q<j>_d_rad) and attitude error (a rotation vector in W).
   void addColumns(Row& r) const {
     for (std::size_t w = 0; w < command.wheel_torque_Nm.size(); ++w)
       r.add("wheel", w + 1, "_torque_Nm", command.wheel_torque_Nm[w]);
     for (std::size_t j = 0; j < command.joint_torque_Nm.size(); ++j) r.add("tau", j + 1, "_Nm", command.joint_torque_Nm[j]);
+    if (joint_pd) {
+      const control::SpatialJointPdTargets& t = joint_pd->targets();
+      for (Eigen::Index j = 0; j < t.q_d.size(); ++j) r.add("q", static_cast<std::size_t>(j) + 1, "_d_rad", t.q_d(j));
+      r.add("e_base_x_rad", t.e_base(0));
+      r.add("e_base_y_rad", t.e_base(1));
+      r.add("e_base_z_rad", t.e_base(2));
+      return;
+    }
     const control::SpatialTaskTargets& t = law->targets();
     static const char* const kNames[] = {"ee_d_x_m",    "ee_d_y_m",     "ee_d_z_m",     "ee_d_roll_rad",
                                          "ee_d_pitch_rad", "ee_d_yaw_rad", "e_base_x_rad", "e_base_y_rad",
@@ -134,20 +154,25 @@ Eigen::Quaterniond quat(const plant::Quat& q) { return Eigen::Quaterniond(q[0], 
 
 // summary.json's reach.* and attitude.* of a controlled run, from the true state: the EE's distance and angle from
 // its goal at the end, the base's largest and final turn from its initial attitude, the largest commands.
+// joint_pd's instead of reach.*: joints.max_tracking_error_deg (the planar run's key: the largest joint's distance from
+// the path at a tick) and joints.final_error_deg (the largest from the goal at the end).
 struct ReachMetrics {
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
   Eigen::Quaterniond goal_orientation = Eigen::Quaterniond::Identity(), base0 = Eigen::Quaterniond::Identity();
-  bool started = false, hold_ee_orientation = true;
+  bool started = false, hold_ee_orientation = true, joint_space = false;
   double max_attitude_rad = 0, attitude_rad = 0, position_m = 0, orientation_rad = 0;
-  double max_joint_Nm = 0, max_wheel_Nm = 0;
-  explicit ReachMetrics(const scenario::Scenario& s) {
+  double max_joint_Nm = 0, max_wheel_Nm = 0, max_tracking_rad = 0, final_joint_rad = 0;
+  std::vector<double> joint_goal;
+  explicit ReachMetrics(const scenario::Scenario& s)
+      : joint_space(s.controller.law == "joint_pd"), joint_goal(s.trajectory.joint_goal_rad) {
     const auto& g = s.trajectory.ee_goal_xyz_m;
     goal = Eigen::Vector3d(g[0], g[1], g[2]);
     hold_ee_orientation = !s.trajectory.has_ee_goal_rpy;
     const auto& a = s.trajectory.ee_goal_rpy_rad;
     goal_orientation = Eigen::Quaterniond(model::rotationZyx(Eigen::Vector3d(a[0], a[1], a[2])));
   }
-  void observe(const SpatialPlantState& st, const ports::ActuatorCommand& cmd) {
+  // `q_d`: joint_pd's path at this tick (null: the final state, no tick).
+  void observe(const SpatialPlantState& st, const ports::ActuatorCommand& cmd, const Eigen::VectorXd* q_d) {
     if (!started) {
       base0 = quat(st.base.orientation);
       if (hold_ee_orientation) goal_orientation = quat(st.ee.orientation);
@@ -159,11 +184,22 @@ struct ReachMetrics {
     orientation_rad = quat(st.ee.orientation).angularDistance(goal_orientation);
     for (double t : cmd.joint_torque_Nm) max_joint_Nm = std::max(max_joint_Nm, std::fabs(t));
     for (double t : cmd.wheel_torque_Nm) max_wheel_Nm = std::max(max_wheel_Nm, std::fabs(t));
+    final_joint_rad = 0;
+    for (std::size_t j = 0; j < st.joint_angle_rad.size() && j < joint_goal.size(); ++j) {
+      final_joint_rad = std::max(final_joint_rad, std::fabs(st.joint_angle_rad[j] - joint_goal[j]));
+      if (q_d != nullptr && static_cast<Eigen::Index>(j) < q_d->size())
+        max_tracking_rad = std::max(max_tracking_rad, std::fabs(st.joint_angle_rad[j] - (*q_d)(static_cast<Eigen::Index>(j))));
+    }
   }
   void write(JsonObject& summary) const {
     constexpr double kDeg = 180 / M_PI;
-    summary.set("reach.final_position_error_m", position_m);
-    summary.set("reach.final_orientation_error_deg", orientation_rad * kDeg);
+    if (joint_space) {
+      summary.set("joints.max_tracking_error_deg", max_tracking_rad * kDeg);
+      summary.set("joints.final_error_deg", final_joint_rad * kDeg);
+    } else {
+      summary.set("reach.final_position_error_m", position_m);
+      summary.set("reach.final_orientation_error_deg", orientation_rad * kDeg);
+    }
     summary.set("attitude.max_error_deg", max_attitude_rad * kDeg);
     summary.set("attitude.final_error_deg", attitude_rad * kDeg);
     summary.set("torque.max_joint_Nm", max_joint_Nm);
@@ -203,7 +239,7 @@ struct SpatialMetrics {
 // The caption's phase: the law's contact weight, else the plant's contact.
 std::string spatialPhase(const SpatialPlantState& st, const std::optional<SpatialLoop>& loop) {
   if (!loop) return "actuators off";
-  if (loop->law->targets().contact_weight > 0 || st.contact_force_N > 0) return "contact";
+  if (loop->contactWeight() > 0 || st.contact_force_N > 0) return "contact";
   return "free space";
 }
 
@@ -298,7 +334,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
       saturation.observe(st);
       if (loop) {
         loop->tick(st, k % spacecraft_every == 0, plant);
-        reach->observe(st, loop->command);
+        reach->observe(st, loop->command, loop->joint_pd ? &loop->joint_pd->targets().q_d : nullptr);
       }
       if (state_log && s.outputs.log_ticks) state_log->tick(st);
       if (tick++ % s.outputs.telemetry_every_ticks == 0) {
@@ -321,7 +357,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   }
   st = plant.state();
   metrics.observe(st);
-  if (reach) reach->observe(st, loop->command);
+  if (reach) reach->observe(st, loop->command, nullptr);
   progress.finish();
   csv.close();
   frames->finish();
