@@ -7,13 +7,21 @@
 #include "ccsim/model/from_scenario.hpp"
 
 namespace ccsim::estimation {
+namespace {
+
+Eigen::Quaterniond quaternion(const ports::Quat& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
+Eigen::Vector3d vector(const ports::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+}  // namespace
+
 SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
     : model_(model::Model::build(model::describe(model::believedSystem(s)))),
       data_(model_),
       dt_s_(1.0 / s.controller.manipulator_rate_hz) {
   if (model_.dimension() != model::Dimension::Spatial)
     throw std::invalid_argument("spatial estimator: the system is not spatial");
-  target_mass_kg_ = model::believedSystem(s).spatial.target.mass_kg;
+  const scenario::System believed = model::believedSystem(s);
+  target_mass_kg_ = believed.spatial.target.mass_kg;
   const auto& se = s.sensors;
   const double q = se.encoder_resolution_rad, dT = se.velocity_difference_period_s;
   r_pos_ = measurementVariance(se.noise, se.camera_position_sigma_m);
@@ -25,6 +33,16 @@ SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
   qd_joint_ = AxisFilter::biasNoiseForBandwidth(e.bias_bandwidth_radps, r_encoder_, dt_s_);
   q_target_ = AxisFilter::noiseForBandwidth(e.target_bandwidth_radps, r_pos_, dt_s_);
   q_wheel_ = e.wheel_bandwidth_radps * e.wheel_bandwidth_radps * r_wheel_ * dt_s_;  // a rate measured directly
+  if (const auto& t = believed.spatial.target; t.enabled) {
+    const auto& I = t.inertia_kgm2;  // [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], target axes
+    Eigen::Matrix3d I_T;
+    I_T << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
+    const double r_angle = measurementVariance(se.noise, se.camera_angle_sigma_rad);
+    const double r_rate = measurementVariance(se.noise, std::sqrt(2.0) / dT * se.camera_angle_sigma_rad);  // eq. 77
+    target_attitude_.emplace(I_T, r_angle, r_rate,
+                             AxisFilter::noiseForBandwidth(e.target_bandwidth_radps, r_angle, dt_s_));
+    fixture_T_ = Eigen::Vector3d(t.fixture_point_m[0], t.fixture_point_m[1], t.fixture_point_m[2]);
+  }
   const int nv = model_.nv(), nw = model_.nWheels(), nj = model_.nJoints();
   joints_.resize(static_cast<std::size_t>(nj));
   wheels_.resize(static_cast<std::size_t>(nw));
@@ -73,6 +91,8 @@ void SpatialEstimator::start(const ports::SpatialSensorReadings& in) {
   }
   for (std::size_t j = 0; j < joints_.size(); ++j)
     joints_[j].init(in.joint_angle_rad[j], in.joint_rate_radps[j], r_encoder_, r_v, q_joint_, qd_joint_, true);
+  if (target_attitude_ && in.has_target)
+    target_attitude_->init(quaternion(in.target_orientation), vector(in.target_angular_velocity_W_radps));
   for (std::size_t w = 0; w < wheels_.size(); ++w) wheels_[w].init(0, in.wheel_rate_radps[w], 0, r_wheel_, q_wheel_);
   started_ = true;
 }
@@ -82,7 +102,7 @@ void SpatialEstimator::update(const ports::SpatialSensorReadings& in, const port
   if (in.joint_angle_rad.size() != joints_.size() || in.joint_rate_radps.size() != joints_.size() ||
       in.wheel_rate_radps.size() != wheels_.size())
     throw std::invalid_argument("spatial estimator: readings have the wrong number of joints or wheels");
-  out = in;  // what passes through: attitude, gyro, the EE's and the target's orientations, force, switches
+  out = in;  // what passes through: attitude, gyro, the EE's orientation, force, switches
   if (!started_) {
     start(in);
   } else {
@@ -96,6 +116,14 @@ void SpatialEstimator::update(const ports::SpatialSensorReadings& in, const port
       const double push = prev_.gripper_holding ? 0.0 : prev_.contact_force_W_N[static_cast<std::size_t>(a)] / target_mass_kg_;
       target_[a].predict(push, T);
       target_[a].measurePosition(in.target_position_m[static_cast<std::size_t>(a)], r_pos_);
+    }
+    if (target_attitude_ && in.has_target) {
+      // The push's moment about the CoM (the force over the interval at the fixture point); held, a constant rate.
+      const Eigen::Vector3d r_W = quaternion(prev_.target_orientation) * fixture_T_;
+      const Eigen::Vector3d tau_W = prev_.gripper_holding ? Eigen::Vector3d::Zero()
+                                                          : Eigen::Vector3d(r_W.cross(vector(prev_.contact_force_W_N)));
+      target_attitude_->predict(tau_W, T, !prev_.gripper_holding);
+      target_attitude_->measure(quaternion(in.target_orientation), vector(in.target_angular_velocity_W_radps));
     }
     for (std::size_t w = 0; w < wheels_.size(); ++w) {
       wheels_[w].predict(a_q_[6 + static_cast<Eigen::Index>(w)], T);
@@ -117,6 +145,12 @@ void SpatialEstimator::update(const ports::SpatialSensorReadings& in, const port
     out.joint_rate_radps[j] = joints_[j].v();
   }
   for (std::size_t w = 0; w < wheels_.size(); ++w) out.wheel_rate_radps[w] = wheels_[w].v();
+  if (target_attitude_ && in.has_target) {
+    const Eigen::Quaterniond& q = target_attitude_->orientation();
+    out.target_orientation = {q.w(), q.x(), q.y(), q.z()};
+    const Eigen::Vector3d w = target_attitude_->angularVelocityW();
+    out.target_angular_velocity_W_radps = {w.x(), w.y(), w.z()};
+  }
   prev_ = out;
 }
 

@@ -10,14 +10,18 @@
 //   differences (the planar estimator takes them from the EE's filtered velocity through J_arm⁻¹, which a redundant
 //   arm does not have);
 // - each wheel's rate on its encoder's rate;
-// - the target's CoM on each world axis, on the camera, driven by the measured push F / m_t.
-// The attitude (the gyro integrated) and the gyro's rate, the EE's and the target's orientations and the target's
-// angular velocity pass through. Everything is sized in the constructor: no heap allocation per update.
+// - the target's CoM on each world axis, on the camera, driven by the measured push F / m_t;
+// - the target's attitude and angular velocity (TargetAttitudeFilter, a multiplicative EKF on Euler's equations with
+//   the believed inertia, the push's moment at the fixture point), on the camera's orientation and rate.
+// The attitude (the gyro integrated), the gyro's rate and the EE's orientation pass through. Everything is sized in
+// the constructor: no heap allocation per update.
 #include <Eigen/Dense>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "ccsim/estimation/axis_filter.hpp"
+#include "ccsim/estimation/target_attitude_filter.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/ports/ports.hpp"
 #include "ccsim/ports/spatial_ports.hpp"
@@ -44,6 +48,8 @@ class SpatialEstimator {
   double r_pos_, r_encoder_, r_wheel_, q_base_, q_joint_, qd_joint_, q_target_, q_wheel_;
   bool started_ = false;
   AxisFilter base_[3], target_[3];
+  std::optional<TargetAttitudeFilter> target_attitude_;  // with a target
+  Eigen::Vector3d fixture_T_ = Eigen::Vector3d::Zero();  // where the push acts, target frame
   std::vector<AxisFilter> joints_, wheels_;
   ports::SpatialSensorReadings prev_;
   Eigen::VectorXd rhs_, a_q_, f_on_ee_;

@@ -1,0 +1,90 @@
+#include "ccsim/estimation/target_attitude_filter.hpp"
+
+#include <cmath>
+
+namespace ccsim::estimation {
+namespace {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+Eigen::Matrix3d cross(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+}  // namespace
+
+Eigen::Quaterniond expRotation(const Eigen::Vector3d& theta) {
+  const double angle = theta.norm();
+  // sin(|θ|/2)/|θ| by its series below 1e-8 rad (1/2 to round-off there).
+  const double s = angle > 1e-8 ? std::sin(0.5 * angle) / angle : 0.5;
+  return Eigen::Quaterniond(std::cos(0.5 * angle), s * theta.x(), s * theta.y(), s * theta.z());
+}
+
+Eigen::Vector3d logRotation(const Eigen::Quaterniond& q_in) {
+  Eigen::Quaterniond q = q_in;
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  const double n = q.vec().norm();
+  if (n < 1e-12) return 2 * q.vec();  // 2 atan2(n, w) / n → 2 (w = 1 to round-off)
+  return 2 * std::atan2(n, q.w()) / n * q.vec();
+}
+
+TargetAttitudeFilter::TargetAttitudeFilter(const Eigen::Matrix3d& I_T, double r_angle, double r_rate, double q_alpha)
+    : I_(I_T), I_inv_(I_T.inverse()), r_angle_(r_angle), r_rate_(r_rate), q_alpha_(q_alpha) {}
+
+void TargetAttitudeFilter::init(const Eigen::Quaterniond& q_WT, const Eigen::Vector3d& omega_W) {
+  q_ = q_WT.normalized();
+  omega_T_ = q_.conjugate() * omega_W;
+  P_.setZero();
+  P_.topLeftCorner<3, 3>().diagonal().setConstant(r_angle_);
+  P_.bottomRightCorner<3, 3>().diagonal().setConstant(r_rate_);
+}
+
+void TargetAttitudeFilter::predict(const Eigen::Vector3d& tau_W, double T, bool free) {
+  const Eigen::Vector3d w0 = omega_T_;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();  // ∂ω̇/∂ω
+  if (free) {
+    const Eigen::Vector3d tau_T = q_.conjugate() * tau_W;
+    auto wdot = [&](const Eigen::Vector3d& w) -> Eigen::Vector3d { return I_inv_ * (tau_T - w.cross(I_ * w)); };
+    const Eigen::Vector3d w_half = w0 + 0.5 * T * wdot(w0);
+    omega_T_ = w0 + T * wdot(w_half);
+    A = I_inv_ * (cross(I_ * w_half) - cross(w_half) * I_);
+  }
+  const Eigen::Vector3d w_mean = 0.5 * (w0 + omega_T_);
+  q_ = (q_ * expRotation(w_mean * T)).normalized();
+  Mat6 F = Mat6::Zero();
+  F.topLeftCorner<3, 3>() = -cross(w_mean);
+  F.topRightCorner<3, 3>().setIdentity();
+  F.bottomRightCorner<3, 3>() = A;
+  const Mat6 Phi = Mat6::Identity() + F * T + 0.5 * (F * F) * (T * T);
+  P_ = Phi * P_ * Phi.transpose();
+  const double q = q_alpha_;
+  P_.topLeftCorner<3, 3>().diagonal().array() += q * T * T * T / 3;
+  P_.topRightCorner<3, 3>().diagonal().array() += q * T * T / 2;
+  P_.bottomLeftCorner<3, 3>().diagonal().array() += q * T * T / 2;
+  P_.bottomRightCorner<3, 3>().diagonal().array() += q * T;
+}
+
+void TargetAttitudeFilter::measure(const Eigen::Quaterniond& q_WT, const Eigen::Vector3d& omega_W) {
+  Vec6 z;
+  z.head<3>() = logRotation(q_.conjugate() * q_WT.normalized());
+  z.tail<3>() = q_.conjugate() * omega_W - omega_T_;
+  Mat6 R = Mat6::Zero();
+  R.topLeftCorner<3, 3>().diagonal().setConstant(r_angle_);
+  R.bottomRightCorner<3, 3>().diagonal().setConstant(r_rate_);
+  // The rate seen in the estimated frame carries the attitude error too: R̂ᵀ R ω = ω + δθ × ω, so H = [I 0; −[ω]× I].
+  Mat6 H = Mat6::Identity();
+  H.bottomLeftCorner<3, 3>() = -cross(omega_T_);
+  const Mat6 S = H * P_ * H.transpose() + R;
+  const Mat6 K = P_ * H.transpose() * S.inverse();
+  const Vec6 dx = K * z;
+  const Mat6 IK = Mat6::Identity() - K * H;
+  P_ = IK * P_ * IK.transpose() + K * R * K.transpose();
+  P_ = (0.5 * (P_ + P_.transpose())).eval();
+  q_ = (q_ * expRotation(dx.head<3>())).normalized();
+  omega_T_ += dx.tail<3>();
+}
+
+}  // namespace ccsim::estimation
