@@ -2,7 +2,7 @@
 ccsim_add_test(app_tests
   SOURCES cli_test.cpp inspect_test.cpp failure_test.cpp compare_cli_test.cpp run_name_test.cpp fig8_cli_test.cpp
           spatial_run_test.cpp spatial_replay_test.cpp
-  LIBS ccsim_render ccsim_plant ccsim_model ccsim_scenario ccsim_json ccsim_log PkgConfig::PNG)
+  LIBS ccsim_render ccsim_plant ccsim_model ccsim_scenario ccsim_json ccsim_log ccsim_replay PkgConfig::PNG)
 add_dependencies(app_tests ccsim)
 target_compile_definitions(app_tests PRIVATE CCSIM_EXE="$<TARGET_FILE:ccsim>")
 

@@ -4,12 +4,16 @@
 // montage` films spatial runs side by side and overlaid, and refuses a planar run among them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "ccsim/json/json.hpp"
 #include "ccsim/log/run_log.hpp"
+#include "ccsim/plant/spatial.hpp"
+#include "ccsim/replay/replay.hpp"
+#include "ccsim/scenario/load.hpp"
 #include "run_ccsim.hpp"
 
 namespace ccsim::test {
@@ -27,7 +31,8 @@ const json::Json& render(const json::Json& summary, const char* key) {
 }
 
 // reach_7dof for 1 s at 3 frames per second (frames between the 1 ms steps: 1/3 s is no step's time), 320 × 180, a
-// snapshot every frame, the video and Fig. 8, logged; run once for every test here.
+// snapshot every frame, the video and Fig. 8, logged with every control tick, the arm's loop at 1 kHz (a tick every
+// plant step, so the ticks are the states the frames are interpolated between); run once for every test here.
 class SpatialReplay : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -36,7 +41,8 @@ class SpatialReplay : public ::testing::Test {
     const auto r = runCcsim("run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +
                             "' --quiet --set simulation.duration_s=1 --set render.fps=3 --set render.width=320 "
                             "--set render.height=180 --set outputs.snapshot_every_frames=1 --set outputs.video=true "
-                            "--set outputs.fig8.enabled=true --set outputs.log=true --out '" + run_.string() + "'");
+                            "--set outputs.fig8.enabled=true --set outputs.log=true --set outputs.log_ticks=true "
+                            "--set controller.manipulator_rate_hz=1000 --out '" + run_.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   static void TearDownTestSuite() {
@@ -49,6 +55,9 @@ class SpatialReplay : public ::testing::Test {
 TempDir* SpatialReplay::dir_ = nullptr;
 fs::path SpatialReplay::run_;
 
+// Frame k is the state at k / fps interpolated between the two plant steps around it: bit for bit
+// plant::interpolate of the two logged ticks that bracket it (the states before and after that step), at the
+// fraction of the step k / fps is.
 TEST_F(SpatialReplay, TheLogHoldsTheFramesAtExactlyKOverFps) {
   const log::RunLog log = log::readLog(run_ / "log.h5");
   EXPECT_TRUE(log.meta.spatial);
@@ -56,14 +65,25 @@ TEST_F(SpatialReplay, TheLogHoldsTheFramesAtExactlyKOverFps) {
   EXPECT_EQ(log.meta.joints, 7u);
   EXPECT_EQ(log.meta.wheels, 4u);
   ASSERT_EQ(log.frames.size(), 3u);  // 0, 1/3, 2/3 s (1 s itself is past the last frame of a 1 s run)
-  for (std::size_t k = 0; k < log.frames.size(); ++k) {
+  ASSERT_EQ(log.spatial_ticks.size(), 1000u);
+  for (std::size_t k = 1; k < log.frames.size(); ++k) {
+    SCOPED_TRACE(k);
     const auto& st = log.frames[k].spatial_state;
-    // The time interpolated between two 1 ms steps: k / 3 to rounding (the step's clock sums 1e-3 each step).
-    EXPECT_NEAR(st.t_s, static_cast<double>(k) / 3.0, 1e-12) << k;
-    double n = 0;
-    for (double c : st.ee.orientation) n += c * c;
-    EXPECT_NEAR(n, 1.0, 1e-12) << k;  // slerp keeps the quaternion unit
-    EXPECT_EQ(st.link.size(), 7u);
+    const double t = static_cast<double>(k) / 3.0;
+    EXPECT_NEAR(st.t_s, t, 1e-12);
+    const auto after = std::upper_bound(log.spatial_ticks.begin(), log.spatial_ticks.end(), t,
+                                        [](double v, const plant::SpatialPlantState& s) { return v < s.t_s; });
+    ASSERT_TRUE(after != log.spatial_ticks.begin() && after != log.spatial_ticks.end());
+    const plant::SpatialPlantState& a = *(after - 1);
+    const plant::SpatialPlantState& b = *after;
+    EXPECT_GT(t - a.t_s, 1e-6);  // between the steps, not on one
+    const plant::SpatialPlantState want = plant::interpolate(a, b, (t - a.t_s) / (b.t_s - a.t_s));
+    EXPECT_EQ(st.ee.position_m, want.ee.position_m);
+    EXPECT_EQ(st.ee.orientation, want.ee.orientation);
+    EXPECT_EQ(st.base.orientation, want.base.orientation);
+    EXPECT_EQ(st.joint_angle_rad, want.joint_angle_rad);
+    EXPECT_NE(st.ee.position_m, a.ee.position_m);
+    EXPECT_NE(st.ee.position_m, b.ee.position_m);
   }
 }
 
@@ -107,12 +127,13 @@ TEST_F(SpatialReplay, AMontageFilmsSpatialRunsAndRefusesAPlanarOneAmongThem) {
     SCOPED_TRACE(layout);
     const fs::path m = dir_->path() / (std::string("montage_") + layout);
     const auto r = runCcsim("montage '" + run_.string() + "' '" + other.string() + "' --quiet --layout " + layout +
-                            " --set outputs.snapshot_every_frames=1 --set outputs.video=false --out '" + m.string() + "'");
+                            " --set outputs.snapshot_every_frames=1 --set outputs.video=false --set outputs.plots=true --out '" +
+                            m.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const json::Json summary = json::parse(readFile(m / "summary.json"));
     EXPECT_EQ(render(summary, "frames").asNumber(), 3);
     EXPECT_TRUE(fs::exists(m / "snapshots/frame_000002.png"));
-    EXPECT_FALSE(fs::exists(m / "plots"));
+    EXPECT_FALSE(fs::exists(m / "plots"));  // asked for: the planar telemetry's figures, not drawn
   }
   const fs::path planar = dir_->path() / "planar";
   ASSERT_EQ(runCcsim("run '" + sourcePath("scenarios/tests/smoke.yaml") +
@@ -124,6 +145,31 @@ TEST_F(SpatialReplay, AMontageFilmsSpatialRunsAndRefusesAPlanarOneAmongThem) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("a montage's runs are all planar or all spatial"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(mixed));
+}
+
+// A log whose sizes disagree with the scenario stored in it is refused naming the attribute
+// (replay::checkLogMatchesScenario, what `render` and `montage` check before drawing): the run's own log against its
+// scenario passes; with a target or slosh it does not have, another joint count, or as a planar log, it is refused.
+// (Edited in the file itself the reader refuses such a log first: its datasets no longer match its attributes.)
+TEST_F(SpatialReplay, ALogThatDisagreesWithItsScenarioIsRefused) {
+  const log::RunLog run = log::readLog(run_ / "log.h5");
+  const scenario::Scenario s =
+      scenario::loadScenarioText(run.meta.scenario_text, "scenario", run.meta.source_path).scenario;
+  EXPECT_NO_THROW(replay::checkLogMatchesScenario(run, s, run_ / "log.h5"));
+  auto refused = [&](void (*edit)(log::RunLog&), const std::string& why) {
+    log::RunLog edited = run;
+    edit(edited);
+    try {
+      replay::checkLogMatchesScenario(edited, s, run_ / "log.h5");
+      ADD_FAILURE() << "accepted: " << why;
+    } catch (const log::LogError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  refused([](log::RunLog& l) { l.meta.has_target = true; }, "its target attribute is 1 where its scenario has 0");
+  refused([](log::RunLog& l) { l.meta.has_slosh = true; }, "its slosh attribute is 1 where its scenario has 0");
+  refused([](log::RunLog& l) { l.meta.joints = 6; }, "its joints attribute is 6 where its scenario has 7");
+  refused([](log::RunLog& l) { l.meta.spatial = false; }, "a planar log whose scenario is spatial");
 }
 
 }  // namespace

@@ -249,12 +249,116 @@ TEST(SpatialLog, AStateOfTheOtherDimensionIsRefused) {
     const auto p = dir.path() / (process ? "process.h5" : "module.h5");
     auto w = process ? openLogWriterProcess(p, spatialMeta(false, false)) : openLogWriter(p, spatialMeta(false, false));
     EXPECT_THROW(w->frame(0, 0, "free space", planar), LogError);
+    EXPECT_THROW(w->tick(planar), LogError);
     LogMeta pm = spatialMeta(false, false);
     pm.spatial = false;
     const auto q = dir.path() / (process ? "process_planar.h5" : "module_planar.h5");
     auto pw = process ? openLogWriterProcess(q, pm) : openLogWriter(q, pm);
     EXPECT_THROW(pw->frame(0, 0, "free space", spatial), LogError);
+    EXPECT_THROW(pw->tick(spatial), LogError);
   }
+}
+
+// Root attributes edited in place, as a crafted log would carry them.
+void setIntAttribute(const std::filesystem::path& p, const char* name, int value) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  if (H5Aexists(f, name) > 0) H5Adelete(f, name);
+  const hid_t sp = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(f, name, H5T_STD_I32LE, sp, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_INT, &value);
+  H5Aclose(a);
+  H5Sclose(sp);
+  H5Fclose(f);
+}
+void setStringAttribute(const std::filesystem::path& p, const char* name, const char* value) {
+  const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  if (H5Aexists(f, name) > 0) H5Adelete(f, name);
+  if (value != nullptr) {
+    const hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, std::strlen(value));
+    const hid_t sp = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(f, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, t, value);
+    H5Aclose(a);
+    H5Sclose(sp);
+    H5Tclose(t);
+  }
+  H5Fclose(f);
+}
+void expectRefused(const std::filesystem::path& p, const std::string& why) {
+  try {
+    readLog(p);
+    ADD_FAILURE() << "read " << p << " (expected: " << why << ")";
+  } catch (const LogError& e) {
+    EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+  }
+}
+
+// The reader takes exactly what the writer makes: version 1 planar without a dimension, version 2 with dimension
+// "spatial". Every other combination of a log's version and dimension is refused, naming it.
+TEST(SpatialLog, AVersionAndDimensionTheWriterNeverMakesAreRefused) {
+  test::TempDir dir;
+  auto fresh = [&](const char* name, bool spatial) {
+    const auto p = dir.path() / name;
+    if (spatial) {
+      writeSpatialLog(p, spatialMeta(true, false));
+    } else {
+      LogMeta m = spatialMeta(false, false);
+      m.spatial = false;
+      m.ticks = false;
+      m.joints = 0;
+      m.wheels = 0;
+      auto w = openLogWriter(p, m);
+      w->frame(0, 0, "free space", plant::PlantState{});
+      w->close();
+    }
+    return p;
+  };
+  const auto no_dimension = fresh("no_dimension.h5", true);
+  setStringAttribute(no_dimension, "dimension", nullptr);
+  expectRefused(no_dimension, "no attribute dimension in a log of format version 2");
+  const auto planar_named = fresh("planar_named.h5", true);
+  setStringAttribute(planar_named, "dimension", "planar");
+  expectRefused(planar_named, "attribute dimension is \"planar\" in a log of format version 2");
+  const auto spatial_v1 = fresh("spatial_v1.h5", true);
+  setIntAttribute(spatial_v1, "format_version", 1);
+  expectRefused(spatial_v1, "a log of format version 1 (planar) with a dimension attribute");
+  const auto planar_v2 = fresh("planar_v2.h5", false);
+  setIntAttribute(planar_v2, "format_version", 2);
+  expectRefused(planar_v2, "no attribute dimension in a log of format version 2");
+  const auto with_panel = fresh("with_panel.h5", true);
+  setIntAttribute(with_panel, "panel_nodes", 4);
+  expectRefused(with_panel, "a spatial log with panel nodes");
+  EXPECT_FALSE(readLog(fresh("good_planar.h5", false)).meta.spatial);
+  EXPECT_TRUE(readLog(fresh("good_spatial.h5", true)).meta.spatial);
+}
+
+// A spatial chaser without wheels or joints (a bare tumbling body: the torque-free case): every field of width 0 has
+// no dataset, and the state still round trips.
+TEST(SpatialLog, RoundTripsAStateWithNoWheelsAndNoJoints) {
+  test::TempDir dir;
+  const auto p = dir.path() / "log.h5";
+  LogMeta m = spatialMeta(true, false);
+  m.joints = 0;
+  m.wheels = 0;
+  {
+    auto w = openLogWriterProcess(p, m);
+    for (int k = 0; k < 3; ++k) {
+      w->row({static_cast<double>(k), 0.0});
+      w->tick(makeState(k + 0.5, 0, 0, true, false));
+      w->frame(k, k + 1, "free space", makeState(k, 0, 0, true, false));
+    }
+    w->close();
+  }
+  EXPECT_FALSE(hasDataset(p, "frames/joint_angle_rad"));
+  EXPECT_FALSE(hasDataset(p, "frames/link_pose"));
+  const RunLog log = readLogProcess(p);
+  ASSERT_EQ(log.frames.size(), 3u);
+  for (int k = 0; k < 3; ++k) expectSameState(log.frames[static_cast<std::size_t>(k)].spatial_state, makeState(k, 0, 0, true, false));
+  ASSERT_EQ(log.spatial_ticks.size(), 3u);
+  expectSameState(log.spatial_ticks[2], makeState(2.5, 0, 0, true, false));
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ std::vector<std::string> figureKinds() {
 
 std::vector<std::string> plotColumns(const std::vector<std::string>& columns, const std::vector<std::string>& kinds) {
   const TelemetryStore names(columns, {}, 0);
-  std::vector<std::string> wanted{"t_s", "phase", "contact_force_N"};
+  std::vector<std::string> wanted{"t_s", "phase", "contact_force_N", "gripper_state"};  // gripper_state: Fig. 8's (d)
   for (const auto& k : kinds)
     for (const auto& sd : definition(k, names).series) wanted.push_back(sd.column);
   std::vector<std::string> out;

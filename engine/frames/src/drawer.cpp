@@ -189,7 +189,8 @@ std::vector<plot::Panel> Drawer::livePanels(double t_s) const {
 }
 
 std::string Drawer::phaseText(const FrameInfo& info) const {
-  if (store.rows() == 0) return info.phase;
+  // A spatial run's frames carry their phase (its telemetry has no phase column, and its rows lag its frames).
+  if (store.rows() == 0 || spatial_geometry) return info.phase;
   const double phase = store.last("phase", NAN);
   // 0 free space, 1 contact; ccc_robust also 2 grasping, 3 captured, 4 missed, and with the rendezvous the
   // supervisor's phases (docs/outputs.md).

@@ -108,7 +108,8 @@ struct Drawer {
   // Its panels' times: outputs.fig8.panel_times_s, or from the telemetry (figures::fig8Times, and for a capture run
   // (d), captured); `never_touched` when the run never touched its target.
   std::vector<double> fig8PanelTimes(bool& never_touched) const;
-  // Frame k of fig8.png's panel i, drawn with `r` into `fig` at the layout's place.
+  // `part` copied into `fig` with its top-left corner at (x0, y0), clipped at fig's right and bottom edges (Fig. 8's
+  // panels, a montage's tiles).
   static void placePanel(render::Image& fig, const render::Image& part, int x0, int y0);
 
   // plots/ in outputs.plot_format.

@@ -54,13 +54,18 @@ std::vector<double> Drawer::fig8PanelTimes(bool& never_touched) const {
   const Fig8Times times = fig8Times(store, s.simulation.duration_s);
   std::vector<double> panel_t(times.t_s.begin(), times.t_s.end());
   never_touched = times.source == "fallback";
-  // A capture run adds (d): halfway from the grasp (the first telemetry row of phase 3, captured) to the run's end.
+  // A capture run adds (d): halfway from the grasp to the run's end. The grasp: the first telemetry row of phase 3
+  // (captured); a spatial run's telemetry has no phase, and there it is the first row whose gripper_state is 2
+  // (holding).
   if (s.system.gripper.enabled) {
     const auto* ph = store.column("phase");
+    const auto* gs = store.column("gripper_state");
     const auto* t = store.column("t_s");
-    if (ph != nullptr && t != nullptr)
-      for (std::size_t i = 0; i < ph->size() && i < t->size(); ++i)
-        if ((*ph)[i] > 2.5f && (*ph)[i] < 3.5f) {
+    const auto* by = ph != nullptr ? ph : gs;
+    const float lo = ph != nullptr ? 2.5f : 1.5f, hi = ph != nullptr ? 3.5f : 2.5f;
+    if (by != nullptr && t != nullptr)
+      for (std::size_t i = 0; i < by->size() && i < t->size(); ++i)
+        if ((*by)[i] > lo && (*by)[i] < hi) {
           panel_t.push_back(0.5 * ((*t)[i] + s.simulation.duration_s));
           break;
         }

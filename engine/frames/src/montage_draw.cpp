@@ -2,7 +2,6 @@
 // clock, and their figures on shared axes, in the ccsim_frames module.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "ccsim/render/image_io.hpp"
 #include "drawer.hpp"
@@ -133,10 +132,7 @@ void tileInto(const MontageJob& job, const std::vector<std::unique_ptr<Drawer>>&
     const render::Image& img = tiles[i]->renderer->render(scenes[i]);
     const int x0 = static_cast<int>(i % static_cast<std::size_t>(job.cols)) * (W / job.cols) + (W / job.cols - tw) / 2;
     const int y0 = static_cast<int>(i / static_cast<std::size_t>(job.cols)) * (H / job.rows) + (H / job.rows - th) / 2;
-    for (int y = 0; y < img.height; ++y)
-      std::memcpy(&canvas.rgba[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x0)) * 4],
-                  &img.rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) * 4],
-                  static_cast<std::size_t>(img.width) * 4);
+    Drawer::placePanel(canvas, img, x0, y0);
   }
 }
 

@@ -293,9 +293,11 @@ class Hdf5Writer final : public LogWriter {
     frameRecord(index, telemetry_rows, phase);
   }
   void tick(const plant::PlantState& s) override {
+    if (spatial_frames_) fail(path_, "a planar state written to a spatial run's log");
     if (ticks_) ticks_->add(s);
   }
   void tick(const plant::SpatialPlantState& s) override {
+    if (frames_) fail(path_, "a spatial state written to a planar run's log");
     if (spatial_ticks_) spatial_ticks_->add(s);
   }
   // A frame's index, telemetry rows and phase, whichever its state.
@@ -394,14 +396,19 @@ class Reader {
     m.wheels = dimension(f, "wheels");
     m.panel_nodes = dimension(f, "panel_nodes");
     m.ticks = intAttribute(f, "ticks") != 0;
-    if (H5Aexists(f, "dimension") > 0) {
+    // Exactly what the writer makes: version 1 is a planar log without a dimension, version 2 a spatial one with
+    // dimension "spatial".
+    const bool has_dimension = H5Aexists(f, "dimension") > 0;
+    if (version == kPlanarFormatVersion && has_dimension)
+      fail(path_, "a log of format version 1 (planar) with a dimension attribute: a damaged or crafted log");
+    if (version >= 2) {
+      if (!has_dimension) fail(path_, "no attribute dimension in a log of format version 2 (spatial)");
       const std::string dimension = stringAttribute(f, "dimension", "dimension");
-      if (dimension != "spatial" && dimension != "planar")
-        fail(path_, "attribute dimension is \"" + dimension + "\", not planar or spatial");
-      m.spatial = dimension == "spatial";
+      if (dimension != "spatial")
+        fail(path_, "attribute dimension is \"" + dimension + "\" in a log of format version 2 (only \"spatial\")");
+      m.spatial = true;
     }
     if (m.spatial) {
-      if (version < 2) fail(path_, "a spatial log of format version " + std::to_string(version) + " (spatial: 2)");
       m.has_target = intAttribute(f, "target") != 0;
       m.has_slosh = intAttribute(f, "slosh") != 0;
       if (m.panel_nodes != 0) fail(path_, "a spatial log with panel nodes (a spatial run has no panel)");

@@ -1,6 +1,8 @@
 // buildScenario's simulation and system sections (the spatial description, the planar bodies, the arm, the target,
 // the contact, the panel, the gripper, the drives, the slosh).
 #include <algorithm>
+#include <initializer_list>
+#include <stdexcept>
 #include <optional>
 #include <tuple>
 #include <cstdio>
@@ -31,6 +33,28 @@ void buildSimulation(const Node& root, Scenario& s, Errors& errors) {
 
 namespace {
 
+// The schema's default of a number-list key (its YAML text, "[1, 1, 1, 0, 0, 0]"), by its path from the root.
+std::vector<double> schemaDefaultNumbers(std::initializer_list<const char*> path) {
+  const Field* f = &scenarioSchema();
+  for (const char* key : path) {
+    const auto it = std::find_if(f->children.begin(), f->children.end(), [&](const Field& c) { return c.key == key; });
+    if (it == f->children.end()) throw std::logic_error(std::string("schema: no key ") + key);
+    f = &*it;
+  }
+  std::vector<double> out;
+  std::string item;
+  for (const char c : f->default_yaml + ",") {
+    if (c == ',' || c == ']') {
+      if (item.find_first_not_of(" [") != std::string::npos)
+        out.push_back(parseNumber(item.substr(item.find_first_not_of(" ["))).value);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  return out;
+}
+
 // system.spatial.urdf.file given: the URDF replaces base_inertia_kgm2, wheels and links (and gives the base's mass), and the
 // EE offset is read in urdf.ee_link's frame. A scenario that also lists wheels or links, or a base inertia other than
 // the default, is refused (one source).
@@ -44,10 +68,10 @@ std::optional<double> buildUrdfChaser(const Node& sys, Scenario& s, Errors& erro
     if (!at(sp, key).items.empty())
       errors.push_back(diagnostic(at(sp, key).origin, std::string("system.spatial.") + key,
                                   "given by system.spatial.urdf.file: list the chaser in one place"));
-  // Its default (the schema's [1, 1, 1, 0, 0, 0]) is no second source: a run's scenario.yaml lists every key with its
-  // value, and must load again (ccsim run RUN/scenario.yaml, ccsim render RUN).
-  if (at(sp, "base_inertia_kgm2").origin.line > 0 &&
-      numbers(sp, "base_inertia_kgm2") != std::vector<double>{1, 1, 1, 0, 0, 0})
+  // Its default (the schema's) is no second source: a run's scenario.yaml lists every key with its value, and must
+  // load again (ccsim run RUN/scenario.yaml, ccsim render RUN).
+  static const std::vector<double> default_inertia = schemaDefaultNumbers({"system", "spatial", "base_inertia_kgm2"});
+  if (at(sp, "base_inertia_kgm2").origin.line > 0 && numbers(sp, "base_inertia_kgm2") != default_inertia)
     errors.push_back(diagnostic(at(sp, "base_inertia_kgm2").origin, "system.spatial.base_inertia_kgm2",
                                 "given by system.spatial.urdf.file: list the chaser in one place"));
   if (urdf.find("ee_link") == nullptr) {

@@ -27,6 +27,7 @@
 #include "run_metrics.hpp"
 #include "run_files.hpp"
 #include "run_summary.hpp"
+#include "frame_clock.hpp"
 #include "spatial_run.hpp"
 #include "telemetry_row.hpp"
 
@@ -110,7 +111,7 @@ class RunLoop {
   // The fixed-step loop (runner.hpp): a control tick on every manipulator tick, then one plant step and the frames
   // that fall in it.
   void run() {
-    if (n_frames_ > 0) emitFrame(plant_.state(), 0.0);
+    clock_.start(plant_.state(), [this](const plant::PlantState& st, double t, long j) { emitFrame(st, t, j); });
     for (long k = 0; k < n_steps_; ++k) {
       // SIGINT, SIGTERM, SIGHUP: the exception unwinds the frame sink (its threads stop) before the staging dir.
       outputs::throwIfInterrupted(plant_.time_s());
@@ -144,21 +145,20 @@ class RunLoop {
                                              .capture = capture_,
                                              .max_free_ee_error_m = max_free_ee_error_m_,
                                              .rendering = rendering_,
-                                             .frames = next_frame_});
+                                             .frames = clock_.next()});
     saturation_.write(summary, s_);
     if (s_.system.gripper.enabled) writeOutcome(summary, *controller_);
     outputs::StagedOutputDir& out = *staged_;
     outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
     outputs::throwIfInterrupted(plant_.time_s());  // from here on the run is complete: a later signal does not undo it
     out.commit();
-    return RunResult{out.final(), n_steps_, rendering_ ? next_frame_ : 0L, wall_s};
+    return RunResult{out.final(), n_steps_, rendering_ ? clock_.next() : 0L, wall_s};
   }
 
  private:
   double attitudeErrorDeg(const plant::PlantState& st) const {
     return std::remainder(st.base.angle_rad - attitude_ref_, 2 * M_PI) * kRadToDeg;
   }
-  double frameTime(long j) const { return static_cast<double>(j) / s_.render.fps; }
 
   // Sensors, estimator and law on the state before this step; the command held by the plant; the tick's telemetry.
   void controlTick(bool spacecraft_tick) {
@@ -194,27 +194,21 @@ class RunLoop {
   void plantStep(long k) {
     const double dt = s_.simulation.step_s;
     // Keep the state before the step only when a frame falls inside it (interpolation needs both ends).
-    if (next_frame_ < n_frames_ && frameTime(next_frame_) <= static_cast<double>(k + 1) * dt + 1e-12)
-      previous_ = plant_.state();
+    if (clock_.inStep(k, dt)) previous_ = plant_.state();
     plant_.step();
     held_ = held_ || plant_.gripperHolding();  // from the step the grasp engaged in
     sensors_.observeContactStep(plant_.contactForce_N());
     contact_.observe(plant_.time_s(), plant_.contactForce_N(), dt, s_.simulation.duration_s - 1.0, held_);
     progress_->update(plant_.time_s());
-    while (next_frame_ < n_frames_) {
-      const double t_frame = frameTime(next_frame_);
-      const double t_now = plant_.time_s();
-      if (t_frame > t_now + 1e-12) break;
-      const double alpha = (t_frame - previous_.t_s) / (t_now - previous_.t_s);
-      emitFrame(plant::interpolate(previous_, plant_.state(), std::clamp(alpha, 0.0, 1.0)), t_frame);
-    }
+    clock_.due(previous_, plant_.time_s(), [this]() -> const plant::PlantState& { return plant_.state(); },
+               [this](const plant::PlantState& st, double t, long j) { emitFrame(st, t, j); });
   }
 
   // Frame j to the renderer and the log.
-  void emitFrame(const plant::PlantState& st, double t_frame) {
+  void emitFrame(const plant::PlantState& st, double t_frame, long j) {
     const FrameInfo fi{law_, phaseText(t_frame, s_.trajectory)};
-    if (state_log_) state_log_->frame(next_frame_, rows_logged_, fi.phase, st);
-    frames_->frame(next_frame_++, st, fi);
+    if (state_log_) state_log_->frame(j, rows_logged_, fi.phase, st);
+    frames_->frame(j, st, fi);
   }
 
   const scenario::Scenario& s_;
@@ -236,6 +230,7 @@ class RunLoop {
   const long control_every_ = std::lround(1.0 / (s_.controller.manipulator_rate_hz * s_.simulation.step_s));
   const long spacecraft_every_ = std::lround(1.0 / (s_.controller.spacecraft_rate_hz * s_.simulation.step_s));
   const long n_frames_ = static_cast<long>(std::floor(s_.simulation.duration_s * s_.render.fps + 1e-9));
+  FrameClock clock_{static_cast<double>(s_.render.fps), n_frames_};
   std::optional<CsvWriter> csv_;
   Metrics metrics_;
   ContactMetrics contact_;
@@ -243,7 +238,6 @@ class RunLoop {
   std::optional<Progress> progress_;
   const std::size_t n_joints_ = s_.system.arm.links.size();
   const double attitude_ref_ = s_.system.base.angle_rad;
-  long next_frame_ = 0;
   CaptureMetrics capture_{s_.metrics.capture, static_cast<double>(n_steps_) * s_.simulation.step_s};
   SaturationCounts saturation_;
   bool held_ = false;  // the gripper holds the target (after the last plant step)

@@ -27,6 +27,7 @@
 #include "ccsim/sensors/spatial_sensors.hpp"
 #include "ccsim/sim/telemetry.hpp"
 #include "actuator_telemetry.hpp"
+#include "frame_clock.hpp"
 #include "telemetry_row.hpp"
 #include "run_files.hpp"
 
@@ -306,16 +307,15 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   const long n_frames = rendering || state_log
                             ? static_cast<long>(std::floor(s.simulation.duration_s * s.render.fps + 1e-9))
                             : 0;
-  long next_frame = 0;
+  FrameClock clock(static_cast<double>(s.render.fps), n_frames);
   std::int64_t rows_logged = 0;  // telemetry rows so far: what each logged frame had seen
-  auto frameTime = [&](long j) { return static_cast<double>(j) / s.render.fps; };
-  auto emitFrame = [&](const SpatialPlantState& now) {
+  auto emitFrame = [&](const SpatialPlantState& now, double /*t_frame*/, long j) {
     const FrameInfo info{s.controller.law, spatialPhase(now, loop)};
-    if (state_log) state_log->frame(next_frame, rows_logged, info.phase, now);
-    frames->spatialFrame(next_frame++, now, info);
+    if (state_log) state_log->frame(j, rows_logged, info.phase, now);
+    frames->spatialFrame(j, now, info);
   };
   SpatialPlantState previous;
-  if (n_frames > 0) emitFrame(plant.state());
+  clock.start(plant.state(), emitFrame);
   Progress progress(s.simulation.duration_s, opt.quiet);
   SpatialMetrics metrics;
   SaturationCounts saturation;
@@ -346,13 +346,9 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
       }
     }
     // The state before the step is kept only when a frame falls inside it (interpolation needs both ends).
-    if (next_frame < n_frames && frameTime(next_frame) <= static_cast<double>(k + 1) * dt + 1e-12) previous = plant.state();
+    if (clock.inStep(k, dt)) previous = plant.state();
     plant.step();
-    while (next_frame < n_frames && frameTime(next_frame) <= plant.time_s() + 1e-12) {
-      const SpatialPlantState now = plant.state();
-      const double alpha = (frameTime(next_frame) - previous.t_s) / (now.t_s - previous.t_s);
-      emitFrame(plant::interpolate(previous, now, std::clamp(alpha, 0.0, 1.0)));
-    }
+    clock.due(previous, plant.time_s(), [&plant] { return plant.state(); }, emitFrame);
     progress.update(plant.time_s());
   }
   st = plant.state();
@@ -364,7 +360,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   if (state_log) state_log->close();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   JsonObject summary;
-  addRunIdentity(summary, {s, s.controller.law, effective_yaml, n_steps, wall_s, rendering, rendering ? next_frame : 0});
+  addRunIdentity(summary, {s, s.controller.law, effective_yaml, n_steps, wall_s, rendering, rendering ? clock.next() : 0});
   summary.set("system.dimension", std::string("spatial"));
   summary.set("momentum.max_rel_drift", metrics.relDrift());
   summary.set("momentum.max_linear_drift_Ns", metrics.max_dp);
@@ -381,7 +377,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
   outputs::throwIfInterrupted(plant.time_s());
   out.commit();
-  return RunResult{out.final(), n_steps, rendering ? next_frame : 0L, wall_s};
+  return RunResult{out.final(), n_steps, rendering ? clock.next() : 0L, wall_s};
 }
 
 }  // namespace ccsim::sim
