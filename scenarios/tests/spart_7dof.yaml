@@ -11,3 +11,7 @@ system:
       wheels: [rw1, rw2, rw3, rw4]
       ee_link: Link_EE
     ee_position_m: [0, 0, 0]
+
+# joint_pd (the extended file's law) on this arm: one goal angle a joint (docs/control.md, "Spatial joint PD").
+trajectory:
+  joint_goal_deg: [30, 40, -20, 60, 10, -30, 20]

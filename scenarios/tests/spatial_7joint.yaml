@@ -27,3 +27,7 @@ system:
       - {joint_position_m: [0, 0, 0.3], joint_rpy_deg: [0, 0, 20], axis: [0, 1, 0], com_m: [0, 0, 0.15], mass_kg: 1.2, inertia_kgm2: [0.02, 0.02, 0.01, 0, 0, 0]}
       - {joint_position_m: [0, 0, 0.3], axis: [1, 0, 0], com_m: [0, 0, 0.1], mass_kg: 1.0, inertia_kgm2: [0.01, 0.01, 0.01, 0, 0, 0]}
     ee_position_m: [0, 0, 0.25]
+
+# joint_pd (the extended file's law) on this arm: one goal angle a joint (docs/control.md, "Spatial joint PD").
+trajectory:
+  joint_goal_deg: [30, 40, -20, 60, 10, -30, 20]

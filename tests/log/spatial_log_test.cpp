@@ -53,9 +53,12 @@ plant::SpatialPlantState makeState(double seed, std::size_t joints, std::size_t 
     s.contact_force_N = next();
     s.contact_force_W_N = vec();
     s.contact_point_W_m = vec();
+    s.contact_moment_W_Nm = vec();
     s.gripper_state = static_cast<int>(seed) % 4;
     s.gripper_closure = next();
     s.grasp_time_s = next();
+    s.grasp_force_W_N = vec();
+    s.grasp_torque_Nm = vec();
   }
   s.kinetic_energy_J = next();
   s.has_slosh = slosh;
@@ -99,6 +102,9 @@ void expectSameState(const plant::SpatialPlantState& a, const plant::SpatialPlan
   EXPECT_TRUE(same(a.contact_force_N, b.contact_force_N));
   EXPECT_TRUE(same(a.contact_force_W_N, b.contact_force_W_N));
   EXPECT_TRUE(same(a.contact_point_W_m, b.contact_point_W_m));
+  EXPECT_TRUE(same(a.contact_moment_W_Nm, b.contact_moment_W_Nm));
+  EXPECT_TRUE(same(a.grasp_force_W_N, b.grasp_force_W_N));
+  EXPECT_TRUE(same(a.grasp_torque_Nm, b.grasp_torque_Nm));
   EXPECT_EQ(a.gripper_state, b.gripper_state);
   EXPECT_TRUE(same(a.gripper_closure, b.gripper_closure));
   EXPECT_TRUE(same(a.grasp_time_s, b.grasp_time_s));

@@ -401,9 +401,15 @@ namespace {
 struct Glance {
   double normal_Ns = 0, tangential_Ns = 0;  // the target's momentum change along the EE's z and across it
   double against_slide = 0;                 // the tangential change's direction against the initial slide (cos)
+  // The wrist F/T's moment (about the EE point) carried to the target's CoM, M_E + (p_E − c_T) × F, summed over the
+  // steps it acted in, against the target's angular-momentum change I Δω (an isotropic box: L = I ω in any axes).
+  Eigen::Vector3d moment_impulse_Nms = Eigen::Vector3d::Zero(), angular_momentum_change_Nms = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wrist_moment_impulse_Nms = Eigen::Vector3d::Zero();  // the F/T's moment's own part
+  double largest_moment_Nm = 0;
 };
 
-Glance glance(double mu) {
+// `tilt`: the target turned by that angle about the EE's x, so that its face meets the tip obliquely.
+Glance glance(double mu, double tilt = 0) {
   plant::SpatialDescription d = plant::describeSpatial(spatialScenario());
   d.step_s = 1e-4;
   d.contact = {1e4, 0};
@@ -417,15 +423,28 @@ Glance glance(double mu) {
   t.size_m = {0.2, 0.2, 0.2};
   const Eigen::Vector3d c = p_E + (0.001 + 0.1) * z, v = -0.01 * z + 0.1 * x;
   t.position_m = {c.x(), c.y(), c.z()};
-  t.orientation = st0.ee.orientation;
+  const Eigen::Quaterniond q_T = Eigen::Quaterniond(R_E * Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()));
+  t.orientation = {q_T.w(), q_T.x(), q_T.y(), q_T.z()};
   t.velocity_mps = {v.x(), v.y(), v.z()};
   d.target = t;
   plant::SpatialPlant p(d);
-  for (int k = 0; k < 5000; ++k) p.step();
+  Glance g;
+  auto v3 = [](const std::array<double, 3>& a) { return Eigen::Vector3d(a[0], a[1], a[2]); };
+  const Eigen::Vector3d w0 = v3(p.state().target_angular_velocity_W_radps);
+  for (int k = 0; k < 5000; ++k) {
+    const auto s = p.state();  // its force acts over the next step
+    if (s.contact_force_N > 0) {
+      const Eigen::Vector3d M = v3(s.contact_moment_W_Nm), F = v3(s.contact_force_W_N);
+      g.moment_impulse_Nms += d.step_s * (M + (v3(s.ee.position_m) - v3(s.target.position_m)).cross(F));
+      g.wrist_moment_impulse_Nms += d.step_s * M;
+      g.largest_moment_Nm = std::max(g.largest_moment_Nm, M.norm());
+    }
+    p.step();
+  }
   const auto s1 = p.state();
+  g.angular_momentum_change_Nms = 0.02 * (v3(s1.target_angular_velocity_W_radps) - w0);
   const Eigen::Vector3d dp = 2.0 * (Eigen::Vector3d(s1.target_velocity_mps[0], s1.target_velocity_mps[1],
                                                     s1.target_velocity_mps[2]) - v);
-  Glance g;
   g.normal_Ns = dp.dot(z);
   const Eigen::Vector3d tangential = dp - g.normal_Ns * z;
   g.tangential_Ns = tangential.norm();
@@ -444,6 +463,24 @@ TEST(SpatialPlant, CoulombFrictionTakesMuOfTheNormalImpulseAgainstTheSliding) {
   const Glance none = glance(0.0);
   EXPECT_LT(none.tangential_Ns, 1e-3 * none.normal_Ns);
   RecordProperty("tangential_over_normal", std::to_string(g.tangential_Ns / g.normal_Ns));
+}
+
+// The wrist's six-axis F/T (its moment about the EE point, docs/plant.md): a frictionless box whose face is turned by
+// 0.3 rad meets the tip sphere off the EE's axis, so the normal force has a lever about the EE point, r_tip (n + z)
+// × F; carried to the target's CoM, M_E + (p_E − c_T) × F, and summed over the steps it acted in, it is the angular
+// impulse the target took, I Δω, to round-off (measured 5e-16 of it; bound 1e-9: the plant applies exactly that moment
+// over each step, and an isotropic box's I ω has no gyroscopic part). The F/T's own part is 9.4 % of it, so a moment
+// about another point, or of the wrong sign, fails by far.
+TEST(SpatialPlant, TheWristMomentIsTheTargetsAngularImpulseAboutTheEePoint) {
+  const Glance g = glance(0.0, 0.3);
+  std::printf("largest F/T moment %.3g N m; angular impulse %.4g N m s, the moments' off by %.3g of it, the F/T's "
+              "part %.3g of it\n", g.largest_moment_Nm, g.angular_momentum_change_Nms.norm(),
+              (g.moment_impulse_Nms - g.angular_momentum_change_Nms).norm() / g.angular_momentum_change_Nms.norm(),
+              g.wrist_moment_impulse_Nms.norm() / g.angular_momentum_change_Nms.norm());
+  ASSERT_GT(g.normal_Ns, 0.01) << "no impact";
+  EXPECT_LT((g.moment_impulse_Nms - g.angular_momentum_change_Nms).norm(), 1e-9 * g.angular_momentum_change_Nms.norm())
+      << g.moment_impulse_Nms.transpose() << " vs " << g.angular_momentum_change_Nms.transpose();
+  EXPECT_GT(g.wrist_moment_impulse_Nms.norm(), 0.05 * g.angular_momentum_change_Nms.norm());
 }
 
 // The contact box is the target's own box (size_m in its axes T), whatever its principal axes: a 0.4 x 0.3 x 0.1 m box

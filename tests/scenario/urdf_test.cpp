@@ -58,7 +58,8 @@ std::vector<scenario::Override> urdfSets(const std::string& file, const std::str
           {"system.spatial.urdf.file=" + file},
           {"system.spatial.urdf.wheels=" + wheels},
           {"system.spatial.urdf.ee_link=" + ee},
-          {"system.spatial.ee_position_m=[0.01, 0, 0]"}};
+          {"system.spatial.ee_position_m=[0.01, 0, 0]"},
+          {"controller.law=none"}};  // last: the URDF's chain alone (joint_pd would need one goal angle a joint)
 }
 
 scenario::Scenario loadWith(const TempDir& dir, const std::string& urdf, std::vector<scenario::Override> sets) {
@@ -174,6 +175,7 @@ TEST(Urdf, AFullTensorIsTurnedIntoItsLinksAxesAndAPlanarSystemIgnoresTheUrdf) {
   // The same file under a planar system: the scenario's own base mass (19.7 kg) and no spatial chaser.
   auto planar = urdfSets(file, "[]", "l1");
   planar.front() = {"system.dimension=planar"};
+  planar.pop_back();  // the planar system's own law
   const scenario::Scenario p = loadWith(dir, urdf, planar);
   EXPECT_EQ(p.system.base.mass_kg, 19.7);
   EXPECT_TRUE(p.system.spatial.links.empty());

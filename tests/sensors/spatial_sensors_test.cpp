@@ -87,9 +87,11 @@ TEST(SpatialSensors, NoiseHasTableIIIsStatisticsOnEveryAxis) {
   s.target_velocity_mps = {0.001, 0.0, -0.002};
   s.target_angular_velocity_W_radps = {0.01, 0.02, -0.01};
   s.contact_force_W_N = {0.1, -0.2, 0.3};
+  s.contact_moment_W_Nm = {0.01, 0.004, -0.02};
   const int n = 20000;
   // Sums of squared errors, by reading: each a 3-vector (one per axis) or a scalar in its first entry.
-  enum { kBase, kEe, kTarget, kEeAngle, kTargetAngle, kBaseVel, kTargetVel, kTargetRate, kForce, kJointRate, kWheel, kN };
+  enum { kBase, kEe, kTarget, kEeAngle, kTargetAngle, kBaseVel, kTargetVel, kTargetRate, kForce, kMoment, kJointRate,
+         kWheel, kN };
   std::array<Eigen::Vector3d, kN> sum;
   for (auto& v : sum) v.setZero();
   auto add = [&](int which, const Eigen::Vector3d& e) { sum[static_cast<std::size_t>(which)] += e.cwiseProduct(e); };
@@ -107,6 +109,7 @@ TEST(SpatialSensors, NoiseHasTableIIIsStatisticsOnEveryAxis) {
     add(kTargetVel, diff(r.target_velocity_mps, s.target_velocity_mps));
     add(kTargetRate, diff(r.target_angular_velocity_W_radps, s.target_angular_velocity_W_radps));
     add(kForce, diff(r.contact_force_W_N, s.contact_force_W_N));
+    add(kMoment, diff(r.contact_moment_W_Nm, s.contact_moment_W_Nm));
     add(kJointRate, Eigen::Vector3d(r.joint_rate_radps[2] - s.joint_rate_radps[2], 0, 0));
     add(kWheel, Eigen::Vector3d(r.wheel_rate_radps[1] - s.wheel_rate_radps[1], 0, 0));
     for (std::size_t j = 0; j < s.joint_angle_rad.size(); ++j) {
@@ -119,7 +122,7 @@ TEST(SpatialSensors, NoiseHasTableIIIsStatisticsOnEveryAxis) {
   const double dT = sc.sensors.velocity_difference_period_s, q = 0.003, sf = sc.sensors.force_sigma_N;
   const double s_rate = std::sqrt(2.0 / (dT * dT) * q * q / 12);
   const std::array<double, kN> sigma{sp, sp, sp, sa, sa, std::sqrt(2.0) / dT * sp, std::sqrt(2.0) / dT * sp,
-                                     std::sqrt(2.0) / dT * sa, sf, s_rate, s_rate};
+                                     std::sqrt(2.0) / dT * sa, sf, sc.sensors.moment_sigma_Nm, s_rate, s_rate};
   for (int w = 0; w < kN; ++w) {
     const int axes = w == kJointRate || w == kWheel ? 1 : 3;
     for (int a = 0; a < axes; ++a)

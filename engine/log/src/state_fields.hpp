@@ -188,9 +188,12 @@ inline SpatialFields spatialStateFields(const Dims& d) {
     f.push_back(member("contact_force_N", "N (normal, EE on target, > 0 pressing)", 1, &SS::contact_force_N));
     f.push_back(member("contact_force_W_N", "N (EE on target, world)", 1, &SS::contact_force_W_N));
     f.push_back(member("contact_point_W_m", "m (world; 0 without contact)", 1, &SS::contact_point_W_m));
+    f.push_back(member("contact_moment_W_Nm", "N m (about the EE point, EE on target, world)", 1, &SS::contact_moment_W_Nm));
     f.push_back(member("gripper_state", "0 open, 1 closing, 2 holding, 3 closed on nothing", 1, &SS::gripper_state));
     f.push_back(member("gripper_closure", "0 open .. 1 closed", 1, &SS::gripper_closure));
     f.push_back(member("grasp_time_s", "s (-1: not yet)", 1, &SS::grasp_time_s));
+    f.push_back(member("grasp_force_W_N", "N (the grasp's on the target, world)", 1, &SS::grasp_force_W_N));
+    f.push_back(member("grasp_torque_Nm", "N m (the grasp's on the target about its CoM, world)", 1, &SS::grasp_torque_Nm));
   }
   if (d.slosh) {
     f.push_back(member("slosh_displacement_m", "m (from the base CoM, base axes)", 1, &SS::slosh_displacement_m));

@@ -552,12 +552,19 @@ SpatialPlantState SpatialPlant::state() const {
     s.gripper_state = static_cast<int>(m.gripper->state());
     s.gripper_closure = m.gripper->closure();
     s.grasp_time_s = m.gripper->graspTime_s();
+    const btVector3 &f = m.gripper->forceOnTarget(), &t = m.gripper->torqueOnTarget();
+    s.grasp_force_W_N = {f.x(), f.y(), f.z()};
+    s.grasp_torque_Nm = {t.x(), t.y(), t.z()};
   }
   if (m.in_contact) {
     const btVector3& f = m.force_on_ee;
     s.contact_force_N = f.dot(m.contact_normal);
     s.contact_force_W_N = {-f.x(), -f.y(), -f.z()};  // EE on target: minus the force on the EE
     s.contact_point_W_m = {m.contact_point.x(), m.contact_point.y(), m.contact_point.z()};
+    // About the EE point: the lever from it to where the force acts.
+    const btVector3 lever = m.contact_point - btVector3(s.ee.position_m[0], s.ee.position_m[1], s.ee.position_m[2]);
+    const btVector3 moment = lever.cross(-f);
+    s.contact_moment_W_Nm = {moment.x(), moment.y(), moment.z()};
   }
   s.momentum_Ns = {P.x(), P.y(), P.z()};
   s.angular_momentum_Nms = {L.x(), L.y(), L.z()};

@@ -81,6 +81,7 @@ void buildSensorsAndConditions(const Node& root, Scenario& s) {
   se.camera_position_sigma_m = number(sens, "camera_position_sigma_m");
   se.camera_angle_sigma_rad = number(sens, "camera_angle_sigma_rad");
   se.force_sigma_N = number(sens, "force_sigma_N");
+  se.moment_sigma_Nm = number(sens, "moment_sigma_Nm");
   se.velocity_difference_period_s = number(sens, "velocity_difference_period_s");
   se.velocity_model = text(sens, "velocity_model");
   const Node& gyro = at(sens, "gyro");

@@ -197,6 +197,9 @@ Field buildSchema() {
       num("camera_angle_sigma_rad", "camera angle noise σ for EE and target (rad): √2 σ_p / 0.1 m marker baseline",
           "2.1213e-4", nonNegative()),
       num("force_sigma_N", "F/T force noise σ per component (N)", "0.0077", nonNegative()),
+      num("moment_sigma_Nm", "F/T moment noise σ per component (N m), a spatial run's six-axis F/T: Table III has no "
+          "moment channel; σ_F times 0.1 m, the marker baseline of the camera's figures (docs/sensors.md)", "7.7e-4",
+          nonNegative()),
       num("velocity_difference_period_s", "ΔT of the first-difference rate estimates (eq. 77) (s)", "0.05", positive()),
       choice("velocity_model", "rates: noise (true rate + the eq. 77 noise, no lag) or difference (actual first "
              "differences of the noisy positions over ΔT)", "noise", {"noise", "difference"}),

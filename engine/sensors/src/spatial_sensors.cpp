@@ -57,6 +57,7 @@ void SpatialSensors::exact(const plant::SpatialPlantState& truth, ports::Spatial
   out.target_angular_velocity_W_radps = truth.target_angular_velocity_W_radps;
   out.contact_force_W_N = truth.contact_force_W_N;
   out.contact_force_N = truth.contact_force_N;
+  out.contact_moment_W_Nm = truth.contact_moment_W_Nm;
   out.gripper_closure = truth.gripper_closure;
   out.gripper_holding = truth.gripper_state == 2;
   out.gripper_missed = truth.gripper_state == 3;
@@ -104,6 +105,7 @@ void SpatialSensors::sample(const plant::SpatialPlantState& truth, bool spacecra
   }
   for (double& w : out.wheel_rate_radps) w += noisy(s_qdot);
   for (int a = 0; a < 3; ++a) out.contact_force_W_N[a] += noisy(cfg_.force_sigma_N);
+  for (int a = 0; a < 3; ++a) out.contact_moment_W_Nm[a] += noisy(cfg_.moment_sigma_Nm);
   out.contact_force_N = std::sqrt(out.contact_force_W_N[0] * out.contact_force_W_N[0] +
                                   out.contact_force_W_N[1] * out.contact_force_W_N[1] +
                                   out.contact_force_W_N[2] * out.contact_force_W_N[2]);

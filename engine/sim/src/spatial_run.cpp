@@ -78,6 +78,7 @@ void addStateColumns(Row& r, const SpatialPlantState& st, bool limits) {
     addTriple(r, {"target_w_x_radps", "target_w_y_radps", "target_w_z_radps"}, st.target_angular_velocity_W_radps);
     r.add("contact_force_N", st.contact_force_N);
     addTriple(r, {"contact_force_x_N", "contact_force_y_N", "contact_force_z_N"}, st.contact_force_W_N);
+    addTriple(r, {"contact_moment_x_Nm", "contact_moment_y_Nm", "contact_moment_z_Nm"}, st.contact_moment_W_Nm);
     r.add("gripper_state", st.gripper_state);
   }
   if (st.has_slosh) addTriple(r, {"slosh_x_m", "slosh_y_m", "slosh_z_m"}, st.slosh_displacement_m);  // base axes

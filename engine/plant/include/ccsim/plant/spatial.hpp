@@ -125,6 +125,7 @@ struct SpatialPlantState {
   double contact_force_N = 0;                         // the normal force, EE on target (> 0 pressing)
   Vec3 contact_force_W_N{};                           // as a vector in W, EE on target
   Vec3 contact_point_W_m{};                           // where it acts (between the tip and the face); 0 without
+  Vec3 contact_moment_W_Nm{};                         // its moment about the EE point (the wrist F/T's), EE on target
   double kinetic_energy_J = 0;                        // every body's, summed
   bool has_slosh = false;                             // the slosh mass relative to the base CoM, base axes
   Vec3 slosh_displacement_m{}, slosh_velocity_mps{};
@@ -134,6 +135,7 @@ struct SpatialPlantState {
   std::vector<bool> wheel_torque_saturated, wheel_speed_saturated, joint_torque_saturated;
   int gripper_state = 0;                              // 0 open, 1 closing, 2 holding, 3 closed on nothing
   double gripper_closure = 0, grasp_time_s = -1;
+  Vec3 grasp_force_W_N{}, grasp_torque_Nm{};          // the grasp constraint's on the target (about its CoM, W); 0 unless holding
   // Every body's momentum, summed here (Bullet's getAngularMomentum omits the Σ m (c_i − c) × v_i term, Bullet
   // issue 2725): linear (W) and angular about the W origin, and the sums of the bodies' magnitudes (the scales).
   Vec3 momentum_Ns{};

@@ -27,9 +27,10 @@ struct SpatialSensorReadings {
   Quat target_orientation{1, 0, 0, 0};
   Vec3 target_velocity_mps{};
   Vec3 target_angular_velocity_W_radps{};
-  // Wrist F/T: the force the EE exerts ON THE TARGET (W), and its magnitude.
+  // Wrist F/T, six axes: the force the EE exerts ON THE TARGET (W), its magnitude, and its moment about the EE point (W).
   Vec3 contact_force_W_N{};
   double contact_force_N = 0;
+  Vec3 contact_moment_W_Nm{};
   // The gripper's finger switches (closure 0 open .. 1 closed; holding; closed on nothing).
   double gripper_closure = 0;
   bool gripper_holding = false;

@@ -421,6 +421,7 @@ struct Sensors {
   double camera_position_sigma_m{};
   double camera_angle_sigma_rad{};
   double force_sigma_N{};
+  double moment_sigma_Nm{};           // the spatial six-axis F/T's moment channel
   double velocity_difference_period_s{};
   std::string velocity_model{};
   GyroSpec gyro;
