@@ -71,17 +71,23 @@ void TargetAttitudeFilter::measure(const Eigen::Quaterniond& q_WT, const Eigen::
   Vec6 z;
   z.head<3>() = logRotation(q_.conjugate() * q_WT.normalized());
   z.tail<3>() = q_.conjugate() * omega_W - omega_T_;
-  Mat6 R = Mat6::Zero();
-  R.topLeftCorner<3, 3>().diagonal().setConstant(r_angle_);
-  R.bottomRightCorner<3, 3>().diagonal().setConstant(r_rate_);
   // The rate seen in the estimated frame carries the attitude error too: R̂ᵀ R ω = ω + δθ × ω, so H = [I 0; −[ω]× I].
   Mat6 H = Mat6::Identity();
   H.bottomLeftCorner<3, 3>() = -cross(omega_T_);
-  const Mat6 S = H * P_ * H.transpose() + R;
-  const Mat6 K = P_ * H.transpose() * S.inverse();
+  const Mat6 PHt = P_ * H.transpose();
+  Mat6 S = H * PHt;
+  S.diagonal().head<3>().array() += r_angle_;
+  S.diagonal().tail<3>().array() += r_rate_;
+  // K = P Hᵀ S⁻¹, by a Cholesky solve (S is symmetric positive definite): Kᵀ = S⁻¹ (P Hᵀ)ᵀ.
+  const Eigen::LLT<Mat6> llt(S);
+  const Mat6 K = llt.solve(PHt.transpose()).transpose();
   const Vec6 dx = K * z;
+  // Joseph form, (I − KH) P (I − KH)ᵀ + K R Kᵀ: positive semi-definite whatever the round-off.
   const Mat6 IK = Mat6::Identity() - K * H;
-  P_ = IK * P_ * IK.transpose() + K * R * K.transpose();
+  Mat6 KR = K;
+  KR.leftCols<3>() *= r_angle_;
+  KR.rightCols<3>() *= r_rate_;
+  P_ = IK * P_ * IK.transpose() + KR * K.transpose();
   P_ = (0.5 * (P_ + P_.transpose())).eval();
   q_ = (q_ * expRotation(dx.head<3>())).normalized();
   omega_T_ += dx.tail<3>();
