@@ -19,3 +19,7 @@ system:
          inertia_kgm2: [0.007, 0.007, 0.007, 0, 0, 0]}
     ee_position_m: [0, 0.273, 0]
     ee_rpy_deg: [0, 0, 90]    # the EE's x axis along the last link
+
+# One wheel, about z (the planar system's): it cannot hold a 3-D attitude, so no joint_pd; the actuators off.
+controller:
+  law: none

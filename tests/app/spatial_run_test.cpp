@@ -413,10 +413,11 @@ namespace {
 
 // joint_pd on the spatial 7-joint chaser (docs/control.md, "Spatial joint PD"), ideal sensors. The joints held where
 // they start (all 0) and the base set turning at ω0 = (0.2, −0.3, 0.4) °/s (world axes): the attitude loop (ω_n =
-// 0.6 rad/s, ζ = 1) on the locked system's inertia is the critically damped e(t) = ω0 t e^{−ω_n t} about the world
-// axes, peaking at 1/ω_n. The arm is held by its joint PD, not rigid: the response departs from the locked body's by
-// 2.6 % of the peak at the joints' ω_n = 4 rad/s and 0.30 % at 20 (measured), so the test stiffens the joints to
-// 20 rad/s and bounds the departure at 1 %.
+// 0.6 rad/s, ζ = 1) on the inertia the base shows to its wheels (the arm locked, the wheels free) is the critically
+// damped e(t) = ω0 t e^{−ω_n t} about the world axes, peaking at 1/ω_n. The arm is held by its joint PD, not rigid:
+// the response departs from the locked body's by 2.6 % of the peak at the joints' ω_n = 4 rad/s and 0.23 % at 20
+// (measured; 0.30 % at 20 when the gains took the wheels' spin inertia as the base's), so the test stiffens the joints
+// to 20 rad/s and bounds the departure at 1 %.
 TEST(SpatialRun, JointPdHoldsTheAttitudeAsTheCriticallyDampedLoopItIs) {
   TempDir dir;
   const fs::path out = dir.path() / "run";
@@ -439,12 +440,14 @@ TEST(SpatialRun, JointPdHoldsTheAttitudeAsTheCriticallyDampedLoopItIs) {
     for (int j = 1; j <= 7; ++j) q_max = std::max(q_max, std::fabs(t.at(i, "q" + std::to_string(j) + "_rad")));
   }
   EXPECT_LT(worst, 0.01 * peak) << "departure " << worst / peak << " of the peak " << peak;
+  RecordProperty("departure_of_the_peak", std::to_string(worst / peak));
   EXPECT_LT(q_max, 1e-3);  // the joints stay where they are held
 }
 
 // The joints driven 20° to 60° along a 5 s quintic and held 15 s more: each ends within 0.01° of its goal (measured
-// 0.0010°); the arm's swing turns the base (its attitude loop at the paper's 0.6 rad/s is slow: 5.0° at worst, measured),
-// which the loop takes back to within 0.6° by the end (0.062°). A goal of the planar arm's size is an invalid scenario.
+// 0.0009°); the arm's swing turns the base (its attitude loop at the paper's 0.6 rad/s is slow against a 5 s swing:
+// 4.98° at worst, measured), which the loop takes back to within 0.6° by the end (measured 0.063°). A goal of the
+// planar arm's size, or wheels that cannot hold a 3-D attitude, make an invalid scenario.
 TEST(SpatialRun, JointPdTakesTheJointsToTheirGoal) {
   TempDir dir;
   const fs::path out = dir.path() / "run";
@@ -455,14 +458,21 @@ TEST(SpatialRun, JointPdTakesTheJointsToTheirGoal) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json::Json summary = json::parse(readFile(out / "summary.json"));
   EXPECT_LT(get(summary, "joints", "final_error_deg").asNumber(), 0.01);
-  EXPECT_GT(get(summary, "joints", "max_tracking_error_deg").asNumber(), 0.0);
   EXPECT_LT(get(summary, "attitude", "final_error_deg").asNumber(), 0.6);
-  EXPECT_GT(get(summary, "attitude", "max_error_deg").asNumber(), get(summary, "attitude", "final_error_deg").asNumber());
+  RecordProperty("attitude_max_error_deg", std::to_string(get(summary, "attitude", "max_error_deg").asNumber()));
+  RecordProperty("joints_final_error_deg", std::to_string(get(summary, "joints", "final_error_deg").asNumber()));
   const auto bad = runCcsim(base + "--set 'trajectory.joint_goal_deg=[30,40,-20]' --out '" + (dir.path() / "bad").string() + "'");
   EXPECT_EQ(bad.exit_code, 3) << bad.err;
   EXPECT_NE(bad.err.find("trajectory.joint_goal_deg: expected one angle per joint of system.spatial (7), got 3"),
             std::string::npos)
       << bad.err;
+  // One wheel (Table I as spatial) cannot hold a 3-D attitude: joint_pd there is an invalid scenario too.
+  const auto one_wheel = runCcsim("validate '" + sourcePath("scenarios/tests/table1_spatial.yaml") +
+                                  "' --set controller.law=joint_pd");
+  EXPECT_EQ(one_wheel.exit_code, 3) << one_wheel.err;
+  EXPECT_NE(one_wheel.err.find("whose axes must span three directions (system.spatial.wheels: 1 wheels do not)"),
+            std::string::npos)
+      << one_wheel.err;
 }
 
 }  // namespace

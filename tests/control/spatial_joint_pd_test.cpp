@@ -38,13 +38,20 @@ Eigen::Matrix3d skewSquare(const Eigen::Vector3d& r) { return r.squaredNorm() * 
 }  // namespace
 
 // J_b: every body's inertia (base, wheels, links) turned into W and moved to the system's CoM, from the bodies' frames
-// of the model's forward kinematics at the initial configuration; to rounding (1e-12 of its norm).
-TEST(SpatialJointPd, TheAttitudeInertiaIsTheLockedSystemsAboutItsCom) {
-  const auto s = sevenJoint();
+// of the model's forward kinematics at the initial configuration (the base turned by ZYX 10°, −20°, 30°, so that W
+// and the base's axes differ), less each wheel's spin inertia about its axis (a wheel spins freely: the base does
+// not carry it); to rounding (1e-12 of its norm). Without that subtraction it differs by the wheels' spin tensor (trace
+// 0.08 kg m²), far past the bound.
+TEST(SpatialJointPd, TheAttitudeInertiaIsTheSystemsAboutItsComWithTheWheelsFree) {
+  auto s = sevenJoint();
+  s.system.spatial.initial.base_rpy_rad = {10 * M_PI / 180, -20 * M_PI / 180, 30 * M_PI / 180};
   const model::Model m = model::Model::build(model::describe(model::believedSystem(s)));
   const auto pd = control::makeSpatialJointPd(s);
   model::Data d(m);
   model::State st;
+  const auto& rpy = s.system.spatial.initial.base_rpy_rad;
+  const Eigen::Matrix3d R_WB = model::rotationZyx(Eigen::Vector3d(rpy[0], rpy[1], rpy[2]));
+  st.q_WB = Eigen::Quaterniond(R_WB);
   st.q_rw.setZero(m.nWheels());
   st.qd_rw.setZero(m.nWheels());
   st.q = Eigen::Map<const Eigen::VectorXd>(s.system.spatial.initial.joint_angles_rad.data(), m.nJoints());
@@ -53,13 +60,15 @@ TEST(SpatialJointPd, TheAttitudeInertiaIsTheLockedSystemsAboutItsCom) {
   const model::Description& desc = m.description();
   struct Body { double mass; Eigen::Vector3d c; Eigen::Matrix3d I_W; };
   std::vector<Body> bodies;
-  bodies.push_back({desc.base.mass_kg, desc.base.com_m, desc.base.inertia_kgm2});  // the base frame is W at rest
+  bodies.push_back({desc.base.mass_kg, Eigen::Vector3d::Zero(), R_WB * desc.base.inertia_kgm2 * R_WB.transpose()});
+  Eigen::Matrix3d spin = Eigen::Matrix3d::Zero();  // the wheels' spin inertias about their axes, W
   for (std::size_t k = 0; k < desc.wheels.size(); ++k) {
     const auto& w = desc.wheels[k];
-    const Eigen::Vector3d a = w.axis_B.normalized();
+    const Eigen::Vector3d a = R_WB * w.axis_B.normalized();
     const Eigen::Matrix3d I = w.spin_inertia_kgm2 * a * a.transpose() +
                               w.transverse_inertia_kgm2 * (Eigen::Matrix3d::Identity() - a * a.transpose());
-    bodies.push_back({w.mass_kg, w.position_B, I});
+    bodies.push_back({w.mass_kg, R_WB * w.position_B, I});
+    spin += w.spin_inertia_kgm2 * a * a.transpose();
   }
   for (std::size_t i = 0; i < desc.links.size(); ++i) {
     const Eigen::Matrix3d R = d.T_WL[i].linear();
@@ -74,6 +83,7 @@ TEST(SpatialJointPd, TheAttitudeInertiaIsTheLockedSystemsAboutItsCom) {
   c /= M;
   Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
   for (const auto& b : bodies) J += b.I_W + b.mass * skewSquare(b.c - c);
+  J -= spin;
   EXPECT_LT((pd->attitudeInertia() - J).norm(), 1e-12 * J.norm()) << pd->attitudeInertia() << "\n\n" << J;
 }
 

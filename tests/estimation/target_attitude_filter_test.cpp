@@ -22,7 +22,10 @@ struct Tumble {
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   Eigen::Vector3d w = Eigen::Vector3d::Zero();  // body axes
 
-  Eigen::Vector3d wdot(const Eigen::Vector3d& v) const { return I.inverse() * (-v.cross(I * v)); }
+  Eigen::Vector3d tau_W = Eigen::Vector3d::Zero();  // a constant external moment (W)
+  Eigen::Vector3d wdot(const Eigen::Vector3d& v, const Eigen::Quaterniond& at) const {
+    return I.inverse() * (at.conjugate() * tau_W - v.cross(I * v));
+  }
   static Eigen::Quaterniond qdot(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
     Eigen::Quaterniond d = q * Eigen::Quaterniond(0, v.x(), v.y(), v.z());
     d.coeffs() *= 0.5;
@@ -32,19 +35,19 @@ struct Tumble {
     auto add = [](const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, double s) {
       return Eigen::Quaterniond(a.coeffs() + s * b.coeffs());
     };
-    const Eigen::Vector3d k1w = wdot(w);
+    const Eigen::Vector3d k1w = wdot(w, q);
     const Eigen::Quaterniond k1q = qdot(q, w);
     const Eigen::Vector3d w2 = w + 0.5 * h * k1w;
     const Eigen::Quaterniond q2 = add(q, k1q, 0.5 * h);
-    const Eigen::Vector3d k2w = wdot(w2);
+    const Eigen::Vector3d k2w = wdot(w2, q2.normalized());
     const Eigen::Quaterniond k2q = qdot(q2, w2);
     const Eigen::Vector3d w3 = w + 0.5 * h * k2w;
     const Eigen::Quaterniond q3 = add(q, k2q, 0.5 * h);
-    const Eigen::Vector3d k3w = wdot(w3);
+    const Eigen::Vector3d k3w = wdot(w3, q3.normalized());
     const Eigen::Quaterniond k3q = qdot(q3, w3);
     const Eigen::Vector3d w4 = w + h * k3w;
     const Eigen::Quaterniond q4 = add(q, k3q, h);
-    const Eigen::Vector3d k4w = wdot(w4);
+    const Eigen::Vector3d k4w = wdot(w4, q4.normalized());
     const Eigen::Quaterniond k4q = qdot(q4, w4);
     w += h / 6 * (k1w + 2 * k2w + 2 * k3w + k4w);
     q.coeffs() += h / 6 * (k1q.coeffs() + 2 * k2q.coeffs() + 2 * k3q.coeffs() + k4q.coeffs());
@@ -64,12 +67,15 @@ struct Errors {
 
 // 20 s at the manipulator period T = 2 ms from ω0 near the intermediate axis (it flips within the run); the errors
 // after the first 2 s (the filter's transient at 10 rad/s is ~0.5 s).
-Errors run(bool noisy, unsigned seed, double T = 0.002) {
+// `tau_W`: a constant moment on the target (W), given to the filter as the push's (`told`) or not.
+Errors run(bool noisy, unsigned seed, double T = 0.002, const Eigen::Vector3d& tau_W = Eigen::Vector3d::Zero(),
+           bool told = true) {
   const double sigma_theta = 2.1213e-4, dT = 0.05;
   const double sigma_w = std::sqrt(2.0) * sigma_theta / dT;
   const double r_angle = measurementVariance(noisy, sigma_theta), r_rate = measurementVariance(noisy, sigma_w);
   Tumble truth{inertia(), Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()};
   truth.w = Eigen::Vector3d(0.02, 0.6, 0.03);
+  truth.tau_W = tau_W;
   truth.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
@@ -93,7 +99,7 @@ Errors run(bool noisy, unsigned seed, double T = 0.002) {
   const long steps = std::lround(20.0 / T);
   for (long k = 1; k <= steps; ++k) {
     for (int i = 0; i < sub; ++i) truth.step(T / sub);
-    f.predict(Eigen::Vector3d::Zero(), T, true);
+    f.predict(told ? tau_W : Eigen::Vector3d::Zero(), T, true);
     camera(q_m, w_m);
     f.measure(q_m, w_m);
     if (static_cast<double>(k) * T < 2.0) continue;
@@ -151,6 +157,19 @@ TEST(TargetAttitudeFilter, WithExactMeasurementsItsErrorIsItsIntegratorsAndSecon
   EXPECT_LT(coarse.angle_rms, 1e-6);
   EXPECT_NEAR(coarse.angle_rms / fine.angle_rms, 4.0, 1.0);
   EXPECT_NEAR(coarse.rate_rms / fine.rate_rms, 4.0, 1.0);
+}
+
+// Under a push's moment (0.02 N m about a skew world axis: the rate changes by ~0.05 rad/s a second, as much as a
+// slow tumble's): told the moment, the filter keeps its accuracy (rate error under 0.1 of the camera's, measured
+// 0.031); not told, its model is wrong by I⁻¹ τ and the rate error grows twenty-fold (measured 0.64; bound: twice the
+// told one's), so the moment enters the prediction, in its frame.
+TEST(TargetAttitudeFilter, APushsMomentEntersThePrediction) {
+  const Eigen::Vector3d tau = 0.02 * Eigen::Vector3d(0.3, -0.8, 0.5).normalized();
+  const Errors told = run(true, 4, 0.002, tau, true), blind = run(true, 4, 0.002, tau, false);
+  std::printf("push: rate %.3g of the camera's told the moment, %.3g not\n", told.rate_rms / told.raw_rate_rms,
+              blind.rate_rms / blind.raw_rate_rms);
+  EXPECT_LT(told.rate_rms, 0.1 * told.raw_rate_rms);
+  EXPECT_GT(blind.rate_rms, 2 * told.rate_rms);
 }
 
 TEST(TargetAttitudeFilter, ExpAndLogAreInverse) {

@@ -27,9 +27,16 @@ SpatialJointPd::SpatialJointPd(const model::Model& model, SpatialJointPdConfig c
   const int joints0 = nb + w;  // v_q = [v_b, ω_b, q̇_rw, q̇]
   J_.resize(n);
   for (int i = 0; i < n; ++i) J_(i) = data.M_q(joints0 + i, joints0 + i);
-  // The locked system about its CoM: the base block's rotational part less what the linear part carries.
-  const Eigen::Matrix3d M_vv = data.M_q.block<3, 3>(0, 0), M_vw = data.M_q.block<3, 3>(0, 3);
-  J_b_ = data.M_q.block<3, 3>(3, 3) - M_vw.transpose() * M_vv.inverse() * M_vw;
+  // The inertia the base shows to the wheels' torques, about the system's CoM: the arm locked (its joints held), the
+  // wheels free to spin (their coordinates eliminated: M_bb − M_bw M_ww⁻¹ M_wb, which takes each wheel's spin inertia
+  // J_s a aᵀ out), then the base's rotational block less what its linear part carries (the Schur complement).
+  Eigen::Matrix<double, 6, 6> M_b = data.M_q.topLeftCorner<6, 6>();
+  if (w > 0) {
+    const Eigen::MatrixXd M_bw = data.M_q.block(0, nb, 6, w), M_ww = data.M_q.block(nb, nb, w, w);
+    M_b -= M_bw * M_ww.ldlt().solve(M_bw.transpose());
+  }
+  const Eigen::Matrix3d M_vv = M_b.topLeftCorner<3, 3>(), M_vw = M_b.topRightCorner<3, 3>();
+  J_b_ = M_b.bottomRightCorner<3, 3>() - M_vw.transpose() * M_vv.inverse() * M_vw;
   // The wheels' axes in the base frame, and their minimum-norm inverse A⁺ = Aᵀ (A Aᵀ)⁻¹.
   Eigen::MatrixXd A(3, w);
   for (int k = 0; k < w; ++k) A.col(k) = model.description().wheels[static_cast<std::size_t>(k)].axis_B.normalized();

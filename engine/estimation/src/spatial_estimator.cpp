@@ -41,7 +41,6 @@ SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
     const double r_rate = measurementVariance(se.noise, std::sqrt(2.0) / dT * se.camera_angle_sigma_rad);  // eq. 77
     target_attitude_.emplace(I_T, r_angle, r_rate,
                              AxisFilter::noiseForBandwidth(e.target_bandwidth_radps, r_angle, dt_s_));
-    fixture_T_ = Eigen::Vector3d(t.fixture_point_m[0], t.fixture_point_m[1], t.fixture_point_m[2]);
   }
   const int nv = model_.nv(), nw = model_.nWheels(), nj = model_.nJoints();
   joints_.resize(static_cast<std::size_t>(nj));
@@ -118,10 +117,13 @@ void SpatialEstimator::update(const ports::SpatialSensorReadings& in, const port
       target_[a].measurePosition(in.target_position_m[static_cast<std::size_t>(a)], r_pos_);
     }
     if (target_attitude_ && in.has_target) {
-      // The push's moment about the CoM (the force over the interval at the fixture point); held, a constant rate.
-      const Eigen::Vector3d r_W = quaternion(prev_.target_orientation) * fixture_T_;
-      const Eigen::Vector3d tau_W = prev_.gripper_holding ? Eigen::Vector3d::Zero()
-                                                          : Eigen::Vector3d(r_W.cross(vector(prev_.contact_force_W_N)));
+      // The push's moment about the target's CoM over the interval, from the wrist's six-axis F/T: its moment about
+      // the EE point carried to the CoM, M_E + (p_E − c_T) × F (the EE's pose from the camera, the CoM estimated);
+      // held, a constant rate.
+      const Eigen::Vector3d lever = vector(prev_.ee_position_m) - vector(prev_.target_position_m);
+      const Eigen::Vector3d tau_W =
+          prev_.gripper_holding ? Eigen::Vector3d::Zero()
+                                : Eigen::Vector3d(vector(prev_.contact_moment_W_Nm) + lever.cross(vector(prev_.contact_force_W_N)));
       target_attitude_->predict(tau_W, T, !prev_.gripper_holding);
       target_attitude_->measure(quaternion(in.target_orientation), vector(in.target_angular_velocity_W_radps));
     }

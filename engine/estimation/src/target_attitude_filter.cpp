@@ -44,9 +44,11 @@ void TargetAttitudeFilter::init(const Eigen::Quaterniond& q_WT, const Eigen::Vec
 
 void TargetAttitudeFilter::predict(const Eigen::Vector3d& tau_W, double T, bool free) {
   const Eigen::Vector3d w0 = omega_T_;
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();  // ∂ω̇/∂ω
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero();  // ∂ω̇/∂δω, ∂ω̇/∂δθ
   if (free) {
     const Eigen::Vector3d tau_T = q_.conjugate() * tau_W;
+    // The W moment in the true frame: Exp(−δθ) τ_T ≈ τ_T + τ_T × δθ, so ∂ω̇/∂δθ = I⁻¹ [τ_T]×.
+    B = I_inv_ * cross(tau_T);
     auto wdot = [&](const Eigen::Vector3d& w) -> Eigen::Vector3d { return I_inv_ * (tau_T - w.cross(I_ * w)); };
     const Eigen::Vector3d w_half = w0 + 0.5 * T * wdot(w0);
     omega_T_ = w0 + T * wdot(w_half);
@@ -57,6 +59,7 @@ void TargetAttitudeFilter::predict(const Eigen::Vector3d& tau_W, double T, bool 
   Mat6 F = Mat6::Zero();
   F.topLeftCorner<3, 3>() = -cross(w_mean);
   F.topRightCorner<3, 3>().setIdentity();
+  F.bottomLeftCorner<3, 3>() = B;
   F.bottomRightCorner<3, 3>() = A;
   const Mat6 Phi = Mat6::Identity() + F * T + 0.5 * (F * F) * (T * T);
   P_ = Phi * P_ * Phi.transpose();
@@ -80,6 +83,7 @@ void TargetAttitudeFilter::measure(const Eigen::Quaterniond& q_WT, const Eigen::
   S.diagonal().tail<3>().array() += r_rate_;
   // K = P Hᵀ S⁻¹, by a Cholesky solve (S is symmetric positive definite): Kᵀ = S⁻¹ (P Hᵀ)ᵀ.
   const Eigen::LLT<Mat6> llt(S);
+  if (llt.info() != Eigen::Success) return;  // S not positive definite (a non-finite reading): the prediction stands
   const Mat6 K = llt.solve(PHt.transpose()).transpose();
   const Vec6 dx = K * z;
   // Joseph form, (I − KH) P (I − KH)ᵀ + K R Kᵀ: positive semi-definite whatever the round-off.

@@ -59,6 +59,7 @@ SpatialPlantState interpolate(const SpatialPlantState& a, const SpatialPlantStat
   s.contact_force_N = lerp(a.contact_force_N, b.contact_force_N, t);
   for (std::size_t i = 0; i < 3; ++i) {
     s.contact_force_W_N[i] = lerp(a.contact_force_W_N[i], b.contact_force_W_N[i], t);
+    s.contact_moment_W_Nm[i] = lerp(a.contact_moment_W_Nm[i], b.contact_moment_W_Nm[i], t);
     s.slosh_displacement_m[i] = lerp(a.slosh_displacement_m[i], b.slosh_displacement_m[i], t);
   }
   s.gripper_closure = lerp(a.gripper_closure, b.gripper_closure, t);

@@ -78,6 +78,21 @@ void checkTrajectory(const Node& root, const Scenario& s, Errors& errors) {
   if (s.system.dimension == "spatial") {  // the goal of a spatial joint_pd, one angle a joint of system.spatial
     const std::size_t n = s.system.spatial.links.size(), got = s.trajectory.joint_goal_rad.size();
     if (s.controller.law != "joint_pd") return;  // not read by a spatial system's other laws
+    // Its wheels hold the attitude about every axis: their axes must span three directions (det of Σ a aᵀ, unit a).
+    double G[3][3] = {};
+    for (const auto& w : s.system.spatial.wheels) {
+      const double norm2 = w.axis[0] * w.axis[0] + w.axis[1] * w.axis[1] + w.axis[2] * w.axis[2];
+      if (!(norm2 > 0)) continue;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) G[i][j] += w.axis[i] * w.axis[j] / norm2;
+    }
+    const double det = G[0][0] * (G[1][1] * G[2][2] - G[1][2] * G[2][1]) - G[0][1] * (G[1][0] * G[2][2] - G[1][2] * G[2][0]) +
+                       G[0][2] * (G[1][0] * G[2][1] - G[1][1] * G[2][0]);
+    if (!(det > 1e-9))
+      errors.push_back(diagnostic(at(at(root, "controller"), "law").origin, "controller.law",
+                                  "joint_pd on a spatial system holds the attitude with its wheels, whose axes must span "
+                                  "three directions (system.spatial.wheels: " +
+                                      std::to_string(s.system.spatial.wheels.size()) + " wheels do not)"));
     if (traj.find("joint_goal_deg") == nullptr)
       errors.push_back(diagnostic(traj.origin, "trajectory.joint_goal_deg", "missing required key (joint_pd needs it)"));
     else if (got != n)

@@ -32,7 +32,8 @@ ports::Vec3 bodyRate(const plant::SpatialPlantState& truth) {
 SpatialSensors::SpatialSensors(const scenario::Scenario& s)
     : cfg_(s.sensors),
       sc_dt_s_(1.0 / s.controller.spacecraft_rate_hz),
-      rng_(s.simulation.seed * 0x100000001b3ULL + 0x5e15017ULL) {  // the sensors' stream of the run's seed
+      rng_(s.simulation.seed * 0x100000001b3ULL + 0x5e15017ULL),  // the sensors' stream of the run's seed
+      moment_rng_(s.simulation.seed * 0x100000001b3ULL + 0x3011e47ULL) {
   if (cfg_.noise && cfg_.velocity_model == "difference")
     throw std::invalid_argument("sensors.velocity_model: difference is not modelled for a spatial system yet "
                                 "(use noise_model)");
@@ -105,7 +106,8 @@ void SpatialSensors::sample(const plant::SpatialPlantState& truth, bool spacecra
   }
   for (double& w : out.wheel_rate_radps) w += noisy(s_qdot);
   for (int a = 0; a < 3; ++a) out.contact_force_W_N[a] += noisy(cfg_.force_sigma_N);
-  for (int a = 0; a < 3; ++a) out.contact_moment_W_Nm[a] += noisy(cfg_.moment_sigma_Nm);
+  if (cfg_.moment_sigma_Nm > 0)
+    for (int a = 0; a < 3; ++a) out.contact_moment_W_Nm[a] += cfg_.moment_sigma_Nm * moment_rng_.next();
   out.contact_force_N = std::sqrt(out.contact_force_W_N[0] * out.contact_force_W_N[0] +
                                   out.contact_force_W_N[1] * out.contact_force_W_N[1] +
                                   out.contact_force_W_N[2] * out.contact_force_W_N[2]);

@@ -4,8 +4,9 @@
 // + ω_n² (q_d − q)), its gain inertia J_i the joint's composite inertia about its axis, M_q(i, i) of the believed model
 // at the initial configuration (the planar law's outboard inertia, in 3-D and bent as the arm starts). The wheels
 // hold the base attitude measured at the first tick: the base torque −J_b (ω_b,n² e + 2ζ_b ω_b,n ω_b), e the rotation
-// vector from the held attitude to the measured one and ω_b the gyro's rate (both W), J_b the locked system's
-// rotational inertia about its CoM (the Schur complement of M_q's base block at the initial configuration), made by
+// vector from the held attitude to the measured one and ω_b the gyro's rate (both W), J_b the rotational inertia the
+// base shows to the wheels' torques about the system's CoM (the arm locked, the wheels free to spin: M_q's base block
+// with the wheels' coordinates eliminated, then its Schur complement, at the initial configuration), made by
 // the minimum-norm wheel torques τ_rw = A⁺ J_b (ω_n² e + 2ζω_n ω_b), A the wheels' axes in W (a wheel's reaction on the
 // base is −τ a). It sees only ports::SpatialSensorReadings. Sized in the constructor: no heap allocation per update.
 #include <Eigen/Dense>

@@ -12,7 +12,7 @@
 // - each wheel's rate on its encoder's rate;
 // - the target's CoM on each world axis, on the camera, driven by the measured push F / m_t;
 // - the target's attitude and angular velocity (TargetAttitudeFilter, a multiplicative EKF on Euler's equations with
-//   the believed inertia, the push's moment at the fixture point), on the camera's orientation and rate.
+//   the believed inertia, the push's moment from the wrist's six-axis F/T), on the camera's orientation and rate.
 // The attitude (the gyro integrated), the gyro's rate and the EE's orientation pass through. Everything is sized in
 // the constructor: no heap allocation per update.
 #include <Eigen/Dense>
@@ -49,7 +49,6 @@ class SpatialEstimator {
   bool started_ = false;
   AxisFilter base_[3], target_[3];
   std::optional<TargetAttitudeFilter> target_attitude_;  // with a target
-  Eigen::Vector3d fixture_T_ = Eigen::Vector3d::Zero();  // where the push acts, target frame
   std::vector<AxisFilter> joints_, wheels_;
   ports::SpatialSensorReadings prev_;
   Eigen::VectorXd rhs_, a_q_, f_on_ee_;

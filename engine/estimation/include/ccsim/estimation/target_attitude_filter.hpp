@@ -4,9 +4,9 @@
 // target's frame T) and the angular velocity ω in T; the filter's error state is [δθ, δω], δθ a small rotation in T
 // (q_true = q ⊗ Exp(δθ)), with covariance P (6 × 6).
 // - Predict over T: Euler's equations with the believed inertia I (target axes), ω̇ = I⁻¹ (τ − ω × I ω), τ the
-//   measured push's moment about the CoM (the force at the fixture point; 0 held), integrated by the midpoint rule,
-//   q ← q ⊗ Exp(ω̄ T); the error dynamics δθ̇ = −[ω]× δθ + δω, δω̇ = I⁻¹ ([Iω]× − [ω]× I) δω, discretised to second
-//   order, with white angular-acceleration noise of density q_α on each axis (the AxisFilter's [p, v] noise).
+//   measured push's moment about the CoM (from the wrist's six-axis F/T; 0 held), integrated by the midpoint rule,
+//   q ← q ⊗ Exp(ω̄ T); the error dynamics δθ̇ = −[ω]× δθ + δω, δω̇ = I⁻¹ [τ]× δθ + I⁻¹ ([Iω]× − [ω]× I) δω,
+//   discretised to second order, with white angular-acceleration noise of density q_α on each axis (the AxisFilter's [p, v] noise).
 // - Measure: the camera's orientation, as the small body rotation Log(q⁻¹ ⊗ q_cam) (variance σ_θ² on each axis: the
 //   camera's model, docs/sensors.md), and its angular velocity turned into T by the estimate (eq. 77's variance;
 //   R̂ᵀ R ω = ω + δθ × ω, so its row is [−[ω]×, I]), in one update (Joseph form); then the reset q ← q ⊗ Exp(δθ),

@@ -144,8 +144,9 @@ struct SpatialPlantState {
 };
 
 // The state at t = a.t_s + alpha (b.t_s − a.t_s), for frames taken between plant steps (the run's and a re-render's):
-// positions, joint and wheel angles, the contact force and the slosh mass linearly interpolated, every orientation
-// along the great circle between its two (slerp, the shorter way round); the rest is b's (as the planar interpolate).
+// positions, joint and wheel angles, the contact force and moment and the slosh mass linearly interpolated, every
+// orientation along the great circle between its two (slerp, the shorter way round); the rest is b's (as the planar
+// interpolate).
 SpatialPlantState interpolate(const SpatialPlantState& a, const SpatialPlantState& b, double alpha);
 // One pose's part of it: the position linearly, the orientation by slerp.
 SpatialPose interpolatePose(const SpatialPose& a, const SpatialPose& b, double alpha);

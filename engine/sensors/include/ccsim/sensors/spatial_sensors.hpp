@@ -30,6 +30,9 @@ class SpatialSensors {
   const scenario::Sensors cfg_;
   double sc_dt_s_;
   Gaussian rng_;
+  // The F/T's moment channel draws from a stream of its own (of the run's seed): a channel added later leaves the
+  // others' draws, and every figure measured before it, as they were.
+  Gaussian moment_rng_;
   bool first_ = true;
   std::array<double, 3> bias_radps_{};
   ports::Quat attitude_{1, 0, 0, 0};   // held between spacecraft ticks
