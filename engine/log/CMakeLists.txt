@@ -1,5 +1,5 @@
 # log.h5, the state log of a run (docs/outputs.md). HDF5 is in a module loaded on first use (run_log.hpp).
-add_library(ccsim_log_hdf5 MODULE src/hdf5_log.cpp src/sha256.cpp)
+add_library(ccsim_log_hdf5 MODULE src/hdf5_writer.cpp src/hdf5_reader.cpp src/sha256.cpp)
 target_include_directories(ccsim_log_hdf5 PRIVATE include)
 target_link_libraries(ccsim_log_hdf5 PRIVATE ccsim_plant PkgConfig::HDF5)
 set_target_properties(ccsim_log_hdf5 PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
