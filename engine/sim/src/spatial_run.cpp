@@ -236,6 +236,20 @@ struct SpatialMetrics {
   double relDrift() const {
     return std::max(max_scale_p > 0 ? max_dp / max_scale_p : 0.0, max_scale_l > 0 ? max_dl / max_scale_l : 0.0);
   }
+  // momentum.*, energy.* (the drift only with the actuators off: a law's torques do work, the change is theirs) and
+  // contact.peak_force_N, with `last` the final state.
+  void write(JsonObject& summary, const SpatialPlantState& last, bool law) const {
+    summary.set("momentum.max_rel_drift", relDrift());
+    summary.set("momentum.max_linear_drift_Ns", max_dp);
+    summary.set("momentum.max_angular_drift_Nms", max_dl);
+    summary.set("energy.initial_kinetic_J", ke0);
+    summary.set("energy.final_kinetic_J", last.kinetic_energy_J);
+    if (!law) {
+      summary.set("energy.max_drift_J", max_dke);  // from rest the relative drift has no scale
+      summary.set("energy.max_rel_drift", e0 > 0 ? max_dke / e0 : 0.0);
+    }
+    if (last.has_target) summary.set("contact.peak_force_N", peak_force_N);
+  }
 };
 
 // The caption's phase: the law's contact weight, else the plant's contact.
@@ -243,6 +257,16 @@ std::string spatialPhase(const SpatialPlantState& st, const std::optional<Spatia
   if (!loop) return "actuators off";
   if (loop->contactWeight() > 0 || st.contact_force_N > 0) return "contact";
   return "free space";
+}
+
+// The closed loop of a law other than none. The law and the sensors throw std::invalid_argument naming the key: not a
+// bad scenario (validation has passed), what a spatial run cannot do yet.
+void buildLoop(const scenario::Scenario& s, std::optional<SpatialLoop>& loop) {
+  try {
+    loop.emplace(s);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());
+  }
 }
 
 // log.h5 of a spatial run (docs/outputs.md "log.h5"): format 2, its states the spatial plant's.
@@ -271,11 +295,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   std::optional<SpatialLoop> loop;
   std::optional<ReachMetrics> reach;
   if (s.controller.law != "none") {
-    try {
-      loop.emplace(s);  // the law and the sensors throw std::invalid_argument naming the key
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(e.what());  // not a bad scenario: what a spatial run cannot do yet
-    }
+    buildLoop(s, loop);
     reach.emplace(s);
   }
   // The frame sink starts the renderer before any output exists; the staging directory outlives it (its render thread
@@ -363,16 +383,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   JsonObject summary;
   addRunIdentity(summary, {s, s.controller.law, effective_yaml, n_steps, wall_s, rendering, rendering ? clock.next() : 0});
   summary.set("system.dimension", std::string("spatial"));
-  summary.set("momentum.max_rel_drift", metrics.relDrift());
-  summary.set("momentum.max_linear_drift_Ns", metrics.max_dp);
-  summary.set("momentum.max_angular_drift_Nms", metrics.max_dl);
-  summary.set("energy.initial_kinetic_J", metrics.ke0);
-  summary.set("energy.final_kinetic_J", st.kinetic_energy_J);
-  if (!loop) {  // with a law the actuators do work: the change is theirs, not a drift
-    summary.set("energy.max_drift_J", metrics.max_dke);  // from rest the relative drift has no scale
-    summary.set("energy.max_rel_drift", metrics.e0 > 0 ? metrics.max_dke / metrics.e0 : 0.0);
-  }
-  if (st.has_target) summary.set("contact.peak_force_N", metrics.peak_force_N);
+  metrics.write(summary, st, loop.has_value());
   if (reach) reach->write(summary);
   saturation.write(summary, limits, s.system.spatial.links.size(), s.system.spatial.wheels.size());
   outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
