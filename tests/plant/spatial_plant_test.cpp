@@ -382,6 +382,32 @@ TEST(SpatialPlant, TheGripperHoldsTheTargetRigidlyAndMissesAnOffFixture) {
   std::snprintf(buf, sizeof buf, "%.3g", worst_r);
   RecordProperty("relative_angle_drift_rad", buf);
 
+  // The grasp's force in the state is the one that moved the target: while held, nothing else acts on it, so each
+  // step's m Δv / dt is the grasp force of that step's solve (Newton's second law; measured 3.5e-13 of it, bound 1e-9:
+  // the solver's impulse is applied as it is read), while the torques keep the stack turning.
+  {
+    double worst = 0, largest = 0;
+    auto before_step = p.state();
+    for (int k = 0; k < 200; ++k) {
+      p.setTorques({0, 0, 0, 0}, {0.3, -0.2, 0.1, 0.05, 0, 0.02, 0});
+      p.step();
+      const auto after = p.state();
+      for (int a = 0; a < 3; ++a) {
+        const double f = after.grasp_force_W_N[static_cast<std::size_t>(a)];
+        const double ma = 5.0 * (after.target_velocity_mps[static_cast<std::size_t>(a)] -
+                                 before_step.target_velocity_mps[static_cast<std::size_t>(a)]) / dt;
+        worst = std::max(worst, std::fabs(f - ma));
+        largest = std::max(largest, std::fabs(f));
+      }
+      before_step = after;
+    }
+    EXPECT_GT(largest, 1e-3);  // the grasp pulls the target along
+    EXPECT_LT(worst, 1e-9 * largest + 1e-12) << worst << " of " << largest;
+    char residual[32];
+    std::snprintf(residual, sizeof residual, "%.3g", worst / largest);
+    RecordProperty("grasp_force_newton_residual", residual);
+  }
+
   plant::SpatialPlant off(graspCase(0.05, dt));
   off.setGripperClose(true);
   for (int k = 0; k < 2500; ++k) off.step();
