@@ -3,7 +3,8 @@
 # Nothing acts from outside, so the total momentum is constant: the spatial plant's conservation test
 # (tests/plant/spatial_plant_test.cpp). `ccsim run scenarios/spatial/torque_free.yaml` runs it with the actuators off
 # (controller.law: none) and writes its state to telemetry.csv and the drift of its momentum and energy to
-# summary.json (docs/outputs.md, "Spatial runs"); it is not filmed (render.enabled: false) and not logged.
+# summary.json (docs/outputs.md, "Spatial runs"); it is not filmed (render.enabled: false) and not logged
+# (outputs.log: false).
 extends: ../tests/spatial_7joint.yaml
 
 controller:

@@ -8,7 +8,8 @@ Field systemSchema() {
   const Range angle_deg = angleDeg();
   return section("system", "the space manipulator system and its target (paper Sec. IV, Table I)", {
     choice("dimension", "motion model: planar (the x–y emulator plane), or spatial (system.spatial: `ccsim inspect`, "
-           "and `ccsim run` with controller.law none, mbpd, impedance or ccc; filmed, not logged)", "planar", {"planar", "spatial"}),
+           "and `ccsim run` with controller.law none, joint_pd, mbpd, impedance or ccc; filmed and logged)", "planar",
+           {"planar", "spatial"}),
     section("base", "the chaser spacecraft (body 0)", {
       num("mass_kg", "mass (kg)", "", massRange()),
       num("inertia_kgm2", "moment of inertia about the CoM, z axis (kg m^2)", "", inertiaRange()),
