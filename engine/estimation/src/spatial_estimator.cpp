@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "ccsim/model/from_scenario.hpp"
+#include "ccsim/model/payload.hpp"
 
 namespace ccsim::estimation {
 namespace {
@@ -22,6 +23,10 @@ SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
     throw std::invalid_argument("spatial estimator: the system is not spatial");
   const scenario::System believed = model::believedSystem(s);
   target_mass_kg_ = believed.spatial.target.mass_kg;
+  {
+    const auto& I = believed.spatial.target.inertia_kgm2;  // [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], target axes
+    target_inertia_T_ << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
+  }
   const auto& se = s.sensors;
   const double q = se.encoder_resolution_rad, dT = se.velocity_difference_period_s;
   r_pos_ = measurementVariance(se.noise, se.camera_position_sigma_m);
@@ -33,13 +38,10 @@ SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
   qd_joint_ = AxisFilter::biasNoiseForBandwidth(e.bias_bandwidth_radps, r_encoder_, dt_s_);
   q_target_ = AxisFilter::noiseForBandwidth(e.target_bandwidth_radps, r_pos_, dt_s_);
   q_wheel_ = e.wheel_bandwidth_radps * e.wheel_bandwidth_radps * r_wheel_ * dt_s_;  // a rate measured directly
-  if (const auto& t = believed.spatial.target; t.enabled) {
-    const auto& I = t.inertia_kgm2;  // [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], target axes
-    Eigen::Matrix3d I_T;
-    I_T << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
+  if (believed.spatial.target.enabled) {
     const double r_angle = measurementVariance(se.noise, se.camera_angle_sigma_rad);
     const double r_rate = measurementVariance(se.noise, std::sqrt(2.0) / dT * se.camera_angle_sigma_rad);  // eq. 77
-    target_attitude_.emplace(I_T, r_angle, r_rate,
+    target_attitude_.emplace(target_inertia_T_, r_angle, r_rate,
                              AxisFilter::noiseForBandwidth(e.target_bandwidth_radps, r_angle, dt_s_));
   }
   const int nv = model_.nv(), nw = model_.nWheels(), nj = model_.nJoints();
@@ -105,6 +107,7 @@ void SpatialEstimator::update(const ports::SpatialSensorReadings& in, const port
   if (!started_) {
     start(in);
   } else {
+    if (in.gripper_holding && !holding_) holdTarget();
     predictAccelerations(prev_, applied);
     const double T = dt_s_;
     const int nw = static_cast<int>(wheels_.size());
@@ -154,6 +157,20 @@ void SpatialEstimator::update(const ports::SpatialSensorReadings& in, const port
     out.target_angular_velocity_W_radps = {w.x(), w.y(), w.z()};
   }
   prev_ = out;
+}
+
+// From the first tick the fingers hold: the target is part of the last link in the model (at its estimated pose), so
+// the predicted accelerations are the stack's (the planar estimator's holdTarget in 3-D). Once, at the grasp: the
+// model and its workspace are rebuilt.
+void SpatialEstimator::holdTarget() {
+  holding_ = true;
+  state_.setSpatial(prev_.base_position_m, prev_.base_orientation, prev_.base_velocity_mps, prev_.base_rate_B_radps,
+                    prev_.wheel_rate_radps, prev_.joint_angle_rad, prev_.joint_rate_radps);
+  model::forwardKinematics(model_, data_, state_);
+  model_ = model::Model::build(model::withSpatialPayload(model_, data_, vector(prev_.target_position_m),
+                                                         quaternion(prev_.target_orientation).toRotationMatrix(),
+                                                         target_mass_kg_, target_inertia_T_));
+  data_ = model::Data(model_);
 }
 
 std::unique_ptr<SpatialEstimator> makeSpatialEstimator(const scenario::Scenario& s) {

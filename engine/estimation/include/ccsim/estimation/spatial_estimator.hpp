@@ -14,7 +14,7 @@
 // - the target's attitude and angular velocity (TargetAttitudeFilter, a multiplicative EKF on Euler's equations with
 //   the believed inertia, the push's moment from the wrist's six-axis F/T), on the camera's orientation and rate.
 // The attitude (the gyro integrated), the gyro's rate and the EE's orientation pass through. Everything is sized in
-// the constructor: no heap allocation per update.
+// the constructor: no heap allocation per update (but the one rebuild of the model at a grasp).
 #include <Eigen/Dense>
 #include <memory>
 #include <optional>
@@ -40,11 +40,14 @@ class SpatialEstimator {
  private:
   void start(const ports::SpatialSensorReadings& in);
   void predictAccelerations(const ports::SpatialSensorReadings& r, const ports::ActuatorCommand& applied);
+  void holdTarget();
 
   model::Model model_;
   model::Data data_;
   model::State state_;
   double dt_s_, target_mass_kg_;
+  Eigen::Matrix3d target_inertia_T_ = Eigen::Matrix3d::Zero();  // believed, about its CoM, target axes
+  bool holding_ = false;  // the target is a payload of the model (holdTarget)
   double r_pos_, r_encoder_, r_wheel_, q_base_, q_joint_, qd_joint_, q_target_, q_wheel_;
   bool started_ = false;
   AxisFilter base_[3], target_[3];
