@@ -470,7 +470,7 @@ TEST(SpatialRun, JointPdTakesTheJointsToTheirGoal) {
   const auto one_wheel = runCcsim("validate '" + sourcePath("scenarios/tests/table1_spatial.yaml") +
                                   "' --set controller.law=joint_pd");
   EXPECT_EQ(one_wheel.exit_code, 3) << one_wheel.err;
-  EXPECT_NE(one_wheel.err.find("whose axes must span three directions (system.spatial.wheels: 1 wheels do not)"),
+  EXPECT_NE(one_wheel.err.find("whose axes must span three directions (system.spatial.wheels: 1 wheel does not)"),
             std::string::npos)
       << one_wheel.err;
 }

@@ -23,8 +23,11 @@ struct Tumble {
   Eigen::Vector3d w = Eigen::Vector3d::Zero();  // body axes
 
   Eigen::Vector3d tau_W = Eigen::Vector3d::Zero();  // a constant external moment (W)
+  // A constant force (W) at a point fixed in the body (its axes, from the CoM): its moment turns with the body.
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero(), lever_T = Eigen::Vector3d::Zero();
   Eigen::Vector3d wdot(const Eigen::Vector3d& v, const Eigen::Quaterniond& at) const {
-    return I.inverse() * (at.conjugate() * tau_W - v.cross(I * v));
+    const Eigen::Vector3d moment_W = tau_W + (at * lever_T).cross(force_W);
+    return I.inverse() * (at.conjugate() * moment_W - v.cross(I * v));
   }
   static Eigen::Quaterniond qdot(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
     Eigen::Quaterniond d = q * Eigen::Quaterniond(0, v.x(), v.y(), v.z());
@@ -172,6 +175,51 @@ TEST(TargetAttitudeFilter, APushsMomentEntersThePrediction) {
   EXPECT_GT(blind.rate_rms, 2 * told.rate_rms);
 }
 
+// The filter's Φ against its own step's finite differences (the error state perturbed by 1e-7 along each of its six
+// directions, the step taken, the result's error state read off): at a tumble under a moment, Φ departs from the
+// step's exact Jacobian at second order in T (the departure falls 4× when T halves; measured 4.00): its first-order
+// term, F T, is exact in every block, the moment's ∂ω̇/∂δθ = I⁻¹ [τ_T]× included (without it the departure is
+// first order, falling 2×), and its T² term is the usual ½ F² T² approximation.
+TEST(TargetAttitudeFilter, ItsTransitionIsItsStepsJacobian) {
+  const TargetAttitudeFilter f(inertia(), 1e-8, 1e-4, 1e-6);
+  const Eigen::Quaterniond q = expRotation(Eigen::Vector3d(0.3, -0.5, 0.2));
+  const Eigen::Vector3d w(0.2, 0.6, -0.1), tau(0.3, -0.2, 0.4);  // a large moment: its term dominates a block
+  auto departure = [&](double T) {
+    const TargetAttitudeFilter::Step nominal = f.step(q, w, tau, T, true);
+    Eigen::Matrix<double, 6, 6> J;
+    const double eps = 1e-7;
+    for (int i = 0; i < 6; ++i) {
+      Eigen::Matrix<double, 6, 1> e = Eigen::Matrix<double, 6, 1>::Zero();
+      e(i) = eps;
+      const TargetAttitudeFilter::Step p = f.step(q * expRotation(e.head<3>()), w + e.tail<3>(), tau, T, true);
+      e(i) = -eps;
+      const TargetAttitudeFilter::Step m = f.step(q * expRotation(e.head<3>()), w + e.tail<3>(), tau, T, true);
+      J.block<3, 1>(0, i) = (logRotation(nominal.q.conjugate() * p.q) - logRotation(nominal.q.conjugate() * m.q)) / (2 * eps);
+      J.block<3, 1>(3, i) = (p.omega_T - m.omega_T) / (2 * eps);
+    }
+    return (J - nominal.Phi).norm();
+  };
+  const double coarse = departure(0.004), fine = departure(0.002);
+  std::printf("Φ against the step's Jacobian: %.3g at 4 ms, %.3g at 2 ms (ratio %.2f)\n", coarse, fine, coarse / fine);
+  EXPECT_GT(coarse / fine, 3.5);
+  EXPECT_LT(coarse / fine, 4.5);
+}
+
+// A reading that is not a number (a camera dropout) leaves the estimate where the prediction put it, finite.
+TEST(TargetAttitudeFilter, ANonFiniteReadingIsNotTaken) {
+  TargetAttitudeFilter f(inertia(), 1e-8, 1e-4, 1e-6);
+  f.init(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.1, 0.2, 0.3));
+  f.predict(Eigen::Vector3d::Zero(), 0.002, true);
+  const Eigen::Quaterniond q = f.orientation();
+  const Eigen::Vector3d w = f.angularVelocityT();
+  f.measure(Eigen::Quaterniond(NAN, 0, 0, 0), Eigen::Vector3d(0.1, 0.2, 0.3));
+  f.measure(Eigen::Quaterniond::Identity(), Eigen::Vector3d(NAN, 0, 0));
+  EXPECT_TRUE(f.orientation().coeffs().allFinite());
+  EXPECT_TRUE(f.covariance().allFinite());
+  EXPECT_EQ(f.orientation().coeffs(), q.coeffs());
+  EXPECT_EQ(f.angularVelocityT(), w);
+}
+
 TEST(TargetAttitudeFilter, ExpAndLogAreInverse) {
   for (const Eigen::Vector3d& v : {Eigen::Vector3d(0.3, -0.2, 0.1), Eigen::Vector3d(1e-10, 0, 2e-10),
                                    Eigen::Vector3d(0, 3.0, 0)}) {
@@ -237,6 +285,80 @@ TEST(TargetAttitudeFilter, TheSpatialEstimatorFiltersTheTargetsAttitude) {
               std::sqrt(err_q / raw_q));
   EXPECT_LT(std::sqrt(err_w / raw_w), 0.1);
   EXPECT_LT(std::sqrt(err_q / raw_q), 0.3);
+}
+
+// The spatial estimator's push moment (docs/estimation.md): the target pushed by 0.2 N at a point on its face 0.19 m
+// from its CoM for 3 s, read as the wrist's F/T reads it (the force on the target, and its moment about an EE point
+// 1 cm off the contact point), the CoM accelerating under it. Told the F/T's moment the estimator carries it to the
+// target's CoM, M_E + (p_E − ĉ_T) × F = (r_c − c_T) × F, and its rate error stays a small fraction of the camera's
+// (measured 0.023 of it, bound 0.1); with the moment's sign flipped the moment it carries is wrong and the error grows
+// (measured 0.076; bound: twice the right one's).
+double pushedTargetRateError(double moment_sign) {
+  const scenario::Scenario s =
+      scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/spatial/contact_ccc.yaml",
+                             {{"conditions.ideal=false"}, {"sensors.noise=true"}, {"controller.estimator.type=kalman"},
+                              {"system.spatial.target.inertia_kgm2=[0.32, 0.42, 0.54, 0.02, -0.01, 0.015]"},
+                              {"conditions.uncertainty.target_mass_factor=1"}})
+          .scenario;
+  const auto est = makeSpatialEstimator(s);
+  const double T = 1.0 / s.controller.manipulator_rate_hz, sigma = s.sensors.camera_angle_sigma_rad;
+  const double sigma_w = std::sqrt(2.0) * sigma / s.sensors.velocity_difference_period_s;
+  const double sigma_p = s.sensors.camera_position_sigma_m, mass = s.system.spatial.target.mass_kg;
+  Tumble truth{inertia(), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized())),
+               Eigen::Vector3d(0.02, 0.1, 0.03)};
+  truth.force_W = Eigen::Vector3d(0.1, -0.15, 0.08);
+  truth.lever_T = Eigen::Vector3d(0.05, -0.03, -0.18);
+  Eigen::Vector3d c(1.0, 0.5, 0.2), v = Eigen::Vector3d::Zero();
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  ports::SpatialSensorReadings in, out;
+  in.wheel_rate_radps.assign(s.system.spatial.wheels.size(), 0.0);
+  in.joint_angle_rad = s.system.spatial.initial.joint_angles_rad;
+  in.joint_rate_radps.assign(in.joint_angle_rad.size(), 0.0);
+  in.has_target = true;
+  ports::ActuatorCommand none;
+  none.wheel_torque_Nm.assign(in.wheel_rate_radps.size(), 0.0);
+  none.joint_torque_Nm.assign(in.joint_angle_rad.size(), 0.0);
+  double err = 0, raw = 0;
+  const long steps = std::lround(3.0 / T), sub = std::lround(T / 1e-4);
+  for (long k = 0; k <= steps; ++k) {
+    if (k > 0)
+      for (long i = 0; i < sub; ++i) {
+        const double h = T / static_cast<double>(sub);
+        truth.step(h);
+        c += h * v + 0.5 * h * h * truth.force_W / mass;
+        v += h * truth.force_W / mass;
+      }
+    in.t_s = static_cast<double>(k) * T;
+    const Eigen::Vector3d r_c = c + truth.q * truth.lever_T;   // the contact point
+    const Eigen::Vector3d p_E = r_c + Eigen::Vector3d(0.006, -0.004, 0.007);  // the EE point, 1 cm off it
+    const Eigen::Vector3d moment_E = moment_sign * (r_c - p_E).cross(truth.force_W);
+    for (int a = 0; a < 3; ++a) {
+      in.target_position_m[static_cast<std::size_t>(a)] = c(a) + sigma_p * n01(rng);
+      in.target_velocity_mps[static_cast<std::size_t>(a)] = v(a) + std::sqrt(2.0) / s.sensors.velocity_difference_period_s * sigma_p * n01(rng);
+      in.ee_position_m[static_cast<std::size_t>(a)] = p_E(a);
+      in.contact_force_W_N[static_cast<std::size_t>(a)] = truth.force_W(a);
+      in.contact_moment_W_Nm[static_cast<std::size_t>(a)] = moment_E(a);
+    }
+    in.contact_force_N = truth.force_W.norm();
+    const Eigen::Quaterniond q_m = truth.q * expRotation(Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma);
+    const Eigen::Vector3d w_true = truth.q * truth.w;
+    const Eigen::Vector3d w_m = w_true + Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma_w;
+    in.target_orientation = {q_m.w(), q_m.x(), q_m.y(), q_m.z()};
+    in.target_angular_velocity_W_radps = {w_m.x(), w_m.y(), w_m.z()};
+    est->update(in, none, out);
+    if (in.t_s < 1.0) continue;
+    err += (Eigen::Vector3d(out.target_angular_velocity_W_radps.data()) - w_true).squaredNorm();
+    raw += (w_m - w_true).squaredNorm();
+  }
+  return std::sqrt(err / raw);
+}
+
+TEST(TargetAttitudeFilter, TheSpatialEstimatorCarriesTheWristMomentToTheTarget) {
+  const double right = pushedTargetRateError(1.0), flipped = pushedTargetRateError(-1.0);
+  std::printf("pushed: rate %.3g of the camera's with the F/T's moment, %.3g with it flipped\n", right, flipped);
+  EXPECT_LT(right, 0.1);
+  EXPECT_GT(flipped, 2 * right);
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ SpatialPlantState at(double t, double angle, double sign = 1) {
   s.joint_angle_rad = {angle, -angle};
   s.wheel_angle_rad = {10 * angle};
   s.contact_force_N = 100 * t;
+  s.contact_moment_W_Nm = {t, -2 * t, 3 * t};
   s.kinetic_energy_J = 7 * t;  // not a pose: b's
   return s;
 }
@@ -56,6 +57,7 @@ TEST(SpatialInterpolation, IsTheTwoStatesAtItsEndsAndSlerpsBetween) {
     EXPECT_NEAR(s.joint_angle_rad[1], -(0.3 + 0.6 * u), 1e-15);
     EXPECT_NEAR(s.wheel_angle_rad[0], 10 * (0.3 + 0.6 * u), 1e-14);
     EXPECT_NEAR(s.contact_force_N, 100 * (1 + u), 1e-13);
+    EXPECT_NEAR(s.contact_moment_W_Nm[1], -2 * (1 + u), 1e-15);
     EXPECT_EQ(s.kinetic_energy_J, b.kinetic_energy_J);
   }
 }

@@ -387,6 +387,7 @@ TEST(SpatialPlant, TheGripperHoldsTheTargetRigidlyAndMissesAnOffFixture) {
   // the solver's impulse is applied as it is read), while the torques keep the stack turning.
   {
     double worst = 0, largest = 0;
+    const double target_mass_kg = graspCase(0.0, dt).target->inertia.mass_kg;
     auto before_step = p.state();
     for (int k = 0; k < 200; ++k) {
       p.setTorques({0, 0, 0, 0}, {0.3, -0.2, 0.1, 0.05, 0, 0.02, 0});
@@ -394,7 +395,7 @@ TEST(SpatialPlant, TheGripperHoldsTheTargetRigidlyAndMissesAnOffFixture) {
       const auto after = p.state();
       for (int a = 0; a < 3; ++a) {
         const double f = after.grasp_force_W_N[static_cast<std::size_t>(a)];
-        const double ma = 5.0 * (after.target_velocity_mps[static_cast<std::size_t>(a)] -
+        const double ma = target_mass_kg * (after.target_velocity_mps[static_cast<std::size_t>(a)] -
                                  before_step.target_velocity_mps[static_cast<std::size_t>(a)]) / dt;
         worst = std::max(worst, std::fabs(f - ma));
         largest = std::max(largest, std::fabs(f));

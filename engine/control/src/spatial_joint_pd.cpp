@@ -41,7 +41,8 @@ SpatialJointPd::SpatialJointPd(const model::Model& model, SpatialJointPdConfig c
   Eigen::MatrixXd A(3, w);
   for (int k = 0; k < w; ++k) A.col(k) = model.description().wheels[static_cast<std::size_t>(k)].axis_B.normalized();
   const Eigen::Matrix3d AAt = A * A.transpose();
-  if (w == 0 || Eigen::JacobiSVD<Eigen::Matrix3d>(AAt).singularValues()(2) < 1e-9 * AAt.norm())
+  // The validation's test too (build_checks.cpp): the smallest eigenvalue of A Aᵀ against 1e-9 of its norm.
+  if (w == 0 || Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(AAt).eigenvalues()(0) < 1e-9 * AAt.norm())
     throw std::invalid_argument("system.spatial.wheels: their axes span fewer than three directions: a spatial "
                                 "joint_pd cannot hold the base's attitude");
   allocation_B_ = A.transpose() * AAt.inverse();

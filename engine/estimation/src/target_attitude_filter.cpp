@@ -42,27 +42,36 @@ void TargetAttitudeFilter::init(const Eigen::Quaterniond& q_WT, const Eigen::Vec
   P_.bottomRightCorner<3, 3>().diagonal().setConstant(r_rate_);
 }
 
-void TargetAttitudeFilter::predict(const Eigen::Vector3d& tau_W, double T, bool free) {
-  const Eigen::Vector3d w0 = omega_T_;
+TargetAttitudeFilter::Step TargetAttitudeFilter::step(const Eigen::Quaterniond& q, const Eigen::Vector3d& w0,
+                                                       const Eigen::Vector3d& tau_W, double T, bool free) const {
+  Step out;
+  out.omega_T = w0;
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero();  // ∂ω̇/∂δω, ∂ω̇/∂δθ
   if (free) {
-    const Eigen::Vector3d tau_T = q_.conjugate() * tau_W;
+    const Eigen::Vector3d tau_T = q.conjugate() * tau_W;
     // The W moment in the true frame: Exp(−δθ) τ_T ≈ τ_T + τ_T × δθ, so ∂ω̇/∂δθ = I⁻¹ [τ_T]×.
     B = I_inv_ * cross(tau_T);
     auto wdot = [&](const Eigen::Vector3d& w) -> Eigen::Vector3d { return I_inv_ * (tau_T - w.cross(I_ * w)); };
     const Eigen::Vector3d w_half = w0 + 0.5 * T * wdot(w0);
-    omega_T_ = w0 + T * wdot(w_half);
+    out.omega_T = w0 + T * wdot(w_half);
     A = I_inv_ * (cross(I_ * w_half) - cross(w_half) * I_);
   }
-  const Eigen::Vector3d w_mean = 0.5 * (w0 + omega_T_);
-  q_ = (q_ * expRotation(w_mean * T)).normalized();
+  const Eigen::Vector3d w_mean = 0.5 * (w0 + out.omega_T);
+  out.q = (q * expRotation(w_mean * T)).normalized();
   Mat6 F = Mat6::Zero();
   F.topLeftCorner<3, 3>() = -cross(w_mean);
   F.topRightCorner<3, 3>().setIdentity();
   F.bottomLeftCorner<3, 3>() = B;
   F.bottomRightCorner<3, 3>() = A;
-  const Mat6 Phi = Mat6::Identity() + F * T + 0.5 * (F * F) * (T * T);
-  P_ = Phi * P_ * Phi.transpose();
+  out.Phi = Mat6::Identity() + F * T + 0.5 * (F * F) * (T * T);
+  return out;
+}
+
+void TargetAttitudeFilter::predict(const Eigen::Vector3d& tau_W, double T, bool free) {
+  const Step next = step(q_, omega_T_, tau_W, T, free);
+  q_ = next.q;
+  omega_T_ = next.omega_T;
+  P_ = next.Phi * P_ * next.Phi.transpose();
   const double q = q_alpha_;
   P_.topLeftCorner<3, 3>().diagonal().array() += q * T * T * T / 3;
   P_.topRightCorner<3, 3>().diagonal().array() += q * T * T / 2;
@@ -74,6 +83,7 @@ void TargetAttitudeFilter::measure(const Eigen::Quaterniond& q_WT, const Eigen::
   Vec6 z;
   z.head<3>() = logRotation(q_.conjugate() * q_WT.normalized());
   z.tail<3>() = q_.conjugate() * omega_W - omega_T_;
+  if (!z.allFinite()) return;  // a non-finite reading: the prediction stands (Eigen's LLT would not flag its NaN)
   // The rate seen in the estimated frame carries the attitude error too: R̂ᵀ R ω = ω + δθ × ω, so H = [I 0; −[ω]× I].
   Mat6 H = Mat6::Identity();
   H.bottomLeftCorner<3, 3>() = -cross(omega_T_);
@@ -83,7 +93,7 @@ void TargetAttitudeFilter::measure(const Eigen::Quaterniond& q_WT, const Eigen::
   S.diagonal().tail<3>().array() += r_rate_;
   // K = P Hᵀ S⁻¹, by a Cholesky solve (S is symmetric positive definite): Kᵀ = S⁻¹ (P Hᵀ)ᵀ.
   const Eigen::LLT<Mat6> llt(S);
-  if (llt.info() != Eigen::Success) return;  // S not positive definite (a non-finite reading): the prediction stands
+  if (llt.info() != Eigen::Success) return;  // S not positive definite: the prediction stands
   const Mat6 K = llt.solve(PHt.transpose()).transpose();
   const Vec6 dx = K * z;
   // Joseph form, (I − KH) P (I − KH)ᵀ + K R Kᵀ: positive semi-definite whatever the round-off.

@@ -1,5 +1,8 @@
 // buildScenario's checks across sections: what a key must agree with in another section (the arm's links, the plant
 // step, the run's frames), made once every section is built. The checks within one section stay in its builder.
+#include <algorithm>
+#include <cmath>
+
 #include "build_common.hpp"
 
 namespace ccsim::scenario::build {
@@ -73,26 +76,54 @@ void checkController(const Node& root, const Scenario& s, Errors& errors) {
   }
 }
 
+// Whether the wheels' unit axes span three directions: the smallest eigenvalue of G = Σ a aᵀ (symmetric, positive
+// semi-definite; its eigenvalues in closed form, the trigonometric solution of the characteristic cubic) is at least
+// 1e-9 of G's Frobenius norm.
+bool wheelsSpanThreeDirections(const std::vector<SpatialWheel>& wheels) {
+  double G[3][3] = {};
+  for (const auto& w : wheels) {
+    const double norm2 = w.axis[0] * w.axis[0] + w.axis[1] * w.axis[1] + w.axis[2] * w.axis[2];
+    if (!(norm2 > 0)) continue;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) G[i][j] += w.axis[i] * w.axis[j] / norm2;
+  }
+  double frob = 0;
+  for (const auto& row : G)
+    for (double v : row) frob += v * v;
+  frob = std::sqrt(frob);
+  if (!(frob > 0)) return false;
+  const double p1 = G[0][1] * G[0][1] + G[0][2] * G[0][2] + G[1][2] * G[1][2];
+  const double q = (G[0][0] + G[1][1] + G[2][2]) / 3;
+  const double p2 = (G[0][0] - q) * (G[0][0] - q) + (G[1][1] - q) * (G[1][1] - q) + (G[2][2] - q) * (G[2][2] - q) + 2 * p1;
+  const double p = std::sqrt(p2 / 6);
+  double lambda_min = q;
+  if (p > 0) {
+    double B[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) B[i][j] = (G[i][j] - (i == j ? q : 0)) / p;
+    const double det = B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) - B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
+                       B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]);
+    const double phi = std::acos(std::clamp(det / 2, -1.0, 1.0)) / 3;
+    lambda_min = q + 2 * p * std::cos(phi + 2 * M_PI / 3);  // the smallest of q + 2p cos(φ + 2πk/3)
+  }
+  return lambda_min >= 1e-9 * frob;
+}
+
 void checkTrajectory(const Node& root, const Scenario& s, Errors& errors) {
   const Node& traj = at(root, "trajectory");
   if (s.system.dimension == "spatial") {  // the goal of a spatial joint_pd, one angle a joint of system.spatial
     const std::size_t n = s.system.spatial.links.size(), got = s.trajectory.joint_goal_rad.size();
     if (s.controller.law != "joint_pd") return;  // not read by a spatial system's other laws
-    // Its wheels hold the attitude about every axis: their axes must span three directions (det of Σ a aᵀ, unit a).
-    double G[3][3] = {};
-    for (const auto& w : s.system.spatial.wheels) {
-      const double norm2 = w.axis[0] * w.axis[0] + w.axis[1] * w.axis[1] + w.axis[2] * w.axis[2];
-      if (!(norm2 > 0)) continue;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) G[i][j] += w.axis[i] * w.axis[j] / norm2;
-    }
-    const double det = G[0][0] * (G[1][1] * G[2][2] - G[1][2] * G[2][1]) - G[0][1] * (G[1][0] * G[2][2] - G[1][2] * G[2][0]) +
-                       G[0][2] * (G[1][0] * G[2][1] - G[1][1] * G[2][0]);
-    if (!(det > 1e-9))
+    // Its wheels hold the attitude about every axis: their axes must span three directions. The same test as the
+    // law's (spatial_joint_pd.cpp): G = Σ a aᵀ of the unit axes, its smallest eigenvalue against 1e-9 of its norm.
+    // Not made on a system that already has errors (a URDF that failed has no wheels yet).
+    if (errors.empty() && !wheelsSpanThreeDirections(s.system.spatial.wheels)) {
+      const std::size_t n_wheels = s.system.spatial.wheels.size();
       errors.push_back(diagnostic(at(at(root, "controller"), "law").origin, "controller.law",
                                   "joint_pd on a spatial system holds the attitude with its wheels, whose axes must span "
-                                  "three directions (system.spatial.wheels: " +
-                                      std::to_string(s.system.spatial.wheels.size()) + " wheels do not)"));
+                                  "three directions (system.spatial.wheels: " + std::to_string(n_wheels) +
+                                      (n_wheels == 1 ? " wheel does not)" : " wheels do not)")));
+    }
     if (traj.find("joint_goal_deg") == nullptr)
       errors.push_back(diagnostic(traj.origin, "trajectory.joint_goal_deg", "missing required key (joint_pd needs it)"));
     else if (got != n)

@@ -26,7 +26,7 @@ Field buildSchema() {
     section("controller", "the control law and its loops", {
       choice("law", "control law: joint_pd (baseline), mbpd (eqs. 81–84), impedance (85–90), ccc (38–76), "
              "ccc_robust (the CCC for a free target, with capture: docs/control.md), none (the actuators off: "
-             "spatial systems only); a spatial system runs none, mbpd, impedance and ccc so far",
+             "spatial systems only); a spatial system runs none, joint_pd, mbpd, impedance and ccc so far",
              "joint_pd", {"joint_pd", "mbpd", "impedance", "ccc", "ccc_robust", "none"}),
       optional(choice("spatial_attitude_error", "spatial task laws' attitude rows: quaternion (rotation-vector errors "
                       "in the twist form, no singular pitch; used when absent) or euler (the ZYX Euler angles of eqs. "

@@ -29,6 +29,16 @@ class TargetAttitudeFilter {
   // The camera's orientation (W from T) and angular velocity (W).
   void measure(const Eigen::Quaterniond& q_WT, const Eigen::Vector3d& omega_W);
 
+  // The filter's one-step model, what predict() applies: the state after T under tau_W (W) from (q, ω_T), and the
+  // error-state transition Φ (second order in T). Public for its test against the step's own finite differences.
+  struct Step {
+    Eigen::Quaterniond q;
+    Eigen::Vector3d omega_T;
+    Eigen::Matrix<double, 6, 6> Phi;
+  };
+  Step step(const Eigen::Quaterniond& q, const Eigen::Vector3d& omega_T, const Eigen::Vector3d& tau_W, double T,
+            bool free) const;
+
   const Eigen::Quaterniond& orientation() const { return q_; }               // W from T
   Eigen::Vector3d angularVelocityW() const { return q_ * omega_T_; }
   const Eigen::Vector3d& angularVelocityT() const { return omega_T_; }
