@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 
 #include "ccsim/estimation/axis_filter.hpp"
@@ -230,33 +231,44 @@ TEST(TargetAttitudeFilter, ExpAndLogAreInverse) {
   }
 }
 
-// The spatial estimator's target (controller.estimator.type: kalman on contact_ccc, Table III's noise, the target's
-// tensor made full): readings of the chaser at rest and of the tumble above through the camera's model; its estimate
-// of the target's angular velocity (W) has a small fraction of the camera's error (the filter wired with the
-// scenario's inertia in its order [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], its frames and its noise), and its orientation too.
-TEST(TargetAttitudeFilter, TheSpatialEstimatorFiltersTheTargetsAttitude) {
-  const scenario::Scenario s =
+// contact_ccc's scenario with Table III's noise, the spatial estimator, the target's tensor made full: the estimator,
+// readings of the chaser at rest with a target, the commands (none), and the camera's noise figures.
+struct EstimatorRig {
+  scenario::Scenario s =
       scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/spatial/contact_ccc.yaml",
                              {{"conditions.ideal=false"}, {"sensors.noise=true"}, {"controller.estimator.type=kalman"},
                               {"system.spatial.target.inertia_kgm2=[0.32, 0.42, 0.54, 0.02, -0.01, 0.015]"},
                               {"conditions.uncertainty.target_mass_factor=1"}})
           .scenario;
-  ASSERT_TRUE(s.sensors.noise);
-  const auto est = makeSpatialEstimator(s);
-  const double T = 1.0 / s.controller.manipulator_rate_hz, sigma = s.sensors.camera_angle_sigma_rad;
-  const double sigma_w = std::sqrt(2.0) * sigma / s.sensors.velocity_difference_period_s;
+  std::unique_ptr<SpatialEstimator> est = makeSpatialEstimator(s);
+  double T = 1.0 / s.controller.manipulator_rate_hz, sigma = s.sensors.camera_angle_sigma_rad;
+  double sigma_w = std::sqrt(2.0) * sigma / s.sensors.velocity_difference_period_s;
+  ports::SpatialSensorReadings in, out;
+  ports::ActuatorCommand none;
+  EstimatorRig() {
+    in.wheel_rate_radps.assign(s.system.spatial.wheels.size(), 0.0);
+    in.joint_angle_rad = s.system.spatial.initial.joint_angles_rad;
+    in.joint_rate_radps.assign(in.joint_angle_rad.size(), 0.0);
+    in.has_target = true;
+    none.wheel_torque_Nm.assign(in.wheel_rate_radps.size(), 0.0);
+    none.joint_torque_Nm.assign(in.joint_angle_rad.size(), 0.0);
+  }
+};
+
+// The spatial estimator's target (controller.estimator.type: kalman on contact_ccc, Table III's noise, the target's
+// tensor made full): readings of the chaser at rest and of the tumble above through the camera's model; its estimate
+// of the target's angular velocity (W) has a small fraction of the camera's error (the filter wired with the
+// scenario's inertia in its order [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], its frames and its noise), and its orientation too.
+TEST(TargetAttitudeFilter, TheSpatialEstimatorFiltersTheTargetsAttitude) {
+  EstimatorRig rig;
+  ASSERT_TRUE(rig.s.sensors.noise);
+  const double T = rig.T, sigma = rig.sigma, sigma_w = rig.sigma_w;
+  auto& in = rig.in;
+  auto& out = rig.out;
   Tumble truth{inertia(), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized())),
                Eigen::Vector3d(0.02, 0.6, 0.03)};
   std::mt19937_64 rng(7);
   std::normal_distribution<double> n01(0.0, 1.0);
-  ports::SpatialSensorReadings in, out;
-  in.wheel_rate_radps.assign(s.system.spatial.wheels.size(), 0.0);
-  in.joint_angle_rad = s.system.spatial.initial.joint_angles_rad;
-  in.joint_rate_radps.assign(in.joint_angle_rad.size(), 0.0);
-  in.has_target = true;
-  ports::ActuatorCommand none;
-  none.wheel_torque_Nm.assign(in.wheel_rate_radps.size(), 0.0);
-  none.joint_torque_Nm.assign(in.joint_angle_rad.size(), 0.0);
   double err_w = 0, raw_w = 0, err_q = 0, raw_q = 0;
   long n = 0;
   const long steps = std::lround(10.0 / T), sub = std::lround(T / 1e-4);
@@ -270,7 +282,7 @@ TEST(TargetAttitudeFilter, TheSpatialEstimatorFiltersTheTargetsAttitude) {
     const Eigen::Vector3d w_m = w_true + Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma_w;
     in.target_orientation = {q_m.w(), q_m.x(), q_m.y(), q_m.z()};
     in.target_angular_velocity_W_radps = {w_m.x(), w_m.y(), w_m.z()};
-    est->update(in, none, out);
+    rig.est->update(in, rig.none, out);
     if (in.t_s < 2.0) continue;
     const Eigen::Quaterniond q_e(out.target_orientation[0], out.target_orientation[1], out.target_orientation[2],
                                  out.target_orientation[3]);
@@ -294,15 +306,11 @@ TEST(TargetAttitudeFilter, TheSpatialEstimatorFiltersTheTargetsAttitude) {
 // (measured 0.023 of it, bound 0.1); with the moment's sign flipped the moment it carries is wrong and the error grows
 // (measured 0.076; bound: twice the right one's).
 double pushedTargetRateError(double moment_sign) {
-  const scenario::Scenario s =
-      scenario::loadScenario(std::string(CCSIM_SOURCE_DIR) + "/scenarios/spatial/contact_ccc.yaml",
-                             {{"conditions.ideal=false"}, {"sensors.noise=true"}, {"controller.estimator.type=kalman"},
-                              {"system.spatial.target.inertia_kgm2=[0.32, 0.42, 0.54, 0.02, -0.01, 0.015]"},
-                              {"conditions.uncertainty.target_mass_factor=1"}})
-          .scenario;
-  const auto est = makeSpatialEstimator(s);
-  const double T = 1.0 / s.controller.manipulator_rate_hz, sigma = s.sensors.camera_angle_sigma_rad;
-  const double sigma_w = std::sqrt(2.0) * sigma / s.sensors.velocity_difference_period_s;
+  EstimatorRig rig;
+  const scenario::Scenario& s = rig.s;
+  const double T = rig.T, sigma = rig.sigma, sigma_w = rig.sigma_w;
+  auto& in = rig.in;
+  auto& out = rig.out;
   const double sigma_p = s.sensors.camera_position_sigma_m, mass = s.system.spatial.target.mass_kg;
   Tumble truth{inertia(), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized())),
                Eigen::Vector3d(0.02, 0.1, 0.03)};
@@ -311,14 +319,6 @@ double pushedTargetRateError(double moment_sign) {
   Eigen::Vector3d c(1.0, 0.5, 0.2), v = Eigen::Vector3d::Zero();
   std::mt19937_64 rng(9);
   std::normal_distribution<double> n01(0.0, 1.0);
-  ports::SpatialSensorReadings in, out;
-  in.wheel_rate_radps.assign(s.system.spatial.wheels.size(), 0.0);
-  in.joint_angle_rad = s.system.spatial.initial.joint_angles_rad;
-  in.joint_rate_radps.assign(in.joint_angle_rad.size(), 0.0);
-  in.has_target = true;
-  ports::ActuatorCommand none;
-  none.wheel_torque_Nm.assign(in.wheel_rate_radps.size(), 0.0);
-  none.joint_torque_Nm.assign(in.joint_angle_rad.size(), 0.0);
   double err = 0, raw = 0;
   const long steps = std::lround(3.0 / T), sub = std::lround(T / 1e-4);
   for (long k = 0; k <= steps; ++k) {
@@ -346,7 +346,7 @@ double pushedTargetRateError(double moment_sign) {
     const Eigen::Vector3d w_m = w_true + Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma_w;
     in.target_orientation = {q_m.w(), q_m.x(), q_m.y(), q_m.z()};
     in.target_angular_velocity_W_radps = {w_m.x(), w_m.y(), w_m.z()};
-    est->update(in, none, out);
+    rig.est->update(in, rig.none, out);
     if (in.t_s < 1.0) continue;
     err += (Eigen::Vector3d(out.target_angular_velocity_W_radps.data()) - w_true).squaredNorm();
     raw += (w_m - w_true).squaredNorm();
