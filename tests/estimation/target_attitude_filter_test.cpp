@@ -206,6 +206,19 @@ TEST(TargetAttitudeFilter, ItsTransitionIsItsStepsJacobian) {
   EXPECT_LT(coarse / fine, 4.5);
 }
 
+// Held (free = false: the target moves with the EE, no free body), the prediction keeps the rate and turns the
+// attitude by it: after T the orientation is q ⊗ Exp(ω T) exactly (to round-off) whatever the moment, and ω is as it was.
+TEST(TargetAttitudeFilter, HeldItPredictsAConstantRate) {
+  const TargetAttitudeFilter f(inertia(), 1e-8, 1e-4, 1e-6);
+  const Eigen::Quaterniond q = expRotation(Eigen::Vector3d(0.3, -0.5, 0.2));
+  const Eigen::Vector3d w(0.2, 0.6, -0.1), tau(0.3, -0.2, 0.4);
+  const TargetAttitudeFilter::Step held = f.step(q, w, tau, 0.01, false);
+  EXPECT_EQ(held.omega_T, w);
+  EXPECT_LT(held.q.angularDistance(q * expRotation(w * 0.01)), 1e-15);
+  const TargetAttitudeFilter::Step free = f.step(q, w, tau, 0.01, true);
+  EXPECT_GT((free.omega_T - w).norm(), 1e-3);  // free, the moment and the gyroscopic term change it
+}
+
 // A reading that is not a number (a camera dropout) leaves the estimate where the prediction put it, finite.
 TEST(TargetAttitudeFilter, ANonFiniteReadingIsNotTaken) {
   TargetAttitudeFilter f(inertia(), 1e-8, 1e-4, 1e-6);
