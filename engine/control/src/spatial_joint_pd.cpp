@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ccsim/control/trajectory.hpp"
+#include "ccsim/model/arrays.hpp"
 #include "ccsim/model/from_scenario.hpp"
 
 namespace ccsim::control {
@@ -56,8 +57,7 @@ void SpatialJointPd::update(const ports::SpatialSensorReadings& r, bool spacecra
   if (static_cast<Eigen::Index>(r.joint_angle_rad.size()) != n || static_cast<Eigen::Index>(r.joint_rate_radps.size()) != n ||
       static_cast<Eigen::Index>(r.wheel_rate_radps.size()) != wheel_torque_.size())
     throw std::invalid_argument("spatial joint_pd: readings have the wrong number of joints or wheels");
-  const Eigen::Quaterniond q_b = Eigen::Quaterniond(r.base_orientation[0], r.base_orientation[1],
-                                                    r.base_orientation[2], r.base_orientation[3]).normalized();
+  const Eigen::Quaterniond q_b = model::toQuaternion(r.base_orientation).normalized();
   if (!started_) {  // the path from the measured configuration, the attitude held as first measured
     for (Eigen::Index i = 0; i < n; ++i) q_start_(i) = r.joint_angle_rad[static_cast<std::size_t>(i)];
     held_ = q_b;
@@ -80,7 +80,7 @@ void SpatialJointPd::update(const ports::SpatialSensorReadings& r, bool spacecra
   targets_.e_base = aa.angle() * aa.axis();
   if (spacecraft_tick) {
     const Eigen::Matrix3d R = q_b.toRotationMatrix();
-    const Eigen::Vector3d w_W = R * Eigen::Vector3d(r.base_rate_B_radps[0], r.base_rate_B_radps[1], r.base_rate_B_radps[2]);
+    const Eigen::Vector3d w_W = R * model::toVector(r.base_rate_B_radps);
     const Eigen::Vector3d wanted = J_b_ * (cfg_.wn_b * cfg_.wn_b * targets_.e_base + 2 * cfg_.zeta_b * cfg_.wn_b * w_W);
     wheel_torque_.noalias() = allocation_B_ * (R.transpose() * wanted);  // A_W⁺ = A_B⁺ Rᵀ
   }

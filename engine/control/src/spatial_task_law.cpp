@@ -4,15 +4,15 @@
 #include <stdexcept>
 
 #include "ccsim/control/trajectory.hpp"
+#include "ccsim/model/arrays.hpp"
 #include "ccsim/model/from_scenario.hpp"
 
 namespace ccsim::control {
 namespace {
 
 Eigen::Matrix3d rotationOf(const ports::Quat& q) {
-  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  return model::toQuaternion(q).normalized().toRotationMatrix();
 }
-Eigen::Vector3d vec(const ports::Vec3& v) { return {v[0], v[1], v[2]}; }
 // Angles a taken to the 2π-branch nearest `near` (the error is then the short way round).
 Eigen::Vector3d nearest(const Eigen::Vector3d& a, const Eigen::Vector3d& near) {
   Eigen::Vector3d r;
@@ -55,7 +55,7 @@ void SpatialTaskController::measure(const ports::SpatialSensorReadings& r) {
     measuredTaskCoordinates(model_, data_, v_q_, z_, z_dot_);
     z_.tail<3>() = model::eulerZyx(rotationOf(r.ee_orientation));
   }
-  z_.segment<3>(3) = vec(r.ee_position_m);
+  z_.segment<3>(3) = model::toVector(r.ee_position_m);
 }
 
 // The attitude rows on the quaternion (docs/control.md, "Spatial task-space laws"): z's angle rows are the rotation
@@ -78,9 +78,9 @@ void SpatialTaskController::quaternionRows(const ports::SpatialSensorReadings& r
 void SpatialTaskController::contactTarget(const ports::SpatialSensorReadings& r, Eigen::Matrix<double, 6, 1>& x_c,
                                           Eigen::Matrix<double, 6, 1>& xd_c) const {
   const Eigen::Matrix3d R_WT = rotationOf(r.target_orientation);
-  const Eigen::Vector3d arm = R_WT * cfg_.fixture_point_T, w_T = vec(r.target_angular_velocity_W_radps);
-  x_c.head<3>() = vec(r.target_position_m) + arm;
-  xd_c.head<3>() = vec(r.target_velocity_mps) + w_T.cross(arm);
+  const Eigen::Vector3d arm = R_WT * cfg_.fixture_point_T, w_T = model::toVector(r.target_angular_velocity_W_radps);
+  x_c.head<3>() = model::toVector(r.target_position_m) + arm;
+  xd_c.head<3>() = model::toVector(r.target_velocity_mps) + w_T.cross(arm);
   if (cfg_.quaternion_attitude) {  // the orientation is blended on the quaternion (update): no Euler rates here
     x_c.tail<3>().setZero();
     xd_c.tail<3>().setZero();
@@ -130,7 +130,7 @@ void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool s
   Eigen::Vector3d w_ed = sc.s_dot * (R_in_ * phi_), wd_ed = sc.s_ddot * (R_in_ * phi_);
   // The measured force (on the target, W; the moment about the EE point is not measured: the point contact is at it)
   // and the blending of eqs. 72–76.
-  force_ << vec(r.contact_force_W_N), Eigen::Vector3d::Zero();
+  force_ << model::toVector(r.contact_force_W_N), Eigen::Vector3d::Zero();
   double f_norm = force_.head<3>().norm();
   if (f_norm <= cfg_.contact_threshold_N) {  // noise is not contact (point 7)
     force_.setZero();
@@ -155,7 +155,7 @@ void SpatialTaskController::update(const ports::SpatialSensorReadings& r, bool s
       const Eigen::Matrix3d R_c = rotationOf(r.target_orientation) * R_goal_T_;
       const Eigen::AngleAxisd to_contact(R_ed.transpose() * R_c);
       R_ed = R_ed * Eigen::AngleAxisd(w2 * to_contact.angle(), to_contact.axis()).toRotationMatrix();
-      w_ed = w1 * w_ed + w2 * vec(r.target_angular_velocity_W_radps);
+      w_ed = w1 * w_ed + w2 * model::toVector(r.target_angular_velocity_W_radps);
       wd_ed = w1 * wd_ed;
       xdd_d = w1 * xdd_d;  // as written: the target's acceleration is not measured (point 17)
       if (cfg_.target_mass_kg > 0) xdd_d.head<3>() += w2 * force_.head<3>() / cfg_.target_mass_kg;

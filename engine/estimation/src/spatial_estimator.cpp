@@ -4,16 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ccsim/model/arrays.hpp"
 #include "ccsim/model/from_scenario.hpp"
 #include "ccsim/model/payload.hpp"
 
 namespace ccsim::estimation {
-namespace {
-
-Eigen::Quaterniond quaternion(const ports::Quat& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
-Eigen::Vector3d vector(const ports::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
-
-}  // namespace
 
 SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
     : model_(model::Model::build(model::describe(model::believedSystem(s)))),
@@ -23,10 +18,7 @@ SpatialEstimator::SpatialEstimator(const scenario::Scenario& s)
     throw std::invalid_argument("spatial estimator: the system is not spatial");
   const scenario::System believed = model::believedSystem(s);
   target_mass_kg_ = believed.spatial.target.mass_kg;
-  {
-    const auto& I = believed.spatial.target.inertia_kgm2;  // [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], target axes
-    target_inertia_T_ << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
-  }
+  target_inertia_T_ = model::toTensor(believed.spatial.target.inertia_kgm2);  // target axes
   const auto& se = s.sensors;
   const double q = se.encoder_resolution_rad, dT = se.velocity_difference_period_s;
   r_pos_ = measurementVariance(se.noise, se.camera_position_sigma_m);
@@ -93,7 +85,7 @@ void SpatialEstimator::start(const ports::SpatialSensorReadings& in) {
   for (std::size_t j = 0; j < joints_.size(); ++j)
     joints_[j].init(in.joint_angle_rad[j], in.joint_rate_radps[j], r_encoder_, r_v, q_joint_, qd_joint_, true);
   if (target_attitude_ && in.has_target)
-    target_attitude_->init(quaternion(in.target_orientation), vector(in.target_angular_velocity_W_radps));
+    target_attitude_->init(model::toQuaternion(in.target_orientation), model::toVector(in.target_angular_velocity_W_radps));
   for (std::size_t w = 0; w < wheels_.size(); ++w) wheels_[w].init(0, in.wheel_rate_radps[w], 0, r_wheel_, q_wheel_);
   started_ = true;
 }
@@ -123,12 +115,12 @@ void SpatialEstimator::update(const ports::SpatialSensorReadings& in, const port
       // The push's moment about the target's CoM over the interval, from the wrist's six-axis F/T: its moment about
       // the EE point carried to the CoM, M_E + (p_E − c_T) × F (the EE's pose from the camera, the CoM estimated);
       // held, a constant rate.
-      const Eigen::Vector3d lever = vector(prev_.ee_position_m) - vector(prev_.target_position_m);
+      const Eigen::Vector3d lever = model::toVector(prev_.ee_position_m) - model::toVector(prev_.target_position_m);
       const Eigen::Vector3d tau_W =
           prev_.gripper_holding ? Eigen::Vector3d::Zero()
-                                : Eigen::Vector3d(vector(prev_.contact_moment_W_Nm) + lever.cross(vector(prev_.contact_force_W_N)));
+                                : Eigen::Vector3d(model::toVector(prev_.contact_moment_W_Nm) + lever.cross(model::toVector(prev_.contact_force_W_N)));
       target_attitude_->predict(tau_W, T, !prev_.gripper_holding);
-      target_attitude_->measure(quaternion(in.target_orientation), vector(in.target_angular_velocity_W_radps));
+      target_attitude_->measure(model::toQuaternion(in.target_orientation), model::toVector(in.target_angular_velocity_W_radps));
     }
     for (std::size_t w = 0; w < wheels_.size(); ++w) {
       wheels_[w].predict(a_q_[6 + static_cast<Eigen::Index>(w)], T);
@@ -167,8 +159,8 @@ void SpatialEstimator::holdTarget() {
   state_.setSpatial(prev_.base_position_m, prev_.base_orientation, prev_.base_velocity_mps, prev_.base_rate_B_radps,
                     prev_.wheel_rate_radps, prev_.joint_angle_rad, prev_.joint_rate_radps);
   model::forwardKinematics(model_, data_, state_);
-  model_ = model::Model::build(model::withSpatialPayload(model_, data_, vector(prev_.target_position_m),
-                                                         quaternion(prev_.target_orientation).toRotationMatrix(),
+  model_ = model::Model::build(model::withSpatialPayload(model_, data_, model::toVector(prev_.target_position_m),
+                                                         model::toQuaternion(prev_.target_orientation).toRotationMatrix(),
                                                          target_mass_kg_, target_inertia_T_));
   data_ = model::Data(model_);
 }

@@ -93,28 +93,26 @@ int main(int argc, char** argv) {
     ccsim::plant::PlantState state;
     ccsim::plant::SpatialPlantState spatial_state;
     std::vector<double> scratch, row;
+    // A state of the log's dimension read from the stream, handed on (to frame or tick) as its own type.
+    auto withState = [&](auto&& use) {
+      if (meta.spatial) {
+        reader.state(spatial_fields, dims, spatial_state, scratch);
+        use(spatial_state);
+      } else {
+        reader.state(fields, dims, state, scratch);
+        use(state);
+      }
+    };
     for (;;) {
       switch (reader.byte()) {
         case wire::kFrame: {
           const std::int64_t index = reader.i64(), rows = reader.i64();
           const std::string phase = reader.str();
-          if (meta.spatial) {
-            reader.state(spatial_fields, dims, spatial_state, scratch);
-            writer->frame(static_cast<long>(index), rows, phase, spatial_state);
-          } else {
-            reader.state(fields, dims, state, scratch);
-            writer->frame(static_cast<long>(index), rows, phase, state);
-          }
+          withState([&](const auto& st) { writer->frame(static_cast<long>(index), rows, phase, st); });
           break;
         }
         case wire::kTick:
-          if (meta.spatial) {
-            reader.state(spatial_fields, dims, spatial_state, scratch);
-            writer->tick(spatial_state);
-          } else {
-            reader.state(fields, dims, state, scratch);
-            writer->tick(state);
-          }
+          withState([&](const auto& st) { writer->tick(st); });
           break;
         case wire::kRow:
           row.resize(reader.u64());

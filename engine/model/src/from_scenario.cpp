@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "ccsim/model/from_scenario.hpp"
+#include "ccsim/model/arrays.hpp"
 
 namespace ccsim::model {
 
@@ -12,12 +13,6 @@ namespace {
 // Planar bodies only use I_zz; the same value is put on x and y so the tensor is a valid spatial one too.
 Eigen::Matrix3d isotropic(double I_kgm2) { return I_kgm2 * Eigen::Matrix3d::Identity(); }
 
-Eigen::Matrix3d tensor(const scenario::Vec6& I) {  // [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]
-  Eigen::Matrix3d m;
-  m << I[0], I[3], I[4], I[3], I[1], I[5], I[4], I[5], I[2];
-  return m;
-}
-Eigen::Vector3d vec(const scenario::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 Eigen::Matrix3d rpy(const scenario::Vec3& a) {  // R = Rz(yaw) Ry(pitch) Rx(roll)
   return (Eigen::AngleAxisd(a[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(a[1], Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(a[0], Eigen::Vector3d::UnitX()))
@@ -30,11 +25,11 @@ Description describeSpatial(const scenario::System& system) {
   Description d;
   d.dimension = Dimension::Spatial;
   d.base.mass_kg = system.base.mass_kg;
-  d.base.inertia_kgm2 = tensor(sp.base_inertia_kgm2);
+  d.base.inertia_kgm2 = toTensor(sp.base_inertia_kgm2);
   for (const auto& w : sp.wheels) {
     WheelDescription wd;
-    wd.axis_B = vec(w.axis).normalized();
-    wd.position_B = vec(w.position_m);
+    wd.axis_B = toVector(w.axis).normalized();
+    wd.position_B = toVector(w.position_m);
     wd.mass_kg = w.mass_kg;
     wd.spin_inertia_kgm2 = w.spin_inertia_kgm2;
     wd.transverse_inertia_kgm2 = w.transverse_inertia_kgm2;
@@ -42,15 +37,15 @@ Description describeSpatial(const scenario::System& system) {
   }
   for (const auto& l : sp.links) {
     LinkDescription ld;
-    ld.joint_position_parent_m = vec(l.joint_position_m);
+    ld.joint_position_parent_m = toVector(l.joint_position_m);
     ld.joint_rotation_parent = rpy(l.joint_rpy_rad);
-    ld.axis = vec(l.axis).normalized();
+    ld.axis = toVector(l.axis).normalized();
     ld.inertia.mass_kg = l.mass_kg;
-    ld.inertia.com_m = vec(l.com_m);
-    ld.inertia.inertia_kgm2 = tensor(l.inertia_kgm2);
+    ld.inertia.com_m = toVector(l.com_m);
+    ld.inertia.inertia_kgm2 = toTensor(l.inertia_kgm2);
     d.links.push_back(ld);
   }
-  d.ee_position_last_m = vec(sp.ee_position_m);
+  d.ee_position_last_m = toVector(sp.ee_position_m);
   d.ee_rotation_last = rpy(sp.ee_rpy_rad);
   return d;
 }

@@ -41,18 +41,8 @@ std::vector<double> schemaDefaultNumbers(std::initializer_list<const char*> path
     if (it == f->children.end()) throw std::logic_error(std::string("schema: no key ") + key);
     f = &*it;
   }
-  std::vector<double> out;
-  std::string item;
-  for (const char c : f->default_yaml + ",") {
-    if (c == ',' || c == ']') {
-      if (item.find_first_not_of(" [") != std::string::npos)
-        out.push_back(parseNumber(item.substr(item.find_first_not_of(" ["))).value);
-      item.clear();
-    } else {
-      item += c;
-    }
-  }
-  return out;
+  // Read as the scenario's own YAML reads a value (the project's parser, not a second one).
+  return numbers(parseYaml("v: " + f->default_yaml, "<schema default>"), "v");
 }
 
 // system.spatial.urdf.file given: the URDF replaces base_inertia_kgm2, wheels and links (and gives the base's mass), and the

@@ -5,22 +5,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ccsim/model/arrays.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/scene/camera.hpp"
 
 namespace ccsim::scene {
 namespace {
 
-Eigen::Vector3d v3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-Eigen::Quaterniond q4(const std::array<double, 4>& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
 std::array<double, 3> arr(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 std::array<double, 4> arr(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
 
-Eigen::Matrix3d tensor(const scenario::Vec6& i) {  // Ixx, Iyy, Izz, Ixy, Ixz, Iyz
-  Eigen::Matrix3d m;
-  m << i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2];
-  return m;
-}
 
 render::SceneBody body(std::string name, render::Shape shape, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
                        const std::array<double, 3>& size, std::array<float, 4> rgba) {
@@ -47,7 +41,7 @@ Palette palette(const scenario::Scenario& s) {
 }
 
 Eigen::Quaterniond fromRpy(const std::array<double, 3>& rpy) {
-  return Eigen::Quaterniond(model::rotationZyx(v3(rpy)));
+  return Eigen::Quaterniond(model::rotationZyx(model::toVector(rpy)));
 }
 
 // The URDF's visuals of body `index` (−1 the base) at the body's pose (p, q); false when it has none.
@@ -66,7 +60,7 @@ bool addVisuals(const scenario::Scenario& s, int index, const Eigen::Vector3d& p
       rgba = {static_cast<float>(v.rgba[0]), static_cast<float>(v.rgba[1]), static_cast<float>(v.rgba[2]),
               static_cast<float>(v.rgba[3])};
     out.push_back(body((index < 0 ? std::string("base") : "link" + std::to_string(index + 1)) + "_visual", shape,
-                       p + q * v3(v.position_m), q * fromRpy(v.rpy_rad), v.size_m, rgba));
+                       p + q * model::toVector(v.position_m), q * fromRpy(v.rpy_rad), v.size_m, rgba));
     if (shape == render::Shape::Mesh) {  // in its own frame, at the URDF's scale
       out.back().mesh = v.mesh_file;
       out.back().mesh_own_frame = true;
@@ -81,7 +75,7 @@ SpatialGeometry spatialGeometry(const scenario::Scenario& s) {
   const auto& sp = s.system.spatial;
   SpatialGeometry g;
   // The base: the uniform box of its mass and principal moments.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(tensor(sp.base_inertia_kgm2));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(model::toTensor(sp.base_inertia_kgm2));
   const Eigen::Vector3d I = es.eigenvalues();
   Eigen::Matrix3d Q = es.eigenvectors();
   if (Q.determinant() < 0) Q.col(2) = -Q.col(2);
@@ -94,7 +88,7 @@ SpatialGeometry spatialGeometry(const scenario::Scenario& s) {
   for (const auto& w : sp.wheels) {
     SpatialGeometry::Wheel gw;
     gw.position_B_m = w.position_m;
-    gw.axis_B = arr(v3(w.axis).normalized());
+    gw.axis_B = arr(model::toVector(w.axis).normalized());
     const double mass = w.mass_kg > 0 ? w.mass_kg : 1.0;  // a massless wheel: the disk of a 1 kg rotor
     const double r = std::sqrt(2 * w.spin_inertia_kgm2 / mass);
     gw.diameter_m = 2 * r;
@@ -105,9 +99,9 @@ SpatialGeometry spatialGeometry(const scenario::Scenario& s) {
   // Links: a rod of the link's smallest principal moment, at most a quarter of its length (the next joint's distance).
   for (std::size_t i = 0; i < sp.links.size(); ++i) {
     const auto& l = sp.links[i];
-    const Eigen::Vector3d next = i + 1 < sp.links.size() ? v3(sp.links[i + 1].joint_position_m) : v3(sp.ee_position_m);
+    const Eigen::Vector3d next = i + 1 < sp.links.size() ? model::toVector(sp.links[i + 1].joint_position_m) : model::toVector(sp.ee_position_m);
     const double length = std::max(next.norm(), 1e-3);
-    const double I_min = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(tensor(l.inertia_kgm2)).eigenvalues()(0);
+    const double I_min = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(model::toTensor(l.inertia_kgm2)).eigenvalues()(0);
     g.link_radius_m.push_back(std::clamp(std::sqrt(2 * I_min / l.mass_kg), 0.005, 0.25 * length));
   }
   const double r_last = g.link_radius_m.empty() ? 0.02 : g.link_radius_m.back();
@@ -128,24 +122,24 @@ render::Camera framing(const scenario::Scenario& s, const SpatialGeometry& g,
   const auto& spec = s.render.camera;
   render::Camera cam;
   cam.fov_y_deg = spec.fov_y_deg;
-  const double base_half = 0.5 * v3(g.base_size_m).norm(), ee_margin = 4 * g.ee_radius_m;
-  const double target_half = 0.5 * v3(g.target_size_m).norm();
+  const double base_half = 0.5 * model::toVector(g.base_size_m).norm(), ee_margin = 4 * g.ee_radius_m;
+  const double target_half = 0.5 * model::toVector(g.target_size_m).norm();
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   double n = 0;
   for (const auto* st : states) {
-    c += v3(st->base.position_m) + v3(st->ee.position_m);
+    c += model::toVector(st->base.position_m) + model::toVector(st->ee.position_m);
     n += 2;
     if (st->has_target) {
-      c += v3(st->target.position_m);
+      c += model::toVector(st->target.position_m);
       n += 1;
     }
   }
   c /= n;
   double radius = 0;
   for (const auto* st : states) {
-    radius = std::max(radius, (v3(st->base.position_m) - c).norm() + base_half);
-    radius = std::max(radius, (v3(st->ee.position_m) - c).norm() + ee_margin);
-    if (st->has_target) radius = std::max(radius, (v3(st->target.position_m) - c).norm() + target_half);
+    radius = std::max(radius, (model::toVector(st->base.position_m) - c).norm() + base_half);
+    radius = std::max(radius, (model::toVector(st->ee.position_m) - c).norm() + ee_margin);
+    if (st->has_target) radius = std::max(radius, (model::toVector(st->target.position_m) - c).norm() + target_half);
   }
   const double half_fov = 0.5 * cam.fov_y_deg * M_PI / 180;
   const double distance = 1.05 * radius / std::sin(half_fov);
@@ -171,7 +165,7 @@ render::Camera spatialCamera(const scenario::Scenario& s, const SpatialGeometry&
     return cam;
   }
   if (spec.preset == "follow_ee") {
-    const Eigen::Vector3d p_e = v3(st.ee.position_m);
+    const Eigen::Vector3d p_e = model::toVector(st.ee.position_m);
     cam.eye_m = arr(Eigen::Vector3d(p_e + Eigen::Vector3d(0, 0, spec.follow_height_m)));
     cam.target_m = arr(p_e);
     cam.up = {0, 1, 0};
@@ -197,21 +191,21 @@ render::SceneSnapshot buildSpatialScene(const scenario::Scenario& s, const Spati
   scene.caption_lines = std::move(caption);
   scene.camera = spatialCamera(s, g, st);
   const Palette c = palette(s);
-  const Eigen::Quaterniond q_B = q4(st.base.orientation);
-  const Eigen::Vector3d p_B = v3(st.base.position_m);
+  const Eigen::Quaterniond q_B = model::toQuaternion(st.base.orientation);
+  const Eigen::Vector3d p_B = model::toVector(st.base.position_m);
   if (!addVisuals(s, -1, p_B, q_B, c.base, scene.bodies))
-    scene.bodies.push_back(body("base", render::Shape::Box, p_B, q_B * q4(g.base_principal_wxyz), g.base_size_m, c.base));
+    scene.bodies.push_back(body("base", render::Shape::Box, p_B, q_B * model::toQuaternion(g.base_principal_wxyz), g.base_size_m, c.base));
   for (std::size_t k = 0; k < g.wheels.size(); ++k) {
     const auto& w = g.wheels[k];
     // A cylinder's local z along the spin axis, turned by the wheel's angle (its spokes would show it: none yet).
-    const Eigen::Quaterniond q_axis = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), v3(w.axis_B));
-    scene.bodies.push_back(body("wheel" + std::to_string(k + 1), render::Shape::Cylinder, p_B + q_B * v3(w.position_B_m),
+    const Eigen::Quaterniond q_axis = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), model::toVector(w.axis_B));
+    scene.bodies.push_back(body("wheel" + std::to_string(k + 1), render::Shape::Cylinder, p_B + q_B * model::toVector(w.position_B_m),
                                 q_B * q_axis, {w.diameter_m, w.diameter_m, w.thickness_m}, c.wheel));
   }
   for (std::size_t i = 0; i < st.link.size(); ++i) {
-    const Eigen::Vector3d a = v3(st.link[i].position_m);
-    if (addVisuals(s, static_cast<int>(i), a, q4(st.link[i].orientation), c.link, scene.bodies)) continue;
-    const Eigen::Vector3d b = i + 1 < st.link.size() ? v3(st.link[i + 1].position_m) : v3(st.ee.position_m);
+    const Eigen::Vector3d a = model::toVector(st.link[i].position_m);
+    if (addVisuals(s, static_cast<int>(i), a, model::toQuaternion(st.link[i].orientation), c.link, scene.bodies)) continue;
+    const Eigen::Vector3d b = i + 1 < st.link.size() ? model::toVector(st.link[i + 1].position_m) : model::toVector(st.ee.position_m);
     const double length = (b - a).norm(), r = g.link_radius_m[i];
     if (length > 1e-6) {
       const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (b - a) / length);
@@ -219,17 +213,17 @@ render::SceneSnapshot buildSpatialScene(const scenario::Scenario& s, const Spati
                                   {2 * r, 2 * r, length}, c.link));
     }
     // The joint: a short, slightly wider drum on its axis would need the axis; a sphere marks it.
-    scene.bodies.push_back(body("joint" + std::to_string(i + 1), render::Shape::Sphere, a, q4(st.link[i].orientation),
+    scene.bodies.push_back(body("joint" + std::to_string(i + 1), render::Shape::Sphere, a, model::toQuaternion(st.link[i].orientation),
                                 {2.4 * r, 2.4 * r, 2.4 * r}, c.link));
   }
-  scene.bodies.push_back(body("ee", render::Shape::Sphere, v3(st.ee.position_m), q4(st.ee.orientation),
+  scene.bodies.push_back(body("ee", render::Shape::Sphere, model::toVector(st.ee.position_m), model::toQuaternion(st.ee.orientation),
                               {2 * g.ee_radius_m, 2 * g.ee_radius_m, 2 * g.ee_radius_m}, c.ee));
   if (st.has_target) {
-    const Eigen::Quaterniond q_T = q4(st.target.orientation);
-    const Eigen::Vector3d p_T = v3(st.target.position_m);
+    const Eigen::Quaterniond q_T = model::toQuaternion(st.target.orientation);
+    const Eigen::Vector3d p_T = model::toVector(st.target.position_m);
     scene.bodies.push_back(body("target", render::Shape::Box, p_T, q_T, g.target_size_m, c.target));
     const double marker = 0.12 * *std::min_element(g.target_size_m.begin(), g.target_size_m.end());
-    scene.bodies.push_back(body("fixture", render::Shape::Sphere, p_T + q_T * v3(g.fixture_point_m), q_T,
+    scene.bodies.push_back(body("fixture", render::Shape::Sphere, p_T + q_T * model::toVector(g.fixture_point_m), q_T,
                                 {marker, marker, marker}, c.fixture));
   }
   return scene;

@@ -16,6 +16,7 @@
 #include "ccsim/control/spatial_task_law.hpp"
 #include "ccsim/estimation/spatial_estimator.hpp"
 #include "ccsim/log/run_log.hpp"
+#include "ccsim/model/arrays.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/outputs/output_dir.hpp"
 #include "ccsim/plant/from_scenario.hpp"
@@ -152,7 +153,6 @@ struct SpatialLoop {
   }
 };
 
-Eigen::Quaterniond quat(const plant::Quat& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
 
 // summary.json's reach.* and attitude.* of a controlled run, from the true state: the EE's distance and angle from
 // its goal at the end, the base's largest and final turn from its initial attitude, the largest commands.
@@ -176,14 +176,14 @@ struct ReachMetrics {
   // `q_d`: joint_pd's path at this tick (null: the final state, no tick).
   void observe(const SpatialPlantState& st, const ports::ActuatorCommand& cmd, const Eigen::VectorXd* q_d) {
     if (!started) {
-      base0 = quat(st.base.orientation);
-      if (hold_ee_orientation) goal_orientation = quat(st.ee.orientation);
+      base0 = model::toQuaternion(st.base.orientation);
+      if (hold_ee_orientation) goal_orientation = model::toQuaternion(st.ee.orientation);
       started = true;
     }
-    attitude_rad = quat(st.base.orientation).angularDistance(base0);
+    attitude_rad = model::toQuaternion(st.base.orientation).angularDistance(base0);
     max_attitude_rad = std::max(max_attitude_rad, attitude_rad);
     position_m = (Eigen::Vector3d(st.ee.position_m[0], st.ee.position_m[1], st.ee.position_m[2]) - goal).norm();
-    orientation_rad = quat(st.ee.orientation).angularDistance(goal_orientation);
+    orientation_rad = model::toQuaternion(st.ee.orientation).angularDistance(goal_orientation);
     for (double t : cmd.joint_torque_Nm) max_joint_Nm = std::max(max_joint_Nm, std::fabs(t));
     for (double t : cmd.wheel_torque_Nm) max_wheel_Nm = std::max(max_wheel_Nm, std::fabs(t));
     final_joint_rad = 0;
