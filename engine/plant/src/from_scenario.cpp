@@ -99,6 +99,13 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
   if (const auto& sl = sys.slosh; sl.enabled)  // in 3-D: the displacement's x, y in the base frame, z = 0 at t = 0
     d.slosh = SloshDescription{sl.mass_kg, sl.stiffness_Npm, sl.damping_Nspm, sl.included_in_base_mass,
                                sl.initial_displacement_m};
+  if (const auto& pn = sys.panel; pn.enabled) {  // the plate of system.panel, placed and turned by system.spatial.panel
+    const auto& p3 = sp.panel;
+    d.panel = SpatialPanelDescription{pn.youngs_modulus_Pa, p3.poisson_ratio, pn.density_kgpm3, pn.length_m,
+                                      pn.thickness_m, pn.height_m, pn.bays, pn.chord_spacing_m, p3.mount_m, p3.axis,
+                                      p3.normal, pn.initial_tip_velocity_mps, p3.initial_edgewise_tip_velocity_mps,
+                                      p3.initial_tip_twist_rate_radps};
+  }
   if (const auto& t = sp.target; t.enabled) {
     const double n = std::sqrt(t.fixture_normal[0] * t.fixture_normal[0] + t.fixture_normal[1] * t.fixture_normal[1] +
                                t.fixture_normal[2] * t.fixture_normal[2]);

@@ -222,6 +222,33 @@ void buildTarget(const Node& sys, Scenario& s, Errors& errors) {
                                 "must be less than system.base.mass_kg when included_in_base_mass is true"));
 }
 
+// system.spatial.panel, and what the spatial truss needs of system.panel's plate (checked for a spatial system with the
+// panel on): an axis and a normal normal to it, a plate no thicker than wide, its centre nodes inside its width.
+void buildSpatialPanel(const Node& sys, Scenario& s, Errors& errors) {
+  const Node& sp = at(at(sys, "spatial"), "panel");
+  s.system.spatial.panel = SpatialPanel{vec3(sp, "mount_m"), vec3(sp, "axis"), vec3(sp, "normal"),
+                                        number(sp, "poisson_ratio"), number(sp, "initial_edgewise_tip_velocity_mps"),
+                                        number(sp, "initial_tip_twist_rate_dps") * kDegToRad};
+  if (s.system.dimension != "spatial" || !s.system.panel.enabled) return;
+  const auto& p = s.system.spatial.panel;
+  auto norm = [](const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
+  if (!(norm(p.axis) > 1e-12))
+    errors.push_back(diagnostic(at(sp, "axis").origin, "system.spatial.panel.axis", "the axis has no direction"));
+  else if (!(norm(p.normal) > 1e-12))
+    errors.push_back(diagnostic(at(sp, "normal").origin, "system.spatial.panel.normal", "the normal has no direction"));
+  else if (std::fabs(p.axis[0] * p.normal[0] + p.axis[1] * p.normal[1] + p.axis[2] * p.normal[2]) >
+           1e-9 * norm(p.axis) * norm(p.normal))
+    errors.push_back(diagnostic(at(sp, "normal").origin, "system.spatial.panel.normal",
+                                "must be normal to system.spatial.panel.axis"));
+  const Node& plate = at(sys, "panel");
+  if (!(s.system.panel.thickness_m <= s.system.panel.height_m))
+    errors.push_back(diagnostic(at(plate, "thickness_m").origin, "system.panel.thickness_m",
+                                "a spatial panel's thickness must not exceed its height (a plate bending across W)"));
+  if (!(s.system.panel.chord_spacing_m < s.system.panel.height_m / 2))
+    errors.push_back(diagnostic(at(plate, "chord_spacing_m").origin, "system.panel.chord_spacing_m",
+                                "a spatial panel's chord spacing must be below half its height"));
+}
+
 }  // namespace
 
 void buildSystem(const Node& root, Scenario& s, Errors& errors) {
@@ -239,6 +266,7 @@ void buildSystem(const Node& root, Scenario& s, Errors& errors) {
               number(w, "max_torque_Nm"), number(w, "max_momentum_Nms")});
   buildArm(sys, s, errors);
   buildTarget(sys, s, errors);
+  buildSpatialPanel(sys, s, errors);
 }
 
 }  // namespace ccsim::scenario::build

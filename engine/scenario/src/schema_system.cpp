@@ -128,6 +128,19 @@ Field systemSchema() {
         vec("fixture_point_m", "the grapple fixture, target frame (m)", 3, "[0, -0.15, 0]"),
         vec("fixture_normal", "the fixture's normal, target frame, into the target (normalised)", 3, "[0, 1, 0]"),
       }),
+      section("panel", "the panel of a spatial system (system.panel's plate, enabled there), a spatial truss that bends "
+              "flatwise and edgewise and twists as the plate does (docs/plant.md, \"The panel in 3-D\")", {
+        vec("mount_m", "root midpoint, base frame (m)", 3, "[-0.2165, 0, 0]"),
+        vec("axis", "panel axis, root to tip, base frame (normalised)", 3, "[-1, 0, 0]"),
+        vec("normal", "across the thickness W (the flatwise bending direction), base frame, normal to axis "
+            "(normalised)", 3, "[0, 1, 0]"),
+        num("poisson_ratio", "Poisson's ratio nu of the plate: its shear modulus E / (2 (1 + nu)) sets the twist",
+            "0.3", Range{0.0, 0.5, false, true}),
+        num("initial_edgewise_tip_velocity_mps", "initial tip velocity across the width, relative to the base, along "
+            "the static deflection shape (m/s); system.panel.initial_tip_velocity_mps is the flatwise one", "0"),
+        num("initial_tip_twist_rate_dps", "initial twist rate of the tip about the axis, relative to the base, growing "
+            "linearly from the root (deg/s)", "0"),
+      }),
     }),
     section("panel", "flexible solar panel (Table II), cantilevered on the base, bending in the x–y plane; "
             "a two-chord mass-spring truss (docs/plant.md); its mass rho L W H is in addition to base.mass_kg", {

@@ -69,6 +69,23 @@ struct SpatialTargetDescription {
   Vec3 fixture_normal{0, 0, 1};         // unit, T, into the target
 };
 
+// The flexible solar panel in 3-D (docs/plant.md, "The panel in 3-D"): a cantilevered plate L long, W thick, H wide,
+// clamped on the base at its root, as a spatial mass-spring truss soft body (engine/plant/src/spatial_truss.hpp) that
+// bends flatwise (across W) and edgewise (across H) and twists as the plate does. Its panel frame P: x along `axis_B`
+// (root to tip), z along `normal_B` (across the thickness), y = z × x (across the width).
+struct SpatialPanelDescription {
+  double youngs_modulus_Pa = 0, poisson_ratio = 0.3, density_kgpm3 = 0;
+  double length_m = 0, thickness_m = 0, height_m = 0;
+  int bays = 1;
+  double chord_spacing_m = 0;           // the truss's centre nodes' spacing through the thickness
+  Vec3 mount_B_m{};                     // the root's midpoint, base frame
+  Vec3 axis_B{-1, 0, 0};                // unit, base frame
+  Vec3 normal_B{0, 1, 0};               // unit, base frame, normal to axis_B
+  // The excitation at t = 0, on top of the base's rigid motion: tip velocities along the static tip-load shape
+  // ξ²(3 − ξ)/2 (ξ = s/L), flatwise (along z) and edgewise (along y), and a twist rate growing linearly to the tip's.
+  double initial_tip_velocity_mps = 0, initial_edgewise_tip_velocity_mps = 0, initial_tip_twist_rate_radps = 0;
+};
+
 struct SpatialDescription {
   double step_s = 0;
   double base_mass_kg = 0;
@@ -91,6 +108,7 @@ struct SpatialDescription {
   // Fuel slosh in 3-D (docs/plant.md, "The spatial plant"): the point mass on an isotropic spring-damper at the base's
   // CoM, free along the base's three axes; its initial displacement's x and y in the base frame (z = 0).
   std::optional<SloshDescription> slosh;
+  std::optional<SpatialPanelDescription> panel;
   // The drives' limits (system.actuators.limits, docs/plant.md "Actuator limits"; the planar plant's drives): each
   // wheel and joint torque clamped to its max_torque_Nm, no wheel torque that would spin a wheel beyond
   // max_momentum_Nms / spin inertia relative to the base. A limit of 0 does not limit.
@@ -127,6 +145,12 @@ struct SpatialPlantState {
   Vec3 contact_point_W_m{};                           // where it acts (between the tip and the face); 0 without
   Vec3 contact_moment_W_Nm{};                         // its moment about the EE point (the wrist F/T's), EE on target
   double kinetic_energy_J = 0;                        // every body's, summed
+  // The panel (none without one): its truss's nodes (W) and its tip's deflection from the undeformed panel the base
+  // carries, in the panel frame: flatwise (z), edgewise (y), and its twist about the axis; its springs' energy.
+  bool has_panel = false;
+  std::vector<Vec3> panel_nodes_m;
+  double panel_tip_deflection_m = 0, panel_tip_edgewise_m = 0, panel_tip_twist_rad = 0;
+  double panel_potential_J = 0;
   bool has_slosh = false;                             // the slosh mass relative to the base CoM, base axes
   Vec3 slosh_displacement_m{}, slosh_velocity_mps{};
   double slosh_potential_J = 0;                       // its spring's, ½ k_s |d|² (with kinetic_energy_J: the energy)

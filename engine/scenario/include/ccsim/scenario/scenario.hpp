@@ -162,6 +162,17 @@ struct SpatialVisual {
   std::array<double, 4> rgba{};
 };
 
+// The panel of a spatial system (system.panel's plate, bays and spacing, enabled there): where it is and how it is
+// turned on the base, and what a spatial truss adds (docs/plant.md, "The panel in 3-D").
+struct SpatialPanel {
+  Vec3 mount_m{};                 // root midpoint, base frame
+  Vec3 axis{};                    // root to tip, base frame
+  Vec3 normal{};                  // across the thickness (the flatwise bending direction), base frame
+  double poisson_ratio{};
+  double initial_edgewise_tip_velocity_mps{};
+  double initial_tip_twist_rate_radps{};
+};
+
 struct SpatialSystem {
   Vec6 base_inertia_kgm2{};
   std::vector<SpatialWheel> wheels;
@@ -170,6 +181,7 @@ struct SpatialSystem {
   Vec3 ee_rpy_rad{};
   SpatialInitial initial;
   SpatialTarget target;
+  SpatialPanel panel;
   std::string urdf_file;      // system.spatial.urdf.file, absolute, or empty: where wheels, links and the base came from
   std::vector<SpatialVisual> visuals;  // the URDF's visuals (boxes, cylinders, spheres, meshes): empty without a URDF
 };
