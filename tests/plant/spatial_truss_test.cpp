@@ -1,5 +1,5 @@
-// The spatial panel's truss, statically: its linear stiffness matrix assembled here from the members (k n nᵀ for each),
-// the root station clamped, and tip loads solved for, against the plate's cantilever (Euler–Bernoulli bending both
+// The spatial panel's truss, statically: its linear stiffness matrix (truss_matrices.hpp), the root station clamped,
+// and tip loads solved for, against the plate's cantilever (Euler–Bernoulli bending both
 // ways, St Venant torsion); and its mass and the section's moment of inertia against the plate's.
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "spatial_truss.hpp"
+#include "truss_matrices.hpp"
 
 using ccsim::plant::detail::designSpatialTruss;
 using ccsim::plant::detail::SpatialTruss;
@@ -20,29 +21,21 @@ SpatialTrussParameters paperPanel(int bays) { return {15.0e6, 0.3, 2700, 0.75, 0
 
 // The tip station's displacements under the load f (one 3-vector a node, tip station only), the root clamped.
 Eigen::VectorXd solveTipLoad(const SpatialTruss& t, const std::array<Eigen::Vector3d, 4>& tip_load) {
-  const int nodes = static_cast<int>(t.nodes_P_m.size());
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * nodes, 3 * nodes);
-  for (const auto& m : t.members) {
-    const Eigen::Vector3d a(t.nodes_P_m[m.a].data()), b(t.nodes_P_m[m.b].data());
-    const Eigen::Vector3d n = (b - a).normalized();
-    const Eigen::Matrix3d k = m.stiffness_Npm * n * n.transpose();
-    K.block<3, 3>(3 * m.a, 3 * m.a) += k;
-    K.block<3, 3>(3 * m.b, 3 * m.b) += k;
-    K.block<3, 3>(3 * m.a, 3 * m.b) -= k;
-    K.block<3, 3>(3 * m.b, 3 * m.a) -= k;
-  }
-  const int free = 3 * (nodes - 4);  // the root station's four nodes clamped
+  const auto truss = ccsim::plant::test::clampedTruss(t);
+  const auto free = truss.K.rows();
   Eigen::VectorXd f = Eigen::VectorXd::Zero(free);
   for (int r = 0; r < 4; ++r) f.segment<3>(free - 12 + 3 * r) = tip_load[static_cast<std::size_t>(r)];
-  return K.bottomRightCorner(free, free).ldlt().solve(f).tail(12);  // E+, E−, C+, C− of the tip station
+  return truss.K.ldlt().solve(f).tail(12);  // E+, E−, C+, C− of the tip station
 }
 
 }  // namespace
 
-// A tip force F shared by the four tip nodes: w = F L³ / (3 EI) (1 − 1/(4N²)) — the chord forces are constant within
-// a bay, so the curvature is the moment at each bay's middle: Σ (L − x_mid)² l = L³/3 (1 − 1/(4N²)) — plus the webs'
-// shear, which the web factor keeps below 0.2 % (docs/plant.md). Flatwise (along z) and edgewise (along y), 1 %; the
-// face diagonals' share of the bending is in the design, so without it the flatwise case fails (N = 10: 10 % stiff).
+// A tip force F shared by the four tip nodes: Timoshenko's w = F L³ / (3 EI) (1 − 1/(4N²)) + F L / (κ G A) — the chord
+// forces are constant within a bay, so the curvature is the moment at each bay's middle: Σ (L − x_mid)² l =
+// L³/3 (1 − 1/(4N²)); the diagonals carry the plate's shear. Flatwise (along z, where the shear adds 2e-6) and
+// edgewise (along y, 12.5 % of it shear: the panel is 2.5 times as long as it is wide), 0.5 % (the section's distortion
+// under a load on its nodes); the face diagonals' share of the bending is in the design, so without it the flatwise
+// case fails (N = 10: 8.7 % stiff).
 TEST(SpatialTruss, CantileverTipDeflectionIsThePlatesBothWays) {
   for (const int bays : {10, 20}) {
     const auto p = paperPanel(bays);
@@ -56,10 +49,10 @@ TEST(SpatialTruss, CantileverTipDeflectionIsThePlatesBothWays) {
       double w = 0;
       for (int r = 0; r < 4; ++r) w += u(3 * r + axis) / 4;
       const double EI = axis == 2 ? t.flatwise_EI_Nm2 : t.edgewise_EI_Nm2;
-      const double expected = F * L * L * L / (3 * EI) * midpoint;
+      const double expected = F * L * L * L / (3 * EI) * midpoint + F * L / t.shear_GA_N;
       std::printf("N = %d, %s: tip %.6e m, expected %.6e m, rel %+.2e\n", bays, axis == 2 ? "flatwise" : "edgewise", w,
                   expected, w / expected - 1);
-      EXPECT_NEAR(w / expected, 1.0, 0.01) << bays << " bays, axis " << axis;
+      EXPECT_NEAR(w / expected, 1.0, 0.005) << bays << " bays, axis " << axis;
     }
   }
 }

@@ -10,10 +10,11 @@ namespace ccsim::plant::detail {
 
 namespace {
 
-// The webs (the E- and C-plane diagonals, every station's six members) are this much stiffer than the stiffest chord,
-// so that shear and the section's distortion add negligibly to the bending and twisting compliance (the planar truss's
-// factor, shared/bullet-facts.md).
+// Every station's six members (the rhombus's diagonals and sides) are this much stiffer than the stiffest chord, so
+// that the section keeps its shape (the planar truss's web factor, shared/bullet-facts.md).
 constexpr double kWebFactor = 100;
+// Timoshenko's shear coefficient of a rectangular section.
+constexpr double kShearCoefficient = 5.0 / 6.0;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("spatial panel: " + what);
@@ -59,6 +60,19 @@ SpatialTruss designSpatialTruss(const SpatialTrussParameters& p) {
   t.edge_chord_EA_N = 2.0 * (t.edgewise_EI_Nm2 - edge_by_faces) / (H * H);
   const double k_centre = t.centre_chord_EA_N / l, k_edge = t.edge_chord_EA_N / l;
   t.web_Npm = kWebFactor * std::max(k_centre, k_edge);
+  // Shear: the crossed diagonals of the edge plane (across H) and of the centre plane (across d) carry the plate's
+  // shear force, κ G W H with Timoshenko's κ = 5/6 for a rectangle: a shear v between neighbouring stations stretches
+  // a diagonal spanning c across by v c / L_c, so a pair gives 2 k c² / L_c² per bay; the face diagonals add
+  // 8 k_f (c/2)² / L_f² (the twist's members resist the shear too).
+  t.shear_GA_N = kShearCoefficient * G * W * H;
+  auto shearDiagonal = [&](double c) {
+    const double diagonal_sq = l * l + c * c;
+    const double by_faces = 8.0 * t.face_diagonal_Npm * (c / 2) * (c / 2) / face_sq;
+    require(by_faces < t.shear_GA_N / l, "too few bays: the torsion diagonals alone would be stiffer in shear than the plate");
+    return (t.shear_GA_N / l - by_faces) * diagonal_sq / (2.0 * c * c);
+  };
+  t.edge_diagonal_Npm = shearDiagonal(H);
+  t.centre_diagonal_Npm = shearDiagonal(d);
 
   // Nodes and masses: each station carries ρ W H l (half at the ends), shared so that the section's moment of inertia
   // about the axis is the plate's, m (H² + W²) / 12: 2 m_E (H/2)² + 2 m_C (d/2)² with 2 m_E + 2 m_C = m.
@@ -79,10 +93,10 @@ SpatialTruss designSpatialTruss(const SpatialTrussParameters& p) {
   for (int i = 0; i < n; ++i) {
     for (const int r : {kEdgePlus, kEdgeMinus}) add(node(i, r), node(i + 1, r), k_edge);
     for (const int r : {kCentrePlus, kCentreMinus}) add(node(i, r), node(i + 1, r), k_centre);
-    add(node(i, kEdgePlus), node(i + 1, kEdgeMinus), t.web_Npm);  // the edge plane's crossed diagonals
-    add(node(i, kEdgeMinus), node(i + 1, kEdgePlus), t.web_Npm);
-    add(node(i, kCentrePlus), node(i + 1, kCentreMinus), t.web_Npm);  // the centre plane's
-    add(node(i, kCentreMinus), node(i + 1, kCentrePlus), t.web_Npm);
+    add(node(i, kEdgePlus), node(i + 1, kEdgeMinus), t.edge_diagonal_Npm);  // the edge plane's crossed diagonals
+    add(node(i, kEdgeMinus), node(i + 1, kEdgePlus), t.edge_diagonal_Npm);
+    add(node(i, kCentrePlus), node(i + 1, kCentreMinus), t.centre_diagonal_Npm);  // the centre plane's
+    add(node(i, kCentreMinus), node(i + 1, kCentrePlus), t.centre_diagonal_Npm);
     for (const int e : {kEdgePlus, kEdgeMinus})  // the four faces' crossed diagonals
       for (const int c : {kCentrePlus, kCentreMinus}) {
         add(node(i, e), node(i + 1, c), t.face_diagonal_Npm);

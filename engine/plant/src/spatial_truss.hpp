@@ -36,8 +36,9 @@ struct SpatialTruss {
   std::vector<double> masses_kg;
   std::vector<TrussMember> members;
   // The plate's section properties the truss reproduces, and the members' stiffnesses that do it.
-  double flatwise_EI_Nm2 = 0, edgewise_EI_Nm2 = 0, torsion_GJ_Nm2 = 0;
-  double centre_chord_EA_N = 0, edge_chord_EA_N = 0, face_diagonal_Npm = 0, web_Npm = 0;
+  double flatwise_EI_Nm2 = 0, edgewise_EI_Nm2 = 0, torsion_GJ_Nm2 = 0, shear_GA_N = 0;  // shear: κ G W H
+  double centre_chord_EA_N = 0, edge_chord_EA_N = 0;
+  double face_diagonal_Npm = 0, edge_diagonal_Npm = 0, centre_diagonal_Npm = 0, web_Npm = 0;  // web: the stations'
 };
 
 // Throws std::invalid_argument for parameters no truss can be built from (named).
