@@ -14,6 +14,7 @@
 
 #include "ccsim/json/json.hpp"
 #include "ccsim/render/image_io.hpp"
+#include "ccsim/log/run_log.hpp"
 #include "run_ccsim.hpp"
 
 namespace ccsim::test {
@@ -107,7 +108,6 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
                            out.string() + "' ";
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
            {"--set controller.law=ccc_robust", "controller.law: ccc_robust does not run a spatial system yet"},
-           {"--set system.panel.enabled=true", "the flexible panel is not built for a spatial system yet"},
            {"--set system.arm.brakes.enabled=true", "the joint brakes are not built for a spatial system yet"},
            {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set sensors.noise=true "
             "--set sensors.velocity_model=difference",
@@ -234,6 +234,39 @@ TEST(SpatialRun, ContactCccTouchesAndItsForceIsTheSpringDampersInThreeD) {
 // snapshot every frame and the video; the frames show the stack (bodies over ≥ 2 % of the pixels, not the background
 // alone), summary.json counts them, and a second run gives the same snapshot bytes. Fig. 8 is written; plots/ reads the
 // planar telemetry's columns: asked for, it is not written, and said so on stderr.
+// The panel in 3-D through a run (contact_ccc_nonideal.yaml, its first 0.5 s): telemetry.csv carries the tip's
+// flatwise and edgewise deflection and its twist, log.h5 the truss's 44 nodes (10 bays, four a station), and `ccsim
+// render` of the log films the run's frame byte for byte; the frame shows the panel (it differs from the same run's
+// without it). A panel whose normal lies along its axis is refused by `ccsim validate` (exit 3), naming the key.
+TEST(SpatialRun, ThePanelIsRunLoggedAndFilmed) {
+  TempDir dir;
+  const std::string base = "run '" + sourcePath("scenarios/spatial/contact_ccc_nonideal.yaml") +
+                           "' --quiet --set simulation.duration_s=0.5 --set render.fps=4 --set render.width=320 "
+                           "--set render.height=180 --set outputs.snapshot_every_frames=1 --set outputs.log=true --out ";
+  const fs::path run = dir.path() / "run", rigid = dir.path() / "rigid", again = dir.path() / "again";
+  const auto r = runCcsim(base + "'" + run.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string header = readFile(run / "telemetry.csv").substr(0, readFile(run / "telemetry.csv").find('\n'));
+  for (const char* column : {"panel_tip_deflection_m", "panel_tip_edgewise_m", "panel_tip_twist_rad"})
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  const log::RunLog logged = log::readLog(run / "log.h5");
+  EXPECT_EQ(logged.meta.panel_nodes, 44u);
+  ASSERT_FALSE(logged.frames.empty());
+  EXPECT_EQ(logged.frames.back().spatial_state.panel_nodes_m.size(), 44u);
+  ASSERT_EQ(runCcsim("render '" + run.string() + "' --quiet --out '" + again.string() + "'").exit_code, 0);
+  ASSERT_EQ(runCcsim(base + "'" + rigid.string() + "' --set system.panel.enabled=false").exit_code, 0);
+  for (const char* f : {"snapshots/frame_000000.png", "snapshots/frame_000001.png"}) {
+    ASSERT_TRUE(fs::exists(run / f)) << f;
+    EXPECT_EQ(readFile(run / f), readFile(again / f)) << f;
+    EXPECT_NE(readFile(run / f), readFile(rigid / f)) << f;
+  }
+  const auto bad = runCcsim("validate '" + sourcePath("scenarios/spatial/contact_ccc_nonideal.yaml") +
+                            "' --set system.spatial.panel.normal=[2,0,0]");
+  EXPECT_EQ(bad.exit_code, 3) << bad.err;
+  EXPECT_NE(bad.err.find("system.spatial.panel.normal: must be normal to system.spatial.panel.axis"), std::string::npos)
+      << bad.err;
+}
+
 TEST(SpatialRun, AFilmOfTheStackIsDeterministic) {
   TempDir dir;
   const std::string base = "run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +

@@ -15,7 +15,8 @@ namespace ccsim::log {
 namespace {
 
 // A state whose every value is distinct (from `seed`), so that a field written to the wrong place shows.
-plant::SpatialPlantState makeState(double seed, std::size_t joints, std::size_t wheels, bool target, bool slosh) {
+plant::SpatialPlantState makeState(double seed, std::size_t joints, std::size_t wheels, bool target, bool slosh,
+                                   std::size_t panel_nodes = 0) {
   double v = seed;
   auto next = [&v] { return v += 0.0123456789; };
   auto pose = [&] {
@@ -61,6 +62,14 @@ plant::SpatialPlantState makeState(double seed, std::size_t joints, std::size_t 
     s.grasp_torque_Nm = vec();
   }
   s.kinetic_energy_J = next();
+  s.has_panel = panel_nodes > 0;
+  for (std::size_t i = 0; i < panel_nodes; ++i) s.panel_nodes_m.push_back(vec());
+  if (s.has_panel) {
+    s.panel_tip_deflection_m = next();
+    s.panel_tip_edgewise_m = next();
+    s.panel_tip_twist_rad = next();
+    s.panel_potential_J = next();
+  }
   s.has_slosh = slosh;
   if (slosh) {
     s.slosh_displacement_m = vec();
@@ -109,6 +118,13 @@ void expectSameState(const plant::SpatialPlantState& a, const plant::SpatialPlan
   EXPECT_TRUE(same(a.gripper_closure, b.gripper_closure));
   EXPECT_TRUE(same(a.grasp_time_s, b.grasp_time_s));
   EXPECT_TRUE(same(a.kinetic_energy_J, b.kinetic_energy_J));
+  EXPECT_EQ(a.has_panel, b.has_panel);
+  ASSERT_EQ(a.panel_nodes_m.size(), b.panel_nodes_m.size());
+  for (std::size_t i = 0; i < a.panel_nodes_m.size(); ++i) EXPECT_TRUE(same(a.panel_nodes_m[i], b.panel_nodes_m[i])) << i;
+  EXPECT_TRUE(same(a.panel_tip_deflection_m, b.panel_tip_deflection_m));
+  EXPECT_TRUE(same(a.panel_tip_edgewise_m, b.panel_tip_edgewise_m));
+  EXPECT_TRUE(same(a.panel_tip_twist_rad, b.panel_tip_twist_rad));
+  EXPECT_TRUE(same(a.panel_potential_J, b.panel_potential_J));
   EXPECT_EQ(a.has_slosh, b.has_slosh);
   EXPECT_TRUE(same(a.slosh_displacement_m, b.slosh_displacement_m));
   EXPECT_TRUE(same(a.slosh_velocity_mps, b.slosh_velocity_mps));
@@ -124,7 +140,7 @@ void expectSameState(const plant::SpatialPlantState& a, const plant::SpatialPlan
   EXPECT_TRUE(same(a.angular_momentum_scale_Nms, b.angular_momentum_scale_Nms));
 }
 
-LogMeta spatialMeta(bool target, bool slosh) {
+LogMeta spatialMeta(bool target, bool slosh, std::size_t panel_nodes = 0) {
   LogMeta m;
   m.ccsim_version = "9.9.9";
   m.scenario_text = "name: spatial\n";
@@ -138,6 +154,7 @@ LogMeta spatialMeta(bool target, bool slosh) {
   m.spatial = true;
   m.has_target = target;
   m.has_slosh = slosh;
+  m.panel_nodes = panel_nodes;
   return m;
 }
 
@@ -147,9 +164,10 @@ void writeSpatialLog(const std::filesystem::path& p, const LogMeta& m) {
   for (int k = 0; k < 150; ++k) {
     for (int r = 0; r < 2; ++r) {
       w->row({k + r / 2.0, -k - r / 2.0});
-      w->tick(makeState(k + r / 2.0 + 0.25, m.joints, m.wheels, m.has_target, m.has_slosh));
+      w->tick(makeState(k + r / 2.0 + 0.25, m.joints, m.wheels, m.has_target, m.has_slosh, m.panel_nodes));
     }
-    w->frame(k, 2 * k, k < 75 ? "free space" : "contact", makeState(k, m.joints, m.wheels, m.has_target, m.has_slosh));
+    w->frame(k, 2 * k, k < 75 ? "free space" : "contact",
+             makeState(k, m.joints, m.wheels, m.has_target, m.has_slosh, m.panel_nodes));
   }
   w->close();
 }
@@ -181,16 +199,20 @@ bool hasDataset(const std::filesystem::path& p, const char* path) {
 TEST(SpatialLog, RoundTripsEveryFieldBitForBitWithAndWithoutItsOptionalParts) {
   for (const bool target : {true, false}) {
     for (const bool slosh : {true, false}) {
-      SCOPED_TRACE(std::string(target ? "target" : "no target") + (slosh ? ", slosh" : ", no slosh"));
+      // The panel (its 44 nodes: the spatial truss's 10 bays) with the slosh and without.
+      const std::size_t nodes = slosh ? 44 : 0;
+      SCOPED_TRACE(std::string(target ? "target" : "no target") + (slosh ? ", slosh, panel" : ", no slosh, no panel"));
       test::TempDir dir;
       const auto p = dir.path() / "log.h5";
-      writeSpatialLog(p, spatialMeta(target, slosh));
+      writeSpatialLog(p, spatialMeta(target, slosh, nodes));
       EXPECT_EQ(intAttribute(p, "format_version"), 2);
       EXPECT_EQ(intAttribute(p, "target"), target ? 1 : 0);
       EXPECT_EQ(intAttribute(p, "slosh"), slosh ? 1 : 0);
       // Only the parts the state has are datasets.
       EXPECT_EQ(hasDataset(p, "frames/target_pose"), target);
       EXPECT_EQ(hasDataset(p, "frames/slosh_displacement_m"), slosh);
+      EXPECT_EQ(hasDataset(p, "frames/panel_nodes_m"), nodes > 0);
+      EXPECT_EQ(intAttribute(p, "panel_nodes"), static_cast<long>(nodes));
       EXPECT_TRUE(hasDataset(p, "frames/link_pose"));
       for (const bool process : {false, true}) {
         SCOPED_TRACE(process ? "reader process" : "module");
@@ -198,6 +220,7 @@ TEST(SpatialLog, RoundTripsEveryFieldBitForBitWithAndWithoutItsOptionalParts) {
         EXPECT_TRUE(log.meta.spatial);
         EXPECT_EQ(log.meta.has_target, target);
         EXPECT_EQ(log.meta.has_slosh, slosh);
+        EXPECT_EQ(log.meta.panel_nodes, nodes);
         EXPECT_EQ(log.meta.joints, 7u);
         EXPECT_EQ(log.meta.wheels, 4u);
         ASSERT_EQ(log.frames.size(), 150u);
@@ -211,8 +234,9 @@ TEST(SpatialLog, RoundTripsEveryFieldBitForBitWithAndWithoutItsOptionalParts) {
           EXPECT_EQ(f.telemetry_rows, 2 * k);
           EXPECT_EQ(f.phase, k < 75 ? "free space" : "contact");
           EXPECT_EQ(f.t_s(), static_cast<double>(k));  // a spatial frame's time, as a planar one's
-          expectSameState(f.spatial_state, makeState(k, 7, 4, target, slosh));
-          expectSameState(log.spatial_ticks[static_cast<std::size_t>(2 * k + 1)], makeState(k + 0.75, 7, 4, target, slosh));
+          expectSameState(f.spatial_state, makeState(k, 7, 4, target, slosh, nodes));
+          expectSameState(log.spatial_ticks[static_cast<std::size_t>(2 * k + 1)],
+                          makeState(k + 0.75, 7, 4, target, slosh, nodes));
           EXPECT_TRUE(same(log.telemetry[static_cast<std::size_t>(2 * k + 1)][1], -k - 0.5));
         }
       }
@@ -334,9 +358,10 @@ TEST(SpatialLog, AVersionAndDimensionTheWriterNeverMakesAreRefused) {
   const auto planar_v2 = fresh("planar_v2.h5", false);
   setIntAttribute(planar_v2, "format_version", 2);
   expectRefused(planar_v2, "no attribute dimension in a log of format version 2");
+  // Panel nodes the attribute counts but no dataset holds: refused, naming the missing dataset.
   const auto with_panel = fresh("with_panel.h5", true);
   setIntAttribute(with_panel, "panel_nodes", 4);
-  expectRefused(with_panel, "a spatial log with panel nodes");
+  expectRefused(with_panel, "no dataset frames/panel_nodes_m");
   EXPECT_FALSE(readLog(fresh("good_planar.h5", false)).meta.spatial);
   EXPECT_TRUE(readLog(fresh("good_spatial.h5", true)).meta.spatial);
 }

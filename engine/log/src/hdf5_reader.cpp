@@ -65,7 +65,6 @@ class Reader {
     if (m.spatial) {
       m.has_target = intAttribute(f, "target") != 0;
       m.has_slosh = intAttribute(f, "slosh") != 0;
-      if (m.panel_nodes != 0) fail(path_, "a spatial log with panel nodes (a spatial run has no panel)");
     }
     m.scenario_text = stringDataset(f, "scenario");
     if (sha256Hex(m.scenario_text) != m.scenario_sha256)

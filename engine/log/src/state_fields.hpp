@@ -150,6 +150,17 @@ StateFieldOf<T> member(const char* name, const char* unit, std::size_t n, M T::*
               (s.*m).resize(n);
               for (std::size_t i = 0; i < n; ++i) takePose((s.*m)[i], v + 7 * i);
             }};
+  } else if constexpr (std::is_same_v<V, std::vector<plant::Vec3>>) {  // x, y, z of each in turn
+    return {name, unit, 3 * n,
+            [m, n](const T& s, double* o) {
+              for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t a = 0; a < 3; ++a) o[3 * i + a] = (s.*m)[i][a];
+            },
+            [m, n](T& s, const double* v) {
+              (s.*m).resize(n);
+              for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t a = 0; a < 3; ++a) (s.*m)[i][a] = v[3 * i + a];
+            }};
   } else if constexpr (std::is_same_v<V, std::vector<double>>) {
     return {name, unit, n, [m, n](const T& s, double* o) { for (std::size_t i = 0; i < n; ++i) o[i] = (s.*m)[i]; },
             [m, n](T& s, const double* v) { (s.*m).assign(v, v + n); }};
@@ -167,7 +178,7 @@ StateFieldOf<T> member(const char* name, const char* unit, std::size_t n, M T::*
 }
 
 // Every field of a spatial state, in the order the datasets are written: the target's (and the gripper's, which
-// holds it) only with a target, the slosh mass's only with slosh.
+// holds it) only with a target, the panel's only with a panel, the slosh mass's only with slosh.
 inline SpatialFields spatialStateFields(const Dims& d) {
   const std::size_t n = d.joints, w = d.wheels;
   SpatialFields f;
@@ -194,6 +205,13 @@ inline SpatialFields spatialStateFields(const Dims& d) {
     f.push_back(member("grasp_time_s", "s (-1: not yet)", 1, &SS::grasp_time_s));
     f.push_back(member("grasp_force_W_N", "N (the grasp's on the target, world)", 1, &SS::grasp_force_W_N));
     f.push_back(member("grasp_torque_Nm", "N m (the grasp's on the target about its CoM, world)", 1, &SS::grasp_torque_Nm));
+  }
+  if (d.panel_nodes > 0) {
+    f.push_back(member("panel_nodes_m", "m (world; x, y, z of each truss node)", d.panel_nodes, &SS::panel_nodes_m));
+    f.push_back(member("panel_tip_deflection_m", "m (flatwise, along the panel's normal)", 1, &SS::panel_tip_deflection_m));
+    f.push_back(member("panel_tip_edgewise_m", "m (across its width)", 1, &SS::panel_tip_edgewise_m));
+    f.push_back(member("panel_tip_twist_rad", "rad (about its axis)", 1, &SS::panel_tip_twist_rad));
+    f.push_back(member("panel_potential_J", "J (its springs')", 1, &SS::panel_potential_J));
   }
   if (d.slosh) {
     f.push_back(member("slosh_displacement_m", "m (from the base CoM, base axes)", 1, &SS::slosh_displacement_m));
@@ -222,6 +240,7 @@ inline void initState(plant::PlantState& s, const Dims& d) {
 inline void initState(plant::SpatialPlantState& s, const Dims& d) {
   s.has_target = d.target;
   s.has_slosh = d.slosh;
+  s.has_panel = d.panel_nodes > 0;
 }
 
 // The table of a state type.

@@ -52,6 +52,27 @@ inline Mat3 rotationFromQuaternion(const std::array<double, 4>& q_wxyz) {
           2 * (x * z + w * y),     2 * (y * z - w * x),     1 - 2 * (x * x + y * y)};
 }
 
+// The unit quaternion (w, x, y, z) of the rotation whose columns are the orthonormal, right-handed x, y, z
+// (Shepperd's method: the largest of the four squares first).
+inline std::array<double, 4> quaternionFromAxes(const Vec3& x, const Vec3& y, const Vec3& z) {
+  const double t = x[0] + y[1] + z[2];
+  std::array<double, 4> q{};
+  if (t >= x[0] && t >= y[1] && t >= z[2]) {
+    const double r = std::sqrt(1 + t), s = 0.5 / r;
+    q = {0.5 * r, (y[2] - z[1]) * s, (z[0] - x[2]) * s, (x[1] - y[0]) * s};
+  } else if (x[0] >= y[1] && x[0] >= z[2]) {
+    const double r = std::sqrt(1 + x[0] - y[1] - z[2]), s = 0.5 / r;
+    q = {(y[2] - z[1]) * s, 0.5 * r, (x[1] + y[0]) * s, (z[0] + x[2]) * s};
+  } else if (y[1] >= z[2]) {
+    const double r = std::sqrt(1 + y[1] - x[0] - z[2]), s = 0.5 / r;
+    q = {(z[0] - x[2]) * s, (x[1] + y[0]) * s, 0.5 * r, (y[2] + z[1]) * s};
+  } else {
+    const double r = std::sqrt(1 + z[2] - x[0] - y[1]), s = 0.5 / r;
+    q = {(x[1] - y[0]) * s, (z[0] + x[2]) * s, (y[2] + z[1]) * s, 0.5 * r};
+  }
+  return q;
+}
+
 // Right-handed view matrix; `up` is replaced when (nearly) parallel to the viewing direction.
 inline Mat4 lookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
   const Vec3 f = normalized(sub(target, eye));

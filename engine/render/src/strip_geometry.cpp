@@ -22,6 +22,10 @@ void renderer_detail::stripToBoxes(const SceneStrip& strip, std::vector<SceneBod
     } else if (u[1] < 0) {
       q = {0, 0, 0, 1};  // half turn about z
     }
+    if (strip.across.size() == strip.nodes_m.size()) {  // the width along the nodes' own directions
+      const Vec3 x = detail::normalized(detail::cross(u, detail::cross(detail::add(strip.across[i - 1], strip.across[i]), u)));
+      if (detail::norm(x) > 0.5) q = detail::quaternionFromAxes(x, u, detail::cross(x, u));
+    }
     SceneBody body;
     body.name = strip.name;
     body.shape = Shape::Box;
@@ -41,10 +45,15 @@ void renderer_detail::stripToBoxes(const SceneStrip& strip, std::vector<SceneBod
 double renderer_detail::stripToRibbon(const SceneStrip& strip, std::vector<detail::MeshVertex>& vertices, std::vector<GLuint>& indices) {
   vertices.clear();
   indices.clear();
-  std::vector<Vec3> nodes;
-  for (const auto& p : strip.nodes_m) {
+  std::vector<Vec3> nodes, given_across;
+  const bool has_across = strip.across.size() == strip.nodes_m.size();
+  for (std::size_t k = 0; k < strip.nodes_m.size(); ++k) {
+    const auto& p = strip.nodes_m[k];
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
-    if (nodes.empty() || detail::norm(detail::sub(p, nodes.back())) > 1e-9) nodes.push_back(p);
+    if (nodes.empty() || detail::norm(detail::sub(p, nodes.back())) > 1e-9) {
+      nodes.push_back(p);
+      if (has_across) given_across.push_back(strip.across[k]);
+    }
   }
   if (nodes.size() < 2) return 0.0;
   const std::size_t n = nodes.size();
@@ -53,8 +62,10 @@ double renderer_detail::stripToRibbon(const SceneStrip& strip, std::vector<detai
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 d = detail::sub(nodes[std::min(i + 1, n - 1)], nodes[i == 0 ? 0 : i - 1]);
     tangent[i] = detail::scale(d, 1.0 / detail::norm(d));
-    // Across: horizontal and square to the tangent (z x t); for a vertical tangent, world x.
+    // Across: the node's own direction made square to the tangent, or horizontal and square to it (z x t); for a
+    // vertical tangent, world x.
     Vec3 a{-tangent[i][1], tangent[i][0], 0.0};
+    if (has_across) a = detail::sub(given_across[i], detail::scale(tangent[i], detail::dot(given_across[i], tangent[i])));
     const double a_len = detail::norm(a);
     a = a_len > 1e-9 ? detail::scale(a, 1.0 / a_len) : Vec3{1, 0, 0};
     across[i] = a;

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "ccsim/scene/camera.hpp"
+#include "panel_strip.hpp"
 
 namespace ccsim::scene {
 namespace {
@@ -187,7 +188,6 @@ void addGripper(render::SceneSnapshot& scene, const plant::PlantState& st, bool 
 // 2 mm thickness bends in the plane), so that the top-down views see its cells.
 render::SceneStrip panelStrip(const plant::PlantState& st, const scenario::Panel& panel, bool realistic) {
   render::SceneStrip strip;
-  strip.name = "panel";
   double width = 0;
   for (std::size_t i = 0; i + 1 < st.panel_nodes_m.size(); i += 2) {
     const auto& p = st.panel_nodes_m[i];
@@ -195,16 +195,7 @@ render::SceneStrip panelStrip(const plant::PlantState& st, const scenario::Panel
     strip.nodes_m.push_back({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, kBodyHeight_m / 2});
     width = std::max(width, std::hypot(p[0] - q[0], p[1] - q[1]));
   }
-  if (realistic) {
-    strip.width_m = std::max(panel.height_m, 0.01);
-    strip.thickness_m = 0.012;
-    strip.color_rgba = kWhite;
-    strip.style = render::StripStyle::SolarArray;
-  } else {
-    strip.width_m = std::max(width, 0.01);
-    strip.thickness_m = 0.02;
-    strip.color_rgba = {0.22f, 0.30f, 0.62f, 1};
-  }
+  detail::stylePanelStrip(strip, panel.height_m, width, realistic);
   return strip;
 }
 

@@ -8,6 +8,7 @@
 #include "ccsim/model/arrays.hpp"
 #include "ccsim/model/model.hpp"
 #include "ccsim/scene/camera.hpp"
+#include "panel_strip.hpp"
 
 namespace ccsim::scene {
 namespace {
@@ -218,6 +219,19 @@ render::SceneSnapshot buildSpatialScene(const scenario::Scenario& s, const Spati
   }
   scene.bodies.push_back(body("ee", render::Shape::Sphere, model::toVector(st.ee.position_m), model::toQuaternion(st.ee.orientation),
                               {2 * g.ee_radius_m, 2 * g.ee_radius_m, 2 * g.ee_radius_m}, c.ee));
+  if (st.has_panel && st.panel_nodes_m.size() >= 8 && st.panel_nodes_m.size() % 4 == 0) {
+    // The panel through its stations' centres (the mean of each rhombus), its width along each station's edge nodes
+    // (E+ − E−: the twist shows), the plain look's band its height across too.
+    render::SceneStrip strip;
+    for (std::size_t i = 0; i < st.panel_nodes_m.size(); i += 4) {
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (std::size_t r = 0; r < 4; ++r) centre += model::toVector(st.panel_nodes_m[i + r]) / 4;
+      strip.nodes_m.push_back(arr(centre));
+      strip.across.push_back(arr(Eigen::Vector3d(model::toVector(st.panel_nodes_m[i]) - model::toVector(st.panel_nodes_m[i + 1]))));
+    }
+    detail::stylePanelStrip(strip, s.system.panel.height_m, s.system.panel.height_m, s.render.look == "realistic");
+    scene.strips.push_back(std::move(strip));
+  }
   if (st.has_target) {
     const Eigen::Quaterniond q_T = model::toQuaternion(st.target.orientation);
     const Eigen::Vector3d p_T = model::toVector(st.target.position_m);

@@ -40,9 +40,7 @@ using plant::SpatialPlantState;
 // What a spatial run cannot do yet is refused before any output exists, naming what to set (the law's and the sensors'
 // own refusals when the run builds its loop, still before any output).
 void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
-  // The planar plant's options a spatial plant does not have yet: refused rather than silently left out.
-  if (s.system.panel.enabled)
-    throw std::runtime_error("system.panel.enabled: the flexible panel is not built for a spatial system yet");
+  // The planar plant's option a spatial plant does not have yet: refused rather than silently left out.
   if (s.system.arm.brakes.enabled)
     throw std::runtime_error("system.arm.brakes.enabled: the joint brakes are not built for a spatial system yet");
   if (opt.render && s.render.enabled && std::floor(s.simulation.duration_s * s.render.fps + 1e-9) < 1)
@@ -83,6 +81,11 @@ void addStateColumns(Row& r, const SpatialPlantState& st, bool limits) {
     r.add("gripper_state", st.gripper_state);
   }
   if (st.has_slosh) addTriple(r, {"slosh_x_m", "slosh_y_m", "slosh_z_m"}, st.slosh_displacement_m);  // base axes
+  if (st.has_panel) {  // the tip's deflection from the undeformed panel the base carries, in the panel's frame
+    r.add("panel_tip_deflection_m", st.panel_tip_deflection_m);
+    r.add("panel_tip_edgewise_m", st.panel_tip_edgewise_m);
+    r.add("panel_tip_twist_rad", st.panel_tip_twist_rad);
+  }
   addTriple(r, {"momentum_x_Ns", "momentum_y_Ns", "momentum_z_Ns"}, st.momentum_Ns);
   addTriple(r, {"angular_momentum_x_Nms", "angular_momentum_y_Nms", "angular_momentum_z_Nms"}, st.angular_momentum_Nms);
   r.add("kinetic_energy_J", st.kinetic_energy_J);
@@ -280,6 +283,7 @@ std::unique_ptr<log::LogWriter> openSpatialLog(const scenario::Scenario& s, cons
   meta.wheels = st.wheel_angle_rad.size();
   meta.has_target = st.has_target;
   meta.has_slosh = st.has_slosh;
+  meta.panel_nodes = st.panel_nodes_m.size();
   return log::openLogWriterProcess(staging / "log.h5", meta);
 }
 

@@ -45,10 +45,14 @@ struct ScenePolyline {
 enum class StripStyle : std::uint8_t { Boxes, SolarArray };
 
 // A deformable strip (the soft-body panel): a chain of nodes drawn between neighbours, `width_m` across (in the
-// plane of motion) and `thickness_m` high, so it is lit and casts a shadow. Redrawn from its nodes every frame.
+// plane of motion, or along each node's `across`) and `thickness_m` high, so it is lit and casts a shadow. Redrawn
+// from its nodes every frame.
 struct SceneStrip {
   std::string name;
   std::vector<std::array<double, 3>> nodes_m;  // world positions, >= 2 to be drawn
+  // One a node, or empty: the direction of the width at each node (made square to the strip there; a spatial panel
+  // bends and twists out of any plane). Empty: horizontal (z × the strip).
+  std::vector<std::array<double, 3>> across;
   double width_m = 0.02;
   double thickness_m = 0.05;
   std::array<float, 4> color_rgba{0.85f, 0.80f, 0.35f, 1.0f};
