@@ -1,5 +1,6 @@
 // The spatial loop's parts (docs/benchmarks.md, "Spatial"): one step of the spatial plant (SPART's 7-DoF chaser with
-// its four wheels and a free target beside the EE, the contact queried every step), the true state read out (what the
+// its four wheels and a free target beside the EE, the contact queried every step; the 7-joint chaser with slosh,
+// with and without the panel), the true state read out (what the
 // run does at each control tick), and one control tick (the spatial sensors' sample and the spatial MBPD), with the
 // heap allocations per tick. Part of ccsim_control_bench (tests/support/allocation_counter.cpp replaces operator new).
 // Run: build/bench/ccsim_control_bench --benchmark_filter=Spatial --benchmark_repetitions=5
@@ -41,6 +42,22 @@ void BM_SpatialPlantStep(benchmark::State& state, bool read_state) {
 }
 BENCHMARK_CAPTURE(BM_SpatialPlantStep, spart_4wheels_target, false);
 BENCHMARK_CAPTURE(BM_SpatialPlantStep, spart_4wheels_target_with_state, true);
+
+// contact_ccc_nonideal's plant (the 7-joint chaser, the free target, slosh), with the paper's panel as the spatial
+// truss (10 bays: 44 nodes, 226 members, stepped through the deformable world) and without it (the direct step).
+void BM_SpatialPlantStepNonideal(benchmark::State& state, bool panel) {
+  const auto s = ccsim::scenario::loadScenario(
+                     std::string(CCSIM_SOURCE_DIR) + "/scenarios/spatial/contact_ccc_nonideal.yaml",
+                     {{std::string("system.panel.enabled=") + (panel ? "true" : "false")},
+                      {"system.panel.initial_tip_velocity_mps=0.01"}})
+                     .scenario;
+  ccsim::plant::SpatialPlant plant(ccsim::plant::describeSpatial(s));
+  plant.setTorques({0.001, -0.001, 0.002, 0.0}, {0.01, -0.01, 0.005, 0.002, -0.002, 0.001, 0.0005});
+  for (auto _ : state) plant.step();
+  benchmark::DoNotOptimize(plant.time_s());
+}
+BENCHMARK_CAPTURE(BM_SpatialPlantStepNonideal, slosh_target, false);
+BENCHMARK_CAPTURE(BM_SpatialPlantStepNonideal, panel_slosh_target, true);
 
 // One manipulator tick on a fixed true state (a spacecraft tick every fifth, as reach_7dof's 500/100 Hz): the spatial
 // sensors' sample, the spatial estimator's update when `kalman`, the MBPD.

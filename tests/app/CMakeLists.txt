@@ -28,6 +28,7 @@ ccsim_add_case_test(paper_cases_tests paper_cases_test.cpp)      # the paper's c
 ccsim_add_case_test(capture_cases_tests capture_cases_test.cpp)  # the capture cases
 ccsim_add_case_test(moving_capture_tests moving_capture_test.cpp)  # the capture of a moving target
 ccsim_add_case_test(touch_detection_tests touch_detection_test.cpp)  # the contact threshold from the F/T noise
+ccsim_add_case_test(spatial_cases_tests spatial_cases_test.cpp)  # the spatial cases whole
 
 # `ccsim render` end to end: two 1.5 s runs shared by the tests and their re-renders, one CTest entry, one process.
 add_executable(render_cli_tests render_cli_test.cpp)

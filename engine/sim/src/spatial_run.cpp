@@ -217,15 +217,18 @@ struct SpatialMetrics {
   bool have_initial = false;
   plant::Vec3 p0{}, l0{};
   double max_scale_p = 0, max_scale_l = 0, max_dp = 0, max_dl = 0, peak_force_N = 0;
-  // The energy (J): the bodies' kinetic energy and the slosh spring's potential, constant too with the actuators off
-  // and no damping (the slosh's b_s dissipates it).
+  // The energy (J): the bodies' kinetic energy and the slosh's and the panel's springs' potential, constant too with the
+  // actuators off and no damping (the slosh's b_s dissipates it, and the panel's implicit step, ζ ≈ π f dt).
   double ke0 = 0, e0 = 0, max_dke = 0;
+  static double energy(const SpatialPlantState& st) {
+    return st.kinetic_energy_J + st.slosh_potential_J + st.panel_potential_J;
+  }
   void observe(const SpatialPlantState& st) {
     if (!have_initial) {
       p0 = st.momentum_Ns;
       l0 = st.angular_momentum_Nms;
       ke0 = st.kinetic_energy_J;
-      e0 = st.kinetic_energy_J + st.slosh_potential_J;
+      e0 = energy(st);
       have_initial = true;
     }
     max_scale_p = std::max(max_scale_p, st.momentum_scale_Ns);
@@ -234,7 +237,7 @@ struct SpatialMetrics {
     max_dl = std::max(max_dl, norm3(st.angular_momentum_Nms[0] - l0[0], st.angular_momentum_Nms[1] - l0[1],
                                     st.angular_momentum_Nms[2] - l0[2]));
     peak_force_N = std::max(peak_force_N, st.contact_force_N);
-    max_dke = std::max(max_dke, std::fabs(st.kinetic_energy_J + st.slosh_potential_J - e0));
+    max_dke = std::max(max_dke, std::fabs(energy(st) - e0));
   }
   double relDrift() const {
     return std::max(max_scale_p > 0 ? max_dp / max_scale_p : 0.0, max_scale_l > 0 ? max_dl / max_scale_l : 0.0);
