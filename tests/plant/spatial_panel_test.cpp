@@ -92,6 +92,18 @@ ModeRun runMode(const plant::SpatialDescription& d, int which, double f_Hz, doub
   return out;
 }
 
+// Reading `which` over 3.2 periods at the reference frequency f_Hz: every zero crossing there, its frequency within
+// `tolerance` of f_Hz, the other two readings under 1 % of its peak. Prints what it measured.
+void expectModeAt(const plant::SpatialDescription& d, int which, double f_Hz, double tolerance, const char* label) {
+  const auto run = runMode(d, which, f_Hz, 3.2);
+  const double rel = 1 / (run.mode.period_s * f_Hz) - 1;
+  std::printf("%s: f = %.6f Hz against %.6f Hz, rel %+.3e; peaks %.3e -> %.3e, others %.1e\n", label,
+              1 / run.mode.period_s, f_Hz, rel, run.mode.first_peak, run.mode.last_peak, run.other_peak);
+  EXPECT_GE(run.mode.crossings, 6) << label;
+  EXPECT_NEAR(rel, 0, tolerance) << label;
+  EXPECT_LT(run.other_peak, 0.01 * run.mode.first_peak) << label;
+}
+
 }  // namespace
 
 // At t = 0 the truss is the undeformed plate, placed by the mount, the axis and the normal in the turned base: the tip
@@ -125,14 +137,7 @@ TEST(SpatialPanel, StartsAsTheUndeformedPlateOnTheBase) {
 TEST(SpatialPanel, FlatwiseBendingHasEulerBernoullisFrequency) {
   auto d = withPanel(1e6, 100, 1e-3);
   d.panel->initial_tip_velocity_mps = 0.01;
-  const double f = flatwiseF1(*d.panel);
-  const auto run = runMode(d, 0, f, 3.2);
-  const double rel = 1 / (run.mode.period_s * f) - 1;
-  std::printf("flatwise: f = %.6f Hz, Euler-Bernoulli %.6f Hz, rel %+.3e; peaks %.3e -> %.3e m, others %.1e\n",
-              1 / run.mode.period_s, f, rel, run.mode.first_peak, run.mode.last_peak, run.other_peak);
-  EXPECT_GE(run.mode.crossings, 6);
-  EXPECT_NEAR(rel, 0, 0.01);
-  EXPECT_LT(run.other_peak, 0.01 * run.mode.first_peak);
+  expectModeAt(d, 0, flatwiseF1(*d.panel), 0.01, "flatwise against Euler-Bernoulli");
 }
 
 // The truss's lowest edgewise mode (Hz): the generalised eigenproblem K φ = ω² M φ of the clamped truss
@@ -162,14 +167,8 @@ TEST(SpatialPanel, EdgewiseBendingHasTheTrussesFrequency) {
   d.panel->initial_edgewise_tip_velocity_mps = 0.01;
   const double f = trussEdgewiseF1(*d.panel);
   ASSERT_GT(f, 0);
-  const auto run = runMode(d, 1, f, 3.2);
-  const double rel = 1 / (run.mode.period_s * f) - 1;
-  std::printf("edgewise: f = %.6f Hz, the truss's mode %.6f Hz, rel %+.3e (Euler-Bernoulli %.6f Hz); peaks %.3e -> "
-              "%.3e m, others %.1e\n", 1 / run.mode.period_s, f, rel, edgewiseF1(*d.panel), run.mode.first_peak,
-              run.mode.last_peak, run.other_peak);
-  EXPECT_GE(run.mode.crossings, 6);
-  EXPECT_NEAR(rel, 0, 0.005);
-  EXPECT_LT(run.other_peak, 0.01 * run.mode.first_peak);
+  std::printf("edgewise: the truss's mode %.6f Hz, Euler-Bernoulli %.6f Hz\n", f, edgewiseF1(*d.panel));
+  expectModeAt(d, 1, f, 0.005, "edgewise against the truss's mode");
 }
 
 // Twist, a stiff panel (E × 100: 2.05 Hz): the first torsion frequency St Venant's within 1 % (the lumped stations:
@@ -177,14 +176,7 @@ TEST(SpatialPanel, EdgewiseBendingHasTheTrussesFrequency) {
 TEST(SpatialPanel, TwistHasStVenantsFrequency) {
   auto d = withPanel(1e6, 100, 1e-3);
   d.panel->initial_tip_twist_rate_radps = 0.05;
-  const double f = torsionF1(*d.panel);
-  const auto run = runMode(d, 2, f, 3.2);
-  const double rel = 1 / (run.mode.period_s * f) - 1;
-  std::printf("twist: f = %.6f Hz, St Venant %.6f Hz, rel %+.3e; peaks %.3e -> %.3e m (at the edge), others %.1e\n",
-              1 / run.mode.period_s, f, rel, run.mode.first_peak, run.mode.last_peak, run.other_peak);
-  EXPECT_GE(run.mode.crossings, 6);
-  EXPECT_NEAR(rel, 0, 0.01);
-  EXPECT_LT(run.other_peak, 0.01 * run.mode.first_peak);
+  expectModeAt(d, 2, torsionF1(*d.panel), 0.01, "twist against St Venant");
 }
 
 // On the 7-joint chaser's own 100 kg base, drifting and turning, the paper's panel excited all three ways: the system's
