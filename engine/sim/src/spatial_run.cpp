@@ -290,6 +290,16 @@ std::unique_ptr<log::LogWriter> openSpatialLog(const scenario::Scenario& s, cons
   return log::openLogWriterProcess(staging / "log.h5", meta);
 }
 
+// summary.json's spatial keys (docs/outputs.md, "Spatial runs"), after the run's identity.
+void writeSpatialSummary(JsonObject& summary, const scenario::Scenario& s, const SpatialPlantState& last,
+                         const SpatialMetrics& metrics, const std::optional<ReachMetrics>& reach,
+                         const SaturationCounts& saturation, bool with_law) {
+  summary.set("system.dimension", std::string("spatial"));
+  metrics.write(summary, last, with_law);
+  if (reach) reach->write(summary);
+  saturation.write(summary, s.system.actuators.limits, s.system.spatial.links.size(), s.system.spatial.wheels.size());
+}
+
 }  // namespace
 
 RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOptions& opt) {
@@ -389,10 +399,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   JsonObject summary;
   addRunIdentity(summary, {s, s.controller.law, effective_yaml, n_steps, wall_s, rendering, rendering ? clock.next() : 0});
-  summary.set("system.dimension", std::string("spatial"));
-  metrics.write(summary, st, loop.has_value());
-  if (reach) reach->write(summary);
-  saturation.write(summary, limits, s.system.spatial.links.size(), s.system.spatial.wheels.size());
+  writeSpatialSummary(summary, s, st, metrics, reach, saturation, loop.has_value());
   outputs::writeTextFile(out.staging() / "summary.json", summary.dump());
   outputs::throwIfInterrupted(plant.time_s());
   out.commit();
