@@ -230,14 +230,11 @@ TEST(SpatialRun, ContactCccTouchesAndItsForceIsTheSpringDampersInThreeD) {
   }
 }
 
-// A spatial run's film (docs/render.md, "Spatial films"): reach_7dof for 1 s at 5 frames per second, 320 × 180, a
-// snapshot every frame and the video; the frames show the stack (bodies over ≥ 2 % of the pixels, not the background
-// alone), summary.json counts them, and a second run gives the same snapshot bytes. Fig. 8 is written; plots/ reads the
-// planar telemetry's columns: asked for, it is not written, and said so on stderr.
 // The panel in 3-D through a run (contact_ccc_nonideal.yaml, its first 0.5 s): telemetry.csv carries the tip's
 // flatwise and edgewise deflection and its twist, log.h5 the truss's 44 nodes (10 bays, four a station), and `ccsim
 // render` of the log films the run's frame byte for byte; the frame shows the panel (it differs from the same run's
-// without it). A panel whose normal lies along its axis is refused by `ccsim validate` (exit 3), naming the key.
+// without it). `ccsim validate` refuses (exit 3, naming the key) a normal along the axis, too few bays or too small a
+// chord spacing for the truss (ccsim/scenario/panel_truss_limits.hpp), and the planar panel's placement.
 TEST(SpatialRun, ThePanelIsRunLoggedAndFilmed) {
   TempDir dir;
   const std::string base = "run '" + sourcePath("scenarios/spatial/contact_ccc_nonideal.yaml") +
@@ -260,13 +257,21 @@ TEST(SpatialRun, ThePanelIsRunLoggedAndFilmed) {
     EXPECT_EQ(readFile(run / f), readFile(again / f)) << f;
     EXPECT_NE(readFile(run / f), readFile(rigid / f)) << f;
   }
-  const auto bad = runCcsim("validate '" + sourcePath("scenarios/spatial/contact_ccc_nonideal.yaml") +
-                            "' --set system.spatial.panel.normal=[2,0,0]");
-  EXPECT_EQ(bad.exit_code, 3) << bad.err;
-  EXPECT_NE(bad.err.find("system.spatial.panel.normal: must be normal to system.spatial.panel.axis"), std::string::npos)
-      << bad.err;
+  for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
+           {"system.spatial.panel.normal=[2,0,0]", "system.spatial.panel.normal: must be normal to system.spatial.panel.axis"},
+           {"system.panel.bays=2", "system.panel.bays: a spatial panel of this plate needs more than"},
+           {"system.panel.chord_spacing_m=0.002", "system.panel.chord_spacing_m: a spatial panel's chord spacing must lie"},
+           {"system.panel.mount_m=[-0.3,0]", "system.panel.mount_m: a spatial panel is placed by system.spatial.panel"}}) {
+    const auto bad = runCcsim("validate '" + sourcePath("scenarios/spatial/contact_ccc_nonideal.yaml") + "' --set " + set);
+    EXPECT_EQ(bad.exit_code, 3) << set << ": " << bad.err;
+    EXPECT_NE(bad.err.find(message), std::string::npos) << bad.err;
+  }
 }
 
+// A spatial run's film (docs/render.md, "Spatial films"): reach_7dof for 1 s at 5 frames per second, 320 × 180, a
+// snapshot every frame and the video; the frames show the stack (bodies over ≥ 2 % of the pixels, not the background
+// alone), summary.json counts them, and a second run gives the same snapshot bytes. Fig. 8 is written; plots/ reads the
+// planar telemetry's columns: asked for, it is not written, and said so on stderr.
 TEST(SpatialRun, AFilmOfTheStackIsDeterministic) {
   TempDir dir;
   const std::string base = "run '" + sourcePath("scenarios/spatial/reach_7dof.yaml") +

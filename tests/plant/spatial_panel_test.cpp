@@ -11,6 +11,7 @@
 
 #include "ccsim/plant/from_scenario.hpp"
 #include "ccsim/plant/spatial.hpp"
+#include "ccsim/scenario/panel_truss_limits.hpp"
 #include "oscillation.hpp"
 #include "spatial_support.hpp"
 #include "spatial_truss.hpp"
@@ -62,7 +63,7 @@ double edgewiseF1(const plant::SpatialPanelDescription& p) { return flatwiseF1(p
 // St Venant: f = sqrt(GJ / (ρ I_p)) / (4 L), I_p = H W (H² + W²) / 12 the section's polar moment.
 double torsionF1(const plant::SpatialPanelDescription& p) {
   const double gj = p.youngs_modulus_Pa / (2 * (1 + p.poisson_ratio)) *
-                    plant::detail::plateTorsionConstant_m4(p.height_m, p.thickness_m);
+                    scenario::plateTorsionConstant_m4(p.height_m, p.thickness_m);
   const double rho_ip = p.density_kgpm3 * p.height_m * p.thickness_m *
                         (p.height_m * p.height_m + p.thickness_m * p.thickness_m) / 12;
   return std::sqrt(gj / rho_ip) / (4 * p.length_m);
@@ -108,7 +109,7 @@ void expectModeAt(const plant::SpatialDescription& d, int which, double f_Hz, do
 
 // At t = 0 the truss is the undeformed plate, placed by the mount, the axis and the normal in the turned base: the tip
 // station's centre L along the axis from the mount (1e-12 m), its edge nodes ±H/2 along normal × axis, its centre nodes
-// ±d/2 along the normal; no deflection; its mass is in the momentum's scale.
+// ±d/2 along the normal; no deflection, no spring energy.
 TEST(SpatialPanel, StartsAsTheUndeformedPlateOnTheBase) {
   const auto d = withPanel(0, 1, 1e-3);
   plant::SpatialPlant p(d);
@@ -156,19 +157,54 @@ double trussEdgewiseF1(const plant::SpatialPanelDescription& p) {
   return 0;
 }
 
-// Edgewise, the paper's panel itself: the truss's own edgewise mode (its modal analysis above) within 0.5 % (the
-// implicit 1 ms step: −(ω dt)²/3 = −4e-4; the zero crossings of a decaying signal), so Bullet's soft body, its anchors
-// and the spring force step the truss as designed. Against Euler–Bernoulli with E W H³/12 (6.42 Hz, H/W = 150 times
-// the flatwise) the panel is 10.7 % lower: it is 2.5 times as long as wide, and the truss carries the plate's shear
-// (κ G W H, 12.5 % of the static tip deflection) and the section's rotary inertia (m H²/12), as Timoshenko's beam does.
-// The step's numerical damping takes ζ ≈ ω dt / 2 ≈ 0.02, so 3.2 periods.
-TEST(SpatialPanel, EdgewiseBendingHasTheTrussesFrequency) {
+// The first cantilever frequency (Hz) of a Timoshenko beam (bending stiffness EI, shear stiffness κGA, mass ρA and
+// rotary inertia ρI a metre), independently of the truss: 400 two-node elements, w and θ linear, the shear strain
+// taken at each element's middle (no shear locking), lumped masses; converged to ~1e-5.
+double timoshenkoF1(double ei, double kga, double rho_a, double rho_i, double length_m) {
+  const int n = 400;
+  const double l = length_m / n;
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  Eigen::VectorXd m(2 * n);
+  for (int node = 1; node <= n; ++node) {
+    const double share = node == n ? 0.5 : 1.0;
+    m(2 * (node - 1)) = share * rho_a * l;
+    m(2 * (node - 1) + 1) = share * rho_i * l;
+  }
+  for (int e = 0; e < n; ++e) {  // element e between nodes e and e + 1 (node 0 clamped): [w_a, θ_a, w_b, θ_b]
+    Eigen::Matrix4d k = Eigen::Matrix4d::Zero();
+    k(1, 1) = k(3, 3) = ei / l;
+    k(1, 3) = k(3, 1) = -ei / l;
+    const Eigen::Vector4d g(-1 / l, -0.5, 1 / l, -0.5);  // the shear strain (w_b − w_a)/l − (θ_a + θ_b)/2
+    k += kga * l * g * g.transpose();
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) {
+        const int gr = 2 * (e + r / 2) + r % 2 - 2, gc = 2 * (e + c / 2) + c % 2 - 2;
+        if (gr >= 0 && gc >= 0) K(gr, gc) += k(r, c);
+      }
+  }
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, Eigen::MatrixXd(m.asDiagonal()));
+  return std::sqrt(es.eigenvalues()(0)) / (2 * M_PI);
+}
+
+// Edgewise, the paper's panel itself, against two references. The truss's own lowest edgewise mode (its modal analysis
+// above) within 0.5 % (the implicit 1 ms step: −(ω dt)²/3 = −4e-4; the zero crossings of a decaying signal): Bullet's
+// soft body, its anchors and the spring force step the truss as designed. And the plate's physics: the panel is only
+// 2.5 times as long as it is wide, so its edgewise bending is Timoshenko's (the shear κ G W H, the rotary inertia
+// ρ W H³/12), within 1 % (the truss's lumped masses: −0.3 %, as the flatwise); Euler–Bernoulli (6.42 Hz, H/W = 150
+// times the flatwise) would be 10.7 % off. The step's numerical damping takes ζ ≈ ω dt / 2 ≈ 0.02, so 3.2 periods.
+TEST(SpatialPanel, EdgewiseBendingHasTimoshenkosFrequency) {
   auto d = withPanel(1e6, 1, 1e-3);
   d.panel->initial_edgewise_tip_velocity_mps = 0.01;
-  const double f = trussEdgewiseF1(*d.panel);
+  const auto& p = *d.panel;
+  const double f = trussEdgewiseF1(p);
   ASSERT_GT(f, 0);
-  std::printf("edgewise: the truss's mode %.6f Hz, Euler-Bernoulli %.6f Hz\n", f, edgewiseF1(*d.panel));
+  const double W = p.thickness_m, H = p.height_m, E = p.youngs_modulus_Pa, G = E / (2 * (1 + p.poisson_ratio));
+  const double timoshenko = timoshenkoF1(E * W * H * H * H / 12, scenario::kRectangleShearCoefficient * G * W * H,
+                                         p.density_kgpm3 * W * H, p.density_kgpm3 * W * H * H * H / 12, p.length_m);
+  std::printf("edgewise: the truss's mode %.6f Hz, Timoshenko %.6f Hz, Euler-Bernoulli %.6f Hz\n", f, timoshenko,
+              edgewiseF1(p));
   expectModeAt(d, 1, f, 0.005, "edgewise against the truss's mode");
+  expectModeAt(d, 1, timoshenko, 0.01, "edgewise against Timoshenko");
 }
 
 // Twist, a stiff panel (E × 100: 2.05 Hz): the first torsion frequency St Venant's within 1 % (the lumped stations:
@@ -182,7 +218,8 @@ TEST(SpatialPanel, TwistHasStVenantsFrequency) {
 // On the 7-joint chaser's own 100 kg base, drifting and turning, the paper's panel excited all three ways: the system's
 // linear and angular momentum (every node a point mass in the totals) hold within 1e-4 of their scales over 3 s (the
 // planar panel's tolerance), after the anchors' first step. What remains is the anchor coupling's steady drift (as the
-// planar panel's, docs/plant.md): second order in the step (at least 3× smaller at half the step; measured 4.0×) and
+// planar panel's, docs/plant.md): second order in the step (at least 3× smaller at half the step; measured 3.99×
+// linearly, 3.33× angularly, 3.83× the two relative drifts summed) and
 // proportional to the stiffness of the members at the root. The base feels the panel: its rate differs from the same
 // chaser's without the panel by more than 1e-5 rad/s.
 TEST(SpatialPanel, TheSystemsMomentumHoldsThroughThePanelsMotion) {

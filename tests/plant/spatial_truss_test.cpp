@@ -32,10 +32,11 @@ Eigen::VectorXd solveTipLoad(const SpatialTruss& t, const std::array<Eigen::Vect
 
 // A tip force F shared by the four tip nodes: Timoshenko's w = F L³ / (3 EI) (1 − 1/(4N²)) + F L / (κ G A) — the chord
 // forces are constant within a bay, so the curvature is the moment at each bay's middle: Σ (L − x_mid)² l =
-// L³/3 (1 − 1/(4N²)); the diagonals carry the plate's shear. Flatwise (along z, where the shear adds 2e-6) and
-// edgewise (along y, 12.5 % of it shear: the panel is 2.5 times as long as it is wide), 0.5 % (the section's distortion
-// under a load on its nodes); the face diagonals' share of the bending is in the design, so without it the flatwise
-// case fails (N = 10: 8.7 % stiff).
+// L³/3 (1 − 1/(4N²)); the diagonals carry the plate's shear. Flatwise (along z, where the shear adds 5.5e-6) and
+// edgewise (along y, the shear 12.5 % of the bending part: the panel is 2.5 times as long as it is wide), within 1e-4
+// (measured 1.5e-5 at most: the section's distortion under loads on its nodes, its members 10 times the bays'); so
+// every correction of the design shows, down to the face diagonals' share of the edgewise bending (9.6e-4 of it;
+// without their share of the flatwise bending the truss is 8.7 % stiff at 10 bays).
 TEST(SpatialTruss, CantileverTipDeflectionIsThePlatesBothWays) {
   for (const int bays : {10, 20}) {
     const auto p = paperPanel(bays);
@@ -52,13 +53,14 @@ TEST(SpatialTruss, CantileverTipDeflectionIsThePlatesBothWays) {
       const double expected = F * L * L * L / (3 * EI) * midpoint + F * L / t.shear_GA_N;
       std::printf("N = %d, %s: tip %.6e m, expected %.6e m, rel %+.2e\n", bays, axis == 2 ? "flatwise" : "edgewise", w,
                   expected, w / expected - 1);
-      EXPECT_NEAR(w / expected, 1.0, 0.005) << bays << " bays, axis " << axis;
+      EXPECT_NEAR(w / expected, 1.0, 1e-4) << bays << " bays, axis " << axis;
     }
   }
 }
 
 // A tip torque T, as forces ±T/H along z on the edge nodes: the twist T L / GJ exactly (uniform torsion, a
-// warping-free section), read from the edge nodes; 0.5 % for the section's distortion under the concentrated couple.
+// warping-free section), read from the edge nodes; within 1e-4 for the section's distortion under the concentrated
+// couple (measured 2.2e-6).
 TEST(SpatialTruss, CantileverTipTwistIsStVenants) {
   for (const int bays : {10, 20}) {
     const auto p = paperPanel(bays);
@@ -73,7 +75,7 @@ TEST(SpatialTruss, CantileverTipTwistIsStVenants) {
     const double expected = T * p.length_m / t.torsion_GJ_Nm2;
     std::printf("N = %d, torsion: tip twist %.6e rad, expected %.6e rad, rel %+.2e\n", bays, twist, expected,
                 twist / expected - 1);
-    EXPECT_NEAR(twist / expected, 1.0, 0.005) << bays << " bays";
+    EXPECT_NEAR(twist / expected, 1.0, 1e-4) << bays << " bays";
     // A pure twist: no bending of the tip.
     EXPECT_NEAR((u(2) + u(5)) / 2, 0.0, 1e-9 * std::fabs(u(2)));
   }

@@ -18,15 +18,16 @@
 #include <stdexcept>
 
 #include "divergence.hpp"
+#include "spatial_conversions.hpp"
 #include "spatial_truss.hpp"
 
 namespace ccsim::plant::detail {
 
 namespace {
 
-Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-btVector3 bt(const Eigen::Vector3d& v) { return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())}; }
-Eigen::Vector3d v3(const Vec3& v) { return {v[0], v[1], v[2]}; }
+using spatial::bt;
+using spatial::eig;
+using spatial::v3;
 
 // The panel frame P in B: columns x (the axis), y = z × x, z (the normal). Refused unless both have a direction and
 // are normal to each other (1e-9).
@@ -50,6 +51,7 @@ struct SpatialPanel::Parts {
   SpatialTruss truss;
   Eigen::Matrix3d R_BP;  // the panel frame in B
   btDeformableMultiBodyDynamicsWorld* world = nullptr;
+  btMultiBody* chaser = nullptr;
   std::unique_ptr<btBoxShape> base_shape;
   std::unique_ptr<btMultiBodyLinkCollider> base_collider;
   std::unique_ptr<btSoftBody> body;
@@ -63,6 +65,7 @@ SpatialPanel::SpatialPanel(const SpatialPanelDescription& d, btDeformableMultiBo
   Parts& p = *parts_;
   p.d = d;
   p.world = &world;
+  p.chaser = &chaser;
   p.R_BP = panelAxes(d);
   p.truss = designSpatialTruss({d.youngs_modulus_Pa, d.poisson_ratio, d.density_kgpm3, d.length_m, d.thickness_m,
                                 d.height_m, d.bays, d.chord_spacing_m});
@@ -75,11 +78,8 @@ SpatialPanel::SpatialPanel(const SpatialPanelDescription& d, btDeformableMultiBo
   world.addCollisionObject(p.base_collider.get(), btBroadphaseProxy::StaticFilter, 0);
 
   // The undeformed truss in W at t = 0.
-  const btMatrix3x3 R_WC(chaser.getWorldToBaseRot().inverse());  // the base's principal frame in W
-  Eigen::Matrix3d R_WCe;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) R_WCe(r, c) = R_WC[r][c];
-  const Eigen::Matrix3d R_WB = R_WCe * R_BC.transpose();
+  const Eigen::Matrix3d R_WC = eig(chaser.getWorldToBaseRot()).transpose();  // the base's principal frame in W
+  const Eigen::Matrix3d R_WB = R_WC * R_BC.transpose();
   const Eigen::Vector3d p_B = eig(chaser.getBasePos());
   const Eigen::Matrix3d R_WP = R_WB * p.R_BP;
   const Eigen::Vector3d root_W = p_B + R_WB * v3(d.mount_B_m);
@@ -124,6 +124,7 @@ SpatialPanel::~SpatialPanel() {
   p.world->removeSoftBodyForce(p.body.get());
   p.world->removeSoftBody(p.body.get());
   p.world->removeCollisionObject(p.base_collider.get());
+  if (p.chaser->getBaseCollider() == p.base_collider.get()) p.chaser->setBaseCollider(nullptr);
 }
 
 void SpatialPanel::read(SpatialPlantState& s, const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_B,

@@ -4,7 +4,6 @@
 
 #include <LinearMath/btQuickprof.h>
 
-#include <sstream>
 
 #include "bullet_mass_matrix.hpp"
 #include "configure_for_space.hpp"
@@ -238,7 +237,8 @@ void SpatialPlant::setGripperClose(bool close) {
 }
 
 std::vector<double> SpatialPlant::massMatrix() const {
-  if (impl_->d.slosh) throw std::logic_error("spatial plant: massMatrix() covers the rigid chaser only (slosh off)");
+  if (impl_->d.slosh || impl_->d.panel)
+    throw std::logic_error("spatial plant: massMatrix() covers the rigid chaser only (slosh and panel off)");
   // Bullet's [ω, v, wheels, joints] (W for the base: the base's Bullet frame is at its CoM) to [v, ω, wheels, joints].
   const int n = 6 + impl_->mb->getNumDofs();
   std::vector<int> index = {3, 4, 5, 0, 1, 2};

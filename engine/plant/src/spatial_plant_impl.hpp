@@ -27,12 +27,12 @@
 #include "actuators.hpp"
 #include "direct_step.hpp"
 #include "gripper.hpp"
+#include "spatial_conversions.hpp"
 #include "spatial_panel.hpp"
 #include "spatial_world.hpp"
 
 namespace ccsim::plant {
 namespace spatial {
-
 
 // Bullet needs a positive link mass: a massless wheel gets this much, taken from the base (as the planar plant's);
 // and positive moments: a wheel without a transverse inertia (the scenario's default 0) gets this much.
@@ -41,26 +41,6 @@ inline constexpr double kPlaceholderInertia_kgm2 = 1e-9;
 
 inline double transverse(const SpatialWheelDescription& w) {
   return w.transverse_inertia_kgm2 > 0 ? w.transverse_inertia_kgm2 : kPlaceholderInertia_kgm2;
-}
-
-inline Eigen::Vector3d v3(const Vec3& v) { return {v[0], v[1], v[2]}; }
-inline Eigen::Matrix3d m3(const Mat3& m) {
-  Eigen::Matrix3d r;
-  r << m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8];
-  return r;
-}
-inline btVector3 bt(const Eigen::Vector3d& v) { return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())}; }
-inline btQuaternion btRotation(const Eigen::Matrix3d& R) {  // the rotation R as Bullet's quaternion
-  const Eigen::Quaterniond q(R);
-  return {btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())};
-}
-inline Eigen::Vector3d eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-inline Eigen::Matrix3d eig(const btQuaternion& q) {
-  return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-}
-inline SpatialPose pose(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
-  const Eigen::Quaterniond q(R);
-  return {{p.x(), p.y(), p.z()}, {q.w(), q.x(), q.y(), q.z()}};
 }
 
 // A body's principal frame: its principal moments and the rotation Q (columns: the principal axes, a proper
@@ -122,7 +102,8 @@ struct SpatialPlant::Impl {
   bool in_contact = false;
 
   // Stepped by the direct multibody step (direct_step.hpp) until the gripper holds (the world's solver enforces the
-  // grasp), or always through the world (PlantOptions::step_through_world: the reference for their equality).
+  // grasp), or always through the world (PlantOptions::step_through_world: the reference for their equality; and with
+  // the panel, which only the deformable world steps).
   bool step_directly = false;
   detail::DirectStep direct_step;
   // The panel (null without one), built after the chaser and the target, removed before them.
@@ -141,6 +122,8 @@ struct SpatialPlant::Impl {
   void setInitialState();
   void buildTarget(const SpatialTargetDescription& t);
   void checkFinite() const;
+  // spatial_readout.cpp
+  void readDrivesGripperContact(SpatialPlantState& s) const;
   // spatial_contact.cpp
   // The last link's frame and the EE in W, from Bullet's state (the link's principal frame, turned back).
   struct Ee {

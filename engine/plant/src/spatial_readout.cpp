@@ -5,6 +5,33 @@ namespace ccsim::plant {
 
 using namespace spatial;
 
+// The drives' applied torques and flags, the gripper, and the contact's force, point and moment about the EE.
+void SpatialPlant::Impl::readDrivesGripperContact(SpatialPlantState& s) const {
+  s.wheel_torque_applied_Nm = drives->wheelApplied();
+  s.joint_torque_applied_Nm = drives->jointApplied();
+  s.wheel_torque_saturated = drives->wheelSaturated();
+  s.wheel_speed_saturated = drives->wheelSpeedSaturated();
+  s.joint_torque_saturated = drives->jointSaturated();
+  if (gripper) {
+    s.gripper_state = static_cast<int>(gripper->state());
+    s.gripper_closure = gripper->closure();
+    s.grasp_time_s = gripper->graspTime_s();
+    const btVector3 &f = gripper->forceOnTarget(), &t = gripper->torqueOnTarget();
+    s.grasp_force_W_N = {f.x(), f.y(), f.z()};
+    s.grasp_torque_Nm = {t.x(), t.y(), t.z()};
+  }
+  if (in_contact) {
+    const btVector3& f = force_on_ee;
+    s.contact_force_N = f.dot(contact_normal);
+    s.contact_force_W_N = {-f.x(), -f.y(), -f.z()};  // EE on target: minus the force on the EE
+    s.contact_point_W_m = {contact_point.x(), contact_point.y(), contact_point.z()};
+    // About the EE point: the lever from it to where the force acts.
+    const btVector3 lever = contact_point - btVector3(s.ee.position_m[0], s.ee.position_m[1], s.ee.position_m[2]);
+    const btVector3 moment = lever.cross(-f);
+    s.contact_moment_W_Nm = {moment.x(), moment.y(), moment.z()};
+  }
+}
+
 SpatialPlantState SpatialPlant::state() const {
   const Impl& m = *impl_;
   btMultiBody& mb = *m.mb;
@@ -94,29 +121,7 @@ SpatialPlantState SpatialPlant::state() const {
     s.target_angular_velocity_W_radps = {w.x(), w.y(), w.z()};
     add(t.getBaseMass(), R_WT * m.target_frame.inertia * R_WT.transpose(), c, v, w);
   }
-  s.wheel_torque_applied_Nm = m.drives->wheelApplied();
-  s.joint_torque_applied_Nm = m.drives->jointApplied();
-  s.wheel_torque_saturated = m.drives->wheelSaturated();
-  s.wheel_speed_saturated = m.drives->wheelSpeedSaturated();
-  s.joint_torque_saturated = m.drives->jointSaturated();
-  if (m.gripper) {
-    s.gripper_state = static_cast<int>(m.gripper->state());
-    s.gripper_closure = m.gripper->closure();
-    s.grasp_time_s = m.gripper->graspTime_s();
-    const btVector3 &f = m.gripper->forceOnTarget(), &t = m.gripper->torqueOnTarget();
-    s.grasp_force_W_N = {f.x(), f.y(), f.z()};
-    s.grasp_torque_Nm = {t.x(), t.y(), t.z()};
-  }
-  if (m.in_contact) {
-    const btVector3& f = m.force_on_ee;
-    s.contact_force_N = f.dot(m.contact_normal);
-    s.contact_force_W_N = {-f.x(), -f.y(), -f.z()};  // EE on target: minus the force on the EE
-    s.contact_point_W_m = {m.contact_point.x(), m.contact_point.y(), m.contact_point.z()};
-    // About the EE point: the lever from it to where the force acts.
-    const btVector3 lever = m.contact_point - btVector3(s.ee.position_m[0], s.ee.position_m[1], s.ee.position_m[2]);
-    const btVector3 moment = lever.cross(-f);
-    s.contact_moment_W_Nm = {moment.x(), moment.y(), moment.z()};
-  }
+  m.readDrivesGripperContact(s);
   s.momentum_Ns = {P.x(), P.y(), P.z()};
   s.angular_momentum_Nms = {L.x(), L.y(), L.z()};
   return s;

@@ -1,6 +1,8 @@
 // The spatial panel's truss, derived member by member (docs/plant.md, "The panel in 3-D", has the derivation).
 #include "spatial_truss.hpp"
 
+#include "ccsim/scenario/panel_truss_limits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -10,22 +12,17 @@ namespace ccsim::plant::detail {
 
 namespace {
 
-// Every station's six members (the rhombus's diagonals and sides) are this much stiffer than the stiffest chord, so
-// that the section keeps its shape (the planar truss's web factor, shared/bullet-facts.md).
-constexpr double kWebFactor = 100;
-// Timoshenko's shear coefficient of a rectangular section.
-constexpr double kShearCoefficient = 5.0 / 6.0;
+// Every station's six members (the rhombus's diagonals and sides) are this much stiffer than the stiffest member of a
+// bay, so that the section keeps its shape: the static tip deflections and twist are then the plate's to 1.5e-5
+// (tests/plant/spatial_truss_test.cpp); 100 times gives 1.5e-6 for a step 20 % dearer (more conjugate-gradient
+// iterations in the implicit solve, docs/benchmarks.md).
+constexpr double kWebFactor = 10;
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("spatial panel: " + what);
 }
 
 }  // namespace
-
-double plateTorsionConstant_m4(double height_m, double thickness_m) {
-  const double r = thickness_m / height_m;
-  return height_m * std::pow(thickness_m, 3) / 3.0 * (1.0 - 0.63 * r * (1.0 - std::pow(r, 4) / 12.0));
-}
 
 SpatialTruss designSpatialTruss(const SpatialTrussParameters& p) {
   require(p.youngs_modulus_Pa > 0 && p.density_kgpm3 > 0, "E and rho must be > 0");
@@ -42,7 +39,7 @@ SpatialTruss designSpatialTruss(const SpatialTrussParameters& p) {
   SpatialTruss t;
   t.flatwise_EI_Nm2 = p.youngs_modulus_Pa * H * W * W * W / 12.0;
   t.edgewise_EI_Nm2 = p.youngs_modulus_Pa * W * H * H * H / 12.0;
-  t.torsion_GJ_Nm2 = G * plateTorsionConstant_m4(H, W);
+  t.torsion_GJ_Nm2 = G * scenario::plateTorsionConstant_m4(H, W);
   // Torsion: only the face diagonals (E to C between neighbouring stations, two crossed in each of the four faces)
   // resist a twist; each stretches by (H d / 4) φ' l / L_f, so eight a bay store ½ GJ φ'² l with
   // GJ = k_f H² d² l / (2 L_f²).
@@ -59,20 +56,21 @@ SpatialTruss designSpatialTruss(const SpatialTrussParameters& p) {
   t.centre_chord_EA_N = 2.0 * (t.flatwise_EI_Nm2 - flat_by_faces) / (d * d);
   t.edge_chord_EA_N = 2.0 * (t.edgewise_EI_Nm2 - edge_by_faces) / (H * H);
   const double k_centre = t.centre_chord_EA_N / l, k_edge = t.edge_chord_EA_N / l;
-  t.web_Npm = kWebFactor * std::max(k_centre, k_edge);
   // Shear: the crossed diagonals of the edge plane (across H) and of the centre plane (across d) carry the plate's
   // shear force, κ G W H with Timoshenko's κ = 5/6 for a rectangle: a shear v between neighbouring stations stretches
   // a diagonal spanning c across by v c / L_c, so a pair gives 2 k c² / L_c² per bay; the face diagonals add
   // 8 k_f (c/2)² / L_f² (the twist's members resist the shear too).
-  t.shear_GA_N = kShearCoefficient * G * W * H;
+  t.shear_GA_N = scenario::kRectangleShearCoefficient * G * W * H;
   auto shearDiagonal = [&](double c) {
     const double diagonal_sq = l * l + c * c;
     const double by_faces = 8.0 * t.face_diagonal_Npm * (c / 2) * (c / 2) / face_sq;
-    require(by_faces < t.shear_GA_N / l, "too few bays: the torsion diagonals alone would be stiffer in shear than the plate");
+    require(by_faces < t.shear_GA_N / l, "the chord spacing d is too small for the thickness W: the torsion diagonals "
+                                         "alone would be stiffer in shear than the plate (d > ~1.26 W)");
     return (t.shear_GA_N / l - by_faces) * diagonal_sq / (2.0 * c * c);
   };
   t.edge_diagonal_Npm = shearDiagonal(H);
   t.centre_diagonal_Npm = shearDiagonal(d);
+  t.web_Npm = kWebFactor * std::max({k_centre, k_edge, t.face_diagonal_Npm, t.edge_diagonal_Npm, t.centre_diagonal_Npm});
 
   // Nodes and masses: each station carries ρ W H l (half at the ends), shared so that the section's moment of inertia
   // about the axis is the plate's, m (H² + W²) / 12: 2 m_E (H/2)² + 2 m_C (d/2)² with 2 m_E + 2 m_C = m.

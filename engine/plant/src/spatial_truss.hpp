@@ -41,11 +41,9 @@ struct SpatialTruss {
   double face_diagonal_Npm = 0, edge_diagonal_Npm = 0, centre_diagonal_Npm = 0, web_Npm = 0;  // web: the stations'
 };
 
-// Throws std::invalid_argument for parameters no truss can be built from (named).
+// Throws std::invalid_argument for parameters no truss can be built from (named; the scenario refuses them first,
+// ccsim/scenario/panel_truss_limits.hpp).
 SpatialTruss designSpatialTruss(const SpatialTrussParameters& p);
 
-// St Venant's torsion constant of a thin rectangle H × W (W ≤ H): H W³ / 3 · (1 − 0.630 W/H + 0.052 (W/H)⁵)
-// (Roark, Table 10.7 case 4).
-double plateTorsionConstant_m4(double height_m, double thickness_m);
 
 }  // namespace ccsim::plant::detail

@@ -28,8 +28,9 @@ static_assert(BT_BULLET_VERSION == 324, "UndampedMassSpringForce relies on Bulle
 
 class UndampedMassSpringForce final : public btDeformableMassSpringForce {
  public:
+  // bending_k < 0: the links' one stiffness k, as Bullet's force takes it.
   UndampedMassSpringForce(btScalar k, btScalar bending_k)
-      : btDeformableMassSpringForce(k, btScalar(0), true, bending_k), k_(k), bending_k_(bending_k) {}
+      : btDeformableMassSpringForce(k, btScalar(0), true, bending_k), k_(k), bending_k_(bending_k < 0 ? k : bending_k) {}
   // One stiffness a link, in the order of the (one) soft body's m_links.
   explicit UndampedMassSpringForce(std::vector<btScalar> link_stiffness)
       : btDeformableMassSpringForce(btScalar(0), btScalar(0), true, btScalar(0)),

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "build_common.hpp"
+#include "ccsim/scenario/panel_truss_limits.hpp"
 #include "urdf.hpp"
 
 namespace ccsim::scenario::build {
@@ -34,15 +35,18 @@ void buildSimulation(const Node& root, Scenario& s, Errors& errors) {
 namespace {
 
 // The schema's default of a number-list key (its YAML text, "[1, 1, 1, 0, 0, 0]"), by its path from the root.
-std::vector<double> schemaDefaultNumbers(std::initializer_list<const char*> path) {
+// A schema key's default, read as the scenario's own YAML reads a value (the project's parser, not a second one).
+Node schemaDefault(std::initializer_list<const char*> path) {
   const Field* f = &scenarioSchema();
   for (const char* key : path) {
     const auto it = std::find_if(f->children.begin(), f->children.end(), [&](const Field& c) { return c.key == key; });
     if (it == f->children.end()) throw std::logic_error(std::string("schema: no key ") + key);
     f = &*it;
   }
-  // Read as the scenario's own YAML reads a value (the project's parser, not a second one).
-  return numbers(parseYaml("v: " + f->default_yaml, "<schema default>"), "v");
+  return parseYaml("v: " + f->default_yaml, "<schema default>");
+}
+std::vector<double> schemaDefaultNumbers(std::initializer_list<const char*> path) {
+  return numbers(schemaDefault(path), "v");
 }
 
 // system.spatial.urdf.file given: the URDF replaces base_inertia_kgm2, wheels and links (and gives the base's mass), and the
@@ -223,7 +227,9 @@ void buildTarget(const Node& sys, Scenario& s, Errors& errors) {
 }
 
 // system.spatial.panel, and what the spatial truss needs of system.panel's plate (checked for a spatial system with the
-// panel on): an axis and a normal normal to it, a plate no thicker than wide, its centre nodes inside its width.
+// panel on): an axis and a normal normal to it, a plate no thicker than wide, its centre nodes inside its width and
+// far enough apart, bays short enough (panel_truss_limits.hpp); the planar panel's placement keys are not used there,
+// so a value other than their default is refused (one source).
 void buildSpatialPanel(const Node& sys, Scenario& s, Errors& errors) {
   const Node& sp = at(at(sys, "spatial"), "panel");
   s.system.spatial.panel = SpatialPanel{vec3(sp, "mount_m"), vec3(sp, "axis"), vec3(sp, "normal"),
@@ -231,22 +237,45 @@ void buildSpatialPanel(const Node& sys, Scenario& s, Errors& errors) {
                                         number(sp, "initial_tip_twist_rate_dps") * kDegToRad};
   if (s.system.dimension != "spatial" || !s.system.panel.enabled) return;
   const auto& p = s.system.spatial.panel;
+  const auto& plate = s.system.panel;
+  const Node& pn = at(sys, "panel");
+  auto fail = [&](const Node& n, const std::string& key, const std::string& why) {
+    errors.push_back(diagnostic(n.origin, key, why));
+  };
   auto norm = [](const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); };
   if (!(norm(p.axis) > 1e-12))
-    errors.push_back(diagnostic(at(sp, "axis").origin, "system.spatial.panel.axis", "the axis has no direction"));
+    fail(at(sp, "axis"), "system.spatial.panel.axis", "the axis has no direction");
   else if (!(norm(p.normal) > 1e-12))
-    errors.push_back(diagnostic(at(sp, "normal").origin, "system.spatial.panel.normal", "the normal has no direction"));
+    fail(at(sp, "normal"), "system.spatial.panel.normal", "the normal has no direction");
   else if (std::fabs(p.axis[0] * p.normal[0] + p.axis[1] * p.normal[1] + p.axis[2] * p.normal[2]) >
            1e-9 * norm(p.axis) * norm(p.normal))
-    errors.push_back(diagnostic(at(sp, "normal").origin, "system.spatial.panel.normal",
-                                "must be normal to system.spatial.panel.axis"));
-  const Node& plate = at(sys, "panel");
-  if (!(s.system.panel.thickness_m <= s.system.panel.height_m))
-    errors.push_back(diagnostic(at(plate, "thickness_m").origin, "system.panel.thickness_m",
-                                "a spatial panel's thickness must not exceed its height (a plate bending across W)"));
-  if (!(s.system.panel.chord_spacing_m < s.system.panel.height_m / 2))
-    errors.push_back(diagnostic(at(plate, "chord_spacing_m").origin, "system.panel.chord_spacing_m",
-                                "a spatial panel's chord spacing must be below half its height"));
+    fail(at(sp, "normal"), "system.spatial.panel.normal", "must be normal to system.spatial.panel.axis");
+  static const std::vector<double> default_mount = schemaDefaultNumbers({"system", "panel", "mount_m"});
+  if (at(pn, "mount_m").origin.line > 0 && numbers(pn, "mount_m") != default_mount)
+    fail(at(pn, "mount_m"), "system.panel.mount_m", "a spatial panel is placed by system.spatial.panel.mount_m");
+  static const double default_direction = number(schemaDefault({"system", "panel", "direction_deg"}), "v");
+  if (at(pn, "direction_deg").origin.line > 0 && number(pn, "direction_deg") != default_direction)
+    fail(at(pn, "direction_deg"), "system.panel.direction_deg",
+         "a spatial panel is turned by system.spatial.panel.axis and normal");
+  if (!(plate.thickness_m <= plate.height_m)) {
+    fail(at(pn, "thickness_m"), "system.panel.thickness_m",
+         "a spatial panel's thickness must not exceed its height (a plate bending across W)");
+    return;  // the truss's limits below assume it
+  }
+  const double d_min = smallestSpatialTrussSpacing_m(plate.thickness_m, plate.height_m);
+  if (!(plate.chord_spacing_m < plate.height_m / 2) || !(plate.chord_spacing_m > d_min)) {
+    fail(at(pn, "chord_spacing_m"), "system.panel.chord_spacing_m",
+         "a spatial panel's chord spacing must lie between " + std::to_string(d_min) + " m (its truss's torsion "
+         "diagonals would shear it more stiffly than the plate) and half its height, " +
+             std::to_string(plate.height_m / 2) + " m");
+    return;
+  }
+  const double bay_max = longestSpatialTrussBay_m(plate.youngs_modulus_Pa, p.poisson_ratio, plate.thickness_m,
+                                                  plate.height_m, plate.chord_spacing_m);
+  if (!(plate.length_m / plate.bays < bay_max))
+    fail(at(pn, "bays"), "system.panel.bays",
+         "a spatial panel of this plate needs more than " + std::to_string(static_cast<int>(plate.length_m / bay_max)) +
+             " bays (its truss's torsion diagonals would bend longer bays more stiffly than the plate)");
 }
 
 }  // namespace

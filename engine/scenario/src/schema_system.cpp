@@ -132,10 +132,11 @@ Field systemSchema() {
               "flatwise and edgewise and twists as the plate does (docs/plant.md, \"The panel in 3-D\")", {
         vec("mount_m", "root midpoint, base frame (m)", 3, "[-0.2165, 0, 0]"),
         vec("axis", "panel axis, root to tip, base frame (normalised)", 3, "[-1, 0, 0]"),
-        vec("normal", "across the thickness W (the flatwise bending direction), base frame, normal to axis "
-            "(normalised)", 3, "[0, 1, 0]"),
-        num("poisson_ratio", "Poisson's ratio nu of the plate: its shear modulus E / (2 (1 + nu)) sets the twist",
-            "0.3", Range{0.0, 0.5, false, true}),
+        vec("normal", "across the thickness W (the flatwise bending direction, the sign of "
+            "system.panel.initial_tip_velocity_mps and of panel_tip_deflection_m), base frame, normal to axis "
+            "(normalised); default: the planar panel's, base z x axis", 3, "[0, -1, 0]"),
+        num("poisson_ratio", "Poisson's ratio nu of the plate: its shear modulus E / (2 (1 + nu)) sets the twist and "
+            "the shear (the edgewise frequency)", "0.3", Range{0.0, 0.5, false, true}),
         num("initial_edgewise_tip_velocity_mps", "initial tip velocity across the width, relative to the base, along "
             "the static deflection shape (m/s); system.panel.initial_tip_velocity_mps is the flatwise one", "0"),
         num("initial_tip_twist_rate_dps", "initial twist rate of the tip about the axis, relative to the base, growing "

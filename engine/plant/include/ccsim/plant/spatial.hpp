@@ -192,10 +192,10 @@ class SpatialPlant {
   SpatialPlantState state() const;
   double time_s() const;
   // Whether the next step is the direct multibody step (direct_step.hpp) rather than Bullet's world's: until the gripper
-  // holds, unless PlantOptions::step_through_world.
+  // holds, unless PlantOptions::step_through_world; never with the panel (the deformable world steps it).
   bool stepsDirectly() const;
   // The chaser's joint-space mass matrix at the current configuration (the target is not part of it; refused with
-  // slosh, which the model has not: std::logic_error), row-major,
+  // slosh or the panel, which the model has not: std::logic_error), row-major,
   // in the model's ordering v_q = [v_b (W), ω_b (W), q̇_rw, q̇] (engine/model): what the tests compare with the model's
   // M_q. Massless wheels count with their placeholder mass (kPlaceholderMass_kg in the plant, 1e-9 kg).
   std::vector<double> massMatrix() const;
