@@ -1,5 +1,6 @@
 // The flexible solar panel: a truss soft body anchored to the base, kept in the plane, read out.
 #include "plant_impl.hpp"
+#include "deformable_setup.hpp"
 
 namespace ccsim::plant {
 
@@ -20,11 +21,7 @@ void Plant::Impl::buildPanel() {
   // empty collision mask, so it never generates contacts.
   base_shape = std::make_unique<btBoxShape>(
       btVector3(btScalar(b.size_m[0] / 2), btScalar(b.size_m[1] / 2), btScalar(0.1)));
-  base_collider = std::make_unique<btMultiBodyLinkCollider>(chaser.get(), -1);
-  base_collider->setCollisionShape(base_shape.get());
-  base_collider->setWorldTransform(btTransform(chaser->getWorldToBaseRot().inverse(), chaser->getBasePos()));
-  chaser->setBaseCollider(base_collider.get());
-  world->addCollisionObject(base_collider.get(), btBroadphaseProxy::StaticFilter, 0);
+  base_collider = attachBaseCollider(*world, *chaser, *base_shape);
 
   // Undeformed geometry in W at t = 0.
   const double c = std::cos(b.angle_rad), s = std::sin(b.angle_rad);
@@ -66,11 +63,7 @@ void Plant::Impl::buildPanel() {
   deformable->addForce(panel.get(), panel_springs.get());
   panel_gravity = std::make_unique<btDeformableGravityForce>(btVector3(0, 0, 0));  // implicit mode needs one
   deformable->addForce(panel.get(), panel_gravity.get());
-  deformable->setImplicit(true);
-  deformable->setLineSearch(false);
-  deformable->setUseProjection(true);
-  deformable_solver.setImplicit(true);
-  deformable_solver.m_useProjection = true;
+  useImplicitProjection(*deformable, deformable_solver);
   panel->appendDeformableAnchor(0, base_collider.get());
   panel->appendDeformableAnchor(1, base_collider.get());
 }

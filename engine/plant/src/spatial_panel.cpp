@@ -17,6 +17,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "deformable_setup.hpp"
 #include "divergence.hpp"
 #include "spatial_conversions.hpp"
 #include "spatial_truss.hpp"
@@ -71,11 +72,7 @@ SpatialPanel::SpatialPanel(const SpatialPanelDescription& d, btDeformableMultiBo
                                 d.height_m, d.bays, d.chord_spacing_m});
   // The base's collider carries the anchors: in the world with an empty mask, so it never makes contacts.
   p.base_shape = std::make_unique<btBoxShape>(btVector3(0.1, 0.1, 0.1));
-  p.base_collider = std::make_unique<btMultiBodyLinkCollider>(&chaser, -1);
-  p.base_collider->setCollisionShape(p.base_shape.get());
-  p.base_collider->setWorldTransform(btTransform(chaser.getWorldToBaseRot().inverse(), chaser.getBasePos()));
-  chaser.setBaseCollider(p.base_collider.get());
-  world.addCollisionObject(p.base_collider.get(), btBroadphaseProxy::StaticFilter, 0);
+  p.base_collider = attachBaseCollider(world, chaser, *p.base_shape);
 
   // The undeformed truss in W at t = 0.
   const Eigen::Matrix3d R_WC = eig(chaser.getWorldToBaseRot()).transpose();  // the base's principal frame in W

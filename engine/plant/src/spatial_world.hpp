@@ -16,6 +16,8 @@
 
 #include <memory>
 
+#include "deformable_setup.hpp"
+
 namespace ccsim::plant::detail {
 
 struct SpatialWorld {
@@ -29,11 +31,7 @@ struct SpatialWorld {
       auto w = std::make_unique<btDeformableMultiBodyDynamicsWorld>(dispatcher.get(), &broadphase, constraints.get(),
                                                                    collision.get(), deformable_solver.get());
       w->getWorldInfo().m_gravity.setValue(0, 0, 0);
-      w->setImplicit(true);
-      w->setLineSearch(false);
-      w->setUseProjection(true);
-      deformable_solver->setImplicit(true);
-      deformable_solver->m_useProjection = true;
+      useImplicitProjection(*w, *deformable_solver);
       deformable = w.get();
       solver = std::move(constraints);
       world = std::move(w);
