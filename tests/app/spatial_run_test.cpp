@@ -108,7 +108,7 @@ TEST(SpatialRun, WhatASpatialRunCannotDoYetIsRefusedBeforeAnyOutput) {
                            out.string() + "' ";
   for (const auto& [set, message] : std::vector<std::pair<std::string, std::string>>{
            {"--set controller.law=ccc_robust", "controller.law: ccc_robust does not run a spatial system yet"},
-           {"--set system.arm.brakes.enabled=true", "the joint brakes are not built for a spatial system yet"},
+           {"--set system.arm.brakes.enabled=true", "no spatial law commands the joint brakes yet"},
            {"--set controller.law=mbpd --set trajectory.ee_goal_xyz_m=[1,2,3] --set sensors.noise=true "
             "--set sensors.velocity_model=difference",
             "sensors.velocity_model: difference is not modelled for a spatial system yet"}}) {

@@ -72,7 +72,7 @@ void JointBrakes::engage() {
 
 void JointBrakes::read(PlantState& s) const {
   s.brake_state = static_cast<int>(state_);
-  s.brake_engaged_time_s = engaged_step_ >= 0 ? static_cast<double>(engaged_step_) * step_s_ : -1;
+  s.brake_engaged_time_s = engagedTime_s();
 }
 
 }  // namespace ccsim::plant

@@ -40,6 +40,8 @@ class JointBrakes {
   bool afterStep(long step);
 
   bool engaged() const { return state_ == State::engaged; }
+  State state() const { return state_; }
+  double engagedTime_s() const { return engaged_step_ >= 0 ? static_cast<double>(engaged_step_) * step_s_ : -1; }
   void read(PlantState& s) const;
 
  private:

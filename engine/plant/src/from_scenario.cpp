@@ -99,6 +99,7 @@ SpatialDescription describeSpatial(const scenario::Scenario& scenario) {
   if (const auto& sl = sys.slosh; sl.enabled)  // in 3-D: the displacement's x, y in the base frame, z = 0 at t = 0
     d.slosh = SloshDescription{sl.mass_kg, sl.stiffness_Npm, sl.damping_Nspm, sl.included_in_base_mass,
                                sl.initial_displacement_m};
+  if (const auto& br = sys.arm.brakes; br.enabled) d.brakes = BrakesDescription{br.holding_torque_Nm, br.engage_time_s};
   if (const auto& pn = sys.panel; pn.enabled) {  // the plate of system.panel, placed and turned by system.spatial.panel
     const auto& p3 = sp.panel;
     d.panel = SpatialPanelDescription{pn.youngs_modulus_Pa, p3.poisson_ratio, pn.density_kgpm3, pn.length_m,

@@ -29,6 +29,7 @@ SpatialPlant::Impl::Impl(const SpatialDescription& desc, const PlantOptions& opt
   if (d.panel) panel = std::make_unique<detail::SpatialPanel>(*d.panel, *parts.deformable, *mb, base.Q);
   computeContact();
   buildGripper();
+  if (d.brakes) brakes = std::make_unique<JointBrakes>(*d.brakes, d.step_s, world, *mb, nw, nj);
   step_directly = !options.step_through_world && detail::directSteppingApplies(world, {mb.get(), target.get()});
   command.wheel_torque_Nm.assign(static_cast<std::size_t>(nw), 0.0);
   command.joint_torque_Nm.assign(static_cast<std::size_t>(nj), 0.0);
@@ -230,10 +231,20 @@ void SpatialPlant::step() {
   m.checkFinite();
   m.computeContact();
   m.updateGripper();
+  if (m.brakes && m.brakes->afterStep(m.steps)) {
+    m.step_directly = false;  // their motors need the world's solver,
+    // and more of its sweeps than its default 10 for the arm's seven coupled rows: with 10 a held 7-joint arm on a
+    // tumbling base creeps at 7e-7 rad/s, with 50 at 1e-9 rad/s (tests/plant/spatial_brakes_test.cpp).
+    m.world.getSolverInfo().m_numIterations = kBrakeSolverIterations;
+  }
 }
 
 void SpatialPlant::setGripperClose(bool close) {
   if (impl_->gripper) impl_->gripper->command(close, impl_->steps);
+}
+
+void SpatialPlant::setBrakes(bool engage) {
+  if (impl_->brakes) impl_->brakes->command(engage, impl_->steps);
 }
 
 std::vector<double> SpatialPlant::massMatrix() const {

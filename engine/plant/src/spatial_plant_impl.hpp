@@ -25,6 +25,7 @@
 
 #include "ccsim/plant/plant.hpp"
 #include "actuators.hpp"
+#include "brakes.hpp"
 #include "direct_step.hpp"
 #include "gripper.hpp"
 #include "spatial_conversions.hpp"
@@ -38,6 +39,8 @@ namespace spatial {
 // and positive moments: a wheel without a transverse inertia (the scenario's default 0) gets this much.
 inline constexpr double kPlaceholderMass_kg = 1e-9;
 inline constexpr double kPlaceholderInertia_kgm2 = 1e-9;
+// The world solver's Gauss-Seidel sweeps once the joint brakes hold (spatial_plant.cpp).
+inline constexpr int kBrakeSolverIterations = 50;
 
 inline double transverse(const SpatialWheelDescription& w) {
   return w.transverse_inertia_kgm2 > 0 ? w.transverse_inertia_kgm2 : kPlaceholderInertia_kgm2;
@@ -112,8 +115,10 @@ struct SpatialPlant::Impl {
   btAlignedObjectArray<btQuaternion> fk_q;  // world-to-link rotations and CoMs of the last contact query
   btAlignedObjectArray<btVector3> fk_o;
   std::vector<btVector3> omega, vel;  // the links' velocities, local frames, of the last contact
-  // Declared last: destroyed first (it removes its constraint and colliders from the world).
+  // Declared last: destroyed first (they remove their constraints and colliders from the world; the brakes before
+  // the gripper, whose collider on the last link they may share).
   std::unique_ptr<Gripper> gripper;
+  std::unique_ptr<JointBrakes> brakes;
 
   // spatial_plant.cpp
   Impl(const SpatialDescription& desc, const PlantOptions& options);

@@ -5,7 +5,8 @@ namespace ccsim::plant {
 
 using namespace spatial;
 
-// The drives' applied torques and flags, the gripper, and the contact's force, point and moment about the EE.
+// The drives' applied torques and flags, the gripper, the brakes, and the contact's force, point and moment about the
+// EE.
 void SpatialPlant::Impl::readDrivesGripperContact(SpatialPlantState& s) const {
   s.wheel_torque_applied_Nm = drives->wheelApplied();
   s.joint_torque_applied_Nm = drives->jointApplied();
@@ -19,6 +20,10 @@ void SpatialPlant::Impl::readDrivesGripperContact(SpatialPlantState& s) const {
     const btVector3 &f = gripper->forceOnTarget(), &t = gripper->torqueOnTarget();
     s.grasp_force_W_N = {f.x(), f.y(), f.z()};
     s.grasp_torque_Nm = {t.x(), t.y(), t.z()};
+  }
+  if (brakes) {
+    s.brake_state = static_cast<int>(brakes->state());
+    s.brake_engaged_time_s = brakes->engagedTime_s();
   }
   if (in_contact) {
     const btVector3& f = force_on_ee;

@@ -40,9 +40,11 @@ using plant::SpatialPlantState;
 // What a spatial run cannot do yet is refused before any output exists, naming what to set (the law's and the sensors'
 // own refusals when the run builds its loop, still before any output).
 void checkSpatialRunnable(const scenario::Scenario& s, const RunOptions& opt) {
-  // The planar plant's option a spatial plant does not have yet: refused rather than silently left out.
+  // The spatial plant has the joint brakes, but no spatial law commands them (in the plane the capture supervisor
+  // does): refused rather than fitted and never used.
   if (s.system.arm.brakes.enabled)
-    throw std::runtime_error("system.arm.brakes.enabled: the joint brakes are not built for a spatial system yet");
+    throw std::runtime_error("system.arm.brakes.enabled: no spatial law commands the joint brakes yet (in the plane "
+                             "the capture supervisor does)");
   if (opt.render && s.render.enabled && std::floor(s.simulation.duration_s * s.render.fps + 1e-9) < 1)
     throw std::runtime_error("simulation.duration_s: a rendered run needs at least one frame, 1 / render.fps = " +
                              std::to_string(1.0 / s.render.fps) + " s (or run it with --no-render)");

@@ -109,6 +109,9 @@ struct SpatialDescription {
   // CoM, free along the base's three axes; its initial displacement's x and y in the base frame (z = 0).
   std::optional<SloshDescription> slosh;
   std::optional<SpatialPanelDescription> panel;
+  // The joint brakes (docs/plant.md, "Joint brakes"; the planar plant's, on every arm joint): engaged engage_time_s
+  // after setBrakes(true), then each joint held up to its holding torque, slipping above it.
+  std::optional<BrakesDescription> brakes;
   // The drives' limits (system.actuators.limits, docs/plant.md "Actuator limits"; the planar plant's drives): each
   // wheel and joint torque clamped to its max_torque_Nm, no wheel torque that would spin a wheel beyond
   // max_momentum_Nms / spin inertia relative to the base. A limit of 0 does not limit.
@@ -158,6 +161,8 @@ struct SpatialPlantState {
   std::vector<double> wheel_torque_applied_Nm, joint_torque_applied_Nm;
   std::vector<bool> wheel_torque_saturated, wheel_speed_saturated, joint_torque_saturated;
   int gripper_state = 0;                              // 0 open, 1 closing, 2 holding, 3 closed on nothing
+  int brake_state = 0;                                // 0 released, 1 engaging, 2 engaged (as the planar plant's)
+  double brake_engaged_time_s = -1;
   double gripper_closure = 0, grasp_time_s = -1;
   Vec3 grasp_force_W_N{}, grasp_torque_Nm{};          // the grasp constraint's on the target (about its CoM, W); 0 unless holding
   // Every body's momentum, summed here (Bullet's getAngularMomentum omits the Σ m (c_i − c) × v_i term, Bullet
@@ -188,6 +193,8 @@ class SpatialPlant {
   void setTorques(const std::vector<double>& wheel_Nm, const std::vector<double>& joint_Nm);
   // The gripper's close command (latched; ignored without a gripper or once it has closed).
   void setGripperClose(bool close);
+  // The brakes' engage command (latched; ignored without brakes or once commanded).
+  void setBrakes(bool engage);
   void step();  // one step of step_s; throws DivergenceError (plant.hpp) on a non-finite state
   SpatialPlantState state() const;
   double time_s() const;
