@@ -266,6 +266,15 @@ struct EstimatorRig {
     none.wheel_torque_Nm.assign(in.wheel_rate_radps.size(), 0.0);
     none.joint_torque_Nm.assign(in.joint_angle_rad.size(), 0.0);
   }
+  // The camera's reading of the tumble's attitude (noise about its axes) and of its angular velocity (W), into `in`;
+  // returns that measured rate. n01: the test's own standard normal (its draws in the test's order).
+  Eigen::Vector3d readTarget(const Tumble& truth, std::mt19937_64& rng, std::normal_distribution<double>& n01) {
+    const Eigen::Quaterniond q_m = truth.q * expRotation(Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma);
+    const Eigen::Vector3d w_m = truth.q * truth.w + Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma_w;
+    in.target_orientation = {q_m.w(), q_m.x(), q_m.y(), q_m.z()};
+    in.target_angular_velocity_W_radps = {w_m.x(), w_m.y(), w_m.z()};
+    return w_m;
+  }
 };
 
 // The spatial estimator's target (controller.estimator.type: kalman on contact_ccc, Table III's noise, the target's
@@ -275,7 +284,7 @@ struct EstimatorRig {
 TEST(TargetAttitudeFilter, TheSpatialEstimatorFiltersTheTargetsAttitude) {
   EstimatorRig rig;
   ASSERT_TRUE(rig.s.sensors.noise);
-  const double T = rig.T, sigma = rig.sigma, sigma_w = rig.sigma_w;
+  const double T = rig.T;
   auto& in = rig.in;
   auto& out = rig.out;
   Tumble truth{inertia(), Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized())),
@@ -289,12 +298,9 @@ TEST(TargetAttitudeFilter, TheSpatialEstimatorFiltersTheTargetsAttitude) {
     if (k > 0)
       for (long i = 0; i < sub; ++i) truth.step(T / static_cast<double>(sub));
     in.t_s = static_cast<double>(k) * T;
-    const Eigen::Quaterniond q_m =
-        truth.q * expRotation(Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma);
-    const Eigen::Vector3d w_true = truth.q * truth.w;
-    const Eigen::Vector3d w_m = w_true + Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma_w;
-    in.target_orientation = {q_m.w(), q_m.x(), q_m.y(), q_m.z()};
-    in.target_angular_velocity_W_radps = {w_m.x(), w_m.y(), w_m.z()};
+    const Eigen::Vector3d w_true = truth.q * truth.w, w_m = rig.readTarget(truth, rng, n01);
+    const Eigen::Quaterniond q_m(in.target_orientation[0], in.target_orientation[1], in.target_orientation[2],
+                                 in.target_orientation[3]);
     rig.est->update(in, rig.none, out);
     if (in.t_s < 2.0) continue;
     const Eigen::Quaterniond q_e(out.target_orientation[0], out.target_orientation[1], out.target_orientation[2],
@@ -321,7 +327,7 @@ TEST(TargetAttitudeFilter, TheSpatialEstimatorFiltersTheTargetsAttitude) {
 double pushedTargetRateError(double moment_sign) {
   EstimatorRig rig;
   const scenario::Scenario& s = rig.s;
-  const double T = rig.T, sigma = rig.sigma, sigma_w = rig.sigma_w;
+  const double T = rig.T;
   auto& in = rig.in;
   auto& out = rig.out;
   const double sigma_p = s.sensors.camera_position_sigma_m, mass = s.system.spatial.target.mass_kg;
@@ -354,11 +360,7 @@ double pushedTargetRateError(double moment_sign) {
       in.contact_moment_W_Nm[static_cast<std::size_t>(a)] = moment_E(a);
     }
     in.contact_force_N = truth.force_W.norm();
-    const Eigen::Quaterniond q_m = truth.q * expRotation(Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma);
-    const Eigen::Vector3d w_true = truth.q * truth.w;
-    const Eigen::Vector3d w_m = w_true + Eigen::Vector3d(n01(rng), n01(rng), n01(rng)) * sigma_w;
-    in.target_orientation = {q_m.w(), q_m.x(), q_m.y(), q_m.z()};
-    in.target_angular_velocity_W_radps = {w_m.x(), w_m.y(), w_m.z()};
+    const Eigen::Vector3d w_true = truth.q * truth.w, w_m = rig.readTarget(truth, rng, n01);
     rig.est->update(in, rig.none, out);
     if (in.t_s < 1.0) continue;
     err += (Eigen::Vector3d(out.target_angular_velocity_W_radps.data()) - w_true).squaredNorm();
