@@ -39,9 +39,8 @@ struct TrussWorld {
   btDeformableGravityForce gravity{btVector3(0, 0, 0)};
   ccsim::plant::UndampedMassSpringForce* ours = nullptr;
 
-  // Bullet's own force, ccsim's with its two stiffnesses, or ccsim's with a stiffness a link (the same two, link by
-  // link from the links' bending flags: the spatial panel's constructor).
-  enum class Force { bullets, ours, ours_per_link };
+  // Bullet's own force, or ccsim's with the same two stiffnesses link by link (from the links' bending flags).
+  enum class Force { bullets, ours };
   explicit TrussWorld(Force force) {
     solver.setDeformableSolver(&body_solver);
     world = std::make_unique<btDeformableMultiBodyDynamicsWorld>(&dispatcher, &broadphase, &solver, &config, &body_solver);
@@ -68,13 +67,8 @@ struct TrussWorld {
     }
     constexpr double kChord = 128.0, kWeb = 12800.0;  // N/m: the paper panel's truss (docs/plant.md)
     if (force == Force::ours) {
-      auto f = std::make_unique<ccsim::plant::UndampedMassSpringForce>(btScalar(kChord), btScalar(kWeb));
-      ours = f.get();
-      springs = std::move(f);
-    } else if (force == Force::ours_per_link) {
-      std::vector<btScalar> k;
-      for (int j = 0; j < body->m_links.size(); ++j) k.push_back(body->m_links[j].m_bbending ? btScalar(kWeb) : btScalar(kChord));
-      auto f = std::make_unique<ccsim::plant::UndampedMassSpringForce>(std::move(k));
+      auto f = std::make_unique<ccsim::plant::UndampedMassSpringForce>(
+          ccsim::plant::UndampedMassSpringForce::byBendingFlag(*body, btScalar(kChord), btScalar(kWeb)));
       ours = f.get();
       springs = std::move(f);
     } else {
@@ -95,23 +89,19 @@ struct TrussWorld {
   void step() { world->stepSimulation(btScalar(1e-4), 0, btScalar(1e-4)); }
 };
 
-// The three forces stepped side by side for 3000 steps: every node's position and velocity the same bits.
+// The two forces stepped side by side for 3000 steps: every node's position and velocity the same bits.
 TEST(SpringForce, UndampedForceStepsBitIdenticalToBulletsOwn) {
   using F = TrussWorld::Force;
-  TrussWorld bullet(F::bullets), ccsim(F::ours), per_link(F::ours_per_link);
+  TrussWorld bullet(F::bullets), ccsim(F::ours);
   double max_travel_m = 0;
   for (int n = 0; n < 3000; ++n) {
     bullet.step();
     ccsim.step();
-    per_link.step();
     for (int k = 0; k < bullet.body->m_nodes.size(); ++k) {
       const auto& a = bullet.body->m_nodes[k];
-      for (const TrussWorld* w : {&ccsim, &per_link}) {
-        const auto& b = w->body->m_nodes[k];
-        const char* which = w == &ccsim ? "two stiffnesses" : "a stiffness a link";
-        ASSERT_EQ(std::memcmp(&a.m_x, &b.m_x, sizeof(btVector3)), 0) << which << ": node " << k << " position at step " << n;
-        ASSERT_EQ(std::memcmp(&a.m_v, &b.m_v, sizeof(btVector3)), 0) << which << ": node " << k << " velocity at step " << n;
-      }
+      const auto& b = ccsim.body->m_nodes[k];
+      ASSERT_EQ(std::memcmp(&a.m_x, &b.m_x, sizeof(btVector3)), 0) << "node " << k << " position at step " << n;
+      ASSERT_EQ(std::memcmp(&a.m_v, &b.m_v, sizeof(btVector3)), 0) << "node " << k << " velocity at step " << n;
       max_travel_m = std::max(max_travel_m, std::fabs(static_cast<double>(a.m_x.y()) - (k % 2 == 0 ? 0.0125 : -0.0125)));
     }
   }

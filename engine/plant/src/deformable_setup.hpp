@@ -37,4 +37,8 @@ inline std::unique_ptr<btMultiBodyLinkCollider> attachBaseCollider(btMultiBodyDy
   return collider;
 }
 
+// The static tip-load deflection shape of a cantilever, ξ²(3 − ξ)/2 at ξ = s/L (1 at the tip): both panels' initial
+// excitation.
+inline double tipLoadShape(double xi) { return 0.5 * xi * xi * (3.0 - xi); }
+
 }  // namespace ccsim::plant::detail

@@ -53,13 +53,13 @@ void Plant::Impl::buildPanel() {
   for (int k = 0; k < panel->m_nodes.size(); ++k) {
     auto& node = panel->m_nodes[k];
     const double xi = (k / 2) * bay_m / pn.length_m;
-    const double shape = 0.5 * xi * xi * (3.0 - xi);
+    const double shape = tipLoadShape(xi);
     node.m_v = v_base + w_base.cross(node.m_x - base_W) + btScalar(pn.initial_tip_velocity_mps * shape) * normal;
     node.m_vn = node.m_v;
   }
   // One mass-spring force: chords elastic, webs "bending" (its second stiffness); no spring damping.
-  panel_springs = std::make_unique<UndampedMassSpringForce>(btScalar(k_chord_Npm),
-                                                            btScalar(kWebStiffnessFactor * k_chord_Npm));
+  panel_springs = std::make_unique<UndampedMassSpringForce>(UndampedMassSpringForce::byBendingFlag(
+      *panel, btScalar(k_chord_Npm), btScalar(kWebStiffnessFactor * k_chord_Npm)));
   deformable->addForce(panel.get(), panel_springs.get());
   panel_gravity = std::make_unique<btDeformableGravityForce>(btVector3(0, 0, 0));  // implicit mode needs one
   deformable->addForce(panel.get(), panel_gravity.get());

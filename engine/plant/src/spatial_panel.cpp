@@ -102,7 +102,7 @@ SpatialPanel::SpatialPanel(const SpatialPanelDescription& d, btDeformableMultiBo
     auto& node = p.body->m_nodes[k];
     const Eigen::Vector3d node_P(p.truss.nodes_P_m[static_cast<std::size_t>(k)].data());
     const double xi = node_P.x() / d.length_m;
-    const double shape = 0.5 * xi * xi * (3.0 - xi);
+    const double shape = tipLoadShape(xi);
     const Eigen::Vector3d excitation_P(0, shape * d.initial_edgewise_tip_velocity_mps - xi * d.initial_tip_twist_rate_radps * node_P.z(),
                                        shape * d.initial_tip_velocity_mps + xi * d.initial_tip_twist_rate_radps * node_P.y());
     node.m_v = bt(v_base + w_base.cross(eig(node.m_x) - p_B) + R_WP * excitation_P);

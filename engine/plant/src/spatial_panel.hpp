@@ -3,19 +3,14 @@
 // soft body in the deformable multibody world, its root station anchored to the base's collider (two-way coupling),
 // one undamped spring force with each member's stiffness; read out into the state. Internal to engine/plant.
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "ccsim/plant/spatial.hpp"
 
-class btBoxShape;
-class btDeformableGravityForce;
 class btDeformableMultiBodyDynamicsWorld;
 class btMultiBody;
-class btMultiBodyLinkCollider;
-class btSoftBody;
 
 namespace ccsim::plant::detail {
 

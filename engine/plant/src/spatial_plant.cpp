@@ -21,7 +21,6 @@ SpatialPlant::Impl::Impl(const SpatialDescription& desc, const PlantOptions& opt
   if (!(d.step_s > 0)) throw std::invalid_argument("spatial plant: step_s must be > 0");
   checkRotation(m3(d.ee_rotation_last), "the EE's rotation");
   if (nj < 1) throw std::invalid_argument("spatial plant: the arm needs a link at least");
-  world.setGravity(btVector3(0, 0, 0));
   build();
   setInitialState();
   world.addMultiBody(mb.get());

@@ -11,6 +11,8 @@
 #include <array>
 #include <vector>
 
+#include "ccsim/plant/spatial.hpp"
+
 namespace ccsim::plant::detail {
 
 struct SpatialTrussParameters {
@@ -20,9 +22,10 @@ struct SpatialTrussParameters {
   double chord_spacing_m = 0;                           // d: the C nodes' spacing through the thickness
 };
 
-// Node roles within a station: node 4 i + role is station i's (i = 0 … bays, station 0 at the root).
-enum TrussNode : int { kEdgePlus = 0, kEdgeMinus = 1, kCentrePlus = 2, kCentreMinus = 3 };
-inline constexpr int kNodesPerStation = 4;
+// Node roles within a station: node 4 i + role is station i's (i = 0 … bays, station 0 at the root), as the state
+// carries them (ccsim/plant/spatial.hpp).
+inline constexpr int kEdgePlus = kPanelEdgePlus, kEdgeMinus = kPanelEdgeMinus, kCentrePlus = kPanelCentrePlus,
+                     kCentreMinus = kPanelCentreMinus, kNodesPerStation = kPanelNodesPerStation;
 
 struct TrussMember {
   int a = 0, b = 0;

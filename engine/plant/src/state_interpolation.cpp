@@ -43,8 +43,6 @@ SpatialPose slerpPose(const SpatialPose& a, const SpatialPose& b, double t) {
 
 }  // namespace
 
-SpatialPose interpolatePose(const SpatialPose& a, const SpatialPose& b, double alpha) { return slerpPose(a, b, alpha); }
-
 SpatialPlantState interpolate(const SpatialPlantState& a, const SpatialPlantState& b, double t) {
   SpatialPlantState s = b;
   s.t_s = lerp(a.t_s, b.t_s, t);

@@ -1,6 +1,6 @@
 #pragma once
-// The panel truss's spring force: Bullet's btDeformableMassSpringForce with less work (see below), and optionally
-// a stiffness of its own for every link (the spatial panel's truss, spatial_truss.hpp).
+// The panel truss's spring force: Bullet's btDeformableMassSpringForce with less work (see below) and a stiffness of
+// its own for every link (the spatial panel's truss, spatial_truss.hpp; the planar truss's two, link by link).
 // Internal to the plant; tests/plant/spring_force_test.cpp checks it against Bullet's own, bit for bit.
 #include <stdexcept>
 #include <utility>
@@ -21,20 +21,23 @@ namespace ccsim::plant {
 //   m_q is set). They are computed at the first product after reinitialize(), which the deformable solver calls
 //   at the start of every step, and reused; the products are formed in Bullet's order from the same values, so
 //   the results are the same bits (tests/plant/spring_force_test.cpp; fig5b's telemetry is byte-identical).
-// - with a stiffness per link (the second constructor) each link pulls with its own k; Bullet's force has two (its
-//   elastic and its "bending" stiffness, chosen by the link's bending flag). The elastic force is Bullet's
-//   arithmetic with the link's k, so with the two stiffnesses it is Bullet's force bit for bit.
+// - each link pulls with its own k; Bullet's force has two (its elastic and its "bending" stiffness, chosen by the
+//   link's bending flag). The elastic force is Bullet's arithmetic with the link's k, so with the two stiffnesses
+//   given link by link (byBendingFlag) it is Bullet's force bit for bit.
 static_assert(BT_BULLET_VERSION == 324, "UndampedMassSpringForce relies on Bullet 3.24's one linear solve a step");
 
 class UndampedMassSpringForce final : public btDeformableMassSpringForce {
  public:
-  // bending_k < 0: the links' one stiffness k, as Bullet's force takes it.
-  UndampedMassSpringForce(btScalar k, btScalar bending_k)
-      : btDeformableMassSpringForce(k, btScalar(0), true, bending_k), k_(k), bending_k_(bending_k < 0 ? k : bending_k) {}
   // One stiffness a link, in the order of the (one) soft body's m_links.
   explicit UndampedMassSpringForce(std::vector<btScalar> link_stiffness)
       : btDeformableMassSpringForce(btScalar(0), btScalar(0), true, btScalar(0)),
         link_k_(std::move(link_stiffness)) {}
+  // Bullet's two stiffnesses as one a link: bending_k for a link with its bending flag set, k for the others.
+  static std::vector<btScalar> byBendingFlag(const btSoftBody& body, btScalar k, btScalar bending_k) {
+    std::vector<btScalar> out;
+    for (int j = 0; j < body.m_links.size(); ++j) out.push_back(body.m_links[j].m_bbending ? bending_k : k);
+    return out;
+  }
   void addScaledDampingForce(btScalar, TVStack&) override {}
   void addScaledDampingForceDifferential(btScalar, const TVStack&, TVStack&) override {}
   void buildDampingForceDifferentialDiagonal(btScalar, TVStack&) override {}
@@ -51,7 +54,7 @@ class UndampedMassSpringForce final : public btDeformableMassSpringForce {
         const int id1 = link.m_n[0]->index, id2 = link.m_n[1]->index;
         const btVector3 dir = (link.m_n[1]->m_q - link.m_n[0]->m_q);
         const btVector3 dir_normalized = (dir.norm() > SIMD_EPSILON) ? dir.normalized() : btVector3(0, 0, 0);
-        const btScalar scaled_stiffness = scale * stiffness(link, j);
+        const btScalar scaled_stiffness = scale * link_k_[static_cast<std::size_t>(j)];
         const btVector3 scaled_force = scaled_stiffness * (dir - dir_normalized * r);
         force[id1] += scaled_force;
         force[id2] -= scaled_force;
@@ -104,7 +107,7 @@ class UndampedMassSpringForce final : public btDeformableMassSpringForce {
         LinkGeometry& g = links_[at];
         g.id1 = link.m_n[0]->index;
         g.id2 = link.m_n[1]->index;
-        g.k = stiffness(link, j);
+        g.k = link_k_[static_cast<std::size_t>(j)];
         const btVector3 dir = link.m_n[0]->m_q - link.m_n[1]->m_q;
         const btScalar dir_norm = dir.norm();
         g.stretched = dir_norm > SIMD_EPSILON;
@@ -115,17 +118,13 @@ class UndampedMassSpringForce final : public btDeformableMassSpringForce {
     stale_ = false;
   }
 
-  btScalar stiffness(const btSoftBody::Link& link, int j) const {
-    return link_k_.empty() ? (link.m_bbending ? bending_k_ : k_) : link_k_[static_cast<std::size_t>(j)];
-  }
   // A stiffness a link is for one soft body of exactly that many links.
   void checkLinkCount(const btSoftBody& body) const {
-    if (!link_k_.empty() && (m_softBodies.size() != 1 || static_cast<std::size_t>(body.m_links.size()) != link_k_.size()))
+    if (m_softBodies.size() != 1 || static_cast<std::size_t>(body.m_links.size()) != link_k_.size())
       throw std::logic_error("UndampedMassSpringForce: one stiffness a link of its one soft body");
   }
 
-  btScalar k_ = 0, bending_k_ = 0;
-  std::vector<btScalar> link_k_;  // empty: k_ or bending_k_ by the link's bending flag
+  std::vector<btScalar> link_k_;
   std::vector<LinkGeometry> links_;
   bool stale_ = true;
 };

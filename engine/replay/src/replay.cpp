@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "ccsim/log/run_log.hpp"
+#include "ccsim/plant/spatial.hpp"
 #include "ccsim/scenario/files.hpp"
 #include "ccsim/scenario/load.hpp"
 #include "ccsim/sim/frame_sink.hpp"
@@ -116,9 +117,9 @@ void checkLogMatchesScenario(const log::RunLog& run, const scenario::Scenario& s
                         " log whose scenario is " + (spatial ? "spatial" : "planar") + ": a damaged or edited log");
   const std::size_t joints = spatial ? s.system.spatial.links.size() : s.system.arm.links.size();
   const std::size_t wheels = spatial ? s.system.spatial.wheels.size() : s.system.wheels.size();
-  // The planar truss has two nodes a station, the spatial one four (engine/plant/src/spatial_truss.hpp).
-  const std::size_t nodes =
-      s.system.panel.enabled ? (spatial ? 4 : 2) * (static_cast<std::size_t>(s.system.panel.bays) + 1) : 0;
+  // The planar truss has two nodes a station, the spatial one plant::kPanelNodesPerStation.
+  const std::size_t per_station = spatial ? static_cast<std::size_t>(plant::kPanelNodesPerStation) : 2;
+  const std::size_t nodes = s.system.panel.enabled ? per_station * (static_cast<std::size_t>(s.system.panel.bays) + 1) : 0;
   auto mismatch = [&](const char* what, std::size_t logged, std::size_t expected) {
     if (logged != expected)
       throw log::LogError(log_path.string() + ": its " + what + " attribute is " + std::to_string(logged) +

@@ -34,7 +34,6 @@ void buildSimulation(const Node& root, Scenario& s, Errors& errors) {
 
 namespace {
 
-// The schema's default of a number-list key (its YAML text, "[1, 1, 1, 0, 0, 0]"), by its path from the root.
 // A schema key's default, read as the scenario's own YAML reads a value (the project's parser, not a second one).
 Node schemaDefault(std::initializer_list<const char*> path) {
   const Field* f = &scenarioSchema();
@@ -45,8 +44,14 @@ Node schemaDefault(std::initializer_list<const char*> path) {
   }
   return parseYaml("v: " + f->default_yaml, "<schema default>");
 }
-std::vector<double> schemaDefaultNumbers(std::initializer_list<const char*> path) {
-  return numbers(schemaDefault(path), "v");
+// Whether `key` of `section` was written in the file with a value other than its schema default (at `path`): a default
+// is no second source, since a run's scenario.yaml lists every key with its value and must load again (ccsim run
+// RUN/scenario.yaml, ccsim render RUN).
+bool givenOtherThanDefault(const Node& section, const char* key, std::initializer_list<const char*> path) {
+  const Node& n = at(section, key);
+  if (n.origin.line <= 0) return false;
+  const Node d = schemaDefault(path);
+  return n.isSeq() ? numbers(section, key) != numbers(d, "v") : number(section, key) != number(d, "v");
 }
 
 // system.spatial.urdf.file given: the URDF replaces base_inertia_kgm2, wheels and links (and gives the base's mass), and the
@@ -62,10 +67,7 @@ std::optional<double> buildUrdfChaser(const Node& sys, Scenario& s, Errors& erro
     if (!at(sp, key).items.empty())
       errors.push_back(diagnostic(at(sp, key).origin, std::string("system.spatial.") + key,
                                   "given by system.spatial.urdf.file: list the chaser in one place"));
-  // Its default (the schema's) is no second source: a run's scenario.yaml lists every key with its value, and must
-  // load again (ccsim run RUN/scenario.yaml, ccsim render RUN).
-  static const std::vector<double> default_inertia = schemaDefaultNumbers({"system", "spatial", "base_inertia_kgm2"});
-  if (at(sp, "base_inertia_kgm2").origin.line > 0 && numbers(sp, "base_inertia_kgm2") != default_inertia)
+  if (givenOtherThanDefault(sp, "base_inertia_kgm2", {"system", "spatial", "base_inertia_kgm2"}))
     errors.push_back(diagnostic(at(sp, "base_inertia_kgm2").origin, "system.spatial.base_inertia_kgm2",
                                 "given by system.spatial.urdf.file: list the chaser in one place"));
   if (urdf.find("ee_link") == nullptr) {
@@ -250,11 +252,9 @@ void buildSpatialPanel(const Node& sys, Scenario& s, Errors& errors) {
   else if (std::fabs(p.axis[0] * p.normal[0] + p.axis[1] * p.normal[1] + p.axis[2] * p.normal[2]) >
            1e-9 * norm(p.axis) * norm(p.normal))
     fail(at(sp, "normal"), "system.spatial.panel.normal", "must be normal to system.spatial.panel.axis");
-  static const std::vector<double> default_mount = schemaDefaultNumbers({"system", "panel", "mount_m"});
-  if (at(pn, "mount_m").origin.line > 0 && numbers(pn, "mount_m") != default_mount)
+  if (givenOtherThanDefault(pn, "mount_m", {"system", "panel", "mount_m"}))
     fail(at(pn, "mount_m"), "system.panel.mount_m", "a spatial panel is placed by system.spatial.panel.mount_m");
-  static const double default_direction = number(schemaDefault({"system", "panel", "direction_deg"}), "v");
-  if (at(pn, "direction_deg").origin.line > 0 && number(pn, "direction_deg") != default_direction)
+  if (givenOtherThanDefault(pn, "direction_deg", {"system", "panel", "direction_deg"}))
     fail(at(pn, "direction_deg"), "system.panel.direction_deg",
          "a spatial panel is turned by system.spatial.panel.axis and normal");
   if (!(plate.thickness_m <= plate.height_m)) {

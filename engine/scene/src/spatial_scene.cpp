@@ -219,15 +219,17 @@ render::SceneSnapshot buildSpatialScene(const scenario::Scenario& s, const Spati
   }
   scene.bodies.push_back(body("ee", render::Shape::Sphere, model::toVector(st.ee.position_m), model::toQuaternion(st.ee.orientation),
                               {2 * g.ee_radius_m, 2 * g.ee_radius_m, 2 * g.ee_radius_m}, c.ee));
-  if (st.has_panel && st.panel_nodes_m.size() >= 8 && st.panel_nodes_m.size() % 4 == 0) {
+  constexpr std::size_t kStation = plant::kPanelNodesPerStation;
+  if (st.has_panel && st.panel_nodes_m.size() >= 2 * kStation && st.panel_nodes_m.size() % kStation == 0) {
     // The panel through its stations' centres (the mean of each rhombus), its width along each station's edge nodes
     // (E+ − E−: the twist shows), the plain look's band its height across too.
     render::SceneStrip strip;
-    for (std::size_t i = 0; i < st.panel_nodes_m.size(); i += 4) {
+    for (std::size_t i = 0; i < st.panel_nodes_m.size(); i += kStation) {
       Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-      for (std::size_t r = 0; r < 4; ++r) centre += model::toVector(st.panel_nodes_m[i + r]) / 4;
+      for (std::size_t r = 0; r < kStation; ++r) centre += model::toVector(st.panel_nodes_m[i + r]) / kStation;
       strip.nodes_m.push_back(arr(centre));
-      strip.across.push_back(arr(Eigen::Vector3d(model::toVector(st.panel_nodes_m[i]) - model::toVector(st.panel_nodes_m[i + 1]))));
+      strip.across.push_back(arr(Eigen::Vector3d(model::toVector(st.panel_nodes_m[i + plant::kPanelEdgePlus]) -
+                                                 model::toVector(st.panel_nodes_m[i + plant::kPanelEdgeMinus]))));
     }
     detail::stylePanelStrip(strip, s.system.panel.height_m, s.system.panel.height_m, s.render.look == "realistic");
     scene.strips.push_back(std::move(strip));

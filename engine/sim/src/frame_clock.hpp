@@ -3,6 +3,9 @@
 // interpolated (plant::interpolate) between the ends of the plant step it falls in. Internal to engine/sim.
 #include <algorithm>
 
+#include "ccsim/plant/plant.hpp"
+#include "ccsim/plant/spatial.hpp"
+
 namespace ccsim::sim {
 
 class FrameClock {

@@ -6,7 +6,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -355,7 +354,14 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
     frames->spatialFrame(j, now, info);
   };
   SpatialPlantState previous;
-  clock.start(plant.state(), emitFrame);
+  clock.start(st, emitFrame);
+  // The state after the last step, built once when first asked for (by a control tick, the frame before a step, or a
+  // frame due after it) and dropped when the plant steps: state() is a pure read.
+  std::optional<SpatialPlantState> after;
+  auto stateNow = [&]() -> const SpatialPlantState& {
+    if (!after) after = plant.state();
+    return *after;
+  };
   Progress progress(s.simulation.duration_s, opt.quiet);
   SpatialMetrics metrics;
   SaturationCounts saturation;
@@ -369,7 +375,7 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
   for (long k = 0; k < n_steps; ++k) {
     outputs::throwIfInterrupted(plant.time_s());
     if (k % control_every == 0) {
-      st = plant.state();
+      st = stateNow();
       metrics.observe(st);
       saturation.observe(st);
       if (loop) {
@@ -386,12 +392,13 @@ RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOp
       }
     }
     // The state before the step is kept only when a frame falls inside it (interpolation needs both ends).
-    if (clock.inStep(k, dt)) previous = plant.state();
+    if (clock.inStep(k, dt)) previous = stateNow();
     plant.step();
-    clock.due(previous, plant.time_s(), [&plant] { return plant.state(); }, emitFrame);
+    after.reset();
+    clock.due(previous, plant.time_s(), stateNow, emitFrame);
     progress.update(plant.time_s());
   }
-  st = plant.state();
+  st = stateNow();
   metrics.observe(st);
   if (reach) reach->observe(st, loop->command, nullptr);
   progress.finish();

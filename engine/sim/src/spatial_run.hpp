@@ -8,9 +8,8 @@
 
 namespace ccsim::sim {
 
-// Throws std::runtime_error for what a spatial run cannot do yet (the panel, the brakes, a planar-only law), before
-// any output exists;
-// otherwise as runScenario.
+// Throws std::runtime_error for what a spatial run cannot do yet (the brakes, a planar-only law), before any output
+// exists; otherwise as runScenario.
 RunResult runSpatialScenario(const scenario::LoadedScenario& loaded, const RunOptions& options);
 
 }  // namespace ccsim::sim

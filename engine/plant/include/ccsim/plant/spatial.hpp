@@ -73,6 +73,11 @@ struct SpatialTargetDescription {
 // clamped on the base at its root, as a spatial mass-spring truss soft body (engine/plant/src/spatial_truss.hpp) that
 // bends flatwise (across W) and edgewise (across H) and twists as the plate does. Its panel frame P: x along `axis_B`
 // (root to tip), z along `normal_B` (across the thickness), y = z × x (across the width).
+// The panel's truss nodes as the state carries them (SpatialPlantState::panel_nodes_m): four a station, station by
+// station from the root, in this order (docs/plant.md, "The panel in 3-D").
+enum SpatialPanelNode : int { kPanelEdgePlus = 0, kPanelEdgeMinus = 1, kPanelCentrePlus = 2, kPanelCentreMinus = 3 };
+inline constexpr int kPanelNodesPerStation = 4;
+
 struct SpatialPanelDescription {
   double youngs_modulus_Pa = 0, poisson_ratio = 0.3, density_kgpm3 = 0;
   double length_m = 0, thickness_m = 0, height_m = 0;
@@ -80,7 +85,7 @@ struct SpatialPanelDescription {
   double chord_spacing_m = 0;           // the truss's centre nodes' spacing through the thickness
   Vec3 mount_B_m{};                     // the root's midpoint, base frame
   Vec3 axis_B{-1, 0, 0};                // unit, base frame
-  Vec3 normal_B{0, 1, 0};               // unit, base frame, normal to axis_B
+  Vec3 normal_B{0, -1, 0};              // unit, base frame, normal to axis_B (the planar panel's: z_B × axis_B)
   // The excitation at t = 0, on top of the base's rigid motion: tip velocities along the static tip-load shape
   // ξ²(3 − ξ)/2 (ξ = s/L), flatwise (along z) and edgewise (along y), and a twist rate growing linearly to the tip's.
   double initial_tip_velocity_mps = 0, initial_edgewise_tip_velocity_mps = 0, initial_tip_twist_rate_radps = 0;
@@ -177,8 +182,6 @@ struct SpatialPlantState {
 // orientation along the great circle between its two (slerp, the shorter way round); the rest is b's (as the planar
 // interpolate).
 SpatialPlantState interpolate(const SpatialPlantState& a, const SpatialPlantState& b, double alpha);
-// One pose's part of it: the position linearly, the orientation by slerp.
-SpatialPose interpolatePose(const SpatialPose& a, const SpatialPose& b, double alpha);
 
 class SpatialPlant {
  public:
